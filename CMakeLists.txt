@@ -1,0 +1,84 @@
+# Pelorus: plugin-based autonomy framework for surface vessels.
+# The framework (host, C ABI, C++ SDK) knows nothing of radars or ships; everything
+# domain-specific lives in libs/ (framework-independent libraries) and plugins/.
+cmake_minimum_required(VERSION 3.25)
+project(Pelorus VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_C_STANDARD 99)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "" FORCE)
+endif()
+
+option(PELORUS_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(PELORUS_BUILD_BENCHMARKS "Build the benchmarks" ON)
+option(PELORUS_SANITIZE "Build with AddressSanitizer + UBSan" OFF)
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_C_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+# Real data recorded by others lives beside the checkout, never inside it.
+get_filename_component(PELORUS_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" ABSOLUTE)
+set(PELORUS_DATA_DIR "${PELORUS_DATA_DIR}" CACHE PATH "Folder with the shared real recordings")
+set(PELORUS_PLUGIN_OUTPUT_DIR "${CMAKE_BINARY_DIR}/plugins")
+
+if(PELORUS_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# Our own code compiles without warnings; third-party headers come in as SYSTEM.
+set(PELORUS_WARNINGS -Wall -Wextra -Wpedantic -Wshadow=local -Wno-missing-field-initializers)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(fmt REQUIRED)
+find_package(Boost 1.74 REQUIRED)
+find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(PCAP IMPORTED_TARGET libpcap)
+find_package(ZLIB REQUIRED)
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_SOURCE_DIR}/framework/cmake")
+include(PelorusTesting)
+
+if(PELORUS_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+endif()
+if(PELORUS_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+endif()
+
+add_subdirectory(framework)
+
+# Framework-independent libraries first (plugins link them), then plugins.
+file(GLOB _pel_libs LIST_DIRECTORIES true "${CMAKE_SOURCE_DIR}/libs/*")
+list(SORT _pel_libs)
+foreach(dir IN LISTS _pel_libs)
+  if(EXISTS "${dir}/CMakeLists.txt")
+    add_subdirectory(${dir})
+  endif()
+endforeach()
+file(GLOB _pel_plugins LIST_DIRECTORIES true "${CMAKE_SOURCE_DIR}/plugins/*")
+list(SORT _pel_plugins)
+foreach(dir IN LISTS _pel_plugins)
+  if(EXISTS "${dir}/CMakeLists.txt")
+    add_subdirectory(${dir})
+  endif()
+endforeach()
+
+if(PELORUS_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()
+if(PELORUS_BUILD_BENCHMARKS AND EXISTS "${CMAKE_SOURCE_DIR}/bench/CMakeLists.txt")
+  add_subdirectory(bench)
+endif()

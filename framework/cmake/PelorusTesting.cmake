@@ -1,0 +1,50 @@
+# Helpers shared by every folder of the tree: plugin targets and GoogleTest suites.
+include_guard(GLOBAL)
+include(GoogleTest OPTIONAL)
+
+# pel_add_plugin(<name> SOURCES ... [MANIFEST file] [LIBS ...])
+# Builds plugins/<name> as a MODULE library "pelorus_<name>.so" into build/plugins,
+# with hidden visibility so only pel_plugin_entry is exported.
+function(pel_add_plugin name)
+  cmake_parse_arguments(P "" "MANIFEST" "SOURCES;LIBS" ${ARGN})
+  set(target pelorus_${name})
+  add_library(${target} MODULE ${P_SOURCES})
+  target_link_libraries(${target} PRIVATE pelorus::sdk ${P_LIBS})
+  target_compile_options(${target} PRIVATE ${PELORUS_WARNINGS})
+  set_target_properties(${target} PROPERTIES
+    PREFIX ""
+    C_VISIBILITY_PRESET hidden
+    CXX_VISIBILITY_PRESET hidden
+    VISIBILITY_INLINES_HIDDEN ON
+    LIBRARY_OUTPUT_DIRECTORY "${PELORUS_PLUGIN_OUTPUT_DIR}")
+  if(NOT PELORUS_SANITIZE)
+    target_link_options(${target} PRIVATE -Wl,--no-undefined)
+  endif()
+  if(P_MANIFEST)
+    configure_file(${P_MANIFEST} "${PELORUS_PLUGIN_OUTPUT_DIR}/${target}.plugin.yaml" COPYONLY)
+  endif()
+  add_dependencies(pelorus_all_plugins ${target})
+endfunction()
+
+# pel_add_gtest(<name> SOURCES ... [LIBS ...])
+# Every test gets the paths it may need through the environment, so tests never
+# hard-code the build layout.
+function(pel_add_gtest name)
+  if(NOT PELORUS_BUILD_TESTS)
+    return()
+  endif()
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE GTest::gtest GTest::gtest_main ${T_LIBS})
+  target_compile_options(${name} PRIVATE ${PELORUS_WARNINGS})
+  target_compile_definitions(${name} PRIVATE
+    PELORUS_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+    PELORUS_DATA_DIR="${PELORUS_DATA_DIR}"
+    PELORUS_BINARY_DIR="${CMAKE_BINARY_DIR}"
+    PELORUS_PLUGIN_DIR="${PELORUS_PLUGIN_OUTPUT_DIR}")
+  gtest_discover_tests(${name}
+    DISCOVERY_MODE PRE_TEST
+    DISCOVERY_TIMEOUT 60
+    PROPERTIES ENVIRONMENT "PELORUS_PLUGIN_PATH=${PELORUS_PLUGIN_OUTPUT_DIR};PELORUS_BIN=$<TARGET_FILE:pelorus>")
+  add_dependencies(${name} pelorus pelorus_all_plugins)
+endfunction()
