@@ -1,0 +1,104 @@
+/* pelorus.msg.GuidanceReference/1, ColavCommand/1, ColavDiagnostics/1,
+ * ActuatorCommand/1 — the guidance and control chain.
+ *
+ * Guidance produces the desired course/speed (chi_d, u_d); collision avoidance
+ * modifies them (chi_c = chi_d + chi_m, u_c = u_d * u_m, paper Section III-A);
+ * the autopilot turns the commanded references into forces. Angles radians,
+ * clockwise from north; a positive course offset is a turn to starboard. */
+#ifndef PELORUS_ABI_MSG_CONTROL_H
+#define PELORUS_ABI_MSG_CONTROL_H
+#include "../types.h"
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define PEL_SCHEMA_GUIDANCE_REFERENCE "pelorus.msg.GuidanceReference"
+#define PEL_SCHEMA_GUIDANCE_REFERENCE_VERSION 1u
+#define PEL_SCHEMA_COLAV_COMMAND "pelorus.msg.ColavCommand"
+#define PEL_SCHEMA_COLAV_COMMAND_VERSION 1u
+#define PEL_SCHEMA_COLAV_DIAGNOSTICS "pelorus.msg.ColavDiagnostics"
+#define PEL_SCHEMA_COLAV_DIAGNOSTICS_VERSION 1u
+#define PEL_SCHEMA_ACTUATOR_COMMAND "pelorus.msg.ActuatorCommand"
+#define PEL_SCHEMA_ACTUATOR_COMMAND_VERSION 1u
+
+typedef struct pel_guidance_reference {
+  pel_header_t header;
+  double course_rad;        /* chi_d */
+  double speed_mps;         /* u_d */
+  double cross_track_m;     /* signed, positive = own ship starboard of the path */
+  double along_track_m;     /* distance sailed along the current leg */
+  uint32_t leg;             /* index of the active leg (from waypoint leg .. leg+1) */
+  uint32_t finished;        /* 1 after the last waypoint */
+} pel_guidance_reference_t;
+
+typedef enum pel_colav_mode {
+  PEL_COLAV_OFFSETS = 0,    /* apply course_offset_rad / speed_factor to guidance */
+  PEL_COLAV_REFERENCES = 1  /* use course_ref_rad / speed_ref_mps directly */
+} pel_colav_mode_t;
+
+typedef struct pel_colav_command {
+  pel_header_t header;
+  uint32_t mode;            /* pel_colav_mode_t */
+  uint32_t active;          /* 1 while an obstacle is within the activation range */
+  double course_offset_rad; /* chi_m, positive = starboard */
+  double speed_factor;      /* u_m in [0, 1] (or more) */
+  double course_ref_rad;    /* valid in PEL_COLAV_REFERENCES mode */
+  double speed_ref_mps;
+  int32_t behaviour;        /* index into the diagnostics' behaviour list, -1 none */
+  uint32_t reserved;
+} pel_colav_command_t;
+
+typedef struct pel_colav_behaviour_cost {
+  double course_offset_rad;
+  double speed_factor;
+  double total;             /* H^k */
+  double collision;         /* max over obstacles of the collision part */
+  double colregs;           /* ... of the COLREGs part */
+  double transitional;      /* ... of the transitional part */
+  double effort;            /* f */
+  double grounding;         /* g */
+  uint64_t worst_obstacle;  /* id of the obstacle giving the max, 0 if none */
+} pel_colav_behaviour_cost_t;
+
+typedef enum pel_colregs_situation {
+  PEL_SITUATION_NONE = 0,
+  PEL_SITUATION_HEAD_ON = 1,
+  PEL_SITUATION_CROSSING_FROM_STARBOARD = 2, /* own ship gives way */
+  PEL_SITUATION_CROSSING_FROM_PORT = 3,      /* own ship stands on */
+  PEL_SITUATION_OVERTAKING = 4,              /* own ship overtakes */
+  PEL_SITUATION_OVERTAKEN = 5                /* own ship is overtaken */
+} pel_colregs_situation_t;
+
+typedef struct pel_colav_obstacle_diag {
+  uint64_t id;
+  uint32_t situation;       /* pel_colregs_situation_t at t0 */
+  uint32_t branches;        /* prediction branches evaluated */
+  double range_m;
+  double bearing_rad;       /* true bearing from own ship */
+  double cpa_m;             /* nominal CPA for the chosen behaviour */
+  double tcpa_s;
+  double cost;              /* this obstacle's term for the chosen behaviour */
+  double loss_factor;
+} pel_colav_obstacle_diag_t;
+
+typedef struct pel_colav_diagnostics {
+  pel_header_t header;
+  int32_t chosen;           /* index into behaviours */
+  uint32_t active;
+  double compute_time_s;    /* wall time of the decision (diagnostic only, not deterministic) */
+  pel_span_t behaviours;    /* of pel_colav_behaviour_cost_t */
+  pel_span_t obstacles;     /* of pel_colav_obstacle_diag_t */
+} pel_colav_diagnostics_t;
+
+typedef struct pel_actuator_command {
+  pel_header_t header;
+  double surge_force_n;     /* tau_X, body x */
+  double sway_force_n;      /* tau_Y, body y */
+  double yaw_moment_nm;     /* tau_N, positive turns to starboard */
+  double rudder_rad;        /* equivalent rudder angle if the vessel has one, else 0 */
+} pel_actuator_command_t;
+
+#ifdef __cplusplus
+}
+#endif
+#endif
