@@ -1,0 +1,53 @@
+# The framework: C ABI (pelorus::abi), header-only C++ SDK (pelorus::sdk), the
+# host library (pelorus_host) and the headless `pelorus` binary.
+
+add_library(pelorus_abi INTERFACE)
+add_library(pelorus::abi ALIAS pelorus_abi)
+target_include_directories(pelorus_abi INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
+
+add_library(pelorus_sdk INTERFACE)
+add_library(pelorus::sdk ALIAS pelorus_sdk)
+target_link_libraries(pelorus_sdk INTERFACE pelorus_abi)
+target_compile_features(pelorus_sdk INTERFACE cxx_std_17)
+
+# Every plugin target adds itself here so tests can depend on "all plugins".
+add_custom_target(pelorus_all_plugins)
+
+file(GLOB PELORUS_HOST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_library(pelorus_host STATIC ${PELORUS_HOST_SOURCES})
+add_library(pelorus::host ALIAS pelorus_host)
+target_include_directories(pelorus_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+                                               ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_compile_definitions(pelorus_host PUBLIC BOOST_DLL_USE_STD_FS
+  PELORUS_VERSION="${PROJECT_VERSION}")
+target_link_libraries(pelorus_host PUBLIC pelorus_sdk yaml-cpp spdlog::spdlog fmt::fmt Boost::boost
+                                          ${CMAKE_DL_LIBS} Threads::Threads)
+target_compile_options(pelorus_host PRIVATE ${PELORUS_WARNINGS})
+
+add_executable(pelorus apps/pelorus/main.cpp)
+target_link_libraries(pelorus PRIVATE pelorus_host)
+target_compile_options(pelorus PRIVATE ${PELORUS_WARNINGS})
+set_target_properties(pelorus PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+# The binary finds in-tree plugins without any environment when run from the build tree.
+target_compile_definitions(pelorus PRIVATE
+  PELORUS_BUILD_PLUGIN_DIR="${PELORUS_PLUGIN_OUTPUT_DIR}"
+  PELORUS_INSTALL_PLUGIN_DIR="${CMAKE_INSTALL_PREFIX}/lib/pelorus/plugins")
+
+# Installation: ABI + SDK headers, the binary, plugins and a CMake package so a
+# third party can find_package(Pelorus) and build a plugin out of tree.
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(DIRECTORY include/pelorus/abi include/pelorus/sdk DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/pelorus)
+install(TARGETS pelorus_abi pelorus_sdk EXPORT PelorusTargets)
+install(TARGETS pelorus RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(EXPORT PelorusTargets NAMESPACE pelorus:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/Pelorus)
+configure_package_config_file(cmake/PelorusConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/PelorusConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/Pelorus)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/PelorusConfigVersion.cmake
+  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMajorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/PelorusConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/PelorusConfigVersion.cmake
+              cmake/PelorusPluginHelpers.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/Pelorus)

@@ -1,0 +1,1 @@
+int pel_host_placeholder = 0;
