@@ -1,0 +1,88 @@
+// Fast own-ship trajectory prediction for SB-MPC (paper Section III-A): for one
+// control behaviour (course offset chi_m, speed factor u_m) it simulates the
+// vessel model + the Autopilot + LOS guidance with chi_c = chi_d + chi_m and
+// u_c = u_d u_m over the horizon and writes samples at a fixed output interval
+// into a caller-provided buffer. No heap allocation per call; the guidance and
+// autopilot are copied by value (cheap) so the caller's objects stay untouched.
+//
+// SB-MPC evaluates 13 x 3 = 39 behaviours every decision over 300 s; see
+// libs/marine/README.md for the measured cost (bench_marine).
+#pragma once
+
+#include <cstddef>
+#include <span>
+
+#include "pelorus/marine/autopilot.hpp"
+#include "pelorus/marine/los_guidance.hpp"
+#include "pelorus/marine/vessel_model.hpp"
+
+namespace pelorus::marine {
+
+/// One predicted sample. Frames: NED, angles clockwise from north.
+struct PredictionSample {
+  double t = 0.0;        ///< [s] since the prediction start (first sample t = 0)
+  double north = 0.0;    ///< [m]
+  double east = 0.0;     ///< [m]
+  double heading = 0.0;  ///< psi [rad]
+  double course = 0.0;   ///< chi over ground [rad]
+  double speed = 0.0;    ///< U over ground [m/s]
+  double v_north = 0.0;  ///< [m/s]
+  double v_east = 0.0;   ///< [m/s]
+};
+
+struct PredictionConfig {
+  double dt = 0.5;               ///< [s] integration (and control) step
+  double horizon = 300.0;        ///< [s] T
+  double output_interval = 5.0;  ///< [s] sample spacing (rounded to a multiple of dt)
+  Current current{};             ///< ocean current assumed over the horizon
+};
+
+/// Number of samples a prediction with this config writes (t = 0 .. horizon).
+std::size_t prediction_sample_count(const PredictionConfig& cfg);
+
+/// Predicts with LOS guidance. Writes min(out.size(), prediction_sample_count(cfg))
+/// samples and returns how many. `guidance` supplies the waypoints and its current
+/// leg state; `autopilot` its gains and integrator state (both copied).
+std::size_t predict_own_ship(const VesselModel& model, const Autopilot& autopilot,
+                             const VesselState& initial, const LosGuidance& guidance,
+                             double course_offset_rad, double speed_factor,
+                             const PredictionConfig& cfg, std::span<PredictionSample> out);
+
+/// Same with a constant desired course/speed (no waypoints: course-hold mode).
+std::size_t predict_own_ship_course_hold(const VesselModel& model, const Autopilot& autopilot,
+                                         const VesselState& initial, double course_d,
+                                         double speed_d, double course_offset_rad,
+                                         double speed_factor, const PredictionConfig& cfg,
+                                         std::span<PredictionSample> out);
+
+/// Convenience bundle of model + autopilot + config.
+class OwnShipPredictor {
+ public:
+  OwnShipPredictor() = default;
+  OwnShipPredictor(const VesselModel& model, const Autopilot& autopilot,
+                   const PredictionConfig& cfg)
+      : model_(model), autopilot_(autopilot), cfg_(cfg) {}
+  explicit OwnShipPredictor(const VesselParams& params, const PredictionConfig& cfg = {})
+      : model_(params), autopilot_(params), cfg_(cfg) {}
+
+  std::size_t predict(const VesselState& initial, const LosGuidance& guidance,
+                      double course_offset_rad, double speed_factor,
+                      std::span<PredictionSample> out) const {
+    return predict_own_ship(model_, autopilot_, initial, guidance, course_offset_rad, speed_factor,
+                            cfg_, out);
+  }
+  std::size_t sample_count() const { return prediction_sample_count(cfg_); }
+
+  const VesselModel& model() const { return model_; }
+  const Autopilot& autopilot() const { return autopilot_; }
+  Autopilot& autopilot() { return autopilot_; }
+  const PredictionConfig& config() const { return cfg_; }
+  void set_config(const PredictionConfig& c) { cfg_ = c; }
+
+ private:
+  VesselModel model_;
+  Autopilot autopilot_;
+  PredictionConfig cfg_;
+};
+
+}  // namespace pelorus::marine
