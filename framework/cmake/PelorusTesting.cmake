@@ -4,9 +4,13 @@ include(GoogleTest OPTIONAL)
 
 # pel_add_plugin(<name> SOURCES ... [MANIFEST file] [LIBS ...])
 # Builds plugins/<name> as a MODULE library "pelorus_<name>.so" into build/plugins,
-# with hidden visibility so only pel_plugin_entry is exported.
+# with hidden visibility so only pel_plugin_entry is exported. OUTPUT_DIR puts
+# test-only plugins elsewhere so users never see them.
 function(pel_add_plugin name)
-  cmake_parse_arguments(P "" "MANIFEST" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(P "" "MANIFEST;OUTPUT_DIR" "SOURCES;LIBS" ${ARGN})
+  if(NOT P_OUTPUT_DIR)
+    set(P_OUTPUT_DIR "${PELORUS_PLUGIN_OUTPUT_DIR}")
+  endif()
   set(target pelorus_${name})
   add_library(${target} MODULE ${P_SOURCES})
   target_link_libraries(${target} PRIVATE pelorus::sdk ${P_LIBS})
@@ -16,12 +20,12 @@ function(pel_add_plugin name)
     C_VISIBILITY_PRESET hidden
     CXX_VISIBILITY_PRESET hidden
     VISIBILITY_INLINES_HIDDEN ON
-    LIBRARY_OUTPUT_DIRECTORY "${PELORUS_PLUGIN_OUTPUT_DIR}")
+    LIBRARY_OUTPUT_DIRECTORY "${P_OUTPUT_DIR}")
   if(NOT PELORUS_SANITIZE)
     target_link_options(${target} PRIVATE -Wl,--no-undefined)
   endif()
   if(P_MANIFEST)
-    configure_file(${P_MANIFEST} "${PELORUS_PLUGIN_OUTPUT_DIR}/${target}.plugin.yaml" COPYONLY)
+    configure_file(${P_MANIFEST} "${P_OUTPUT_DIR}/${target}.plugin.yaml" COPYONLY)
   endif()
   add_dependencies(pelorus_all_plugins ${target})
 endfunction()

@@ -1,0 +1,750 @@
+#include "graph.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <functional>
+#include <regex>
+#include <set>
+#include <sstream>
+
+namespace pelorus::host {
+
+namespace fs = std::filesystem;
+
+std::string Location::str() const {
+  if (line <= 0) return file;
+  return file + ":" + std::to_string(line) + ":" + std::to_string(column);
+}
+
+namespace {
+
+Location loc_of(const std::string& file, const YAML::Node& n) {
+  Location l;
+  l.file = file;
+  auto m = n.Mark();
+  if (m.line >= 0) {
+    l.line = m.line + 1;
+    l.column = m.column + 1;
+  }
+  return l;
+}
+
+std::string join(const std::vector<std::string>& v, const char* sep = ", ") {
+  std::string s;
+  for (size_t i = 0; i < v.size(); ++i) s += (i ? sep : "") + v[i];
+  return s;
+}
+
+void check_keys(const YAML::Node& map, const std::string& file, const std::set<std::string>& allowed,
+                const std::string& what, std::vector<std::string>& errors) {
+  for (auto it = map.begin(); it != map.end(); ++it) {
+    std::string key = it->first.as<std::string>("");
+    if (!allowed.count(key)) {
+      errors.push_back(loc_of(file, it->first).str() + ": unknown key '" + key + "' in " + what +
+                       " (expected one of: " +
+                       join(std::vector<std::string>(allowed.begin(), allowed.end())) + ")");
+    }
+  }
+}
+
+struct Loader {
+  std::vector<std::string>& errors;
+  RawGraph& g;
+  std::vector<std::string> stack;
+
+  RawNode& node(const std::string& name, const Location& loc) {
+    for (auto& n : g.nodes)
+      if (n.name == name) return n;
+    RawNode n;
+    n.name = name;
+    n.loc = loc;
+    n.order = g.nodes.size();
+    g.nodes.push_back(std::move(n));
+    return g.nodes.back();
+  }
+
+  void file(const std::string& path_in) {
+    std::string path = fs::weakly_canonical(fs::absolute(path_in)).string();
+    if (std::find(stack.begin(), stack.end(), path) != stack.end()) {
+      errors.push_back(path + ": include cycle (" + join(stack, " -> ") + " -> " + path + ")");
+      return;
+    }
+    YAML::Node root;
+    try {
+      root = YAML::LoadFile(path);
+    } catch (const YAML::BadFile&) {
+      errors.push_back(path + ": cannot read file");
+      return;
+    } catch (const YAML::ParserException& e) {
+      errors.push_back(path + ":" + std::to_string(e.mark.line + 1) + ":" +
+                       std::to_string(e.mark.column + 1) + ": YAML syntax error: " + e.msg);
+      return;
+    }
+    if (!root.IsMap()) {
+      errors.push_back(path + ": a graph file must be a YAML mapping");
+      return;
+    }
+    stack.push_back(path);
+    std::string dir = fs::path(path).parent_path().string();
+    check_keys(root, path,
+               {"schema", "name", "description", "include", "vars", "plugin_path", "clock", "record",
+                "nodes", "connections"},
+               "the graph", errors);
+    if (auto s = root["schema"]) {
+      if (s.as<std::string>("") != "pelorus.graph/1")
+        errors.push_back(loc_of(path, s).str() + ": unsupported schema '" +
+                         s.as<std::string>("") + "' (expected pelorus.graph/1)");
+    }
+    if (auto inc = root["include"]) {
+      std::vector<YAML::Node> items;
+      if (inc.IsScalar()) items.push_back(inc);
+      else if (inc.IsSequence()) for (auto x : inc) items.push_back(x);
+      else errors.push_back(loc_of(path, inc).str() + ": 'include' must be a path or a list of paths");
+      for (auto& x : items) {
+        fs::path p = x.as<std::string>("");
+        if (p.is_relative()) p = fs::path(dir) / p;
+        if (!fs::exists(p)) {
+          errors.push_back(loc_of(path, x).str() + ": included file '" + p.string() + "' not found");
+          continue;
+        }
+        file(p.string());
+      }
+    }
+    if (stack.size() == 1 || g.name.empty())
+      if (auto n = root["name"]) g.name = n.as<std::string>("");
+    if (auto v = root["vars"]) {
+      if (!v.IsMap()) errors.push_back(loc_of(path, v).str() + ": 'vars' must be a mapping");
+      else for (auto it = v.begin(); it != v.end(); ++it)
+        g.vars[it->first.as<std::string>()] = {it->second, loc_of(path, it->second), dir};
+    }
+    if (auto c = root["clock"]) {
+      if (!c.IsMap()) errors.push_back(loc_of(path, c).str() + ": 'clock' must be a mapping");
+      else {
+        check_keys(c, path, {"mode", "realtime_factor", "duration_s", "seed"}, "'clock'", errors);
+        for (auto it = c.begin(); it != c.end(); ++it)
+          g.clock[it->first.as<std::string>()] = {it->second, loc_of(path, it->second), dir};
+      }
+    }
+    if (auto r = root["record"]) g.record = Sourced{r, loc_of(path, r), dir};
+    if (auto pp = root["plugin_path"]) {
+      auto add = [&](const YAML::Node& x) {
+        fs::path p = x.as<std::string>("");
+        if (p.is_relative()) p = fs::path(dir) / p;
+        g.plugin_paths.push_back(p.lexically_normal().string());
+      };
+      if (pp.IsScalar()) add(pp);
+      else if (pp.IsSequence()) for (auto x : pp) add(x);
+    }
+    if (auto nodes = root["nodes"]) {
+      if (!nodes.IsMap()) errors.push_back(loc_of(path, nodes).str() + ": 'nodes' must be a mapping of instance name -> node");
+      else for (auto it = nodes.begin(); it != nodes.end(); ++it) {
+        std::string name = it->first.as<std::string>("");
+        Location nl = loc_of(path, it->first);
+        static const std::regex ident("[A-Za-z_][A-Za-z0-9_]*");
+        if (!std::regex_match(name, ident)) {
+          errors.push_back(nl.str() + ": node name '" + name + "' must be an identifier ([A-Za-z_][A-Za-z0-9_]*)");
+          continue;
+        }
+        const YAML::Node& body = it->second;
+        if (!body.IsMap()) {
+          errors.push_back(nl.str() + ": node '" + name + "' must be a mapping");
+          continue;
+        }
+        check_keys(body, path, {"plugin", "rate_hz", "trigger", "params", "on_error", "enabled", "description"},
+                   "node '" + name + "'", errors);
+        RawNode& n = node(name, nl);
+        for (auto f = body.begin(); f != body.end(); ++f) {
+          std::string key = f->first.as<std::string>("");
+          if (key == "params") {
+            if (!f->second.IsMap()) {
+              if (!f->second.IsNull())
+                errors.push_back(loc_of(path, f->second).str() + ": 'params' of node '" + name + "' must be a mapping");
+              continue;
+            }
+            for (auto p = f->second.begin(); p != f->second.end(); ++p)
+              n.params[p->first.as<std::string>("")] = {p->second, loc_of(path, p->first), dir};
+          } else {
+            n.fields[key] = {f->second, loc_of(path, f->second), dir};
+          }
+        }
+      }
+    }
+    if (auto conns = root["connections"]) {
+      if (!conns.IsSequence()) errors.push_back(loc_of(path, conns).str() + ": 'connections' must be a list");
+      else for (auto c : conns) {
+        if (!c.IsMap()) {
+          errors.push_back(loc_of(path, c).str() + ": a connection must be a mapping {from: node.port, to: node.port}");
+          continue;
+        }
+        check_keys(c, path, {"from", "to", "delay", "enabled"}, "a connection", errors);
+        RawConnection rc;
+        rc.loc = loc_of(path, c);
+        if (!c["from"] || !c["to"]) {
+          errors.push_back(rc.loc.str() + ": a connection needs both 'from' and 'to'");
+          continue;
+        }
+        rc.from = {c["from"], loc_of(path, c["from"]), dir};
+        rc.to = {c["to"], loc_of(path, c["to"]), dir};
+        if (c["delay"]) rc.delay = Sourced{c["delay"], loc_of(path, c["delay"]), dir};
+        if (c["enabled"]) rc.enabled = Sourced{c["enabled"], loc_of(path, c["enabled"]), dir};
+        // An overlay restating a connection replaces it rather than wiring it twice.
+        auto same = std::find_if(g.connections.begin(), g.connections.end(), [&](const RawConnection& o) {
+          return o.from.value.as<std::string>("") == rc.from.value.as<std::string>("") &&
+                 o.to.value.as<std::string>("") == rc.to.value.as<std::string>("");
+        });
+        if (same != g.connections.end()) *same = rc;
+        else g.connections.push_back(rc);
+      }
+    }
+    stack.pop_back();
+  }
+};
+
+// ${var} expansion plus a tiny "a == b" / "a != b" comparison so that one var
+// can switch parts of a graph on and off.
+bool expand(const std::string& in, const std::map<std::string, std::string>& vars, std::string& out,
+            std::string& err) {
+  out.clear();
+  size_t i = 0;
+  while (i < in.size()) {
+    if (in[i] == '$' && i + 1 < in.size() && in[i + 1] == '{') {
+      size_t end = in.find('}', i + 2);
+      if (end == std::string::npos) {
+        err = "unterminated '${' in '" + in + "'";
+        return false;
+      }
+      std::string name = in.substr(i + 2, end - i - 2);
+      auto it = vars.find(name);
+      if (it == vars.end()) {
+        err = "unknown variable '${" + name + "}' (define it under 'vars:' or with --set vars." + name + "=...)";
+        return false;
+      }
+      out += it->second;
+      i = end + 1;
+    } else {
+      out += in[i++];
+    }
+  }
+  for (const char* op : {" == ", " != "}) {
+    auto p = out.find(op);
+    if (p != std::string::npos) {
+      auto trim = [](std::string s) {
+        s.erase(0, s.find_first_not_of(' '));
+        s.erase(s.find_last_not_of(' ') + 1);
+        return s;
+      };
+      bool eq = trim(out.substr(0, p)) == trim(out.substr(p + 4));
+      out = (eq == (op[1] == '=')) ? "true" : "false";
+      break;
+    }
+  }
+  return true;
+}
+
+YAML::Node expand_node(const YAML::Node& n, const std::map<std::string, std::string>& vars,
+                       const Location& loc, std::vector<std::string>& errors) {
+  if (n.IsScalar()) {
+    std::string s = n.Scalar(), out, err;
+    if (s.find("${") == std::string::npos) return n;
+    if (!expand(s, vars, out, err)) {
+      errors.push_back(loc.str() + ": " + err);
+      return n;
+    }
+    try {
+      return YAML::Load(out);
+    } catch (...) {
+      return YAML::Node(out);
+    }
+  }
+  if (n.IsSequence()) {
+    YAML::Node r(YAML::NodeType::Sequence);
+    for (auto x : n) r.push_back(expand_node(x, vars, loc, errors));
+    return r;
+  }
+  if (n.IsMap()) {
+    YAML::Node r(YAML::NodeType::Map);
+    for (auto it = n.begin(); it != n.end(); ++it)
+      r[it->first.as<std::string>()] = expand_node(it->second, vars, loc, errors);
+    return r;
+  }
+  return n;
+}
+
+std::string to_yaml_text(const YAML::Node& n) {
+  YAML::Emitter e;
+  e.SetMapFormat(YAML::Flow);
+  e.SetSeqFormat(YAML::Flow);
+  e << n;
+  return e.c_str();
+}
+
+bool as_bool(const YAML::Node& n, bool& out) {
+  try {
+    out = n.as<bool>();
+    return true;
+  } catch (...) {
+    return false;
+  }
+}
+
+bool as_double(const YAML::Node& n, double& out) {
+  if (!n.IsScalar()) return false;
+  try {
+    const std::string& s = n.Scalar();
+    if (s == ".nan" || s == ".NaN" || s == "nan") {
+      out = std::nan("");
+      return true;
+    }
+    out = n.as<double>();
+    return true;
+  } catch (...) {
+    return false;
+  }
+}
+
+const char* type_name(uint32_t t) {
+  switch (t) {
+    case PEL_PARAM_BOOL: return "bool";
+    case PEL_PARAM_INT: return "integer";
+    case PEL_PARAM_DOUBLE: return "number";
+    case PEL_PARAM_STRING: return "string";
+    case PEL_PARAM_PATH: return "path";
+    case PEL_PARAM_DOUBLE_ARRAY: return "list of numbers";
+    case PEL_PARAM_YAML: return "YAML value";
+  }
+  return "?";
+}
+
+std::string fmt_num(double v) {
+  std::ostringstream o;
+  o << v;
+  return o.str();
+}
+
+}  // namespace
+
+RawGraph load_raw_graph(const std::string& path, const std::vector<std::string>& overrides,
+                        std::vector<std::string>& errors) {
+  RawGraph g;
+  g.file = path;
+  Loader l{errors, g, {}};
+  if (!fs::exists(path)) {
+    errors.push_back(path + ": config file not found");
+    return g;
+  }
+  g.file = fs::weakly_canonical(fs::absolute(path)).string();
+  l.file(path);
+  std::string cwd = fs::current_path().string();
+  for (const auto& o : overrides) {
+    Location loc{"--set " + o, 0, 0};
+    auto eq = o.find('=');
+    auto dot = o.find('.');
+    if (eq == std::string::npos || dot == std::string::npos || dot > eq) {
+      errors.push_back(loc.str() + ": expected node.param=value, vars.name=value or clock.key=value");
+      continue;
+    }
+    std::string head = o.substr(0, dot), key = o.substr(dot + 1, eq - dot - 1), val = o.substr(eq + 1);
+    YAML::Node v;
+    try {
+      v = YAML::Load(val);
+    } catch (...) {
+      v = YAML::Node(val);
+    }
+    if (val.empty()) v = YAML::Node("");
+    Sourced s{v, loc, cwd};
+    if (head == "vars") g.vars[key] = s;
+    else if (head == "clock") g.clock[key] = s;
+    else {
+      auto it = std::find_if(g.nodes.begin(), g.nodes.end(), [&](const RawNode& n) { return n.name == head; });
+      if (it == g.nodes.end()) {
+        errors.push_back(loc.str() + ": no node named '" + head + "' in the graph");
+        continue;
+      }
+      static const std::set<std::string> fields = {"plugin", "rate_hz", "trigger", "on_error", "enabled"};
+      if (fields.count(key)) it->fields[key] = s;
+      else it->params[key] = s;
+    }
+  }
+  return g;
+}
+
+Graph resolve_graph(const RawGraph& raw, const PluginRegistry& registry,
+                    std::vector<std::string>& errors) {
+  Graph g;
+  g.file = raw.file;
+  g.name = raw.name;
+  g.plugin_paths = raw.plugin_paths;
+  // Variables first: they may refer to each other only by plain value.
+  for (const auto& [k, v] : raw.vars) {
+    if (v.value.IsScalar()) g.vars[k] = v.value.Scalar();
+    else errors.push_back(v.loc.str() + ": variable '" + k + "' must be a scalar");
+  }
+  // Paths in vars are relative to the file that defines them; resolve those that look like files.
+  for (const auto& [k, v] : raw.vars) {
+    if (!v.value.IsScalar()) continue;
+    const std::string& s = v.value.Scalar();
+    if ((s.find('/') != std::string::npos || s.size() > 5) && fs::path(s).is_relative() &&
+        s.find("${") == std::string::npos && fs::exists(fs::path(v.base_dir) / s))
+      g.vars[k] = (fs::path(v.base_dir) / s).lexically_normal().string();
+  }
+  for (const auto& [k, v] : raw.clock) {
+    YAML::Node val = expand_node(v.value, g.vars, v.loc, errors);
+    double d = 0;
+    if (k == "mode") {
+      std::string m = val.as<std::string>("");
+      if (m != "sim" && m != "wall") errors.push_back(v.loc.str() + ": clock.mode must be 'sim' or 'wall', not '" + m + "'");
+      else g.clock.mode = m;
+    } else if (!as_double(val, d) || !std::isfinite(d) || d < 0) {
+      errors.push_back(v.loc.str() + ": clock." + k + " must be a finite number >= 0");
+    } else if (k == "realtime_factor") g.clock.realtime_factor = d;
+    else if (k == "duration_s") g.clock.duration_s = d;
+    else if (k == "seed") g.clock.seed = uint64_t(d);
+  }
+  if (raw.record) {
+    YAML::Node r = expand_node(raw.record->value, g.vars, raw.record->loc, errors);
+    bool b;
+    if (r.IsScalar() && !(as_bool(r, b) && !b) && !r.Scalar().empty()) {
+      fs::path p = r.Scalar();
+      if (p.is_relative()) p = fs::current_path() / p;  // recordings land where the user runs
+      g.record_path = p.lexically_normal().string();
+    }
+  }
+
+  // ---- nodes
+  std::map<std::string, size_t> index;
+  std::vector<const RawNode*> raws;
+  std::vector<ResolvedNode> tmp;
+  std::vector<std::string> disabled;
+  for (const auto& rn : raw.nodes) {
+    ResolvedNode n;
+    n.name = rn.name;
+    n.loc = rn.loc;
+    std::map<std::string, YAML::Node> f;
+    for (const auto& [k, v] : rn.fields) f[k] = expand_node(v.value, g.vars, v.loc, errors);
+    if (f.count("enabled")) {
+      bool en = true;
+      if (!as_bool(f["enabled"], en))
+        errors.push_back(rn.fields.at("enabled").loc.str() + ": 'enabled' must be true or false");
+      if (!en) {
+        disabled.push_back(rn.name);
+        continue;
+      }
+    }
+    if (!f.count("plugin")) {
+      errors.push_back(rn.loc.str() + ": node '" + rn.name + "' has no 'plugin' (a plugin id such as org.pelorus.ipda)");
+      continue;
+    }
+    n.plugin_id = f["plugin"].as<std::string>("");
+    n.plugin = registry.find(n.plugin_id);
+    const Location& ploc = rn.fields.at("plugin").loc;
+    if (!n.plugin) {
+      std::vector<std::string> known;
+      for (const auto& [id, _] : registry.plugins()) known.push_back(id);
+      std::string msg = ploc.str() + ": node '" + rn.name + "': unknown plugin id '" + n.plugin_id + "'";
+      msg += known.empty() ? " (no plugins found on the plugin path)" : " (known: " + join(known) + ")";
+      for (const auto& e : registry.errors()) msg += "\n  note: " + e.path + ": " + e.reason;
+      errors.push_back(msg);
+      continue;
+    }
+    const auto* d = n.plugin->desc;
+    if (f.count("rate_hz")) {
+      double r = 0;
+      if (!as_double(f["rate_hz"], r) || !std::isfinite(r) || r <= 0 || r > 1e6)
+        errors.push_back(rn.fields.at("rate_hz").loc.str() + ": rate_hz must be a number in (0, 1e6]");
+      else n.rate_hz = r;
+    }
+    if (f.count("trigger")) {
+      std::string t = f["trigger"].as<std::string>("");
+      for (uint32_t i = 0; i < d->input_count; ++i)
+        if (t == d->inputs[i].name) n.trigger_port = int(i);
+      if (n.trigger_port < 0) {
+        std::vector<std::string> ins;
+        for (uint32_t i = 0; i < d->input_count; ++i) ins.push_back(d->inputs[i].name);
+        errors.push_back(rn.fields.at("trigger").loc.str() + ": trigger '" + t + "' is not an input of " +
+                         n.plugin_id + " (inputs: " + join(ins) + ")");
+      }
+    }
+    if (f.count("on_error")) {
+      std::string p = f["on_error"].as<std::string>("");
+      if (p != "stop" && p != "continue" && p != "deactivate")
+        errors.push_back(rn.fields.at("on_error").loc.str() + ": on_error must be stop, continue or deactivate");
+      else n.on_error = p;
+    }
+    // ---- parameters against the plugin's schema
+    for (const auto& [k, v] : rn.params) {
+      bool known = false;
+      for (uint32_t i = 0; i < d->param_count; ++i) known |= (k == d->params[i].name);
+      if (!known) {
+        std::vector<std::string> names;
+        for (uint32_t i = 0; i < d->param_count; ++i) names.push_back(d->params[i].name);
+        errors.push_back(v.loc.str() + ": node '" + rn.name + "': unknown parameter '" + k + "' for " +
+                         n.plugin_id + (names.empty() ? " (it takes none)" : " (expected one of: " + join(names) + ")"));
+      }
+    }
+    n.params.resize(d->param_count);
+    for (uint32_t i = 0; i < d->param_count; ++i) {
+      const auto& pd = d->params[i];
+      pel_param_value_t& out = n.params[i];
+      out = pel_param_value_t{};
+      out.type = pd.type;
+      YAML::Node val;
+      Location vloc = rn.loc;
+      std::string base = fs::path(raw.file).parent_path().string();
+      auto it = rn.params.find(pd.name);
+      if (it != rn.params.end()) {
+        val = expand_node(it->second.value, g.vars, it->second.loc, errors);
+        vloc = it->second.loc;
+        base = it->second.base_dir;
+      } else if (pd.default_yaml) {
+        try {
+          val = YAML::Load(pd.default_yaml);
+        } catch (...) {
+          errors.push_back(std::string(n.plugin->library->path) + ": plugin " + n.plugin_id +
+                           " declares an unparsable default for '" + pd.name + "'");
+          continue;
+        }
+      } else {
+        if (pd.flags & PEL_PARAM_REQUIRED)
+          errors.push_back(rn.loc.str() + ": node '" + rn.name + "': required parameter '" + pd.name +
+                           "' (" + type_name(pd.type) + (pd.description && *pd.description ? ": " + std::string(pd.description) : "") +
+                           ") is missing");
+        continue;
+      }
+      std::string where = vloc.str() + ": node '" + rn.name + "': parameter '" + pd.name + "'";
+      auto range_ok = [&](double x) {
+        if (!std::isfinite(x)) {
+          errors.push_back(where + " must be finite, got " + fmt_num(x));
+          return false;
+        }
+        if (((pd.flags & PEL_PARAM_HAS_MIN) && x < pd.min) || ((pd.flags & PEL_PARAM_HAS_MAX) && x > pd.max)) {
+          errors.push_back(where + " = " + fmt_num(x) + " is out of range [" +
+                           ((pd.flags & PEL_PARAM_HAS_MIN) ? fmt_num(pd.min) : "-inf") + ", " +
+                           ((pd.flags & PEL_PARAM_HAS_MAX) ? fmt_num(pd.max) : "inf") + "]" +
+                           (pd.unit && *pd.unit ? std::string(" ") + pd.unit : ""));
+          return false;
+        }
+        return true;
+      };
+      bool ok = true;
+      switch (pd.type) {
+        case PEL_PARAM_BOOL: {
+          bool b;
+          if (!val.IsScalar() || !as_bool(val, b)) { errors.push_back(where + " must be true or false"); ok = false; }
+          else out.i = b;
+          break;
+        }
+        case PEL_PARAM_INT: {
+          double x;
+          if (!as_double(val, x) || std::floor(x) != x) { errors.push_back(where + " must be an integer"); ok = false; }
+          else if (range_ok(x)) out.i = int64_t(x);
+          else ok = false;
+          break;
+        }
+        case PEL_PARAM_DOUBLE: {
+          double x;
+          if (!as_double(val, x)) { errors.push_back(where + " must be a number"); ok = false; }
+          else if (range_ok(x)) out.d = x;
+          else ok = false;
+          break;
+        }
+        case PEL_PARAM_STRING:
+        case PEL_PARAM_PATH: {
+          if (!val.IsScalar() && !val.IsNull()) { errors.push_back(where + " must be a string"); ok = false; break; }
+          std::string s = val.IsNull() ? "" : val.Scalar();
+          if (pd.type == PEL_PARAM_PATH && !s.empty()) {
+            fs::path p = s;
+            if (p.is_relative()) p = fs::path(base) / p;
+            s = p.lexically_normal().string();
+          }
+          n.strings.push_back(s);
+          out.s = n.strings.back().c_str();
+          break;
+        }
+        case PEL_PARAM_DOUBLE_ARRAY: {
+          if (!val.IsSequence()) { errors.push_back(where + " must be a list of numbers"); ok = false; break; }
+          std::vector<double> a;
+          for (auto x : val) {
+            double v;
+            if (!as_double(x, v)) { errors.push_back(where + " must contain only numbers"); ok = false; break; }
+            if (!range_ok(v)) { ok = false; break; }
+            a.push_back(v);
+          }
+          n.arrays.push_back(a);
+          out.array = n.arrays.back().data();
+          out.array_count = uint32_t(a.size());
+          break;
+        }
+        case PEL_PARAM_YAML: {
+          n.strings.push_back(YAML::Dump(val));
+          out.s = n.strings.back().c_str();
+          break;
+        }
+        default:
+          errors.push_back(where + ": plugin declares an unknown parameter type");
+          ok = false;
+      }
+      if (ok) {
+        out.is_set = 1;
+        n.param_text[pd.name] = to_yaml_text(val);
+      }
+    }
+    index[n.name] = tmp.size();
+    raws.push_back(&rn);
+    tmp.push_back(std::move(n));
+  }
+
+  // ---- connections
+  auto parse_end = [&](const Sourced& s, bool output, size_t& node, size_t& port) -> int {
+    YAML::Node v = expand_node(s.value, g.vars, s.loc, errors);
+    std::string text = v.as<std::string>("");
+    auto dot = text.find('.');
+    if (dot == std::string::npos || dot == 0 || dot + 1 == text.size()) {
+      errors.push_back(s.loc.str() + ": '" + text + "' must be node.port");
+      return -1;
+    }
+    std::string nn = text.substr(0, dot), pn = text.substr(dot + 1);
+    if (std::find(disabled.begin(), disabled.end(), nn) != disabled.end()) return 0;  // dropped
+    auto it = index.find(nn);
+    if (it == index.end()) {
+      bool exists = std::any_of(raw.nodes.begin(), raw.nodes.end(), [&](const RawNode& r) { return r.name == nn; });
+      if (!exists) errors.push_back(s.loc.str() + ": no node named '" + nn + "'");
+      return -1;
+    }
+    node = it->second;
+    const auto* d = tmp[node].plugin->desc;
+    uint32_t count = output ? d->output_count : d->input_count;
+    const pel_port_descriptor_t* ports = output ? d->outputs : d->inputs;
+    for (uint32_t i = 0; i < count; ++i)
+      if (pn == ports[i].name) { port = i; return 1; }
+    std::vector<std::string> names;
+    for (uint32_t i = 0; i < count; ++i) names.push_back(ports[i].name);
+    errors.push_back(s.loc.str() + ": '" + pn + "' is not an " + (output ? "output" : "input") + " of node '" + nn +
+                     "' (" + tmp[node].plugin_id + " " + (output ? "outputs" : "inputs") + ": " +
+                     (names.empty() ? "none" : join(names)) + ")");
+    return -1;
+  };
+  std::map<std::pair<size_t, size_t>, Location> wired;
+  for (const auto& rc : raw.connections) {
+    if (rc.enabled) {
+      bool en = true;
+      YAML::Node v = expand_node(rc.enabled->value, g.vars, rc.enabled->loc, errors);
+      if (!as_bool(v, en)) errors.push_back(rc.enabled->loc.str() + ": 'enabled' must be true or false");
+      if (!en) continue;
+    }
+    ResolvedConnection c;
+    c.loc = rc.loc;
+    int a = parse_end(rc.from, true, c.from_node, c.from_port);
+    int b = parse_end(rc.to, false, c.to_node, c.to_port);
+    if (a <= 0 || b <= 0) continue;
+    if (rc.delay) {
+      bool dl = false;
+      if (!as_bool(rc.delay->value, dl)) errors.push_back(rc.delay->loc.str() + ": 'delay' must be true or false");
+      c.delay = dl;
+    }
+    const auto& out = tmp[c.from_node].plugin->desc->outputs[c.from_port];
+    const auto& in = tmp[c.to_node].plugin->desc->inputs[c.to_port];
+    c.text = tmp[c.from_node].name + "." + out.name + " -> " + tmp[c.to_node].name + "." + in.name;
+    if (std::string(out.schema) != in.schema || out.schema_version != in.schema_version) {
+      errors.push_back(rc.loc.str() + ": type mismatch on " + c.text + ": output is " + out.schema + "/" +
+                       std::to_string(out.schema_version) + ", input expects " + in.schema + "/" +
+                       std::to_string(in.schema_version));
+      continue;
+    }
+    auto key = std::make_pair(c.to_node, c.to_port);
+    if (wired.count(key) && !(in.flags & PEL_PORT_MULTIPLE)) {
+      errors.push_back(rc.loc.str() + ": input " + tmp[c.to_node].name + "." + in.name +
+                       " is already wired at " + wired[key].str() + " (an input takes one connection)");
+      continue;
+    }
+    wired[key] = rc.loc;
+    g.connections.push_back(c);
+  }
+  for (size_t i = 0; i < tmp.size(); ++i) {
+    const auto* d = tmp[i].plugin->desc;
+    for (uint32_t p = 0; p < d->input_count; ++p)
+      if ((d->inputs[p].flags & PEL_PORT_REQUIRED) && !wired.count({i, p}))
+        errors.push_back(tmp[i].loc.str() + ": node '" + tmp[i].name + "': required input '" + d->inputs[p].name +
+                         "' (" + d->inputs[p].schema + ") is not connected");
+  }
+
+  // ---- cycles and order: Kahn over undelayed connections, ties by declaration order.
+  size_t n = tmp.size();
+  std::vector<std::vector<size_t>> adj(n);
+  std::vector<int> indeg(n, 0);
+  for (const auto& c : g.connections)
+    if (!c.delay && c.from_node != c.to_node) {
+      adj[c.from_node].push_back(c.to_node);
+      indeg[c.to_node]++;
+    } else if (!c.delay) {
+      errors.push_back(c.loc.str() + ": connection " + c.text + " feeds a node back into itself without 'delay: true'");
+    }
+  std::vector<size_t> order;
+  std::set<std::pair<size_t, size_t>> ready;  // (declaration order, index)
+  for (size_t i = 0; i < n; ++i)
+    if (!indeg[i]) ready.insert({raws[i]->order, i});
+  while (!ready.empty()) {
+    size_t i = ready.begin()->second;
+    ready.erase(ready.begin());
+    order.push_back(i);
+    for (size_t j : adj[i])
+      if (--indeg[j] == 0) ready.insert({raws[j]->order, j});
+  }
+  if (order.size() != n) {
+    // Report one concrete cycle so the user sees where to put the delay.
+    std::vector<int> state(n, 0);
+    std::vector<size_t> path;
+    std::function<bool(size_t)> dfs = [&](size_t u) {
+      state[u] = 1;
+      path.push_back(u);
+      for (size_t v : adj[u]) {
+        if (state[v] == 1) {
+          std::string cyc;
+          auto it = std::find(path.begin(), path.end(), v);
+          for (; it != path.end(); ++it) cyc += tmp[*it].name + " -> ";
+          cyc += tmp[v].name;
+          Location where;
+          for (const auto& c : g.connections)
+            if (!c.delay && c.from_node == u && c.to_node == v) where = c.loc;
+          errors.push_back(where.str() + ": cycle without a declared delay: " + cyc +
+                           " (mark one connection of the loop with 'delay: true')");
+          return true;
+        }
+        if (state[v] == 0 && dfs(v)) return true;
+      }
+      state[u] = 2;
+      path.pop_back();
+      return false;
+    };
+    for (size_t i = 0; i < n; ++i)
+      if (state[i] == 0 && dfs(i)) break;
+    return g;
+  }
+  std::vector<size_t> remap(n);
+  for (size_t k = 0; k < n; ++k) remap[order[k]] = k;
+  for (size_t k = 0; k < n; ++k) g.nodes.push_back(std::move(tmp[order[k]]));
+  for (auto& c : g.connections) {
+    c.from_node = remap[c.from_node];
+    c.to_node = remap[c.to_node];
+  }
+
+  // The resolved config, as recorded: deterministic text independent of includes.
+  YAML::Emitter e;
+  e << YAML::BeginMap << YAML::Key << "schema" << YAML::Value << "pelorus.graph/1";
+  e << YAML::Key << "nodes" << YAML::Value << YAML::BeginMap;
+  for (const auto& nd : g.nodes) {
+    e << YAML::Key << nd.name << YAML::Value << YAML::BeginMap << YAML::Key << "plugin" << YAML::Value << nd.plugin_id;
+    if (nd.rate_hz > 0) e << YAML::Key << "rate_hz" << YAML::Value << nd.rate_hz;
+    if (nd.trigger_port >= 0) e << YAML::Key << "trigger" << YAML::Value << nd.plugin->desc->inputs[nd.trigger_port].name;
+    e << YAML::Key << "params" << YAML::Value << YAML::BeginMap;
+    for (const auto& [k, v] : nd.param_text) e << YAML::Key << k << YAML::Value << v;
+    e << YAML::EndMap << YAML::EndMap;
+  }
+  e << YAML::EndMap << YAML::Key << "connections" << YAML::Value << YAML::BeginSeq;
+  for (const auto& c : g.connections) e << c.text + (c.delay ? " (delay)" : "");
+  e << YAML::EndSeq << YAML::EndMap;
+  g.resolved_yaml = e.c_str();
+  return g;
+}
+
+}  // namespace pelorus::host

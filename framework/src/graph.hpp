@@ -1,0 +1,109 @@
+// The YAML graph: loading with includes/overlays, variables and --set
+// overrides, then strict validation against the plugin registry.
+//
+// Every error names file:line:column (1-based) of the offending YAML and what
+// was expected; validation collects all errors before reporting, so a user
+// fixes a config in one pass.
+#pragma once
+
+#include <pelorus/abi/plugin.h>
+#include <yaml-cpp/yaml.h>
+
+#include <deque>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "loader.hpp"
+
+namespace pelorus::host {
+
+struct Location {
+  std::string file;
+  int line = 0;    // 1-based, 0 = unknown
+  int column = 0;  // 1-based
+  std::string str() const;
+};
+
+/// A YAML value with where it came from (for errors and relative paths).
+struct Sourced {
+  YAML::Node value;
+  Location loc;
+  std::string base_dir;  // directory of the file that set it
+};
+
+struct RawNode {
+  std::string name;
+  Location loc;
+  size_t order = 0;
+  std::map<std::string, Sourced> fields;  // plugin, rate_hz, trigger, on_error, enabled, description
+  std::map<std::string, Sourced> params;
+};
+
+struct RawConnection {
+  Sourced from, to;
+  std::optional<Sourced> delay, enabled;
+  Location loc;
+};
+
+struct ClockSettings {
+  std::string mode = "sim";   // sim | wall
+  double realtime_factor = 0; // sim only; 0 = as fast as possible
+  double duration_s = 0;      // 0 = until a node requests stop (or SIGINT)
+  uint64_t seed = 1;
+};
+
+struct ResolvedNode {
+  std::string name;
+  std::string plugin_id;
+  Location loc;
+  const PluginInfo* plugin = nullptr;
+  double rate_hz = 0;
+  int trigger_port = -1;
+  std::string on_error = "stop";  // stop | continue | deactivate
+  std::vector<pel_param_value_t> params;  // by descriptor index
+  std::deque<std::string> strings;        // storage for params' strings
+  std::deque<std::vector<double>> arrays; // storage for params' arrays
+  std::map<std::string, std::string> param_text;  // resolved values as YAML (for the recording)
+};
+
+struct ResolvedConnection {
+  size_t from_node, from_port, to_node, to_port;
+  bool delay = false;
+  Location loc;
+  std::string text;  // "a.out -> b.in"
+};
+
+struct Graph {
+  std::string file;
+  std::string name;
+  ClockSettings clock;
+  std::optional<std::string> record_path;  // from the config (absolute)
+  std::vector<std::string> plugin_paths;
+  std::map<std::string, std::string> vars;
+  std::deque<ResolvedNode> nodes;  // in scheduling order (topological, then declaration)
+  std::vector<ResolvedConnection> connections;
+  std::string resolved_yaml;       // the merged config, for the recording
+};
+
+struct RawGraph {
+  std::string file;
+  std::string name;
+  std::map<std::string, Sourced> vars;
+  std::map<std::string, Sourced> clock;
+  std::optional<Sourced> record;
+  std::vector<std::string> plugin_paths;
+  std::vector<RawNode> nodes;
+  std::vector<RawConnection> connections;
+};
+
+/// Parses CONFIG and its includes; applies `overrides` ("a.b=value"). Errors appended.
+RawGraph load_raw_graph(const std::string& path, const std::vector<std::string>& overrides,
+                        std::vector<std::string>& errors);
+
+/// Validates against the registry and produces a runnable graph. Errors appended.
+Graph resolve_graph(const RawGraph& raw, const PluginRegistry& registry,
+                    std::vector<std::string>& errors);
+
+}  // namespace pelorus::host

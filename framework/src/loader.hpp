@@ -1,0 +1,68 @@
+// Finds plugin libraries on the plugin path, loads them with Boost.DLL, checks
+// their ABI version and indexes the plugins and commands they provide.
+//
+// Libraries are never unloaded while the registry lives: instances, descriptor
+// strings and function pointers all point into them (see Boost.DLL#68 and
+// MOOS's experience with dlclose during a run).
+#pragma once
+
+#include <pelorus/abi/plugin.h>
+
+#include <boost/dll/shared_library.hpp>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace pelorus::host {
+
+struct LoadedLibrary {
+  std::string path;
+  boost::dll::shared_library lib;
+  const pel_plugin_entry_t* entry = nullptr;
+  const pel_plugin_factory_t* factory = nullptr;
+  bool initialised = false;
+};
+
+struct PluginInfo {
+  const pel_plugin_descriptor_t* desc;
+  LoadedLibrary* library;
+};
+
+struct CommandInfo {
+  const pel_command_descriptor_t* desc;
+  LoadedLibrary* library;
+};
+
+struct LoadError {
+  std::string path;
+  std::string reason;
+};
+
+class PluginRegistry {
+ public:
+  ~PluginRegistry();
+  /// Scans each directory (non-recursive) for *.so files, in order; the first
+  /// library to provide an id wins, later duplicates are reported.
+  void scan(const std::vector<std::string>& dirs);
+  /// Loads one library file explicitly.
+  bool load_file(const std::string& path);
+
+  const PluginInfo* find(const std::string& id) const;
+  const CommandInfo* find_command(const std::string& name) const;
+  const std::map<std::string, PluginInfo>& plugins() const { return plugins_; }
+  const std::map<std::string, CommandInfo>& commands() const { return commands_; }
+  const std::vector<LoadError>& errors() const { return errors_; }
+  const std::vector<std::string>& warnings() const { return warnings_; }
+
+ private:
+  std::vector<std::unique_ptr<LoadedLibrary>> libs_;
+  std::map<std::string, PluginInfo> plugins_;
+  std::map<std::string, CommandInfo> commands_;
+  std::vector<LoadError> errors_;
+  std::vector<std::string> warnings_;
+};
+
+std::string kind_name(uint32_t kind);
+
+}  // namespace pelorus::host
