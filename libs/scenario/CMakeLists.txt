@@ -1,0 +1,24 @@
+# pelorus::scenario: scenario files (Pelorus format + colav-simulator import),
+# framework-independent.
+add_library(pelorus_scenario STATIC
+  src/geometry.cpp
+  src/yaml_reader.cpp
+  src/loader.cpp
+  src/colav_simulator.cpp
+  src/writer.cpp)
+add_library(pelorus::scenario ALIAS pelorus_scenario)
+target_include_directories(pelorus_scenario PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(pelorus_scenario PRIVATE yaml-cpp fmt::fmt)
+target_compile_options(pelorus_scenario PRIVATE ${PELORUS_WARNINGS})
+
+# Converts a scenario of either format to the Pelorus format (used to produce
+# scenarios/imazu/*.yaml from the colav-simulator suite).
+add_executable(pelorus_scenario_convert tools/convert.cpp)
+target_link_libraries(pelorus_scenario_convert PRIVATE pelorus_scenario)
+target_compile_options(pelorus_scenario_convert PRIVATE ${PELORUS_WARNINGS})
+
+if(PELORUS_BUILD_TESTS)
+  pel_add_gtest(scenario_tests
+    SOURCES test/loader_test.cpp test/colav_import_test.cpp
+    LIBS pelorus_scenario)
+endif()
