@@ -160,8 +160,8 @@ class PluginSpec {
 
  private:
   const char* keep(std::string s) {
-    strings_.push_back(std::move(s));
-    return strings_.back().c_str();
+    strings_->push_back(std::move(s));
+    return strings_->back().c_str();
   }
   static std::string num(double v) {
     char buf[64];
@@ -196,7 +196,9 @@ class PluginSpec {
   std::vector<pel_port_descriptor_t> inputs_;
   std::vector<pel_port_descriptor_t> outputs_;
   std::vector<pel_param_descriptor_t> params_;
-  std::deque<std::string> strings_;
+  // Shared so that copies of a spec (the builder returns by reference and is
+  // copied into place) keep every descriptor pointer valid.
+  std::shared_ptr<std::deque<std::string>> strings_ = std::make_shared<std::deque<std::string>>();
 };
 
 /// Base class of every C++ plugin instance. Every virtual may throw; the SDK
