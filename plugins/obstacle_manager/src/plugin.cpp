@@ -1,0 +1,190 @@
+// org.pelorus.obstacle_manager: the SDK face of the obstacle manager core.
+//
+// Converts Tracks / GroundTruth messages into measurements, keeps the own
+// position from NavState for optional range gating, and publishes the managed
+// list on every step (periodic or triggered by the tracks input).
+#include <memory>
+#include <pelorus/sdk/plugin.hpp>
+#include <stdexcept>
+#include <vector>
+
+#include "pelorus/obstacle_manager/obstacle_manager.hpp"
+
+namespace pelorus::obstacle_manager {
+namespace {
+
+enum InPort : uint32_t { kTracks = 0, kTruth = 1, kNav = 2 };
+
+class ObstacleManagerNode : public Node {
+ public:
+  static PluginSpec spec() {
+    const Config d;
+    return PluginSpec("org.pelorus.obstacle_manager", PEL_KIND_OBSTACLE_MANAGER)
+        .name("Obstacle manager (Kufoalor et al. 2019, Sec. III-E)")
+        .vendor("Pelorus")
+        .version("0.1.0")
+        .description(
+            "Keeps its own obstacle list keyed by track id, Kalman-smoothed, predicted open loop "
+            "while lost, with the track-loss factor l_i = T_s / t_lost^q_l")
+        .input<pel_tracks_t>("tracks", 0, "tracker output (confirmed + terminated tracks)")
+        .input<pel_ground_truth_t>("truth", 0,
+                                   "simulator ground truth; every vessel but the own ship")
+        .input<pel_nav_state_t>("nav", 0, "own ship, only for max_range_m gating")
+        .output<pel_obstacles_t>("obstacles", "managed obstacle list, sorted by (source, id)")
+        .param_double("t_min_track_s", d.t_min_track_s, 0, 3600, "s",
+                      "terminated tracks younger than this are dropped at once")
+        .param_double("t_lost_max_s", d.t_lost_max_s, 0, 3600, "s",
+                      "lost obstacles are dropped after this long")
+        .param_double("sample_time_s", d.sample_time_s, 0.01, 600, "s", "T_s of eq. (4)")
+        .param_double("q_l", d.q_l, 1, 10, "", "exponent q_l of eq. (4)")
+        .param_double("max_position_sigma_m", d.max_position_sigma_m, 0.1, 1e5, "m",
+                      "lost obstacles are dropped once their position sigma exceeds this")
+        .param_double("default_length_m", d.default_length_m, 0.1, 1000, "m",
+                      "L_i when the source has no length")
+        .param_double("default_width_m", d.default_width_m, 0.1, 1000, "m", "width default")
+        .param_bool("use_source_length", d.use_source_length,
+                    "take L_i from the track/truth length when positive")
+        .param_double("meas_sigma_pos_m", d.meas_sigma_pos_m, 0.01, 1e4, "m",
+                      "KF measurement sigma, position (deliberately high)")
+        .param_double("meas_sigma_vel_mps", d.meas_sigma_vel_mps, 0.001, 100, "m/s",
+                      "KF measurement sigma, velocity (deliberately high)")
+        .param_double("accel_sigma_mps2", d.accel_sigma_mps2, 1e-4, 10, "m/s^2",
+                      "KF white-acceleration process noise")
+        .param_double("init_sigma_pos_m", d.init_sigma_pos_m, 0.01, 1e4, "m", "initial P")
+        .param_double("init_sigma_vel_mps", d.init_sigma_vel_mps, 0.001, 100, "m/s", "initial P")
+        .param_double("max_speed_mps", d.max_speed_mps, 0.1, 1000, "m/s",
+                      "faster measurements are rejected")
+        .param_double("jump_gate_m", d.jump_gate_m, 1, 1e5, "m",
+                      "a larger position jump restarts the obstacle (id reused)")
+        .param_double("jump_gate_sigmas", d.jump_gate_sigmas, 0.1, 100, "",
+                      "... or this many innovation sigmas, whichever is larger")
+        .param_double("max_range_m", d.max_range_m, 0, 1e6, "m",
+                      "ignore measurements farther from the own ship (0 = off)");
+  }
+
+  using Node::Node;
+
+  void configure() override {
+    Config c;
+    c.t_min_track_s = param_double("t_min_track_s");
+    c.t_lost_max_s = param_double("t_lost_max_s");
+    c.sample_time_s = param_double("sample_time_s");
+    c.q_l = param_double("q_l");
+    c.max_position_sigma_m = param_double("max_position_sigma_m");
+    c.default_length_m = param_double("default_length_m");
+    c.default_width_m = param_double("default_width_m");
+    c.use_source_length = param_bool("use_source_length");
+    c.meas_sigma_pos_m = param_double("meas_sigma_pos_m");
+    c.meas_sigma_vel_mps = param_double("meas_sigma_vel_mps");
+    c.accel_sigma_mps2 = param_double("accel_sigma_mps2");
+    c.init_sigma_pos_m = param_double("init_sigma_pos_m");
+    c.init_sigma_vel_mps = param_double("init_sigma_vel_mps");
+    c.max_speed_mps = param_double("max_speed_mps");
+    c.jump_gate_m = param_double("jump_gate_m");
+    c.jump_gate_sigmas = param_double("jump_gate_sigmas");
+    c.max_range_m = param_double("max_range_m");
+    try {
+      mgr_ = std::make_unique<ObstacleManager>(c, [this](Severity s, const std::string& m) {
+        if (s == Severity::kWarn)
+          log_warn(m);
+        else
+          log_debug(m);
+      });
+    } catch (const std::invalid_argument& e) {
+      throw ConfigError(e.what());
+    }
+  }
+
+  void on_input(uint32_t port, const void* msg) override {
+    if (port == kTracks) {
+      const auto& t = *static_cast<const pel_tracks_t*>(msg);
+      Span<pel_track_t> tracks(t.tracks);
+      scan_.clear();
+      for (uint32_t i = 0; i < tracks.size(); ++i) {
+        const pel_track_t tr = tracks[i];
+        // Preliminary tracks are internal to the tracker (paper Sec. II-A).
+        if (tr.status == PEL_TRACK_PRELIMINARY) continue;
+        if (tr.status != PEL_TRACK_CONFIRMED && tr.status != PEL_TRACK_TERMINATED) {
+          log_warn("track " + std::to_string(tr.id) + " has unknown status " +
+                   std::to_string(tr.status) + ": ignored");
+          continue;
+        }
+        Measurement m;
+        m.id = tr.id;
+        m.north_m = tr.state[0];
+        m.east_m = tr.state[1];
+        m.v_north_mps = tr.state[2];
+        m.v_east_mps = tr.state[3];
+        m.length_m = tr.length_m;
+        m.first_stamp_ns = tr.first_stamp_ns;
+        m.stamp_ns = t.header.stamp_ns;
+        m.terminated = tr.status == PEL_TRACK_TERMINATED;
+        scan_.push_back(m);
+      }
+      mgr_->update(Source::kTrack, t.header.stamp_ns, scan_, true);
+    } else if (port == kTruth) {
+      const auto& g = *static_cast<const pel_ground_truth_t*>(msg);
+      Span<pel_vessel_truth_t> vessels(g.vessels);
+      scan_.clear();
+      for (uint32_t i = 0; i < vessels.size(); ++i) {
+        const pel_vessel_truth_t v = vessels[i];
+        if (v.flags & PEL_VESSEL_OWN_SHIP) continue;
+        Measurement m;
+        m.id = v.id;
+        m.north_m = v.north_m;
+        m.east_m = v.east_m;
+        m.v_north_mps = v.v_north_mps;
+        m.v_east_mps = v.v_east_mps;
+        m.length_m = v.length_m;
+        m.width_m = v.width_m;
+        m.stamp_ns = g.header.stamp_ns;
+        scan_.push_back(m);
+      }
+      mgr_->update(Source::kTruth, g.header.stamp_ns, scan_, true);
+    } else if (port == kNav) {
+      const auto& n = *static_cast<const pel_nav_state_t*>(msg);
+      if (n.valid & PEL_NAV_VALID_POSITION) mgr_->set_own_position(n.north_m, n.east_m);
+    }
+  }
+
+  void step(int64_t now_ns) override {
+    const auto list = mgr_->obstacles(now_ns);
+    out_.clear();
+    for (const Obstacle& o : list) {
+      pel_obstacle_t p{};
+      p.id = o.id;
+      p.status = o.lost ? PEL_OBSTACLE_LOST : PEL_OBSTACLE_TRACKED;
+      p.source = o.source == Source::kTrack ? PEL_OBSTACLE_SRC_TRACK : PEL_OBSTACLE_SRC_TRUTH;
+      p.north_m = o.north_m;
+      p.east_m = o.east_m;
+      p.v_north_mps = o.v_north_mps;
+      p.v_east_mps = o.v_east_mps;
+      p.speed_mps = o.speed_mps;
+      p.course_rad = o.course_rad;
+      p.sigma_speed_mps = o.sigma_speed_mps;
+      p.sigma_course_rad = o.sigma_course_rad;
+      for (int k = 0; k < 16; ++k) p.cov[k] = o.cov[k];
+      p.length_m = o.length_m;
+      p.width_m = o.width_m;
+      p.age_s = o.age_s;
+      p.time_lost_s = o.time_lost_s;
+      p.loss_factor = o.loss_factor;
+      out_.push_back(p);
+    }
+    auto msg = make_message<pel_obstacles_t>(now_ns);
+    msg.obstacles = make_span(out_);
+    publish(0, msg);
+  }
+
+ private:
+  std::unique_ptr<ObstacleManager> mgr_;
+  std::vector<Measurement> scan_;
+  std::vector<pel_obstacle_t> out_;
+};
+
+PEL_REGISTER_NODE(ObstacleManagerNode);
+
+}  // namespace
+}  // namespace pelorus::obstacle_manager
+
+PEL_PLUGIN_LIBRARY();
