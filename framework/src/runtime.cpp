@@ -110,7 +110,7 @@ struct Runtime {
 
   void drain() {
     size_t guard = 0;
-    while (!queue.empty() && !stop) {
+    while (!queue.empty() && !failure) {  // a stop request still finishes the tick
       Delivery d = std::move(queue.front());
       queue.pop_front();
       if (++guard > 10'000'000) {
@@ -378,7 +378,7 @@ int run_graph(Graph& g, const RunOptions& opt) {
         rt.drain();
       }
       for (auto& n : rt.nodes) {
-        if (rt.stop) break;
+        if (rt.failure) break;
         if (!n.active || n.period_ns <= 0 || n.next_due != rt.now) continue;
         n.ticks++;
         n.periodic_steps++;

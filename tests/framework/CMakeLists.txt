@@ -1,0 +1,33 @@
+# Framework tests: test plugins (kept out of the user's plugin folder), the ABI
+# compiled as C, a plugin built by clang++/libc++, and the host end to end.
+pel_add_plugin(test_nodes SOURCES plugins/test_nodes.cpp OUTPUT_DIR ${CMAKE_BINARY_DIR}/test-plugins)
+add_library(pelorus_test_bad_abi MODULE plugins/bad_abi.c)
+target_link_libraries(pelorus_test_bad_abi PRIVATE pelorus::abi)
+set_target_properties(pelorus_test_bad_abi PROPERTIES PREFIX "" C_VISIBILITY_PRESET hidden
+  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/test-plugins-badabi)
+target_compile_options(pelorus_test_bad_abi PRIVATE -Wall -Wextra -pedantic)
+add_dependencies(pelorus_all_plugins pelorus_test_bad_abi)
+
+add_executable(abi_c_compile abi_c_compile.c)
+target_link_libraries(abi_c_compile PRIVATE pelorus::abi)
+target_compile_options(abi_c_compile PRIVATE -std=c99 -Wall -Wextra -pedantic -Werror)
+add_test(NAME framework_abi_compiles_as_c99 COMMAND abi_c_compile)
+
+# The cross-toolchain plugin is built with a custom command so that it uses a
+# different compiler and standard library than the rest of the tree.
+find_program(PELORUS_CLANGXX NAMES clang++ clang++-14)
+if(PELORUS_CLANGXX AND EXISTS /usr/lib/llvm-14/include/c++/v1)
+  set(_libcxx_out ${CMAKE_BINARY_DIR}/test-plugins-libcxx/pelorus_test_libcxx.so)
+  add_custom_command(OUTPUT ${_libcxx_out}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_BINARY_DIR}/test-plugins-libcxx
+    COMMAND ${PELORUS_CLANGXX} -std=c++20 -stdlib=libc++ -O1 -fPIC -shared -fvisibility=hidden
+            -Wall -Wextra -I${PROJECT_SOURCE_DIR}/framework/include
+            ${CMAKE_CURRENT_SOURCE_DIR}/plugins/libcxx_relay.cpp -o ${_libcxx_out}
+            -Wl,--no-undefined -lc++ -lc++abi
+    DEPENDS plugins/libcxx_relay.cpp ${PROJECT_SOURCE_DIR}/framework/include/pelorus/sdk/plugin.hpp
+    COMMENT "Building a test plugin with clang++ and libc++")
+  add_custom_target(pelorus_test_libcxx ALL DEPENDS ${_libcxx_out})
+  add_dependencies(pelorus_all_plugins pelorus_test_libcxx)
+endif()
+
+pel_add_gtest(framework_test SOURCES framework_test.cpp)

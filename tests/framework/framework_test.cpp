@@ -1,0 +1,326 @@
+// End-to-end tests of the host through the `pelorus` binary: graph validation
+// errors with locations, scheduling, recording determinism, ABI refusal,
+// fault isolation, export, and plugins built with another compiler.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Result {
+  int code;
+  std::string out;
+};
+
+const std::string kTestPlugins = std::string(PELORUS_BINARY_DIR) + "/test-plugins";
+const std::string kConfigs = std::string(PELORUS_SOURCE_DIR) + "/tests/framework/configs";
+
+std::string bin() {
+  const char* b = std::getenv("PELORUS_BIN");
+  return b ? b : std::string(PELORUS_BINARY_DIR) + "/bin/pelorus";
+}
+
+Result sh(const std::string& cmd) {
+  Result r{0, {}};
+  FILE* p = popen((cmd + " 2>&1").c_str(), "r");
+  if (!p) return {-1, "popen failed"};
+  std::array<char, 4096> buf;
+  size_t n;
+  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
+  int st = pclose(p);
+  r.code = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  return r;
+}
+
+Result pelorus(const std::string& args) {
+  return sh("cd " + fs::temp_directory_path().string() + " && PELORUS_PLUGIN_PATH=" + kTestPlugins + " " + bin() +
+            " " + args);
+}
+
+std::string tmpdir(const std::string& name) {
+  auto d = fs::temp_directory_path() / ("pelorus_fw_" + name);
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d.string();
+}
+
+std::string write(const std::string& dir, const std::string& name, const std::string& text) {
+  std::string p = dir + "/" + name;
+  std::ofstream(p) << text;
+  return p;
+}
+
+std::string slurp(const std::string& p) {
+  std::ifstream f(p, std::ios::binary);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+const char* kGood = R"(nodes:
+  source: {plugin: org.pelorus.test.counter, rate_hz: 10}
+  p: {plugin: org.pelorus.test.params, params: {needed: 0.5}}
+connections:
+  - {from: source.out, to: p.in}
+)";
+
+}  // namespace
+
+TEST(FrameworkValidate, GoodConfigValidates) {
+  auto d = tmpdir("good");
+  auto r = pelorus("validate " + write(d, "g.yaml", kGood));
+  EXPECT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("valid"), std::string::npos) << r.out;
+}
+
+struct BadCase {
+  const char* name;
+  const char* yaml;
+  const char* expect_location;  // ":line:col"
+  const char* expect_text;
+};
+
+class FrameworkBadConfig : public ::testing::TestWithParam<BadCase> {};
+
+TEST_P(FrameworkBadConfig, RejectedWithLocationAndReason) {
+  const auto& c = GetParam();
+  auto d = tmpdir(c.name);
+  std::string file = write(d, std::string(c.name) + ".yaml", c.yaml);
+  auto r = pelorus("validate " + file);
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find(file + c.expect_location), std::string::npos)
+      << "expected location " << c.expect_location << " in:\n" << r.out;
+  EXPECT_NE(r.out.find(c.expect_text), std::string::npos) << "expected '" << c.expect_text << "' in:\n" << r.out;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    AllClasses, FrameworkBadConfig,
+    ::testing::Values(
+        BadCase{"unknown_top_key", "nodez: {}\n", ":1:1", "unknown key 'nodez'"},
+        BadCase{"unknown_node_key",
+                "nodes:\n  a: {plugin: org.pelorus.test.counter, rate: 3}\n", ":2:41", "unknown key 'rate'"},
+        BadCase{"unknown_plugin", "nodes:\n  a:\n    plugin: org.example.nope\n", ":3:13",
+                "unknown plugin id 'org.example.nope'"},
+        BadCase{"missing_input", "nodes:\n  p: {plugin: org.pelorus.test.params, params: {needed: 0}}\n", ":2:3",
+                "required input 'in'"},
+        BadCase{"wired_twice",
+                "nodes:\n  a: {plugin: org.pelorus.test.counter, rate_hz: 1}\n  b: {plugin: org.pelorus.test.counter, rate_hz: 1}\n"
+                "  p: {plugin: org.pelorus.test.params, params: {needed: 0}}\nconnections:\n"
+                "  - {from: a.out, to: p.in}\n  - {from: b.out, to: p.in}\n",
+                ":7:5", "already wired at"},
+        BadCase{"type_mismatch",
+                "nodes:\n  a: {plugin: org.pelorus.test.counter, rate_hz: 1}\n  r: {plugin: org.pelorus.test.relay}\n"
+                "connections:\n  - {from: a.tracks, to: r.in}\n",
+                ":5:5", "type mismatch"},
+        BadCase{"unknown_port",
+                "nodes:\n  a: {plugin: org.pelorus.test.counter, rate_hz: 1}\n  r: {plugin: org.pelorus.test.relay}\n"
+                "connections:\n  - {from: a.outt, to: r.in}\n",
+                ":5:12", "'outt' is not an output"},
+        BadCase{"cycle",
+                "nodes:\n  a: {plugin: org.pelorus.test.relay, trigger: in}\n  b: {plugin: org.pelorus.test.relay, trigger: in}\n"
+                "connections:\n  - {from: a.out, to: b.in}\n  - {from: b.out, to: a.in}\n",
+                ":", "cycle without a declared delay"},
+        BadCase{"param_type",
+                "nodes:\n  s: {plugin: org.pelorus.test.counter, rate_hz: 1}\n  p:\n    plugin: org.pelorus.test.params\n"
+                "    params: {needed: 0, gain: abc}\nconnections:\n  - {from: s.out, to: p.in}\n",
+                ":5:25", "parameter 'gain' must be a number"},
+        BadCase{"param_range",
+                "nodes:\n  s: {plugin: org.pelorus.test.counter, rate_hz: 1}\n  p:\n    plugin: org.pelorus.test.params\n"
+                "    params:\n      needed: 0\n      count: 9\nconnections:\n  - {from: s.out, to: p.in}\n",
+                ":7:7", "out of range [1, 5]"},
+        BadCase{"param_nan",
+                "nodes:\n  s: {plugin: org.pelorus.test.counter, rate_hz: 1}\n  p:\n    plugin: org.pelorus.test.params\n"
+                "    params: {needed: .nan}\nconnections:\n  - {from: s.out, to: p.in}\n",
+                ":5:14", "must be finite"},
+        BadCase{"param_missing",
+                "nodes:\n  s: {plugin: org.pelorus.test.counter, rate_hz: 1}\n  p: {plugin: org.pelorus.test.params}\n"
+                "connections:\n  - {from: s.out, to: p.in}\n",
+                ":3:3", "required parameter 'needed'"},
+        BadCase{"param_unknown",
+                "nodes:\n  s: {plugin: org.pelorus.test.counter, rate_hz: 1, params: {gainz: 1}}\n", ":2:62",
+                "unknown parameter 'gainz'"},
+        BadCase{"bad_rate", "nodes:\n  s: {plugin: org.pelorus.test.counter, rate_hz: -2}\n", ":2:50",
+                "rate_hz must be a number"},
+        BadCase{"bad_trigger", "nodes:\n  r: {plugin: org.pelorus.test.relay, trigger: nope}\n", ":2:48",
+                "trigger 'nope' is not an input"},
+        BadCase{"yaml_syntax", "nodes:\n  a: {plugin: [\n", ":3:1", "YAML syntax error"},
+        BadCase{"unknown_var", "nodes:\n  s: {plugin: org.pelorus.test.counter, rate_hz: \"${speed}\"}\n", ":2:",
+                "unknown variable '${speed}'"}),
+    [](const ::testing::TestParamInfo<BadCase>& i) { return std::string(i.param.name); });
+
+TEST(FrameworkRun, PipelineRunsTriggersAndStops) {
+  auto d = tmpdir("pipeline");
+  auto r = pelorus("run " + kConfigs + "/pipeline.yaml --set vars.out=" + d + "/sink.txt --no-record");
+  ASSERT_EQ(r.code, 0) << r.out;
+  std::istringstream s(slurp(d + "/sink.txt"));
+  long count = 0;
+  double last = 0, tracks = 0;
+  s >> count >> last >> tracks;
+  // 10 s at 10 Hz with phase 0: steps at 0.0 .. 10.0 s inclusive of the first, exclusive past the end.
+  EXPECT_EQ(count, 101);
+  EXPECT_DOUBLE_EQ(last, 101 + 100);  // the relay adds 100 to the source's count
+  EXPECT_EQ(tracks, 3 * 101);
+}
+
+TEST(FrameworkRun, OverlayChangesOneValue) {
+  auto d = tmpdir("overlay");
+  auto r = pelorus("run " + kConfigs + "/pipeline-overlay.yaml --set vars.out=" + d + "/sink.txt --duration 1");
+  ASSERT_EQ(r.code, 0) << r.out;
+  std::istringstream s(slurp(d + "/sink.txt"));
+  long count = 0;
+  double last = 0;
+  s >> count >> last;
+  EXPECT_EQ(count, 11);
+  EXPECT_DOUBLE_EQ(last, 11 + 1000);
+}
+
+TEST(FrameworkRun, SetOverridesParamAndRequestStop) {
+  auto d = tmpdir("stop");
+  auto r = pelorus("run " + kConfigs + "/pipeline.yaml --set vars.out=" + d + "/sink.txt --set source.stop_after=5");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("requested stop"), std::string::npos) << r.out;
+  std::istringstream s(slurp(d + "/sink.txt"));
+  long count = 0;
+  s >> count;
+  EXPECT_EQ(count, 5);
+}
+
+TEST(FrameworkRecord, SameSeedGivesByteIdenticalRecordings) {
+  auto d = tmpdir("determinism");
+  for (const char* n : {"a", "b"}) {
+    auto r = pelorus("run " + kConfigs + "/pipeline.yaml --set vars.out=" + d + "/s.txt --seed 3 --record " + d + "/" + n +
+                     ".mcap");
+    ASSERT_EQ(r.code, 0) << r.out;
+  }
+  auto a = slurp(d + "/a.mcap"), b = slurp(d + "/b.mcap");
+  ASSERT_GT(a.size(), 1000u);
+  EXPECT_EQ(a, b);
+  auto r = pelorus("run " + kConfigs + "/pipeline.yaml --set vars.out=" + d + "/s.txt --seed 4 --record " + d + "/c.mcap");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(a, slurp(d + "/c.mcap")) << "the seed must reach the nodes";
+  EXPECT_EQ(a.substr(0, 8), std::string("\x89MCAP0\r\n", 8));
+  EXPECT_EQ(a.substr(a.size() - 8), std::string("\x89MCAP0\r\n", 8));
+}
+
+TEST(FrameworkRecord, ExportCsvAndJsonl) {
+  auto d = tmpdir("export");
+  auto r = pelorus("run " + kConfigs + "/pipeline.yaml --set vars.out=" + d + "/s.txt --duration 1 --record " + d + "/r.mcap");
+  ASSERT_EQ(r.code, 0) << r.out;
+  auto l = pelorus("export " + d + "/r.mcap --list");
+  EXPECT_NE(l.out.find("/relay/out"), std::string::npos) << l.out;
+  auto csv = pelorus("export " + d + "/r.mcap --topic /relay/out --format csv");
+  ASSERT_EQ(csv.code, 0) << csv.out;
+  EXPECT_NE(csv.out.find("log_time_ns,header.stamp_ns,valid,north_m"), std::string::npos) << csv.out;
+  EXPECT_NE(csv.out.find(",111,"), std::string::npos) << "last relay value 11 + 100:\n" << csv.out;
+  auto js = pelorus("export " + d + "/r.mcap --topic /source/tracks --format jsonl");
+  ASSERT_EQ(js.code, 0) << js.out;
+  EXPECT_NE(js.out.find("\"tracks\": [{\"id\": 1"), std::string::npos) << js.out.substr(0, 500);
+  auto bad = pelorus("export " + d + "/r.mcap --topic /nope");
+  EXPECT_NE(bad.code, 0);
+}
+
+TEST(FrameworkAbi, OtherMajorVersionIsRefusedNamingFileAndVersions) {
+  auto r = sh(bin() + " plugins --path " + std::string(PELORUS_BINARY_DIR) + "/test-plugins-badabi");
+  EXPECT_EQ(r.code, 3) << r.out;
+  EXPECT_NE(r.out.find("pelorus_test_bad_abi.so"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("plugin ABI 1.0 is incompatible with host ABI 0.1"), std::string::npos) << r.out;
+  // A graph needing a plugin from a refused library exits with the load-error code.
+  auto d = tmpdir("badabi");
+  auto g = write(d, "g.yaml", "nodes:\n  x: {plugin: org.pelorus.test.whatever, rate_hz: 1}\n");
+  auto v = sh(bin() + " validate " + g + " --plugin-path " + std::string(PELORUS_BINARY_DIR) + "/test-plugins-badabi");
+  EXPECT_EQ(v.code, 3) << v.out;
+}
+
+TEST(FrameworkFaults, ThrowingStepStopsRunWithNodeName) {
+  auto d = tmpdir("throw");
+  auto g = write(d, "g.yaml", "nodes:\n  bad: {plugin: org.pelorus.test.faulty, rate_hz: 1, params: {mode: throw}}\n");
+  auto r = pelorus("run " + g + " --duration 5");
+  EXPECT_EQ(r.code, 4) << r.out;
+  EXPECT_NE(r.out.find("[bad] step failed"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("step threw on purpose"), std::string::npos) << r.out;
+}
+
+TEST(FrameworkFaults, ContinuePolicyKeepsRunning) {
+  auto d = tmpdir("continue");
+  auto g = write(d, "g.yaml",
+                 "nodes:\n  bad: {plugin: org.pelorus.test.faulty, rate_hz: 1, on_error: continue, params: {mode: error}}\n"
+                 "  src: {plugin: org.pelorus.test.counter, rate_hz: 1}\n  sink: {plugin: org.pelorus.test.sink, params: {out_file: " +
+                     d + "/s.txt}}\nconnections:\n  - {from: src.out, to: sink.in}\n");
+  auto r = pelorus("run " + g + " --duration 4");
+  EXPECT_EQ(r.code, 0) << r.out;
+  std::istringstream s(slurp(d + "/s.txt"));
+  long count = 0;
+  s >> count;
+  EXPECT_EQ(count, 5);
+}
+
+TEST(FrameworkFaults, MalformedMessageIsRejectedNotCrashing) {
+  auto d = tmpdir("malformed");
+  auto g = write(d, "g.yaml", "nodes:\n  bad: {plugin: org.pelorus.test.faulty, rate_hz: 1, params: {mode: malformed}}\n");
+  auto r = pelorus("run " + g + " --duration 3 --record " + d + "/r.mcap");
+  EXPECT_EQ(r.code, 4) << r.out;
+  EXPECT_NE(r.out.find("malformed message on output 'out'"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("null data pointer"), std::string::npos) << r.out;
+  auto e = pelorus("export " + d + "/r.mcap --list");
+  EXPECT_EQ(e.code, 0) << "the recording is still closed properly: " << e.out;
+}
+
+TEST(FrameworkFaults, FatalDeactivatesUnderContinuePolicy) {
+  auto d = tmpdir("fatal");
+  auto g = write(d, "g.yaml",
+                 "nodes:\n  bad: {plugin: org.pelorus.test.faulty, rate_hz: 1, on_error: continue, params: {mode: fatal}}\n"
+                 "  src: {plugin: org.pelorus.test.counter, rate_hz: 1}\n");
+  auto r = pelorus("run " + g + " --duration 3");
+  EXPECT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("node deactivated"), std::string::npos) << r.out;
+}
+
+TEST(FrameworkFaults, ConfigureFailureIsAConfigError) {
+  auto d = tmpdir("cfgfail");
+  auto g = write(d, "g.yaml", "nodes:\n  bad: {plugin: org.pelorus.test.faulty, rate_hz: 1, params: {mode: configure}}\n");
+  auto r = pelorus("run " + g);
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("node 'bad'"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("configure refused on purpose"), std::string::npos) << r.out;
+}
+
+TEST(FrameworkAbi, PluginBuiltWithClangAndLibcxxExchangesMessages) {
+  std::string so = std::string(PELORUS_BINARY_DIR) + "/test-plugins-libcxx/pelorus_test_libcxx.so";
+  if (!fs::exists(so)) GTEST_SKIP() << "clang++/libc++ not available at configure time";
+  auto nm = sh("nm -D --defined-only " + so + " | grep -c ' _ZNSt3__1' || true");
+  auto d = tmpdir("libcxx");
+  // source (g++/libstdc++) -> relay from the libc++ build -> sink (g++).
+  auto g = write(d, "g.yaml",
+                 "nodes:\n  src: {plugin: org.pelorus.test.counter, rate_hz: 1}\n"
+                 "  relay: {plugin: org.pelorus.testcxx.relay, trigger: in, params: {add: 5}}\n"
+                 "  sink: {plugin: org.pelorus.test.sink, params: {out_file: " + d + "/s.txt}}\n"
+                 "connections:\n  - {from: src.out, to: relay.in}\n  - {from: relay.out, to: sink.in}\n");
+  auto r = sh("PELORUS_PLUGIN_PATH=" + kTestPlugins + ":" + std::string(PELORUS_BINARY_DIR) + "/test-plugins-libcxx " +
+              bin() + " run " + g + " --duration 2");
+  ASSERT_EQ(r.code, 0) << r.out;
+  std::istringstream s(slurp(d + "/s.txt"));
+  long count = 0;
+  double last = 0;
+  s >> count >> last;
+  EXPECT_EQ(count, 3);
+  EXPECT_DOUBLE_EQ(last, 3 + 5);
+}
+
+TEST(FrameworkCli, VersionAndHelp) {
+  auto v = sh(bin() + " --version");
+  EXPECT_EQ(v.code, 0);
+  EXPECT_NE(v.out.find("ABI 0.1"), std::string::npos) << v.out;
+  auto h = sh(bin() + " run --help");
+  EXPECT_EQ(h.code, 0);
+  EXPECT_NE(h.out.find("--duration"), std::string::npos);
+  auto u = sh(bin() + " frobnicate");
+  EXPECT_EQ(u.code, 1);
+}
