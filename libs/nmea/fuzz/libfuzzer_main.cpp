@@ -1,0 +1,1 @@
+// Intentionally empty: libFuzzer provides main() for the nmea_fuzz target.
