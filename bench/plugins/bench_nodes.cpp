@@ -1,0 +1,166 @@
+// Trivial nodes for the message-passing benchmark (same shapes as the test
+// plugins, separate ids so that a benchmark build never depends on tests).
+#include <pelorus/sdk/plugin.hpp>
+
+#include <cmath>
+#include <fstream>
+
+namespace {
+
+class Counter : public pelorus::Node {
+ public:
+  static pelorus::PluginSpec spec() {
+    return pelorus::PluginSpec("org.pelorus.bench.counter", PEL_KIND_SIMULATOR)
+        .description("publishes NavState with north_m = step count")
+        .output<pel_nav_state_t>("out")
+        .output<pel_tracks_t>("tracks")
+        .param_int("stop_after", 0, 0, 1000000000, "request stop after this many steps (0 = never)")
+        .param_int("tracks", 0, 0, 10000, "number of tracks to publish per step");
+  }
+  using Node::Node;
+  void configure() override {
+    stop_after_ = param_int("stop_after");
+    ntracks_ = param_int("tracks");
+    rng_ = seed();
+  }
+  void step(int64_t now) override {
+    ++count_;
+    auto m = pelorus::make_message<pel_nav_state_t>(now);
+    m.north_m = double(count_);
+    rng_ = rng_ * 6364136223846793005ull + 1442695040888963407ull;
+    m.east_m = double(rng_ >> 40);
+    publish(0, m);
+    if (ntracks_ > 0) {
+      std::vector<pel_track_t> tr(static_cast<size_t>(ntracks_));
+      for (size_t i = 0; i < tr.size(); ++i) {
+        tr[i].id = i + 1;
+        tr[i].status = PEL_TRACK_CONFIRMED;
+        tr[i].state[0] = double(count_) + double(i);
+        tr[i].existence = 0.99;
+      }
+      auto t = pelorus::make_message<pel_tracks_t>(now);
+      t.scan = uint32_t(count_);
+      t.tracks = pelorus::make_span(tr);
+      publish(1, t);
+    }
+    if (stop_after_ > 0 && count_ >= stop_after_) request_stop("counted enough");
+  }
+
+ private:
+  int64_t count_ = 0, stop_after_ = 0, ntracks_ = 0;
+  uint64_t rng_ = 0;
+};
+
+class Relay : public pelorus::Node {
+ public:
+  static pelorus::PluginSpec spec() {
+    return pelorus::PluginSpec("org.pelorus.bench.relay", PEL_KIND_OTHER)
+        .input<pel_nav_state_t>("in", PEL_PORT_REQUIRED)
+        .output<pel_nav_state_t>("out")
+        .param_double("add", 1.0, -1e9, 1e9, "m", "added to north_m");
+  }
+  using Node::Node;
+  void configure() override { add_ = param_double("add"); }
+  void on_input(uint32_t, const void* msg) override {
+    last_ = *static_cast<const pel_nav_state_t*>(msg);
+    have_ = true;
+  }
+  void step(int64_t now) override {
+    if (!have_) return;
+    auto m = last_;
+    m.header.stamp_ns = now;
+    m.north_m += add_;
+    publish(0, m);
+  }
+
+ private:
+  pel_nav_state_t last_{};
+  bool have_ = false;
+  double add_ = 1;
+};
+
+class Sink : public pelorus::Node {
+ public:
+  static pelorus::PluginSpec spec() {
+    return pelorus::PluginSpec("org.pelorus.bench.sink", PEL_KIND_EVALUATION)
+        .input<pel_nav_state_t>("in", PEL_PORT_MULTIPLE)
+        .input<pel_tracks_t>("tracks")
+        .param_path("out_file", false, "where to write 'count last_north tracks' at deactivate");
+  }
+  using Node::Node;
+  void configure() override { out_ = param_string("out_file"); }
+  void on_input(uint32_t port, const void* msg) override {
+    if (port == 0) {
+      ++count_;
+      last_ = static_cast<const pel_nav_state_t*>(msg)->north_m;
+    } else {
+      auto* t = static_cast<const pel_tracks_t*>(msg);
+      for (auto tr : pelorus::Span<pel_track_t>(t->tracks)) track_sum_ += tr.state[0];
+      tracks_ += pelorus::Span<pel_track_t>(t->tracks).size();
+    }
+  }
+  void deactivate() override {
+    if (out_.empty()) return;
+    std::ofstream f(out_);
+    f << count_ << " " << last_ << " " << tracks_ << " " << track_sum_ << "\n";
+  }
+
+ private:
+  std::string out_;
+  int64_t count_ = 0;
+  double last_ = 0;
+  uint64_t tracks_ = 0;
+  double track_sum_ = 0;
+};
+
+class Faulty : public pelorus::Node {
+ public:
+  static pelorus::PluginSpec spec() {
+    return pelorus::PluginSpec("org.pelorus.bench.faulty", PEL_KIND_OTHER)
+        .output<pel_tracks_t>("out")
+        .param_string("mode", "throw", "throw | error | malformed | fatal | configure");
+  }
+  using Node::Node;
+  void configure() override {
+    mode_ = param_string("mode");
+    if (mode_ == "configure") throw pelorus::ConfigError("configure refused on purpose");
+  }
+  void step(int64_t now) override {
+    if (mode_ == "throw") throw std::runtime_error("step threw on purpose");
+    if (mode_ == "error") throw pelorus::Error("step failed on purpose");
+    if (mode_ == "fatal") throw pelorus::Error("fatal on purpose", PEL_ERR_FATAL);
+    if (mode_ == "malformed") {
+      auto t = pelorus::make_message<pel_tracks_t>(now);
+      t.tracks.count = 5;  // but no data: the host must refuse it
+      t.tracks.stride = sizeof(pel_track_t);
+      publish(0, t);
+    }
+  }
+
+ private:
+  std::string mode_;
+};
+
+class Params : public pelorus::Node {
+ public:
+  static pelorus::PluginSpec spec() {
+    return pelorus::PluginSpec("org.pelorus.bench.params", PEL_KIND_OTHER)
+        .input<pel_nav_state_t>("in", PEL_PORT_REQUIRED)
+        .param_double("gain", 1.0, 0.0, 10.0, "", "a bounded number")
+        .param_int("count", 3, 1, 5, "a bounded integer")
+        .param_bool("flag", false, "a switch")
+        .param_string("label", "x", "a string")
+        .param_array("weights", {1.0, 2.0}, 0.0, 100.0, "", "numbers")
+        .required_double("needed", -1.0, 1.0, "", "must be given");
+  }
+  using Node::Node;
+};
+
+}  // namespace
+
+PEL_REGISTER_NODE(Counter);
+PEL_REGISTER_NODE(Relay);
+PEL_REGISTER_NODE(Sink);
+PEL_REGISTER_NODE(Faulty);
+PEL_REGISTER_NODE(Params);
+PEL_PLUGIN_LIBRARY();
