@@ -39,6 +39,8 @@ target_compile_definitions(pelorus PRIVATE
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 install(DIRECTORY include/pelorus/abi include/pelorus/sdk DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/pelorus)
+set_target_properties(pelorus_abi PROPERTIES EXPORT_NAME abi)
+set_target_properties(pelorus_sdk PROPERTIES EXPORT_NAME sdk)
 install(TARGETS pelorus_abi pelorus_sdk EXPORT PelorusTargets)
 install(TARGETS pelorus RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(EXPORT PelorusTargets NAMESPACE pelorus:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/Pelorus)
