@@ -9,6 +9,14 @@ add_library(pelorus_marine STATIC
 add_library(pelorus::marine ALIAS pelorus_marine)
 target_include_directories(pelorus_marine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(pelorus_marine PRIVATE yaml-cpp)
-target_compile_options(pelorus_marine PRIVATE ${PELORUS_WARNINGS})
+target_compile_options(pelorus_marine PRIVATE ${PELORUS_WARNINGS} -O3)
 target_compile_features(pelorus_marine PUBLIC cxx_std_20)
+# One translation unit so the model, autopilot law and predictor inline into the
+# prediction loop (SB-MPC runs it ~25k steps per decision); no LTO needed.
+set_target_properties(pelorus_marine PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
 
+if(PELORUS_BUILD_BENCHMARKS)
+  add_executable(bench_marine bench/bench_marine.cpp)
+  target_link_libraries(bench_marine PRIVATE pelorus::marine benchmark::benchmark)
+  target_compile_options(bench_marine PRIVATE ${PELORUS_WARNINGS})
+endif()

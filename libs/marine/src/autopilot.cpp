@@ -23,29 +23,44 @@ Autopilot::Autopilot(const VesselParams& params) : model_(params), gains_(params
 void Autopilot::reset() {
   int_u_ = 0.0;
   int_psi_ = 0.0;
+  beta_f_ = 0.0;
+  have_beta_ = false;
 }
 
-Tau Autopilot::compute(const VesselState& s, double course_cmd, double speed_cmd, double dt) {
-  const double beta = gains_.crab_compensation
-                          ? crab_angle(s, gains_.crab_min_speed_mps, gains_.crab_max_rad)
-                          : 0.0;
-  const Tau t = compute_heading(s, course_cmd - beta, speed_cmd, dt);
-  diag_.crab_angle = beta;
-  return t;
+double Autopilot::update_crab(const VesselState& s, double dt) {
+  if (!gains_.crab_compensation) return 0.0;
+  const double raw = crab_angle(s, gains_.crab_min_speed_mps, gains_.crab_max_rad);
+  if (!have_beta_ || gains_.crab_filter_time_s <= 0.0) {
+    beta_f_ = raw;
+    have_beta_ = true;
+  } else if (dt > 0.0 && !(gains_.crab_freeze_yaw_rate_radps > 0.0 &&
+                           std::abs(s.r) >= gains_.crab_freeze_yaw_rate_radps)) {
+    // Frozen while turning: the sway transient of a turn is not a crab to be
+    // compensated (it decays by itself), and learning it causes overshoot.
+    // Backward-Euler form of the first-order filter: stable for any dt.
+    beta_f_ += (raw - beta_f_) * dt / (gains_.crab_filter_time_s + dt);
+  }
+  return beta_f_;
 }
 
-Tau Autopilot::compute_heading(const VesselState& s, double heading_cmd, double speed_cmd,
-                               double dt) {
+Tau Autopilot::force(const VesselState& s, double heading_cmd, double speed_cmd,
+                     AutopilotDiagnostics* diag) const {
   const AutopilotGains& g = gains_;
-  const double psi_c = wrap_to_pi(heading_cmd);
   const double e_u = speed_cmd - s.u;
-  const double e_psi = angle_diff(psi_c, s.heading);
+  const double e_psi = angle_diff(heading_cmd, s.heading);
 
   // Feedback linearisation: cancel the modelled Coriolis + damping so the speed
   // error obeys u_dot = -kp_u e_u (first order, no steady-state error).
   const Tau cd = model_.coriolis_damping(s.u, s.v, s.r);
   const double fx = cd.surge_n + model_.m11() * (g.kp_u * e_u + g.ki_u * int_u_);
-  const double n = model_.m33() * (g.kp_psi * (e_psi - g.kd_psi * s.r) + g.ki_psi * int_psi_);
+  // Clamping the error (not the output) bounds the commanded turn rate to
+  // yaw_rate_max while leaving the small-error linear PD law untouched.
+  double e_p = e_psi;
+  if (g.yaw_rate_max_radps > 0.0 && g.kd_psi > 0.0) {
+    const double lim = g.kd_psi * g.yaw_rate_max_radps;
+    e_p = std::clamp(e_psi, -lim, lim);
+  }
+  const double n = model_.m33() * (g.kp_psi * (e_p - g.kd_psi * s.r) + g.ki_psi * int_psi_);
 
   Tau cmd;
   cmd.surge_n = fx;
@@ -57,23 +72,45 @@ Tau Autopilot::compute_heading(const VesselState& s, double heading_cmd, double 
     cmd.yaw_nm = n;
   }
   const Tau out = model_.saturate(cmd);
-  const bool sat_x = out.surge_n != fx;
-  const bool sat_n = std::abs(out.yaw_nm - n) > 1e-9 * (1.0 + std::abs(n));
+  if (diag) {
+    diag->heading_cmd = wrap_to_pi(heading_cmd);
+    diag->heading_error = e_psi;
+    diag->speed_error = e_u;
+    diag->surge_saturated = out.surge_n != fx;
+    diag->yaw_saturated = std::abs(out.yaw_nm - n) > 1e-9 * (1.0 + std::abs(n));
+    diag->unsaturated_surge_n = fx;
+    diag->unsaturated_yaw_nm = n;
+  }
+  return out;
+}
 
+void Autopilot::update_integrators(const AutopilotDiagnostics& d, double dt) {
+  const AutopilotGains& g = gains_;
+  if (!(dt > 0.0)) return;
   // Anti-windup: conditional integration, frozen while the actuator is saturated
   // in the direction the error pushes, plus a hard clamp.
-  if (dt > 0.0) {
-    if (g.ki_u > 0.0 && !(sat_x && (fx > out.surge_n) == (e_u > 0.0)))
-      int_u_ = std::clamp(int_u_ + e_u * dt, -g.integral_limit_u, g.integral_limit_u);
-    if (g.ki_psi > 0.0 && !(sat_n && (n > out.yaw_nm) == (e_psi > 0.0)))
-      int_psi_ = std::clamp(int_psi_ + e_psi * dt, -g.integral_limit_psi, g.integral_limit_psi);
-  }
-  diag_.heading_cmd = psi_c;
-  diag_.crab_angle = 0.0;
-  diag_.heading_error = e_psi;
-  diag_.speed_error = e_u;
-  diag_.surge_saturated = sat_x;
-  diag_.yaw_saturated = sat_n;
+  const bool push_x = d.unsaturated_surge_n > 0.0 ? d.speed_error > 0.0 : d.speed_error < 0.0;
+  if (g.ki_u > 0.0 && !(d.surge_saturated && push_x))
+    int_u_ = std::clamp(int_u_ + d.speed_error * dt, -g.integral_limit_u, g.integral_limit_u);
+  const bool push_n = d.unsaturated_yaw_nm > 0.0 ? d.heading_error > 0.0 : d.heading_error < 0.0;
+  if (g.ki_psi > 0.0 && !(d.yaw_saturated && push_n))
+    int_psi_ =
+        std::clamp(int_psi_ + d.heading_error * dt, -g.integral_limit_psi, g.integral_limit_psi);
+}
+
+Tau Autopilot::compute(const VesselState& s, double course_cmd, double speed_cmd, double dt) {
+  const double beta = update_crab(s, dt);
+  const Tau t = compute_heading(s, course_cmd - beta, speed_cmd, dt);
+  diag_.crab_angle = beta;
+  return t;
+}
+
+Tau Autopilot::compute_heading(const VesselState& s, double heading_cmd, double speed_cmd,
+                               double dt) {
+  AutopilotDiagnostics d;
+  const Tau out = force(s, heading_cmd, speed_cmd, &d);
+  update_integrators(d, dt);
+  diag_ = d;
   return out;
 }
 

@@ -9,6 +9,35 @@
 
 namespace pelorus::marine {
 
+// Leg geometry is precomputed once: evaluate() runs inside every SB-MPC
+// prediction step, so it must not recompute square roots and atan2 per call.
+struct LosGuidance::Path {
+  struct Leg {
+    double sn = 0, se = 0;  // start
+    double en = 0, ee = 0;  // end
+    double an = 1, ae = 0;  // unit direction (1, 0 for a zero-length leg)
+    double len = 0;
+    double alpha = 0;  // path-tangential angle
+  };
+  std::vector<Waypoint> wps;
+  std::vector<Leg> legs;  // wps.size() - 1 entries (none for a single waypoint)
+
+  static Leg make_leg(double sn, double se, double en, double ee) {
+    Leg l;
+    l.sn = sn;
+    l.se = se;
+    l.en = en;
+    l.ee = ee;
+    l.len = std::hypot(en - sn, ee - se);
+    if (l.len > 0.0) {
+      l.an = (en - sn) / l.len;
+      l.ae = (ee - se) / l.len;
+    }
+    l.alpha = std::atan2(l.ae, l.an);
+    return l;
+  }
+};
+
 LosGuidance::LosGuidance(std::vector<Waypoint> waypoints, const LosParams& params)
     : params_(params) {
   if (waypoints.empty()) throw std::invalid_argument("LosGuidance: waypoint list is empty");
@@ -27,12 +56,21 @@ LosGuidance::LosGuidance(std::vector<Waypoint> waypoints, const LosParams& param
     throw std::invalid_argument("LosGuidance: acceptance_radius_m must be >= 0");
   if (!std::isfinite(params.speed_after_finish_mps))
     throw std::invalid_argument("LosGuidance: speed_after_finish_mps must be finite");
-  waypoints_ = std::make_shared<const std::vector<Waypoint>>(std::move(waypoints));
+  auto path = std::make_shared<Path>();
+  for (std::size_t i = 0; i + 1 < waypoints.size(); ++i)
+    path->legs.push_back(Path::make_leg(waypoints[i].north, waypoints[i].east,
+                                        waypoints[i + 1].north, waypoints[i + 1].east));
+  path->wps = std::move(waypoints);
+  path_ = std::move(path);
+}
+
+bool LosGuidance::empty() const {
+  return !path_ || path_->wps.empty();
 }
 
 std::span<const Waypoint> LosGuidance::waypoints() const {
-  if (!waypoints_) return {};
-  return {waypoints_->data(), waypoints_->size()};
+  if (!path_) return {};
+  return {path_->wps.data(), path_->wps.size()};
 }
 
 void LosGuidance::reset(std::uint32_t leg) {
@@ -50,63 +88,48 @@ Reference LosGuidance::evaluate(LosState& st, double north, double east) const {
     ref.finished = true;
     return ref;
   }
-  const std::vector<Waypoint>& wp = *waypoints_;
-  const std::size_t n = wp.size();
-  if (n == 1 && !st.have_start) {
-    st.have_start = true;
-    st.start_north = north;
-    st.start_east = east;
-  }
+  const Path& p = *path_;
+  const std::size_t n = p.wps.size();
   const std::uint32_t last_leg = n == 1 ? 0u : static_cast<std::uint32_t>(n - 2);
   if (st.leg > last_leg) {
     st.leg = last_leg;
     st.finished = true;
   }
-
-  double sn = 0, se = 0, en = 0, ee = 0, len = 0, an = 1, ae = 0;
-  auto load = [&](std::uint32_t k) {
-    if (n == 1) {
-      sn = st.start_north;
-      se = st.start_east;
-      en = wp[0].north;
-      ee = wp[0].east;
-    } else {
-      sn = wp[k].north;
-      se = wp[k].east;
-      en = wp[k + 1].north;
-      ee = wp[k + 1].east;
+  Path::Leg single;
+  if (n == 1) {
+    if (!st.have_start) {
+      st.have_start = true;
+      st.start_north = north;
+      st.start_east = east;
     }
-    len = std::hypot(en - sn, ee - se);
-    if (len > 0.0) {
-      an = (en - sn) / len;
-      ae = (ee - se) / len;
-    }
-  };
-  load(st.leg);
+    single = Path::make_leg(st.start_north, st.start_east, p.wps[0].north, p.wps[0].east);
+  }
+  const double r2 = params_.acceptance_radius_m * params_.acceptance_radius_m;
+  const Path::Leg* leg = n == 1 ? &single : &p.legs[st.leg];
   // Switch legs; a loop because a ship may be inside several consecutive circles.
   while (!st.finished) {
-    const double along = (north - sn) * an + (east - se) * ae;
-    const bool reached = len <= 0.0 ||
-                         std::hypot(en - north, ee - east) <= params_.acceptance_radius_m ||
-                         (params_.switch_on_pass && along >= len);
+    const double along = (north - leg->sn) * leg->an + (east - leg->se) * leg->ae;
+    const double dn = leg->en - north, de = leg->ee - east;
+    const bool reached =
+        leg->len <= 0.0 || dn * dn + de * de <= r2 || (params_.switch_on_pass && along >= leg->len);
     if (!reached) break;
     if (st.leg >= last_leg) {
       st.finished = true;
     } else {
       ++st.leg;
-      load(st.leg);
+      leg = &p.legs[st.leg];
     }
   }
 
   const std::size_t end_wp = n == 1 ? 0 : st.leg + 1;
   // A zero-length final leg has no direction; fall back to pointing at its end.
-  double alpha = len > 0.0 ? std::atan2(ae, an) : std::atan2(ee - east, en - north);
-  ref.path_course = wrap_to_pi(alpha);
-  ref.along_track = (north - sn) * an + (east - se) * ae;
-  ref.cross_track = -(north - sn) * ae + (east - se) * an;
+  const double alpha = leg->len > 0.0 ? leg->alpha : std::atan2(leg->ee - east, leg->en - north);
+  ref.path_course = alpha;
+  ref.along_track = (north - leg->sn) * leg->an + (east - leg->se) * leg->ae;
+  ref.cross_track = -(north - leg->sn) * leg->ae + (east - leg->se) * leg->an;
   ref.leg = st.leg;
   ref.finished = st.finished;
-  ref.speed = wp[end_wp].speed;
+  ref.speed = p.wps[end_wp].speed;
   if (st.finished) {
     ref.course = ref.path_course;
     if (params_.speed_after_finish_mps >= 0.0) ref.speed = params_.speed_after_finish_mps;

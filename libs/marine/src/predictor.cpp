@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "pelorus/marine/angles.hpp"
+
 namespace pelorus::marine {
 namespace {
 
@@ -14,42 +16,125 @@ struct Steps {
 
 Steps steps_for(const PredictionConfig& cfg) {
   Steps s;
-  if (!(cfg.dt > 0.0) || !(cfg.horizon >= 0.0)) return s;
+  if (!(cfg.dt > 0.0) || !(cfg.horizon >= 0.0) || !std::isfinite(cfg.horizon)) return s;
   s.total = std::lround(std::floor(cfg.horizon / cfg.dt + 1e-9));
   s.per_out = std::max(1L, std::lround(cfg.output_interval / cfg.dt));
   return s;
 }
 
-inline void write(PredictionSample& o, double t, const VesselState& s) {
-  const GroundVelocity g = ground_velocity(s);
+inline void write(PredictionSample& o, double t, const VesselState& s, double c, double sn) {
   o.t = t;
   o.north = s.north;
   o.east = s.east;
   o.heading = s.heading;
-  o.course = g.course;
-  o.speed = g.speed;
-  o.v_north = g.v_north;
-  o.v_east = g.v_east;
+  o.v_north = s.u * c - s.v * sn;
+  o.v_east = s.u * sn + s.v * c;
+  o.speed = std::hypot(o.v_north, o.v_east);
+  o.course = o.speed > 0.0 ? std::atan2(o.v_east, o.v_north) : s.heading;
 }
 
-// One loop for both modes; `Ref` returns (chi_d, u_d) for the current state.
+// Rotates (c0, s0) = (cos psi, sin psi) by a small angle d. Taylor series to
+// d^7 is exact to ~1e-11 for |d| <= 0.3 (0.6 rad/s over 0.5 s) and replaces
+// three sin/cos pairs per RK4 step, the biggest cost of the loop.
+inline void rotate(double c0, double s0, double d, double& c, double& s) {
+  if (std::abs(d) > 0.3) {
+    const double cd = std::cos(d), sd = std::sin(d);
+    c = c0 * cd - s0 * sd;
+    s = s0 * cd + c0 * sd;
+    return;
+  }
+  const double d2 = d * d;
+  const double cd = 1.0 - d2 * (0.5 - d2 * (1.0 / 24.0 - d2 * (1.0 / 720.0)));
+  const double sd = d * (1.0 - d2 * (1.0 / 6.0 - d2 * (1.0 / 120.0 - d2 * (1.0 / 5040.0))));
+  c = c0 * cd - s0 * sd;
+  s = s0 * cd + c0 * sd;
+}
+
+inline VesselState stage_state(const VesselState& s, const StateDerivative& d, double h) {
+  return VesselState{s.north + h * d.north, s.east + h * d.east, s.heading + h * d.heading,
+                     s.u + h * d.u,         s.v + h * d.v,       s.r + h * d.r};
+}
+
+// One RK4 step of the closed loop (law evaluated at each stage). c/sn hold
+// cos/sin of s.heading on entry and are propagated to the new heading.
+[[gnu::flatten]] inline void closed_loop_rk4(const VesselModel& model, const Autopilot& ap,
+                                             VesselState& s, double& c, double& sn, double psi_c,
+                                             double u_c, double h, const Current& cur,
+                                             AutopilotDiagnostics* d0) {
+  const Tau t1 = ap.force(s, psi_c, u_c, d0);
+  const StateDerivative k1 = model.derivative(s, t1, cur, c, sn);
+  double c2, s2, c3, s3, c4, s4;
+  const VesselState x2 = stage_state(s, k1, 0.5 * h);
+  rotate(c, sn, 0.5 * h * k1.heading, c2, s2);
+  const StateDerivative k2 = model.derivative(x2, ap.force(x2, psi_c, u_c), cur, c2, s2);
+  const VesselState x3 = stage_state(s, k2, 0.5 * h);
+  rotate(c, sn, 0.5 * h * k2.heading, c3, s3);
+  const StateDerivative k3 = model.derivative(x3, ap.force(x3, psi_c, u_c), cur, c3, s3);
+  const VesselState x4 = stage_state(s, k3, h);
+  rotate(c, sn, h * k3.heading, c4, s4);
+  const StateDerivative k4 = model.derivative(x4, ap.force(x4, psi_c, u_c), cur, c4, s4);
+  const double h6 = h / 6.0;
+  const double dpsi = h6 * (k1.heading + 2.0 * (k2.heading + k3.heading) + k4.heading);
+  s.north += h6 * (k1.north + 2.0 * (k2.north + k3.north) + k4.north);
+  s.east += h6 * (k1.east + 2.0 * (k2.east + k3.east) + k4.east);
+  s.heading = wrap_to_pi(s.heading + dpsi);
+  s.u += h6 * (k1.u + 2.0 * (k2.u + k3.u) + k4.u);
+  s.v += h6 * (k1.v + 2.0 * (k2.v + k3.v) + k4.v);
+  s.r += h6 * (k1.r + 2.0 * (k2.r + k3.r) + k4.r);
+  double cn, snn;
+  rotate(c, sn, dpsi, cn, snn);
+  // Renormalise so the propagated rotation cannot drift off the unit circle.
+  const double inv = 1.0 / std::sqrt(cn * cn + snn * snn);
+  c = cn * inv;
+  sn = snn * inv;
+}
+
+int substeps_for(const Autopilot& ap, double dt) {
+  const AutopilotGains& g = ap.gains();
+  const double lam = std::max({g.kp_psi * g.kd_psi, std::sqrt(g.kp_psi), g.kp_u, 1e-9});
+  return std::max(1, static_cast<int>(std::ceil(dt * lam / 2.5 - 1e-9)));
+}
+
+// One loop for both guidance modes; `ref` gives (chi_d, u_d) for the state.
 template <class Ref>
 std::size_t run(const VesselModel& model, Autopilot ap, const VesselState& initial, double chi_m,
                 double u_m, const PredictionConfig& cfg, std::span<PredictionSample> out,
                 Ref&& ref) {
   const Steps st = steps_for(cfg);
-  const std::size_t want = prediction_sample_count(cfg);
-  const std::size_t cap = std::min(want, out.size());
+  const std::size_t cap = std::min(prediction_sample_count(cfg), out.size());
   if (cap == 0) return 0;
   VesselState s = initial;
+  s.heading = wrap_to_pi(s.heading);
+  double c = std::cos(s.heading), sn = std::sin(s.heading);
   std::size_t k = 0;
-  write(out[k++], 0.0, s);
+  write(out[k++], 0.0, s, c, sn);
+  const int sub = cfg.zero_order_hold ? 1 : substeps_for(ap, cfg.dt);
+  const double h = cfg.dt / sub;
   for (long i = 1; i <= st.total && k < cap; ++i) {
     double chi_d = 0.0, u_d = 0.0;
     ref(s, chi_d, u_d);
-    const Tau tau = ap.compute(s, chi_d + chi_m, u_d * u_m, cfg.dt);
-    model.step(s, tau, cfg.dt, cfg.current);
-    if (i % st.per_out == 0) write(out[k++], static_cast<double>(i) * cfg.dt, s);
+    const double chi_c = chi_d + chi_m, u_c = u_d * u_m;
+    if (cfg.zero_order_hold) {
+      const Tau tau = ap.compute(s, chi_c, u_c, cfg.dt);
+      model.step(s, tau, cfg.dt, cfg.current);
+      c = std::cos(s.heading);
+      sn = std::sin(s.heading);
+    } else {
+      // Slow autopilot states (crab filter, integrators) advance once per step;
+      // the fast PD law is re-evaluated inside the integrator.
+      const double psi_c = wrap_to_pi(chi_c - ap.update_crab(s, cfg.dt));
+      for (int j = 0; j < sub; ++j) {
+        AutopilotDiagnostics d;
+        closed_loop_rk4(model, ap, s, c, sn, psi_c, u_c, h, cfg.current, &d);
+        ap.update_integrators(d, h);
+      }
+    }
+    if (i % st.per_out == 0) {
+      // Re-synchronise the propagated rotation exactly at every output sample.
+      c = std::cos(s.heading);
+      sn = std::sin(s.heading);
+      write(out[k++], static_cast<double>(i) * cfg.dt, s, c, sn);
+    }
   }
   return k;
 }
@@ -57,8 +142,8 @@ std::size_t run(const VesselModel& model, Autopilot ap, const VesselState& initi
 }  // namespace
 
 std::size_t prediction_sample_count(const PredictionConfig& cfg) {
+  if (!(cfg.dt > 0.0) || !(cfg.horizon >= 0.0) || !std::isfinite(cfg.horizon)) return 0;
   const Steps st = steps_for(cfg);
-  if (st.total == 0 && !(cfg.dt > 0.0)) return 0;
   return static_cast<std::size_t>(st.total / st.per_out) + 1;
 }
 

@@ -108,7 +108,11 @@ Tau VesselModel::coriolis_damping(double u, double v, double r) const {
 
 StateDerivative VesselModel::derivative(const VesselState& s, const Tau& tau,
                                         const Current& c) const {
-  const double cp = std::cos(s.heading), sp = std::sin(s.heading);
+  return derivative(s, tau, c, std::cos(s.heading), std::sin(s.heading));
+}
+
+StateDerivative VesselModel::derivative(const VesselState& s, const Tau& tau, const Current& c,
+                                        double cp, double sp) const {
   StateDerivative d;
   d.north = s.u * cp - s.v * sp;
   d.east = s.u * sp + s.v * cp;

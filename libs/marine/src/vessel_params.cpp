@@ -212,7 +212,8 @@ VesselParams parse_node(const YAML::Node& root, const Reader& rd) {
   if (const YAML::Node ap = root["autopilot"]) {
     rd.check_keys(ap, "autopilot",
                   {"kp_u", "ki_u", "kp_psi", "kd_psi", "ki_psi", "crab_compensation",
-                   "crab_min_speed_mps", "crab_max_deg", "integral_limit_u", "integral_limit_psi"});
+                   "yaw_rate_max_deg_s", "crab_min_speed_mps", "crab_max_deg", "crab_filter_time_s",
+                   "crab_freeze_yaw_rate_deg_s", "integral_limit_u", "integral_limit_psi"});
     AutopilotGains& g = p.autopilot;
     auto nonneg = [&](const char* key, double& out) {
       rd.opt(ap, "autopilot", key, out);
@@ -223,6 +224,11 @@ VesselParams parse_node(const YAML::Node& root, const Reader& rd) {
     nonneg("kp_psi", g.kp_psi);
     nonneg("kd_psi", g.kd_psi);
     nonneg("ki_psi", g.ki_psi);
+    double rmax_deg = rad2deg(g.yaw_rate_max_radps);
+    rd.opt(ap, "autopilot", "yaw_rate_max_deg_s", rmax_deg);
+    if (rmax_deg < 0.0)
+      rd.fail(ap["yaw_rate_max_deg_s"], "autopilot.yaw_rate_max_deg_s", "must be >= 0");
+    g.yaw_rate_max_radps = deg2rad(rmax_deg);
     rd.opt_bool(ap, "autopilot", "crab_compensation", g.crab_compensation);
     nonneg("crab_min_speed_mps", g.crab_min_speed_mps);
     double crab_deg = rad2deg(g.crab_max_rad);
@@ -230,6 +236,13 @@ VesselParams parse_node(const YAML::Node& root, const Reader& rd) {
     if (crab_deg < 0.0 || crab_deg > 90.0)
       rd.fail(ap["crab_max_deg"], "autopilot.crab_max_deg", "must be in [0, 90]");
     g.crab_max_rad = deg2rad(crab_deg);
+    nonneg("crab_filter_time_s", g.crab_filter_time_s);
+    double frz_deg = rad2deg(g.crab_freeze_yaw_rate_radps);
+    rd.opt(ap, "autopilot", "crab_freeze_yaw_rate_deg_s", frz_deg);
+    if (frz_deg < 0.0)
+      rd.fail(ap["crab_freeze_yaw_rate_deg_s"], "autopilot.crab_freeze_yaw_rate_deg_s",
+              "must be >= 0");
+    g.crab_freeze_yaw_rate_radps = deg2rad(frz_deg);
     nonneg("integral_limit_u", g.integral_limit_u);
     nonneg("integral_limit_psi", g.integral_limit_psi);
   }
@@ -313,6 +326,9 @@ void validate_vessel_params(const VesselParams& p, const std::string& origin) {
       {"autopilot.ki_psi", p.autopilot.ki_psi},
       {"autopilot.crab_min_speed_mps", p.autopilot.crab_min_speed_mps},
       {"autopilot.crab_max_rad", p.autopilot.crab_max_rad},
+      {"autopilot.crab_filter_time_s", p.autopilot.crab_filter_time_s},
+      {"autopilot.yaw_rate_max_radps", p.autopilot.yaw_rate_max_radps},
+      {"autopilot.crab_freeze_yaw_rate_radps", p.autopilot.crab_freeze_yaw_rate_radps},
       {"autopilot.integral_limit_u", p.autopilot.integral_limit_u},
       {"autopilot.integral_limit_psi", p.autopilot.integral_limit_psi},
   };
@@ -358,15 +374,19 @@ void validate_vessel_params(const VesselParams& p, const std::string& origin) {
     if (!(p.yaw_moment_max_nm > 0.0)) bad("yaw_moment_nm", "max must be > 0");
   }
   const AutopilotGains& g = p.autopilot;
-  for (const auto& [name, v] : {std::pair{"autopilot.kp_u", g.kp_u},
-                                {"autopilot.ki_u", g.ki_u},
-                                {"autopilot.kp_psi", g.kp_psi},
-                                {"autopilot.kd_psi", g.kd_psi},
-                                {"autopilot.ki_psi", g.ki_psi},
-                                {"autopilot.crab_min_speed_mps", g.crab_min_speed_mps},
-                                {"autopilot.crab_max_rad", g.crab_max_rad},
-                                {"autopilot.integral_limit_u", g.integral_limit_u},
-                                {"autopilot.integral_limit_psi", g.integral_limit_psi}})
+  for (const auto& [name, v] :
+       {std::pair{"autopilot.kp_u", g.kp_u},
+        {"autopilot.ki_u", g.ki_u},
+        {"autopilot.kp_psi", g.kp_psi},
+        {"autopilot.kd_psi", g.kd_psi},
+        {"autopilot.ki_psi", g.ki_psi},
+        {"autopilot.crab_min_speed_mps", g.crab_min_speed_mps},
+        {"autopilot.crab_max_rad", g.crab_max_rad},
+        {"autopilot.crab_filter_time_s", g.crab_filter_time_s},
+        {"autopilot.yaw_rate_max_radps", g.yaw_rate_max_radps},
+        {"autopilot.crab_freeze_yaw_rate_radps", g.crab_freeze_yaw_rate_radps},
+        {"autopilot.integral_limit_u", g.integral_limit_u},
+        {"autopilot.integral_limit_psi", g.integral_limit_psi}})
     if (v < 0.0) bad(name, "must be >= 0");
 }
 

@@ -14,7 +14,11 @@ inline constexpr double kPi = std::numbers::pi;
 
 /// Wraps an angle to [-pi, pi).
 inline double wrap_to_pi(double a) {
-  // fmod keeps this O(1) for huge inputs (a long simulated turn accumulates heading).
+  // Fast path: almost every call is within one turn of the range (angle sums and
+  // differences); fmod keeps it O(1) for huge inputs.
+  if (a >= -kPi && a < kPi) return a;
+  if (a >= kPi && a < 3.0 * kPi) return a - 2.0 * kPi;
+  if (a < -kPi && a >= -3.0 * kPi) return a + 2.0 * kPi;
   double w = std::fmod(a + kPi, 2.0 * kPi);
   if (w < 0.0) w += 2.0 * kPi;
   return w - kPi;

@@ -3,7 +3,7 @@
 // (paper Section III-A; law as in the reference implementation, see
 // ../shared/reference/telemetron-params.yaml):
 //
-//   psi_c = chi_c - beta,  beta = atan2(v, u)              (course -> heading)
+//   psi_c = chi_c - beta_f, beta = atan2(v, u), beta_f low-passed beta (course -> heading)
 //   Fx    = [C(nu)nu + D(nu)nu]_x + kp_u m11 (u_c - u)     (+ ki_u m11 int(u_c - u))
 //   N     = kp_psi m33 (wrap(psi_c - psi) - kd_psi r)      (+ ki_psi m33 int(e_psi))
 //   rudder-lever vessels: Fy = N / lever; then saturate.
@@ -26,6 +26,8 @@ struct AutopilotDiagnostics {
   double speed_error = 0.0;    ///< u_c - u [m/s]
   bool surge_saturated = false;
   bool yaw_saturated = false;
+  double unsaturated_surge_n = 0.0;  ///< law output before saturation
+  double unsaturated_yaw_nm = 0.0;
 };
 
 class Autopilot {
@@ -43,8 +45,23 @@ class Autopilot {
   /// Same with a heading command (no crab-angle compensation).
   Tau compute_heading(const VesselState& s, double heading_cmd, double speed_cmd, double dt = 0.0);
 
-  /// Clears the integrators.
+  /// Clears the integrators and the crab-angle filter.
   void reset();
+
+  // --- Building blocks of compute(), for integrators that evaluate the law at
+  // --- several points of a step (the SB-MPC predictor's RK4 stages).
+
+  /// Updates the low-passed crab angle with the measured state and returns it
+  /// (0 when crab compensation is off). compute() calls this first.
+  double update_crab(const VesselState& s, double dt);
+  /// Current low-passed crab angle beta_f [rad].
+  double crab() const { return gains_.crab_compensation ? beta_f_ : 0.0; }
+  /// The control law itself for a heading command, using the present integrator
+  /// values; changes nothing. Output saturated. `diag` (optional) gets the signals.
+  Tau force(const VesselState& s, double heading_cmd, double speed_cmd,
+            AutopilotDiagnostics* diag = nullptr) const;
+  /// Advances the integrators (with anti-windup) from the signals of force().
+  void update_integrators(const AutopilotDiagnostics& d, double dt);
 
   const AutopilotGains& gains() const { return gains_; }
   void set_gains(const AutopilotGains& g) { gains_ = g; }
@@ -55,6 +72,8 @@ class Autopilot {
   VesselModel model_;
   AutopilotGains gains_;
   double int_u_ = 0.0, int_psi_ = 0.0;
+  double beta_f_ = 0.0;  // low-passed crab angle
+  bool have_beta_ = false;
   AutopilotDiagnostics diag_;
 };
 

@@ -84,10 +84,11 @@ class LosGuidance {
   std::span<const Waypoint> waypoints() const;
   const LosParams& params() const { return params_; }
   bool finished() const { return state_.finished; }
-  bool empty() const { return !waypoints_ || waypoints_->empty(); }
+  bool empty() const;
 
  private:
-  std::shared_ptr<const std::vector<Waypoint>> waypoints_;
+  struct Path;  // waypoints + precomputed leg geometry, shared by copies
+  std::shared_ptr<const Path> path_;
   LosParams params_;
   LosState state_;
 };

@@ -31,10 +31,19 @@ struct PredictionSample {
 };
 
 struct PredictionConfig {
-  double dt = 0.5;               ///< [s] integration (and control) step
+  double dt = 0.5;               ///< [s] integration step (and guidance update interval)
   double horizon = 300.0;        ///< [s] T
   double output_interval = 5.0;  ///< [s] sample spacing (rounded to a multiple of dt)
   Current current{};             ///< ocean current assumed over the horizon
+  /// false (default): the autopilot law is evaluated at every RK4 stage, i.e. the
+  /// continuous-time closed loop is integrated. This stays stable and accurate at
+  /// dt = 0.5 s, where holding the PD output over 0.5 s would make the heading loop
+  /// chatter (its discrete-time pole leaves the unit circle for dt >~ 0.35 s with
+  /// the reference gains). The step is further split automatically so that
+  /// dt * max(kp_psi kd_psi, sqrt(kp_psi), kp_u) <= 2.5 (RK4 stability).
+  /// true: the force is computed once per dt and held, exactly like autopilot_pd +
+  /// sim at that rate (use dt <= 0.2 s).
+  bool zero_order_hold = false;
 };
 
 /// Number of samples a prediction with this config writes (t = 0 .. horizon).

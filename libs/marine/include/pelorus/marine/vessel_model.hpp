@@ -68,6 +68,10 @@ class VesselModel {
   /// nu_dot and eta_dot for the given (already saturated) force. Not saturating
   /// here lets tests probe the bare dynamics.
   StateDerivative derivative(const VesselState& s, const Tau& tau, const Current& c = {}) const;
+  /// Same with cos/sin of s.heading supplied by the caller (integrators that
+  /// propagate the rotation cheaply); they must match s.heading.
+  StateDerivative derivative(const VesselState& s, const Tau& tau, const Current& c, double cos_psi,
+                             double sin_psi) const;
 
   /// One RK4 step of length dt with tau saturated first and held over the step.
   /// Heading is wrapped to [-pi, pi) afterwards.

@@ -32,12 +32,25 @@ struct AutopilotGains {
   double kp_psi = 5.0;  ///< [1/s^2] heading loop: r_dot = kp_psi (e_psi - kd_psi r) (+ integral)
   double kd_psi = 1.0;  ///< [s] yaw-rate damping time constant
   double ki_psi = 0.0;  ///< [1/s^3] heading integral gain (0 = off)
+  /// [rad/s] turn-rate limit of the heading loop (0 = none): the proportional error is
+  /// clamped to +-kd_psi * yaw_rate_max, so a large course change is sailed at about
+  /// this rate instead of spinning up to what the rudder allows and overshooting.
+  /// Default 15 deg/s, the Telemetron r_max of the reference.
+  double yaw_rate_max_radps = 0.2617993877991494;
   /// Crab-angle compensation: command heading psi_c = chi_c - beta, beta = atan2(v, u).
   bool crab_compensation = true;
   /// Below this speed over ground [m/s] beta is not defined well; no compensation.
   double crab_min_speed_mps = 0.5;
   /// |beta| used for compensation is clamped to this [rad] (guards reversing/drifting).
   double crab_max_rad = 0.6;
+  /// [s] first-order low-pass on beta (0 = none). The sway mode of a planing hull is
+  /// slow and lightly damped; feeding the raw transient sway of a turn back into the
+  /// heading command makes the course overshoot and ring. The filtered beta still
+  /// converges to the steady crab angle (current, wind), which is what must be
+  /// compensated for zero steady-state course error.
+  double crab_filter_time_s = 10.0;
+  /// [rad/s] the beta filter holds its value while |r| exceeds this (0 = never holds).
+  double crab_freeze_yaw_rate_radps = 0.02;
   /// Integrator clamp, in units of the integrated error (m/s*s or rad*s).
   double integral_limit_u = 5.0;
   double integral_limit_psi = 0.5;
