@@ -1,0 +1,3 @@
+# The default graph with ground-truth obstacles instead of radar + IPDA.
+include: default.yaml
+vars: {perception: truth}

@@ -1,0 +1,3 @@
+# The default graph with the fast plot-level radar model instead of spoke rendering.
+include: default.yaml
+vars: {perception: plots}
