@@ -17,10 +17,18 @@ target_link_libraries(pelorus_navico_capture PUBLIC pelorus_navico ZLIB::ZLIB)
 target_compile_options(pelorus_navico_capture PRIVATE ${PELORUS_WARNINGS})
 
 if(EXISTS ${_rs}/src/plot_extractor.cpp)
-  add_library(pelorus_radar_plots STATIC src/plot_extractor.cpp)
+  add_library(pelorus_radar_plots STATIC src/plot_extractor.cpp src/geometry.cpp)
   target_link_libraries(pelorus_radar_plots PUBLIC pelorus_navico)
   target_compile_options(pelorus_radar_plots PRIVATE ${PELORUS_WARNINGS})
 endif()
 
 add_executable(radar_info_tool tools/radar_info_main.cpp)
 target_link_libraries(radar_info_tool PRIVATE pelorus_navico_capture)
+
+add_library(pelorus_radar_sim STATIC src/radar_sim.cpp)
+target_link_libraries(pelorus_radar_sim PUBLIC pelorus_radar_plots pelorus_navico)
+target_compile_options(pelorus_radar_sim PRIVATE ${PELORUS_WARNINGS})
+
+pel_add_gtest(radar_protocol_test SOURCES test/test_protocol.cpp LIBS pelorus_navico)
+pel_add_gtest(radar_capture_test SOURCES test/test_capture.cpp LIBS pelorus_navico_capture)
+pel_add_gtest(radar_golden_test SOURCES test/test_golden.cpp LIBS pelorus_navico_capture)

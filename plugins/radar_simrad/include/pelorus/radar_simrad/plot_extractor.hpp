@@ -1,0 +1,106 @@
+// Plot extraction: radar spokes of one revolution -> point measurements ("plots") in NED.
+//
+// Pipeline per spoke: main-bang blanking, cell-wise detection (fixed threshold, cell-averaging
+// CFAR or ordered-statistic CFAR along range), land masking against chart polygons, then runs of
+// detected cells are joined 8-connected with the previous spoke (and across the 0/2047 seam at
+// the end of the revolution). Each connected component becomes one plot: intensity-weighted
+// range and circular-mean bearing, its extent along and across the beam, and the polar
+// measurement noise of the paper (sigma_r 20 m, sigma_theta 2.3 deg) converted to a Cartesian
+// covariance (tracking-radar.md 1.3). Each spoke carries the own-ship pose at its own time, so
+// motion during the revolution is compensated per spoke.
+#pragma once
+
+#include <cstdint>
+#include <numbers>
+#include <vector>
+
+#include "pelorus/radar_simrad/geometry.hpp"
+
+namespace pelorus::radar_simrad {
+
+struct ExtractorConfig {
+  enum class Detector { kThreshold, kCaCfar, kOsCfar };
+  Detector detector = Detector::kCaCfar;
+  // All intensities are on the 0..255 scale of RadarSpokes (4-bit level x 17).
+  int threshold = 8 * 17;   // fixed threshold, and the floor every CFAR detection must pass
+  int cfar_train = 12;      // training cells on each side
+  int cfar_guard = 3;       // guard cells on each side
+  double cfar_scale = 1.5;  // detect when x > scale * noise estimate + offset
+  double cfar_offset = 2 * 17;
+  double os_rank = 0.75;    // OS-CFAR: quantile of the training cells
+  double min_range_m = 40;  // main-bang blanking
+  uint32_t min_cells = 2;
+  uint32_t max_cells = 50000;
+  double max_extent_m = 600;   // larger blobs are land/clutter banks, not vessels
+  uint32_t max_spoke_gap = 2;  // consecutive spoke indices may differ by this much and connect
+  double sigma_range_m = 20.0;
+  double sigma_bearing_rad = 2.3 * std::numbers::pi / 180.0;
+  double cov_floor_m2 = 0.0;
+  std::vector<Polygon> land;  // cells inside are masked
+};
+
+struct SpokeData {
+  int64_t stamp_ns = 0;
+  uint32_t index = 0;      // 0..spokes_per_rev-1
+  double bearing_rad = 0;  // true bearing of the beam
+  double range_m = 0;      // far edge of the last sample
+  const uint8_t* samples = nullptr;
+  uint32_t count = 0;
+  Pose pose;  // antenna pose at stamp_ns
+};
+
+struct Plot {
+  int64_t stamp_ns = 0;
+  double range_m = 0, bearing_rad = 0;
+  double sigma_range_m = 0, sigma_bearing_rad = 0;
+  double north_m = 0, east_m = 0;
+  double cov_ne[4] = {0, 0, 0, 0};
+  double sensor_north_m = 0, sensor_east_m = 0;
+  double extent_range_m = 0, extent_cross_m = 0;
+  double amplitude = 0;  // mean intensity 0..1
+  uint32_t cells = 0;
+};
+
+class PlotExtractor {
+ public:
+  explicit PlotExtractor(ExtractorConfig cfg = {}, uint32_t spokes_per_rev = 2048);
+  const ExtractorConfig& config() const { return cfg_; }
+  void add_spoke(const SpokeData& s);
+  // Closes the revolution (joins across the seam) and returns its plots, sorted by bearing.
+  std::vector<Plot> finish_revolution();
+  uint64_t spokes_in_revolution() const { return spokes_; }
+  uint64_t detections_in_revolution() const { return hits_; }
+
+ private:
+  struct Run {
+    uint32_t b, e;  // cells [b, e)
+    uint32_t blob;
+  };
+  struct Blob {
+    uint32_t parent;
+    double w = 0, wr = 0, ws = 0, wc = 0, wt = 0, wn = 0, we = 0;
+    double r_min = 1e18, r_max = 0;
+    double ref = 0, dmin = 0, dmax = 0;  // bearing span relative to ref
+    double cell_m = 0;
+    uint32_t cells = 0;
+  };
+  uint32_t find(uint32_t i);
+  void unite(uint32_t a, uint32_t b);
+  void detect(const SpokeData& s);
+  void connect(const std::vector<Run>& prev, std::vector<Run>& cur);
+
+  ExtractorConfig cfg_;
+  uint32_t n_spokes_;
+  std::vector<Blob> blobs_;
+  std::vector<Run> prev_runs_, cur_runs_, first_runs_;
+  uint32_t prev_index_ = 0, first_index_ = 0;
+  double prev_range_ = 0, first_range_ = 0;
+  bool have_prev_ = false;
+  int64_t t0_ = 0;
+  uint64_t spokes_ = 0, hits_ = 0;
+  std::vector<uint8_t> mask_;
+  std::vector<uint32_t> prefix_;
+  std::vector<uint8_t> window_;
+};
+
+}  // namespace pelorus::radar_simrad

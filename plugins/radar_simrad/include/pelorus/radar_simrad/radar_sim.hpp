@@ -1,0 +1,152 @@
+// Radar simulation: a spoke-level model of a Navico 4G and a fast plot-level radar model.
+//
+// SpokeSimulator renders what the antenna would see, spoke by spoke, in real 4G geometry (2048
+// spokes per revolution, 1024 4-bit samples, default 2.8 s per revolution as in the paper's Table
+// II): other vessels as extended targets (a grid of scatterers over their length x width,
+// two-way Gaussian beam pattern of fixed angular width, so the footprint grows with range, and a
+// range response whose pulse length grows with the range setting), land polygons, sea clutter
+// (K-distributed: gamma texture x exponential speckle, Rayleigh amplitude when the texture is
+// constant) whose strength grows with sea state and decays with range, receiver noise, a per-scan
+// detection draw with probability P_D, and the own ship's motion and turn during the revolution.
+// Powers are log-compressed to 4-bit levels like the radar's video. The output is SpokeIn lines
+// ready for encode_spoke_frame().
+//
+// PlotSimulator skips the video entirely: once per scan it turns ground truth into plots with
+// P_D, polar noise (sigma_r, sigma_theta), Poisson clutter uniform over the covered annulus and a
+// range limit. Fast evaluations use it.
+//
+// Both are deterministic functions of their seed and inputs (own xoshiro256** generator, own
+// normal/gamma samplers: results do not depend on the standard library's distributions).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <numbers>
+#include <span>
+#include <vector>
+
+#include "pelorus/radar_simrad/geometry.hpp"
+#include "pelorus/radar_simrad/navico.hpp"
+#include "pelorus/radar_simrad/plot_extractor.hpp"
+
+namespace pelorus::radar_simrad {
+
+class Rng {
+ public:
+  explicit Rng(uint64_t seed = 1);
+  uint64_t next();
+  double uniform() { return double(next() >> 11) * 0x1.0p-53; }              // [0,1)
+  double uniform_pos() { return (double(next() >> 11) + 0.5) * 0x1.0p-53; }  // (0,1)
+  double normal();
+  double exponential() { return -std::log(uniform_pos()); }
+  double gamma(double shape);  // mean = shape (scale 1)
+  uint32_t poisson(double mean);
+
+ private:
+  std::array<uint64_t, 4> s_;
+  bool have_spare_ = false;
+  double spare_ = 0;
+};
+
+// A target's state at `stamp_ns`, propagated at constant velocity to each spoke's time.
+struct SimTarget {
+  uint32_t id = 0;
+  double north_m = 0, east_m = 0, heading_rad = 0;
+  double v_north_mps = 0, v_east_mps = 0;
+  double length_m = 10, width_m = 4;
+};
+
+// Own-ship (antenna) motion: pose at stamp_ns plus NED velocity and yaw rate.
+struct OwnMotion {
+  int64_t stamp_ns = 0;
+  Pose pose;
+  double v_north_mps = 0, v_east_mps = 0, yaw_rate_radps = 0;
+  Pose at(int64_t t_ns) const;
+};
+
+struct SpokeSimConfig {
+  double range_m = 22224;  // 12 NM; encoded to the nearest 4G range code
+  double period_s = 2.8;
+  uint32_t spokes_per_rev = kSpokesPerRev;
+  uint32_t samples = kSamplesPerSpoke;
+  double beamwidth_rad = 5.2 * std::numbers::pi / 180.0;  // 4G horizontal -3 dB width
+  double pulse_min_m = 7.5;         // range response length at short range settings
+  double pulse_per_range = 0.0025;  // ... grows with the range setting
+  double pulse_max_m = 120;
+  double p_d = 0.95;                // per target and revolution
+  double sea_state = 2;             // Douglas 0..9
+  bool k_distributed = true;        // false: Rayleigh clutter (constant texture)
+  double clutter_ref_db = 8.0;      // clutter-to-noise at 500 m per unit of sea state (+6 dB each)
+  double target_snr_db_1km = 75.0;  // for 20 m^2 at 1 km
+  double land_snr_db_1km = 60.0;
+  double db_per_level = 2.5;  // 4-bit log video: level = (10 log10(P/N) - offset) / step
+  double level_offset_db = 3.0;
+  bool send_heading = true;  // fill the spoke heading field (true heading)
+  std::vector<Polygon> land;
+  uint64_t seed = 1;
+};
+
+class SpokeSimulator {
+ public:
+  explicit SpokeSimulator(SpokeSimConfig cfg);
+  const SpokeSimConfig& config() const { return cfg_; }
+  double encoded_range_m() const { return range_m_; }  // what the spoke header will say
+  void set_own(const OwnMotion& own) { own_ = own; }
+  void set_targets(int64_t stamp_ns, std::vector<SimTarget> targets);
+  // The first spoke of revolution 0 is at `t0_ns`.
+  void start(int64_t t0_ns);
+  // Renders all spokes with time <= t_ns in frames of up to `frame_spokes`. For each frame the
+  // callback gets the lines and the time of every line.
+  using FrameFn = std::function<void(std::span<const SpokeIn>, std::span<const int64_t>)>;
+  void render_until(int64_t t_ns, const FrameFn& fn, uint32_t frame_spokes = 32);
+  uint64_t spokes_rendered() const { return next_spoke_; }
+  int64_t spoke_time(uint64_t k) const;
+  // Renders one spoke (samples 0..15) at antenna angle index `idx` and time t; exposed for tests.
+  void render_spoke(uint32_t idx, int64_t t_ns, uint8_t* out);
+
+ private:
+  void new_revolution(uint64_t rev);
+  SpokeSimConfig cfg_;
+  double range_m_;
+  double pulse_m_;
+  Rng rng_;
+  OwnMotion own_;
+  int64_t targets_ns_ = 0;
+  std::vector<SimTarget> targets_;
+  std::vector<uint8_t> visible_;  // per target, drawn once per revolution
+  int64_t t0_ = 0;
+  bool started_ = false;
+  uint64_t next_spoke_ = 0;
+  uint64_t rev_ = UINT64_MAX;
+  std::vector<float> power_;
+  std::vector<uint8_t> lines_;
+  std::vector<double> crossings_;
+  std::array<double, 16> noise_cdf_{};  // P(noise level <= k)
+};
+
+struct PlotSimConfig {
+  double p_d = 0.9;
+  double sigma_range_m = 20;
+  double sigma_bearing_rad = 2.3 * std::numbers::pi / 180.0;
+  double cov_floor_m2 = 0;
+  double min_range_m = 50;
+  double max_range_m = 22224;
+  double clutter_per_km2 = 0.01;  // mean false plots per km^2 per scan
+  uint64_t seed = 1;
+};
+
+class PlotSimulator {
+ public:
+  explicit PlotSimulator(PlotSimConfig cfg) : cfg_(cfg), rng_(cfg.seed) {}
+  const PlotSimConfig& config() const { return cfg_; }
+  // One scan at `stamp_ns` seen from `own`; targets must already be at stamp_ns.
+  std::vector<Plot> scan(int64_t stamp_ns, const Pose& own, std::span<const SimTarget> targets);
+
+ private:
+  Plot make_plot(int64_t t, const Pose& own, double r, double b) const;
+  PlotSimConfig cfg_;
+  Rng rng_;
+};
+
+}  // namespace pelorus::radar_simrad

@@ -1,0 +1,339 @@
+#include "pelorus/radar_simrad/radar_sim.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+namespace pelorus::radar_simrad {
+namespace {
+
+uint64_t splitmix(uint64_t& x) {
+  uint64_t z = (x += 0x9E3779B97F4A7C15ull);
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  return z ^ (z >> 31);
+}
+uint64_t rotl(uint64_t x, int k) {
+  return (x << k) | (x >> (64 - k));
+}
+constexpr double kPi = std::numbers::pi;
+
+}  // namespace
+
+Rng::Rng(uint64_t seed) {
+  for (auto& s : s_) s = splitmix(seed);
+}
+
+uint64_t Rng::next() {
+  const uint64_t r = rotl(s_[1] * 5, 7) * 9;
+  const uint64_t t = s_[1] << 17;
+  s_[2] ^= s_[0], s_[3] ^= s_[1], s_[1] ^= s_[2], s_[0] ^= s_[3];
+  s_[2] ^= t;
+  s_[3] = rotl(s_[3], 45);
+  return r;
+}
+
+double Rng::normal() {
+  if (have_spare_) {
+    have_spare_ = false;
+    return spare_;
+  }
+  const double u = uniform_pos(), v = uniform();
+  const double m = std::sqrt(-2.0 * std::log(u));
+  spare_ = m * std::sin(2 * kPi * v);
+  have_spare_ = true;
+  return m * std::cos(2 * kPi * v);
+}
+
+double Rng::gamma(double k) {
+  if (!(k > 0)) return 0.0;
+  if (k < 1) return gamma(k + 1) * std::pow(uniform_pos(), 1.0 / k);
+  // Marsaglia-Tsang.
+  const double d = k - 1.0 / 3.0, c = 1.0 / std::sqrt(9 * d);
+  while (true) {
+    double x, v;
+    do {
+      x = normal();
+      v = 1 + c * x;
+    } while (v <= 0);
+    v = v * v * v;
+    const double u = uniform_pos();
+    if (u < 1 - 0.0331 * x * x * x * x || std::log(u) < 0.5 * x * x + d * (1 - v + std::log(v)))
+      return d * v;
+  }
+}
+
+uint32_t Rng::poisson(double mean) {
+  if (!(mean > 0)) return 0;
+  if (mean > 50) {  // normal approximation keeps the cost bounded for big areas
+    const double x = std::round(mean + std::sqrt(mean) * normal());
+    return x < 0 ? 0 : uint32_t(x);
+  }
+  const double l = std::exp(-mean);
+  uint32_t k = 0;
+  double p = uniform_pos();
+  while (p > l) {
+    ++k;
+    p *= uniform_pos();
+  }
+  return k;
+}
+
+Pose OwnMotion::at(int64_t t_ns) const {
+  const double dt = double(t_ns - stamp_ns) * 1e-9;
+  return Pose{pose.north_m + v_north_mps * dt, pose.east_m + v_east_mps * dt,
+              wrap_pi(pose.heading_rad + yaw_rate_radps * dt)};
+}
+
+// ---- spoke simulator ----------------------------------------------------------------------
+
+SpokeSimulator::SpokeSimulator(SpokeSimConfig cfg) : cfg_(std::move(cfg)), rng_(cfg_.seed) {
+  cfg_.spokes_per_rev = std::max<uint32_t>(1, cfg_.spokes_per_rev);
+  cfg_.samples = std::clamp<uint32_t>(cfg_.samples, 1, kSamplesPerSpoke);
+  auto [large, small] = encode_range_gen3(cfg_.range_m);
+  range_m_ = range_gen3_m(large, small);
+  pulse_m_ = std::clamp(cfg_.pulse_per_range * range_m_, cfg_.pulse_min_m, cfg_.pulse_max_m);
+  for (auto& p : cfg_.land) p.update_bounds();
+  power_.resize(cfg_.samples);
+  for (int k = 0; k < 16; ++k) {
+    const double lin = std::pow(10.0, (cfg_.level_offset_db + k * cfg_.db_per_level) / 10.0);
+    noise_cdf_[k] = k == 15 ? 1.0 : 1.0 - std::exp(-lin);
+  }
+}
+
+void SpokeSimulator::set_targets(int64_t stamp_ns, std::vector<SimTarget> targets) {
+  targets_ns_ = stamp_ns;
+  targets_ = std::move(targets);
+}
+
+void SpokeSimulator::start(int64_t t0_ns) {
+  t0_ = t0_ns;
+  started_ = true;
+  next_spoke_ = 0;
+  rev_ = UINT64_MAX;
+}
+
+int64_t SpokeSimulator::spoke_time(uint64_t k) const {
+  const double per_spoke_ns = cfg_.period_s * 1e9 / double(cfg_.spokes_per_rev);
+  return t0_ + int64_t(std::llround(double(k) * per_spoke_ns));
+}
+
+void SpokeSimulator::render_spoke(uint32_t idx, int64_t t_ns, uint8_t* out) {
+  const uint32_t n = cfg_.samples;
+  const double cell = range_m_ / n;
+  const Pose pose = own_.at(t_ns);
+  const double beam = wrap_2pi(pose.heading_rad + 2 * kPi * idx / cfg_.spokes_per_rev);
+  std::fill(power_.begin(), power_.end(), 0.0f);
+  bool any_signal = false;
+
+  // Visibility per target is drawn once per revolution, in target order, so it is a function
+  // of the seed and the truth sequence only.
+  const uint64_t rev = uint64_t((t_ns - t0_) / std::max<int64_t>(1, int64_t(cfg_.period_s * 1e9)));
+  if (rev != rev_) {
+    rev_ = rev;
+    visible_.assign(targets_.size(), 0);
+    for (size_t j = 0; j < targets_.size(); ++j) visible_[j] = rng_.uniform() < cfg_.p_d;
+  }
+  if (visible_.size() != targets_.size()) {
+    // The truth changed size mid-revolution: draw for the newcomers only.
+    const size_t old = visible_.size();
+    visible_.resize(targets_.size());
+    for (size_t j = old; j < targets_.size(); ++j) visible_[j] = rng_.uniform() < cfg_.p_d;
+  }
+
+  // Targets: scatterer grid over the hull, two-way Gaussian beam, Gaussian range response.
+  const double snr_1km = std::pow(10.0, cfg_.target_snr_db_1km / 10.0);
+  const double sig_p = std::max(pulse_m_ / 2.355, 0.5 * cell);
+  const double bw = std::max(cfg_.beamwidth_rad, 1e-4);
+  const double dt_t = double(t_ns - targets_ns_) * 1e-9;
+  for (size_t j = 0; j < targets_.size(); ++j) {
+    if (!visible_[j]) continue;
+    const SimTarget& tg = targets_[j];
+    const double cn = tg.north_m + tg.v_north_mps * dt_t - pose.north_m;
+    const double ce = tg.east_m + tg.v_east_mps * dt_t - pose.east_m;
+    const double R = std::hypot(cn, ce);
+    const double L = std::max(tg.length_m, 0.5), W = std::max(tg.width_m, 0.5);
+    if (R > range_m_ + L || R < 1.0) continue;
+    const double half = std::atan2(0.5 * std::hypot(L, W), R) + 1.5 * bw;
+    if (std::abs(wrap_pi(beam - std::atan2(ce, cn))) > half) continue;
+    const int nl = std::clamp(int(std::ceil(L / 3.0)), 1, 24);
+    const int nw = std::clamp(int(std::ceil(W / 3.0)), 1, 8);
+    const double rcs = std::max(1.0, 0.5 * L * W);
+    const double per = rcs / 20.0 / (nl * nw);
+    const double ch = std::cos(tg.heading_rad), sh = std::sin(tg.heading_rad);
+    for (int a = 0; a < nl; ++a) {
+      const double u = nl == 1 ? 0.0 : L * (double(a) / (nl - 1) - 0.5);
+      for (int b = 0; b < nw; ++b) {
+        const double v = nw == 1 ? 0.0 : W * (double(b) / (nw - 1) - 0.5);
+        const double pn = cn + u * ch - v * sh, pe = ce + u * sh + v * ch;
+        const double r = std::hypot(pn, pe);
+        if (r >= range_m_ || r < 1.0) continue;
+        const double d = wrap_pi(beam - std::atan2(pe, pn)) / bw;
+        const double g2 = std::exp(-8.0 * std::numbers::ln2 * d * d);
+        if (g2 < 1e-4) continue;
+        const double rk = r / 1000.0;
+        const double s = snr_1km * per * g2 / (rk * rk * rk * rk);
+        const int c0 = std::max(0, int((r - 3 * sig_p) / cell));
+        const int c1 = std::min(int(n) - 1, int((r + 3 * sig_p) / cell));
+        for (int k = c0; k <= c1; ++k) {
+          const double x = ((k + 0.5) * cell - r) / sig_p;
+          power_[k] += float(s * std::exp(-0.5 * x * x));
+        }
+        any_signal = true;
+      }
+    }
+  }
+
+  // Land: fill the parts of the beam that lie inside a polygon.
+  if (!cfg_.land.empty()) {
+    const double land_1km = std::pow(10.0, cfg_.land_snr_db_1km / 10.0);
+    for (const auto& poly : cfg_.land) {
+      crossings_.clear();
+      poly.ray_crossings(pose.north_m, pose.east_m, beam, crossings_);
+      std::sort(crossings_.begin(), crossings_.end());
+      bool inside = poly.contains(pose.north_m, pose.east_m);
+      double from = 0;
+      crossings_.push_back(1e18);
+      for (double c : crossings_) {
+        if (inside) {
+          const int k0 = std::max(0, int(from / cell)),
+                    k1 = std::min(int(n), int(std::ceil(c / cell)));
+          for (int k = k0; k < k1; ++k) {
+            const double rk = std::max((k + 0.5) * cell, 1.0) / 1000.0;
+            power_[k] += float(land_1km / (rk * rk * rk) * rng_.gamma(2.0) * 0.5);
+            any_signal = true;
+          }
+        }
+        inside = !inside;
+        from = c;
+        if (from > range_m_) break;
+      }
+    }
+  }
+
+  // Sea clutter: mean clutter-to-noise falls as r^-3 from 500 m; texture per 8-cell patch.
+  double cnr_ref = 0.0, nu = 0.0;
+  int clutter_end = 0;
+  if (cfg_.sea_state > 0) {
+    const double cnr_db = cfg_.clutter_ref_db + 6.0 * (cfg_.sea_state - 1.0);
+    cnr_ref = std::pow(10.0, cnr_db / 10.0);
+    const double r_end = 500.0 * std::pow(10.0, (cnr_db + 10.0) / 30.0);
+    clutter_end = std::min<int>(int(n), int(r_end / cell) + 1);
+    nu = cfg_.k_distributed ? std::max(0.3, 20.0 / std::pow(cfg_.sea_state, 1.5)) : 0.0;
+  }
+  const double inv_step = 1.0 / cfg_.db_per_level;
+  auto level_of = [&](double p) -> uint8_t {
+    const double db = 10.0 * std::log10(std::max(p, 1e-30));
+    if (db < cfg_.level_offset_db) return 0;
+    return uint8_t(std::min(15.0, 1.0 + std::floor((db - cfg_.level_offset_db) * inv_step)));
+  };
+  double texture = 1.0;
+  for (uint32_t k = 0; k < n; ++k) {
+    const double r = (k + 0.5) * cell;
+    double clutter = 0.0;
+    if (int(k) < clutter_end) {
+      if (k % 8 == 0) texture = nu > 0 ? rng_.gamma(nu) / nu : 1.0;
+      const double x = std::max(r, 30.0) / 500.0;
+      clutter = cnr_ref * texture / (x * x * x);
+    }
+    if (clutter == 0.0 && power_[k] == 0.0f) {
+      // Noise only: sample the quantised level directly from its distribution.
+      const double u = rng_.uniform();
+      uint8_t lv = 0;
+      while (lv < 15 && u >= noise_cdf_[lv]) ++lv;
+      out[k] = lv;
+      continue;
+    }
+    out[k] = level_of((1.0 + clutter) * rng_.exponential() + power_[k]);
+  }
+  // Main bang: the transmitter leaks into the first metres of every spoke.
+  for (uint32_t k = 0; k < n && (k + 0.5) * cell < 12.0; ++k) out[k] = 15;
+  (void)any_signal;
+}
+
+void SpokeSimulator::render_until(int64_t t_ns, const FrameFn& fn, uint32_t frame_spokes) {
+  if (!started_) start(t_ns);
+  frame_spokes = std::clamp<uint32_t>(frame_spokes, 1, kMaxSpokesPerFrame);
+  const uint32_t n = cfg_.samples;
+  lines_.resize(size_t(frame_spokes) * kSamplesPerSpoke);
+  std::vector<SpokeIn> spokes(frame_spokes);
+  std::vector<int64_t> stamps(frame_spokes);
+  // Whole frames only, like the real radar: a frame goes out when its last line is due.
+  while (spoke_time(next_spoke_ + frame_spokes - 1) <= t_ns) {
+    for (uint32_t i = 0; i < frame_spokes; ++i) {
+      const uint64_t k = next_spoke_ + i;
+      const uint32_t idx = uint32_t(k % cfg_.spokes_per_rev);
+      const int64_t t = spoke_time(k);
+      uint8_t* line = lines_.data() + size_t(i) * kSamplesPerSpoke;
+      std::fill(line + n, line + kSamplesPerSpoke, 0);
+      render_spoke(idx, t, line);
+      SpokeIn& s = spokes[i];
+      s.angle_raw =
+          uint16_t((uint64_t(idx) * kRawAnglesPerRev / cfg_.spokes_per_rev) % kRawAnglesPerRev);
+      if (cfg_.send_heading) {
+        const double h = wrap_2pi(own_.at(t).heading_rad);
+        s.heading_raw = uint16_t(uint32_t(std::lround(h / (2 * kPi) * kRawAnglesPerRev)) & 0x0FFF) |
+                        kHeadingTrueFlag;
+      } else {
+        s.heading_raw = 0x8000;
+      }
+      s.range_m = range_m_;
+      s.scan_number = uint16_t(k);
+      s.samples = line;
+      stamps[i] = t;
+    }
+    next_spoke_ += frame_spokes;
+    fn(spokes, stamps);
+  }
+}
+
+// ---- plot simulator -----------------------------------------------------------------------
+
+Plot PlotSimulator::make_plot(int64_t t, const Pose& own, double r, double b) const {
+  Plot p;
+  p.stamp_ns = t;
+  p.range_m = r;
+  p.bearing_rad = wrap_2pi(b);
+  p.sigma_range_m = cfg_.sigma_range_m;
+  p.sigma_bearing_rad = cfg_.sigma_bearing_rad;
+  p.sensor_north_m = own.north_m;
+  p.sensor_east_m = own.east_m;
+  p.north_m = own.north_m + r * std::cos(b);
+  p.east_m = own.east_m + r * std::sin(b);
+  polar_to_ne_cov(r, b, p.sigma_range_m, p.sigma_bearing_rad, cfg_.cov_floor_m2, p.cov_ne);
+  p.cells = 1;
+  return p;
+}
+
+std::vector<Plot> PlotSimulator::scan(int64_t t, const Pose& own,
+                                      std::span<const SimTarget> targets) {
+  std::vector<Plot> out;
+  for (const SimTarget& tg : targets) {
+    const double dn = tg.north_m - own.north_m, de = tg.east_m - own.east_m;
+    const double r = std::hypot(dn, de);
+    // Draw for every target, in range or not, so one target's geometry does not shift the
+    // random stream of the others.
+    const double u = rng_.uniform();
+    const double nr = rng_.normal(), nb = rng_.normal();
+    if (r < cfg_.min_range_m || r > cfg_.max_range_m || u >= cfg_.p_d) continue;
+    const double rm = std::max(0.0, r + cfg_.sigma_range_m * nr);
+    Plot p = make_plot(t, own, rm, std::atan2(de, dn) + cfg_.sigma_bearing_rad * nb);
+    p.extent_range_m = tg.length_m;
+    p.extent_cross_m = tg.width_m;
+    p.amplitude = 1.0;
+    out.push_back(p);
+  }
+  const double r0 = cfg_.min_range_m, r1 = std::max(cfg_.max_range_m, r0);
+  const double area_km2 = kPi * (r1 * r1 - r0 * r0) * 1e-6;
+  const uint32_t nc = rng_.poisson(cfg_.clutter_per_km2 * area_km2);
+  for (uint32_t i = 0; i < nc; ++i) {
+    const double r = std::sqrt(r0 * r0 + rng_.uniform() * (r1 * r1 - r0 * r0));
+    const double b = 2 * kPi * rng_.uniform();
+    Plot p = make_plot(t, own, r, b);
+    p.amplitude = 0.5;
+    out.push_back(p);
+  }
+  return out;
+}
+
+}  // namespace pelorus::radar_simrad
