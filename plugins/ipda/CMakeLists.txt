@@ -1,0 +1,55 @@
+# plugins/ipda: IPDA multi-target tracker (paper Sec. II), its evaluation
+# library (GOSPA & co.), the Autoferry dataset replay and the track-eval command.
+
+# --- framework-independent core -------------------------------------------------
+add_library(pelorus_ipda_core STATIC
+  src/core/params.cpp
+  src/core/clutter_map.cpp
+  src/core/tracker.cpp)
+target_include_directories(pelorus_ipda_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(pelorus_ipda_core PUBLIC Eigen3::Eigen)
+target_compile_options(pelorus_ipda_core PRIVATE ${PELORUS_WARNINGS})
+
+# --- evaluation: GOSPA, pairing metrics, JSON, Autoferry loader, config --------
+add_library(pelorus_ipda_eval STATIC
+  src/eval/json.cpp
+  src/eval/evaluation.cpp
+  src/eval/autoferry.cpp
+  src/eval/eval_config.cpp)
+target_include_directories(pelorus_ipda_eval PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(pelorus_ipda_eval PUBLIC pelorus_ipda_core PRIVATE yaml-cpp)
+target_compile_options(pelorus_ipda_eval PRIVATE ${PELORUS_WARNINGS})
+
+add_executable(ipda_replay tools/ipda_replay.cpp)
+target_link_libraries(ipda_replay PRIVATE pelorus_ipda_eval)
+target_compile_options(ipda_replay PRIVATE ${PELORUS_WARNINGS})
+
+# --- plugin library (tracker, autoferry source, track scorer, track-eval) ------
+if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/src/plugin/ipda_plugin.cpp" AND COMMAND pel_add_plugin)
+  pel_add_plugin(ipda
+    SOURCES src/plugin/ipda_plugin.cpp
+    MANIFEST ${CMAKE_CURRENT_SOURCE_DIR}/ipda.plugin.yaml
+    LIBS pelorus_ipda_eval yaml-cpp)
+  target_compile_definitions(pelorus_ipda PRIVATE
+    PELORUS_IPDA_DEFAULT_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/../../configs/tracking/autoferry.yaml")
+endif()
+
+# --- tests ----------------------------------------------------------------------
+if(PELORUS_BUILD_TESTS)
+  pel_add_gtest(ipda_core_test
+    SOURCES test/test_models.cpp test/test_tracker.cpp test/test_evaluation.cpp
+    LIBS pelorus_ipda_eval)
+  pel_add_gtest(ipda_realdata_test
+    SOURCES test/test_realdata.cpp
+    LIBS pelorus_ipda_eval)
+  target_compile_definitions(ipda_realdata_test PRIVATE
+    IPDA_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/test/data"
+    IPDA_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/../../configs/tracking/autoferry.yaml")
+endif()
+
+# --- benchmark ------------------------------------------------------------------
+if(PELORUS_BUILD_BENCHMARKS)
+  add_executable(bench_ipda bench/bench_ipda.cpp)
+  target_link_libraries(bench_ipda PRIVATE pelorus_ipda_core benchmark::benchmark)
+  target_compile_options(bench_ipda PRIVATE ${PELORUS_WARNINGS})
+endif()

@@ -1,0 +1,80 @@
+// Parameters of the IPDA tracker and their schema (name, default, range, unit).
+//
+// One table drives everything that needs to know the parameters: the plugin's
+// parameter descriptors, `--set name=value` overrides of track-eval, the YAML
+// config files in configs/tracking/ and the parameter table of the README.
+// Keeping the table next to the struct means a new parameter cannot be added
+// to the tracker without also getting a range and a description.
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace pelorus::ipda {
+
+// All tracker tunables. Angles are degrees here because this is the config
+// edge; the tracker converts to radians once at construction.
+struct TrackerParams {
+  // Motion model (paper eq. (1), Table II).
+  double process_noise = 0.05 * 0.05;  // q, (m/s^2)^2
+  // Measurement model (paper Sec. II-B: polar noise converted to NED).
+  double sigma_range_m = 20.0;
+  double sigma_bearing_deg = 2.3;
+  double sigma_cartesian_m = 0.0;  // isotropic floor for extended targets
+  bool use_plot_sigmas = false;    // take sigma_range/bearing from each plot
+  // Detection, gating, clutter.
+  double detection_probability = 0.8;
+  double gate_probability = 0.99;
+  std::string clutter_model = "parametric";  // "parametric" | "nonparametric"
+  double clutter_density = 1e-5;             // 1/m^2
+  bool clutter_map = false;
+  double clutter_map_cell_m = 10.0;
+  double clutter_map_time_constant_s = 60.0;
+  // Existence Markov chain.
+  double survival_probability = 0.99;  // per markov_interval_s
+  double markov_interval_s = 2.8;
+  bool visibility_model = false;
+  double visibility_loss_probability = 0.1;      // visible -> invisible per interval
+  double visibility_recovery_probability = 0.1;  // invisible -> visible per interval
+  // Initiation and track logic.
+  double initial_existence = 0.2;
+  double birth_density = 0.0;  // 1/m^2; > 0 replaces initial_existence
+  double max_speed_mps = 15.0;
+  double confirm_threshold = 0.95;   // P_C
+  double terminate_threshold = 0.1;  // P_T
+  double max_coast_s = 0.0;          // 0 = off
+  double merge_threshold = 7.78;     // chi^2_4 gate; 0 = no merging
+  double merge_max_distance_m = 30.0;
+  // Implementation.
+  double grid_cell_m = 50.0;
+  double max_tracks = 5000;
+};
+
+enum class ParamType { kBool, kDouble, kInt, kString };
+
+struct ParamInfo {
+  const char* name;
+  ParamType type;
+  const char* default_text;  // YAML text of the default
+  double min;                // inclusive (numbers)
+  double max;                // inclusive (numbers)
+  const char* unit;
+  const char* description;
+  const char* choices;  // '|'-separated allowed strings, nullptr for numbers
+};
+
+// The schema, in a stable order.
+const std::vector<ParamInfo>& tracker_param_table();
+
+// Parses `value` (YAML scalar text) into the parameter `name`, range checked.
+// Returns an empty string on success, otherwise a message naming the field.
+std::string set_tracker_param(TrackerParams& p, std::string_view name, std::string_view value);
+
+// Cross-field checks (e.g. P_T < P_C). Empty string if fine.
+std::string validate_tracker_params(const TrackerParams& p);
+
+// Current value of `name` as text (for logs and result files); empty if unknown.
+std::string tracker_param_text(const TrackerParams& p, std::string_view name);
+
+}  // namespace pelorus::ipda

@@ -1,0 +1,120 @@
+// Multi-target tracker made of single-target IPDA filters run in parallel
+// (Kufoalor et al., Sec. II-A; Musicki, Evans & Stankovic 1994).
+//
+// Every track is an independent IPDA: NCV Kalman prediction over the actual
+// scan interval, ellipsoidal gating, PDA mixture update and an existence
+// probability driven by the likelihood ratio of the gated plots. A plot may
+// fall in several gates and is then used by each of those tracks as if the
+// others did not exist -- the paper's "parallel" approximation, which is exact
+// when targets are separated. Close, similar tracks are merged instead
+// (duplicates on one target are the usual failure of parallel IPDAs). Plots
+// in no gate start preliminary tracks (single-point initiation with a
+// maximum-speed velocity prior, Wilthil et al. 2018). Tracks are confirmed at
+// existence >= P_C and deleted below P_T; every new track gets a new ID.
+//
+// The class is framework independent: the plugin (src/plugin) wraps it, and
+// tests and tools drive it directly.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "pelorus/ipda/clutter_map.hpp"
+#include "pelorus/ipda/models.hpp"
+#include "pelorus/ipda/params.hpp"
+
+namespace pelorus::ipda {
+
+// One radar plot in the NED frame of the tracker.
+struct Plot {
+  double north = 0.0, east = 0.0;                // m
+  double sensor_north = 0.0, sensor_east = 0.0;  // antenna position, m
+  double sigma_range = 0.0;                      // m (used if use_plot_sigmas)
+  double sigma_bearing = 0.0;                    // rad (used if use_plot_sigmas)
+  std::array<double, 4> cov_ne{};                // converted covariance [nn, ne, en, ee], m^2
+};
+
+struct Scan {
+  int64_t stamp_ns = 0;
+  std::vector<Plot> plots;
+};
+
+enum class TrackStatus { kPreliminary, kConfirmed, kTerminated };
+
+struct TrackEstimate {
+  uint64_t id = 0;
+  TrackStatus status = TrackStatus::kPreliminary;
+  Vec4 x = Vec4::Zero();  // (p_N, v_N, p_E, v_E)
+  Mat4 P = Mat4::Identity();
+  double existence = 0.0;
+  double visibility = 1.0;  // P(visible | exists)
+  int64_t first_stamp_ns = 0;
+  int64_t last_update_ns = 0;  // last scan whose plots explained the track
+};
+
+struct ScanResult {
+  bool accepted = true;                   // false: the whole scan was rejected
+  std::vector<std::string> rejections;    // one line per rejected scan/plot, with the reason
+  std::vector<TrackEstimate> confirmed;   // ascending id
+  std::vector<TrackEstimate> terminated;  // confirmed tracks that ended in this scan
+  std::vector<TrackEstimate> preliminary;
+  size_t plots_used = 0;  // valid plots
+  size_t tracks_started = 0;
+  size_t tracks_merged = 0;
+};
+
+class Tracker {
+ public:
+  // Throws std::invalid_argument if the parameters fail validation.
+  explicit Tracker(const TrackerParams& params);
+
+  // Processes one scan. Never throws for bad data: bad plots are dropped and
+  // a scan whose time does not advance is rejected, each with a reason in
+  // ScanResult::rejections; the tracker state stays usable.
+  ScanResult process(const Scan& scan);
+
+  const TrackerParams& params() const { return params_; }
+  size_t track_count() const { return tracks_.size(); }
+  uint64_t next_id() const { return next_id_; }
+
+ private:
+  struct Track {
+    uint64_t id;
+    bool confirmed = false;
+    Vec4 x;
+    Mat4 P;
+    double p_visible;    // P(exists and visible)
+    double p_invisible;  // P(exists and invisible)
+    int64_t first_ns;
+    int64_t last_update_ns;
+    int64_t confirmed_ns = 0;
+    double existence() const { return p_visible + p_invisible; }
+  };
+  struct Gated {
+    uint32_t plot;
+    double ratio;  // P_D l_i / lambda_i
+    Vec2 nu;
+    Mat2 S_inv;
+  };
+
+  Mat2 measurement_cov(const Vec2& at, const Plot& plot) const;
+  Mat2 polar_cov(const Vec2& at, const Plot& plot, double sigma_r, double sigma_b) const;
+  double clutter_at(const Plot& plot, int64_t stamp_ns) const;
+  void predict(Track& t, double dt) const;
+  TrackEstimate estimate(const Track& t, TrackStatus status) const;
+
+  TrackerParams params_;
+  double sigma_bearing_rad_;
+  double gamma_;
+  Mat24 H_;
+  std::vector<Track> tracks_;
+  uint64_t next_id_ = 1;
+  bool have_time_ = false;
+  int64_t last_ns_ = 0;
+  std::unique_ptr<ClutterMap> map_;
+};
+
+}  // namespace pelorus::ipda

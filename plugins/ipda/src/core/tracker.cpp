@@ -1,0 +1,439 @@
+#include "pelorus/ipda/tracker.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <stdexcept>
+#include <unordered_map>
+
+namespace pelorus::ipda {
+namespace {
+
+constexpr double kDegToRad = std::numbers::pi / 180.0;
+
+std::string fmt_plot(size_t i, const char* why) {
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "plot %zu rejected: %s", i, why);
+  return buf;
+}
+
+bool finite(double v) {
+  return std::isfinite(v);
+}
+
+// Why a plot is unusable, or nullptr if it is fine.
+const char* plot_problem(const Plot& p, bool need_sigmas) {
+  if (!finite(p.north) || !finite(p.east)) return "position is NaN or infinite";
+  if (!finite(p.sensor_north) || !finite(p.sensor_east))
+    return "sensor position is NaN or infinite";
+  if (std::abs(p.north) > 1e8 || std::abs(p.east) > 1e8) return "position beyond 1e8 m";
+  for (double c : p.cov_ne) {
+    if (!finite(c)) return "covariance is NaN or infinite";
+  }
+  const double nn = p.cov_ne[0], ne = p.cov_ne[1], en = p.cov_ne[2], ee = p.cov_ne[3];
+  if (std::abs(ne - en) > 1e-6 * (std::abs(nn) + std::abs(ee)) + 1e-12) {
+    return "covariance is not symmetric";
+  }
+  if (nn <= 0.0 || ee <= 0.0 || nn * ee - ne * en <= 0.0)
+    return "covariance is not positive definite";
+  if (need_sigmas) {
+    if (!finite(p.sigma_range) || p.sigma_range <= 0.0) return "sigma_range is not positive";
+    if (!finite(p.sigma_bearing) || p.sigma_bearing <= 0.0) return "sigma_bearing is not positive";
+  }
+  return nullptr;
+}
+
+// Uniform grid over the plots of one scan, so each gate only looks at the
+// plots in the cells its bounding box touches: O(plots) to build, and per
+// track O(plots near it) to query.
+class PlotGrid {
+ public:
+  PlotGrid(const std::vector<Plot>& plots, const std::vector<uint32_t>& valid, double cell)
+      : plots_(plots), cell_(cell) {
+    cells_.reserve(valid.size());
+    for (uint32_t i : valid)
+      cells_[key(cell_index(plots[i].north), cell_index(plots[i].east))].push_back(i);
+    valid_ = &valid;
+  }
+  // Calls f(plot index) for every plot in the box, in ascending index order
+  // within a cell and cell by cell in a fixed order.
+  template <class F>
+  void query(double n0, double n1, double e0, double e1, F&& f) const {
+    const int64_t i0 = cell_index(n0), i1 = cell_index(n1);
+    const int64_t j0 = cell_index(e0), j1 = cell_index(e1);
+    const double ncells = static_cast<double>(i1 - i0 + 1) * static_cast<double>(j1 - j0 + 1);
+    if (ncells > static_cast<double>(cells_.size())) {
+      // A huge gate: scanning the plots is cheaper than visiting empty cells.
+      for (uint32_t i : *valid_) {
+        const Plot& p = plots_[i];
+        if (p.north >= n0 && p.north <= n1 && p.east >= e0 && p.east <= e1) f(i);
+      }
+      return;
+    }
+    for (int64_t i = i0; i <= i1; ++i) {
+      for (int64_t j = j0; j <= j1; ++j) {
+        auto it = cells_.find(key(i, j));
+        if (it == cells_.end()) continue;
+        for (uint32_t k : it->second) f(k);
+      }
+    }
+  }
+
+ private:
+  int64_t cell_index(double v) const { return static_cast<int64_t>(std::floor(v / cell_)); }
+  static int64_t key(int64_t i, int64_t j) { return (i << 32) ^ (j & 0xffffffffLL); }
+  const std::vector<Plot>& plots_;
+  const std::vector<uint32_t>* valid_;
+  double cell_;
+  // Only looked up, never iterated: hash order cannot reach the output.
+  std::unordered_map<int64_t, std::vector<uint32_t>> cells_;
+};
+
+}  // namespace
+
+Tracker::Tracker(const TrackerParams& params) : params_(params) {
+  const std::string err = validate_tracker_params(params_);
+  if (!err.empty()) throw std::invalid_argument(err);
+  sigma_bearing_rad_ = params_.sigma_bearing_deg * kDegToRad;
+  gamma_ = gate_threshold_2dof(params_.gate_probability);
+  H_ = position_matrix();
+  if (params_.clutter_map) {
+    map_ = std::make_unique<ClutterMap>(params_.clutter_map_cell_m,
+                                        params_.clutter_map_time_constant_s);
+  }
+}
+
+Mat2 Tracker::measurement_cov(const Vec2& at, const Plot& plot) const {
+  const double sr = params_.use_plot_sigmas ? plot.sigma_range : params_.sigma_range_m;
+  const double sb = params_.use_plot_sigmas ? plot.sigma_bearing : sigma_bearing_rad_;
+  return polar_cov(at, plot, sr, sb);
+}
+
+Mat2 Tracker::polar_cov(const Vec2& at, const Plot& plot, double sr, double sb) const {
+  // Jacobian at the predicted position, not at the plot, so that the weight of
+  // a plot does not depend on its own noise (less correlation bias).
+  Mat2 R = polar_to_ned_covariance_at(at(0) - plot.sensor_north, at(1) - plot.sensor_east, sr, sb);
+  R += Mat2::Identity() * params_.sigma_cartesian_m * params_.sigma_cartesian_m;
+  return R;
+}
+
+double Tracker::clutter_at(const Plot& plot, int64_t stamp_ns) const {
+  double lambda = params_.clutter_density;
+  if (map_) lambda = std::max(lambda, map_->density(plot.north, plot.east, stamp_ns));
+  return lambda;
+}
+
+void Tracker::predict(Track& t, double dt) const {
+  if (dt > 0.0) {
+    const Mat4 F = ncv_transition(dt);
+    t.x = F * t.x;
+    t.P = F * t.P * F.transpose() + ncv_process_noise(dt, params_.process_noise);
+  }
+  // Existence (and visibility) Markov chain over the elapsed time.
+  const double k = dt / params_.markov_interval_s;
+  const double ps = std::pow(params_.survival_probability, k);
+  if (params_.visibility_model) {
+    const double loss = 1.0 - std::pow(1.0 - params_.visibility_loss_probability, k);
+    const double rec = 1.0 - std::pow(1.0 - params_.visibility_recovery_probability, k);
+    const double pv = t.p_visible, pi = t.p_invisible;
+    t.p_visible = ps * (pv * (1.0 - loss) + pi * rec);
+    t.p_invisible = ps * (pv * loss + pi * (1.0 - rec));
+  } else {
+    t.p_visible *= ps;
+    t.p_invisible = 0.0;
+  }
+}
+
+TrackEstimate Tracker::estimate(const Track& t, TrackStatus status) const {
+  TrackEstimate e;
+  e.id = t.id;
+  e.status = status;
+  e.x = t.x;
+  e.P = t.P;
+  e.existence = t.existence();
+  e.visibility = e.existence > 0.0 ? t.p_visible / e.existence : 0.0;
+  e.first_stamp_ns = t.first_ns;
+  e.last_update_ns = t.last_update_ns;
+  return e;
+}
+
+ScanResult Tracker::process(const Scan& scan) {
+  ScanResult out;
+  if (have_time_ && scan.stamp_ns <= last_ns_) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf,
+                  "scan rejected: time %lld ns does not advance past the previous scan %lld ns",
+                  static_cast<long long>(scan.stamp_ns), static_cast<long long>(last_ns_));
+    out.accepted = false;
+    out.rejections.emplace_back(buf);
+    for (const Track& t : tracks_) {
+      (t.confirmed ? out.confirmed : out.preliminary)
+          .push_back(
+              estimate(t, t.confirmed ? TrackStatus::kConfirmed : TrackStatus::kPreliminary));
+    }
+    return out;
+  }
+  const double dt = have_time_ ? static_cast<double>(scan.stamp_ns - last_ns_) * 1e-9 : 0.0;
+  have_time_ = true;
+  last_ns_ = scan.stamp_ns;
+  const int64_t now = scan.stamp_ns;
+  const auto& plots = scan.plots;
+
+  // 1. Validate plots.
+  std::vector<uint32_t> valid;
+  valid.reserve(plots.size());
+  for (size_t i = 0; i < plots.size(); ++i) {
+    if (const char* why = plot_problem(plots[i], params_.use_plot_sigmas)) {
+      out.rejections.push_back(fmt_plot(i, why));
+    } else {
+      valid.push_back(static_cast<uint32_t>(i));
+    }
+  }
+  out.plots_used = valid.size();
+
+  // Clutter density at each plot, computed once (the map is read before this
+  // scan is added to it).
+  std::vector<double> lambda(plots.size(), params_.clutter_density);
+  for (uint32_t i : valid) lambda[i] = clutter_at(plots[i], now);
+
+  // 2. Predict.
+  for (Track& t : tracks_) predict(t, dt);
+
+  // 3. Gate and update every track independently (parallel IPDAs).
+  double max_sr = params_.sigma_range_m, max_sb = sigma_bearing_rad_;
+  if (params_.use_plot_sigmas) {
+    max_sr = max_sb = 0.0;
+    for (uint32_t i : valid) {
+      max_sr = std::max(max_sr, plots[i].sigma_range);
+      max_sb = std::max(max_sb, plots[i].sigma_bearing);
+    }
+  }
+  PlotGrid grid(plots, valid, params_.grid_cell_m);
+  std::vector<uint8_t> in_gate(plots.size(), 0);
+  std::vector<double> explained(plots.size(), 0.0);  // sum of beta over confirmed tracks
+  const double pd = params_.detection_probability;
+  const double pg = params_.gate_probability;
+  std::vector<Gated> gated;
+  for (Track& t : tracks_) {
+    gated.clear();
+    const Vec2 zhat = H_ * t.x;
+    const Mat2 HPH = H_ * t.P * H_.transpose();
+    if (!valid.empty()) {
+      // Bounding box of the gate with the largest noise any plot may bring.
+      const Plot& ref = plots[valid.front()];
+      const Mat2 Sbox = HPH + polar_cov(zhat, ref, max_sr, max_sb);
+      const double hn = 1.1 * std::sqrt(gamma_ * Sbox(0, 0)) + 1.0;
+      const double he = 1.1 * std::sqrt(gamma_ * Sbox(1, 1)) + 1.0;
+      grid.query(zhat(0) - hn, zhat(0) + hn, zhat(1) - he, zhat(1) + he, [&](uint32_t i) {
+        const Plot& p = plots[i];
+        const Mat2 S = HPH + measurement_cov(zhat, p);
+        const Vec2 nu(p.north - zhat(0), p.east - zhat(1));
+        const Mat2 S_inv = S.inverse();
+        const double d2 = nu.dot(S_inv * nu);
+        if (!(d2 <= gamma_)) return;
+        const double l =
+            std::exp(-0.5 * d2) / (2.0 * std::numbers::pi * std::sqrt(S.determinant()));
+        gated.push_back({i, pd * l, nu, S_inv});
+      });
+      std::sort(gated.begin(), gated.end(),
+                [](const Gated& a, const Gated& b) { return a.plot < b.plot; });
+    }
+    // Clutter density per gated plot: parametric/map value, or Musicki's
+    // non-parametric m_k / V_k estimate (the same for all plots of the gate).
+    if (params_.clutter_model == "nonparametric" && !gated.empty()) {
+      const Mat2 S0 = HPH + measurement_cov(zhat, plots[gated.front().plot]);
+      const double V = std::numbers::pi * gamma_ * std::sqrt(S0.determinant());
+      const double m = static_cast<double>(gated.size());
+      const double lam = std::max((m - pd * pg * t.p_visible) / V, 1e-12);
+      for (Gated& g : gated) g.ratio /= lam;
+    } else {
+      for (Gated& g : gated) g.ratio /= lambda[g.plot];
+    }
+    double sum_ratio = 0.0;
+    for (const Gated& g : gated) {
+      sum_ratio += g.ratio;
+      in_gate[g.plot] = 1;
+    }
+    // Existence update: visible branch times the likelihood ratio
+    // L = 1 - P_D P_G + sum P_D l_i / lambda_i; invisible and non-existing
+    // branches unchanged (Markov chain two; chain one has p_invisible = 0).
+    const double L = 1.0 - pd * pg + sum_ratio;
+    const double pv = t.p_visible, pi = t.p_invisible;
+    const double Z = pv * L + pi + (1.0 - pv - pi);
+    // PDA weights conditional on existence.
+    const double w0 = pv * (1.0 - pd * pg) + pi;
+    const double wsum = w0 + pv * sum_ratio;
+    t.p_visible = pv * L / Z;
+    t.p_invisible = pi / Z;
+    if (!gated.empty() && wsum > 0.0) {
+      const Mat4 P = t.P;
+      const Vec4 x = t.x;
+      const double b0 = w0 / wsum;
+      Vec4 xm = b0 * x;
+      Mat4 Pm = b0 * P;
+      std::vector<Vec4> xs;
+      xs.reserve(gated.size());
+      double beta_meas = 0.0;
+      for (const Gated& g : gated) {
+        const double b = pv * g.ratio / wsum;
+        const Mat42 W = P * H_.transpose() * g.S_inv;
+        const Vec4 xi = x + W * g.nu;
+        xs.push_back(xi);
+        xm += b * xi;
+        Pm += b * (P - W * H_ * P);
+        beta_meas += b;
+        if (t.confirmed) explained[g.plot] += b;
+      }
+      // Spread of the means.
+      Pm += b0 * (x - xm) * (x - xm).transpose();
+      for (size_t k = 0; k < gated.size(); ++k) {
+        const double b = pv * gated[k].ratio / wsum;
+        Pm += b * (xs[k] - xm) * (xs[k] - xm).transpose();
+      }
+      t.x = xm;
+      t.P = 0.5 * (Pm + Pm.transpose());
+      if (beta_meas >= 0.5) t.last_update_ns = now;
+    }
+  }
+
+  // 4. Track logic: terminate below P_T (or after coasting too long), confirm at P_C.
+  {
+    std::vector<Track> kept;
+    kept.reserve(tracks_.size());
+    for (Track& t : tracks_) {
+      const bool coasted = params_.max_coast_s > 0.0 &&
+                           static_cast<double>(now - t.last_update_ns) * 1e-9 > params_.max_coast_s;
+      if (t.existence() < params_.terminate_threshold || coasted) {
+        if (t.confirmed) out.terminated.push_back(estimate(t, TrackStatus::kTerminated));
+        continue;
+      }
+      if (!t.confirmed && t.existence() >= params_.confirm_threshold) {
+        t.confirmed = true;
+        t.confirmed_ns = now;
+      }
+      kept.push_back(std::move(t));
+    }
+    tracks_ = std::move(kept);
+  }
+
+  // 5. Merge duplicates: two tracks whose states are statistically the same.
+  if (params_.merge_threshold > 0.0 && tracks_.size() > 1) {
+    std::vector<uint8_t> dead(tracks_.size(), 0);
+    // Which of two duplicates survives: confirmed first, then the one
+    // confirmed earlier (keeps the ID the consumers already know), then the
+    // more likely, then the older ID.
+    auto better = [](const Track& a, const Track& b) {
+      if (a.confirmed != b.confirmed) return a.confirmed;
+      if (a.confirmed && a.confirmed_ns != b.confirmed_ns) return a.confirmed_ns < b.confirmed_ns;
+      if (a.existence() != b.existence()) return a.existence() > b.existence();
+      return a.id < b.id;
+    };
+    const double dmax2 = params_.merge_max_distance_m * params_.merge_max_distance_m;
+    for (size_t i = 0; i < tracks_.size(); ++i) {
+      if (dead[i]) continue;
+      for (size_t j = i + 1; j < tracks_.size(); ++j) {
+        if (dead[j] || dead[i]) continue;
+        const Track& a = tracks_[i];
+        const Track& b = tracks_[j];
+        const double dn = a.x(0) - b.x(0), de = a.x(2) - b.x(2);
+        if (dn * dn + de * de > dmax2) continue;
+        const Vec4 d = a.x - b.x;
+        const double m2 = d.dot((a.P + b.P).ldlt().solve(d));
+        if (!(m2 < params_.merge_threshold)) continue;
+        const size_t loser = better(a, b) ? j : i;
+        dead[loser] = 1;
+        ++out.tracks_merged;
+        if (tracks_[loser].confirmed) {
+          out.terminated.push_back(estimate(tracks_[loser], TrackStatus::kTerminated));
+        }
+      }
+    }
+    std::vector<Track> kept;
+    for (size_t i = 0; i < tracks_.size(); ++i) {
+      if (!dead[i]) kept.push_back(std::move(tracks_[i]));
+    }
+    tracks_ = std::move(kept);
+  }
+
+  // 6. Single-point initiation from plots in no gate.
+  {
+    const double vvar = params_.max_speed_mps * params_.max_speed_mps / 3.0;
+    const size_t cap = static_cast<size_t>(params_.max_tracks);
+    size_t skipped = 0;
+    std::vector<std::pair<Vec2, Mat2>> born;  // new tracks' positions and R
+    for (uint32_t i : valid) {
+      if (in_gate[i]) continue;
+      const Plot& p = plots[i];
+      const Vec2 z(p.north, p.east);
+      const Mat2 R = measurement_cov(z, p);
+      // Several plots of one echo (extended target) should start one track.
+      bool dup = false;
+      for (const auto& [zb, Rb] : born) {
+        const Vec2 d = z - zb;
+        if (d.dot((R + Rb).inverse() * d) <= gamma_) {
+          dup = true;
+          break;
+        }
+      }
+      if (dup) continue;
+      if (tracks_.size() >= cap) {
+        ++skipped;
+        continue;
+      }
+      Track t;
+      t.id = next_id_++;
+      t.x = Vec4(p.north, 0.0, p.east, 0.0);
+      t.P = Mat4::Zero();
+      t.P(0, 0) = R(0, 0);
+      t.P(0, 2) = t.P(2, 0) = R(0, 1);
+      t.P(2, 2) = R(1, 1);
+      t.P(1, 1) = t.P(3, 3) = vvar;
+      double r0 = params_.initial_existence;
+      if (params_.birth_density > 0.0) {
+        const double b = params_.birth_density;
+        r0 = pd * b / (lambda[i] + pd * b);
+        r0 = std::min(r0, 0.5 * (params_.confirm_threshold + params_.initial_existence));
+      }
+      t.p_visible = r0;
+      t.p_invisible = 0.0;
+      t.first_ns = now;
+      t.last_update_ns = now;
+      tracks_.push_back(t);
+      born.emplace_back(z, R);
+      ++out.tracks_started;
+    }
+    if (skipped > 0) {
+      char buf[160];
+      std::snprintf(buf, sizeof buf, "%zu unused plots started no track: max_tracks=%zu reached",
+                    skipped, cap);
+      out.rejections.emplace_back(buf);
+    }
+  }
+
+  // 7. Teach the clutter map what the confirmed tracks did not explain.
+  if (map_) {
+    std::vector<ClutterMap::Hit> hits;
+    hits.reserve(valid.size());
+    for (uint32_t i : valid) {
+      hits.push_back({plots[i].north, plots[i].east, std::clamp(1.0 - explained[i], 0.0, 1.0)});
+    }
+    map_->add_scan(now, dt > 0.0 ? dt : params_.markov_interval_s, hits);
+  }
+
+  // 8. Report, in ascending ID order.
+  std::sort(tracks_.begin(), tracks_.end(),
+            [](const Track& a, const Track& b) { return a.id < b.id; });
+  for (const Track& t : tracks_) {
+    if (t.confirmed) {
+      out.confirmed.push_back(estimate(t, TrackStatus::kConfirmed));
+    } else {
+      out.preliminary.push_back(estimate(t, TrackStatus::kPreliminary));
+    }
+  }
+  std::sort(out.terminated.begin(), out.terminated.end(),
+            [](const TrackEstimate& a, const TrackEstimate& b) { return a.id < b.id; });
+  return out;
+}
+
+}  // namespace pelorus::ipda
