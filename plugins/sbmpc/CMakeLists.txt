@@ -1,0 +1,20 @@
+# SB-MPC collision avoidance (paper Section III): framework-independent core + plugin.
+add_library(pelorus_sbmpc_core STATIC src/colregs.cpp src/cost.cpp src/sbmpc.cpp)
+target_include_directories(pelorus_sbmpc_core PUBLIC include)
+target_link_libraries(pelorus_sbmpc_core PUBLIC pelorus::marine Threads::Threads)
+target_compile_options(pelorus_sbmpc_core PRIVATE ${PELORUS_WARNINGS})
+
+pel_add_plugin(sbmpc
+  SOURCES src/plugin.cpp
+  MANIFEST sbmpc.plugin.yaml
+  LIBS pelorus_sbmpc_core pelorus::scenario)
+
+pel_add_gtest(sbmpc_test
+  SOURCES test/cost_test.cpp test/colregs_test.cpp test/decision_test.cpp
+  LIBS pelorus_sbmpc_core)
+
+if(PELORUS_BUILD_BENCHMARKS)
+  add_executable(bench_sbmpc bench/bench_sbmpc.cpp)
+  target_link_libraries(bench_sbmpc PRIVATE pelorus_sbmpc_core benchmark::benchmark)
+  target_compile_options(bench_sbmpc PRIVATE ${PELORUS_WARNINGS})
+endif()

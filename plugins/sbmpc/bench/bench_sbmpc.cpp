@@ -1,0 +1,128 @@
+// bench_sbmpc: SB-MPC decision time vs number of obstacles (9 branches each) and
+// the cost per unit of work, with the own-ship prediction alone as the in-run
+// baseline. `bench_sbmpc --decisions N OBST BRANCHES` instead runs N plain
+// decisions for instruction counting under callgrind (see README).
+#include <benchmark/benchmark.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <random>
+#include <span>
+#include <vector>
+
+#include "pelorus/marine/predictor.hpp"
+#include "pelorus/marine/vessel_params.hpp"
+#include "pelorus/sbmpc/sbmpc.hpp"
+
+namespace {
+
+using namespace pelorus;
+
+// Obstacles on a ring inside d_init, random courses/speeds, seeded: every run and
+// every obstacle count use the same prefix of the same sequence.
+std::vector<sbmpc::ObstacleInput> make_obstacles(int n) {
+  std::mt19937_64 rng(12345);
+  std::uniform_real_distribution<double> range(400, 1800), ang(-3.14159, 3.14159), sp(1, 8);
+  std::vector<sbmpc::ObstacleInput> v;
+  for (int i = 0; i < n; ++i) {
+    sbmpc::ObstacleInput o;
+    o.id = uint64_t(i + 1);
+    const double r = range(rng), b = ang(rng);
+    o.north_m = r * std::cos(b);
+    o.east_m = r * std::sin(b);
+    o.course_rad = ang(rng);
+    o.speed_mps = sp(rng);
+    o.sigma_speed_mps = 0.2;
+    o.sigma_course_rad = 0.05;
+    o.length_m = 10;
+    v.push_back(o);
+  }
+  return v;
+}
+
+sbmpc::DecisionInput make_input(int n) {
+  sbmpc::DecisionInput in;
+  in.own.north = 0;
+  in.own.east = 0;
+  in.own.heading = 0;
+  in.own.u = 5;
+  in.hold = {0.0, 5.0};
+  in.obstacles = make_obstacles(n);
+  return in;
+}
+
+void BM_Decision(benchmark::State& st) {
+  const int n = int(st.range(0));
+  const int branches = int(st.range(1));
+  sbmpc::Params p;
+  p.branches = branches;
+  p.threads = int(st.range(2));
+  sbmpc::Sbmpc mpc(p, marine::telemetron_params());
+  const auto in = make_input(n);
+  for (auto _ : st) {
+    mpc.reset();
+    benchmark::DoNotOptimize(mpc.decide(in).chosen);
+  }
+  const double units = double(mpc.behaviour_count()) * n * branches * (mpc.sample_count() - 1);
+  st.counters["ns_per_unit"] = benchmark::Counter(
+      units, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  st.counters["units"] = units;
+}
+BENCHMARK(BM_Decision)
+    ->ArgNames({"obstacles", "branches", "threads"})
+    ->Args({1, 9, 1})
+    ->Args({5, 9, 1})
+    ->Args({10, 9, 1})
+    ->Args({20, 9, 1})
+    ->Args({50, 9, 1})
+    ->Args({5, 1, 1})
+    ->Args({10, 9, 2})
+    ->Unit(benchmark::kMicrosecond)
+    ->Repetitions(5)
+    ->ReportAggregatesOnly(true);
+
+// Baseline in the same run: the 39 own-ship predictions alone (no obstacles).
+void BM_OwnShipPredictionOnly(benchmark::State& st) {
+  const auto vp = marine::telemetron_params();
+  marine::VesselModel model(vp);
+  marine::Autopilot ap(vp);
+  marine::PredictionConfig cfg;
+  std::vector<marine::PredictionSample> buf(marine::prediction_sample_count(cfg));
+  marine::VesselState s;
+  s.u = 5;
+  const sbmpc::Params p;
+  for (auto _ : st) {
+    for (double u : p.speed_factors)
+      for (double c : p.course_offsets_rad)
+        benchmark::DoNotOptimize(marine::predict_own_ship_course_hold(model, ap, s, 0.0, 5.0, c, u,
+                                                                      cfg, std::span(buf)));
+  }
+}
+BENCHMARK(BM_OwnShipPredictionOnly)
+    ->Unit(benchmark::kMicrosecond)
+    ->Repetitions(5)
+    ->ReportAggregatesOnly(true);
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc == 5 && std::strcmp(argv[1], "--decisions") == 0) {
+    const int reps = std::atoi(argv[2]);
+    sbmpc::Params p;
+    p.branches = std::atoi(argv[4]);
+    sbmpc::Sbmpc mpc(p, marine::telemetron_params());
+    const auto in = make_input(std::atoi(argv[3]));
+    int sum = 0;
+    for (int i = 0; i < reps; ++i) {
+      mpc.reset();
+      sum += mpc.decide(in).chosen;
+    }
+    std::printf("%d decisions, chosen sum %d\n", reps, sum);
+    return 0;
+  }
+  benchmark::Initialize(&argc, argv);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

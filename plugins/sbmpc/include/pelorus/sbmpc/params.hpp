@@ -1,0 +1,97 @@
+// Tuning of the SB-MPC decision (paper Section III, Table III) in one struct.
+//
+// Defaults: Table III for T_s, T, d_init, d_close, d_safe; the authors' own code
+// (lineage B of ../shared/reference/sbmpc.md) for the weights, which the paper
+// does not list. Everything is SI / radians internally; the plugin converts the
+// degree-valued parameters at the edge.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace pelorus::sbmpc {
+
+inline constexpr double kPi = 3.14159265358979323846;
+inline constexpr double kDeg = kPi / 180.0;
+
+struct Params {
+  // --- scenario grid and horizon (Sec. III-A) -------------------------------------
+  double sample_time_s = 5.0;  ///< T_s: decision period and cost-sample spacing
+  double horizon_s = 300.0;    ///< T
+  double own_dt_s = 0.5;       ///< own-ship integration step inside the prediction
+  /// chi_m^k, radians, positive = starboard (NED)
+  std::vector<double> course_offsets_rad = {
+      -90 * kDeg, -75 * kDeg, -60 * kDeg, -45 * kDeg, -30 * kDeg, -15 * kDeg, 0.0,
+      15 * kDeg,  30 * kDeg,  45 * kDeg,  60 * kDeg,  75 * kDeg,  90 * kDeg};
+  std::vector<double> speed_factors = {1.0, 0.5, 0.0};  ///< u_m^k
+
+  // --- ranges (Table III) ---------------------------------------------------------
+  double d_init_m = 1852.0;            ///< activate when any obstacle is closer than this
+  double d_init_hysteresis_m = 185.2;  ///< ... and deactivate beyond d_init + this
+  double d_close_m = 1000.0;           ///< COLREGs and transitional costs only inside this range
+  double d_safe_m = 185.2;             ///< safety radius d_safe; obstacle i uses d_safe + L_i/2
+
+  // --- collision cost c_i = K_coll |v_s - v_i|^2 * (d_safe_i/d)^q / t^p -------------
+  double k_coll = 1.0;
+  double p = 1.0;                  ///< time exponent
+  double q = 4.0;                  ///< distance exponent
+  double risk_time_floor_s = 5.0;  ///< t in 1/t^p is at least this (t = 0 at the decision)
+  double risk_dist_floor_m = 1.0;  ///< d in (d_safe_i/d)^q is at least this
+
+  // --- COLREGs cost mu_i = kappa * violation (Johansen 2016) -----------------------
+  double kappa = 3.0;
+  double phi_ah_rad = 68.5 * kDeg;       ///< "ahead": relative bearing within +-phi_ah
+  double phi_ot_rad = 68.5 * kDeg;       ///< overtaking: courses within phi_ot of each other
+  double phi_ho_rad = 22.5 * kDeg;       ///< head-on: courses within phi_ho of reciprocal
+  double phi_cr_rad = 68.5 * kDeg;       ///< crossing: courses differ by more than phi_cr
+  double abaft_beam_rad = 112.5 * kDeg;  ///< Rule 13 sector limit (22.5 deg abaft the beam)
+  double min_obstacle_speed_mps = 0.25;  ///< slower obstacles have no COLREGs role
+
+  // --- transitional cost tau_i = kappa_tc * transition (Hagen 2018) -----------------
+  double kappa_tc = 100.0;
+
+  // --- stand-on (Rule 17; Pelorus extension, see README) -----------------------------
+  /// While the own ship is the stand-on vessel (obstacle crossing from port, or
+  /// overtaking us) and the obstacle is farther than this at the decision time, the
+  /// obstacle's collision cost is scaled by stand_on_collision_weight and any change of
+  /// course or speed costs kappa_so. 0 disables the extension.
+  double stand_on_range_m = 1000.0;
+  double stand_on_collision_weight = 0.0;
+  double kappa_so = 3.0;
+
+  // --- effort f (lineage B form) -----------------------------------------------------
+  double k_p = 10.5;       ///< K_P (1 - u_m)^2
+  double k_dp = 0.5;       ///< K_DP (u_m_last - u_m)^2
+  double k_chi_sb = 1.5;   ///< K_CHI_SB chi_m^2 for chi_m > 0 (starboard)
+  double k_chi_p = 10.5;   ///< K_CHI_P chi_m^2 for chi_m < 0 (port)
+  double k_dchi_sb = 0.5;  ///< K_DCHI_SB (chi_m - chi_m_last)^2 for a change to starboard
+  double k_dchi_p = 0.9;   ///< K_DCHI_P ... to port
+
+  // --- grounding g -------------------------------------------------------------------
+  double k_ground = 1000.0;   ///< G
+  double d_ground_m = 100.0;  ///< land safety distance
+  double q_ground = 4.0;
+
+  // --- obstacle branches (Sec. III-D) -------------------------------------------------
+  int branches = 9;                 ///< 9 = U_i x Psi_i, 1 = nominal only
+  double u_br1_mps = 1.0;           ///< slower branch offset
+  double u_br2_mps = 0.1;           ///< faster branch offset
+  double chi_br1_rad = 1.0 * kDeg;  ///< port branch offset
+  double chi_br2_rad = 5.0 * kDeg;  ///< starboard branch offset
+  double sigma_u_max_mps = 2.0;     ///< \bar sigma_u
+  double sigma_chi_max_rad = 0.31;  ///< \bar sigma_chi
+
+  // --- young tracks (Pelorus extension, see README) ------------------------------------
+  /// Obstacles whose source track is younger than this are not considered at all, so a
+  /// false track that dies before t_min^track (and is then dropped by the obstacle
+  /// manager) never causes a manoeuvre. 0 disables.
+  double min_age_s = 15.0;
+
+  // --- execution -----------------------------------------------------------------------
+  int threads = 1;  ///< behaviours evaluated in parallel (results bit-identical)
+};
+
+/// Throws std::invalid_argument naming the field for an unusable value.
+void validate(const Params& p);
+
+}  // namespace pelorus::sbmpc

@@ -1,0 +1,170 @@
+// Scenario-based MPC collision avoidance (Kufoalor et al. 2019, Section III),
+// framework independent.
+//
+// Every T_s the planner evaluates each control behaviour k = (chi_m^k, u_m^k) of
+// the grid (13 course offsets x 3 speed factors by default): it predicts the own
+// ship with the shared libs/marine model + autopilot + LOS guidance under the
+// commanded chi_d + chi_m, u_d u_m, predicts every obstacle along each of its
+// uncertainty branches (U_i x Psi_i, Sec. III-D) with the kinematic model, and
+// scores
+//
+//   H^k = max_i max_b max_t ( l_i c_i R_i + mu_i + tau_i ) + mu_so,i... + f + g
+//
+// (see README for the exact terms). The behaviour with the smallest H^k wins; ties
+// are broken towards the smaller |chi_m|, then starboard, then the higher speed, so
+// the choice never depends on evaluation order.
+//
+// Work is organised per behaviour: each behaviour's own-ship prediction and cost
+// touch only their own slot, obstacles are pre-processed once per decision, and the
+// reduction runs serially in behaviour order, so running the behaviours in parallel
+// threads gives bit-identical results. No heap allocation in steady state once the
+// buffers have grown to the number of obstacles.
+//
+// Frame: NED, x north, y east, angles clockwise from north; positive course offset =
+// starboard.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "pelorus/marine/los_guidance.hpp"
+#include "pelorus/marine/predictor.hpp"
+#include "pelorus/sbmpc/colregs.hpp"
+#include "pelorus/sbmpc/cost.hpp"
+#include "pelorus/sbmpc/params.hpp"
+
+namespace pelorus::sbmpc {
+
+/// An obstacle as the obstacle manager delivers it.
+struct ObstacleInput {
+  uint64_t id = 0;
+  double north_m = 0, east_m = 0;
+  double speed_mps = 0, course_rad = 0;  ///< over ground, course clockwise from north
+  double sigma_speed_mps = 0, sigma_course_rad = 0;
+  double length_m = 0;       ///< L_i (<= 0: 0)
+  double loss_factor = 1.0;  ///< l_i of eq. (4)
+  double age_s = 1e9;        ///< time since the source track started
+};
+
+/// One predicted obstacle motion hypothesis (constant velocity, Sec. III-D).
+struct Branch {
+  double speed_mps = 0, course_rad = 0;
+};
+/// U_i x Psi_i: speeds {u - u_br1 - min(sigma_u, sigma_u_max), u, u + u_br2 + ...} (clamped at
+/// 0) times courses {chi - chi_br1 - min(sigma_chi, sigma_chi_max), chi, chi + chi_br2 + ...};
+/// index = 3 * speed_index + course_index, nominal = 4. With params.branches == 1 only the
+/// nominal one. Returns the count.
+int obstacle_branches(const Params& p, double speed, double course, double sigma_u,
+                      double sigma_chi, Branch out[9]);
+
+/// Desired references when no waypoints are known: course-hold prediction.
+struct CourseHold {
+  double course_rad = 0;
+  double speed_mps = 0;
+};
+
+struct DecisionInput {
+  marine::VesselState own;  ///< from NavState
+  /// LOS guidance with its leg state set to where the vessel is; if absent, `hold`.
+  const marine::LosGuidance* los = nullptr;
+  CourseHold hold;
+  std::vector<ObstacleInput> obstacles;
+};
+
+struct BehaviourCost {
+  double course_offset_rad = 0, speed_factor = 1;
+  double total = 0, collision = 0, colregs = 0, transitional = 0, effort = 0, grounding = 0;
+  uint64_t worst_obstacle = 0;
+  bool worst_valid = false;
+};
+
+struct ObstacleDiag {
+  uint64_t id = 0;
+  Situation situation = Situation::kNone;
+  uint32_t branches = 0;
+  double range_m = 0, bearing_rad = 0;  ///< true bearing from own ship
+  double cpa_m = 0, tcpa_s = 0;         ///< nominal branch, chosen behaviour
+  double cost = 0;                      ///< this obstacle's term, chosen behaviour
+  double loss_factor = 1;
+  bool stand_on = false;
+  bool young = false;  ///< age < min_age_s: not considered
+};
+
+struct Decision {
+  bool active = false;
+  int chosen = -1;  ///< index into behaviours (always valid once decided)
+  double course_offset_rad = 0;
+  double speed_factor = 1;
+  std::vector<BehaviourCost> behaviours;  ///< empty while inactive
+  std::vector<ObstacleDiag> obstacles;    ///< sorted by id
+  std::vector<std::string> warnings;      ///< rejected inputs, with reasons
+};
+
+class Sbmpc {
+ public:
+  /// Throws std::invalid_argument (naming the field) for bad parameters.
+  Sbmpc(const Params& params, const marine::VesselParams& vessel);
+
+  /// One decision. Never throws for bad obstacle data (rejected with a warning);
+  /// throws std::invalid_argument if the own state is not finite.
+  const Decision& decide(const DecisionInput& in);
+
+  void set_grounding(GroundingMap map) { ground_ = std::move(map); }
+  const Params& params() const { return p_; }
+  /// Offset/factor applied last (effort term reference); reset() clears to (0, 1).
+  double last_course_offset() const { return chi_last_; }
+  double last_speed_factor() const { return u_last_; }
+  bool active() const { return active_; }
+  void reset();
+  /// Index of behaviour (0, 1) in the grid, -1 if the grid lacks it.
+  int nominal_index() const { return nominal_; }
+  size_t behaviour_count() const { return beh_.size(); }
+  size_t sample_count() const { return n_; }
+
+ private:
+  struct Beh {
+    double chi, u;
+  };
+  struct Pre {  // one obstacle, pre-processed once per decision
+    uint64_t id;
+    double l, w_coll, d_safe, d_safe_sq, n0, e0, mu_so;
+    Situation s0;
+    bool sb0, stand_on, cull_ok[9];
+    int nb;
+    double vn[9], ve[9], sp[9];
+  };
+  struct Acc {  // per (behaviour, obstacle) result
+    double total, coll, colregs, trans;
+  };
+
+  void predict(size_t k, const DecisionInput& in);
+  void evaluate(size_t k);
+  void run_all(const DecisionInput& in);
+  void sort_diag();
+
+  Params p_;
+  marine::VesselModel model_;
+  marine::Autopilot autopilot_;
+  marine::PredictionConfig pcfg_;
+  GroundingMap ground_;
+  std::vector<Beh> beh_;
+  int nominal_ = -1;
+  size_t n_ = 0;  // cost samples per trajectory (t = 0 .. T)
+
+  // Own trajectories, SoA per behaviour: beh_.size() * n_ each.
+  std::vector<double> on_, oe_, ovn_, ove_, odn_, ode_, osp_;
+  std::vector<marine::PredictionSample> scratch_;  // per behaviour, n_ each
+  std::vector<Pre> pre_;
+  std::vector<ObstacleInput> young_;
+  std::vector<Acc> acc_;  // beh_.size() * obstacles
+  std::vector<double> gcost_, fcost_;
+  double own_speed_max_ = 0;
+
+  double chi_last_ = 0, u_last_ = 1;
+  bool active_ = false;
+  Decision out_;
+};
+
+}  // namespace pelorus::sbmpc

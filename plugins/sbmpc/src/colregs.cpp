@@ -1,0 +1,86 @@
+#include "pelorus/sbmpc/colregs.hpp"
+
+#include <cmath>
+
+namespace pelorus::sbmpc {
+
+const char* to_string(Situation s) {
+  switch (s) {
+    case Situation::kNone:
+      return "none";
+    case Situation::kHeadOn:
+      return "head-on";
+    case Situation::kCrossingFromStarboard:
+      return "crossing-from-starboard";
+    case Situation::kCrossingFromPort:
+      return "crossing-from-port";
+    case Situation::kOvertaking:
+      return "overtaking";
+    case Situation::kOvertaken:
+      return "overtaken";
+  }
+  return "?";
+}
+
+EncounterFlags encounter_flags(const Params& p, const OwnKinematics& own, const Relative& rel) {
+  EncounterFlags f;
+  const double r = std::hypot(rel.r_n, rel.r_e);
+  // Projections on the own direction of motion: along = |r| cos(beta), side = |r| sin(beta).
+  const double along = own.dir_n * rel.r_n + own.dir_e * rel.r_e;
+  const double side = own.dir_n * rel.r_e - own.dir_e * rel.r_n;
+  const double vdot = own.dir_n * rel.v_n + own.dir_e * rel.v_e;  // |v_o| cos(course diff)
+  f.starboard = side > 0;
+  f.ahead = along > std::cos(p.phi_ah_rad) * r;
+  const bool moving = rel.speed > p.min_obstacle_speed_mps;
+  f.head_on = moving && f.ahead && vdot < -std::cos(p.phi_ho_rad) * rel.speed;
+  f.crossing =
+      moving && vdot < std::cos(p.phi_cr_rad) * rel.speed && along > std::cos(p.abaft_beam_rad) * r;
+  f.overtaken = vdot > std::cos(p.phi_ot_rad) * rel.speed && own.speed < rel.speed;
+  return f;
+}
+
+Situation classify(const Params& p, const OwnKinematics& own, const Relative& rel) {
+  if (!(rel.speed > p.min_obstacle_speed_mps)) return Situation::kNone;
+  const double r = std::hypot(rel.r_n, rel.r_e);
+  if (r <= 0) return Situation::kNone;
+  const double along = own.dir_n * rel.r_n + own.dir_e * rel.r_e;
+  const double side = own.dir_n * rel.r_e - own.dir_e * rel.r_n;
+  const double vdot = own.dir_n * rel.v_n + own.dir_e * rel.v_e;
+  // Range rate r . (v_o - v_s): positive = opening. An opening encounter outside the
+  // safety radius is over; keeping a role for it would only constrain the others.
+  const double vs_n = own.dir_n * own.speed, vs_e = own.dir_e * own.speed;
+  const double range_rate = (rel.r_n * (rel.v_n - vs_n) + rel.r_e * (rel.v_e - vs_e)) / r;
+  if (range_rate > 0 && r > p.d_safe_m) return Situation::kNone;
+  const double cos_abaft = std::cos(p.abaft_beam_rad);
+  const bool same_way = vdot > std::cos(p.phi_ot_rad) * rel.speed;
+  // Rule 13: coming up from more than 22.5 deg abaft the other's beam.
+  if (same_way && rel.speed > own.speed && along < cos_abaft * r) return Situation::kOvertaken;
+  if (same_way && own.speed > rel.speed) {
+    // Own ship abaft the obstacle's beam: bearing of the own ship from the obstacle,
+    // relative to the obstacle's course, beyond abaft_beam.
+    const double o_along = -(rel.v_n * rel.r_n + rel.v_e * rel.r_e) / rel.speed;
+    if (o_along < cos_abaft * r) return Situation::kOvertaking;
+  }
+  const bool ahead = along > std::cos(p.phi_ah_rad) * r;
+  if (ahead && vdot < -std::cos(p.phi_ho_rad) * rel.speed) return Situation::kHeadOn;
+  if (vdot < std::cos(p.phi_cr_rad) * rel.speed && along > cos_abaft * r)
+    return side > 0 ? Situation::kCrossingFromStarboard : Situation::kCrossingFromPort;
+  return Situation::kNone;
+}
+
+bool transition(Situation s0, bool starboard0, const EncounterFlags& now, double chi_m,
+                double chi_m_last) {
+  switch (s0) {
+    case Situation::kOvertaking:
+    case Situation::kOvertaken:
+      return now.starboard != starboard0;
+    case Situation::kCrossingFromStarboard:
+      return now.starboard && chi_m < chi_m_last;
+    case Situation::kHeadOn:
+      return !starboard0 && now.starboard;
+    default:
+      return false;
+  }
+}
+
+}  // namespace pelorus::sbmpc
