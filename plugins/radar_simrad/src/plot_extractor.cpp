@@ -10,6 +10,8 @@ PlotExtractor::PlotExtractor(ExtractorConfig cfg, uint32_t spokes_per_rev)
   for (auto& p : cfg_.land) p.update_bounds();
   cfg_.cfar_train = std::max(1, cfg_.cfar_train);
   cfg_.cfar_guard = std::max(0, cfg_.cfar_guard);
+  cfg_.cfar_train_m = std::max(0.0, cfg_.cfar_train_m);
+  cfg_.cfar_guard_m = std::max(0.0, cfg_.cfar_guard_m);
 }
 
 uint32_t PlotExtractor::find(uint32_t i) {
@@ -41,7 +43,8 @@ void PlotExtractor::detect(const SpokeData& s) {
   const double cell = s.range_m / double(n);
   const uint32_t start = std::min<uint32_t>(n, uint32_t(std::ceil(cfg_.min_range_m / cell)));
   const int thr = cfg_.threshold;
-  const int T = cfg_.cfar_train, G = cfg_.cfar_guard;
+  const int G = std::max(cfg_.cfar_guard, int(std::lround(cfg_.cfar_guard_m / cell)));
+  const int T = std::max(cfg_.cfar_train, int(std::lround(cfg_.cfar_train_m / cell)));
   if (cfg_.detector == ExtractorConfig::Detector::kCaCfar) {
     prefix_.resize(n + 1);
     prefix_[0] = 0;
@@ -170,7 +173,7 @@ std::vector<Plot> PlotExtractor::finish_revolution() {
     p.bearing_rad = wrap_2pi(std::atan2(b.ws, b.wc));
     p.extent_range_m = b.r_max - b.r_min + b.cell_m;
     p.extent_cross_m = (b.dmax - b.dmin + spoke_w) * p.range_m;
-    if (std::max(p.extent_range_m, p.extent_cross_m) > cfg_.max_extent_m) continue;
+    if (p.extent_range_m > cfg_.max_extent_range_m) continue;
     p.stamp_ns = t0_ + int64_t(std::llround(b.wt / b.w));
     p.sensor_north_m = b.wn / b.w;
     p.sensor_east_m = b.we / b.w;

@@ -215,7 +215,7 @@ void SpokeSimulator::render_spoke(uint32_t idx, int64_t t_ns, uint8_t* out) {
   double cnr_ref = 0.0, nu = 0.0;
   int clutter_end = 0;
   if (cfg_.sea_state > 0) {
-    const double cnr_db = cfg_.clutter_ref_db + 6.0 * (cfg_.sea_state - 1.0);
+    const double cnr_db = cfg_.clutter_ref_db + cfg_.clutter_db_per_state * cfg_.sea_state;
     cnr_ref = std::pow(10.0, cnr_db / 10.0);
     const double r_end = 500.0 * std::pow(10.0, (cnr_db + 10.0) / 30.0);
     clutter_end = std::min<int>(int(n), int(r_end / cell) + 1);
@@ -233,7 +233,7 @@ void SpokeSimulator::render_spoke(uint32_t idx, int64_t t_ns, uint8_t* out) {
     double clutter = 0.0;
     if (int(k) < clutter_end) {
       if (k % 8 == 0) texture = nu > 0 ? rng_.gamma(nu) / nu : 1.0;
-      const double x = std::max(r, 30.0) / 500.0;
+      const double x = std::max(r, 200.0) / 500.0;
       clutter = cnr_ref * texture / (x * x * x);
     }
     if (clutter == 0.0 && power_[k] == 0.0f) {

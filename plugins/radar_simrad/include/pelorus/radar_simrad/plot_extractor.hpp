@@ -22,16 +22,24 @@ struct ExtractorConfig {
   enum class Detector { kThreshold, kCaCfar, kOsCfar };
   Detector detector = Detector::kCaCfar;
   // All intensities are on the 0..255 scale of RadarSpokes (4-bit level x 17).
-  int threshold = 8 * 17;   // fixed threshold, and the floor every CFAR detection must pass
-  int cfar_train = 12;      // training cells on each side
-  int cfar_guard = 3;       // guard cells on each side
-  double cfar_scale = 1.5;  // detect when x > scale * noise estimate + offset
-  double cfar_offset = 2 * 17;
+  int threshold = 8 * 17;  // fixed threshold, and the floor every CFAR detection must pass
+  // CFAR windows are given in metres so that an extended target (a ship is tens of cells long
+  // at short range settings) does not mask itself; at least the given number of cells is used.
+  double cfar_guard_m = 60;
+  double cfar_train_m = 200;
+  int cfar_guard = 2;  // minimum guard cells on each side
+  int cfar_train = 8;  // minimum training cells on each side
+  // The video is log-compressed, so the natural CFAR is additive: x > scale * noise + offset
+  // with scale 1.
+  double cfar_scale = 1.0;
+  double cfar_offset = 5 * 17;
   double os_rank = 0.75;    // OS-CFAR: quantile of the training cells
   double min_range_m = 40;  // main-bang blanking
-  uint32_t min_cells = 2;
+  uint32_t min_cells = 3;
   uint32_t max_cells = 50000;
-  double max_extent_m = 600;   // larger blobs are land/clutter banks, not vessels
+  // Longer echoes along the beam are land or clutter banks, not vessels. Across the beam every
+  // strong echo is smeared over the beam width, so that extent says nothing about the object.
+  double max_extent_range_m = 500;
   uint32_t max_spoke_gap = 2;  // consecutive spoke indices may differ by this much and connect
   double sigma_range_m = 20.0;
   double sigma_bearing_rad = 2.3 * std::numbers::pi / 180.0;

@@ -74,10 +74,13 @@ struct SpokeSimConfig {
   double pulse_min_m = 7.5;         // range response length at short range settings
   double pulse_per_range = 0.0025;  // ... grows with the range setting
   double pulse_max_m = 120;
-  double p_d = 0.95;                // per target and revolution
-  double sea_state = 2;             // Douglas 0..9
-  bool k_distributed = true;        // false: Rayleigh clutter (constant texture)
-  double clutter_ref_db = 8.0;      // clutter-to-noise at 500 m per unit of sea state (+6 dB each)
+  double p_d = 0.95;          // per target and revolution
+  double sea_state = 2;       // Douglas 0..9
+  bool k_distributed = true;  // false: Rayleigh clutter (constant texture)
+  // Mean clutter-to-noise at 500 m: clutter_ref_db + clutter_db_per_state * sea_state; it falls
+  // as r^-3 outside 500 m and is flat inside 200 m.
+  double clutter_ref_db = -4.0;
+  double clutter_db_per_state = 7.0;
   double target_snr_db_1km = 75.0;  // for 20 m^2 at 1 km
   double land_snr_db_1km = 60.0;
   double db_per_level = 2.5;  // 4-bit log video: level = (10 log10(P/N) - offset) / step

@@ -1,0 +1,317 @@
+// Simulator -> 4G encoder -> decoder -> plot extractor, and the extractor / plot model alone.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "pelorus/radar_simrad/navico.hpp"
+#include "pelorus/radar_simrad/plot_extractor.hpp"
+#include "pelorus/radar_simrad/radar_sim.hpp"
+#include "pelorus/radar_simrad/stream.hpp"
+
+using namespace pelorus::radar_simrad;
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+namespace {
+
+struct SimRun {
+  std::vector<std::vector<Plot>> scans;
+  uint64_t datagrams = 0;
+  RejectCounters rejects;
+};
+
+// Own ship at the origin heading `own_heading` moving at `own_speed` north; everything goes
+// through real datagrams.
+SimRun simulate(SpokeSimConfig sc, const std::vector<SimTarget>& targets, double seconds,
+                ExtractorConfig ec = {}, double own_heading = 0.3, double own_speed = 5.0) {
+  SpokeSimulator sim(sc);
+  OwnMotion own;
+  own.pose = {0, 0, own_heading};
+  own.v_north_mps = own_speed * std::cos(own_heading);
+  own.v_east_mps = own_speed * std::sin(own_heading);
+  own.yaw_rate_radps = 0.01;
+  sim.set_own(own);
+  sim.set_targets(0, targets);
+  sim.start(0);
+  PlotExtractor ex(ec);
+  RevolutionTracker revs;
+  SimRun run;
+  std::vector<uint8_t> bytes;
+  SpokeFrame frame;
+  uint8_t samples[kSamplesPerSpoke];
+  bool first = true;
+  sim.render_until(
+      int64_t(seconds * 1e9), [&](std::span<const SpokeIn> lines, std::span<const int64_t> stamps) {
+        bytes.clear();
+        encode_spoke_frame(lines, HeaderVariant::kGen3Plus, bytes);
+        ++run.datagrams;
+        ASSERT_FALSE(decode_spoke_frame(bytes, HeaderVariant::kAuto, frame, run.rejects));
+        ASSERT_EQ(frame.count, lines.size());
+        for (uint32_t i = 0; i < frame.count; ++i) {
+          const Spoke& s = frame.spokes[i];
+          if (revs.add(s.spoke_index(), stamps[i]) && !first)
+            run.scans.push_back(ex.finish_revolution());
+          first = false;
+          unpack_samples(s.data, samples, 17);
+          SpokeData sd;
+          sd.stamp_ns = stamps[i];
+          sd.index = s.spoke_index();
+          sd.pose = own.at(stamps[i]);
+          // Bearing from the radar's own heading field, as the 4G sends it.
+          ASSERT_TRUE(s.heading_valid);
+          sd.bearing_rad = s.bearing_index() * 2 * std::numbers::pi / kSpokesPerRev;
+          sd.range_m = s.range_m;
+          sd.samples = samples;
+          sd.count = kSamplesPerSpoke;
+          ex.add_spoke(sd);
+        }
+      });
+  return run;
+}
+
+const Plot* nearest(const std::vector<Plot>& plots, double n, double e) {
+  const Plot* best = nullptr;
+  double bd = 1e18;
+  for (auto& p : plots) {
+    const double d = std::hypot(p.north_m - n, p.east_m - e);
+    if (d < bd) bd = d, best = &p;
+  }
+  return best;
+}
+
+}  // namespace
+
+TEST(radar_roundtrip, RecoversTargetAcrossFourGRangeSettings) {
+  // The 4G range settings seen in 4g-ranges-mixed (m), short to long.
+  for (double range : {1346.0, 2693.0, 5655.0, 10752.0, 22208.0, 44416.0, 72704.0}) {
+    SpokeSimConfig sc;
+    sc.range_m = range;
+    sc.sea_state = 1;
+    sc.p_d = 1.0;
+    sc.seed = 7;
+    // Beyond ~15 km a 20 m boat is too weak for 4-bit video; use a ship there (40 x 12 m).
+    const double r_true = std::min(0.6 * range, 30000.0);
+    const double b_true = 70 * kDeg;
+    SimTarget t{1, r_true * std::cos(b_true),   r_true * std::sin(b_true), 1.0, 0,
+                0, range > 20000 ? 60.0 : 20.0, range > 20000 ? 14.0 : 6.0};
+    SimRun run = simulate(sc, {t}, 3 * 2.8);
+    EXPECT_EQ(run.rejects.total(), 0u);
+    ASSERT_GE(run.scans.size(), 2u) << range;
+    for (size_t k = 0; k < run.scans.size(); ++k) {
+      const auto& plots = run.scans[k];
+      const Plot* p = nearest(plots, t.north_m, t.east_m);
+      ASSERT_NE(p, nullptr) << "range setting " << range << " scan " << k;
+      const double r = std::hypot(t.north_m - p->sensor_north_m, t.east_m - p->sensor_east_m);
+      const double b = std::atan2(t.east_m - p->sensor_east_m, t.north_m - p->sensor_north_m);
+      // Within the stated measurement noise: 2 sigma_r (20 m) plus half a cell, 2 sigma_theta.
+      EXPECT_LT(std::abs(p->range_m - r), 2 * 20.0 + 0.5 * range / 1024) << range;
+      EXPECT_LT(std::abs(wrap_pi(p->bearing_rad - b)), 2 * 2.3 * kDeg) << range;
+      EXPECT_NEAR(p->sigma_range_m, 20.0, 1e-12);
+      // Few false plots at sea state 1.
+      EXPECT_LE(plots.size(), 6u) << range;
+    }
+  }
+}
+
+TEST(radar_roundtrip, DetectionProbabilityAndSeedDeterminism) {
+  SpokeSimConfig sc;
+  sc.range_m = 5655;
+  sc.sea_state = 0;
+  sc.p_d = 0.5;
+  sc.seed = 11;
+  SimTarget t{1, 3000, 1000, 0, 0, 0, 20, 6};
+  SimRun a = simulate(sc, {t}, 12 * 2.8);
+  SimRun b = simulate(sc, {t}, 12 * 2.8);
+  ASSERT_EQ(a.scans.size(), b.scans.size());
+  int hits = 0;
+  for (size_t k = 0; k < a.scans.size(); ++k) {
+    ASSERT_EQ(a.scans[k].size(), b.scans[k].size());
+    for (size_t i = 0; i < a.scans[k].size(); ++i)
+      EXPECT_EQ(a.scans[k][i].range_m, b.scans[k][i].range_m);
+    const Plot* p = nearest(a.scans[k], t.north_m, t.east_m);
+    if (p && std::hypot(p->north_m - t.north_m, p->east_m - t.east_m) < 100) ++hits;
+  }
+  // p_d = 0.5 over 11 scans: some detected, some missed (seed fixed, so this is exact).
+  EXPECT_GT(hits, 1);
+  EXPECT_LT(hits, int(a.scans.size()));
+}
+
+TEST(radar_roundtrip, SeaClutterGrowsWithSeaState) {
+  ExtractorConfig thr;
+  thr.detector = ExtractorConfig::Detector::kThreshold;
+  size_t prev = 0;
+  for (double ss : {1.0, 3.0, 5.0}) {
+    SpokeSimConfig sc;
+    sc.range_m = 2693;
+    sc.sea_state = ss;
+    sc.seed = 5;
+    SimRun run = simulate(sc, {}, 2 * 2.8, thr);
+    ASSERT_FALSE(run.scans.empty());
+    size_t n = 0;
+    for (auto& s : run.scans) n += s.size();
+    EXPECT_GE(n, prev) << ss;
+    prev = n;
+  }
+  EXPECT_GT(prev, 20u);  // sea state 5 with a bare threshold: lots of clutter plots
+}
+
+TEST(radar_roundtrip, LandIsPaintedAndMasked) {
+  Polygon island;
+  island.pts = {{1500, -300}, {1500, 300}, {2000, 300}, {2000, -300}};
+  SpokeSimConfig sc;
+  sc.range_m = 2693;
+  sc.sea_state = 0;
+  sc.land = {island};
+  ExtractorConfig no_mask;
+  no_mask.max_extent_range_m = 1e9;  // keep the island's long echo as a plot
+  SimRun painted = simulate(sc, {}, 2 * 2.8, no_mask, 0.0, 0.0);
+  ASSERT_FALSE(painted.scans.empty());
+  const Plot* p = nearest(painted.scans.back(), 1750, 0);
+  ASSERT_NE(p, nullptr);
+  EXPECT_LT(std::hypot(p->north_m - 1750, p->east_m), 300);
+  ExtractorConfig masked;
+  masked.land = {island};
+  SimRun clean = simulate(sc, {}, 2 * 2.8, masked, 0.0, 0.0);
+  for (auto& pl : clean.scans.back()) EXPECT_FALSE(island.contains(pl.north_m, pl.east_m));
+}
+
+// ---- extractor alone -----------------------------------------------------------------------
+
+namespace {
+SpokeData spoke(uint32_t idx, const uint8_t* s, double range = 1024.0) {
+  SpokeData d;
+  d.index = idx;
+  d.bearing_rad = idx * 2 * std::numbers::pi / 2048;
+  d.range_m = range;
+  d.samples = s;
+  d.count = 1024;
+  d.stamp_ns = int64_t(idx) * 1'000'000;
+  return d;
+}
+}  // namespace
+
+TEST(radar_extractor, BlobAcrossSeamIsOnePlot) {
+  ExtractorConfig c;
+  c.detector = ExtractorConfig::Detector::kThreshold;
+  PlotExtractor ex(c);
+  std::vector<uint8_t> empty(1024, 0), echo(1024, 0);
+  for (int k = 500; k < 505; ++k) echo[k] = 200;
+  for (uint32_t i = 0; i < 2048; ++i) {
+    const bool on = i < 3 || i > 2044;
+    ex.add_spoke(spoke(i, on ? echo.data() : empty.data()));
+  }
+  auto plots = ex.finish_revolution();
+  ASSERT_EQ(plots.size(), 1u);
+  EXPECT_NEAR(plots[0].range_m, 502.5, 0.01);  // cells 500..504, 1 m each, centres at +0.5
+  EXPECT_NEAR(wrap_pi(plots[0].bearing_rad), 0.0, 0.5 * 2 * std::numbers::pi / 2048 + 1e-9);
+  EXPECT_EQ(plots[0].cells, 30u);
+  // Converted covariance is J diag(sr^2, st^2) J^T.
+  const double r = plots[0].range_m, th = plots[0].bearing_rad, st = 2.3 * kDeg;
+  EXPECT_NEAR(plots[0].cov_ne[0],
+              400 * std::cos(th) * std::cos(th) + r * r * st * st * std::sin(th) * std::sin(th),
+              1e-6);
+  EXPECT_NEAR(plots[0].cov_ne[3],
+              400 * std::sin(th) * std::sin(th) + r * r * st * st * std::cos(th) * std::cos(th),
+              1e-6);
+}
+
+TEST(radar_extractor, MainBangSeparateTargetsAndCfarPlateau) {
+  ExtractorConfig c;  // CA-CFAR, 40 m blanking; 10 m cells here
+  PlotExtractor ex(c);
+  std::vector<uint8_t> s(1024, 0);
+  for (int k = 0; k < 3; ++k) s[k] = 255;       // main bang (0..30 m)
+  for (int k = 300; k < 304; ++k) s[k] = 204;   // target A
+  for (int k = 600; k < 604; ++k) s[k] = 204;   // target B, same spokes
+  for (int k = 750; k < 1000; ++k) s[k] = 170;  // 2.5 km plateau: CFAR suppresses its inside
+  std::vector<uint8_t> empty(1024, 0);
+  for (uint32_t i = 0; i < 2048; ++i)
+    ex.add_spoke(spoke(i, (i >= 100 && i < 104) ? s.data() : empty.data(), 10240.0));
+  auto plots = ex.finish_revolution();
+  int a = 0, b = 0, bang = 0, inner = 0;
+  for (auto& p : plots) {
+    if (std::abs(p.range_m - 3025) < 30) ++a;
+    if (std::abs(p.range_m - 6025) < 30) ++b;
+    if (p.range_m < 40) ++bang;
+    if (p.range_m > 7800 && p.range_m < 9700) ++inner;
+  }
+  EXPECT_EQ(a, 1);
+  EXPECT_EQ(b, 1);
+  EXPECT_EQ(bang, 0);
+  EXPECT_EQ(inner, 0);
+  // The same video through a bare threshold reports the plateau as one echo (too long in range
+  // to be a vessel, so it is dropped by the extent limit) and still no main bang.
+  ExtractorConfig t;
+  t.detector = ExtractorConfig::Detector::kThreshold;
+  PlotExtractor ex2(t);
+  for (uint32_t i = 0; i < 2048; ++i)
+    ex2.add_spoke(spoke(i, (i >= 100 && i < 104) ? s.data() : empty.data(), 10240.0));
+  EXPECT_EQ(ex2.finish_revolution().size(), 2u);
+}
+
+TEST(radar_extractor, OwnShipMotionCompensatedPerSpoke) {
+  // The same fixed point seen from a moving antenna: each spoke carries its own pose, so the
+  // plot lands on the point although the antenna moves 0.5 m per spoke.
+  ExtractorConfig c;
+  c.detector = ExtractorConfig::Detector::kThreshold;
+  PlotExtractor ex(c);
+  const double pn = 400, pe = 600;
+  std::vector<std::vector<uint8_t>> lines;
+  for (uint32_t i = 0; i < 2048; ++i) {
+    SpokeData d;
+    d.index = i;
+    d.stamp_ns = int64_t(i) * 1'367'000;
+    d.pose = {double(i) * 0.5, 0, 0};
+    d.bearing_rad = i * 2 * std::numbers::pi / 2048;
+    d.range_m = 1024;
+    std::vector<uint8_t> s(1024, 0);
+    const double r = std::hypot(pn - d.pose.north_m, pe - d.pose.east_m);
+    const double b = std::atan2(pe - d.pose.east_m, pn - d.pose.north_m);
+    if (std::abs(wrap_pi(d.bearing_rad - b)) < 0.01)
+      s[size_t(r) - 1] = s[size_t(r)] = s[size_t(r) + 1] = 255;
+    lines.push_back(s);
+    d.samples = lines.back().data();
+    d.count = 1024;
+    ex.add_spoke(d);
+  }
+  auto plots = ex.finish_revolution();
+  ASSERT_EQ(plots.size(), 1u);
+  EXPECT_NEAR(plots[0].north_m, pn, 2.0);
+  EXPECT_NEAR(plots[0].east_m, pe, 2.0);
+}
+
+TEST(radar_plotsim, StatisticsMatchConfiguration) {
+  PlotSimConfig c;
+  c.p_d = 0.8;
+  c.clutter_per_km2 = 0.01;
+  c.max_range_m = 10000;
+  c.seed = 3;
+  PlotSimulator sim(c);
+  SimTarget t{1, 4000, 3000, 0, 0, 0, 20, 6};
+  const double r_true = 5000, b_true = std::atan2(3000.0, 4000.0);
+  int det = 0, clutter = 0;
+  double sr = 0, sb = 0;
+  const int scans = 2000;
+  for (int k = 0; k < scans; ++k) {
+    auto plots = sim.scan(k, Pose{}, std::span(&t, 1));
+    for (auto& p : plots) {
+      if (p.amplitude == 1.0) {
+        ++det;
+        sr += (p.range_m - r_true) * (p.range_m - r_true);
+        sb += wrap_pi(p.bearing_rad - b_true) * wrap_pi(p.bearing_rad - b_true);
+      } else {
+        ++clutter;
+        EXPECT_LE(p.range_m, c.max_range_m);
+        EXPECT_GE(p.range_m, c.min_range_m);
+      }
+    }
+  }
+  EXPECT_NEAR(double(det) / scans, 0.8, 0.03);
+  EXPECT_NEAR(std::sqrt(sr / det), 20.0, 1.5);
+  EXPECT_NEAR(std::sqrt(sb / det), 2.3 * kDeg, 0.15 * kDeg);
+  const double expect_clutter = 0.01 * std::numbers::pi * (1e8 - 2500) * 1e-6 * scans;
+  EXPECT_NEAR(clutter, expect_clutter, 4 * std::sqrt(expect_clutter));
+  // Target out of range: never detected.
+  SimTarget far{2, 20000, 0, 0, 0, 0, 20, 6};
+  for (int k = 0; k < 50; ++k)
+    for (auto& p : sim.scan(k, Pose{}, std::span(&far, 1))) EXPECT_NE(p.amplitude, 1.0);
+}
