@@ -15,6 +15,15 @@ target_compile_features(pelorus_marine PUBLIC cxx_std_20)
 # prediction loop (SB-MPC runs it ~25k steps per decision); no LTO needed.
 set_target_properties(pelorus_marine PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
 
+pel_add_gtest(marine_tests
+  SOURCES
+    test/vessel_model_test.cpp
+    test/vessel_params_test.cpp
+    test/autopilot_test.cpp
+    test/los_guidance_test.cpp
+    test/predictor_test.cpp
+  LIBS pelorus::marine)
+
 if(PELORUS_BUILD_BENCHMARKS)
   add_executable(bench_marine bench/bench_marine.cpp)
   target_link_libraries(bench_marine PRIVATE pelorus::marine benchmark::benchmark)
