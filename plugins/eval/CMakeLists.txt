@@ -1,0 +1,15 @@
+# plugins/eval: scenario-suite evaluation (`pelorus eval`), HTML report and
+# closed-loop replay (`pelorus replay`). The metrics, the recording reader and
+# the report writer live in a static library so that tests use them without
+# the host.
+add_library(pelorus_eval_core STATIC
+  src/json.cpp
+  src/metrics.cpp)
+target_include_directories(pelorus_eval_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_compile_options(pelorus_eval_core PRIVATE ${PELORUS_WARNINGS})
+
+if(PELORUS_BUILD_TESTS)
+  pel_add_gtest(eval_metrics_test
+    SOURCES test/metrics_test.cpp test/json_test.cpp
+    LIBS pelorus_eval_core)
+endif()

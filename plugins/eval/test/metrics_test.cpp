@@ -1,0 +1,260 @@
+// Metrics on synthetic trajectories whose answers are known in closed form.
+#include "pelorus/eval/metrics.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace pelorus::eval {
+namespace {
+
+VesselState at(double n, double e, double course, double speed) {
+  VesselState s;
+  s.north_m = n;
+  s.east_m = e;
+  s.heading_rad = s.course_rad = course;
+  s.speed_mps = speed;
+  s.v_north_mps = speed * std::cos(course);
+  s.v_east_mps = speed * std::sin(course);
+  return s;
+}
+
+// Straight-line vessel sampled every dt from t=0 to t_end.
+Trajectory straight(uint32_t id, bool own, double n0, double e0, double course, double speed,
+                    double t_end, double dt = 0.5, double length = 20, double width = 6) {
+  Trajectory tr;
+  tr.info = {id, own, own ? "own" : "obs" + std::to_string(id), length, width};
+  for (double t = 0; t <= t_end + 1e-9; t += dt) {
+    tr.t_s.push_back(t);
+    tr.states.push_back(
+        at(n0 + speed * std::cos(course) * t, e0 + speed * std::sin(course) * t, course, speed));
+  }
+  return tr;
+}
+
+// Own ship sailing north at `speed`, turning by `turn` (signed, + = starboard)
+// at rate 3 deg/s starting at t_turn, then holding the new course.
+Trajectory turning_own(double speed, double t_turn, double turn, double t_end, double dt = 0.5) {
+  Trajectory tr;
+  tr.info = {0, true, "own", 20, 6};
+  double n = 0, e = 0, chi = 0;
+  const double rate = 3 * kDeg;
+  for (double t = 0; t <= t_end + 1e-9; t += dt) {
+    tr.t_s.push_back(t);
+    tr.states.push_back(at(n, e, chi, speed));
+    if (t >= t_turn) {
+      double target = turn;
+      double step = std::copysign(std::min(rate * dt, std::fabs(target - chi)), target - chi);
+      chi += step;
+    }
+    n += speed * std::cos(chi) * dt;
+    e += speed * std::sin(chi) * dt;
+  }
+  return tr;
+}
+
+std::vector<ColavSample> offsets(const std::vector<std::pair<double, double>>& t_off,
+                                 double factor = 1.0) {
+  std::vector<ColavSample> v;
+  for (auto [t, o] : t_off) v.push_back({t, o, factor, true, 0});
+  return v;
+}
+
+TEST(EvalGeometry, WrapAndRelativeBearings) {
+  EXPECT_NEAR(wrap_pi(3 * kPi / 2), -kPi / 2, 1e-12);
+  EXPECT_NEAR(wrap_pi(-3 * kPi / 2), kPi / 2, 1e-12);
+  // Obstacle due east of a north-going own ship is on the starboard beam:
+  // beta = +90 deg (clockwise positive). The own ship is then due west of the
+  // obstacle; for an obstacle heading south that is on its starboard beam too.
+  auto g = relative_geometry(at(0, 0, 0, 5), at(0, 1000, kPi, 5));
+  EXPECT_NEAR(g.range_m, 1000, 1e-9);
+  EXPECT_NEAR(g.beta_rad, kPi / 2, 1e-12);
+  EXPECT_NEAR(g.alpha_rad, kPi / 2, 1e-12);
+}
+
+TEST(EvalGeometry, Classification) {
+  MetricParams p;
+  VesselState own = at(0, 0, 0, 10);
+  EXPECT_EQ(classify(own, at(5000, 0, kPi, 10), p), Situation::kHeadOn);
+  // From starboard heading west: own ship gives way.
+  EXPECT_EQ(classify(own, at(3000, 3000, -kPi / 2, 10), p), Situation::kCrossingGiveWay);
+  // From port heading east: own ship stands on.
+  EXPECT_EQ(classify(own, at(3000, -3000, kPi / 2, 10), p), Situation::kCrossingStandOn);
+  EXPECT_EQ(classify(own, at(1000, 0, 0, 4), p), Situation::kOvertaking);
+  EXPECT_EQ(classify(own, at(-1000, 0, 0, 15), p), Situation::kOvertaken);
+  // Opening range: not an encounter.
+  EXPECT_EQ(classify(own, at(-1000, 0, kPi, 10), p), Situation::kNone);
+}
+
+TEST(EvalCollision, OrientedRectanglesVersusCircle) {
+  VesselState a = at(0, 0, 0, 0);
+  // Side by side, 8 m apart centre to centre, 10 m wide each: the hulls touch.
+  EXPECT_TRUE(hulls_overlap(a, 40, 10, at(0, 8, 0, 0), 40, 10));
+  // 12 m apart, parallel: clear, although the circle test (40 m) would say contact.
+  EXPECT_FALSE(hulls_overlap(a, 40, 10, at(0, 12, 0, 0), 40, 10));
+  // Same centre distance but the second hull lies east-west: its bow reaches over.
+  EXPECT_TRUE(hulls_overlap(a, 40, 10, at(0, 12, kPi / 2, 0), 40, 10));
+  // Diagonal corner case: rotated 45 deg, centres 30 m apart along the diagonal.
+  EXPECT_FALSE(
+      hulls_overlap(a, 20, 20, at(30 / std::sqrt(2.0), 30 / std::sqrt(2.0), 0, 0), 20, 20));
+  EXPECT_TRUE(hulls_overlap(a, 20, 20, at(19 / std::sqrt(2.0), 19 / std::sqrt(2.0), 0, 0), 20, 20));
+}
+
+TEST(EvalMetrics, HeadOnThroughEachOtherIsCollision) {
+  std::vector<Trajectory> v = {straight(0, true, 0, 0, 0, 10, 200),
+                               straight(1, false, 3000, 0, kPi, 10, 200)};
+  MetricParams p;
+  auto m = compute_metrics(v, {}, {}, {}, p);
+  EXPECT_TRUE(m.collision);
+  EXPECT_TRUE(m.collision_circle);
+  EXPECT_LT(m.min_distance_m, 10.0);
+  EXPECT_EQ(m.manoeuvre.side, "none");
+  ASSERT_EQ(m.obstacles.size(), 1u);
+  EXPECT_EQ(m.obstacles[0].situation, Situation::kHeadOn);
+  // No manoeuvre at all: full delay penalty and a zero safety score.
+  EXPECT_DOUBLE_EQ(m.obstacles[0].p_delay, 1.0);
+  ASSERT_TRUE(m.colregs_score.has_value());
+  EXPECT_DOUBLE_EQ(*m.colregs_score, 0.0);
+}
+
+TEST(EvalMetrics, CpaOfCrossingMatchesClosedForm) {
+  // Relative position (1000, 1500), relative velocity (-10, -10):
+  // t_cpa = 125 s, d_cpa = |(-250, 250)| = 353.55 m.
+  std::vector<Trajectory> v = {straight(0, true, 0, 0, 0, 10, 300),
+                               straight(1, false, 1000, 1500, -kPi / 2, 10, 300)};
+  MetricParams p;
+  auto m = compute_metrics(v, {}, {}, {}, p);
+  EXPECT_FALSE(m.collision);
+  EXPECT_FALSE(m.collision_circle);
+  EXPECT_NEAR(m.min_distance_m, 250 * std::sqrt(2.0), 1e-6);
+  EXPECT_NEAR(m.min_distance_time_s, 125.0, 1e-9);
+  EXPECT_NEAR(m.min_distance_ratio, 250 * std::sqrt(2.0) / 185.2, 1e-6);
+  ASSERT_EQ(m.obstacles.size(), 1u);
+  EXPECT_EQ(m.obstacles[0].situation, Situation::kCrossingGiveWay);
+  // Own ship passes ahead of the crossing vessel without manoeuvring: rule 15
+  // gets the ahead penalty on top of the delay.
+  ASSERT_TRUE(m.obstacles[0].s15.has_value());
+  EXPECT_LT(*m.obstacles[0].s15, *m.obstacles[0].s16 + 1e-12);
+}
+
+TEST(EvalMetrics, FirstManoeuvreSideAndSignConvention) {
+  MetricParams p;
+  // 10 deg is below the 15 deg threshold; 20 deg starboard (positive) at t=20.
+  auto f =
+      first_manoeuvre(offsets({{0, 0}, {10, 10 * kDeg}, {20, 20 * kDeg}, {30, -40 * kDeg}}), p);
+  EXPECT_TRUE(f.found);
+  EXPECT_EQ(f.side, "starboard");
+  EXPECT_DOUBLE_EQ(f.t_s, 20);
+  f = first_manoeuvre(offsets({{0, 0}, {5, -15 * kDeg}}), p);
+  EXPECT_EQ(f.side, "port");
+  EXPECT_DOUBLE_EQ(f.t_s, 5);
+  // A speed reduction with a small course offset is a speed manoeuvre.
+  f = first_manoeuvre(offsets({{0, 5 * kDeg}}, 0.5), p);
+  EXPECT_EQ(f.side, "speed");
+  f = first_manoeuvre(offsets({{0, 0}, {1, 14 * kDeg}}), p);
+  EXPECT_FALSE(f.found);
+  EXPECT_EQ(f.side, "none");
+}
+
+TEST(EvalMetrics, ChatteringCount) {
+  MetricParams p;
+  auto s = count_switching(
+      offsets({{0, 0}, {1, 0.5}, {2, 0.5}, {3, -0.5}, {4, 0.5}, {5, 0.5}, {6, 0}}), p);
+  EXPECT_EQ(s.decisions_switched, 4);  // 0->.5, .5->-.5, -.5->.5, .5->0
+  EXPECT_EQ(s.side_reversals, 2);      // S->P, P->S (returning to 0 is no reversal)
+  auto steady = count_switching(offsets({{0, 0.3}, {1, 0.3}, {2, 0.3}}), p);
+  EXPECT_EQ(steady.decisions_switched, 0);
+  EXPECT_EQ(steady.side_reversals, 0);
+}
+
+TEST(EvalMetrics, RangeScorePieces) {
+  MetricParams p;
+  EXPECT_DOUBLE_EQ(range_score(200, 185.2, 92.6, 20, p), 1.0);
+  EXPECT_NEAR(range_score(138.9, 185.2, 92.6, 20, p), 1 - 0.3 * 0.5, 1e-9);
+  EXPECT_NEAR(range_score(56.3, 185.2, 92.6, 20, p), 1 - 0.3 - 0.5 * 0.5, 1e-9);
+  EXPECT_DOUBLE_EQ(range_score(10, 185.2, 92.6, 20, p), 0.0);
+}
+
+// Head-on at 10 m/s each, 6 km apart: the own ship turns 35 deg at t=60 s
+// to starboard or to port. The starboard turn must score better on rule 14,
+// and both must count as clear manoeuvres at the same range.
+TEST(EvalMetrics, HeadOnStarboardBeatsPort) {
+  MetricParams p;
+  p.r_detect_m = 5000;
+  auto obs = straight(1, false, 6000, 0, kPi, 10, 600);
+  auto run = [&](double turn) {
+    std::vector<Trajectory> v = {turning_own(10, 60, turn, 600), obs};
+    auto cmds = offsets({{0, 0}, {60, turn}, {400, 0}});
+    return compute_metrics(v, cmds, {}, {}, p);
+  };
+  auto sb = run(35 * kDeg);
+  auto port = run(-35 * kDeg);
+  EXPECT_EQ(sb.manoeuvre.side, "starboard");
+  EXPECT_EQ(port.manoeuvre.side, "port");
+  ASSERT_TRUE(sb.range_at_manoeuvre_m && port.range_at_manoeuvre_m);
+  EXPECT_NEAR(*sb.range_at_manoeuvre_m, 6000 - 20 * 60, 1e-6);
+  EXPECT_TRUE(sb.manoeuvre_clear.value_or(false));
+  ASSERT_TRUE(sb.rule14 && port.rule14);
+  EXPECT_GT(*sb.rule14, *port.rule14 + 0.3);
+  EXPECT_FALSE(sb.collision);
+  EXPECT_GT(sb.min_distance_m, p.d_safe_m);
+  // The starboard turn ends port-to-port: obstacle on our port side at CPA.
+  EXPECT_LT(sb.obstacles[0].beta_cpa_rad, 0);
+  EXPECT_EQ(sb.switching.decisions_switched, 2);
+}
+
+TEST(EvalMetrics, SmallCourseChangeIsNotClear) {
+  MetricParams p;
+  auto obs = straight(1, false, 6000, 0, kPi, 10, 600);
+  std::vector<Trajectory> v = {turning_own(10, 60, 16 * kDeg, 600), obs};
+  auto m = compute_metrics(v, offsets({{0, 0}, {60, 16 * kDeg}}), {}, {}, p);
+  EXPECT_EQ(m.manoeuvre.side, "starboard");
+  ASSERT_TRUE(m.manoeuvre_clear.has_value());
+  EXPECT_FALSE(*m.manoeuvre_clear);
+  EXPECT_NEAR(*m.manoeuvre_course_change_rad, 16 * kDeg, 1e-6);
+}
+
+TEST(EvalMetrics, PathDeviationAndTimeLost) {
+  MetricParams p;
+  // Own ship sails 30 deg off a north-going path at u_d = 10 m/s for 100 s:
+  // progress along the path is 10 cos 30, so (1 - cos 30) * 100 s are lost.
+  Trajectory own;
+  own.info = {0, true, "own", 20, 6};
+  std::vector<GuidanceSample> g;
+  for (int i = 0; i <= 100; ++i) {
+    double t = i;
+    own.t_s.push_back(t);
+    own.states.push_back(
+        at(10 * std::cos(30 * kDeg) * t, 10 * std::sin(30 * kDeg) * t, 30 * kDeg, 10));
+    g.push_back({t, 0.0, 10.0, 5.0 * t, 0, false});
+  }
+  PathInfo path;
+  path.leg_course_rad = {0.0};
+  auto m = compute_metrics({own}, {}, g, path, p);
+  EXPECT_NEAR(m.path_deviation_m, 500, 1e-9);
+  ASSERT_TRUE(m.time_lost_s.has_value());
+  EXPECT_NEAR(*m.time_lost_s, (1 - std::cos(30 * kDeg)) * 100, 1e-6);
+}
+
+TEST(EvalMetrics, RunJsonHasSchemaKeys) {
+  MetricParams p;
+  std::vector<Trajectory> v = {straight(0, true, 0, 0, 0, 10, 100),
+                               straight(1, false, 1000, 1500, -kPi / 2, 10, 100)};
+  auto m = compute_metrics(v, offsets({{0, 0}, {10, 0.5}}), {}, {}, p);
+  RunIdentity id{"x_s1", "/abs/x.yaml", "configs/default.yaml", 1, 0, "runs/x_s1.mcap", ""};
+  Json j = run_json(id, &m);
+  for (const auto& k : run_json_required_keys()) EXPECT_NE(j.find(k), nullptr) << k;
+  EXPECT_TRUE(j.find("collision")->is_bool());
+  EXPECT_EQ(j.find("first_manoeuvre_side")->str(), "starboard");
+  // A failed run keeps the schema.
+  id.error = "recording missing";
+  Json f = run_json(id, nullptr);
+  for (const auto& k : run_json_required_keys()) EXPECT_NE(f.find(k), nullptr) << k;
+  // And the JSON round-trips through the parser.
+  Json back = Json::parse(j.dump(2));
+  EXPECT_EQ(back.find("seed")->number(), 1);
+  EXPECT_NEAR(back.find("min_distance_m")->number(), m.min_distance_m, 1e-6);
+}
+
+}  // namespace
+}  // namespace pelorus::eval
