@@ -1,0 +1,23 @@
+# plugins/sim_world: the simulated world (own ship + other vessels) as a
+# simulator node. The World class is a framework-independent static library so
+# tests and tools can drive it without a host.
+add_library(pelorus_sim_world_core STATIC src/world.cpp)
+target_include_directories(pelorus_sim_world_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(pelorus_sim_world_core PUBLIC pelorus::scenario pelorus::marine)
+target_compile_options(pelorus_sim_world_core PRIVATE ${PELORUS_WARNINGS})
+
+pel_add_plugin(sim_world
+  SOURCES src/sim_world_plugin.cpp
+  MANIFEST ${CMAKE_CURRENT_SOURCE_DIR}/sim_world.plugin.yaml
+  LIBS pelorus_sim_world_core)
+
+if(PELORUS_BUILD_TESTS)
+  pel_add_gtest(sim_world_tests
+    SOURCES test/world_test.cpp test/node_test.cpp
+    LIBS pelorus_sim_world_core pelorus::sdk)
+  target_include_directories(sim_world_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../los_guidance/test)
+endif()
+
+add_executable(sim_world_run tools/sim_world_run.cpp)
+target_link_libraries(sim_world_run PRIVATE pelorus_sim_world_core)
+target_compile_options(sim_world_run PRIVATE ${PELORUS_WARNINGS})

@@ -1,0 +1,177 @@
+// org.pelorus.sim_world: the simulated world as a periodic graph node.
+//
+// Each step integrates the World (own ship + other vessels) up to the graph
+// time with fixed substeps `dt` (independent of the node's rate_hz) and then
+// publishes the own ship's NavState and the GroundTruth of every vessel. The
+// latest ActuatorCommand is held between messages; without one the own ship
+// gets zero force. When the scenario's duration is reached the node asks the
+// host to stop; at deactivate it logs (and optionally writes as JSON) a
+// summary with the distance sailed and the closest approach to each vessel.
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <memory>
+#include <optional>
+#include <pelorus/sdk/plugin.hpp>
+
+#include "pelorus/scenario/loader.hpp"
+#include "world.hpp"
+
+namespace pelorus::sim_world {
+
+class SimWorldNode : public Node {
+ public:
+  static PluginSpec spec() {
+    return PluginSpec("org.pelorus.sim_world", PEL_KIND_SIMULATOR)
+        .name("Simulated world")
+        .vendor("Pelorus")
+        .version("0.1.0")
+        .description(
+            "Own ship (3-DOF marine model) driven by actuator forces, other vessels per scenario "
+            "behaviour, ocean current, seeded navigation noise; publishes nav and ground truth")
+        .input<pel_actuator_command_t>("actuator", 0,
+                                       "forces on the own ship (held; zero until the first one)")
+        .output<pel_nav_state_t>("nav", "own-ship navigation solution (noisy if nav_noise)")
+        .output<pel_ground_truth_t>("truth", "true state of every vessel, own ship id 0 first")
+        .param_path("scenario", true, "scenario file (pelorus.scenario/1 or colav-simulator YAML)")
+        .param_double("dt", 0.05, 0.001, 1.0, "s", "integration substep, independent of rate_hz")
+        .param_bool("nav_noise", true, "add the scenario's environment.nav_noise to nav")
+        .param_path("own_vessel", false,
+                    "vessel parameter file for the own ship; overrides the scenario's")
+        .param_path("vessel_dir", false,
+                    "folder of vessel files for colav-simulator model names (configs/vessels)")
+        .param_path("summary_out", false, "write the end-of-run summary as JSON here")
+        .param_bool("stop_at_end", true, "request_stop when the scenario duration is reached");
+  }
+  using Node::Node;
+
+  void configure() override {
+    const std::string path = param_string("scenario");
+    if (path.empty()) throw ConfigError("parameter 'scenario' is required");
+    scenario::LoadOptions opt;
+    opt.vessel_dir = param_string("vessel_dir");
+    scenario::Scenario s;
+    try {
+      s = scenario::load_scenario(path, opt);
+    } catch (const scenario::ScenarioError& e) {
+      throw ConfigError(e.what());
+    }
+    WorldConfig cfg;
+    cfg.dt = param_double("dt");
+    cfg.nav_noise = param_bool("nav_noise");
+    cfg.seed = seed();
+    cfg.own_vessel_file = param_string("own_vessel");
+    try {
+      world_ = std::make_unique<World>(std::move(s), cfg);
+    } catch (const std::exception& e) {
+      throw ConfigError(path + ": " + e.what());
+    }
+    summary_out_ = param_string("summary_out");
+    stop_at_end_ = param_bool("stop_at_end");
+  }
+
+  void activate() override {
+    const auto& sc = world_->scenario();
+    log_info("scenario '" + sc.name + "' (" + sc.source_file +
+             "): " + std::to_string(sc.vessels.size()) + " other vessel(s), " +
+             std::to_string(sc.duration_s) + " s");
+    for (const std::string& w : world_->warnings()) log_warn(w);
+  }
+
+  void on_input(uint32_t port, const void* message) override {
+    if (port != 0 || message == nullptr) return;
+    // Copy no more than both sides know (an older producer sends a shorter struct).
+    pel_actuator_command_t cmd{};
+    const auto* hdr = static_cast<const pel_header_t*>(message);
+    std::memcpy(&cmd, message, std::min<size_t>(sizeof cmd, hdr->struct_size));
+    if (!std::isfinite(cmd.surge_force_n) || !std::isfinite(cmd.sway_force_n) ||
+        !std::isfinite(cmd.yaw_moment_nm)) {
+      // Keep sailing on the previous command rather than poisoning the state.
+      if (!warned_bad_cmd_) log_error("ignoring ActuatorCommand with non-finite force/moment");
+      warned_bad_cmd_ = true;
+      return;
+    }
+    world_->set_actuator({cmd.surge_force_n, cmd.sway_force_n, cmd.yaw_moment_nm});
+  }
+
+  void step(int64_t now_ns) override {
+    const double duration = world_->scenario().duration_s;
+    world_->advance_to(std::min(double(now_ns) * 1e-9, duration));
+    publish_nav(now_ns);
+    publish_truth(now_ns);
+    if (world_->finished() && stop_at_end_ && !stop_requested_) {
+      stop_requested_ = true;
+      request_stop("scenario '" + world_->scenario().name + "' duration reached");
+    }
+  }
+
+  void deactivate() override {
+    if (!world_) return;
+    const Summary s = world_->summary();
+    log_info(s.to_text());
+    if (!summary_out_.empty()) {
+      std::ofstream f(summary_out_);
+      f << s.to_json();
+      if (!f) throw Error("cannot write summary to " + summary_out_);
+    }
+  }
+
+ private:
+  void publish_nav(int64_t now_ns) {
+    const NavSolution n = world_->nav();
+    auto m = make_message<pel_nav_state_t>(now_ns);
+    m.valid = PEL_NAV_VALID_POSITION | PEL_NAV_VALID_HEADING | PEL_NAV_VALID_VELOCITY;
+    m.north_m = n.north;
+    m.east_m = n.east;
+    m.heading_rad = n.heading;
+    m.surge_mps = n.surge;
+    m.sway_mps = n.sway;
+    m.yaw_rate_radps = n.yaw_rate;
+    m.course_rad = n.course;
+    m.speed_mps = n.speed;
+    if (n.has_latlon) {
+      m.valid |= PEL_NAV_VALID_LATLON;
+      m.lat_rad = n.lat;
+      m.lon_rad = n.lon;
+    }
+    publish(0, m);
+  }
+
+  void publish_truth(int64_t now_ns) {
+    const std::vector<Truth> t = world_->truth();
+    items_.assign(t.size(), pel_vessel_truth_t{});
+    for (size_t i = 0; i < t.size(); ++i) {
+      pel_vessel_truth_t& v = items_[i];
+      v.id = t[i].id;
+      v.flags = (t[i].own_ship ? uint32_t(PEL_VESSEL_OWN_SHIP) : 0u) |
+                (t[i].cooperating ? uint32_t(PEL_VESSEL_COOPERATING) : 0u);
+      v.north_m = t[i].north;
+      v.east_m = t[i].east;
+      v.heading_rad = t[i].heading;
+      v.course_rad = t[i].course;
+      v.speed_mps = t[i].speed;
+      v.v_north_mps = t[i].v_north;
+      v.v_east_mps = t[i].v_east;
+      v.yaw_rate_radps = t[i].yaw_rate;
+      v.length_m = t[i].length;
+      v.width_m = t[i].width;
+      std::snprintf(v.name, sizeof v.name, "%s", t[i].name.c_str());
+    }
+    auto m = make_message<pel_ground_truth_t>(now_ns);
+    m.vessels = make_span(items_);
+    publish(1, m);
+  }
+
+  std::unique_ptr<World> world_;
+  std::vector<pel_vessel_truth_t> items_;
+  std::string summary_out_;
+  bool stop_at_end_ = true;
+  bool stop_requested_ = false;
+  bool warned_bad_cmd_ = false;
+};
+
+PEL_REGISTER_NODE(SimWorldNode);
+
+}  // namespace pelorus::sim_world
+
+PEL_PLUGIN_LIBRARY();
