@@ -1,21 +1,21 @@
-# pelorus_nmea: NMEA 0183 framing/parsing/encoding and AIS decoding.
+# pelorus_nmea0183 (the plugin module owns the name pelorus_nmea): NMEA 0183 framing/parsing/encoding and AIS decoding.
 # Framework-independent: links nothing of Pelorus.
-add_library(pelorus_nmea STATIC
+add_library(pelorus_nmea0183 STATIC
   src/json.cpp
   src/sentence.cpp
   src/nav.cpp
   src/ais.cpp
   src/stream.cpp)
-target_include_directories(pelorus_nmea PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_compile_options(pelorus_nmea PRIVATE ${PELORUS_WARNINGS})
-target_compile_features(pelorus_nmea PUBLIC cxx_std_20)
+target_include_directories(pelorus_nmea0183 PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_compile_options(pelorus_nmea0183 PRIVATE ${PELORUS_WARNINGS})
+target_compile_features(pelorus_nmea0183 PUBLIC cxx_std_20)
 
 if(PELORUS_BUILD_TESTS)
   # Plain executables + add_test rather than pel_add_gtest: these tests need
   # neither the host nor any plugin, so they should not wait for them to build.
   foreach(t nmea_sentence_test nmea_ais_golden_test nmea_nav_test nmea_fuzz_replay_test)
     add_executable(${t} test/${t}.cpp)
-    target_link_libraries(${t} PRIVATE pelorus_nmea GTest::gtest GTest::gtest_main)
+    target_link_libraries(${t} PRIVATE pelorus_nmea0183 GTest::gtest GTest::gtest_main)
     target_compile_options(${t} PRIVATE ${PELORUS_WARNINGS})
     target_compile_definitions(${t} PRIVATE
       PELORUS_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
@@ -31,13 +31,13 @@ endif()
 option(PELORUS_NMEA_FUZZ "Build the libFuzzer target nmea_fuzz (needs clang)" OFF)
 if(PELORUS_NMEA_FUZZ)
   add_executable(nmea_fuzz fuzz/nmea_fuzz_target.cpp fuzz/libfuzzer_main.cpp)
-  target_link_libraries(nmea_fuzz PRIVATE pelorus_nmea)
+  target_link_libraries(nmea_fuzz PRIVATE pelorus_nmea0183)
   target_compile_options(nmea_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
   target_link_options(nmea_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
 endif()
 
 if(PELORUS_BUILD_BENCHMARKS)
   add_executable(bench_nmea bench/bench_nmea.cpp)
-  target_link_libraries(bench_nmea PRIVATE pelorus_nmea benchmark::benchmark)
+  target_link_libraries(bench_nmea PRIVATE pelorus_nmea0183 benchmark::benchmark)
   target_compile_definitions(bench_nmea PRIVATE PELORUS_DATA_DIR="${PELORUS_DATA_DIR}")
 endif()

@@ -205,6 +205,18 @@ NavParse parse_nav(const Sentence& s) {
     if (m.mode == 'N') m.valid = false;  // NMEA 2.3: mode N = data not valid
     return finish(r, m);
   }
+  if (f == "GLL") {
+    r.require(6);
+    Gll g;
+    g.lat_deg = r.latlon(0, true);
+    g.lon_deg = r.latlon(2, false);
+    g.time = r.time(4);
+    auto st = r.ch(5);
+    if (st && *st != 'A' && *st != 'V') r.fail(5, "status is not A or V");
+    g.mode = r.ch(6);
+    g.valid = st && *st == 'A' && g.mode != 'N';
+    return finish(r, g);
+  }
   if (f == "VTG") {
     Vtg v;
     if (s.fields.size() >= 8 && (s.fields[1] == "T" || s.fields[1].empty())) {
@@ -309,6 +321,12 @@ Json nav_to_json(const Sentence& s, const NavSentence& n) {
           put_opt(j, "speed", v.sog_kn);
           put_opt(j, "course", v.cog_true_deg);
           put_opt(j, "magvar", v.magnetic_variation_deg);
+          if (v.mode) j.set("mode", Json::string(std::string(1, *v.mode)));
+        } else if constexpr (std::is_same_v<T, Gll>) {
+          if (v.time) j.set("time", Json::string(time_string(*v.time)));
+          j.set("valid", Json::boolean(v.valid));
+          put_opt(j, "lat", v.lat_deg);
+          put_opt(j, "lon", v.lon_deg);
           if (v.mode) j.set("mode", Json::string(std::string(1, *v.mode)));
         } else if constexpr (std::is_same_v<T, Vtg>) {
           put_opt(j, "course", v.cog_true_deg);

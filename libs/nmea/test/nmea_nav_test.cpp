@@ -59,6 +59,16 @@ TEST(NmeaNav, RmcSouthWestAndDate) {
   EXPECT_FALSE(v.lat_deg);
 }
 
+TEST(NmeaNav, Gll) {
+  auto g = std::get<Gll>(nav(finish_sentence("$CHGLL,5310.7400,N,00426.4530,W,101530.00,A,A")));
+  EXPECT_TRUE(g.valid);
+  EXPECT_NEAR(*g.lat_deg, 53 + 10.74 / 60.0, 1e-12);
+  EXPECT_NEAR(*g.lon_deg, -(4 + 26.453 / 60.0), 1e-12);
+  EXPECT_EQ(g.time->hour, 10);
+  auto v = std::get<Gll>(nav(finish_sentence("$CHGLL,5310.7400,N,00426.4530,W,101530.00,V,N")));
+  EXPECT_FALSE(v.valid);
+}
+
 TEST(NmeaNav, VtgBothForms) {
   auto v = std::get<Vtg>(nav("$GPVTG,054.7,T,034.4,M,005.5,N,010.2,K*48"));
   EXPECT_DOUBLE_EQ(*v.cog_true_deg, 54.7);

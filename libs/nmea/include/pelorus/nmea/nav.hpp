@@ -1,4 +1,4 @@
-// Own-ship sentences in (GGA, RMC, VTG, HDT, THS, ROT, plus HDG/HDM) and
+// Own-ship sentences in (GGA, RMC, GLL, VTG, HDT, THS, ROT, plus HDG/HDM) and
 // target/own-ship sentences out (TTM, TLL, OSD).
 //
 // Values are kept in the units NMEA uses (degrees, knots, degrees/minute) so
@@ -57,6 +57,15 @@ struct Rmc {
   std::optional<char> mode;                      // A/D/E/M/S/N (NMEA 2.3+)
 };
 
+// Geographic position (GLL), common on multi-talker bridge networks.
+struct Gll {
+  std::optional<double> lat_deg;
+  std::optional<double> lon_deg;
+  std::optional<UtcTime> time;
+  bool valid = false;  // status A (and mode not N)
+  std::optional<char> mode;
+};
+
 struct Vtg {
   std::optional<double> cog_true_deg;
   std::optional<double> cog_magnetic_deg;
@@ -86,7 +95,7 @@ struct Hdg {
   std::optional<double> variation_deg;  // + east
 };
 
-using NavSentence = std::variant<Gga, Rmc, Vtg, Hdt, Ths, Rot, Hdg>;
+using NavSentence = std::variant<Gga, Rmc, Gll, Vtg, Hdt, Ths, Rot, Hdg>;
 
 struct NavParse {
   std::optional<NavSentence> value;  // empty and no rejection: not a nav sentence
