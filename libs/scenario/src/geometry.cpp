@@ -109,16 +109,28 @@ void radii(double lat, double& r_m, double& r_n) {
 }
 }  // namespace
 
+// Radii of curvature at the mid latitude: keeps the error second order in
+// the distance (a few centimetres at 10 km) instead of first order (metres)
+// as with the origin's radii alone.
 PointNE latlon_to_ne(double lat0, double lon0, double lat, double lon) {
   double r_m, r_n;
-  radii(lat0, r_m, r_n);
-  return {(lat - lat0) * r_m, wrap_pi(lon - lon0) * r_n * std::cos(lat0)};
+  const double mid = 0.5 * (lat0 + lat);
+  radii(mid, r_m, r_n);
+  return {(lat - lat0) * r_m, wrap_pi(lon - lon0) * r_n * std::cos(mid)};
 }
 
 std::pair<double, double> ne_to_latlon(double lat0, double lon0, PointNE p) {
+  // The mid latitude depends on the result: two fixed-point passes converge
+  // to well below a micrometre at scenario distances.
+  double lat = lat0;
   double r_m, r_n;
-  radii(lat0, r_m, r_n);
-  return {lat0 + p.north_m / r_m, wrap_pi(lon0 + p.east_m / (r_n * std::cos(lat0)))};
+  for (int i = 0; i < 3; ++i) {
+    radii(0.5 * (lat0 + lat), r_m, r_n);
+    lat = lat0 + p.north_m / r_m;
+  }
+  const double mid = 0.5 * (lat0 + lat);
+  radii(mid, r_m, r_n);
+  return {lat, wrap_pi(lon0 + p.east_m / (r_n * std::cos(mid)))};
 }
 
 std::pair<double, double> utm_to_latlon(int zone, double north_m, double east_m) {

@@ -3,9 +3,10 @@
 // Angle wrapping, polygon sanity checks (a self-crossing land polygon makes
 // point-in-polygon meaningless, so the loader rejects it), and conversions
 // between geodetic coordinates and the local NED frame of a scenario. The
-// lat/lon <-> NED conversion is a tangent-plane approximation on the WGS-84
-// ellipsoid, adequate for the few-kilometre areas of a collision-avoidance
-// scenario (error well below a metre within 10 km of the origin).
+// lat/lon <-> NED conversion is a local plane approximation on the WGS-84
+// ellipsoid (radii of curvature at the mid latitude), adequate for the
+// few-kilometre areas of a collision-avoidance scenario (relative distance
+// error ~1e-5 at 10 km from the origin, growing with the square of the distance).
 #pragma once
 
 #include <optional>
