@@ -33,3 +33,15 @@ pel_add_gtest(radar_protocol_test SOURCES test/test_protocol.cpp LIBS pelorus_na
 pel_add_gtest(radar_capture_test SOURCES test/test_capture.cpp LIBS pelorus_navico_capture)
 pel_add_gtest(radar_golden_test SOURCES test/test_golden.cpp LIBS pelorus_navico_capture)
 pel_add_gtest(radar_roundtrip_test SOURCES test/test_roundtrip.cpp LIBS pelorus_radar_sim pelorus_navico_capture)
+
+# ---- the plugin module ------------------------------------------------------------------
+pel_add_plugin(radar_simrad
+  SOURCES src/plugin/plugin.cpp src/plugin/common.cpp src/plugin/driver_node.cpp
+          src/plugin/replay_node.cpp src/plugin/simulator_node.cpp src/plugin/extractor_node.cpp
+          src/plugin/plot_sim_node.cpp
+  MANIFEST radar_simrad.plugin.yaml
+  LIBS pelorus_radar_sim pelorus_navico_capture yaml-cpp)
+if(TARGET pelorus_scenario)
+  target_link_libraries(pelorus_radar_simrad PRIVATE pelorus_scenario)
+  target_compile_definitions(pelorus_radar_simrad PRIVATE PELORUS_RADAR_HAVE_SCENARIO)
+endif()

@@ -398,6 +398,46 @@ std::optional<Reject> decode_report(std::span<const uint8_t> d, Report& r) {
   return std::nullopt;
 }
 
+std::vector<uint8_t> encode_status_report(PowerState s) {
+  std::vector<uint8_t> d(18, 0);
+  d[0] = 0x01;
+  d[1] = 0xC4;
+  switch (s) {
+    case PowerState::kOff:
+      d[2] = 0;
+      break;
+    case PowerState::kStandby:
+      d[2] = 1;
+      break;
+    case PowerState::kTransmit:
+      d[2] = 2;
+      break;
+    case PowerState::kWarmingUp:
+      d[2] = 5;
+      break;
+    default:
+      d[2] = 0xFF;
+      break;
+  }
+  return d;
+}
+
+std::vector<uint8_t> encode_settings_report(uint32_t range_dm, bool gain_auto, uint8_t gain,
+                                            uint8_t sea_auto, uint32_t sea, uint8_t rain,
+                                            uint8_t interference_rejection) {
+  std::vector<uint8_t> d(99, 0);
+  d[0] = 0x02;
+  d[1] = 0xC4;
+  put32(d.data() + 2, range_dm);
+  put32(d.data() + 8, gain_auto ? 1 : 0);
+  d[12] = gain;
+  d[13] = sea_auto;
+  put32(d.data() + 17, sea);
+  d[22] = rain;
+  d[34] = interference_rejection;
+  return d;
+}
+
 // ---- beacon -------------------------------------------------------------------------------
 
 std::string Endpoint::str() const {

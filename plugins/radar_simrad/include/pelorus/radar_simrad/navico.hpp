@@ -168,6 +168,12 @@ std::optional<Reject> decode_report(std::span<const uint8_t> datagram, Report& o
 // 03C4 byte 2 -> radar type (0x0F BR24, 0x08 3G, 0x01 4G/new 3G, 0x00 HALO).
 RadarType radar_type_from_code(uint8_t code);
 
+// Report encoders (the simulator plays the radar's side): 01C4/18 status and 02C4/99 settings.
+std::vector<uint8_t> encode_status_report(PowerState s);
+std::vector<uint8_t> encode_settings_report(uint32_t range_dm, bool gain_auto, uint8_t gain,
+                                            uint8_t sea_auto, uint32_t sea, uint8_t rain,
+                                            uint8_t interference_rejection);
+
 // ---- locator beacon -----------------------------------------------------------------------
 
 struct Endpoint {

@@ -1,0 +1,167 @@
+// org.pelorus.radar_simrad.plot_extractor: RadarSpokes -> RadarPlots once per revolution.
+#include <cmath>
+
+#include "common.hpp"
+#include "pelorus/radar_simrad/stream.hpp"
+
+namespace pelorus::radar_simrad {
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+class ExtractorNode : public Node {
+ public:
+  static PluginSpec spec() {
+    return PluginSpec("org.pelorus.radar_simrad.plot_extractor", PEL_KIND_SENSOR_PROCESSING)
+        .name("Radar plot extraction")
+        .vendor("Pelorus")
+        .version("0.1.0")
+        .description(
+            "CFAR/threshold detection, main-bang and land masking, connected components across "
+            "spokes, centroid plots with the paper's polar noise converted to NED. Publishes "
+            "once per revolution (trigger: spokes).")
+        .input<pel_radar_spokes_t>("spokes", PEL_PORT_REQUIRED, "radar video")
+        .input<pel_nav_state_t>("nav", 0, "own-ship pose at each spoke's time (else origin)")
+        .output<pel_radar_plots_t>("plots", "plots of the last complete revolution")
+        .param_string("detector", "ca_cfar", "ca_cfar, os_cfar or threshold")
+        .param_int("threshold_level", 8, 1, 15, "4-bit level a cell must reach (also CFAR floor)")
+        .param_double("cfar_guard_m", 60.0, 0.0, 5000.0, "m", "guard window each side")
+        .param_double("cfar_train_m", 200.0, 1.0, 10000.0, "m", "training window each side")
+        .param_double("cfar_offset_levels", 5.0, 0.0, 15.0, "",
+                      "log-CFAR margin over the noise estimate")
+        .param_double("os_rank", 0.75, 0.0, 1.0, "", "OS-CFAR quantile")
+        .param_double("min_range_m", 40.0, 0.0, 5000.0, "m", "main-bang blanking")
+        .param_int("min_cells", 3, 1, 1000000, "smallest blob")
+        .param_double("max_extent_range_m", 500.0, 1.0, 1e6, "m", "longest blob along the beam")
+        .param_double("sigma_range_m", 20.0, 0.1, 1000.0, "m", "plot range noise (paper 20 m)")
+        .param_double("sigma_bearing_deg", 2.3, 0.01, 45.0, "deg", "plot bearing noise (paper 2.3)")
+        .param_double("cov_floor_m2", 0.0, 0.0, 1e6, "m^2",
+                      "added to the converted covariance diagonal")
+        .param_bool("use_radar_heading", false,
+                    "bearing from the spoke's heading field when valid (else nav heading + angle)")
+        .param_path("scenario", false, "scenario file: its land areas are masked")
+        .param_yaml("land", "", false, "extra land polygons to mask: [[[n, e], ...], ...]")
+        .param_double("scan_period_s", 2.8, 0.1, 60.0, "s",
+                      "nominal revolution time (for the message)");
+  }
+  using Node::Node;
+
+  void configure() override {
+    ExtractorConfig c;
+    const std::string d = param_string("detector");
+    if (d == "ca_cfar")
+      c.detector = ExtractorConfig::Detector::kCaCfar;
+    else if (d == "os_cfar")
+      c.detector = ExtractorConfig::Detector::kOsCfar;
+    else if (d == "threshold")
+      c.detector = ExtractorConfig::Detector::kThreshold;
+    else
+      throw ConfigError("parameter 'detector': '" + d + "' is not ca_cfar, os_cfar or threshold");
+    c.threshold = int(param_int("threshold_level")) * 17;
+    c.cfar_guard_m = param_double("cfar_guard_m");
+    c.cfar_train_m = param_double("cfar_train_m");
+    c.cfar_offset = param_double("cfar_offset_levels") * 17;
+    c.os_rank = param_double("os_rank");
+    c.min_range_m = param_double("min_range_m");
+    c.min_cells = uint32_t(param_int("min_cells"));
+    c.max_extent_range_m = param_double("max_extent_range_m");
+    c.sigma_range_m = param_double("sigma_range_m");
+    c.sigma_bearing_rad = param_double("sigma_bearing_deg") * kDeg;
+    c.cov_floor_m2 = param_double("cov_floor_m2");
+    c.land = load_land(param_string("scenario"), param_string("land"));
+    use_radar_heading_ = param_bool("use_radar_heading");
+    period_ = param_double("scan_period_s");
+    ex_ = std::make_unique<PlotExtractor>(c);
+  }
+
+  void on_input(uint32_t port, const void* msg) override {
+    if (port == 1) {
+      nav_.add(*static_cast<const pel_nav_state_t*>(msg));
+      return;
+    }
+    const auto& m = *static_cast<const pel_radar_spokes_t*>(msg);
+    const uint32_t n_rev = m.spokes_per_revolution ? m.spokes_per_revolution : 2048;
+    if (!revs_ || n_rev != n_rev_) {
+      if (revs_) pending_.clear();
+      n_rev_ = n_rev;
+      revs_ = std::make_unique<RevolutionTracker>(n_rev);
+      ex_ = std::make_unique<PlotExtractor>(ex_->config(), n_rev);
+    }
+    const auto* samples = static_cast<const uint8_t*>(m.samples.data);
+    const uint32_t n_samples = m.samples.data ? m.samples.count : 0;
+    if (m.samples.data && m.samples.stride != 1)
+      throw Error("RadarSpokes samples stride must be 1");
+    for (const pel_radar_spoke_t& s : Span<pel_radar_spoke_t>(m.spokes)) {
+      // A spoke whose samples lie outside the span is a producer bug: skip, count, say so.
+      if (uint64_t(s.sample_offset) + s.sample_count > n_samples || !std::isfinite(s.range_m)) {
+        if (bad_spokes_++ < 5)
+          log_warn("spoke with samples outside the message or bad range skipped");
+        continue;
+      }
+      if (revs_->add(s.angle_index, s.stamp_ns) && seen_)
+        flush(s.stamp_ns, m.spokes_per_revolution);
+      seen_ = true;
+      last_stamp_ = s.stamp_ns;
+      SpokeData d;
+      d.stamp_ns = s.stamp_ns;
+      d.index = s.angle_index;
+      d.range_m = s.range_m;
+      d.samples = samples + s.sample_offset;
+      d.count = s.sample_count;
+      Pose pose;
+      const bool have_nav = nav_.pose_at(s.stamp_ns, pose);
+      if (!have_nav && !warned_nav_) {
+        warned_nav_ = true;
+        log_warn("no navigation yet: plots are relative to the origin");
+      }
+      d.pose = pose;
+      if ((use_radar_heading_ || !have_nav) && (s.flags & PEL_SPOKE_HEADING_VALID))
+        d.bearing_rad = s.bearing_rad;
+      else
+        d.bearing_rad = wrap_2pi(pose.heading_rad + s.angle_rad);
+      max_range_ = s.range_m;
+      ex_->add_spoke(d);
+    }
+  }
+
+  void step(int64_t) override {
+    // Publishing happens in step so that a triggered node publishes right after its input.
+    for (auto& p : pending_) {
+      auto m = plots_message(p.stamp, p.scan, period_, p.max_range, p.plots, storage_);
+      publish(0, m);
+    }
+    pending_.clear();
+  }
+
+ private:
+  void flush(int64_t stamp, uint32_t) {
+    Pending p;
+    p.plots = ex_->finish_revolution();
+    p.stamp = last_stamp_;
+    p.scan = scan_++;
+    p.max_range = max_range_;
+    (void)stamp;
+    pending_.push_back(std::move(p));
+  }
+  struct Pending {
+    std::vector<Plot> plots;
+    int64_t stamp = 0;
+    uint32_t scan = 0;
+    double max_range = 0;
+  };
+  std::unique_ptr<PlotExtractor> ex_;
+  std::unique_ptr<RevolutionTracker> revs_;
+  uint32_t n_rev_ = 0;
+  NavHistory nav_;
+  bool use_radar_heading_ = false, warned_nav_ = false, seen_ = false;
+  double period_ = 2.8, max_range_ = 0;
+  int64_t last_stamp_ = 0;
+  uint32_t scan_ = 0;
+  uint64_t bad_spokes_ = 0;
+  std::vector<Pending> pending_;
+  std::vector<pel_radar_plot_t> storage_;
+};
+
+}  // namespace
+PEL_REGISTER_NODE(ExtractorNode);
+}  // namespace pelorus::radar_simrad

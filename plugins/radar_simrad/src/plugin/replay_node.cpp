@@ -1,0 +1,155 @@
+// org.pelorus.radar_simrad.pcap_replay: a capture file played back through the driver's decoder.
+#include "common.hpp"
+#include "pelorus/radar_simrad/capture.hpp"
+#include "pelorus/radar_simrad/radar_info.hpp"
+#include "pelorus/radar_simrad/stream.hpp"
+
+namespace pelorus::radar_simrad {
+namespace {
+
+class ReplayNode : public Node {
+ public:
+  static PluginSpec spec() {
+    return PluginSpec("org.pelorus.radar_simrad.pcap_replay", PEL_KIND_HARDWARE_DRIVER)
+        .name("Navico radar pcap replay")
+        .vendor("Pelorus")
+        .version("0.1.0")
+        .description(
+            "Reads a .pcap/.pcapng(.gz) of a BR24/3G/4G radar and publishes its spokes and status "
+            "at the recorded pace times `speed` (graph time). Requests a stop at the end.")
+        .output<pel_radar_spokes_t>("spokes", "one message per spoke frame")
+        .output<pel_radar_status_t>("status", "from the recorded reports, on change")
+        .param_path("file", true, "capture to play")
+        .param_double("speed", 1.0, 0.001, 1e6, "", "playback speed; 1 = as recorded")
+        .param_string("channel", "any", "A, B or any: which channel's spokes to publish")
+        .param_string("header_variant", "auto", "spoke header layout: auto, br24 or 4g")
+        .param_bool("loop", false, "start over at the end instead of stopping")
+        .param_bool("stop_at_end", true, "request_stop when the capture is exhausted");
+  }
+  using Node::Node;
+
+  void configure() override {
+    file_ = param_string("file");
+    speed_ = param_double("speed");
+    const std::string ch = param_string("channel");
+    if (ch != "A" && ch != "B" && ch != "any")
+      throw ConfigError("parameter 'channel': '" + ch + "' is not A, B or any");
+    channel_ = ch == "A" ? 0 : ch == "B" ? 1 : -1;
+    variant_ = parse_variant(param_string("header_variant"), "header_variant");
+    loop_ = param_bool("loop");
+    stop_at_end_ = param_bool("stop_at_end");
+    // Refuse unusable captures up front, with radar-info's diagnosis.
+    RadarInfo info = analyse_capture(file_, variant_);
+    if (!info.read_ok) throw ConfigError("parameter 'file': " + info.error);
+    if (!info.supported) throw ConfigError("parameter 'file': " + file_ + ": " + info.error);
+    if (info.stream.spokes == 0) log_warn(file_ + " holds no spokes (reports only)");
+    log_info(file_ + ": " + radar_type_name(info.radar_type) + ", " +
+             std::to_string(info.stream.spokes) + " spokes, " + std::to_string(info.duration_s) +
+             " s");
+  }
+
+  void activate() override { open(); }
+
+  void step(int64_t now) override {
+    if (done_) return;
+    if (!started_) {
+      t0_graph_ = now;
+      started_ = true;
+    }
+    while (true) {
+      if (!have_pending_) {
+        if (!reader_.next(pending_)) {
+          if (!reader_.error().empty()) log_error(file_ + ": " + reader_.error());
+          if (loop_) {
+            offset_ns_ = graph_time(last_cap_ns_) - t0_graph_ + 1;
+            open();
+            continue;
+          }
+          done_ = true;
+          log_info("end of capture " + file_);
+          if (stop_at_end_) request_stop("end of capture " + file_);
+          return;
+        }
+        have_pending_ = true;
+        if (!have_first_) {
+          t0_cap_ = pending_.stamp_ns;
+          have_first_ = true;
+        }
+      }
+      const int64_t t = graph_time(pending_.stamp_ns);
+      if (t > now) return;
+      last_cap_ns_ = pending_.stamp_ns;
+      UdpDatagram d = pending_;
+      d.stamp_ns = t;
+      have_pending_ = false;
+      stream_->feed(d);
+    }
+  }
+
+ private:
+  int64_t graph_time(int64_t cap_ns) const {
+    return t0_graph_ + offset_ns_ + int64_t(double(cap_ns - t0_cap_) / speed_);
+  }
+  void open() {
+    if (!reader_.open_file(file_)) throw Error(reader_.error());
+    have_pending_ = false;
+    have_first_ = false;
+    stream_ = std::make_unique<NavicoStream>(variant_);
+    NavicoStream::Handlers h;
+    h.on_frame = [this](const UdpDatagram& d, const SpokeFrame& f, Channel ch) {
+      if (channel_ >= 0 && int(ch) != channel_) return;
+      builder_.clear();
+      for (uint32_t i = 0; i < f.count; ++i) {
+        if (revs_.add(f.spokes[i].spoke_index(), d.stamp_ns)) ++revolution_;
+        builder_.add(f.spokes[i], d.stamp_ns);
+      }
+      if (!builder_.empty())
+        publish(0, builder_.message(d.stamp_ns, stream_->radar_type(), revolution_));
+    };
+    h.on_report = [this](const UdpDatagram& d, const Report& r, Channel) {
+      bool changed = false;
+      if (r.power) {
+        const uint32_t ps = *r.power == PowerState::kOff         ? 1
+                            : *r.power == PowerState::kStandby   ? 2
+                            : *r.power == PowerState::kTransmit  ? 3
+                            : *r.power == PowerState::kWarmingUp ? 4
+                                                                 : 0;
+        changed |= ps != status_.power_state;
+        status_.power_state = ps;
+      }
+      if (r.range_dm)
+        changed |= status_.range_m != *r.range_dm / 10.0, status_.range_m = *r.range_dm / 10.0;
+      if (r.gain) status_.gain = (r.gain_auto && *r.gain_auto) ? -1 : int32_t(*r.gain);
+      if (r.sea) status_.sea_clutter = (r.sea_auto && *r.sea_auto) ? -1 : int32_t(*r.sea);
+      if (r.rain) status_.rain_clutter = *r.rain;
+      if (r.interference_rejection) status_.interference_rejection = *r.interference_rejection;
+      if (!changed) return;
+      auto m = status_;
+      m.header.struct_size = sizeof m;
+      m.header.stamp_ns = d.stamp_ns;
+      m.radar_type = uint32_t(stream_->radar_type());
+      m.datagrams_rejected = uint32_t(stream_->counters().rejected_datagrams.total());
+      publish(1, m);
+    };
+    stream_->set_handlers(h);
+  }
+
+  std::string file_;
+  double speed_ = 1.0;
+  int channel_ = -1;
+  HeaderVariant variant_ = HeaderVariant::kAuto;
+  bool loop_ = false, stop_at_end_ = true, done_ = false, started_ = false;
+  bool have_pending_ = false, have_first_ = false;
+  CaptureReader reader_;
+  UdpDatagram pending_;
+  int64_t t0_graph_ = 0, t0_cap_ = 0, offset_ns_ = 0, last_cap_ns_ = 0;
+  std::unique_ptr<NavicoStream> stream_;
+  RevolutionTracker revs_;
+  uint32_t revolution_ = 0;
+  SpokesBuilder builder_;
+  pel_radar_status_t status_{};
+};
+
+}  // namespace
+PEL_REGISTER_NODE(ReplayNode);
+}  // namespace pelorus::radar_simrad

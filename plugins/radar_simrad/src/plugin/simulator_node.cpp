@@ -1,0 +1,139 @@
+// org.pelorus.radar_simrad.simulator: spoke-level 4G simulator, in-process and/or on the wire.
+#include <cmath>
+
+#include "common.hpp"
+
+namespace pelorus::radar_simrad {
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+class SimulatorNode : public Node {
+ public:
+  static PluginSpec spec() {
+    return PluginSpec("org.pelorus.radar_simrad.simulator", PEL_KIND_SIMULATOR)
+        .name("Simrad Broadband 4G spoke-level simulator")
+        .vendor("Pelorus")
+        .version("0.1.0")
+        .description(
+            "Renders ground truth (extended vessels), land, sea clutter and noise into real 4G "
+            "spoke frames, published as RadarSpokes and optionally sent as UDP multicast "
+            "(loopback) to a driver. Step at >= 10 Hz; frames are emitted when due.")
+        .input<pel_nav_state_t>("nav", 0, "own ship (antenna) pose; else the truth's own ship")
+        .input<pel_ground_truth_t>("truth", PEL_PORT_REQUIRED, "vessels to render")
+        .output<pel_radar_spokes_t>("spokes", "one message per 32-spoke frame")
+        .param_double("range_m", 22224.0, 50.0, 72704.0, "m", "range setting (nearest 4G code)")
+        .param_double("period_s", 2.8, 0.5, 10.0, "s", "revolution time (paper Table II)")
+        .param_double("rpm", 0.0, 0.0, 120.0, "", "if > 0, overrides period_s = 60/rpm")
+        .param_double("sea_state", 2.0, 0.0, 9.0, "", "Douglas sea state; 0 = no clutter")
+        .param_bool("k_distributed", true, "K-distributed clutter (false: Rayleigh)")
+        .param_double("p_d", 0.95, 0.0, 1.0, "", "probability a target shows in a revolution")
+        .param_double("beamwidth_deg", 5.2, 0.5, 30.0, "deg", "horizontal -3 dB beam width")
+        .param_double("target_snr_db", 75.0, 0.0, 150.0, "dB", "SNR of 20 m^2 at 1 km")
+        .param_double("land_snr_db", 60.0, 0.0, 150.0, "dB", "land SNR at 1 km")
+        .param_path("scenario", false, "scenario file: its land areas are rendered")
+        .param_yaml("land", "", false, "extra land polygons: [[[n, e], [n, e], ...], ...] (m, NED)")
+        .param_bool("send_heading", true, "fill the spoke heading field (true heading)")
+        .param_bool("publish", true, "publish spokes in-process")
+        .param_bool("send_udp", false, "also send the frames (and 1 Hz reports) as UDP multicast")
+        .param_string("udp_interface", "127.0.0.1", "interface for send_udp")
+        .param_string("udp_data_group", "236.6.7.8:6678", "spoke group for send_udp")
+        .param_string("udp_report_group", "236.6.7.9:6679", "report group for send_udp");
+  }
+  using Node::Node;
+
+  void configure() override {
+    SpokeSimConfig c;
+    c.range_m = param_double("range_m");
+    c.period_s = param_double("rpm") > 0 ? 60.0 / param_double("rpm") : param_double("period_s");
+    c.sea_state = param_double("sea_state");
+    c.k_distributed = param_bool("k_distributed");
+    c.p_d = param_double("p_d");
+    c.beamwidth_rad = param_double("beamwidth_deg") * kDeg;
+    c.target_snr_db_1km = param_double("target_snr_db");
+    c.land_snr_db_1km = param_double("land_snr_db");
+    c.send_heading = param_bool("send_heading");
+    c.land = load_land(param_string("scenario"), param_string("land"));
+    c.seed = seed();
+    sim_ = std::make_unique<SpokeSimulator>(c);
+    publish_ = param_bool("publish");
+    udp_ = param_bool("send_udp");
+    if (udp_) {
+      ifc_ = resolve_interface(param_string("udp_interface"));
+      data_group_ = parse_endpoint(param_string("udp_data_group"), "udp_data_group");
+      report_group_ = parse_endpoint(param_string("udp_report_group"), "udp_report_group");
+    }
+    log_info("4G simulator: range " + std::to_string(sim_->encoded_range_m()) + " m, " +
+             std::to_string(c.period_s) + " s/rev, " + std::to_string(c.land.size()) +
+             " land polygons");
+  }
+
+  void activate() override {
+    if (udp_) sender_.open_sender(ifc_);
+  }
+
+  void on_input(uint32_t port, const void* msg) override {
+    if (port == 0) {
+      nav_.add(*static_cast<const pel_nav_state_t*>(msg));
+    } else {
+      const auto& gt = *static_cast<const pel_ground_truth_t*>(msg);
+      bool own_found = false;
+      OwnMotion own;
+      sim_->set_targets(gt.header.stamp_ns, targets_from_truth(gt, &own_found, &own));
+      if (own_found) truth_own_ = own, have_truth_own_ = true;
+    }
+  }
+
+  void step(int64_t now) override {
+    if (nav_.empty() && !have_truth_own_) return;  // nothing to place the antenna yet
+    sim_->set_own(nav_.empty() ? truth_own_ : nav_.motion_at(now));
+    sim_->render_until(now, [&](std::span<const SpokeIn> lines, std::span<const int64_t> stamps) {
+      bytes_.clear();
+      encode_spoke_frame(lines, HeaderVariant::kGen3Plus, bytes_);
+      if (udp_ && !sender_.send(data_group_, bytes_.data(), bytes_.size()) && send_errors_++ < 5)
+        log_warn("sending a spoke frame to " + data_group_.str() + " failed");
+      if (!publish_) return;
+      // Publish exactly what went on the wire: decode our own datagram.
+      if (auto r = decode_spoke_frame(bytes_, HeaderVariant::kGen3Plus, frame_, rejects_))
+        throw Error(std::string("simulator produced an undecodable frame: ") + reject_name(*r));
+      builder_.clear();
+      for (uint32_t i = 0; i < frame_.count; ++i) {
+        if (frame_.spokes[i].spoke_index() == 0 && i + sim_->spokes_rendered() > frame_.count)
+          ++revolution_;
+        builder_.add(frame_.spokes[i], stamps[i]);
+      }
+      publish(0, builder_.message(stamps.back(), RadarType::k4G, revolution_));
+    });
+    if (udp_ && now - last_report_ns_ >= 1'000'000'000) {
+      auto st = encode_status_report(PowerState::kTransmit);
+      auto se = encode_settings_report(uint32_t(std::lround(sim_->encoded_range_m() * 10)), true,
+                                       128, 1, 64, 0, 0);
+      sender_.send(report_group_, st.data(), st.size());
+      sender_.send(report_group_, se.data(), se.size());
+      last_report_ns_ = now;
+    }
+  }
+
+  void deactivate() override { sender_.close(); }
+
+ private:
+  std::unique_ptr<SpokeSimulator> sim_;
+  NavHistory nav_;
+  OwnMotion truth_own_;
+  bool have_truth_own_ = false;
+  bool publish_ = true, udp_ = false;
+  Interface ifc_;
+  Endpoint data_group_, report_group_;
+  UdpSocket sender_;
+  std::vector<uint8_t> bytes_;
+  SpokeFrame frame_;
+  RejectCounters rejects_;
+  SpokesBuilder builder_;
+  uint32_t revolution_ = 0;
+  int64_t last_report_ns_ = INT64_MIN / 2;
+  uint64_t send_errors_ = 0;
+};
+
+}  // namespace
+PEL_REGISTER_NODE(SimulatorNode);
+}  // namespace pelorus::radar_simrad
