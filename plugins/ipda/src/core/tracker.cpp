@@ -318,7 +318,7 @@ ScanResult Tracker::process(const Scan& scan) {
   }
 
   // 5. Merge duplicates: two tracks whose states are statistically the same.
-  if (params_.merge_threshold > 0.0 && tracks_.size() > 1) {
+  if ((params_.merge_threshold > 0.0 || params_.merge_speed_diff_mps > 0.0) && tracks_.size() > 1) {
     std::vector<uint8_t> dead(tracks_.size(), 0);
     // Which of two duplicates survives: confirmed first, then the one
     // confirmed earlier (keeps the ID the consumers already know), then the
@@ -329,7 +329,8 @@ ScanResult Tracker::process(const Scan& scan) {
       if (a.existence() != b.existence()) return a.existence() > b.existence();
       return a.id < b.id;
     };
-    const double dmax2 = params_.merge_max_distance_m * params_.merge_max_distance_m;
+    const double dmax = std::max(params_.merge_max_distance_m, params_.merge_distance_m);
+    const double dmax2 = dmax * dmax;
     for (size_t i = 0; i < tracks_.size(); ++i) {
       if (dead[i]) continue;
       for (size_t j = i + 1; j < tracks_.size(); ++j) {
@@ -339,8 +340,13 @@ ScanResult Tracker::process(const Scan& scan) {
         const double dn = a.x(0) - b.x(0), de = a.x(2) - b.x(2);
         if (dn * dn + de * de > dmax2) continue;
         const Vec4 d = a.x - b.x;
-        const double m2 = d.dot((a.P + b.P).ldlt().solve(d));
-        if (!(m2 < params_.merge_threshold)) continue;
+        const bool close =
+            params_.merge_speed_diff_mps > 0.0 &&
+            dn * dn + de * de < params_.merge_distance_m * params_.merge_distance_m &&
+            std::hypot(d(1), d(3)) < params_.merge_speed_diff_mps;
+        const bool same = params_.merge_threshold > 0.0 &&
+                          d.dot((a.P + b.P).ldlt().solve(d)) < params_.merge_threshold;
+        if (!close && !same) continue;
         const size_t loser = better(a, b) ? j : i;
         dead[loser] = 1;
         ++out.tracks_merged;

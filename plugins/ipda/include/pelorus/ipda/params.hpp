@@ -17,7 +17,7 @@ namespace pelorus::ipda {
 // edge; the tracker converts to radians once at construction.
 struct TrackerParams {
   // Motion model (paper eq. (1), Table II).
-  double process_noise = 0.05 * 0.05;  // q, (m/s^2)^2
+  double process_noise = 0.0025;  // q = (0.05 m/s^2)^2
   // Measurement model (paper Sec. II-B: polar noise converted to NED).
   double sigma_range_m = 20.0;
   double sigma_bearing_deg = 2.3;
@@ -46,6 +46,8 @@ struct TrackerParams {
   double max_coast_s = 0.0;          // 0 = off
   double merge_threshold = 7.78;     // chi^2_4 gate; 0 = no merging
   double merge_max_distance_m = 30.0;
+  double merge_distance_m = 10.0;     // also merge if this close ...
+  double merge_speed_diff_mps = 1.5;  // ... and velocities differ by less (0 = off)
   // Implementation.
   double grid_cell_m = 50.0;
   double max_tracks = 5000;

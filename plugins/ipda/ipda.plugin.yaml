@@ -1,0 +1,79 @@
+# Human-readable mirror of the descriptors compiled into pelorus_ipda.so
+# (authoritative: `pelorus plugins --json`).
+library: pelorus_ipda
+plugins:
+  - id: org.pelorus.ipda
+    kind: tracker
+    version: 1.0.0
+    description: >
+      Parallel single-target IPDAs (Kufoalor et al. Sec. II): NCV model over the actual scan
+      interval, polar noise converted to NED, ellipsoidal gating on a grid index, PDA mixture
+      update, existence (optionally existence+visibility) Markov chain, single-point initiation
+      with a max-speed velocity prior, P_C/P_T track logic, duplicate merging, optional clutter map.
+    inputs:
+      - {name: plots, schema: pelorus.msg.RadarPlots/1, required: true, note: "trigger the node on it"}
+      - {name: nav, schema: pelorus.msg.NavState/1, required: false}
+    outputs:
+      - {name: tracks, schema: pelorus.msg.Tracks/1, note: "CONFIRMED tracks + one TERMINATED entry per confirmed track ending this scan"}
+      - {name: preliminary, schema: pelorus.msg.Tracks/1, note: "PRELIMINARY tracks (debug)"}
+    params:   # name: [type, default, min, max, unit] -- description
+      process_noise: [double, 0.0025, 0, 100, "m^2/s^4"]            # q (Table II (0.05)^2)
+      sigma_range_m: [double, 20.0, 0.01, 1000, m]                  # Table II
+      sigma_bearing_deg: [double, 2.3, 0.001, 45, deg]              # Table II
+      sigma_cartesian_m: [double, 0.0, 0, 1000, m]                  # isotropic floor (target extent)
+      use_plot_sigmas: [bool, false]                                # take sigmas from the plots
+      detection_probability: [double, 0.8, 0.01, 0.999]             # P_D
+      gate_probability: [double, 0.99, 0.5, 0.999999]               # P_G
+      clutter_model: [string, parametric]                           # parametric | nonparametric
+      clutter_density: [double, 1e-5, 1e-12, 1, "1/m^2"]            # lambda (floor with clutter map)
+      clutter_map: [bool, false]
+      clutter_map_cell_m: [double, 10, 1, 1000, m]
+      clutter_map_time_constant_s: [double, 60, 1, 1e6, s]
+      survival_probability: [double, 0.99, 0.5, 1]                  # per markov_interval_s
+      markov_interval_s: [double, 2.8, 0.01, 1000, s]
+      visibility_model: [bool, false]                               # IPDA Markov chain two
+      visibility_loss_probability: [double, 0.1, 0, 1]
+      visibility_recovery_probability: [double, 0.1, 0, 1]
+      initial_existence: [double, 0.2, 1e-6, 0.99]
+      birth_density: [double, 0.0, 0, 1, "1/m^2"]
+      max_speed_mps: [double, 15, 0.1, 100, m/s]
+      confirm_threshold: [double, 0.95, 0.5, 0.999999]              # P_C
+      terminate_threshold: [double, 0.1, 1e-6, 0.5]                 # P_T
+      max_coast_s: [double, 0, 0, 1e6, s]
+      merge_threshold: [double, 7.78, 0, 1000]
+      merge_max_distance_m: [double, 30, 0, 1e5, m]
+      merge_distance_m: [double, 10, 0, 1e5, m]
+      merge_speed_diff_mps: [double, 1.5, 0, 100, m/s]
+      grid_cell_m: [double, 50, 1, 1e6, m]
+      max_tracks: [int, 5000, 1, 1000000]
+      sensor_from_nav: [bool, false]
+      max_logged_rejections: [int, 20, 0, 1000000]
+  - id: org.pelorus.ipda.autoferry_source
+    kind: other
+    version: 1.0.0
+    description: Replays an Autoferry scenario's radar detections as RadarPlots, one scan per step; stops at the end.
+    outputs:
+      - {name: plots, schema: pelorus.msg.RadarPlots/1}
+      - {name: nav, schema: pelorus.msg.NavState/1}
+    params:
+      dataset_dir: [path, required]
+      sigma_range_m: [double, 5.0, 0.01, 1000, m]
+      sigma_bearing_deg: [double, 1.5, 0.001, 45, deg]
+      sensor_id: [int, 2, 0, 100]
+  - id: org.pelorus.ipda.track_scorer
+    kind: evaluation
+    version: 1.0.0
+    description: Scores CONFIRMED tracks against the scenario's GNSS truth per radar scan; writes a JSON result at deactivate.
+    inputs:
+      - {name: tracks, schema: pelorus.msg.Tracks/1, required: true}
+    params:
+      dataset_dir: [path, required]
+      result_file: [path, ""]
+      tracks_out: [path, ""]
+      gospa_c: [double, 20, 0.001, 1e6, m]
+      gospa_p: [double, 2, 1, 10]
+      gospa_alpha: [double, 2, 0.001, 2]
+      pair_distance_m: [double, 20, 0.001, 1e6, m]
+      sensor_id: [int, 2, 0, 100]
+commands:
+  - {name: track-eval, summary: "score a tracker plugin on Autoferry radar data against ground truth"}

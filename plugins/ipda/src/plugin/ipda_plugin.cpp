@@ -1,0 +1,670 @@
+// The ipda plugin library: the IPDA tracker node, an Autoferry dataset replay
+// source, a track scorer sink, and the `pelorus track-eval` command that wires
+// the three into a graph and runs it through the host (so `--tracker ID` can
+// put any other tracker plugin in the middle).
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <numbers>
+#include <pelorus/sdk/plugin.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "pelorus/ipda/autoferry.hpp"
+#include "pelorus/ipda/eval_config.hpp"
+#include "pelorus/ipda/evaluation.hpp"
+#include "pelorus/ipda/json.hpp"
+#include "pelorus/ipda/tracker.hpp"
+
+namespace pelorus::ipda {
+namespace {
+
+constexpr const char* kTrackerId = "org.pelorus.ipda";
+constexpr const char* kSourceId = "org.pelorus.ipda.autoferry_source";
+constexpr const char* kScorerId = "org.pelorus.ipda.track_scorer";
+
+// Wall time of the source's last publish, read by the scorer when the
+// tracker's answer arrives: the difference is the tracker's time per scan
+// (plus the host's copies), whichever tracker plugin sits between them. Both
+// nodes live in this library and the scheduler is single-threaded, so a
+// library-level value is enough. Only used for the ms_per_scan report, never
+// for anything that affects results.
+std::chrono::steady_clock::time_point g_source_publish_time{};
+bool g_source_published = false;
+
+std::string num_text(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+// Tracks message order (north, east, v_north, v_east) from the paper's
+// (p_N, v_N, p_E, v_E).
+constexpr int kOutIndex[4] = {0, 2, 1, 3};
+
+pel_track_t to_abi(const TrackEstimate& e) {
+  pel_track_t t{};
+  t.id = e.id;
+  t.status = e.status == TrackStatus::kConfirmed    ? PEL_TRACK_CONFIRMED
+             : e.status == TrackStatus::kTerminated ? PEL_TRACK_TERMINATED
+                                                    : PEL_TRACK_PRELIMINARY;
+  for (int i = 0; i < 4; ++i) {
+    t.state[i] = e.x(kOutIndex[i]);
+    for (int j = 0; j < 4; ++j) t.cov[i * 4 + j] = e.P(kOutIndex[i], kOutIndex[j]);
+  }
+  t.existence = e.existence;
+  t.speed_mps = std::hypot(e.x(1), e.x(3));
+  t.course_rad = std::atan2(e.x(3), e.x(1));
+  t.first_stamp_ns = e.first_stamp_ns;
+  t.last_update_ns = e.last_update_ns;
+  t.length_m = 0.0;
+  return t;
+}
+
+// ---------------------------------------------------------------------------
+// org.pelorus.ipda: the tracker.
+class IpdaNode : public Node {
+ public:
+  static PluginSpec spec() {
+    PluginSpec s(kTrackerId, PEL_KIND_TRACKER);
+    s.name("IPDA tracker")
+        .vendor("Pelorus")
+        .version("1.0.0")
+        .description(
+            "Parallel single-target IPDAs with NCV motion, converted polar noise, single-point "
+            "initiation, P_C/P_T track logic (Kufoalor et al. Sec. II)")
+        .input<pel_radar_plots_t>("plots", PEL_PORT_REQUIRED,
+                                  "radar plots of one scan (trigger this node on it)")
+        .input<pel_nav_state_t>("nav", 0, "own ship; used as antenna position if sensor_from_nav")
+        .output<pel_tracks_t>("tracks",
+                              "confirmed tracks, plus one TERMINATED entry per confirmed track "
+                              "that ended in this scan")
+        .output<pel_tracks_t>("preliminary", "preliminary tracks (debug)");
+    for (const ParamInfo& p : tracker_param_table()) {
+      switch (p.type) {
+        case ParamType::kDouble:
+          s.param_double(p.name, std::strtod(p.default_text, nullptr), p.min, p.max, p.unit,
+                         p.description);
+          break;
+        case ParamType::kInt:
+          s.param_int(p.name, std::strtoll(p.default_text, nullptr, 10),
+                      static_cast<int64_t>(p.min), static_cast<int64_t>(p.max), p.description);
+          break;
+        case ParamType::kBool:
+          s.param_bool(p.name, std::string(p.default_text) == "true", p.description);
+          break;
+        case ParamType::kString:
+          s.param_string(p.name, p.default_text,
+                         std::string(p.description) + " (one of " + p.choices + ")");
+          break;
+      }
+    }
+    s.param_bool("sensor_from_nav", false,
+                 "replace each plot's antenna position by the latest NavState position");
+    s.param_int("max_logged_rejections", 20, 0, 1000000,
+                "rejection messages logged per scan before they are only counted");
+    return s;
+  }
+  using Node::Node;
+
+  void configure() override {
+    TrackerParams p;
+    for (const ParamInfo& info : tracker_param_table()) {
+      std::string text;
+      switch (info.type) {
+        case ParamType::kDouble:
+          text = num_text(param_double(info.name));
+          break;
+        case ParamType::kInt:
+          text = std::to_string(param_int(info.name));
+          break;
+        case ParamType::kBool:
+          text = param_bool(info.name) ? "true" : "false";
+          break;
+        case ParamType::kString:
+          text = param_string(info.name);
+          break;
+      }
+      const std::string err = set_tracker_param(p, info.name, text);
+      if (!err.empty()) throw ConfigError(err);
+    }
+    const std::string err = validate_tracker_params(p);
+    if (!err.empty()) throw ConfigError(err);
+    tracker_ = std::make_unique<Tracker>(p);
+    sensor_from_nav_ = param_bool("sensor_from_nav");
+    max_logged_ = static_cast<size_t>(param_int("max_logged_rejections"));
+  }
+
+  void on_input(uint32_t port, const void* message) override {
+    if (port == 1) {
+      const auto* nav = static_cast<const pel_nav_state_t*>(message);
+      if ((nav->valid & PEL_NAV_VALID_POSITION) && std::isfinite(nav->north_m) &&
+          std::isfinite(nav->east_m)) {
+        nav_north_ = nav->north_m;
+        nav_east_ = nav->east_m;
+        have_nav_ = true;
+      }
+      return;
+    }
+    const auto* msg = static_cast<const pel_radar_plots_t*>(message);
+    pending_.stamp_ns = msg->header.stamp_ns;
+    pending_scan_ = msg->scan;
+    pending_.plots.clear();
+    const Span<pel_radar_plot_t> plots(msg->plots);
+    pending_.plots.reserve(plots.size());
+    for (uint32_t i = 0; i < plots.size(); ++i) {
+      const pel_radar_plot_t rp = plots[i];
+      Plot p;
+      p.north = rp.north_m;
+      p.east = rp.east_m;
+      p.sensor_north = rp.sensor_north_m;
+      p.sensor_east = rp.sensor_east_m;
+      if (sensor_from_nav_ && have_nav_) {
+        p.sensor_north = nav_north_;
+        p.sensor_east = nav_east_;
+      }
+      p.sigma_range = rp.sigma_range_m;
+      p.sigma_bearing = rp.sigma_bearing_rad;
+      for (int k = 0; k < 4; ++k) p.cov_ne[k] = rp.cov_ne[k];
+      pending_.plots.push_back(p);
+    }
+    have_pending_ = true;
+  }
+
+  void step(int64_t) override {
+    if (!have_pending_) return;
+    have_pending_ = false;
+    const ScanResult r = tracker_->process(pending_);
+    size_t logged = 0;
+    for (const std::string& why : r.rejections) {
+      if (logged++ < max_logged_) log_warn("scan " + std::to_string(pending_scan_) + ": " + why);
+    }
+    if (r.rejections.size() > max_logged_) {
+      log_warn("scan " + std::to_string(pending_scan_) + ": " +
+               std::to_string(r.rejections.size() - max_logged_) + " more rejections not logged");
+    }
+    out_.clear();
+    for (const auto& t : r.confirmed) out_.push_back(to_abi(t));
+    for (const auto& t : r.terminated) out_.push_back(to_abi(t));
+    auto msg = make_message<pel_tracks_t>(pending_.stamp_ns);
+    msg.scan = pending_scan_;
+    msg.tracks = make_span(out_);
+    publish(0, msg);
+    prelim_.clear();
+    for (const auto& t : r.preliminary) prelim_.push_back(to_abi(t));
+    auto pm = make_message<pel_tracks_t>(pending_.stamp_ns);
+    pm.scan = pending_scan_;
+    pm.tracks = make_span(prelim_);
+    publish(1, pm);
+  }
+
+ private:
+  std::unique_ptr<Tracker> tracker_;
+  Scan pending_;
+  uint32_t pending_scan_ = 0;
+  bool have_pending_ = false;
+  bool sensor_from_nav_ = false;
+  bool have_nav_ = false;
+  double nav_north_ = 0.0, nav_east_ = 0.0;
+  size_t max_logged_ = 20;
+  std::vector<pel_track_t> out_, prelim_;
+};
+
+// ---------------------------------------------------------------------------
+// org.pelorus.ipda.autoferry_source: one RadarPlots message per radar scan.
+class AutoferrySource : public Node {
+ public:
+  static PluginSpec spec() {
+    return PluginSpec(kSourceId, PEL_KIND_OTHER)
+        .name("Autoferry radar replay")
+        .vendor("Pelorus")
+        .version("1.0.0")
+        .description(
+            "Replays the radar detections (sensorID 2) of an Autoferry sensor-fusion scenario "
+            "folder as RadarPlots, one scan per step, in the dataset's Piren NED frame; stops "
+            "the run after the last scan")
+        .output<pel_radar_plots_t>("plots", "stamp = scan time as unix ns")
+        .output<pel_nav_state_t>("nav", "own-ship position at each scan")
+        .param_path("dataset_dir", true, "scenario folder with *_detections.json")
+        .param_double("sigma_range_m", 5.0, 0.01, 1000.0, "m", "declared range noise of plots")
+        .param_double("sigma_bearing_deg", 1.5, 0.001, 45.0, "deg",
+                      "declared bearing noise of plots")
+        .param_int("sensor_id", 2, 0, 100, "sensorID to replay (2 = radar)");
+  }
+  using Node::Node;
+
+  void configure() override {
+    std::string err;
+    const std::string dir = param_string("dataset_dir");
+    if (!load_autoferry_scenario(dir, &scenario_, &err, static_cast<int>(param_int("sensor_id"))))
+      throw ConfigError(err);
+    noise_.sigma_range_m = param_double("sigma_range_m");
+    noise_.sigma_bearing_rad = param_double("sigma_bearing_deg") * std::numbers::pi / 180.0;
+    log_info("loaded " + std::to_string(scenario_.scans.size()) + " radar scans from " + dir);
+  }
+
+  void step(int64_t) override {
+    if (next_ >= scenario_.scans.size()) {
+      if (!stopped_) request_stop("end of dataset");
+      stopped_ = true;
+      return;
+    }
+    const AutoferryScan& s = scenario_.scans[next_];
+    const int64_t stamp = unix_to_ns(s.time_s);
+    auto nav = make_message<pel_nav_state_t>(stamp);
+    nav.valid = PEL_NAV_VALID_POSITION;
+    nav.north_m = s.own_north;
+    nav.east_m = s.own_east;
+    publish(1, nav);
+
+    plots_.clear();
+    for (const Vec2& z : s.plots) {
+      pel_radar_plot_t p{};
+      p.stamp_ns = stamp;
+      const double dn = z(0) - s.own_north, de = z(1) - s.own_east;
+      p.range_m = std::hypot(dn, de);
+      p.bearing_rad = std::atan2(de, dn);
+      p.sigma_range_m = noise_.sigma_range_m;
+      p.sigma_bearing_rad = noise_.sigma_bearing_rad;
+      p.north_m = z(0);
+      p.east_m = z(1);
+      const Mat2 R =
+          polar_to_ned_covariance_at(dn, de, noise_.sigma_range_m, noise_.sigma_bearing_rad);
+      p.cov_ne[0] = R(0, 0);
+      p.cov_ne[1] = R(0, 1);
+      p.cov_ne[2] = R(1, 0);
+      p.cov_ne[3] = R(1, 1);
+      p.sensor_north_m = s.own_north;
+      p.sensor_east_m = s.own_east;
+      p.cells = 1;
+      plots_.push_back(p);
+    }
+    auto msg = make_message<pel_radar_plots_t>(stamp);
+    msg.scan = static_cast<uint32_t>(next_);
+    msg.scan_period_s = next_ + 1 < scenario_.scans.size()
+                            ? scenario_.scans[next_ + 1].time_s - s.time_s
+                            : (next_ > 0 ? s.time_s - scenario_.scans[next_ - 1].time_s : 0.0);
+    msg.max_range_m = 0.0;
+    msg.plots = make_span(plots_);
+    ++next_;
+    g_source_publish_time = std::chrono::steady_clock::now();
+    g_source_published = true;
+    publish(0, msg);
+  }
+
+ private:
+  AutoferryScenario scenario_;
+  PlotNoise noise_;
+  size_t next_ = 0;
+  bool stopped_ = false;
+  std::vector<pel_radar_plot_t> plots_;
+};
+
+// ---------------------------------------------------------------------------
+// org.pelorus.ipda.track_scorer: scores Tracks against the dataset's truth.
+class TrackScorer : public Node {
+ public:
+  static PluginSpec spec() {
+    return PluginSpec(kScorerId, PEL_KIND_EVALUATION)
+        .name("Autoferry track scorer")
+        .vendor("Pelorus")
+        .version("1.0.0")
+        .description(
+            "Scores the CONFIRMED entries of Tracks against the GNSS ground truth of an "
+            "Autoferry scenario, per radar scan (GOSPA, coverage, breaks, false tracks, ...); "
+            "writes the result JSON at deactivate")
+        .input<pel_tracks_t>("tracks", PEL_PORT_REQUIRED, "tracker output")
+        .param_path("dataset_dir", true, "scenario folder with *_groundTruth.json")
+        .param_path("result_file", false, "JSON result written at deactivate (optional)")
+        .param_path("tracks_out", false, "JSON lines, one per scan, of confirmed tracks (optional)")
+        .param_double("gospa_c", 20.0, 1e-3, 1e6, "m", "GOSPA cut-off c")
+        .param_double("gospa_p", 2.0, 1.0, 10.0, "", "GOSPA order p")
+        .param_double("gospa_alpha", 2.0, 1e-3, 2.0, "", "GOSPA alpha")
+        .param_double("pair_distance_m", 20.0, 1e-3, 1e6, "m",
+                      "track-target pairing distance (coverage, breaks, false tracks)")
+        .param_int("sensor_id", 2, 0, 100, "sensorID whose scans are scored");
+  }
+  using Node::Node;
+
+  void configure() override {
+    std::string err;
+    if (!load_autoferry_scenario(param_string("dataset_dir"), &scenario_, &err,
+                                 static_cast<int>(param_int("sensor_id"))))
+      throw ConfigError(err);
+    for (size_t i = 0; i < scenario_.scans.size(); ++i)
+      index_[unix_to_ns(scenario_.scans[i].time_s)] = i;
+    per_scan_.assign(scenario_.scans.size(), {});
+    eval_.gospa_c = param_double("gospa_c");
+    eval_.gospa_p = param_double("gospa_p");
+    eval_.gospa_alpha = param_double("gospa_alpha");
+    eval_.pair_distance_m = param_double("pair_distance_m");
+    result_file_ = param_string("result_file");
+    tracks_out_ = param_string("tracks_out");
+  }
+
+  void on_input(uint32_t, const void* message) override {
+    const auto now = std::chrono::steady_clock::now();
+    const auto* msg = static_cast<const pel_tracks_t*>(message);
+    if (g_source_published) {
+      busy_s_ += std::chrono::duration<double>(now - g_source_publish_time).count();
+      ++timed_;
+    }
+    // Match to the scan by stamp (within 1 ms, in case a tracker re-stamps).
+    auto it = index_.lower_bound(msg->header.stamp_ns - 1000000);
+    if (it == index_.end() || std::llabs(it->first - msg->header.stamp_ns) > 1000000) {
+      log_warn("Tracks with stamp " + std::to_string(msg->header.stamp_ns) +
+               " ns match no radar scan of the dataset; ignored");
+      return;
+    }
+    auto& out = per_scan_[it->second];
+    out.clear();
+    const Span<pel_track_t> tracks(msg->tracks);
+    for (uint32_t i = 0; i < tracks.size(); ++i) {
+      const pel_track_t t = tracks[i];
+      if (t.status != PEL_TRACK_CONFIRMED) continue;
+      if (!std::isfinite(t.state[0]) || !std::isfinite(t.state[1])) {
+        log_warn("track " + std::to_string(t.id) + " has a non-finite position; not scored");
+        continue;
+      }
+      out.push_back({t.id, t.state[0], t.state[1], t.state[2], t.state[3], t.existence});
+    }
+    ++received_;
+  }
+
+  void deactivate() override {
+    Evaluator ev(eval_);
+    std::ofstream tout;
+    if (!tracks_out_.empty()) {
+      tout.open(tracks_out_);
+      if (!tout) throw Error("cannot write tracks_out file " + tracks_out_);
+    }
+    for (size_t i = 0; i < scenario_.scans.size(); ++i) {
+      std::vector<EstimatePoint> pts;
+      for (const OutputTrack& t : per_scan_[i])
+        pts.push_back({t.id, t.north, t.east, t.v_north, t.v_east});
+      ev.add_scan(scenario_.scans[i].time_s, scenario_.scans[i].truth, pts);
+      if (tout.is_open()) tout << tracks_out_line(scenario_.scans[i].time_s, per_scan_[i]) << "\n";
+    }
+    const EvalResult r = ev.finish();
+    const double ms = timed_ ? 1e3 * busy_s_ / static_cast<double>(timed_) : 0.0;
+    std::string json = eval_result_json(r, ms);
+    // Annotate how many scans got an answer at all (a tracker that stays
+    // silent for a scan scores as if it had no tracks then).
+    json.insert(json.size() - 1, ", \"scans_answered\": " + std::to_string(received_));
+    log_info("scored " + std::to_string(r.scans) + " scans: GOSPA mean " + num_text(r.gospa_mean));
+    if (!result_file_.empty()) {
+      std::ofstream f(result_file_);
+      f << json << "\n";
+      if (!f) throw Error("cannot write result file " + result_file_);
+    }
+  }
+
+ private:
+  AutoferryScenario scenario_;
+  std::map<int64_t, size_t> index_;
+  std::vector<std::vector<OutputTrack>> per_scan_;
+  EvalParams eval_;
+  std::string result_file_, tracks_out_;
+  double busy_s_ = 0.0;
+  size_t timed_ = 0, received_ = 0;
+};
+
+// ---------------------------------------------------------------------------
+// pelorus track-eval DIR [--set name=value]... [--tracker ID] [--tracks-out FILE] [--params FILE]
+
+constexpr const char* kUsage =
+    "usage: pelorus track-eval DIR [--set name=value]... [--tracker ID] [--tracks-out FILE]\n"
+    "                              [--params FILE] [--keep-graph]\n"
+    "  DIR: an Autoferry scenario folder (*_detections.json, *_groundTruth.json) or a folder\n"
+    "       of such folders. Prints one JSON object on stdout.\n"
+    "  --params FILE: tracking config (tracker/source/scoring sections); default\n"
+    "       configs/tracking/autoferry.yaml\n"
+    "  --set name=value: override a tracker parameter\n"
+    "  --tracker ID: tracker plugin to evaluate (default org.pelorus.ipda)\n"
+    "  --tracks-out FILE: confirmed tracks per scan as JSON lines (with several scenarios,\n"
+    "       FILE gets the scenario name inserted before its extension)\n";
+
+std::string yaml_quote(const std::string& s) {
+  std::string q = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') q += '\\';
+    q += c;
+  }
+  return q + "\"";
+}
+
+std::string default_config_path() {
+  if (const char* env = std::getenv("PELORUS_TRACKING_CONFIG")) return env;
+  if (std::filesystem::exists("configs/tracking/autoferry.yaml"))
+    return "configs/tracking/autoferry.yaml";
+#ifdef PELORUS_IPDA_DEFAULT_CONFIG
+  if (std::filesystem::exists(PELORUS_IPDA_DEFAULT_CONFIG)) return PELORUS_IPDA_DEFAULT_CONFIG;
+#endif
+  return {};
+}
+
+std::string per_scenario_path(const std::string& file, const std::string& scenario) {
+  std::filesystem::path p(file);
+  return (p.parent_path() / (p.stem().string() + "_" + scenario + p.extension().string())).string();
+}
+
+int track_eval(const ToolHost& host, const std::vector<std::string>& args) {
+  std::string dir, tracker = kTrackerId, tracks_out, params_path;
+  bool params_given = false, keep_graph = false;
+  std::vector<std::string> sets;
+  for (size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    auto value = [&](std::string* out) {
+      if (i + 1 >= args.size()) return false;
+      *out = args[++i];
+      return true;
+    };
+    std::string v;
+    if (a == "--help" || a == "-h") {
+      std::fputs(kUsage, stdout);
+      return 0;
+    } else if (a == "--set" && value(&v)) {
+      sets.push_back(v);
+    } else if (a == "--tracker" && value(&v)) {
+      tracker = v;
+    } else if (a == "--tracks-out" && value(&v)) {
+      tracks_out = v;
+    } else if (a == "--params" && value(&v)) {
+      params_path = v;
+      params_given = true;
+    } else if (a == "--keep-graph") {
+      keep_graph = true;
+    } else if (!a.empty() && a[0] != '-' && dir.empty()) {
+      dir = a;
+    } else {
+      std::fprintf(stderr, "track-eval: unexpected argument '%s'\n%s", a.c_str(), kUsage);
+      return 2;
+    }
+  }
+  if (dir.empty()) {
+    std::fputs(kUsage, stderr);
+    return 2;
+  }
+  if (!params_given) params_path = default_config_path();
+  const bool ours = tracker == kTrackerId;
+  EvalConfig cfg;
+  std::string err;
+  if (!load_eval_config(params_path, ours, &cfg, &err)) {
+    std::fprintf(stderr, "track-eval: %s\n", err.c_str());
+    return 2;
+  }
+  for (const std::string& s : sets) {
+    if (!apply_tracker_override(s, ours, &cfg, &err)) {
+      std::fprintf(stderr, "track-eval: %s\n", err.c_str());
+      return 2;
+    }
+  }
+  const std::vector<std::string> dirs = autoferry_scenario_dirs(dir);
+  if (dirs.empty()) {
+    std::fprintf(stderr, "track-eval: %s holds no *_detections.json (nor do its sub-folders)\n",
+                 dir.c_str());
+    return 2;
+  }
+  std::error_code ec;
+  const auto tmp_root = std::filesystem::temp_directory_path(ec);
+  char tmpl[4096];
+  std::snprintf(tmpl, sizeof tmpl, "%s/pelorus-track-eval-XXXXXX", tmp_root.string().c_str());
+  if (!mkdtemp(tmpl)) {
+    std::fprintf(stderr, "track-eval: cannot create a temporary folder in %s\n",
+                 tmp_root.string().c_str());
+    return 1;
+  }
+  const std::filesystem::path work(tmpl);
+
+  std::vector<std::pair<std::string, std::string>> results;  // scenario name, JSON
+  for (const std::string& d : dirs) {
+    const std::string abs_dir = std::filesystem::absolute(d).lexically_normal().string();
+    std::string name = std::filesystem::path(abs_dir).filename().string();
+    const std::string result_file = (work / (name + "_result.json")).string();
+    std::string tout;
+    if (!tracks_out.empty()) {
+      tout = dirs.size() == 1 ? tracks_out : per_scenario_path(tracks_out, name);
+      tout = std::filesystem::absolute(tout).string();
+    }
+    std::ostringstream g;
+    g << "# written by pelorus track-eval\n"
+      << "schema: pelorus.graph/1\n"
+      << "clock: {mode: sim, realtime_factor: 0, duration_s: 0, seed: 1}\n"
+      << "nodes:\n"
+      << "  source:\n"
+      << "    plugin: " << kSourceId << "\n"
+      << "    rate_hz: 10\n"
+      << "    params:\n"
+      << "      dataset_dir: " << yaml_quote(abs_dir) << "\n"
+      << "      sigma_range_m: " << num_text(cfg.noise.sigma_range_m) << "\n"
+      << "      sigma_bearing_deg: "
+      << num_text(cfg.noise.sigma_bearing_rad * 180.0 / std::numbers::pi) << "\n"
+      << "      sensor_id: " << cfg.sensor_id << "\n"
+      << "  tracker:\n"
+      << "    plugin: " << tracker << "\n"
+      << "    trigger: plots\n";
+    if (!cfg.tracker_raw.empty()) {
+      g << "    params:\n";
+      for (const auto& [k, v] : cfg.tracker_raw) g << "      " << k << ": " << v << "\n";
+    }
+    g << "  scorer:\n"
+      << "    plugin: " << kScorerId << "\n"
+      << "    trigger: tracks\n"
+      << "    params:\n"
+      << "      dataset_dir: " << yaml_quote(abs_dir) << "\n"
+      << "      result_file: " << yaml_quote(result_file) << "\n";
+    if (!tout.empty()) g << "      tracks_out: " << yaml_quote(tout) << "\n";
+    g << "      gospa_c: " << num_text(cfg.scoring.gospa_c) << "\n"
+      << "      gospa_p: " << num_text(cfg.scoring.gospa_p) << "\n"
+      << "      gospa_alpha: " << num_text(cfg.scoring.gospa_alpha) << "\n"
+      << "      pair_distance_m: " << num_text(cfg.scoring.pair_distance_m) << "\n"
+      << "      sensor_id: " << cfg.sensor_id << "\n"
+      << "connections:\n"
+      << "  - {from: source.plots, to: tracker.plots}\n";
+    if (ours) g << "  - {from: source.nav, to: tracker.nav}\n";
+    g << "  - {from: tracker.tracks, to: scorer.tracks}\n";
+    const std::string graph_path = (work / (name + "_graph.yaml")).string();
+    {
+      std::ofstream f(graph_path);
+      f << g.str();
+    }
+    const int rc = host.run_graph(graph_path, {"--no-record"});
+    if (rc != 0) {
+      std::fprintf(stderr, "track-eval: %s: the graph run failed (exit %d); graph kept at %s\n",
+                   name.c_str(), rc, graph_path.c_str());
+      return rc;
+    }
+    json::Value v;
+    if (!json::parse_file(result_file, &v, &err)) {
+      std::fprintf(stderr, "track-eval: %s: no result: %s\n", name.c_str(), err.c_str());
+      return 1;
+    }
+    std::ifstream f(result_file);
+    std::string line;
+    std::getline(f, line);
+    results.emplace_back(name, line);
+  }
+  if (!keep_graph) std::filesystem::remove_all(work, ec);
+
+  if (results.size() == 1) {
+    std::string o = results[0].second;
+    o.insert(
+        o.size() - 1, ", \"scenario\": " +
+                          [&] {
+                            std::string s;
+                            json::append_string(s, results[0].first);
+                            return s;
+                          }() +
+                          ", \"tracker\": " + yaml_quote(tracker));
+    std::printf("%s\n", o.c_str());
+    return 0;
+  }
+  // Several scenarios: summary over them plus each scenario's object.
+  double gospa = 0, coverage = 0, ttc = 0, rms = 0, ms = 0;
+  double breaks = 0, falses = 0, confirmed = 0, targets = 0, scans = 0;
+  for (const auto& [name, text] : results) {
+    json::Value v;
+    json::parse(text, &v, &err);
+    auto get = [&](const char* k) {
+      const json::Value* x = v.find(k);
+      return x && x->is_number() ? x->num : 0.0;
+    };
+    gospa += get("gospa_mean");
+    coverage += get("coverage");
+    ttc += get("time_to_confirm_s");
+    rms += get("rms_position_m");
+    ms += get("ms_per_scan") * get("scans");
+    breaks += get("track_breaks");
+    falses += get("false_tracks");
+    confirmed += get("confirmed_tracks");
+    targets += get("true_targets");
+    scans += get("scans");
+  }
+  const double n = static_cast<double>(results.size());
+  std::string o = "{";
+  auto put = [&](const char* k, double x) {
+    json::append_string(o, k);
+    o += ": ";
+    json::append_number(o, x, 8);
+    o += ", ";
+  };
+  put("gospa_mean", gospa / n);
+  put("track_breaks", breaks);
+  put("false_tracks", falses);
+  put("confirmed_tracks", confirmed);
+  put("true_targets", targets);
+  put("time_to_confirm_s", ttc / n);
+  put("rms_position_m", rms / n);
+  put("coverage", coverage / n);
+  put("scans", scans);
+  put("ms_per_scan", scans > 0 ? ms / scans : 0.0);
+  o += "\"tracker\": " + yaml_quote(tracker) + ", \"aggregation\": ";
+  json::append_string(o,
+                      "means over scenarios of gospa_mean, coverage, time_to_confirm_s, "
+                      "rms_position_m; sums of counts");
+  o += ", \"scenarios\": {";
+  for (size_t i = 0; i < results.size(); ++i) {
+    if (i) o += ", ";
+    json::append_string(o, results[i].first);
+    o += ": " + results[i].second;
+  }
+  o += "}}";
+  std::printf("%s\n", o.c_str());
+  return 0;
+}
+
+}  // namespace
+}  // namespace pelorus::ipda
+
+PEL_REGISTER_NODE(pelorus::ipda::IpdaNode);
+PEL_REGISTER_NODE(pelorus::ipda::AutoferrySource);
+PEL_REGISTER_NODE(pelorus::ipda::TrackScorer);
+PEL_REGISTER_COMMAND("track-eval",
+                     "score a tracker plugin on Autoferry radar data against ground truth",
+                     pelorus::ipda::track_eval);
+PEL_PLUGIN_LIBRARY();
