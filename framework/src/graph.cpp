@@ -146,7 +146,7 @@ struct Loader {
           errors.push_back(nl.str() + ": node name '" + name + "' must be an identifier ([A-Za-z_][A-Za-z0-9_]*)");
           continue;
         }
-        const YAML::Node& body = it->second;
+        YAML::Node body = it->second;  // by value: the iterator yields a temporary
         if (!body.IsMap()) {
           errors.push_back(nl.str() + ": node '" + name + "' must be a mapping");
           continue;
@@ -557,8 +557,8 @@ Graph resolve_graph(const RawGraph& raw, const PluginRegistry& registry,
             if (p.is_relative()) p = fs::path(base) / p;
             s = p.lexically_normal().string();
           }
-          n.strings.push_back(s);
-          out.s = n.strings.back().c_str();
+          n.strings.push_back(std::make_shared<const std::string>(s));
+          out.s = n.strings.back()->c_str();
           break;
         }
         case PEL_PARAM_DOUBLE_ARRAY: {
@@ -570,14 +570,14 @@ Graph resolve_graph(const RawGraph& raw, const PluginRegistry& registry,
             if (!range_ok(v)) { ok = false; break; }
             a.push_back(v);
           }
-          n.arrays.push_back(a);
-          out.array = n.arrays.back().data();
+          n.arrays.push_back(std::make_shared<const std::vector<double>>(a));
+          out.array = n.arrays.back()->data();
           out.array_count = uint32_t(a.size());
           break;
         }
         case PEL_PARAM_YAML: {
-          n.strings.push_back(YAML::Dump(val));
-          out.s = n.strings.back().c_str();
+          n.strings.push_back(std::make_shared<const std::string>(YAML::Dump(val)));
+          out.s = n.strings.back()->c_str();
           break;
         }
         default:

@@ -11,6 +11,7 @@
 
 #include <deque>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -63,8 +64,10 @@ struct ResolvedNode {
   int trigger_port = -1;
   std::string on_error = "stop";  // stop | continue | deactivate
   std::vector<pel_param_value_t> params;  // by descriptor index
-  std::deque<std::string> strings;        // storage for params' strings
-  std::deque<std::vector<double>> arrays; // storage for params' arrays
+  // Heap storage for the strings and arrays the param values point into, so
+  // that copies and moves of the node never invalidate those pointers.
+  std::vector<std::shared_ptr<const std::string>> strings;
+  std::vector<std::shared_ptr<const std::vector<double>>> arrays;
   std::map<std::string, std::string> param_text;  // resolved values as YAML (for the recording)
 };
 
