@@ -39,6 +39,14 @@ EncounterFlags encounter_flags(const Params& p, const OwnKinematics& own, const 
   return f;
 }
 
+bool passed(const Params& p, const OwnKinematics& own, const Relative& rel) {
+  const double r = std::hypot(rel.r_n, rel.r_e);
+  if (r <= 0) return false;
+  const double vs_n = own.dir_n * own.speed, vs_e = own.dir_e * own.speed;
+  const double range_rate = (rel.r_n * (rel.v_n - vs_n) + rel.r_e * (rel.v_e - vs_e)) / r;
+  return range_rate > 0 && r > p.d_safe_m;
+}
+
 Situation classify(const Params& p, const OwnKinematics& own, const Relative& rel) {
   if (!(rel.speed > p.min_obstacle_speed_mps)) return Situation::kNone;
   const double r = std::hypot(rel.r_n, rel.r_e);
@@ -46,11 +54,9 @@ Situation classify(const Params& p, const OwnKinematics& own, const Relative& re
   const double along = own.dir_n * rel.r_n + own.dir_e * rel.r_e;
   const double side = own.dir_n * rel.r_e - own.dir_e * rel.r_n;
   const double vdot = own.dir_n * rel.v_n + own.dir_e * rel.v_e;
-  // Range rate r . (v_o - v_s): positive = opening. An opening encounter outside the
-  // safety radius is over; keeping a role for it would only constrain the others.
-  const double vs_n = own.dir_n * own.speed, vs_e = own.dir_e * own.speed;
-  const double range_rate = (rel.r_n * (rel.v_n - vs_n) + rel.r_e * (rel.v_e - vs_e)) / r;
-  if (range_rate > 0 && r > p.d_safe_m) return Situation::kNone;
+  // An opening encounter outside the safety radius is over; keeping a role for it would
+  // only constrain the others.
+  if (passed(p, own, rel)) return Situation::kNone;
   const double cos_abaft = std::cos(p.abaft_beam_rad);
   const bool same_way = vdot > std::cos(p.phi_ot_rad) * rel.speed;
   // Rule 13: coming up from more than 22.5 deg abaft the other's beam.

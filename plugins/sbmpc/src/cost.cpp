@@ -32,7 +32,10 @@ double effort_cost(const Params& p, double chi_m, double u_m, double chi_last, d
   const double dchi = chi_m - chi_last;
   const double k_chi = chi_m > 0 ? p.k_chi_sb : p.k_chi_p;
   const double k_dchi = dchi > 0 ? p.k_dchi_sb : p.k_dchi_p;
-  return p.k_p * du * du + k_chi * chi_m * chi_m + p.k_dp * dpl * dpl + k_dchi * dchi * dchi;
+  double f = p.k_p * du * du + k_chi * chi_m * chi_m + p.k_dp * dpl * dpl + k_dchi * dchi * dchi;
+  if (chi_last == 0.0 && chi_m != 0.0 && std::abs(chi_m) < p.min_apparent_offset_rad)
+    f += p.k_apparent;
+  return f;
 }
 
 double grounding_risk(const Params& p, double d_land, double t) {

@@ -74,6 +74,10 @@ void validate(const Params& p) {
           "stand_on_collision_weight", "must be in [0, 1]");
   for (double k : {p.k_p, p.k_dp, p.k_chi_sb, p.k_chi_p, p.k_dchi_sb, p.k_dchi_p})
     require(fin(k) && k >= 0, "k_* (effort)", "must be >= 0");
+  require(fin(p.k_apparent) && p.k_apparent >= 0, "k_apparent", "must be >= 0");
+  require(fin(p.min_apparent_offset_rad) && p.min_apparent_offset_rad >= 0 &&
+              p.min_apparent_offset_rad <= kPi / 2,
+          "min_apparent_offset", "must be in [0, 90] deg");
   require(fin(p.k_ground) && p.k_ground >= 0, "k_ground", "must be >= 0");
   require(fin(p.d_ground_m) && p.d_ground_m > 0, "d_ground_m", "must be > 0");
   require(fin(p.q_ground) && p.q_ground >= 0, "q_ground", "must be >= 0");
@@ -117,6 +121,7 @@ void Sbmpc::sort_diag() {
 }
 
 void Sbmpc::reset() {
+  latched_.clear();
   chi_last_ = 0;
   u_last_ = 1;
   active_ = false;
@@ -327,11 +332,30 @@ const Decision& Sbmpc::decide(const DecisionInput& in) {
     const double vn = o.speed_mps * std::cos(o.course_rad),
                  ve = o.speed_mps * std::sin(o.course_rad);
     const Relative rel0{o.north_m - s.north, o.east_m - s.east, vn, ve, o.speed_mps};
-    pr.s0 = classify(p_, own0, rel0);
+    if (passed(p_, own0, rel0)) {
+      pr.s0 = Situation::kNone;
+      latched_.erase(o.id);
+    } else if (auto it = latched_.find(o.id); it != latched_.end()) {
+      pr.s0 = it->second;
+    } else {
+      pr.s0 = classify(p_, own0, rel0);
+      if (pr.s0 != Situation::kNone && active_) latched_[o.id] = pr.s0;
+    }
     pr.sb0 = encounter_flags(p_, own0, rel0).starboard;
     const double range0 = std::hypot(rel0.r_n, rel0.r_e);
-    pr.stand_on = p_.stand_on_range_m > 0 && range0 > p_.stand_on_range_m &&
-                  (pr.s0 == Situation::kCrossingFromPort || pr.s0 == Situation::kOvertaken);
+    // Rule 17: the give-way vessel is expected to act. Keep course and speed while it is
+    // far, or while its present motion already passes clear of us.
+    bool nominal_clear = false;
+    {
+      const double dvn = vn - own0.dir_n * own0.speed, dve = ve - own0.dir_e * own0.speed;
+      const double v2 = dvn * dvn + dve * dve;
+      double tc = v2 > 0 ? -(rel0.r_n * dvn + rel0.r_e * dve) / v2 : 0.0;
+      tc = std::clamp(tc, 0.0, p_.horizon_s);
+      nominal_clear = std::hypot(rel0.r_n + dvn * tc, rel0.r_e + dve * tc) > pr.d_safe;
+    }
+    pr.stand_on = p_.stand_on_range_m > 0 &&
+                  (pr.s0 == Situation::kCrossingFromPort || pr.s0 == Situation::kOvertaken) &&
+                  (range0 > p_.stand_on_range_m || nominal_clear);
     pr.w_coll = pr.stand_on ? p_.stand_on_collision_weight : 1.0;
     pr.mu_so = p_.kappa_so;
     Branch br[9];
@@ -356,7 +380,15 @@ const Decision& Sbmpc::decide(const DecisionInput& in) {
     out_.obstacles.push_back(d);
   }
 
+  // Forget roles of obstacles no longer listed.
+  for (auto it = latched_.begin(); it != latched_.end();) {
+    bool present = false;
+    for (const auto& pr : pre_) present |= pr.id == it->first;
+    it = present ? std::next(it) : latched_.erase(it);
+  }
+
   if (!active_) {
+    latched_.clear();
     chi_last_ = 0;
     u_last_ = 1;
     out_.active = false;

@@ -66,7 +66,18 @@ TEST(sbmpc_cost_effort, StarboardCheaperThanPortNED) {
 TEST(sbmpc_cost_effort, OffsetsAreRadiansNotDegrees) {
   // A deg/rad mix-up would make a 15 deg offset cost 1.5 * 225 instead of 1.5 * 0.0685.
   Params p;
-  EXPECT_LT(effort_cost(p, 15 * kDeg, 1, 0, 1), 0.2);
+  EXPECT_LT(effort_cost(p, 15 * kDeg, 1, 15 * kDeg, 1), 0.2);
+}
+
+TEST(sbmpc_cost_effort, FirstAlterationMustBeReadilyApparent) {
+  Params p;  // k_apparent 1, 30 deg
+  const double a = 15 * kDeg;
+  EXPECT_NEAR(effort_cost(p, a, 1, 0, 1), 1.5 * a * a + 0.5 * a * a + 1.0, 1e-12);
+  EXPECT_NEAR(effort_cost(p, -a, 1, 0, 1), 10.5 * a * a + 0.9 * a * a + 1.0, 1e-12);
+  // not when the manoeuvre is already under way, nor for 30 deg and more
+  EXPECT_NEAR(effort_cost(p, a, 1, 30 * kDeg, 1), 1.5 * a * a + 0.9 * a * a, 1e-12);
+  const double b = 30 * kDeg;
+  EXPECT_NEAR(effort_cost(p, b, 1, 0, 1), 2.0 * b * b, 1e-12);
 }
 
 TEST(sbmpc_cost_grounding, RiskAndMapGeometry) {

@@ -56,6 +56,9 @@ inline bool colregs_violation(const EncounterFlags& f) {
   return (f.starboard && f.head_on) || (f.starboard && f.crossing && !f.overtaken);
 }
 
+/// The encounter is over: the range is opening and larger than d_safe.
+bool passed(const Params& p, const OwnKinematics& own, const Relative& rel);
+
 /// Situation at the decision time. Order of tests: stationary -> none; moving
 /// apart and outside d_safe -> none (passed); overtaken; overtaking; head-on;
 /// crossing (side by the sign of the relative bearing); otherwise none.

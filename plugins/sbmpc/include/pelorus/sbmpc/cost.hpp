@@ -4,6 +4,7 @@
 //   c_i  = K_coll |v_s - v_i|^2                                 (collision cost)
 //   R_i  = (d_safe_i / max(d, d_floor))^q / max(t, t_floor)^p    if d <= d_safe_i, else 0
 //   f    = K_P (1-u)^2 + K_CHI_{SB|P} chi^2 + K_DP (u_last-u)^2 + K_DCHI_{SB|P} (chi-chi_last)^2
+//          + K_app [chi_last = 0 and 0 < |chi| < chi_app]
 //   g    = G max_t (d_g / max(d_land, d_floor))^q_g / max(t, t_floor)^p  if d_land <= d_g
 //
 // with d_safe_i = d_safe + L_i/2, t measured from the decision time, chi in radians

@@ -52,9 +52,11 @@ struct Params {
 
   // --- stand-on (Rule 17; Pelorus extension, see README) -----------------------------
   /// While the own ship is the stand-on vessel (obstacle crossing from port, or
-  /// overtaking us) and the obstacle is farther than this at the decision time, the
-  /// obstacle's collision cost is scaled by stand_on_collision_weight and any change of
-  /// course or speed costs kappa_so. 0 disables the extension.
+  /// overtaking us) and either the obstacle is farther than this at the decision time or
+  /// its current motion (nominal branch vs. own ship keeping course and speed) passes
+  /// clear of d_safe_i, the obstacle's collision cost is scaled by
+  /// stand_on_collision_weight and any change of course or speed costs kappa_so.
+  /// 0 disables the extension.
   double stand_on_range_m = 1000.0;
   double stand_on_collision_weight = 0.0;
   double kappa_so = 3.0;
@@ -66,6 +68,12 @@ struct Params {
   double k_chi_p = 10.5;   ///< K_CHI_P chi_m^2 for chi_m < 0 (port)
   double k_dchi_sb = 0.5;  ///< K_DCHI_SB (chi_m - chi_m_last)^2 for a change to starboard
   double k_dchi_p = 0.9;   ///< K_DCHI_P ... to port
+
+  // --- readily apparent first alteration (Rule 8; Pelorus extension) -------------------
+  /// Starting a manoeuvre from chi_m_last = 0 with 0 < |chi_m| < min_apparent_offset
+  /// costs k_apparent extra, so the first alteration is large enough to be seen.
+  double k_apparent = 1.0;
+  double min_apparent_offset_rad = 30 * kDeg;
 
   // --- grounding g -------------------------------------------------------------------
   double k_ground = 1000.0;   ///< G

@@ -25,6 +25,7 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -162,6 +163,10 @@ class Sbmpc {
   std::vector<double> gcost_, fcost_;
   double own_speed_max_ = 0;
 
+  // Situation per obstacle id, latched from the first classification until the
+  // encounter is passed (COLREGs roles do not change during an encounter, Rule 13(d);
+  // re-classifying against the own ship's manoeuvred course flips them).
+  std::map<uint64_t, Situation> latched_;
   double chi_last_ = 0, u_last_ = 1;
   bool active_ = false;
   Decision out_;
