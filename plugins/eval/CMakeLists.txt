@@ -4,12 +4,22 @@
 # the host.
 add_library(pelorus_eval_core STATIC
   src/json.cpp
-  src/metrics.cpp)
+  src/metrics.cpp
+  src/process.cpp
+  src/recording.cpp
+  src/report.cpp
+  src/suite.cpp)
 target_include_directories(pelorus_eval_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(pelorus_eval_core PUBLIC pelorus::scenario Threads::Threads)
 target_compile_options(pelorus_eval_core PRIVATE ${PELORUS_WARNINGS})
+
+pel_add_plugin(eval
+  SOURCES src/eval_plugin.cpp
+  MANIFEST ${CMAKE_CURRENT_SOURCE_DIR}/eval.plugin.yaml
+  LIBS pelorus_eval_core)
 
 if(PELORUS_BUILD_TESTS)
   pel_add_gtest(eval_metrics_test
-    SOURCES test/metrics_test.cpp test/json_test.cpp
+    SOURCES test/metrics_test.cpp test/json_test.cpp test/recording_test.cpp
     LIBS pelorus_eval_core)
 endif()

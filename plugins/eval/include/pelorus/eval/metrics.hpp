@@ -60,6 +60,8 @@ struct ColavSample {
   double speed_factor = 1;
   bool active = false;
   int behaviour = -1;
+  uint32_t mode = 0;  // pel_colav_mode_t: 0 offsets, 1 references
+  double course_ref_rad = 0, speed_ref_mps = 0;
 };
 
 struct GuidanceSample {

@@ -1,0 +1,29 @@
+// Child processes for the evaluation tool.
+//
+// Each run of a suite is a separate `pelorus run` process (a crash or a hang
+// in one run must not take the suite down, and processes give parallelism
+// without making the single-threaded scheduler thread-safe), and recordings
+// are read back through `pelorus export`, the host's own decoder. posix_spawn
+// is used rather than fork() because the suite starts processes from several
+// threads at once.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace pelorus::eval {
+
+/// Runs argv[0] (a path) with stdout and stderr appended to `log_path`
+/// (empty: inherited). Returns the exit code, 128 + signal if it was killed,
+/// or throws std::runtime_error if it could not be started.
+int run_process(const std::vector<std::string>& argv, const std::string& log_path);
+
+/// Runs argv[0] and calls on_line for every line of its stdout (without the
+/// newline); stderr goes to `stderr_path` (empty: discarded). Returns the
+/// exit code as run_process does.
+int run_process_lines(const std::vector<std::string>& argv,
+                      const std::function<void(const std::string&)>& on_line,
+                      const std::string& stderr_path);
+
+}  // namespace pelorus::eval

@@ -1,0 +1,106 @@
+#include "pelorus/eval/process.hpp"
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <stdexcept>
+
+extern char** environ;
+
+namespace pelorus::eval {
+
+namespace {
+
+struct FileActions {
+  posix_spawn_file_actions_t fa;
+  FileActions() { posix_spawn_file_actions_init(&fa); }
+  ~FileActions() { posix_spawn_file_actions_destroy(&fa); }
+};
+
+pid_t spawn(const std::vector<std::string>& argv, posix_spawn_file_actions_t* fa) {
+  if (argv.empty()) throw std::runtime_error("empty command line");
+  std::vector<char*> args;
+  for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+  args.push_back(nullptr);
+  pid_t pid = 0;
+  int rc = posix_spawn(&pid, argv[0].c_str(), fa, nullptr, args.data(), environ);
+  if (rc != 0) throw std::runtime_error("cannot start " + argv[0] + ": " + std::strerror(rc));
+  return pid;
+}
+
+int wait_for(pid_t pid) {
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0) {
+    if (errno != EINTR) return 127;
+  }
+  if (WIFEXITED(status)) return WEXITSTATUS(status);
+  if (WIFSIGNALED(status)) return 128 + WTERMSIG(status);
+  return 127;
+}
+
+}  // namespace
+
+int run_process(const std::vector<std::string>& argv, const std::string& log_path) {
+  FileActions f;
+  if (!log_path.empty()) {
+    posix_spawn_file_actions_addopen(&f.fa, 1, log_path.c_str(), O_WRONLY | O_CREAT | O_APPEND,
+                                     0644);
+    posix_spawn_file_actions_adddup2(&f.fa, 1, 2);
+  }
+  return wait_for(spawn(argv, &f.fa));
+}
+
+int run_process_lines(const std::vector<std::string>& argv,
+                      const std::function<void(const std::string&)>& on_line,
+                      const std::string& stderr_path) {
+  int fds[2];
+  if (pipe2(fds, O_CLOEXEC) != 0)
+    throw std::runtime_error(std::string("pipe: ") + std::strerror(errno));
+  FileActions f;
+  posix_spawn_file_actions_adddup2(&f.fa, fds[1], 1);
+  posix_spawn_file_actions_addopen(&f.fa, 2,
+                                   stderr_path.empty() ? "/dev/null" : stderr_path.c_str(),
+                                   O_WRONLY | O_CREAT | O_APPEND, 0644);
+  pid_t pid;
+  try {
+    pid = spawn(argv, &f.fa);
+  } catch (...) {
+    close(fds[0]);
+    close(fds[1]);
+    throw;
+  }
+  close(fds[1]);
+  std::string buf;
+  char chunk[1 << 16];
+  std::exception_ptr failure;
+  for (;;) {
+    ssize_t n = read(fds[0], chunk, sizeof chunk);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) break;
+    buf.append(chunk, size_t(n));
+    size_t start = 0, nl;
+    while ((nl = buf.find('\n', start)) != std::string::npos) {
+      if (!failure) {
+        try {
+          on_line(buf.substr(start, nl - start));
+        } catch (...) {
+          // Keep draining so the child is not blocked on a full pipe.
+          failure = std::current_exception();
+        }
+      }
+      start = nl + 1;
+    }
+    buf.erase(0, start);
+  }
+  close(fds[0]);
+  int rc = wait_for(pid);
+  if (failure) std::rethrow_exception(failure);
+  if (!buf.empty()) on_line(buf);
+  return rc;
+}
+
+}  // namespace pelorus::eval

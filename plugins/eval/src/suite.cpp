@@ -1,0 +1,629 @@
+#include "pelorus/eval/suite.hpp"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <condition_variable>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <mutex>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
+
+#include "pelorus/eval/process.hpp"
+#include "pelorus/eval/report.hpp"
+#include "pelorus/scenario/loader.hpp"
+
+namespace pelorus::eval {
+
+namespace fs = std::filesystem;
+
+const char* kEvalUsage =
+    "usage: pelorus eval SCENARIO... --out DIR [--graph CONFIG] [--seeds N] [--jobs J]\n"
+    "                    [--duration S] [--set node.param=value]... [--force] [--no-report]\n"
+    "                    [--d-safe M] [--r-detect M] [--truth-topic T] [--colav-topic T]\n"
+    "                    [--guidance-topic T] [--diagnostics-topic T] [--tracks-topic T]\n"
+    "  SCENARIO   scenario files or folders (every *.yaml below, Pelorus or colav-simulator "
+    "format)\n"
+    "  --graph    graph config run for every scenario (default configs/default.yaml); it must\n"
+    "             take the scenario from ${scenario} (set with --set vars.scenario=...)\n"
+    "  --seeds    seeds 1..N per scenario (default 1)      --jobs  parallel runs (default 2)\n"
+    "  --duration limit every run to S simulated seconds  --force re-run runs already done\n"
+    "  --d-safe   safety distance d_safe in m (default 185.2)\n"
+    "  --r-detect range at which an encounter starts for COLREGs scoring (default 2500 m)\n"
+    "writes DIR/runs/<scenario>_s<seed>.{mcap,json,log}, DIR/plots/*.svg, DIR/summary.json,\n"
+    "DIR/report.html; exit 0 if every run ran and was analysed, 4 otherwise, 1 on usage errors\n";
+
+const char* kReplayUsage =
+    "usage: pelorus replay RECORDING [--graph CONFIG] [--set node.param=value]... [--out DIR]\n"
+    "                      [--duration S] [--name NAME]\n"
+    "Re-runs the run that produced RECORDING (a `pelorus eval` recording: its scenario, seed and\n"
+    "graph come from the run JSON next to it) with the overrides given, e.g. other SB-MPC\n"
+    "parameters, and compares the metrics of both. Writes NAME.{mcap,json} (default\n"
+    "<run>_replay) into DIR/runs (DIR default: the suite folder of RECORDING) and\n"
+    "DIR/replay_<run>.html.\n";
+
+namespace {
+
+double parse_num(const std::string& opt, const std::string& v, double lo, double hi) {
+  char* end = nullptr;
+  double d = std::strtod(v.c_str(), &end);
+  if (v.empty() || !end || *end || !std::isfinite(d) || d < lo || d > hi) {
+    std::ostringstream o;
+    o << opt << " expects a number in [" << lo << ", " << hi << "], got '" << v << "'";
+    throw std::invalid_argument(o.str());
+  }
+  return d;
+}
+
+std::string sanitise(const std::string& s) {
+  std::string o;
+  for (char c : s)
+    o +=
+        (std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '_' || c == '-') ? c : '_';
+  return o;
+}
+
+std::string fmt_duration(double s) {
+  if (!std::isfinite(s) || s < 0) return "?";
+  char b[32];
+  int t = int(std::lround(s));
+  if (t >= 3600)
+    std::snprintf(b, sizeof b, "%dh%02dm", t / 3600, (t / 60) % 60);
+  else if (t >= 60)
+    std::snprintf(b, sizeof b, "%dm%02ds", t / 60, t % 60);
+  else
+    std::snprintf(b, sizeof b, "%ds", t);
+  return b;
+}
+
+Json read_json_file(const fs::path& p) {
+  std::ifstream f(p);
+  if (!f) throw std::runtime_error("cannot read " + p.string());
+  std::stringstream ss;
+  ss << f.rdbuf();
+  try {
+    return Json::parse(ss.str());
+  } catch (const JsonError& e) {
+    throw std::runtime_error(p.string() + ": " + e.what());
+  }
+}
+
+void write_json_file(const fs::path& p, const Json& j) {
+  // Write then rename, so an interrupted suite never leaves a truncated JSON
+  // that would mark a run as done.
+  fs::path tmp = p;
+  tmp += ".tmp";
+  {
+    std::ofstream f(tmp);
+    f << j.dump(2) << "\n";
+    if (!f) throw std::runtime_error("cannot write " + tmp.string());
+  }
+  fs::rename(tmp, p);
+}
+
+std::string yes_no(const Json* v) {
+  if (!v || !v->is_bool()) return "-";
+  return v->boolean() ? "YES" : "no";
+}
+
+std::string num(const Json* v, int digits) {
+  if (!v || !v->is_number()) return "-";
+  char b[32];
+  std::snprintf(b, sizeof b, "%.*f", digits, v->number());
+  return b;
+}
+
+}  // namespace
+
+EvalOptions parse_eval_args(const std::vector<std::string>& args, bool& help) {
+  EvalOptions o;
+  help = false;
+  for (size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    auto value = [&]() -> std::string {
+      if (i + 1 >= args.size()) throw std::invalid_argument(a + " needs a value");
+      return args[++i];
+    };
+    if (a == "--help" || a == "-h")
+      help = true;
+    else if (a == "--graph")
+      o.graph = value();
+    else if (a == "--seeds")
+      o.seeds = int(parse_num(a, value(), 1, 100000));
+    else if (a == "--jobs" || a == "-j")
+      o.jobs = int(parse_num(a, value(), 1, 256));
+    else if (a == "--duration")
+      o.duration_s = parse_num(a, value(), 0, 1e9);
+    else if (a == "--out")
+      o.out_dir = value();
+    else if (a == "--set")
+      o.sets.push_back(value());
+    else if (a == "--force")
+      o.force = true;
+    else if (a == "--no-report")
+      o.report = false;
+    else if (a == "--d-safe")
+      o.params.d_safe_m = parse_num(a, value(), 1e-3, 1e6);
+    else if (a == "--r-detect")
+      o.params.r_detect_m = parse_num(a, value(), 1, 1e7);
+    else if (a == "--truth-topic")
+      o.topics.truth = value();
+    else if (a == "--colav-topic")
+      o.topics.colav = value();
+    else if (a == "--guidance-topic")
+      o.topics.guidance = value();
+    else if (a == "--diagnostics-topic")
+      o.topics.diagnostics = value();
+    else if (a == "--tracks-topic")
+      o.topics.tracks = value();
+    else if (!a.empty() && a[0] == '-')
+      throw std::invalid_argument("unknown option '" + a + "'");
+    else
+      o.inputs.push_back(a);
+  }
+  if (help) return o;
+  if (o.inputs.empty()) throw std::invalid_argument("no SCENARIO given");
+  if (o.out_dir.empty()) throw std::invalid_argument("--out DIR is required");
+  return o;
+}
+
+std::vector<std::string> discover_scenarios(const std::vector<std::string>& inputs) {
+  std::set<std::string> found;
+  for (const auto& in : inputs) {
+    std::error_code ec;
+    fs::path p = fs::absolute(in, ec).lexically_normal();
+    if (!fs::exists(p, ec)) throw std::runtime_error("scenario input '" + in + "' does not exist");
+    if (fs::is_directory(p, ec)) {
+      for (auto it = fs::recursive_directory_iterator(p, ec); !ec && it != fs::end(it);
+           it.increment(ec)) {
+        if (it->is_regular_file() && it->path().extension() == ".yaml")
+          found.insert(it->path().lexically_normal().string());
+      }
+      if (ec) throw std::runtime_error("cannot list " + p.string() + ": " + ec.message());
+    } else {
+      found.insert(p.string());
+    }
+  }
+  if (found.empty()) throw std::runtime_error("no *.yaml scenario found in the inputs");
+  return {found.begin(), found.end()};
+}
+
+std::vector<std::string> scenario_names(const std::vector<std::string>& scenarios) {
+  std::map<std::string, int> count;
+  for (const auto& s : scenarios) count[fs::path(s).stem().string()]++;
+  std::vector<std::string> out;
+  std::set<std::string> used;
+  for (const auto& s : scenarios) {
+    fs::path p(s);
+    std::string n = p.stem().string();
+    if (count[n] > 1) n = p.parent_path().filename().string() + "_" + n;
+    n = sanitise(n);
+    std::string base = n;
+    for (int k = 2; used.count(n); ++k) n = base + "_" + std::to_string(k);
+    used.insert(n);
+    out.push_back(n);
+  }
+  return out;
+}
+
+PathInfo path_of_scenario(const std::string& scenario) {
+  PathInfo p;
+  try {
+    auto s = pelorus::scenario::load_scenario(scenario);
+    for (size_t i = 0; i + 1 < s.own_mission.size(); ++i) {
+      const auto& a = s.own_mission[i];
+      const auto& b = s.own_mission[i + 1];
+      p.leg_course_rad.push_back(std::atan2(b.east_m - a.east_m, b.north_m - a.north_m));
+    }
+  } catch (const std::exception&) {
+    // Time lost then falls back to the LOS course (documented); the run's
+    // own log says why the scenario did not load.
+  }
+  return p;
+}
+
+Json analyse_run(const std::string& exe, const std::string& out_dir, const RunIdentity& id_in,
+                 const Topics& topics, const MetricParams& params) {
+  RunIdentity id = id_in;
+  fs::path dir(out_dir);
+  std::string log = (dir / "runs" / (id.name + ".log")).string();
+  try {
+    RunRecording rec = load_recording(exe, (dir / id.recording).string(), topics, log);
+    auto trs = trajectories(rec.frames, rec.vessels);
+    RunMetrics m =
+        compute_metrics(trs, rec.colav, rec.guidance, path_of_scenario(id.scenario), params);
+    write_run_plots(out_dir, id.name, rec, m);
+    Json j = run_json(id, &m);
+    Json missing = Json::array();
+    for (const auto& t : rec.missing_topics) missing.push(t);
+    j.set("missing_topics", missing);
+    return j;
+  } catch (const std::exception& e) {
+    id.error = e.what();
+    return run_json(id, nullptr);
+  }
+}
+
+std::string summary_table(const Json& summary) {
+  std::ostringstream o;
+  char b[512];
+  std::snprintf(b, sizeof b, "%-28s %4s %5s %8s %6s %8s %-9s %7s %5s %7s %7s %7s %5s %4s\n", "run",
+                "rc", "coll", "min_d", "d/ds", "man_t", "side", "range", "clear", "colregs",
+                "dev_m", "lost_s", "sw", "rev");
+  o << b;
+  int coll = 0, failed = 0;
+  for (const auto& r : summary.items()) {
+    const Json* e = r.find("error");
+    if (e && e->is_string()) ++failed;
+    if (const Json* c = r.find("collision"); c && c->is_bool() && c->boolean()) ++coll;
+    std::string name = r.find("name") ? r.find("name")->str() : "?";
+    std::snprintf(
+        b, sizeof b, "%-28s %4s %5s %8s %6s %8s %-9s %7s %5s %7s %7s %7s %5s %4s\n",
+        name.substr(0, 28).c_str(), num(r.find("exit_code"), 0).c_str(),
+        yes_no(r.find("collision")).c_str(), num(r.find("min_distance_m"), 1).c_str(),
+        num(r.find("min_distance_ratio"), 2).c_str(),
+        num(r.find("first_manoeuvre_time_s"), 1).c_str(),
+        r.find("first_manoeuvre_side") && r.find("first_manoeuvre_side")->is_string()
+            ? r.find("first_manoeuvre_side")->str().c_str()
+            : "-",
+        num(r.find("range_at_first_manoeuvre_m"), 0).c_str(),
+        yes_no(r.find("manoeuvre_clear")).c_str(), num(r.find("colregs_score"), 2).c_str(),
+        num(r.find("path_deviation_m"), 1).c_str(), num(r.find("time_lost_s"), 1).c_str(),
+        num(r.find("decisions_switched"), 0).c_str(), num(r.find("side_reversals"), 0).c_str());
+    o << b;
+    if (e && e->is_string()) o << "    error: " << e->str() << "\n";
+  }
+  o << summary.items().size() << " runs, " << coll << " with hull contact, " << failed
+    << " not analysed\n";
+  return o.str();
+}
+
+namespace {
+
+struct Job {
+  RunIdentity id;
+  bool done_before = false;
+};
+
+std::vector<std::string> worker_argv(const std::string& exe, const std::string& graph,
+                                     const std::string& scenario, int64_t seed,
+                                     const std::string& record,
+                                     const std::optional<double>& duration,
+                                     const std::vector<std::string>& sets) {
+  std::vector<std::string> a = {exe,
+                                "run",
+                                graph,
+                                "--set",
+                                "vars.scenario=" + scenario,
+                                "--seed",
+                                std::to_string(seed),
+                                "--record",
+                                record,
+                                "--log-level",
+                                "warn"};
+  if (duration) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.17g", *duration);
+    a.push_back("--duration");
+    a.push_back(b);
+  }
+  for (const auto& s : sets) a.push_back("--set"), a.push_back(s);
+  return a;
+}
+
+Json with_run_args(Json j, const std::optional<double>& duration,
+                   const std::vector<std::string>& sets) {
+  j.set("duration_limit_s", duration ? Json(*duration) : Json());
+  Json s = Json::array();
+  for (const auto& x : sets) s.push(x);
+  j.set("sets", s);
+  return j;
+}
+
+}  // namespace
+
+int eval_main(const std::string& exe, const std::vector<std::string>& args) {
+  EvalOptions o;
+  bool help = false;
+  try {
+    o = parse_eval_args(args, help);
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "error: " << e.what() << "\n" << kEvalUsage;
+    return 1;
+  }
+  if (help) {
+    std::cout << kEvalUsage;
+    return 0;
+  }
+  if (exe.empty()) {
+    std::cerr << "error: the host did not give its executable path\n";
+    return 1;
+  }
+  std::vector<std::string> scenarios;
+  try {
+    scenarios = discover_scenarios(o.inputs);
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 1;
+  }
+  std::error_code ec;
+  if (!fs::exists(o.graph, ec)) {
+    std::cerr << "error: graph config '" << o.graph << "' does not exist (see --graph)\n";
+    return 1;
+  }
+  std::string graph = fs::absolute(o.graph).lexically_normal().string();
+  fs::path out = fs::absolute(o.out_dir).lexically_normal();
+  fs::create_directories(out / "runs", ec);
+  if (ec) {
+    std::cerr << "error: cannot create " << (out / "runs").string() << ": " << ec.message() << "\n";
+    return 1;
+  }
+  auto names = scenario_names(scenarios);
+  std::vector<Job> jobs;
+  for (size_t s = 0; s < scenarios.size(); ++s)
+    for (int seed = 1; seed <= o.seeds; ++seed) {
+      Job j;
+      j.id.name = names[s] + "_s" + std::to_string(seed);
+      j.id.scenario = scenarios[s];
+      j.id.graph = graph;
+      j.id.seed = seed;
+      j.id.recording = "runs/" + j.id.name + ".mcap";
+      j.done_before = !o.force && fs::exists(out / "runs" / (j.id.name + ".json"));
+      jobs.push_back(std::move(j));
+    }
+  size_t todo = 0;
+  for (const auto& j : jobs) todo += !j.done_before;
+  const bool tty = isatty(STDERR_FILENO) != 0;
+  std::cerr << "eval: " << jobs.size() << " runs (" << scenarios.size() << " scenarios x "
+            << o.seeds << " seeds), " << (jobs.size() - todo) << " already done, " << o.jobs
+            << " parallel; output " << out.string() << "\n";
+
+  std::mutex mu;
+  std::condition_variable cv;
+  size_t finished = 0;
+  std::vector<std::string> lines;  // plain progress lines waiting to be printed
+  std::atomic<size_t> next{0};
+  std::vector<size_t> order;
+  for (size_t i = 0; i < jobs.size(); ++i)
+    if (!jobs[i].done_before) order.push_back(i);
+  auto t_start = std::chrono::steady_clock::now();
+
+  auto worker = [&] {
+    for (;;) {
+      size_t k = next.fetch_add(1);
+      if (k >= order.size()) return;
+      Job& job = jobs[order[k]];
+      auto t0 = std::chrono::steady_clock::now();
+      fs::path log = out / "runs" / (job.id.name + ".log");
+      fs::remove(log, ec);
+      Json j;
+      try {
+        job.id.exit_code =
+            run_process(worker_argv(exe, graph, job.id.scenario, job.id.seed,
+                                    (out / job.id.recording).string(), o.duration_s, o.sets),
+                        log.string());
+        j = analyse_run(exe, out.string(), job.id, o.topics, o.params);
+      } catch (const std::exception& e) {
+        RunIdentity id = job.id;
+        id.exit_code = 127;
+        id.error = e.what();
+        j = run_json(id, nullptr);
+      }
+      double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      j.set("wall_time_s", wall);
+      j = with_run_args(std::move(j), o.duration_s, o.sets);
+      std::string line;
+      try {
+        write_json_file(out / "runs" / (job.id.name + ".json"), j);
+      } catch (const std::exception& e) {
+        line = "    error: " + std::string(e.what()) + "\n";
+      }
+      std::ostringstream l;
+      const Json* err = j.find("error");
+      l << job.id.name << ": exit " << job.id.exit_code;
+      if (err && err->is_string()) {
+        l << ", not analysed: " << err->str();
+      } else {
+        l << ", collision " << yes_no(j.find("collision")) << ", min distance "
+          << num(j.find("min_distance_m"), 1) << " m, first manoeuvre "
+          << j.find("first_manoeuvre_side")->str() << ", COLREGs "
+          << num(j.find("colregs_score"), 2);
+      }
+      l << " (" << fmt_duration(wall) << ")";
+      std::lock_guard<std::mutex> g(mu);
+      ++finished;
+      lines.push_back(l.str() + "\n" + line);
+      cv.notify_all();
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int i = 0; i < std::min<int>(o.jobs, int(std::max<size_t>(1, order.size()))); ++i)
+    pool.emplace_back(worker);
+  {
+    std::unique_lock<std::mutex> lk(mu);
+    size_t shown = 0;
+    for (;;) {
+      cv.wait_for(lk, std::chrono::seconds(1));
+      double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+      double eta = finished ? el / double(finished) * double(order.size() - finished) : NAN;
+      if (tty) {
+        // Finished runs scroll above the bar; the bar itself is redrawn in place.
+        std::string bar;
+        const int width = 30;
+        int fill = order.empty() ? width : int(width * finished / order.size());
+        for (int i = 0; i < width; ++i) bar += i < fill ? '#' : '.';
+        for (; shown < lines.size(); ++shown) std::cerr << "\r\033[K" << lines[shown];
+        std::cerr << "\r\033[K[" << bar << "] " << finished << "/" << order.size() << "  elapsed "
+                  << fmt_duration(el) << "  ETA " << (finished ? fmt_duration(eta) : "?")
+                  << std::flush;
+      } else {
+        for (; shown < lines.size(); ++shown) {
+          std::cerr << "eval: [" << (shown + 1) << "/" << order.size() << "] " << lines[shown];
+          if (shown + 1 < order.size())
+            std::cerr << "eval: elapsed " << fmt_duration(el) << ", ETA " << fmt_duration(eta)
+                      << "\n";
+        }
+      }
+      if (finished == order.size()) break;
+    }
+    if (tty) std::cerr << "\n";
+  }
+  for (auto& t : pool) t.join();
+
+  // The summary comes from the per-run files, so resumed and new runs are treated alike.
+  Json summary = Json::array();
+  bool all_ok = true;
+  for (const auto& job : jobs) {
+    fs::path p = out / "runs" / (job.id.name + ".json");
+    Json j;
+    try {
+      j = read_json_file(p);
+    } catch (const std::exception& e) {
+      RunIdentity id = job.id;
+      id.error = e.what();
+      j = run_json(id, nullptr);
+    }
+    const Json* err = j.find("error");
+    if ((err && err->is_string()) || j.num_or("exit_code", 1) != 0) all_ok = false;
+    summary.push(std::move(j));
+  }
+  try {
+    write_json_file(out / "summary.json", summary);
+    if (o.report)
+      write_report(out.string(), summary, "Pelorus evaluation: " + out.filename().string());
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 4;
+  }
+  std::cout << summary_table(summary);
+  std::cout << "summary: " << (out / "summary.json").string() << "\n";
+  if (o.report) std::cout << "report:  " << (out / "report.html").string() << "\n";
+  return all_ok ? 0 : 4;
+}
+
+int replay_main(const std::string& exe, const std::vector<std::string>& args) {
+  std::string recording, graph, out_arg, name;
+  std::vector<std::string> sets;
+  std::optional<double> duration;
+  try {
+    for (size_t i = 0; i < args.size(); ++i) {
+      const std::string& a = args[i];
+      auto value = [&]() -> std::string {
+        if (i + 1 >= args.size()) throw std::invalid_argument(a + " needs a value");
+        return args[++i];
+      };
+      if (a == "--help" || a == "-h") {
+        std::cout << kReplayUsage;
+        return 0;
+      } else if (a == "--graph")
+        graph = value();
+      else if (a == "--set")
+        sets.push_back(value());
+      else if (a == "--out")
+        out_arg = value();
+      else if (a == "--name")
+        name = sanitise(value());
+      else if (a == "--duration")
+        duration = parse_num(a, value(), 0, 1e9);
+      else if (!a.empty() && a[0] == '-')
+        throw std::invalid_argument("unknown option '" + a + "'");
+      else if (recording.empty())
+        recording = a;
+      else
+        throw std::invalid_argument("unexpected argument '" + a + "'");
+    }
+    if (recording.empty()) throw std::invalid_argument("no RECORDING given");
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "error: " << e.what() << "\n" << kReplayUsage;
+    return 1;
+  }
+  fs::path rec = fs::absolute(recording).lexically_normal();
+  fs::path sidecar = rec;
+  sidecar.replace_extension(".json");
+  Json orig;
+  try {
+    orig = read_json_file(sidecar);
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what()
+              << "\nreplay needs the run JSON that `pelorus eval` writes next to its recording "
+                 "(scenario, seed, graph); re-running the decision layer open-loop on a field "
+                 "recording needs a recording-player source node, which the framework does not "
+                 "provide yet\n";
+    return 1;
+  }
+  const Json* sc = orig.find("scenario");
+  if (!sc || !sc->is_string()) {
+    std::cerr << "error: " << sidecar.string() << " has no 'scenario'\n";
+    return 1;
+  }
+  std::string orig_name = orig.find("name") && orig.find("name")->is_string()
+                              ? orig.find("name")->str()
+                              : rec.stem().string();
+  if (graph.empty()) {
+    const Json* g = orig.find("graph");
+    graph = (g && g->is_string()) ? g->str() : "configs/default.yaml";
+  }
+  if (!duration) {
+    const Json* d = orig.find("duration_limit_s");
+    if (d && d->is_number()) duration = d->number();
+  }
+  std::vector<std::string> all_sets;
+  if (const Json* s = orig.find("sets"); s && s->is_array())
+    for (const auto& x : s->items())
+      if (x.is_string()) all_sets.push_back(x.str());
+  all_sets.insert(all_sets.end(), sets.begin(), sets.end());  // later --set wins
+  // Default output: the suite folder, so that both runs' plots sit side by side.
+  fs::path out = out_arg.empty()
+                     ? (rec.parent_path().filename() == "runs" ? rec.parent_path().parent_path()
+                                                               : rec.parent_path())
+                     : fs::absolute(out_arg).lexically_normal();
+  fs::create_directories(out / "runs");
+  if (name.empty()) name = orig_name + "_replay";
+  RunIdentity id;
+  id.name = name;
+  id.scenario = sc->str();
+  id.graph = fs::absolute(graph).lexically_normal().string();
+  id.seed = int64_t(orig.num_or("seed", 1));
+  id.recording = "runs/" + name + ".mcap";
+  fs::path log = out / "runs" / (name + ".log");
+  fs::remove(log);
+  std::cerr << "replay: re-running " << orig_name << " (scenario " << id.scenario << ", seed "
+            << id.seed << ") with " << sets.size() << " override(s)\n";
+  id.exit_code = run_process(worker_argv(exe, id.graph, id.scenario, id.seed,
+                                         (out / id.recording).string(), duration, all_sets),
+                             log.string());
+  Topics topics;
+  MetricParams params;
+  if (const Json* d = orig.find("d_safe_m"); d && d->is_number()) params.d_safe_m = d->number();
+  Json j = with_run_args(analyse_run(exe, out.string(), id, topics, params), duration, all_sets);
+  j.set("replay_of", orig_name);
+  write_json_file(out / "runs" / (name + ".json"), j);
+  // The original's plots are only where its suite put them.
+  if (!fs::exists(out / plot_files(orig_name)[0]) && fs::exists(rec)) {
+    RunIdentity oid;
+    oid.name = orig_name;
+    oid.scenario = id.scenario;
+    oid.recording = fs::relative(rec, out).string();
+    analyse_run(exe, out.string(), oid, topics, params);
+  }
+  Json summary = Json::array();
+  summary.push(orig);
+  summary.push(j);
+  write_report(out.string(), summary, "Pelorus replay: " + orig_name + " vs " + name,
+               "replay_" + orig_name + ".html");
+  std::cout << summary_table(summary);
+  std::cout << "report: " << (out / ("replay_" + orig_name + ".html")).string() << "\n";
+  const Json* err = j.find("error");
+  return (id.exit_code == 0 && !(err && err->is_string())) ? 0 : 4;
+}
+
+}  // namespace pelorus::eval

@@ -1,0 +1,190 @@
+// Export-line parsing, plots and suite bookkeeping without the host.
+#include "pelorus/eval/recording.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "pelorus/eval/report.hpp"
+#include "pelorus/eval/suite.hpp"
+
+namespace pelorus::eval {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string truth_line(double t, double own_n, double obs_n) {
+  char b[1024];
+  std::snprintf(
+      b, sizeof b,
+      R"({"log_time_ns": %.0f, "header.stamp_ns": %.0f, "vessels": [)"
+      R"({"id": 0, "flags": 1, "north_m": %g, "east_m": 0, "heading_rad": 0, "course_rad": 0,)"
+      R"( "speed_mps": 5, "v_north_mps": 5, "v_east_mps": 0, "yaw_rate_radps": 0,)"
+      R"( "length_m": 10, "width_m": 3, "name": "own"},)"
+      R"({"id": 1, "flags": 0, "north_m": %g, "east_m": 50, "heading_rad": 3.14159, "course_rad": 3.14159,)"
+      R"( "speed_mps": 5, "v_north_mps": -5, "v_east_mps": 0, "yaw_rate_radps": 0,)"
+      R"( "length_m": 20, "width_m": 5, "name": "ferry"}]})",
+      t * 1e9, t * 1e9, own_n, obs_n);
+  return b;
+}
+
+RunRecording synthetic() {
+  RunRecording r;
+  for (int i = 0; i <= 100; ++i) {
+    double t = i;
+    add_truth_line(Json::parse(truth_line(t, 5 * t, 1000 - 5 * t)), r);
+    add_guidance_line(
+        Json::parse("{\"header.stamp_ns\": " + std::to_string(int64_t(t * 1e9)) +
+                    ", \"course_rad\": 0, \"speed_mps\": 5, \"cross_track_m\": 0, \"leg\": 0,"
+                    " \"finished\": 0}"),
+        r);
+    add_colav_line(
+        Json::parse("{\"header.stamp_ns\": " + std::to_string(int64_t(t * 1e9)) +
+                    ", \"mode\": 0, \"active\": 1, \"course_offset_rad\": " +
+                    (i >= 20 ? "0.5" : "0") + ", \"speed_factor\": 1, \"behaviour\": 3}"),
+        r);
+    if (i % 5 == 0)
+      add_diagnostics_line(
+          Json::parse("{\"header.stamp_ns\": " + std::to_string(int64_t(t * 1e9)) +
+                      ", \"chosen\": 1, \"active\": 1, \"behaviours\": [{\"course_offset_rad\": 0,"
+                      " \"speed_factor\": 1, \"total\": 10}, {\"course_offset_rad\": 0.5,"
+                      " \"speed_factor\": 1, \"total\": 2}, {\"course_offset_rad\": -0.5,"
+                      " \"speed_factor\": 0.5, \"total\": null}]}"),
+          r);
+  }
+  add_tracks_line(Json::parse(R"({"header.stamp_ns": 5000000000, "scan": 1, "tracks": [{"id": 7,)"
+                              R"( "status": 1, "state": [990, 50, -5, 0]}]})"),
+                  r);
+  return r;
+}
+
+TEST(EvalRecording, ParsesExportLines) {
+  RunRecording r = synthetic();
+  ASSERT_EQ(r.frames.size(), 101u);
+  ASSERT_EQ(r.vessels.size(), 2u);
+  EXPECT_TRUE(r.vessels[0].own_ship);
+  EXPECT_FALSE(r.vessels[1].own_ship);
+  EXPECT_EQ(r.vessels[1].name, "ferry");
+  EXPECT_DOUBLE_EQ(r.vessels[1].length_m, 20);
+  EXPECT_DOUBLE_EQ(r.frames[10].t_s, 10);
+  EXPECT_DOUBLE_EQ(r.colav[20].course_offset_rad, 0.5);
+  ASSERT_EQ(r.diagnostics.size(), 21u);
+  EXPECT_TRUE(std::isnan(r.diagnostics[0].total[2]));  // null kept visible as NaN
+  ASSERT_EQ(r.tracks.size(), 1u);
+  EXPECT_EQ(r.tracks[0].id, 7u);
+  EXPECT_DOUBLE_EQ(r.tracks[0].north_m, 990);
+}
+
+TEST(EvalRecording, MissingFieldIsNamed) {
+  RunRecording r;
+  try {
+    add_colav_line(Json::parse(R"({"header.stamp_ns": 1, "speed_factor": 1})"), r);
+    FAIL() << "accepted a command without course_offset_rad";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("course_offset_rad"), std::string::npos);
+  }
+  EXPECT_THROW(add_truth_line(Json::parse(R"({"header.stamp_ns": 1})"), r), std::runtime_error);
+}
+
+TEST(EvalReport, PlotsContainTheData) {
+  RunRecording r = synthetic();
+  auto trs = trajectories(r.frames, r.vessels);
+  MetricParams p;
+  RunMetrics m = compute_metrics(trs, r.colav, r.guidance, {}, p);
+  // Head-on, 50 m lateral offset, meeting at t = 100 s.
+  EXPECT_NEAR(m.min_distance_m, 50, 1e-9);
+  std::string traj = trajectory_svg(r, m, "t<1>");
+  EXPECT_NE(traj.find("<svg xmlns"), std::string::npos);
+  EXPECT_NE(traj.find("t&lt;1&gt;"), std::string::npos);  // escaped title
+  EXPECT_NE(traj.find("CPA 50.0 m"), std::string::npos);
+  EXPECT_NE(traj.find(">T7<"), std::string::npos);  // track id label
+  EXPECT_NE(traj.find("ferry"), std::string::npos);
+  std::string course = course_svg(r, "c");
+  EXPECT_NE(course.find("commanded"), std::string::npos);
+  EXPECT_NE(course.find("<polyline"), std::string::npos);
+  std::string heat = cost_heatmap_svg(r, "h");
+  EXPECT_NE(heat.find("+29 deg, x1.00"), std::string::npos);  // 0.5 rad row label
+  EXPECT_NE(heat.find("-29 deg, x0.50"), std::string::npos);
+  RunRecording empty;
+  EXPECT_TRUE(cost_heatmap_svg(empty, "h").empty());
+}
+
+TEST(EvalReport, HtmlLinksEveryRun) {
+  fs::path dir = fs::temp_directory_path() / "eval_report_test";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  RunRecording r = synthetic();
+  auto trs = trajectories(r.frames, r.vessels);
+  MetricParams p;
+  RunMetrics m = compute_metrics(trs, r.colav, r.guidance, {}, p);
+  Json summary = Json::array();
+  for (const char* n : {"a_s1", "b_s1"}) {
+    RunIdentity id{n, "/x.yaml", "g.yaml", 1, 0, std::string("runs/") + n + ".mcap", ""};
+    write_run_plots(dir.string(), n, r, m);
+    summary.push(run_json(id, &m));
+  }
+  RunIdentity bad{"c_s1", "/y.yaml", "g.yaml", 1, 4, "runs/c_s1.mcap", "recording missing"};
+  summary.push(run_json(bad, nullptr));
+  write_report(dir.string(), summary, "test");
+  std::ifstream f(dir / "report.html");
+  std::stringstream ss;
+  ss << f.rdbuf();
+  std::string html = ss.str();
+  for (const char* n : {"a_s1", "b_s1", "c_s1"}) {
+    EXPECT_NE(html.find(std::string("href=\"#run-") + n + "\""), std::string::npos) << n;
+    EXPECT_NE(html.find(std::string("id=\"run-") + n + "\""), std::string::npos) << n;
+  }
+  EXPECT_NE(html.find("recording missing"), std::string::npos);
+  EXPECT_EQ(html.find("http://") != std::string::npos &&
+                html.find("http://") != html.find("http://www.w3.org/2000/svg"),
+            false)
+      << "the report must not reference the network";
+  EXPECT_TRUE(fs::exists(dir / "plots" / "a_s1_trajectory.svg"));
+  EXPECT_TRUE(fs::exists(dir / "plots" / "a_s1_cost.svg"));
+  fs::remove_all(dir);
+}
+
+TEST(EvalSuite, DiscoveryAndNames) {
+  fs::path dir = fs::temp_directory_path() / "eval_discovery_test";
+  fs::remove_all(dir);
+  fs::create_directories(dir / "a" / "deep");
+  fs::create_directories(dir / "b");
+  for (auto p : {dir / "a" / "x.yaml", dir / "a" / "deep" / "y.yaml", dir / "b" / "x.yaml",
+                 dir / "b" / "notes.txt"})
+    std::ofstream(p) << "{}\n";
+  auto s = discover_scenarios({dir.string(), (dir / "a" / "x.yaml").string()});
+  ASSERT_EQ(s.size(), 3u);  // de-duplicated, .txt ignored
+  auto n = scenario_names(s);
+  // Sorted by path: a/deep/y.yaml, a/x.yaml, b/x.yaml.
+  EXPECT_EQ(n[0], "y");
+  EXPECT_EQ(n[1], "a_x");
+  EXPECT_EQ(n[2], "b_x");
+  EXPECT_THROW(discover_scenarios({(dir / "nope").string()}), std::runtime_error);
+  fs::remove_all(dir);
+}
+
+TEST(EvalSuite, ArgumentErrorsAreNamed) {
+  bool help = false;
+  auto o = parse_eval_args(
+      {"s.yaml", "--out", "d", "--seeds", "3", "--jobs", "4", "--d-safe", "200"}, help);
+  EXPECT_EQ(o.seeds, 3);
+  EXPECT_EQ(o.jobs, 4);
+  EXPECT_DOUBLE_EQ(o.params.d_safe_m, 200);
+  EXPECT_EQ(o.graph, "configs/default.yaml");
+  try {
+    parse_eval_args({"s.yaml", "--out", "d", "--seeds", "x"}, help);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("--seeds"), std::string::npos);
+  }
+  EXPECT_THROW(parse_eval_args({"s.yaml"}, help), std::invalid_argument);  // no --out
+  EXPECT_THROW(parse_eval_args({"--out", "d"}, help), std::invalid_argument);
+  EXPECT_THROW(parse_eval_args({"s.yaml", "--out", "d", "--bogus"}, help), std::invalid_argument);
+  parse_eval_args({"--help"}, help);
+  EXPECT_TRUE(help);
+}
+
+}  // namespace
+}  // namespace pelorus::eval
