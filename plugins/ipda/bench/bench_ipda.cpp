@@ -2,12 +2,12 @@
 // plots (issue 5: 10/100 tracks x 100/1000/10000 plots; target < 5 ms for
 // 100 tracks and 1000 plots, cost linear in plots).
 //
-// Targets sit on a 500 m grid moving at 5 m/s; clutter is uniform over the
-// same area. max_tracks is set to the number of targets so clutter cannot
-// start tracks: the figure isolates gating + update cost for a fixed track
-// count (the spawn cost is measured separately in BM_ScanWithInitiation).
-// The counter "ns_per_plot" and the complexity fit (BM_PlotsScaling_BigO)
-// show the growth in plots; the 100-plot case is the in-run baseline.
+// Targets sit on a 500 m grid moving at 5 m/s; clutter is uniform at 1e-5
+// plots/m^2 over an area that grows with the number of plots. max_tracks is set to the number of
+// targets so clutter cannot start tracks: the figure isolates gating + update cost for a fixed
+// track count (the spawn cost is measured separately in BM_ScanWithInitiation). The counter
+// "ns_per_plot" and the complexity fit (BM_PlotsScaling_BigO) show the growth in plots; the
+// 100-plot case is the in-run baseline.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -19,11 +19,19 @@ using namespace pelorus::ipda;
 
 namespace {
 
+constexpr double kClutterDensity = 1e-5;  // plots per m^2 per scan
+
 struct World {
   int targets;
   double side;
   std::mt19937_64 rng{12345};
-  explicit World(int n) : targets(n), side(500.0 * std::ceil(std::sqrt(n)) + 1000.0) {}
+  // The area grows with the clutter so its density stays at kClutterDensity:
+  // every gate then sees the same expected number of plots, as on a radar
+  // whose range setting grows.
+  World(int n, int clutter)
+      : targets(n),
+        side(std::max(500.0 * std::ceil(std::sqrt(n)) + 1000.0,
+                      std::sqrt(clutter / kClutterDensity))) {}
   Vec2 target(int i, double t) const {
     const int per_row = static_cast<int>(std::ceil(std::sqrt(targets)));
     return Vec2(500.0 + 500.0 * (i / per_row) + 5.0 * t, 500.0 + 500.0 * (i % per_row));
@@ -37,9 +45,9 @@ struct World {
       Plot p;
       p.north = n;
       p.east = e;
-      p.sensor_north = -200.0;
-      p.sensor_east = -200.0;
-      const Mat2 R = polar_to_ned_covariance_at(n + 200.0, e + 200.0, 10.0, 0.01);
+      // Antenna in the middle of the area.
+      p.sensor_north = p.sensor_east = 0.5 * side;
+      const Mat2 R = polar_to_ned_covariance_at(n - p.sensor_north, e - p.sensor_east, 10.0, 0.01);
       p.cov_ne = {R(0, 0), R(0, 1), R(1, 0), R(1, 1)};
       s.plots.push_back(p);
     };
@@ -63,8 +71,8 @@ TrackerParams bench_params(double clutter_density, int max_tracks) {
 }
 
 void run_scans(benchmark::State& state, int targets, int plots, bool initiation) {
-  World w(targets);
   const int clutter = std::max(plots - targets, 0);
+  World w(targets, clutter);
   const double density = clutter / (w.side * w.side);
   Tracker tr(bench_params(density, initiation ? 1000000 : targets));
   double t = 0.0;

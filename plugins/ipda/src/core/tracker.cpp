@@ -331,9 +331,18 @@ ScanResult Tracker::process(const Scan& scan) {
     };
     const double dmax = std::max(params_.merge_max_distance_m, params_.merge_distance_m);
     const double dmax2 = dmax * dmax;
-    for (size_t i = 0; i < tracks_.size(); ++i) {
+    // Sweep in north order so only pairs within dmax in north are examined
+    // (O(n log n) instead of O(n^2) when clutter starts many tracks).
+    std::vector<size_t> order(tracks_.size());
+    for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::stable_sort(order.begin(), order.end(),
+                     [&](size_t a, size_t b) { return tracks_[a].x(0) < tracks_[b].x(0); });
+    for (size_t oi = 0; oi < order.size(); ++oi) {
+      const size_t i = order[oi];
       if (dead[i]) continue;
-      for (size_t j = i + 1; j < tracks_.size(); ++j) {
+      for (size_t oj = oi + 1; oj < order.size(); ++oj) {
+        const size_t j = order[oj];
+        if (tracks_[j].x(0) - tracks_[i].x(0) > dmax) break;
         if (dead[j] || dead[i]) continue;
         const Track& a = tracks_[i];
         const Track& b = tracks_[j];
@@ -367,7 +376,16 @@ ScanResult Tracker::process(const Scan& scan) {
     const double vvar = params_.max_speed_mps * params_.max_speed_mps / 3.0;
     const size_t cap = static_cast<size_t>(params_.max_tracks);
     size_t skipped = 0;
-    std::vector<std::pair<Vec2, Mat2>> born;  // new tracks' positions and R
+    // New tracks' positions and R, indexed on a grid so that the duplicate
+    // check below stays O(plots) even when thousands of tracks start at once.
+    std::vector<std::pair<Vec2, Mat2>> born;
+    std::unordered_map<int64_t, std::vector<uint32_t>> born_cells;
+    double born_max_trace = 0.0;
+    const double bcell = params_.grid_cell_m;
+    auto bkey = [&](double n, double e) {
+      return (static_cast<int64_t>(std::floor(n / bcell)) << 32) ^
+             (static_cast<int64_t>(std::floor(e / bcell)) & 0xffffffffLL);
+    };
     for (uint32_t i : valid) {
       if (in_gate[i]) continue;
       const Plot& p = plots[i];
@@ -375,11 +393,33 @@ ScanResult Tracker::process(const Scan& scan) {
       const Mat2 R = measurement_cov(z, p);
       // Several plots of one echo (extended target) should start one track.
       bool dup = false;
-      for (const auto& [zb, Rb] : born) {
-        const Vec2 d = z - zb;
-        if (d.dot((R + Rb).inverse() * d) <= gamma_) {
-          dup = true;
-          break;
+      if (!born.empty()) {
+        const double radius = std::sqrt(gamma_ * (R.trace() + born_max_trace));
+        const auto i0 = static_cast<int64_t>(std::floor((z(0) - radius) / bcell));
+        const auto i1 = static_cast<int64_t>(std::floor((z(0) + radius) / bcell));
+        const auto j0 = static_cast<int64_t>(std::floor((z(1) - radius) / bcell));
+        const auto j1 = static_cast<int64_t>(std::floor((z(1) + radius) / bcell));
+        auto test = [&](uint32_t b) {
+          const Vec2 d = z - born[b].first;
+          return d.dot((R + born[b].second).inverse() * d) <= gamma_;
+        };
+        const double ncells = static_cast<double>(i1 - i0 + 1) * static_cast<double>(j1 - j0 + 1);
+        if (ncells > static_cast<double>(born.size())) {
+          // Huge gates (long range): checking every new track is cheaper.
+          for (uint32_t b = 0; b < born.size() && !dup; ++b) dup = test(b);
+        } else {
+          for (int64_t ci = i0; ci <= i1 && !dup; ++ci) {
+            for (int64_t cj = j0; cj <= j1 && !dup; ++cj) {
+              auto it = born_cells.find((ci << 32) ^ (cj & 0xffffffffLL));
+              if (it == born_cells.end()) continue;
+              for (uint32_t b : it->second) {
+                if (test(b)) {
+                  dup = true;
+                  break;
+                }
+              }
+            }
+          }
         }
       }
       if (dup) continue;
@@ -406,7 +446,9 @@ ScanResult Tracker::process(const Scan& scan) {
       t.first_ns = now;
       t.last_update_ns = now;
       tracks_.push_back(t);
+      born_cells[bkey(z(0), z(1))].push_back(static_cast<uint32_t>(born.size()));
       born.emplace_back(z, R);
+      born_max_trace = std::max(born_max_trace, R.trace());
       ++out.tracks_started;
     }
     if (skipped > 0) {
