@@ -66,6 +66,13 @@ Role NavicoStream::classify(uint32_t ip, uint16_t port, Channel* ch) const {
   return Role::kOther;
 }
 
+void NavicoStream::add_channel(Channel ch, const ChannelAddresses& a) {
+  // Newest first: an explicit configuration wins over the well-known defaults.
+  groups_.insert(
+      groups_.begin(),
+      {{a.data, Role::kSpoke, ch}, {a.report, Role::kReport, ch}, {a.send, Role::kCommand, ch}});
+}
+
 void NavicoStream::learn(const Beacon& b) {
   auto add = [&](const Endpoint& e, Role r, Channel ch) {
     if (e.ip == 0 || e.port == 0) return;

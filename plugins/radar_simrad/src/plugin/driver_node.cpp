@@ -197,6 +197,7 @@ class DriverNode : public Node {
  private:
   void join(const ChannelAddresses& a) {
     addr_ = a;
+    stream_->add_channel(channel_, a);
     data_.open_receiver(a.data, ifc_);
     reports_.open_receiver(a.report, ifc_);
     joined_ = true;

@@ -76,6 +76,8 @@ class NavicoStream {
   explicit NavicoStream(HeaderVariant variant = HeaderVariant::kAuto);
   void set_handlers(Handlers h) { h_ = std::move(h); }
   void feed(const UdpDatagram& d);
+  // Adds a channel's groups (the driver's configured or overridden addresses).
+  void add_channel(Channel ch, const ChannelAddresses& a);
   // Adds the groups a locator announced (done automatically for beacons fed through feed()).
   void learn(const Beacon& b);
   Role classify(uint32_t ip, uint16_t port, Channel* ch = nullptr) const;

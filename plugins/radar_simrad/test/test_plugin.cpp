@@ -1,0 +1,306 @@
+// The shipped plugin module driven through the C ABI: replay, simulator -> extractor, plot
+// model, and the driver receiving real UDP multicast on the loopback interface.
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <numbers>
+#include <thread>
+
+#include "fake_host.hpp"
+#include "pelorus/radar_simrad/navico.hpp"
+
+using radar_test::FakeHost;
+namespace rs = pelorus::radar_simrad;
+
+namespace {
+std::string data(const std::string& f) {
+  return std::string(PELORUS_DATA_DIR) + "/" + f;
+}
+
+size_t count_port(const FakeHost& h, uint32_t port) {
+  size_t n = 0;
+  for (auto& p : h.published) n += p.port == port;
+  return n;
+}
+}  // namespace
+
+TEST(radar_plugin, ReplayPublishesEverySpokeAndStopsAtEnd) {
+  FakeHost h("org.pelorus.radar_simrad.pcap_replay");
+  h.set("file", data("radar_pi/br24-standby-transmit.pcap.gz"));
+  h.set("speed", 1000.0);
+  ASSERT_EQ(h.create_and_configure(), PEL_OK) << h.last_error;
+  ASSERT_EQ(h.activate(), PEL_OK) << h.last_error;
+  for (int64_t t = 0; t < 200 && !h.stop_requested; ++t) ASSERT_EQ(h.step(t * 1'000'000), PEL_OK);
+  EXPECT_TRUE(h.stop_requested);
+  size_t spokes = 0;
+  for (auto& p : h.published) {
+    if (p.port != 0) continue;
+    auto* m = reinterpret_cast<const pel_radar_spokes_t*>(p.bytes.data());
+    EXPECT_EQ(m->radar_type, 1u);  // BR24 (from the 03C4 report type code 0x0F)
+    spokes += m->spokes.count;
+  }
+  EXPECT_EQ(spokes, 8480u);
+  EXPECT_GT(count_port(h, 1), 0u);  // status from the recorded reports
+}
+
+TEST(radar_plugin, ReplayRefusesHaloCapture) {
+  FakeHost h("org.pelorus.radar_simrad.pcap_replay");
+  h.set("file", data("navico-halo-pcap/halo_and_0183.pcap"));
+  EXPECT_EQ(h.create_and_configure(), PEL_ERR_CONFIG);
+  EXPECT_NE(h.last_error.find("HALO"), std::string::npos) << h.last_error;
+}
+
+TEST(radar_plugin, BadParametersAreConfigErrors) {
+  FakeHost a("org.pelorus.radar_simrad.driver");
+  a.set("channel", "C");
+  EXPECT_EQ(a.create_and_configure(), PEL_ERR_CONFIG);
+  EXPECT_NE(a.last_error.find("channel"), std::string::npos);
+  FakeHost b("org.pelorus.radar_simrad.simulator");
+  b.set("land", "[[[0, 0], [1, 1]]]");
+  EXPECT_EQ(b.create_and_configure(), PEL_ERR_CONFIG);
+  EXPECT_NE(b.last_error.find("fewer than 3"), std::string::npos) << b.last_error;
+  FakeHost c("org.pelorus.radar_simrad.driver");
+  c.set("data_group", "236.6.7.8");
+  EXPECT_EQ(c.create_and_configure(), PEL_ERR_CONFIG);
+  EXPECT_NE(c.last_error.find("data_group"), std::string::npos);
+}
+
+// ---- real UDP multicast on the loopback interface -------------------------------------------
+
+namespace {
+
+struct Sock {
+  int fd = -1;
+  ~Sock() {
+    if (fd >= 0) close(fd);
+  }
+};
+
+// A receiving socket joined to `group` on 127.0.0.1 (non-blocking).
+bool open_rx(Sock& s, const char* group, uint16_t port) {
+  s.fd = socket(AF_INET, SOCK_DGRAM | SOCK_NONBLOCK, 0);
+  const int one = 1;
+  setsockopt(s.fd, SOL_SOCKET, SO_REUSEADDR, &one, sizeof one);
+  setsockopt(s.fd, SOL_SOCKET, SO_REUSEPORT, &one, sizeof one);
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_port = htons(port);
+  inet_pton(AF_INET, group, &a.sin_addr);
+  if (bind(s.fd, reinterpret_cast<sockaddr*>(&a), sizeof a) != 0) return false;
+  ip_mreq mr{};
+  inet_pton(AF_INET, group, &mr.imr_multiaddr);
+  inet_pton(AF_INET, "127.0.0.1", &mr.imr_interface);
+  return setsockopt(s.fd, IPPROTO_IP, IP_ADD_MEMBERSHIP, &mr, sizeof mr) == 0;
+}
+
+bool open_tx(Sock& s) {
+  s.fd = socket(AF_INET, SOCK_DGRAM, 0);
+  in_addr lo{};
+  inet_pton(AF_INET, "127.0.0.1", &lo);
+  const unsigned char loop = 1;
+  return setsockopt(s.fd, IPPROTO_IP, IP_MULTICAST_IF, &lo, sizeof lo) == 0 &&
+         setsockopt(s.fd, IPPROTO_IP, IP_MULTICAST_LOOP, &loop, sizeof loop) == 0;
+}
+
+bool send_to(Sock& s, const char* group, uint16_t port, const std::vector<uint8_t>& d) {
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_port = htons(port);
+  inet_pton(AF_INET, group, &a.sin_addr);
+  return sendto(s.fd, d.data(), d.size(), 0, reinterpret_cast<sockaddr*>(&a), sizeof a) ==
+         ssize_t(d.size());
+}
+
+// Can a 17160-byte datagram go round the loopback interface through a multicast group?
+bool multicast_on_lo_works() {
+  Sock rx, tx;
+  if (!open_rx(rx, "236.6.7.8", 16600) || !open_tx(tx)) return false;
+  std::vector<uint8_t> probe(17160, 0x5A);
+  if (!send_to(tx, "236.6.7.8", 16600, probe)) return false;
+  std::vector<uint8_t> buf(65536);
+  for (int i = 0; i < 200; ++i) {
+    if (recv(rx.fd, buf.data(), buf.size(), 0) == ssize_t(probe.size())) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  return false;
+}
+
+class radar_loopback : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (multicast_on_lo_works()) return;
+    // As root, a route for 224/4 via lo is the usual fix in containers; remove it afterwards.
+    if (geteuid() == 0 && std::system("ip route add 224.0.0.0/4 dev lo 2>/dev/null") == 0) {
+      added_route_ = true;
+      if (multicast_on_lo_works()) return;
+    }
+    GTEST_SKIP() << "UDP multicast on the loopback interface does not work in this sandbox "
+                    "(tried IP_MULTICAST_IF=127.0.0.1"
+                 << (geteuid() == 0 ? " and a 224.0.0.0/4 route via lo" : "") << ")";
+  }
+  void TearDown() override {
+    if (added_route_) [[maybe_unused]]
+      int rc = std::system("ip route del 224.0.0.0/4 dev lo 2>/dev/null");
+  }
+  bool added_route_ = false;
+};
+
+std::vector<uint8_t> frame_bytes(uint32_t first_index, double range_m) {
+  static std::vector<uint8_t> samples(32 * 1024);
+  std::vector<rs::SpokeIn> in(32);
+  for (uint32_t i = 0; i < 32; ++i) {
+    for (uint32_t k = 0; k < 1024; ++k) samples[i * 1024 + k] = uint8_t((first_index + i + k) % 16);
+    in[i].angle_raw = uint16_t(2 * (first_index + i));
+    in[i].heading_raw = 0x4000 | 512;
+    in[i].range_m = range_m;
+    in[i].samples = samples.data() + i * 1024;
+  }
+  std::vector<uint8_t> out;
+  rs::encode_spoke_frame(in, rs::HeaderVariant::kGen3Plus, out);
+  return out;
+}
+
+}  // namespace
+
+TEST_F(radar_loopback, DriverReceivesSpokesReportsAndSendsCommands) {
+  Sock cmd_rx, tx;
+  ASSERT_TRUE(open_rx(cmd_rx, "236.6.7.10", 16680));
+  ASSERT_TRUE(open_tx(tx));
+  FakeHost h("org.pelorus.radar_simrad.driver");
+  h.set("interface", "lo");
+  h.set("data_group", "236.6.7.8:16678");
+  h.set("report_group", "236.6.7.9:16679");
+  h.set("command_group", "236.6.7.10:16680");
+  h.set("transmit", "true");
+  h.set("range_m", 1852.0);
+  h.set("gain", -1.0);
+  ASSERT_EQ(h.create_and_configure(), PEL_OK) << h.last_error;
+  ASSERT_EQ(h.activate(), PEL_OK) << h.last_error;
+
+  ASSERT_TRUE(send_to(tx, "236.6.7.9", 16679, rs::encode_status_report(rs::PowerState::kTransmit)));
+  ASSERT_TRUE(
+      send_to(tx, "236.6.7.9", 16679, rs::encode_settings_report(18520, true, 100, 1, 50, 0, 2)));
+  std::vector<uint8_t> bad(100, 0x01);  // short spoke datagram: rejected, counted
+  ASSERT_TRUE(send_to(tx, "236.6.7.8", 16678, bad));
+  size_t received = 0;
+  int64_t t = 0;
+  // One revolution and a bit, a few frames per step so the socket buffer never overflows.
+  for (uint32_t f = 0; f < 66; ++f) {
+    ASSERT_TRUE(send_to(tx, "236.6.7.8", 16678, frame_bytes((f * 32) % 2048, 1852.0)));
+    if (f % 2 == 1) {
+      ASSERT_EQ(h.step(t += 20'000'000), PEL_OK) << h.last_error;
+    }
+  }
+  for (int i = 0; i < 200; ++i) {
+    received = 0;
+    for (auto& p : h.published)
+      if (p.port == 0)
+        received += reinterpret_cast<const pel_radar_spokes_t*>(p.bytes.data())->spokes.count;
+    if (received >= 66 * 32) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    ASSERT_EQ(h.step(t += 20'000'000), PEL_OK);
+  }
+  ASSERT_EQ(received, 66u * 32u);
+  // Content of the first message survives the wire: angles, bearing, samples (x17).
+  const auto& first =
+      *std::find_if(h.published.begin(), h.published.end(), [](auto& p) { return p.port == 0; });
+  auto* sp = reinterpret_cast<const pel_radar_spoke_t*>(first.spans[0].data());
+  EXPECT_EQ(sp[5].angle_index, 5u);
+  EXPECT_TRUE(sp[5].flags & PEL_SPOKE_HEADING_VALID);
+  EXPECT_EQ(sp[5].bearing_rad, ((10 + 512) / 2) * 2 * std::numbers::pi / 2048);
+  EXPECT_DOUBLE_EQ(sp[5].range_m, 1852.0);
+  EXPECT_EQ(first.spans[1][sp[5].sample_offset + 7], uint8_t(((5 + 7) % 16) * 17));
+  // Revolution counter advanced at the wrap.
+  auto* last = reinterpret_cast<const pel_radar_spokes_t*>(
+      std::find_if(h.published.rbegin(), h.published.rend(), [](auto& p) {
+        return p.port == 0;
+      })->bytes.data());
+  EXPECT_EQ(last->revolution, 1u);
+
+  // Status: from the reports, with the rejected datagram counted.
+  ASSERT_EQ(h.step(t += 2'000'000'000), PEL_OK);
+  const pel_radar_status_t* st = nullptr;
+  for (auto& p : h.published)
+    if (p.port == 1) st = reinterpret_cast<const pel_radar_status_t*>(p.bytes.data());
+  ASSERT_NE(st, nullptr);
+  EXPECT_EQ(st->power_state, 3u);
+  EXPECT_DOUBLE_EQ(st->range_m, 1852.0);
+  EXPECT_EQ(st->gain, -1);
+  EXPECT_EQ(st->datagrams_rejected, 1u);
+
+  // Commands the driver sent on activate and as keep-alive.
+  std::vector<rs::Command> cmds;
+  std::vector<uint8_t> buf(2048);
+  ssize_t n;
+  while ((n = recv(cmd_rx.fd, buf.data(), buf.size(), 0)) > 0)
+    cmds.push_back(rs::decode_command(std::span(buf.data(), size_t(n))));
+  auto has = [&](rs::Command::Kind k) {
+    return std::any_of(cmds.begin(), cmds.end(), [&](auto& c) { return c.kind == k; });
+  };
+  EXPECT_TRUE(has(rs::Command::Kind::kTransmitPrepare));
+  EXPECT_TRUE(has(rs::Command::Kind::kTransmit));
+  EXPECT_TRUE(has(rs::Command::Kind::kKeepAlive));
+  EXPECT_TRUE(has(rs::Command::Kind::kGain));
+  ASSERT_TRUE(has(rs::Command::Kind::kRange));
+  for (auto& c : cmds)
+    if (c.kind == rs::Command::Kind::kRange) {
+      EXPECT_EQ(c.value, 18520u);
+    }
+  ASSERT_EQ(h.deactivate(), PEL_OK);
+}
+
+TEST_F(radar_loopback, SimulatorSendsToDriverOverTheWire) {
+  FakeHost sim("org.pelorus.radar_simrad.simulator");
+  sim.set("send_udp", "true");
+  sim.set("publish", "false");
+  sim.set("udp_interface", "127.0.0.1");
+  sim.set("udp_data_group", "236.6.7.8:16778");
+  sim.set("udp_report_group", "236.6.7.9:16779");
+  sim.set("range_m", 5655.0);
+  FakeHost drv("org.pelorus.radar_simrad.driver");
+  drv.set("interface", "127.0.0.1");
+  drv.set("data_group", "236.6.7.8:16778");
+  drv.set("report_group", "236.6.7.9:16779");
+  drv.set("command_group", "236.6.7.10:16780");
+  ASSERT_EQ(sim.create_and_configure(), PEL_OK) << sim.last_error;
+  ASSERT_EQ(drv.create_and_configure(), PEL_OK) << drv.last_error;
+  ASSERT_EQ(sim.activate(), PEL_OK);
+  ASSERT_EQ(drv.activate(), PEL_OK) << drv.last_error;
+  pel_nav_state_t nav{};
+  nav.header.struct_size = sizeof nav;
+  nav.valid = PEL_NAV_VALID_POSITION | PEL_NAV_VALID_HEADING;
+  pel_vessel_truth_t v{};
+  v.id = 1;
+  v.north_m = 2000;
+  v.east_m = 1000;
+  v.length_m = 20;
+  v.width_m = 6;
+  pel_ground_truth_t gt{};
+  gt.header.struct_size = sizeof gt;
+  gt.vessels = {&v, 1, sizeof v};
+  ASSERT_EQ(sim.input(0, &nav), PEL_OK);
+  ASSERT_EQ(sim.input(1, &gt), PEL_OK);
+  size_t spokes = 0;
+  for (int64_t k = 1; k <= 300; ++k) {  // 3 s of graph time at 100 Hz
+    ASSERT_EQ(sim.step(k * 10'000'000), PEL_OK) << sim.last_error;
+    ASSERT_EQ(drv.step(k * 10'000'000), PEL_OK) << drv.last_error;
+  }
+  for (int i = 0; i < 100; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    ASSERT_EQ(drv.step(3'000'000'000 + i), PEL_OK);
+  }
+  const pel_radar_status_t* st = nullptr;
+  for (auto& p : drv.published) {
+    if (p.port == 0)
+      spokes += reinterpret_cast<const pel_radar_spokes_t*>(p.bytes.data())->spokes.count;
+    if (p.port == 1) st = reinterpret_cast<const pel_radar_status_t*>(p.bytes.data());
+  }
+  // 3 s at 2.8 s/rev = 2194 spokes due; whole 32-spoke frames only.
+  EXPECT_EQ(spokes, 2176u);
+  ASSERT_NE(st, nullptr);
+  EXPECT_EQ(st->power_state, 3u);  // the simulator's 01C4 report
+  EXPECT_DOUBLE_EQ(st->range_m, 5655.0);
+}
