@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <cstring>
 #include <numbers>
 #include <thread>
 
@@ -303,4 +304,111 @@ TEST_F(radar_loopback, SimulatorSendsToDriverOverTheWire) {
   ASSERT_NE(st, nullptr);
   EXPECT_EQ(st->power_state, 3u);  // the simulator's 01C4 report
   EXPECT_DOUBLE_EQ(st->range_m, 5655.0);
+}
+
+// ---- simulator -> extractor, plot model ------------------------------------------------------
+
+namespace {
+struct World {
+  pel_nav_state_t nav{};
+  pel_vessel_truth_t v[2]{};
+  pel_ground_truth_t gt{};
+  World(double t_n, double t_e) {
+    nav.header.struct_size = sizeof nav;
+    nav.valid = PEL_NAV_VALID_POSITION | PEL_NAV_VALID_HEADING | PEL_NAV_VALID_VELOCITY;
+    nav.heading_rad = 0.5;
+    nav.course_rad = 0.5;
+    nav.speed_mps = 3;
+    v[0].id = 0;
+    v[0].flags = PEL_VESSEL_OWN_SHIP;
+    v[1].id = 7;
+    v[1].north_m = t_n;
+    v[1].east_m = t_e;
+    v[1].length_m = 30;
+    v[1].width_m = 8;
+    gt.header.struct_size = sizeof gt;
+    gt.vessels = {v, 2, sizeof(pel_vessel_truth_t)};
+  }
+  void at(int64_t t) {
+    nav.header.stamp_ns = gt.header.stamp_ns = t;
+    const double s = t * 1e-9;
+    nav.north_m = 3 * std::cos(0.5) * s;
+    nav.east_m = 3 * std::sin(0.5) * s;
+  }
+};
+}  // namespace
+
+TEST(radar_plugin, SimulatorToExtractorNodesFindTheTarget) {
+  FakeHost sim("org.pelorus.radar_simrad.simulator");
+  sim.set("range_m", 10752.0);
+  sim.set("sea_state", 1.0);
+  sim.set("p_d", 1.0);
+  FakeHost ex("org.pelorus.radar_simrad.plot_extractor");
+  ASSERT_EQ(sim.create_and_configure(), PEL_OK) << sim.last_error;
+  ASSERT_EQ(ex.create_and_configure(), PEL_OK) << ex.last_error;
+  ASSERT_EQ(sim.activate(), PEL_OK);
+  ASSERT_EQ(ex.activate(), PEL_OK);
+  World w(-3000, 4000);
+  size_t consumed = 0;
+  for (int64_t k = 0; k <= 60; ++k) {  // 6 s at 10 Hz: two revolutions complete
+    const int64_t t = k * 100'000'000;
+    w.at(t);
+    ASSERT_EQ(sim.input(0, &w.nav), PEL_OK);
+    ASSERT_EQ(sim.input(1, &w.gt), PEL_OK);
+    ASSERT_EQ(ex.input(1, &w.nav), PEL_OK);
+    ASSERT_EQ(sim.step(t), PEL_OK) << sim.last_error;
+    for (; consumed < sim.published.size(); ++consumed) {
+      auto& p = sim.published[consumed];
+      pel_radar_spokes_t m;
+      std::memcpy(&m, p.bytes.data(), sizeof m);
+      m.spokes.data = p.spans[0].data();
+      m.samples.data = p.spans[1].data();
+      ASSERT_EQ(ex.input(0, &m), PEL_OK) << ex.last_error;
+      ASSERT_EQ(ex.step(t), PEL_OK) << ex.last_error;
+    }
+  }
+  ASSERT_EQ(count_port(ex, 0), 2u);
+  for (auto& p : ex.published) {
+    auto* m = reinterpret_cast<const pel_radar_plots_t*>(p.bytes.data());
+    EXPECT_NEAR(m->scan_period_s, 2.8, 1e-12);
+    auto* plots = reinterpret_cast<const pel_radar_plot_t*>(p.spans[0].data());
+    bool found = false;
+    for (uint32_t i = 0; i < m->plots.count; ++i) {
+      const double d = std::hypot(plots[i].north_m + 3000, plots[i].east_m - 4000);
+      // 2 sigma in range plus 2 sigma_theta across at 5 km.
+      if (d < 2 * std::hypot(20.0, 5000 * 2.3 * std::numbers::pi / 180)) {
+        found = true;
+        EXPECT_GT(plots[i].cov_ne[0], 0);
+        EXPECT_GT(plots[i].cov_ne[3], 0);
+        EXPECT_EQ(plots[i].cov_ne[1], plots[i].cov_ne[2]);
+      }
+    }
+    EXPECT_TRUE(found);
+  }
+}
+
+TEST(radar_plugin, PlotSimulatorScansEveryPeriod) {
+  FakeHost ps("org.pelorus.radar_simrad.plot_simulator");
+  ps.set("p_d", 1.0);
+  ps.set("clutter_per_km2", 0.0);
+  ASSERT_EQ(ps.create_and_configure(), PEL_OK) << ps.last_error;
+  ASSERT_EQ(ps.activate(), PEL_OK);
+  World w(1000, 2000);
+  w.v[1].v_north_mps = 5;
+  for (int64_t k = 0; k <= 300; ++k) {  // 30 s at 10 Hz
+    const int64_t t = k * 100'000'000;
+    w.at(t);
+    w.v[1].north_m = 1000 + 5 * t * 1e-9;
+    ASSERT_EQ(ps.input(0, &w.nav), PEL_OK);
+    ASSERT_EQ(ps.input(1, &w.gt), PEL_OK);
+    ASSERT_EQ(ps.step(t), PEL_OK) << ps.last_error;
+  }
+  ASSERT_EQ(count_port(ps, 0), 10u);  // 2.8, 5.6, ..., 28.0 s
+  for (auto& p : ps.published) {
+    auto* m = reinterpret_cast<const pel_radar_plots_t*>(p.bytes.data());
+    ASSERT_EQ(m->plots.count, 1u);
+    auto* pl = reinterpret_cast<const pel_radar_plot_t*>(p.spans[0].data());
+    const double tn = 1000 + 5 * m->header.stamp_ns * 1e-9;
+    EXPECT_LT(std::hypot(pl->north_m - tn, pl->east_m - 2000), 5 * std::hypot(20.0, 2500 * 0.04));
+  }
 }
