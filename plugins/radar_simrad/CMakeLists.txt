@@ -46,3 +46,29 @@ if(TARGET pelorus_scenario)
   target_compile_definitions(pelorus_radar_simrad PRIVATE PELORUS_RADAR_HAVE_SCENARIO)
 endif()
 pel_add_gtest(radar_plugin_test SOURCES test/test_plugin.cpp LIBS pelorus_navico pelorus::abi ${CMAKE_DL_LIBS})
+
+# ---- fuzzing (clang + libFuzzer; off by default; see fuzz/run.sh) ----------------------------
+option(PELORUS_FUZZ "Build the radar_simrad libFuzzer targets (needs clang)" OFF)
+if(PELORUS_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "PELORUS_FUZZ needs clang (libFuzzer); use fuzz/run.sh")
+  endif()
+  set(_fz_src src/navico.cpp src/capture.cpp src/stream.cpp)
+  foreach(t datagram capture)
+    add_executable(radar_fuzz_${t} fuzz/fuzz_${t}.cpp ${_fz_src})
+    target_include_directories(radar_fuzz_${t} PRIVATE ${_rs}/include)
+    target_compile_options(radar_fuzz_${t} PRIVATE -fsanitize=fuzzer,address,undefined -g)
+    target_link_options(radar_fuzz_${t} PRIVATE -fsanitize=fuzzer,address,undefined)
+    target_link_libraries(radar_fuzz_${t} PRIVATE ZLIB::ZLIB)
+  endforeach()
+  add_executable(radar_fuzz_seed fuzz/seed_corpus.cpp)
+  target_link_libraries(radar_fuzz_seed PRIVATE pelorus_navico_capture)
+  file(GLOB _fz_caps ${PELORUS_DATA_DIR}/radar_pi/*.pcap.gz ${PELORUS_DATA_DIR}/navico-halo-pcap/*.pcap)
+  set(_fz_out ${CMAKE_CURRENT_BINARY_DIR}/fuzz_corpus)
+  add_custom_command(OUTPUT ${_fz_out}/.stamp
+    COMMAND radar_fuzz_seed ${_fz_out}/datagram ${_fz_out}/capture ${_fz_caps}
+    COMMAND ${CMAKE_COMMAND} -E touch ${_fz_out}/.stamp
+    DEPENDS radar_fuzz_seed ${_fz_caps}
+    COMMENT "Seeding the radar fuzz corpora from the real captures")
+  add_custom_target(radar_fuzz_corpus ALL DEPENDS ${_fz_out}/.stamp)
+endif()
