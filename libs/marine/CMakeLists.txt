@@ -9,7 +9,9 @@ add_library(pelorus_marine STATIC
 add_library(pelorus::marine ALIAS pelorus_marine)
 target_include_directories(pelorus_marine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(pelorus_marine PRIVATE yaml-cpp)
-target_compile_options(pelorus_marine PRIVATE ${PELORUS_WARNINGS} -O3)
+# -fno-semantic-interposition: with -fPIC, GCC may not inline our own global functions
+# (they could be interposed in a shared object), which defeats the unity build below.
+target_compile_options(pelorus_marine PRIVATE ${PELORUS_WARNINGS} -O3 -fno-semantic-interposition)
 target_compile_features(pelorus_marine PUBLIC cxx_std_20)
 # One translation unit so the model, autopilot law and predictor inline into the
 # prediction loop (SB-MPC runs it ~25k steps per decision); no LTO needed.

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "pelorus/marine/angles.hpp"
+#include "rotation.hpp"
 
 namespace pelorus::marine {
 namespace {
@@ -33,22 +34,7 @@ inline void write(PredictionSample& o, double t, const VesselState& s, double c,
   o.course = o.speed > 0.0 ? std::atan2(o.v_east, o.v_north) : s.heading;
 }
 
-// Rotates (c0, s0) = (cos psi, sin psi) by a small angle d. Taylor series to
-// d^7 is exact to ~1e-11 for |d| <= 0.3 (0.6 rad/s over 0.5 s) and replaces
-// three sin/cos pairs per RK4 step, the biggest cost of the loop.
-inline void rotate(double c0, double s0, double d, double& c, double& s) {
-  if (std::abs(d) > 0.3) {
-    const double cd = std::cos(d), sd = std::sin(d);
-    c = c0 * cd - s0 * sd;
-    s = s0 * cd + c0 * sd;
-    return;
-  }
-  const double d2 = d * d;
-  const double cd = 1.0 - d2 * (0.5 - d2 * (1.0 / 24.0 - d2 * (1.0 / 720.0)));
-  const double sd = d * (1.0 - d2 * (1.0 / 6.0 - d2 * (1.0 / 120.0 - d2 * (1.0 / 5040.0))));
-  c = c0 * cd - s0 * sd;
-  s = s0 * cd + c0 * sd;
-}
+using detail::rotate;
 
 inline VesselState stage_state(const VesselState& s, const StateDerivative& d, double h) {
   return VesselState{s.north + h * d.north, s.east + h * d.east, s.heading + h * d.heading,
@@ -81,12 +67,12 @@ inline VesselState stage_state(const VesselState& s, const StateDerivative& d, d
   s.u += h6 * (k1.u + 2.0 * (k2.u + k3.u) + k4.u);
   s.v += h6 * (k1.v + 2.0 * (k2.v + k3.v) + k4.v);
   s.r += h6 * (k1.r + 2.0 * (k2.r + k3.r) + k4.r);
+  // The series is exact to ~1e-11 per step; the caller re-synchronises with an
+  // exact sin/cos at every output sample, so no per-step renormalisation.
   double cn, snn;
   rotate(c, sn, dpsi, cn, snn);
-  // Renormalise so the propagated rotation cannot drift off the unit circle.
-  const double inv = 1.0 / std::sqrt(cn * cn + snn * snn);
-  c = cn * inv;
-  sn = snn * inv;
+  c = cn;
+  sn = snn;
 }
 
 int substeps_for(const Autopilot& ap, double dt) {

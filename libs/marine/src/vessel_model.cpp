@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "pelorus/marine/angles.hpp"
+#include "rotation.hpp"
 
 namespace pelorus::marine {
 
@@ -161,10 +162,15 @@ VesselState add_scaled(const VesselState& s, const StateDerivative& d, double h)
 
 void VesselModel::step(VesselState& s, const Tau& tau, double dt, const Current& c) const {
   const Tau t = saturate(tau);
-  const StateDerivative k1 = derivative(s, t, c);
-  const StateDerivative k2 = derivative(add_scaled(s, k1, 0.5 * dt), t, c);
-  const StateDerivative k3 = derivative(add_scaled(s, k2, 0.5 * dt), t, c);
-  const StateDerivative k4 = derivative(add_scaled(s, k3, dt), t, c);
+  const double c1 = std::cos(s.heading), s1 = std::sin(s.heading);
+  double c2, s2, c3, s3, c4, s4;
+  const StateDerivative k1 = derivative(s, t, c, c1, s1);
+  detail::rotate(c1, s1, 0.5 * dt * k1.heading, c2, s2);
+  const StateDerivative k2 = derivative(add_scaled(s, k1, 0.5 * dt), t, c, c2, s2);
+  detail::rotate(c1, s1, 0.5 * dt * k2.heading, c3, s3);
+  const StateDerivative k3 = derivative(add_scaled(s, k2, 0.5 * dt), t, c, c3, s3);
+  detail::rotate(c1, s1, dt * k3.heading, c4, s4);
+  const StateDerivative k4 = derivative(add_scaled(s, k3, dt), t, c, c4, s4);
   const double h6 = dt / 6.0;
   s.north += h6 * (k1.north + 2.0 * (k2.north + k3.north) + k4.north);
   s.east += h6 * (k1.east + 2.0 * (k2.east + k3.east) + k4.east);
