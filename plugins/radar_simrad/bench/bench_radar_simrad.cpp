@@ -1,0 +1,172 @@
+// Throughput of the receive path: 4G spoke datagrams -> decode -> plot extraction, in spokes/s
+// and as a multiple of a 4G radar's real-time rate (2048 spokes x 1024 samples per 2.8 s).
+// The input is one simulated revolution (sea state 2, five vessels, an island) encoded into the
+// 64 real datagrams a 4G sends.
+#include <benchmark/benchmark.h>
+
+#include <cstring>
+#include <numbers>
+
+#include "pelorus/radar_simrad/navico.hpp"
+#include "pelorus/radar_simrad/plot_extractor.hpp"
+#include "pelorus/radar_simrad/radar_sim.hpp"
+
+using namespace pelorus::radar_simrad;
+
+namespace {
+
+constexpr double kRealTimeSpokesPerS = 2048.0 / 2.8;
+
+struct Revolution {
+  std::vector<std::vector<uint8_t>> datagrams;
+  Polygon island;
+};
+
+const Revolution& revolution() {
+  static Revolution rev = [] {
+    Revolution r;
+    r.island.pts = {{2500, -1500}, {3000, -1500}, {3200, -800}, {2500, -900}};
+    SpokeSimConfig c;
+    c.range_m = 5655;
+    c.sea_state = 2;
+    c.land = {r.island};
+    c.seed = 42;
+    SpokeSimulator sim(c);
+    std::vector<SimTarget> t;
+    for (int i = 0; i < 5; ++i)
+      t.push_back(
+          {uint32_t(i + 1), 1000.0 + 700 * i, -2000.0 + 900 * i, 0.3 * i, 0, 0, 15.0 + 5 * i, 5});
+    sim.set_targets(0, t);
+    sim.start(0);
+    sim.render_until(int64_t(2.8e9) - 1,
+                     [&](std::span<const SpokeIn> lines, std::span<const int64_t>) {
+                       std::vector<uint8_t> d;
+                       encode_spoke_frame(lines, HeaderVariant::kGen3Plus, d);
+                       r.datagrams.push_back(std::move(d));
+                     });
+    return r;
+  }();
+  return rev;
+}
+
+void report(benchmark::State& st, int64_t spokes) {
+  st.SetItemsProcessed(spokes);
+  st.counters["spokes_per_s"] = benchmark::Counter(double(spokes), benchmark::Counter::kIsRate);
+  st.counters["x_realtime"] =
+      benchmark::Counter(double(spokes) / kRealTimeSpokesPerS, benchmark::Counter::kIsRate);
+}
+
+// Baseline in the same run: touching the same bytes once (memcpy of every datagram).
+void BM_CopyOnly(benchmark::State& st) {
+  const auto& rev = revolution();
+  std::vector<uint8_t> sink(17160);
+  int64_t spokes = 0;
+  for (auto _ : st) {
+    for (const auto& d : rev.datagrams) {
+      std::memcpy(sink.data(), d.data(), std::min(d.size(), sink.size()));
+      benchmark::DoNotOptimize(sink.data());
+      spokes += 32;
+    }
+  }
+  report(st, spokes);
+}
+
+void BM_Decode(benchmark::State& st) {
+  const auto& rev = revolution();
+  SpokeFrame f;
+  RejectCounters c;
+  uint8_t samples[kSamplesPerSpoke];
+  int64_t spokes = 0;
+  for (auto _ : st) {
+    for (const auto& d : rev.datagrams) {
+      if (decode_spoke_frame(d, HeaderVariant::kAuto, f, c)) st.SkipWithError("reject");
+      for (uint32_t i = 0; i < f.count; ++i) {
+        unpack_samples(f.spokes[i].data, samples, 17);
+        benchmark::DoNotOptimize(samples);
+      }
+      spokes += f.count;
+    }
+  }
+  report(st, spokes);
+}
+
+void decode_extract(benchmark::State& st, ExtractorConfig cfg) {
+  const auto& rev = revolution();
+  PlotExtractor ex(cfg);
+  SpokeFrame f;
+  RejectCounters c;
+  uint8_t samples[kSamplesPerSpoke];
+  int64_t spokes = 0;
+  size_t plots = 0;
+  for (auto _ : st) {
+    for (const auto& d : rev.datagrams) {
+      decode_spoke_frame(d, HeaderVariant::kAuto, f, c);
+      for (uint32_t i = 0; i < f.count; ++i) {
+        const Spoke& s = f.spokes[i];
+        unpack_samples(s.data, samples, 17);
+        SpokeData sd;
+        sd.index = s.spoke_index();
+        sd.bearing_rad = s.bearing_index() * 2 * std::numbers::pi / kSpokesPerRev;
+        sd.range_m = s.range_m;
+        sd.samples = samples;
+        sd.count = kSamplesPerSpoke;
+        ex.add_spoke(sd);
+      }
+      spokes += f.count;
+    }
+    plots = ex.finish_revolution().size();
+  }
+  st.counters["plots_per_rev"] = double(plots);
+  report(st, spokes);
+}
+
+void BM_DecodeExtract_CaCfar(benchmark::State& st) {
+  decode_extract(st, ExtractorConfig{});
+}
+void BM_DecodeExtract_CaCfar_LandMask(benchmark::State& st) {
+  ExtractorConfig c;
+  c.land = {revolution().island};
+  decode_extract(st, c);
+}
+void BM_DecodeExtract_OsCfar(benchmark::State& st) {
+  ExtractorConfig c;
+  c.detector = ExtractorConfig::Detector::kOsCfar;
+  decode_extract(st, c);
+}
+void BM_DecodeExtract_Threshold(benchmark::State& st) {
+  ExtractorConfig c;
+  c.detector = ExtractorConfig::Detector::kThreshold;
+  decode_extract(st, c);
+}
+
+// The simulator itself (rendering + encoding), for sizing simulated runs.
+void BM_SimulateRevolution(benchmark::State& st) {
+  SpokeSimConfig c;
+  c.range_m = 5655;
+  c.sea_state = 2;
+  SpokeSimulator sim(c);
+  sim.set_targets(0, {{1, 2000, 1000, 0, 0, 0, 20, 6}});
+  sim.start(0);
+  int64_t t = 0, spokes = 0;
+  std::vector<uint8_t> d;
+  for (auto _ : st) {
+    t += int64_t(2.8e9);
+    sim.render_until(t, [&](std::span<const SpokeIn> lines, std::span<const int64_t>) {
+      d.clear();
+      encode_spoke_frame(lines, HeaderVariant::kGen3Plus, d);
+      spokes += int64_t(lines.size());
+    });
+  }
+  report(st, spokes);
+}
+
+}  // namespace
+
+BENCHMARK(BM_CopyOnly);
+BENCHMARK(BM_Decode);
+BENCHMARK(BM_DecodeExtract_CaCfar);
+BENCHMARK(BM_DecodeExtract_CaCfar_LandMask);
+BENCHMARK(BM_DecodeExtract_OsCfar);
+BENCHMARK(BM_DecodeExtract_Threshold);
+BENCHMARK(BM_SimulateRevolution)->Unit(benchmark::kMillisecond);
+BENCHMARK_MAIN();
