@@ -1,10 +1,13 @@
 // los_guidance module through the C ABI, and the end-to-end waypoint mission:
 // sim_world.so + los_guidance.so + the marine autopilot closing the loop.
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include "fake_host.hpp"
 #include "pelorus/marine/autopilot.hpp"
@@ -181,4 +184,146 @@ TEST(LosGuidanceEndToEnd, WaypointMissionCrossTrackBound) {
   std::printf("worst |e| after first leg %.2f m, settled %.2f m\n", worst_after_first,
               worst_settled);
   ASSERT_EQ(sim.deactivate(), PEL_OK);
+}
+
+// ---- through the real host: `pelorus run` on test/data/mission_graph.yaml ----
+
+namespace {
+
+const std::string kGraph = kSrc + "/plugins/los_guidance/test/data/mission_graph.yaml";
+
+std::string pelorus_bin() {
+  // PELORUS_BIN is meant to come from the test environment; fall back to the
+  // build tree's binary (gtest_discover_tests currently drops the second
+  // ENVIRONMENT entry, see the report to the lead).
+  const char* b = std::getenv("PELORUS_BIN");
+  if (b && *b) return b;
+  return std::string(PELORUS_BINARY_DIR) + "/bin/pelorus";
+}
+
+bool have_host_and_autopilot() {
+  const std::string bin = pelorus_bin();
+  return !bin.empty() && fs::exists(bin) &&
+         fs::exists(fs::path(PELORUS_PLUGIN_DIR) / "pelorus_autopilot_pd.so") &&
+         fs::exists(kTelemetron);
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream f(p, std::ios::binary);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
+
+// Runs the graph; returns the exit code. Output goes to `log`.
+int run_graph(const fs::path& dir, const std::string& extra) {
+  const std::string cmd = "'" + pelorus_bin() + "' run '" + kGraph + "' --record '" +
+                          (dir / "run.mcap").string() + "' " + extra + " > '" +
+                          (dir / "log.txt").string() + "' 2>&1";
+  const int rc = std::system(cmd.c_str());
+  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+
+int export_csv(const fs::path& dir, const std::string& topic, const fs::path& out) {
+  const std::string cmd = "'" + pelorus_bin() + "' export '" + (dir / "run.mcap").string() +
+                          "' --topic " + topic + " --format csv --out '" + out.string() +
+                          "' > /dev/null 2>&1";
+  const int rc = std::system(cmd.c_str());
+  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+
+std::vector<std::vector<std::string>> read_csv(const fs::path& p,
+                                               std::vector<std::string>& header) {
+  std::ifstream f(p);
+  std::string line;
+  std::vector<std::vector<std::string>> rows;
+  auto split = [](const std::string& l) {
+    std::vector<std::string> out;
+    std::string cell;
+    std::stringstream ss(l);
+    while (std::getline(ss, cell, ',')) out.push_back(cell);
+    return out;
+  };
+  if (std::getline(f, line)) header = split(line);
+  while (std::getline(f, line)) rows.push_back(split(line));
+  return rows;
+}
+
+size_t column(const std::vector<std::string>& header, const std::string& name) {
+  for (size_t i = 0; i < header.size(); ++i)
+    if (header[i] == name) return i;
+  ADD_FAILURE() << "no column " << name;
+  return 0;
+}
+
+}  // namespace
+
+class PelorusHost : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (!have_host_and_autopilot()) GTEST_SKIP() << "needs PELORUS_BIN and the autopilot_pd plugin";
+    dir_ = fs::temp_directory_path() /
+           ("pelorus_los_host_" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  fs::path dir_;
+};
+
+// Same bound as LosGuidanceEndToEnd, now with the autopilot_pd plugin and the
+// host's scheduler (actuator fed back with one tick delay).
+TEST_F(PelorusHost, MissionCrossTrackBound) {
+  const fs::path summary = dir_ / "summary.json";
+  ASSERT_EQ(run_graph(dir_, "--seed 5 --set sim.summary_out=" + summary.string()), 0)
+      << slurp(dir_ / "log.txt");
+  const std::string js = slurp(summary);
+  EXPECT_NE(js.find("\"distance_sailed_m\""), std::string::npos);
+  EXPECT_NE(js.find("\"bystander\""), std::string::npos);
+  // The run ends on the scenario's duration, reported by sim_world.
+  EXPECT_NE(slurp(dir_ / "log.txt").find("duration reached"), std::string::npos);
+
+  ASSERT_EQ(export_csv(dir_, "/guidance/guidance", dir_ / "g.csv"), 0);
+  std::vector<std::string> h;
+  const auto rows = read_csv(dir_ / "g.csv", h);
+  ASSERT_GT(rows.size(), 8000u);
+  const size_t c_t = column(h, "log_time_ns"), c_e = column(h, "cross_track_m"),
+               c_leg = column(h, "leg"), c_fin = column(h, "finished");
+  double worst_after_first = 0.0, worst_settled = 0.0, last_switch = 0.0;
+  unsigned leg = 0;
+  for (const auto& r : rows) {
+    const double t = std::stod(r[c_t]) * 1e-9;
+    const unsigned l = unsigned(std::stoul(r[c_leg]));
+    if (l != leg) {
+      leg = l;
+      last_switch = t;
+    }
+    if (l >= 1 && r[c_fin] == "0") {
+      const double e = std::abs(std::stod(r[c_e]));
+      worst_after_first = std::max(worst_after_first, e);
+      if (t - last_switch > 90.0) worst_settled = std::max(worst_settled, e);
+    }
+  }
+  EXPECT_EQ(leg, 2u);
+  EXPECT_LT(worst_after_first, 25.0);
+  EXPECT_LT(worst_settled, 2.0);
+  std::printf("host run: worst |e| after first leg %.2f m, settled %.2f m\n", worst_after_first,
+              worst_settled);
+}
+
+TEST_F(PelorusHost, SameSeedSameTrajectoriesOtherSeedOtherNoise) {
+  auto run = [&](const std::string& seed, const std::string& tag) {
+    const fs::path d = dir_ / tag;
+    fs::create_directories(d);
+    EXPECT_EQ(run_graph(d, "--seed " + seed + " --duration 120"), 0) << slurp(d / "log.txt");
+    EXPECT_EQ(export_csv(d, "/sim/truth", d / "truth.csv"), 0);
+    EXPECT_EQ(export_csv(d, "/sim/nav", d / "nav.csv"), 0);
+    return std::make_pair(slurp(d / "truth.csv"), slurp(d / "nav.csv"));
+  };
+  const auto a = run("11", "a"), b = run("11", "b"), c = run("12", "c");
+  ASSERT_GT(a.first.size(), 10000u);
+  EXPECT_EQ(a.first, b.first);  // byte-identical ground truth
+  EXPECT_EQ(a.second, b.second);
+  EXPECT_NE(a.second, c.second);  // the nav noise follows the seed
 }
