@@ -22,3 +22,7 @@ pel_add_gtest(nmea_plugin_test
 if(TARGET nmea_plugin_test)
   target_compile_definitions(nmea_plugin_test PRIVATE NMEA_PLUGIN_SOURCE_DIR="${_np}")
 endif()
+
+pel_add_gtest(nmea_gpsd_test
+  SOURCES test/nmea_gpsd_test.cpp
+  LIBS pelorus_nmea_plugin_core ${CMAKE_DL_LIBS})

@@ -204,7 +204,7 @@ class NmeaOutput : public Node {
     if (it != numbers_.end()) return it->second;
     if (!allocate) return 0;
     for (int n = 1; n <= 99; ++n) {
-      int cand = (next_ + n - 1) % 99 + 1;  // round robin: a number is not reused at once
+      int cand = (next_ - 1 + n - 1) % 99 + 1;  // round robin: a number is not reused at once
       if (!used_[static_cast<size_t>(cand)]) {
         used_[static_cast<size_t>(cand)] = true;
         numbers_[id] = cand;
