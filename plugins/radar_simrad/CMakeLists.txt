@@ -45,7 +45,7 @@ if(TARGET pelorus_scenario)
   target_link_libraries(pelorus_radar_simrad PRIVATE pelorus_scenario)
   target_compile_definitions(pelorus_radar_simrad PRIVATE PELORUS_RADAR_HAVE_SCENARIO)
 endif()
-pel_add_gtest(radar_plugin_test SOURCES test/test_plugin.cpp LIBS pelorus_navico pelorus::abi ${CMAKE_DL_LIBS})
+
 
 # ---- fuzzing (clang + libFuzzer; off by default; see fuzz/run.sh) ----------------------------
 option(PELORUS_FUZZ "Build the radar_simrad libFuzzer targets (needs clang)" OFF)
@@ -77,4 +77,13 @@ if(PELORUS_BUILD_BENCHMARKS)
   add_executable(bench_radar_simrad bench/bench_radar_simrad.cpp)
   target_link_libraries(bench_radar_simrad PRIVATE pelorus_radar_sim benchmark::benchmark)
   target_compile_options(bench_radar_simrad PRIVATE ${PELORUS_WARNINGS})
+endif()
+
+add_executable(radar_manifest_gen tools/manifest_gen.cpp)
+target_link_libraries(radar_manifest_gen PRIVATE pelorus::abi ${CMAKE_DL_LIBS})
+
+pel_add_gtest(radar_plugin_test SOURCES test/test_plugin.cpp LIBS pelorus_navico pelorus::abi ${CMAKE_DL_LIBS})
+if(TARGET radar_plugin_test)
+  add_dependencies(radar_plugin_test radar_manifest_gen)
+  target_compile_definitions(radar_plugin_test PRIVATE RADAR_SIMRAD_DIR="${_rs}")
 endif()

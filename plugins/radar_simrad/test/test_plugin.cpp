@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <fstream>
 #include <numbers>
 #include <thread>
 
@@ -411,4 +412,21 @@ TEST(radar_plugin, PlotSimulatorScansEveryPeriod) {
     const double tn = 1000 + 5 * m->header.stamp_ns * 1e-9;
     EXPECT_LT(std::hypot(pl->north_m - tn, pl->east_m - 2000), 5 * std::hypot(20.0, 2500 * 0.04));
   }
+}
+
+TEST(radar_plugin, ManifestMatchesDescriptors) {
+  // The committed manifest must be what tools/manifest_gen prints for the built module.
+  const std::string gen = std::string(PELORUS_BINARY_DIR) + "/plugins/radar_simrad/radar_manifest_gen";
+  const std::string cmd = gen + " " + PELORUS_PLUGIN_DIR + "/pelorus_radar_simrad.so";
+  FILE* p = popen(cmd.c_str(), "r");
+  ASSERT_NE(p, nullptr);
+  std::string generated;
+  char buf[4096];
+  size_t n;
+  while ((n = fread(buf, 1, sizeof buf, p)) > 0) generated.append(buf, n);
+  ASSERT_EQ(pclose(p), 0) << cmd;
+  std::ifstream f(std::string(RADAR_SIMRAD_DIR) + "/radar_simrad.plugin.yaml");
+  std::string committed((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(committed, generated) << "regenerate with: " << cmd
+                                  << " > plugins/radar_simrad/radar_simrad.plugin.yaml";
 }
