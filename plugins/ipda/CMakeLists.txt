@@ -42,6 +42,11 @@ if(PELORUS_BUILD_TESTS)
   pel_add_gtest(ipda_realdata_test
     SOURCES test/test_realdata.cpp
     LIBS pelorus_ipda_eval)
+  if(TARGET pelorus_ipda)
+    pel_add_gtest(ipda_plugin_test SOURCES test/test_plugin.cpp LIBS pelorus_ipda_eval)
+    target_compile_definitions(ipda_plugin_test PRIVATE
+      IPDA_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/../../configs/tracking/autoferry.yaml")
+  endif()
   target_compile_definitions(ipda_realdata_test PRIVATE
     IPDA_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/test/data"
     IPDA_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/../../configs/tracking/autoferry.yaml")

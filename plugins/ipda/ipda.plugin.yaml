@@ -40,6 +40,7 @@ plugins:
       confirm_threshold: [double, 0.95, 0.5, 0.999999]              # P_C
       terminate_threshold: [double, 0.1, 1e-6, 0.5]                 # P_T
       max_coast_s: [double, 0, 0, 1e6, s]
+      termination_grace_scans: [int, 0, 0, 10]
       merge_threshold: [double, 7.78, 0, 1000]
       merge_max_distance_m: [double, 30, 0, 1e5, m]
       merge_distance_m: [double, 10, 0, 1e5, m]

@@ -95,6 +95,11 @@ const std::vector<Entry>& entries() {
       {{"max_coast_s", ParamType::kDouble, "0.0", 0.0, 1e6, "s",
         "terminate a track without a likely plot for this long (0 = off)", nullptr},
        {&P::max_coast_s}},
+      {{"termination_grace_scans", ParamType::kInt, "0", 0, 10, "",
+        "a preliminary track is exempt from the P_T test for its first N scans (lets a small "
+        "initial_existence survive the weak first update of a single-point track)",
+        nullptr},
+       {&P::termination_grace_scans}},
       {{"merge_threshold", ParamType::kDouble, "7.78", 0.0, 1000.0, "",
         "merge two tracks if their state difference has Mahalanobis^2 below this (4 dof, 0 = "
         "off)",

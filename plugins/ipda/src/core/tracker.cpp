@@ -304,7 +304,9 @@ ScanResult Tracker::process(const Scan& scan) {
     for (Track& t : tracks_) {
       const bool coasted = params_.max_coast_s > 0.0 &&
                            static_cast<double>(now - t.last_update_ns) * 1e-9 > params_.max_coast_s;
-      if (t.existence() < params_.terminate_threshold || coasted) {
+      ++t.updates;
+      const bool grace = !t.confirmed && t.updates <= params_.termination_grace_scans;
+      if ((t.existence() < params_.terminate_threshold && !grace) || coasted) {
         if (t.confirmed) out.terminated.push_back(estimate(t, TrackStatus::kTerminated));
         continue;
       }

@@ -41,10 +41,11 @@ struct TrackerParams {
   double initial_existence = 0.2;
   double birth_density = 0.0;  // 1/m^2; > 0 replaces initial_existence
   double max_speed_mps = 15.0;
-  double confirm_threshold = 0.95;   // P_C
-  double terminate_threshold = 0.1;  // P_T
-  double max_coast_s = 0.0;          // 0 = off
-  double merge_threshold = 7.78;     // chi^2_4 gate; 0 = no merging
+  double confirm_threshold = 0.95;     // P_C
+  double terminate_threshold = 0.1;    // P_T
+  double max_coast_s = 0.0;            // 0 = off
+  double termination_grace_scans = 0;  // new tracks skip the P_T test this many scans
+  double merge_threshold = 7.78;       // chi^2_4 gate; 0 = no merging
   double merge_max_distance_m = 30.0;
   double merge_distance_m = 10.0;     // also merge if this close ...
   double merge_speed_diff_mps = 1.5;  // ... and velocities differ by less (0 = off)

@@ -91,6 +91,7 @@ class Tracker {
     int64_t first_ns;
     int64_t last_update_ns;
     int64_t confirmed_ns = 0;
+    int updates = 0;  // scans processed since initiation
     double existence() const { return p_visible + p_invisible; }
   };
   struct Gated {
