@@ -11,7 +11,8 @@ target_include_directories(pelorus_marine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/inc
 target_link_libraries(pelorus_marine PRIVATE yaml-cpp)
 # -fno-semantic-interposition: with -fPIC, GCC may not inline our own global functions
 # (they could be interposed in a shared object), which defeats the unity build below.
-target_compile_options(pelorus_marine PRIVATE ${PELORUS_WARNINGS} -O3 -fno-semantic-interposition)
+target_compile_options(pelorus_marine PRIVATE ${PELORUS_WARNINGS} -fno-semantic-interposition
+                                              $<$<NOT:$<CONFIG:Debug>>:-O3>)
 target_compile_features(pelorus_marine PUBLIC cxx_std_20)
 # One translation unit so the model, autopilot law and predictor inline into the
 # prediction loop (SB-MPC runs it ~25k steps per decision); no LTO needed.
