@@ -18,3 +18,8 @@ if(PELORUS_BUILD_BENCHMARKS)
   target_link_libraries(bench_sbmpc PRIVATE pelorus_sbmpc_core benchmark::benchmark)
   target_compile_options(bench_sbmpc PRIVATE ${PELORUS_WARNINGS})
 endif()
+
+# The Imazu table of README.md: `build/plugins/sbmpc/sbmpc_imazu`.
+add_executable(sbmpc_imazu bench/imazu.cpp)
+target_link_libraries(sbmpc_imazu PRIVATE pelorus_sbmpc_core)
+target_compile_options(sbmpc_imazu PRIVATE ${PELORUS_WARNINGS})

@@ -22,21 +22,16 @@ const char* to_string(Situation s) {
   return "?";
 }
 
+FlagThresholds::FlagThresholds(const Params& p)
+    : cos_ah(std::cos(p.phi_ah_rad)),
+      cos_ho(std::cos(p.phi_ho_rad)),
+      cos_cr(std::cos(p.phi_cr_rad)),
+      cos_ot(std::cos(p.phi_ot_rad)),
+      cos_abaft(std::cos(p.abaft_beam_rad)),
+      min_speed(p.min_obstacle_speed_mps) {}
+
 EncounterFlags encounter_flags(const Params& p, const OwnKinematics& own, const Relative& rel) {
-  EncounterFlags f;
-  const double r = std::hypot(rel.r_n, rel.r_e);
-  // Projections on the own direction of motion: along = |r| cos(beta), side = |r| sin(beta).
-  const double along = own.dir_n * rel.r_n + own.dir_e * rel.r_e;
-  const double side = own.dir_n * rel.r_e - own.dir_e * rel.r_n;
-  const double vdot = own.dir_n * rel.v_n + own.dir_e * rel.v_e;  // |v_o| cos(course diff)
-  f.starboard = side > 0;
-  f.ahead = along > std::cos(p.phi_ah_rad) * r;
-  const bool moving = rel.speed > p.min_obstacle_speed_mps;
-  f.head_on = moving && f.ahead && vdot < -std::cos(p.phi_ho_rad) * rel.speed;
-  f.crossing =
-      moving && vdot < std::cos(p.phi_cr_rad) * rel.speed && along > std::cos(p.abaft_beam_rad) * r;
-  f.overtaken = vdot > std::cos(p.phi_ot_rad) * rel.speed && own.speed < rel.speed;
-  return f;
+  return encounter_flags_fast(FlagThresholds(p), own, rel, std::hypot(rel.r_n, rel.r_e));
 }
 
 bool passed(const Params& p, const OwnKinematics& own, const Relative& rel) {

@@ -12,9 +12,13 @@ double collision_risk(const Params& p, double d, double t, double d_safe_i) {
   if (!(d <= d_safe_i)) return 0.0;
   const double dd = std::max(d, p.risk_dist_floor_m);
   const double tt = std::max(t, p.risk_time_floor_s);
-  // q = 4, p = 1 is the common case; std::pow is slow but this branch runs only
-  // inside the safety radius.
-  return std::pow(d_safe_i / dd, p.q) / std::pow(tt, p.p);
+  const double x = d_safe_i / dd;
+  // q = 4, p = 1 (all published tunings) without std::pow.
+  if (p.q == 4.0 && p.p == 1.0) {
+    const double x2 = x * x;
+    return x2 * x2 / tt;
+  }
+  return std::pow(x, p.q) / std::pow(tt, p.p);
 }
 
 IntervalCpa interval_cpa(double r0n, double r0e, double r1n, double r1e) {

@@ -185,7 +185,9 @@ TEST(sbmpc_pitfall, EveryObstacleBranchIsUsed) {
     }
     EXPECT_EQ(c9, c1[b]) << "branch " << b;
     for (int c = 0; c < 9; ++c)
-      if (c != b) EXPECT_LT(c1[c], c1[b]) << "branch " << b << " vs " << c;
+      if (c != b) {
+        EXPECT_LT(c1[c], c1[b]) << "branch " << b << " vs " << c;
+      }
   }
 }
 

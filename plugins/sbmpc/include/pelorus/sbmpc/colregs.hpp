@@ -51,6 +51,28 @@ struct EncounterFlags {
 
 EncounterFlags encounter_flags(const Params& p, const OwnKinematics& own, const Relative& rel);
 
+/// Cosines of the angle thresholds, computed once per planner: the predicates run in the
+/// innermost loop and must not call cos().
+struct FlagThresholds {
+  double cos_ah, cos_ho, cos_cr, cos_ot, cos_abaft, min_speed;
+  explicit FlagThresholds(const Params& p);
+};
+/// Same as encounter_flags() with precomputed thresholds and the range r = |rel.r| given.
+inline EncounterFlags encounter_flags_fast(const FlagThresholds& th, const OwnKinematics& own,
+                                           const Relative& rel, double r) {
+  EncounterFlags f;
+  const double along = own.dir_n * rel.r_n + own.dir_e * rel.r_e;
+  const double side = own.dir_n * rel.r_e - own.dir_e * rel.r_n;
+  const double vdot = own.dir_n * rel.v_n + own.dir_e * rel.v_e;
+  f.starboard = side > 0;
+  f.ahead = along > th.cos_ah * r;
+  const bool moving = rel.speed > th.min_speed;
+  f.head_on = moving && f.ahead && vdot < -th.cos_ho * rel.speed;
+  f.crossing = moving && vdot < th.cos_cr * rel.speed && along > th.cos_abaft * r;
+  f.overtaken = vdot > th.cos_ot * rel.speed && own.speed < rel.speed;
+  return f;
+}
+
 /// Johansen's violation indicator: (SB and HO) or (SB and CR and not OT).
 inline bool colregs_violation(const EncounterFlags& f) {
   return (f.starboard && f.head_on) || (f.starboard && f.crossing && !f.overtaken);

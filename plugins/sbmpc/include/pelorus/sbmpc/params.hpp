@@ -18,7 +18,7 @@ struct Params {
   // --- scenario grid and horizon (Sec. III-A) -------------------------------------
   double sample_time_s = 5.0;  ///< T_s: decision period and cost-sample spacing
   double horizon_s = 300.0;    ///< T
-  double own_dt_s = 0.5;       ///< own-ship integration step inside the prediction
+  double own_dt_s = 2.5;  ///< own-ship guidance step in the prediction (RK4 sub-steps <= 0.5 s)
   /// chi_m^k, radians, positive = starboard (NED)
   std::vector<double> course_offsets_rad = {
       -90 * kDeg, -75 * kDeg, -60 * kDeg, -45 * kDeg, -30 * kDeg, -15 * kDeg, 0.0,
