@@ -416,7 +416,8 @@ TEST(radar_plugin, PlotSimulatorScansEveryPeriod) {
 
 TEST(radar_plugin, ManifestMatchesDescriptors) {
   // The committed manifest must be what tools/manifest_gen prints for the built module.
-  const std::string gen = std::string(PELORUS_BINARY_DIR) + "/plugins/radar_simrad/radar_manifest_gen";
+  const std::string gen =
+      std::string(PELORUS_BINARY_DIR) + "/plugins/radar_simrad/radar_manifest_gen";
   const std::string cmd = gen + " " + PELORUS_PLUGIN_DIR + "/pelorus_radar_simrad.so";
   FILE* p = popen(cmd.c_str(), "r");
   ASSERT_NE(p, nullptr);

@@ -113,6 +113,20 @@ TEST(radar_roundtrip, RecoversTargetAcrossFourGRangeSettings) {
   }
 }
 
+TEST(radar_roundtrip, SmallBoatAtEightNauticalMilesOnTwelveMileRange) {
+  SpokeSimConfig sc;  // defaults: 12 NM range setting, 2.8 s, sea state 2
+  sc.p_d = 1.0;
+  const double r = 8 * 1852.0, b = -40 * kDeg;
+  SimTarget t{1, r * std::cos(b), r * std::sin(b), 0.4, 0, 0, 10, 4};
+  SimRun run = simulate(sc, {t}, 2 * 2.8);
+  ASSERT_FALSE(run.scans.empty());
+  const Plot* p = nearest(run.scans[0], t.north_m, t.east_m);
+  ASSERT_NE(p, nullptr);
+  EXPECT_LT(
+      std::abs(p->range_m - std::hypot(t.north_m - p->sensor_north_m, t.east_m - p->sensor_east_m)),
+      2 * 20.0 + 0.5 * 22224 / 1024);
+}
+
 TEST(radar_roundtrip, DetectionProbabilityAndSeedDeterminism) {
   SpokeSimConfig sc;
   sc.range_m = 5655;

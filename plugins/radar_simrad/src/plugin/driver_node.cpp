@@ -131,6 +131,7 @@ class DriverNode : public Node {
     }
     NavicoStream::Handlers h;
     h.on_frame = [this](const UdpDatagram& d, const SpokeFrame& f, Channel) {
+      ++ok_;
       builder_.clear();
       for (uint32_t i = 0; i < f.count; ++i) {
         if (revs_.add(f.spokes[i].spoke_index(), d.stamp_ns)) ++revolution_;
@@ -139,7 +140,10 @@ class DriverNode : public Node {
       if (!builder_.empty())
         publish(0, builder_.message(d.stamp_ns, stream_->radar_type(), revolution_));
     };
-    h.on_report = [this](const UdpDatagram&, const Report& r, Channel) { status_.apply(r); };
+    h.on_report = [this](const UdpDatagram&, const Report& r, Channel) {
+      ++ok_;
+      status_.apply(r);
+    };
     h.on_beacon = [this](const UdpDatagram&, const Beacon& b) { on_beacon(b); };
     h.on_reject = [this](const UdpDatagram& d, Reject r, Role) {
       if (reject_logs_++ < 20)
@@ -267,7 +271,7 @@ class DriverNode : public Node {
   RevolutionTracker revs_;
   SpokesBuilder builder_;
   StatusState status_;
-  uint64_t reject_logs_ = 0, send_errors_ = 0;
+  uint64_t reject_logs_ = 0, send_errors_ = 0, ok_ = 0;
   std::vector<uint8_t> buf_ = std::vector<uint8_t>(65536);
 };
 

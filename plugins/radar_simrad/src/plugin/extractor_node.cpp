@@ -98,8 +98,7 @@ class ExtractorNode : public Node {
           log_warn("spoke with samples outside the message or bad range skipped");
         continue;
       }
-      if (revs_->add(s.angle_index, s.stamp_ns) && seen_)
-        flush(s.stamp_ns, m.spokes_per_revolution);
+      if (revs_->add(s.angle_index, s.stamp_ns) && seen_) flush();
       seen_ = true;
       last_stamp_ = s.stamp_ns;
       SpokeData d;
@@ -134,13 +133,12 @@ class ExtractorNode : public Node {
   }
 
  private:
-  void flush(int64_t stamp, uint32_t) {
+  void flush() {
     Pending p;
     p.plots = ex_->finish_revolution();
     p.stamp = last_stamp_;
     p.scan = scan_++;
     p.max_range = max_range_;
-    (void)stamp;
     pending_.push_back(std::move(p));
   }
   struct Pending {

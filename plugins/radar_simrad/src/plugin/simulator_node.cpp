@@ -2,6 +2,7 @@
 #include <cmath>
 
 #include "common.hpp"
+#include "pelorus/radar_simrad/stream.hpp"
 
 namespace pelorus::radar_simrad {
 namespace {
@@ -98,8 +99,7 @@ class SimulatorNode : public Node {
         throw Error(std::string("simulator produced an undecodable frame: ") + reject_name(*r));
       builder_.clear();
       for (uint32_t i = 0; i < frame_.count; ++i) {
-        if (frame_.spokes[i].spoke_index() == 0 && i + sim_->spokes_rendered() > frame_.count)
-          ++revolution_;
+        if (revs_.add(frame_.spokes[i].spoke_index(), stamps[i])) ++revolution_;
         builder_.add(frame_.spokes[i], stamps[i]);
       }
       publish(0, builder_.message(stamps.back(), RadarType::k4G, revolution_));
@@ -129,6 +129,7 @@ class SimulatorNode : public Node {
   SpokeFrame frame_;
   RejectCounters rejects_;
   SpokesBuilder builder_;
+  RevolutionTracker revs_;
   uint32_t revolution_ = 0;
   int64_t last_report_ns_ = INT64_MIN / 2;
   uint64_t send_errors_ = 0;
