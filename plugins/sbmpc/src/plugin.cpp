@@ -83,6 +83,10 @@ class SbmpcNode : public Node {
         .param_double("k_chi_p", d.k_chi_p, 0, 1e6, "", "K_CHI port")
         .param_double("k_dchi_sb", d.k_dchi_sb, 0, 1e6, "", "K_DCHI to starboard")
         .param_double("k_dchi_p", d.k_dchi_p, 0, 1e6, "", "K_DCHI to port")
+        .param_double("k_apparent", d.k_apparent, 0, 1e6, "",
+                      "extra cost of a first alteration smaller than min_apparent_offset")
+        .param_double("min_apparent_offset_deg", d.min_apparent_offset_rad / kDeg, 0, 90, "deg",
+                      "smallest readily apparent first alteration (Rule 8)")
         .param_double("k_ground", d.k_ground, 0, 1e9, "", "grounding weight G")
         .param_double("d_ground_m", d.d_ground_m, 0.1, 1e5, "m", "land safety distance")
         .param_double("q_ground", d.q_ground, 0, 20, "", "grounding distance exponent")
@@ -139,6 +143,8 @@ class SbmpcNode : public Node {
     p.k_chi_p = param_double("k_chi_p");
     p.k_dchi_sb = param_double("k_dchi_sb");
     p.k_dchi_p = param_double("k_dchi_p");
+    p.k_apparent = param_double("k_apparent");
+    p.min_apparent_offset_rad = param_double("min_apparent_offset_deg") * kDeg;
     p.k_ground = param_double("k_ground");
     p.d_ground_m = param_double("d_ground_m");
     p.q_ground = param_double("q_ground");
