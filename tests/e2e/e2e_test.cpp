@@ -1,0 +1,183 @@
+// Closed-loop runs through the `pelorus` binary on the graphs in configs/:
+// the simulator, LOS guidance, autopilot, obstacle manager and SB-MPC as a
+// user runs them, judged by the outcome (closest approach from the
+// simulator's summary, first manoeuvre from the recorded ColavCommand).
+// Sides are in NED: a positive course offset is a turn to starboard.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr double kDsafe = 185.2;
+const double kPi = std::acos(-1.0);
+
+std::string bin() {
+  const char* b = std::getenv("PELORUS_BIN");
+  return b ? b : std::string(PELORUS_BINARY_DIR) + "/bin/pelorus";
+}
+
+std::string sh(const std::string& cmd, int* code = nullptr) {
+  std::string out;
+  FILE* p = popen((cmd + " 2>&1").c_str(), "r");
+  std::array<char, 4096> buf;
+  size_t n;
+  while (p && (n = fread(buf.data(), 1, buf.size(), p)) > 0) out.append(buf.data(), n);
+  int st = p ? pclose(p) : -1;
+  if (code) *code = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  return out;
+}
+
+struct Outcome {
+  int code = -1;
+  std::string log;
+  std::vector<double> closest;  // per other vessel, m
+  double distance_sailed = 0;
+  double first_time = -1;       // s, -1 = no manoeuvre
+  std::string first_side = "none";
+  double max_abs_offset_deg = 0;
+};
+
+Outcome run(const std::string& config, const std::string& scenario, const std::string& extra = "") {
+  Outcome o;
+  std::string name = fs::path(scenario).stem().string() + "_" + fs::path(config).stem().string();
+  fs::path dir = fs::temp_directory_path() / "pelorus_e2e" / name;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::string src = PELORUS_SOURCE_DIR;
+  o.log = sh(bin() + " run " + src + "/configs/" + config + " --set vars.scenario=" + src + "/scenarios/" + scenario +
+                 " --set sim.summary_out=" + (dir / "summary.json").string() + " --record " + (dir / "run.mcap").string() +
+                 " --log-level warn " + extra,
+             &o.code);
+  std::ifstream f(dir / "summary.json");
+  std::stringstream ss;
+  ss << f.rdbuf();
+  std::string js = ss.str();
+  std::regex ca("\"closest_approach_m\": ([0-9.eE+-]+)");
+  for (std::sregex_iterator it(js.begin(), js.end(), ca), end; it != end; ++it) o.closest.push_back(std::stod((*it)[1]));
+  std::smatch m;
+  if (std::regex_search(js, m, std::regex("\"distance_sailed_m\": ([0-9.eE+-]+)"))) o.distance_sailed = std::stod(m[1]);
+  // First manoeuvre: first command with |chi_m| >= 15 deg or u_m < 1.
+  std::istringstream csv(sh(bin() + " export " + (dir / "run.mcap").string() + " --topic /colav/colav --format csv"));
+  std::string line;
+  std::getline(csv, line);  // header: log_time_ns,header.stamp_ns,mode,active,course_offset_rad,speed_factor,...
+  while (std::getline(csv, line)) {
+    std::vector<std::string> c;
+    std::stringstream ls(line);
+    std::string x;
+    while (std::getline(ls, x, ',')) c.push_back(x);
+    if (c.size() < 6) continue;
+    double t = std::stod(c[0]) * 1e-9, chi = std::stod(c[4]), um = std::stod(c[5]);
+    o.max_abs_offset_deg = std::max(o.max_abs_offset_deg, std::abs(chi) * 180 / kPi);
+    if (o.first_time < 0 && (std::abs(chi) >= 15 * kPi / 180 - 1e-9 || um < 1)) {
+      o.first_time = t;
+      o.first_side = std::abs(chi) >= 15 * kPi / 180 - 1e-9 ? (chi > 0 ? "starboard" : "port") : "speed";
+    }
+  }
+  return o;
+}
+
+double min_of(const std::vector<double>& v) {
+  double m = 1e18;
+  for (double x : v) m = std::min(m, x);
+  return m;
+}
+
+std::string describe(const Outcome& o) {
+  std::ostringstream s;
+  s << "exit " << o.code << ", closest [";
+  for (double c : o.closest) s << c << " ";
+  s << "] m, first manoeuvre " << o.first_side << " at " << o.first_time << " s\n" << o.log;
+  return s.str();
+}
+
+}  // namespace
+
+// ---- ground-truth obstacles (configs/ground-truth.yaml) ----------------------
+
+TEST(E2eGroundTruth, HeadOnTurnsStarboardEarlyAndKeepsDsafe_NED) {
+  auto o = run("ground-truth.yaml", "basic/head_on.yaml");
+  ASSERT_EQ(o.code, 0) << describe(o);
+  ASSERT_EQ(o.closest.size(), 1u) << describe(o);
+  EXPECT_GE(min_of(o.closest), kDsafe) << describe(o);
+  EXPECT_EQ(o.first_side, "starboard") << describe(o);
+}
+
+TEST(E2eGroundTruth, CrossingFromStarboardGivesWayToStarboardOrSlows_NED) {
+  auto o = run("ground-truth.yaml", "basic/crossing_give_way.yaml");
+  ASSERT_EQ(o.code, 0) << describe(o);
+  EXPECT_GE(min_of(o.closest), kDsafe) << describe(o);
+  EXPECT_TRUE(o.first_side == "starboard" || o.first_side == "speed") << describe(o);
+}
+
+TEST(E2eGroundTruth, OvertakingPassesClear) {
+  auto o = run("ground-truth.yaml", "basic/overtaking.yaml");
+  ASSERT_EQ(o.code, 0) << describe(o);
+  EXPECT_GE(min_of(o.closest), kDsafe) << describe(o);
+}
+
+TEST(E2eGroundTruth, PaperFig3HeadOnAndCrossingFromStarboard_NED) {
+  auto o = run("ground-truth.yaml", "paper/fig3_headon_crossing_starboard.yaml");
+  ASSERT_EQ(o.code, 0) << describe(o);
+  EXPECT_GE(min_of(o.closest), kDsafe) << describe(o);
+  EXPECT_TRUE(o.first_side == "starboard" || o.first_side == "speed") << describe(o);
+}
+
+TEST(E2eGroundTruth, PaperFig4NonCooperatingHeadOnAndCrossingFromPort_NED) {
+  auto o = run("ground-truth.yaml", "paper/fig4_noncooperating_headon_crossing_port.yaml");
+  ASSERT_EQ(o.code, 0) << describe(o);
+  ASSERT_EQ(o.closest.size(), 2u) << describe(o);
+  EXPECT_GE(min_of(o.closest), kDsafe) << describe(o);
+  EXPECT_EQ(o.first_side, "starboard") << describe(o);
+  EXPECT_LE(o.max_abs_offset_deg, 75.0) << "a clear but not extreme manoeuvre: " << describe(o);
+}
+
+TEST(E2eGroundTruth, PaperFig5CrossingFromBothSides_NED) {
+  auto o = run("ground-truth.yaml", "paper/fig5_crossing_both_sides.yaml");
+  ASSERT_EQ(o.code, 0) << describe(o);
+  EXPECT_GE(min_of(o.closest), kDsafe) << describe(o);
+  EXPECT_EQ(o.first_side, "starboard") << describe(o);
+}
+
+TEST(E2eGroundTruth, ImazuMultiShipCasesNoCollision) {
+  // Hull contact would be well below 20 m for these vessel sizes; d_safe is
+  // asserted where the geometry allows it (see plugins/sbmpc/README.md).
+  for (const char* c : {"imazu/imazu05.yaml", "imazu/imazu08.yaml", "imazu/imazu15.yaml", "imazu/imazu20.yaml"}) {
+    auto o = run("ground-truth.yaml", c);
+    ASSERT_EQ(o.code, 0) << c << ": " << describe(o);
+    EXPECT_GE(min_of(o.closest), kDsafe) << c << ": " << describe(o);
+  }
+}
+
+// ---- plot-level radar + IPDA (configs/plots.yaml) ----------------------------
+
+TEST(E2eRadarPlots, PaperFig4ThroughTrackerKeepsDsafe_NED) {
+  auto o = run("plots.yaml", "paper/fig4_noncooperating_headon_crossing_port.yaml");
+  ASSERT_EQ(o.code, 0) << describe(o);
+  EXPECT_GE(min_of(o.closest), kDsafe) << describe(o);
+  EXPECT_EQ(o.first_side, "starboard") << describe(o);
+}
+
+TEST(E2eDeterminism, SameSeedSameRecording) {
+  auto a = run("plots.yaml", "basic/head_on.yaml", "--seed 5 --duration 200");
+  auto p = fs::temp_directory_path() / "pelorus_e2e" / "head_on_plots" / "run.mcap";
+  std::ifstream fa(p, std::ios::binary);
+  std::string ra((std::istreambuf_iterator<char>(fa)), {});
+  auto b = run("plots.yaml", "basic/head_on.yaml", "--seed 5 --duration 200");
+  std::ifstream fb(p, std::ios::binary);
+  std::string rb((std::istreambuf_iterator<char>(fb)), {});
+  ASSERT_EQ(a.code, 0) << describe(a);
+  ASSERT_GT(ra.size(), 10000u);
+  EXPECT_TRUE(ra == rb) << "recordings of the full closed loop differ between identical runs";
+}
