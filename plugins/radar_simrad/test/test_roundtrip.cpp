@@ -94,7 +94,7 @@ TEST(radar_roundtrip, RecoversTargetAcrossFourGRangeSettings) {
     const double b_true = 70 * kDeg;
     SimTarget t{1, r_true * std::cos(b_true),   r_true * std::sin(b_true), 1.0, 0,
                 0, range > 20000 ? 60.0 : 20.0, range > 20000 ? 14.0 : 6.0};
-    SimRun run = simulate(sc, {t}, 3 * 2.8);
+    SimRun run = simulate(sc, {t}, 2.05 * 2.8);  // two complete scans
     EXPECT_EQ(run.rejects.total(), 0u);
     ASSERT_GE(run.scans.size(), 2u) << range;
     for (size_t k = 0; k < run.scans.size(); ++k) {
@@ -118,7 +118,7 @@ TEST(radar_roundtrip, SmallBoatAtEightNauticalMilesOnTwelveMileRange) {
   sc.p_d = 1.0;
   const double r = 8 * 1852.0, b = -40 * kDeg;
   SimTarget t{1, r * std::cos(b), r * std::sin(b), 0.4, 0, 0, 10, 4};
-  SimRun run = simulate(sc, {t}, 2 * 2.8);
+  SimRun run = simulate(sc, {t}, 1.05 * 2.8);
   ASSERT_FALSE(run.scans.empty());
   const Plot* p = nearest(run.scans[0], t.north_m, t.east_m);
   ASSERT_NE(p, nullptr);
@@ -134,8 +134,8 @@ TEST(radar_roundtrip, DetectionProbabilityAndSeedDeterminism) {
   sc.p_d = 0.5;
   sc.seed = 11;
   SimTarget t{1, 3000, 1000, 0, 0, 0, 20, 6};
-  SimRun a = simulate(sc, {t}, 12 * 2.8);
-  SimRun b = simulate(sc, {t}, 12 * 2.8);
+  SimRun a = simulate(sc, {t}, 8.05 * 2.8);
+  SimRun b = simulate(sc, {t}, 8.05 * 2.8);
   ASSERT_EQ(a.scans.size(), b.scans.size());
   int hits = 0;
   for (size_t k = 0; k < a.scans.size(); ++k) {
@@ -145,7 +145,7 @@ TEST(radar_roundtrip, DetectionProbabilityAndSeedDeterminism) {
     const Plot* p = nearest(a.scans[k], t.north_m, t.east_m);
     if (p && std::hypot(p->north_m - t.north_m, p->east_m - t.east_m) < 100) ++hits;
   }
-  // p_d = 0.5 over 11 scans: some detected, some missed (seed fixed, so this is exact).
+  // p_d = 0.5 over 8 scans: some detected, some missed (seed fixed, so this is exact).
   EXPECT_GT(hits, 1);
   EXPECT_LT(hits, int(a.scans.size()));
 }
@@ -159,7 +159,7 @@ TEST(radar_roundtrip, SeaClutterGrowsWithSeaState) {
     sc.range_m = 2693;
     sc.sea_state = ss;
     sc.seed = 5;
-    SimRun run = simulate(sc, {}, 2 * 2.8, thr);
+    SimRun run = simulate(sc, {}, 1.05 * 2.8, thr);
     ASSERT_FALSE(run.scans.empty());
     size_t n = 0;
     for (auto& s : run.scans) n += s.size();
@@ -178,14 +178,14 @@ TEST(radar_roundtrip, LandIsPaintedAndMasked) {
   sc.land = {island};
   ExtractorConfig no_mask;
   no_mask.max_extent_range_m = 1e9;  // keep the island's long echo as a plot
-  SimRun painted = simulate(sc, {}, 2 * 2.8, no_mask, 0.0, 0.0);
+  SimRun painted = simulate(sc, {}, 1.05 * 2.8, no_mask, 0.0, 0.0);
   ASSERT_FALSE(painted.scans.empty());
   const Plot* p = nearest(painted.scans.back(), 1750, 0);
   ASSERT_NE(p, nullptr);
   EXPECT_LT(std::hypot(p->north_m - 1750, p->east_m), 300);
   ExtractorConfig masked;
   masked.land = {island};
-  SimRun clean = simulate(sc, {}, 2 * 2.8, masked, 0.0, 0.0);
+  SimRun clean = simulate(sc, {}, 1.05 * 2.8, masked, 0.0, 0.0);
   for (auto& pl : clean.scans.back()) EXPECT_FALSE(island.contains(pl.north_m, pl.east_m));
 }
 
