@@ -13,6 +13,14 @@ pel_add_gtest(sbmpc_test
   SOURCES test/cost_test.cpp test/colregs_test.cpp test/decision_test.cpp
   LIBS pelorus_sbmpc_core)
 
+# The plugin library through the C ABI with a fake host (fallback behaviour).
+pel_add_gtest(sbmpc_plugin_test
+  SOURCES test/plugin_test.cpp
+  LIBS pelorus::abi ${CMAKE_DL_LIBS})
+if(TARGET sbmpc_plugin_test)
+  add_dependencies(sbmpc_plugin_test pelorus_sbmpc)
+endif()
+
 if(PELORUS_BUILD_BENCHMARKS)
   add_executable(bench_sbmpc bench/bench_sbmpc.cpp)
   target_link_libraries(bench_sbmpc PRIVATE pelorus_sbmpc_core benchmark::benchmark)

@@ -5,6 +5,7 @@
 // model cannot reach); halving both keeps every bearing and time of the encounters.
 // Obstacles keep course and speed (non-cooperating). Prints a Markdown table.
 #include <cstdio>
+#include <cstdlib>
 #include <vector>
 
 #include "../test/closed_loop.hpp"
@@ -22,7 +23,7 @@ struct Case {
   std::vector<Ts> ships;
 };
 
-int main() {
+int main(int argc, char** argv) {
   const std::vector<Case> cases = {
       {1, "HO", {{13060, 0, 10, 180}}},
       {2, "CR_GW", {{7060, 7000, 10, 270}}},
@@ -46,7 +47,9 @@ int main() {
       {20, "MS", {{500, 2700, 10, 342}, {1700, 0, 5, 0}, {5700, 6400, 10, 270}}},
       {21, "MS", {{350, -2450, 10, 45}, {500, 2700, 10, 342}, {5700, 6400, 10, 270}}},
   };
-  const Params p;
+  // Optional: `sbmpc_imazu K_COLL` to study the collision weight (default 1).
+  Params p;
+  if (argc > 1) p.k_coll = std::atof(argv[1]);
   std::printf(
       "| case | type | min distance [m] | >= d_safe | first manoeuvre [s] | first action |"
       " max offset [deg] | min speed factor |\n|---|---|---|---|---|---|---|---|\n");
