@@ -21,7 +21,7 @@ if(PELORUS_BUILD_TESTS)
       PELORUS_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
       PELORUS_DATA_DIR="${PELORUS_DATA_DIR}"
       PELORUS_BINARY_DIR="${CMAKE_BINARY_DIR}")
-    gtest_discover_tests(${t} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60)
+    gtest_discover_tests(${t} TEST_PREFIX "nmea_" DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60)
   endforeach()
   target_sources(nmea_fuzz_replay_test PRIVATE fuzz/nmea_fuzz_target.cpp)
   target_include_directories(nmea_fuzz_replay_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/fuzz)
