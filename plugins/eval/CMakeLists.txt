@@ -22,4 +22,8 @@ if(PELORUS_BUILD_TESTS)
   pel_add_gtest(eval_metrics_test
     SOURCES test/metrics_test.cpp test/json_test.cpp test/recording_test.cpp
     LIBS pelorus_eval_core)
+  # Needs the host and the simulation plugins (the pel_add_gtest dependencies).
+  pel_add_gtest(eval_e2e_test SOURCES test/e2e_test.cpp LIBS pelorus_eval_core)
+  add_dependencies(eval_e2e_test pelorus_eval)
+  pel_add_gtest(eval_report_browser_test SOURCES test/browser_test.cpp LIBS pelorus_eval_core)
 endif()

@@ -299,6 +299,16 @@ RunMetrics compute_metrics(const std::vector<Trajectory>& vessels,
       else
         r.p_delay = clamp01((r_det - *r.range_at_manoeuvre_m) / (r_det - r.min_distance_m));
       Change ch = change_over(*own, r.t_detect_s, r.t_cpa_s);
+      // Turning back to the path after a starboard avoidance is a port turn
+      // relative to the course at detection, so the side of the avoidance is
+      // judged on the commanded offsets (measured course only without them).
+      double port_turn = ch.port_rad;
+      if (!cmds.empty()) {
+        port_turn = 0;
+        for (const auto& c : cmds)
+          if (c.t_s >= r.t_detect_s && c.t_s <= r.t_cpa_s)
+            port_turn = std::max(port_turn, -c.course_offset_rad);
+      }
       double x = ch.max_abs_rad() / p.apparent_course_rad;
       double u = ch.speed_frac / p.apparent_speed_frac;
       r.p_na = p.r_max_na * std::max(0.0, 1 - x * x) * std::max(0.0, 1 - u * u);
@@ -309,7 +319,7 @@ RunMetrics compute_metrics(const std::vector<Trajectory>& vessels,
           // has sin(alpha), sin(beta) near -1.
           double s_ptp = std::pow((1 - std::sin(g.alpha_rad)) / 2, 2) *
                          std::pow((1 - std::sin(g.beta_rad)) / 2, 2);
-          double p_nsb = std::min(1.0, std::pow(ch.port_rad / p.phi_port_lim_rad, 4));
+          double p_nsb = std::min(1.0, std::pow(port_turn / p.phi_port_lim_rad, 4));
           r.s14 = clamp01(1 - p.gamma_ho_nsb * p_nsb - p.gamma_ho_delay * r.p_delay -
                           p.gamma_ho_bearing * (1 - s_ptp)) *
                   (1 - r.p_na);
@@ -338,7 +348,7 @@ RunMetrics compute_metrics(const std::vector<Trajectory>& vessels,
           double p_dchi = std::min(1.0, early.max_abs_rad() / p.apparent_course_rad);
           double p_du = std::min(1.0, early.speed_frac / p.apparent_speed_frac);
           double p_port = (r.situation == Situation::kCrossingStandOn &&
-                           ch.port_rad > 0.5 * p.apparent_course_rad)
+                           port_turn > 0.5 * p.apparent_course_rad)
                               ? 1.0
                               : 0.0;
           r.s17 = clamp01(r.s_safety * (1 - p_dchi) * (1 - p_du) - p.gamma_port_17 * p_port);
@@ -419,6 +429,68 @@ RunMetrics compute_metrics(const std::vector<Trajectory>& vessels,
   return m;
 }
 
+TrackingMetrics tracking_metrics(const std::vector<Trajectory>& vessels,
+                                 const std::vector<TrackPoint>& tracks, const MetricParams& p) {
+  TrackingMetrics t;
+  if (tracks.empty()) return t;
+  t.present = true;
+  const Trajectory* own = nullptr;
+  for (const auto& v : vessels)
+    if (v.info.own_ship) own = &v;
+  std::vector<const Trajectory*> obs;
+  for (const auto& v : vessels)
+    if (&v != own && !v.t_s.empty()) obs.push_back(&v);
+  std::map<uint64_t, bool> confirmed;  // id -> ever associated
+  std::vector<std::map<uint64_t, int>> ids_of(obs.size());
+  std::vector<int> in_range(obs.size(), 0), tracked(obs.size(), 0);
+  double sq = 0;
+  int n_assoc = 0;
+  // Tracks arrive grouped by scan time; process one scan at a time.
+  for (size_t i = 0; i < tracks.size();) {
+    size_t j = i;
+    while (j < tracks.size() && tracks[j].t_s == tracks[i].t_s) ++j;
+    const double ts = tracks[i].t_s;
+    ++t.scans;
+    std::vector<bool> got(obs.size(), false);
+    for (size_t k = i; k < j; ++k) {
+      const auto& tr = tracks[k];
+      if (tr.status != 1) continue;
+      confirmed.emplace(tr.id, false);
+      double best = p.track_gate_m;
+      int bi = -1;
+      for (size_t o = 0; o < obs.size(); ++o) {
+        const auto& s = obs[o]->states[nearest(obs[o]->t_s, ts)];
+        double d = std::hypot(s.north_m - tr.north_m, s.east_m - tr.east_m);
+        if (d <= best) best = d, bi = int(o);
+      }
+      if (bi < 0) continue;
+      confirmed[tr.id] = true;
+      ids_of[size_t(bi)][tr.id]++;
+      got[size_t(bi)] = true;
+      sq += best * best;
+      ++n_assoc;
+    }
+    for (size_t o = 0; o < obs.size(); ++o) {
+      bool near = !own || distance_at(*own, *obs[o], ts) <= p.track_range_m;
+      if (!near) continue;
+      ++in_range[o];
+      if (got[o]) ++tracked[o];
+    }
+    i = j;
+  }
+  t.confirmed_tracks = int(confirmed.size());
+  for (const auto& [id, assoc] : confirmed) t.false_tracks += assoc ? 0 : 1;
+  if (n_assoc) t.position_rmse_m = std::sqrt(sq / n_assoc);
+  double cov = 0;
+  int n_cov = 0;
+  for (size_t o = 0; o < obs.size(); ++o) {
+    if (ids_of[o].size() > 1) t.id_switches += int(ids_of[o].size()) - 1;
+    if (in_range[o]) cov += double(tracked[o]) / in_range[o], ++n_cov;
+  }
+  t.coverage = n_cov ? cov / n_cov : 0;
+  return t;
+}
+
 namespace {
 Json opt(const std::optional<double>& v) {
   return v ? Json(*v) : Json();
@@ -462,6 +534,18 @@ Json metrics_json(const RunMetrics& m) {
   j.set("decisions_switched", m.switching.decisions_switched);
   j.set("side_reversals", m.switching.side_reversals);
   j.set("duration_s", m.duration_s);
+  if (m.tracking.present) {
+    Json t = Json::object();
+    t.set("scans", m.tracking.scans);
+    t.set("position_rmse_m", m.tracking.position_rmse_m);
+    t.set("confirmed_tracks", m.tracking.confirmed_tracks);
+    t.set("false_tracks", m.tracking.false_tracks);
+    t.set("coverage", m.tracking.coverage);
+    t.set("id_switches", m.tracking.id_switches);
+    j.set("tracking", t);
+  } else {
+    j.set("tracking", Json());
+  }
   Json obs = Json::array();
   for (const auto& r : m.obstacles) {
     Json o = Json::object();

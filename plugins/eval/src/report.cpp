@@ -153,6 +153,11 @@ std::string legend(const Frame& f, const std::vector<std::pair<std::string, std:
                    const std::vector<std::string>& dashes = {}) {
   std::ostringstream o;
   double x = f.ml + 8, y = f.mt + 14;
+  size_t longest = 0;
+  for (const auto& it : items) longest = std::max(longest, it.first.size());
+  // A translucent box keeps the legend readable over the data.
+  o << "<rect x=\"" << x - 4 << "\" y=\"" << y - 12 << "\" width=\"" << 34 + 6.2 * double(longest)
+    << "\" height=\"" << 14 * items.size() + 4 << "\" fill=\"white\" fill-opacity=\"0.8\"/>\n";
   for (size_t i = 0; i < items.size(); ++i) {
     std::string dash = i < dashes.size() ? dashes[i] : "";
     o << "<line x1=\"" << x << "\" y1=\"" << y - 4 << "\" x2=\"" << x + 22 << "\" y2=\"" << y - 4
@@ -441,7 +446,8 @@ std::string cost_heatmap_svg(const RunRecording& rec, const std::string& title) 
   }
   for (const auto& [k, row] : rows) {
     char b[48];
-    std::snprintf(b, sizeof b, "%+.0f deg, x%.2f", double(k.second) / 10, -double(k.first) / 1000);
+    std::snprintf(b, sizeof b, "%+.0f deg, x%.2f", double(k.second) / 10,
+                  std::fabs(double(k.first)) / 1000);
     o << "<text x=\"" << f.ml - 4 << "\" y=\"" << f1(f.mt + cell_h * (double(row) + 0.5) + 3.5)
       << "\" text-anchor=\"end\" font-size=\"" << std::min(10.0, cell_h) << "\">" << b
       << "</text>\n";
@@ -576,6 +582,12 @@ void write_report(const std::string& out_dir, const Json& summary, const std::st
       << " &middot; <a href=\"runs/" << xml_escape(name)
       << ".json\">run JSON</a> &middot; <a href=\"" << cell(r.find("recording"))
       << "\">recording</a> &middot; <a href=\"#top\">top</a></p>\n";
+    if (const Json* t = r.find("tracking"); t && t->is_object())
+      h << "<p class=\"small\">tracking (radar chain): position RMSE "
+        << cell(t->find("position_rmse_m")) << " m, coverage " << cell(t->find("coverage"), 2)
+        << ", confirmed tracks " << cell(t->find("confirmed_tracks"), 0) << ", false tracks "
+        << cell(t->find("false_tracks"), 0) << ", id switches " << cell(t->find("id_switches"), 0)
+        << "</p>\n";
     if (const Json* e = r.find("error"); e && e->is_string())
       h << "<p><b>analysis failed:</b> " << xml_escape(e->str()) << "</p>\n";
     if (const Json* obs = r.find("obstacles"); obs && obs->is_array() && !obs->items().empty()) {

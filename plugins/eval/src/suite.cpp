@@ -241,6 +241,7 @@ Json analyse_run(const std::string& exe, const std::string& out_dir, const RunId
     auto trs = trajectories(rec.frames, rec.vessels);
     RunMetrics m =
         compute_metrics(trs, rec.colav, rec.guidance, path_of_scenario(id.scenario), params);
+    m.tracking = tracking_metrics(trs, rec.tracks, params);
     write_run_plots(out_dir, id.name, rec, m);
     Json j = run_json(id, &m);
     Json missing = Json::array();

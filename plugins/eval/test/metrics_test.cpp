@@ -258,3 +258,35 @@ TEST(EvalMetrics, RunJsonHasSchemaKeys) {
 
 }  // namespace
 }  // namespace pelorus::eval
+
+namespace pelorus::eval {
+namespace {
+
+TEST(EvalTracking, AssociationCoverageFalseTracksAndSwitches) {
+  MetricParams p;
+  std::vector<Trajectory> v = {straight(0, true, 0, 0, 0, 0, 100, 1.0),
+                               straight(1, false, 1000, 0, kPi / 2, 5, 100, 1.0)};
+  std::vector<TrackPoint> tracks;
+  for (int i = 0; i <= 100; i += 2) {
+    double t = i;
+    // Track 5 follows the obstacle 30 m north of it until t=50, then track 6
+    // takes over (an id switch); no track at all in scans 90..100.
+    if (i < 90) tracks.push_back({t, uint64_t(i < 50 ? 5 : 6), 1, 1030, 5 * t});
+    // Track 9 is confirmed far from anything: a false track.
+    tracks.push_back({t, 9, 1, -3000, 0});
+    // Preliminary tracks are ignored.
+    tracks.push_back({t, 11, 0, 1000, 5 * t});
+  }
+  auto m = tracking_metrics(v, tracks, p);
+  EXPECT_TRUE(m.present);
+  EXPECT_EQ(m.scans, 51);
+  EXPECT_EQ(m.confirmed_tracks, 3);
+  EXPECT_EQ(m.false_tracks, 1);
+  EXPECT_EQ(m.id_switches, 1);
+  EXPECT_NEAR(m.position_rmse_m, 30, 1e-9);
+  EXPECT_NEAR(m.coverage, 45.0 / 51.0, 1e-12);
+  EXPECT_FALSE(tracking_metrics(v, {}, p).present);
+}
+
+}  // namespace
+}  // namespace pelorus::eval

@@ -73,6 +73,14 @@ struct GuidanceSample {
   bool finished = false;
 };
 
+/// One tracker track in one scan (pelorus.msg.Tracks item, position only).
+struct TrackPoint {
+  double t_s = 0;
+  uint64_t id = 0;
+  uint32_t status = 0;  // pel_track_status_t: 0 preliminary, 1 confirmed, 2 terminated
+  double north_m = 0, east_m = 0;
+};
+
 /// Parameters of every metric; defaults documented in the README.
 struct MetricParams {
   double d_safe_m = 185.2;
@@ -101,7 +109,24 @@ struct MetricParams {
   // Chattering: a change of the commanded pair counts if larger than these.
   double switch_course_eps_rad = 1e-3;
   double switch_speed_eps = 1e-3;
+  // Tracking quality: a confirmed track within this distance of a true
+  // obstacle is associated with it; coverage counts scans with the obstacle
+  // inside track_range_m of the own ship.
+  double track_gate_m = 100;
+  double track_range_m = 2500;
 };
+
+struct TrackingMetrics {
+  bool present = false;  // tracks were recorded
+  int scans = 0;
+  double position_rmse_m = 0;  // over associated confirmed tracks
+  int confirmed_tracks = 0;    // distinct confirmed track ids
+  int false_tracks = 0;        // confirmed ids never associated with a true obstacle
+  double coverage = 0;         // mean over obstacles of the share of in-range scans tracked
+  int id_switches = 0;         // sum over obstacles of (distinct associated ids - 1)
+};
+TrackingMetrics tracking_metrics(const std::vector<Trajectory>& vessels,
+                                 const std::vector<TrackPoint>& tracks, const MetricParams& p);
 
 enum class Situation {
   kNone,
@@ -185,6 +210,7 @@ struct RunMetrics {
   double path_deviation_rms_m = 0;
   std::optional<double> time_lost_s;
   Switching switching;
+  TrackingMetrics tracking;
   std::vector<ObstacleResult> obstacles;
   double duration_s = 0;
 };

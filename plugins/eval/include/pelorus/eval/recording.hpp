@@ -32,13 +32,6 @@ struct DiagFrame {
   std::vector<double> course_offset_rad, speed_factor, total;
 };
 
-struct TrackPoint {
-  double t_s = 0;
-  uint64_t id = 0;
-  uint32_t status = 0;  // pel_track_status_t
-  double north_m = 0, east_m = 0;
-};
-
 struct RunRecording {
   std::vector<VesselInfo> vessels;  // by first appearance
   std::vector<TruthFrame> frames;
