@@ -1,26 +1,23 @@
 // A third-party plugin written with the Pelorus SDK alone: it watches the own
 // ship's NavState and publishes a GuidanceReference that holds the course it
 // first saw at a configured speed ("course keeper").
-#include <pelorus/sdk/plugin.hpp>
+#include <pelorus/sdk/kinds.hpp>
 
 namespace {
 
-class CourseKeeper : public pelorus::Node {
+class CourseKeeper : public pelorus::Guidance {
  public:
   static pelorus::PluginSpec spec() {
-    return pelorus::PluginSpec("com.example.course_keeper", PEL_KIND_GUIDANCE)
+    return base_spec("com.example.course_keeper")  // ports: nav -> guidance
         .name("Course keeper")
         .vendor("Example Marine Ltd")
         .version("1.0.0")
         .description("holds the initial course at a fixed speed")
-        .input<pel_nav_state_t>("nav", PEL_PORT_REQUIRED, "own ship")
-        .output<pel_guidance_reference_t>("guidance")
         .param_double("speed_mps", 5.0, 0.0, 30.0, "m/s", "speed to hold");
   }
-  using Node::Node;
+  using Guidance::Guidance;
   void configure() override { speed_ = param_double("speed_mps"); }
-  void on_input(uint32_t, const void* msg) override {
-    const auto& nav = *static_cast<const pel_nav_state_t*>(msg);
+  void on_nav(const pel_nav_state_t& nav) override {
     if (!have_) {
       course_ = nav.heading_rad;
       have_ = true;
@@ -29,7 +26,7 @@ class CourseKeeper : public pelorus::Node {
     auto ref = pelorus::make_message<pel_guidance_reference_t>(now_ns());
     ref.course_rad = course_;
     ref.speed_mps = speed_;
-    publish(0, ref);
+    publish(kGuidance, ref);
   }
 
  private:

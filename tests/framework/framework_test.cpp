@@ -324,3 +324,33 @@ TEST(FrameworkCli, VersionAndHelp) {
   auto u = sh(bin() + " frobnicate");
   EXPECT_EQ(u.code, 1);
 }
+
+TEST(FrameworkRun, SigintFlushesRecordingOnWallClock) {
+  auto d = tmpdir("sigint");
+  std::string cmd = "cd " + d + " && (PELORUS_PLUGIN_PATH=" + kTestPlugins + " " + bin() + " run " + kConfigs +
+                    "/pipeline.yaml --set vars.out=" + d + "/s.txt --clock wall --duration 60 --record " + d +
+                    "/r.mcap & pid=$!; sleep 1.5; kill -INT $pid; wait $pid; echo rc=$?)";
+  auto r = sh(cmd);
+  EXPECT_NE(r.out.find("rc=130"), std::string::npos) << r.out;
+  auto e = pelorus("export " + d + "/r.mcap --list");
+  EXPECT_EQ(e.code, 0) << e.out;
+  EXPECT_NE(e.out.find("/relay/out"), std::string::npos) << e.out;
+  std::istringstream s(slurp(d + "/s.txt"));
+  long count = 0;
+  s >> count;
+  // 10 Hz paced by the wall clock for ~1.5 s: clearly more than one and far fewer than 600 steps.
+  EXPECT_GT(count, 3);
+  EXPECT_LT(count, 100);
+}
+
+TEST(FrameworkCli, PluginsListsEveryInTreePlugin) {
+  auto r = sh(bin() + " plugins --json");
+  ASSERT_EQ(r.code, 0) << r.out;
+  for (const auto& e : fs::directory_iterator(std::string(PELORUS_SOURCE_DIR) + "/plugins")) {
+    if (!fs::exists(e.path() / "CMakeLists.txt")) continue;
+    std::string lib = "pelorus_" + e.path().filename().string() + ".so";
+    EXPECT_NE(r.out.find(lib), std::string::npos) << lib << " is not listed:\n" << r.out;
+  }
+  auto v = sh(bin() + " validate " + std::string(PELORUS_SOURCE_DIR) + "/configs/default.yaml");
+  EXPECT_EQ(v.code, 0) << v.out;
+}
