@@ -26,7 +26,7 @@ params:
   d_init_hysteresis_m: {type: double, default: 185.2, unit: m}
   d_close_m: {type: double, default: 1000.0, unit: m}
   d_safe_m: {type: double, default: 185.2, unit: m}
-  k_coll: {type: double, default: 1.0}
+  k_coll: {type: double, default: 5.0}
   p: {type: double, default: 1.0}
   q: {type: double, default: 4.0}
   risk_time_floor_s: {type: double, default: 5.0, unit: s}

@@ -115,7 +115,7 @@ TEST(sbmpc_cost_branches, NineBranchesAsSectionIIID) {
 
 // The own ship at rest with zero desired speed stays exactly at the origin, heading
 // north, for the nominal behaviour; the obstacle passes 100 m east of it heading south
-// at 5 m/s, CPA at t = 200 s (a cost sample). By hand:
+// at 5 m/s, CPA at t = 200 s (a cost sample). By hand (K_coll = 1):
 //   c R = 1 * 5^2 * (185.2/100)^4 / 200 = 1.47048...
 //   mu  = kappa = 3 (obstacle on starboard, crossing/head-on, within d_close)
 //   tau = 0, f = 0 (nominal from nominal), g = 0  ->  H = cR + 3
@@ -125,6 +125,7 @@ class ExactComposition : public ::testing::Test {
     Params p;
     p.branches = 1;
     p.min_age_s = 0;
+    p.k_coll = 1.0;  // keeps the hand computation below readable
     return p;
   }
   DecisionInput input(double loss = 1.0) {

@@ -32,7 +32,9 @@ struct Params {
   double d_safe_m = 185.2;             ///< safety radius d_safe; obstacle i uses d_safe + L_i/2
 
   // --- collision cost c_i = K_coll |v_s - v_i|^2 * (d_safe_i/d)^q / t^p -------------
-  double k_coll = 1.0;
+  /// Per (m/s)^2, without the lengths lineage A/B multiply in (K_coll L_os L_i ~ 80-1000 there);
+  /// 1.0 left slow convergent encounters (Imazu 7) under-weighted against the effort term.
+  double k_coll = 5.0;
   double p = 1.0;                  ///< time exponent
   double q = 4.0;                  ///< distance exponent
   double risk_time_floor_s = 5.0;  ///< t in 1/t^p is at least this (t = 0 at the decision)
