@@ -5,7 +5,8 @@ add_library(pelorus_scenario STATIC
   src/yaml_reader.cpp
   src/loader.cpp
   src/colav_simulator.cpp
-  src/writer.cpp)
+  src/writer.cpp
+  src/land_csv.cpp)
 add_library(pelorus::scenario ALIAS pelorus_scenario)
 target_include_directories(pelorus_scenario PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(pelorus_scenario PRIVATE yaml-cpp fmt::fmt)
@@ -19,6 +20,6 @@ target_compile_options(pelorus_scenario_convert PRIVATE ${PELORUS_WARNINGS})
 
 if(PELORUS_BUILD_TESTS)
   pel_add_gtest(scenario_tests
-    SOURCES test/loader_test.cpp test/colav_import_test.cpp test/scenario_files_test.cpp
+    SOURCES test/loader_test.cpp test/colav_import_test.cpp test/scenario_files_test.cpp test/land_csv_test.cpp
     LIBS pelorus_scenario)
 endif()

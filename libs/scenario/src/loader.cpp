@@ -432,7 +432,7 @@ struct Parser {
   void root(const YAML::Node& n) {
     Map m(c, n, "scenario",
           {"schema", "name", "description", "duration_s", "origin", "own_ship", "vessels",
-           "environment", "areas"});
+           "environment", "areas", "land_files"});
     const std::string schema = m.string("schema");
     if (schema != kSchema)
       fail(c, m.get("schema"),
@@ -454,6 +454,38 @@ struct Parser {
     if (m.has("vessels")) other_vessels(m.get("vessels"));
     if (m.has("environment")) environment(m.get("environment"));
     if (m.has("areas")) areas(m.get("areas"));
+    if (m.has("land_files")) land_files(m.get("land_files"));
+  }
+
+  void land_files(const YAML::Node& n) {
+    detail::require_sequence(c, n, "land_files");
+    for (size_t i = 0; i < n.size(); ++i) {
+      const std::string what = "land_files[" + std::to_string(i) + "]";
+      Map m(c, n[i], what, {"path", "format", "utm_zone", "type"});
+      const std::string fmt = m.string("format");
+      if (fmt != "psbmpc_csv")
+        fail(c, m.get("format"), "unknown land file format '" + fmt + "' (expected psbmpc_csv)");
+      const double zone = m.number("utm_zone");
+      if (zone < 1 || zone > 60 || zone != std::floor(zone))
+        fail(c, m.get("utm_zone"), "utm_zone must be 1..60");
+      if (!s.origin.has_latlon) fail(c, n[i], what + " needs 'origin' with lat_deg/lon_deg");
+      AreaType type = AreaType::kLand;
+      if (auto t = m.opt_string("type")) {
+        if (*t == "no_go")
+          type = AreaType::kNoGo;
+        else if (*t != "land")
+          fail(c, m.get("type"), "unknown area type '" + *t + "' (expected land or no_go)");
+      }
+      const std::string path = detail::resolve_path(c, m.string("path"));
+      if (!std::filesystem::is_regular_file(path))
+        fail(c, m.get("path"),
+             "land file '" + m.get("path").Scalar() + "' not found (looked at " + path + ")");
+      LandFileResult r = load_psbmpc_land_csv(path, static_cast<int>(zone), s.origin, type);
+      for (Area& a : r.areas) s.areas.push_back(std::move(a));
+      if (!r.warnings.empty())
+        s.warnings.push_back(path + ": " + std::to_string(r.warnings.size()) +
+                             " polygon warning(s), first: " + r.warnings.front());
+    }
   }
 };
 

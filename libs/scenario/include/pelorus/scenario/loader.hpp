@@ -15,6 +15,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "pelorus/scenario/scenario.hpp"
 
@@ -60,5 +61,21 @@ Scenario parse_scenario(const std::string& text, const std::string& file_name,
 /// `relative_to_dir` when that is non-empty. Lat/lon are not written:
 /// positions are always in the local NED frame (with the origin declared).
 std::string write_scenario(const Scenario& s, const std::string& relative_to_dir = {});
+
+struct LandFileResult {
+  std::vector<Area> areas;
+  size_t skipped = 0;                 // degenerate polygons (< 3 vertices, zero area)
+  std::vector<std::string> warnings;  // one per skipped or self-touching polygon
+};
+
+/// Reads PSB-MPC's grounding-hazard CSV (../shared/data/trondheim-land): line 1
+/// "2,<N>", line 2 N UTM eastings, line 3 N UTM northings (zone `utm_zone`),
+/// polygons separated by -1 in both rows, first vertex repeated at the end.
+/// Vertices are converted to the local NED frame of `origin` (which needs
+/// lat/lon). Real coastlines touch themselves now and then: such polygons are
+/// kept with a warning (point-in-polygon uses the even-odd rule); malformed
+/// numbers or rows are ScenarioErrors. Scenarios use it through `land_files`.
+LandFileResult load_psbmpc_land_csv(const std::string& path, int utm_zone, const Origin& origin,
+                                    AreaType type = AreaType::kLand);
 
 }  // namespace pelorus::scenario
