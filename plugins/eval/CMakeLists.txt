@@ -25,5 +25,8 @@ if(PELORUS_BUILD_TESTS)
   # Needs the host and the simulation plugins (the pel_add_gtest dependencies).
   pel_add_gtest(eval_e2e_test SOURCES test/e2e_test.cpp LIBS pelorus_eval_core)
   add_dependencies(eval_e2e_test pelorus_eval)
+  # pel_add_gtest's two-variable ENVIRONMENT list loses PELORUS_BIN when passed
+  # through gtest_discover_tests, so the binary's path is also compiled in.
+  target_compile_definitions(eval_e2e_test PRIVATE EVAL_PELORUS_BIN="$<TARGET_FILE:pelorus>")
   pel_add_gtest(eval_report_browser_test SOURCES test/browser_test.cpp LIBS pelorus_eval_core)
 endif()

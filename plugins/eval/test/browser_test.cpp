@@ -30,7 +30,7 @@ std::string slurp(const fs::path& p) {
   return ss.str();
 }
 
-TEST(EvalReportBrowser, RendersWithoutConsoleErrors) {
+TEST(eval_report_browser, RendersWithoutConsoleErrors) {
   std::string chromium = find_chromium();
   if (chromium.empty()) GTEST_SKIP() << "chromium is not installed";
   fs::path dir = fs::temp_directory_path() / "eval_browser_test";

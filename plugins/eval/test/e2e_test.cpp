@@ -26,12 +26,13 @@ std::string slurp(const fs::path& p) {
   return ss.str();
 }
 
-TEST(EvalEndToEnd, TwoBasicEncountersWithGroundTruth) {
+TEST(eval_end_to_end, TwoBasicEncountersWithGroundTruth) {
   fs::path src = PELORUS_SOURCE_DIR;
   fs::path graph = src / "configs" / "ground-truth.yaml";
   if (!fs::exists(graph)) GTEST_SKIP() << graph << " does not exist yet";
   const char* bin = std::getenv("PELORUS_BIN");
-  ASSERT_NE(bin, nullptr) << "PELORUS_BIN not set (run through ctest)";
+  if (!bin || !*bin) bin = EVAL_PELORUS_BIN;
+  ASSERT_TRUE(fs::exists(bin)) << bin;
   fs::path out = fs::temp_directory_path() / "eval_e2e_test";
   fs::remove_all(out);
   fs::create_directories(out);

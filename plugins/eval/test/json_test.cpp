@@ -7,7 +7,7 @@
 namespace pelorus::eval {
 namespace {
 
-TEST(EvalJson, ParsesExportLine) {
+TEST(eval_json, ParsesExportLine) {
   Json j = Json::parse(
       R"({"log_time_ns": 100000000, "header.stamp_ns": 100000000, "vessels": [{"id": 0, "flags": 1,)"
       R"( "north_m": -1.5e2, "name": "own \"ship\"\u00e6"}], "x": null, "b": true})");
@@ -22,7 +22,7 @@ TEST(EvalJson, ParsesExportLine) {
   EXPECT_DOUBLE_EQ(j.num_or("x", 7), 7);
 }
 
-TEST(EvalJson, ReportsErrorOffset) {
+TEST(eval_json, ReportsErrorOffset) {
   try {
     Json::parse(R"({"a": 1, "b": tru})");
     FAIL() << "accepted malformed JSON";
@@ -35,7 +35,7 @@ TEST(EvalJson, ReportsErrorOffset) {
   EXPECT_THROW(Json::parse(std::string(100, '[')), JsonError);
 }
 
-TEST(EvalJson, DumpKeepsOrderAndNullsNonFinite) {
+TEST(eval_json, DumpKeepsOrderAndNullsNonFinite) {
   Json o = Json::object();
   o.set("z", 1);
   o.set("a", std::nan(""));

@@ -60,7 +60,7 @@ std::vector<ColavSample> offsets(const std::vector<std::pair<double, double>>& t
   return v;
 }
 
-TEST(EvalGeometry, WrapAndRelativeBearings) {
+TEST(eval_geometry, WrapAndRelativeBearings) {
   EXPECT_NEAR(wrap_pi(3 * kPi / 2), -kPi / 2, 1e-12);
   EXPECT_NEAR(wrap_pi(-3 * kPi / 2), kPi / 2, 1e-12);
   // Obstacle due east of a north-going own ship is on the starboard beam:
@@ -72,7 +72,7 @@ TEST(EvalGeometry, WrapAndRelativeBearings) {
   EXPECT_NEAR(g.alpha_rad, kPi / 2, 1e-12);
 }
 
-TEST(EvalGeometry, Classification) {
+TEST(eval_geometry, Classification) {
   MetricParams p;
   VesselState own = at(0, 0, 0, 10);
   EXPECT_EQ(classify(own, at(5000, 0, kPi, 10), p), Situation::kHeadOn);
@@ -86,7 +86,7 @@ TEST(EvalGeometry, Classification) {
   EXPECT_EQ(classify(own, at(-1000, 0, kPi, 10), p), Situation::kNone);
 }
 
-TEST(EvalCollision, OrientedRectanglesVersusCircle) {
+TEST(eval_collision, OrientedRectanglesVersusCircle) {
   VesselState a = at(0, 0, 0, 0);
   // Side by side, 8 m apart centre to centre, 10 m wide each: the hulls touch.
   EXPECT_TRUE(hulls_overlap(a, 40, 10, at(0, 8, 0, 0), 40, 10));
@@ -100,7 +100,7 @@ TEST(EvalCollision, OrientedRectanglesVersusCircle) {
   EXPECT_TRUE(hulls_overlap(a, 20, 20, at(19 / std::sqrt(2.0), 19 / std::sqrt(2.0), 0, 0), 20, 20));
 }
 
-TEST(EvalMetrics, HeadOnThroughEachOtherIsCollision) {
+TEST(eval_metrics, HeadOnThroughEachOtherIsCollision) {
   std::vector<Trajectory> v = {straight(0, true, 0, 0, 0, 10, 200),
                                straight(1, false, 3000, 0, kPi, 10, 200)};
   MetricParams p;
@@ -117,7 +117,7 @@ TEST(EvalMetrics, HeadOnThroughEachOtherIsCollision) {
   EXPECT_DOUBLE_EQ(*m.colregs_score, 0.0);
 }
 
-TEST(EvalMetrics, CpaOfCrossingMatchesClosedForm) {
+TEST(eval_metrics, CpaOfCrossingMatchesClosedForm) {
   // Relative position (1000, 1500), relative velocity (-10, -10):
   // t_cpa = 125 s, d_cpa = |(-250, 250)| = 353.55 m.
   std::vector<Trajectory> v = {straight(0, true, 0, 0, 0, 10, 300),
@@ -137,7 +137,7 @@ TEST(EvalMetrics, CpaOfCrossingMatchesClosedForm) {
   EXPECT_LT(*m.obstacles[0].s15, *m.obstacles[0].s16 + 1e-12);
 }
 
-TEST(EvalMetrics, FirstManoeuvreSideAndSignConvention) {
+TEST(eval_metrics, FirstManoeuvreSideAndSignConvention) {
   MetricParams p;
   // 10 deg is below the 15 deg threshold; 20 deg starboard (positive) at t=20.
   auto f =
@@ -156,7 +156,7 @@ TEST(EvalMetrics, FirstManoeuvreSideAndSignConvention) {
   EXPECT_EQ(f.side, "none");
 }
 
-TEST(EvalMetrics, ChatteringCount) {
+TEST(eval_metrics, ChatteringCount) {
   MetricParams p;
   auto s = count_switching(
       offsets({{0, 0}, {1, 0.5}, {2, 0.5}, {3, -0.5}, {4, 0.5}, {5, 0.5}, {6, 0}}), p);
@@ -167,7 +167,7 @@ TEST(EvalMetrics, ChatteringCount) {
   EXPECT_EQ(steady.side_reversals, 0);
 }
 
-TEST(EvalMetrics, RangeScorePieces) {
+TEST(eval_metrics, RangeScorePieces) {
   MetricParams p;
   EXPECT_DOUBLE_EQ(range_score(200, 185.2, 92.6, 20, p), 1.0);
   EXPECT_NEAR(range_score(138.9, 185.2, 92.6, 20, p), 1 - 0.3 * 0.5, 1e-9);
@@ -178,7 +178,7 @@ TEST(EvalMetrics, RangeScorePieces) {
 // Head-on at 10 m/s each, 6 km apart: the own ship turns 35 deg at t=60 s
 // to starboard or to port. The starboard turn must score better on rule 14,
 // and both must count as clear manoeuvres at the same range.
-TEST(EvalMetrics, HeadOnStarboardBeatsPort) {
+TEST(eval_metrics, HeadOnStarboardBeatsPort) {
   MetricParams p;
   p.r_detect_m = 5000;
   auto obs = straight(1, false, 6000, 0, kPi, 10, 600);
@@ -203,7 +203,7 @@ TEST(EvalMetrics, HeadOnStarboardBeatsPort) {
   EXPECT_EQ(sb.switching.decisions_switched, 2);
 }
 
-TEST(EvalMetrics, SmallCourseChangeIsNotClear) {
+TEST(eval_metrics, SmallCourseChangeIsNotClear) {
   MetricParams p;
   auto obs = straight(1, false, 6000, 0, kPi, 10, 600);
   std::vector<Trajectory> v = {turning_own(10, 60, 16 * kDeg, 600), obs};
@@ -214,7 +214,7 @@ TEST(EvalMetrics, SmallCourseChangeIsNotClear) {
   EXPECT_NEAR(*m.manoeuvre_course_change_rad, 16 * kDeg, 1e-6);
 }
 
-TEST(EvalMetrics, PathDeviationAndTimeLost) {
+TEST(eval_metrics, PathDeviationAndTimeLost) {
   MetricParams p;
   // Own ship sails 30 deg off a north-going path at u_d = 10 m/s for 100 s:
   // progress along the path is 10 cos 30, so (1 - cos 30) * 100 s are lost.
@@ -236,7 +236,7 @@ TEST(EvalMetrics, PathDeviationAndTimeLost) {
   EXPECT_NEAR(*m.time_lost_s, (1 - std::cos(30 * kDeg)) * 100, 1e-6);
 }
 
-TEST(EvalMetrics, RunJsonHasSchemaKeys) {
+TEST(eval_metrics, RunJsonHasSchemaKeys) {
   MetricParams p;
   std::vector<Trajectory> v = {straight(0, true, 0, 0, 0, 10, 100),
                                straight(1, false, 1000, 1500, -kPi / 2, 10, 100)};
@@ -262,7 +262,7 @@ TEST(EvalMetrics, RunJsonHasSchemaKeys) {
 namespace pelorus::eval {
 namespace {
 
-TEST(EvalTracking, AssociationCoverageFalseTracksAndSwitches) {
+TEST(eval_tracking, AssociationCoverageFalseTracksAndSwitches) {
   MetricParams p;
   std::vector<Trajectory> v = {straight(0, true, 0, 0, 0, 0, 100, 1.0),
                                straight(1, false, 1000, 0, kPi / 2, 5, 100, 1.0)};

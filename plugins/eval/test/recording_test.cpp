@@ -60,7 +60,7 @@ RunRecording synthetic() {
   return r;
 }
 
-TEST(EvalRecording, ParsesExportLines) {
+TEST(eval_recording, ParsesExportLines) {
   RunRecording r = synthetic();
   ASSERT_EQ(r.frames.size(), 101u);
   ASSERT_EQ(r.vessels.size(), 2u);
@@ -77,7 +77,7 @@ TEST(EvalRecording, ParsesExportLines) {
   EXPECT_DOUBLE_EQ(r.tracks[0].north_m, 990);
 }
 
-TEST(EvalRecording, MissingFieldIsNamed) {
+TEST(eval_recording, MissingFieldIsNamed) {
   RunRecording r;
   try {
     add_colav_line(Json::parse(R"({"header.stamp_ns": 1, "speed_factor": 1})"), r);
@@ -88,7 +88,7 @@ TEST(EvalRecording, MissingFieldIsNamed) {
   EXPECT_THROW(add_truth_line(Json::parse(R"({"header.stamp_ns": 1})"), r), std::runtime_error);
 }
 
-TEST(EvalReport, PlotsContainTheData) {
+TEST(eval_report, PlotsContainTheData) {
   RunRecording r = synthetic();
   auto trs = trajectories(r.frames, r.vessels);
   MetricParams p;
@@ -111,7 +111,7 @@ TEST(EvalReport, PlotsContainTheData) {
   EXPECT_TRUE(cost_heatmap_svg(empty, "h").empty());
 }
 
-TEST(EvalReport, HtmlLinksEveryRun) {
+TEST(eval_report, HtmlLinksEveryRun) {
   fs::path dir = fs::temp_directory_path() / "eval_report_test";
   fs::remove_all(dir);
   fs::create_directories(dir);
@@ -146,7 +146,7 @@ TEST(EvalReport, HtmlLinksEveryRun) {
   fs::remove_all(dir);
 }
 
-TEST(EvalSuite, DiscoveryAndNames) {
+TEST(eval_suite, DiscoveryAndNames) {
   fs::path dir = fs::temp_directory_path() / "eval_discovery_test";
   fs::remove_all(dir);
   fs::create_directories(dir / "a" / "deep");
@@ -165,7 +165,7 @@ TEST(EvalSuite, DiscoveryAndNames) {
   fs::remove_all(dir);
 }
 
-TEST(EvalSuite, ArgumentErrorsAreNamed) {
+TEST(eval_suite, ArgumentErrorsAreNamed) {
   bool help = false;
   auto o = parse_eval_args(
       {"s.yaml", "--out", "d", "--seeds", "3", "--jobs", "4", "--d-safe", "200"}, help);
