@@ -1,17 +1,43 @@
-# Tracking parameters for the Autoferry sensor-fusion dataset (radar, sensorID 2),
-# used by `pelorus track-eval` (plugins/ipda). ONE parameter set for every scenario.
+# Tracking parameters for the Autoferry sensor-fusion dataset (NTNU milliAmpere, Trondheim
+# harbour, radar = sensorID 2), used by `pelorus track-eval` (plugins/ipda). ONE parameter set
+# for scenarios 2-6; nothing here is per scenario.
+#
+# How it was chosen: a random + local search over the tracker parameters with ipda_replay,
+# minimising the 5-scenario mean GOSPA plus penalties for track breaks, false tracks and missing
+# coverage (the four figures of issue 5). The radar of this dataset is a short-range (500 m)
+# harbour radar whose plots are much tighter than Table II's 20 m / 2.3 deg; the residual
+# position error is dominated by the GNSS-antenna-vs-hull offset (metres, heading dependent),
+# which the large process noise absorbs. Occlusions (targets in each other's or the quay's
+# shadow for up to ~15 s) are carried by the visibility model (IPDA Markov chain two).
+# Clutter is sea clutter and wakes in bursts rather than fixed reflectors (the plots contain no
+# land echoes), so the non-parametric clutter density (m_k / V_k per gate) is used; the
+# clutter map does not change the result with it and is off.
 tracker:
-  process_noise: 0.05
-  sigma_range_m: 5.0
-  sigma_bearing_deg: 1.5
-  sigma_cartesian_m: 4.0
-  detection_probability: 0.85
-  clutter_density: 5.0e-6
-  initial_existence: 0.2
-  max_speed_mps: 10.0
+  process_noise: 0.1448           # (0.38 m/s^2)^2: manoeuvring leisure craft + antenna offset
+  sigma_range_m: 1.0
+  sigma_bearing_deg: 0.5386
+  sigma_cartesian_m: 0.0
+  detection_probability: 0.8143
+  gate_probability: 0.99
+  clutter_model: nonparametric
+  clutter_density: 3.238e-05      # only a floor with the non-parametric model
+  clutter_map: false
+  survival_probability: 0.9804    # per markov_interval_s
+  markov_interval_s: 2.8
+  visibility_model: true
+  visibility_loss_probability: 0.02
+  visibility_recovery_probability: 0.3691
+  initial_existence: 0.08328
+  termination_grace_scans: 1
+  max_speed_mps: 4.516            # velocity prior sigma_v = v_max / sqrt(3) = 2.6 m/s
+  confirm_threshold: 0.95         # P_C, Table II
+  terminate_threshold: 0.1        # P_T, Table II
 source:
-  sigma_range_m: 5.0
-  sigma_bearing_deg: 1.5
+  # Declared noise of the replayed plots (the dataset has none); used only by trackers
+  # that read the plots' covariance (org.pelorus.ipda uses its own sigmas above).
+  sigma_range_m: 4.0
+  sigma_bearing_deg: 1.0
+  sensor_id: 2
 scoring:
   gospa_c: 20
   gospa_p: 2
