@@ -142,6 +142,27 @@ Change change_over(const Trajectory& own, double t0, double t1, double only_outs
   return c;
 }
 
+// Course and speed changes made only in the samples where `counts` holds:
+// each step's change is accumulated only if both its ends count, so a course
+// taken up earlier (for another vessel) and then held adds nothing.
+template <class Pred>
+Change change_where(const Trajectory& own, double t0, double t1, Pred counts) {
+  Change c;
+  if (own.t_s.empty()) return c;
+  size_t i0 = nearest(own.t_s, t0);
+  double ref_speed = own.states[i0].speed_mps;
+  double acc_chi = 0, acc_u = 0;
+  for (size_t i = i0 + 1; i < own.t_s.size() && own.t_s[i] <= t1 + 1e-9; ++i) {
+    if (!counts(i - 1) || !counts(i)) continue;
+    acc_chi += wrap_pi(own.states[i].course_rad - own.states[i - 1].course_rad);
+    acc_u += own.states[i].speed_mps - own.states[i - 1].speed_mps;
+    c.starboard_rad = std::max(c.starboard_rad, acc_chi);
+    c.port_rad = std::max(c.port_rad, -acc_chi);
+    if (ref_speed > 0.1) c.speed_frac = std::max(c.speed_frac, std::fabs(acc_u) / ref_speed);
+  }
+  return c;
+}
+
 double distance_at(const Trajectory& own, const Trajectory& obs, double t) {
   if (own.t_s.empty() || obs.t_s.empty()) return std::numeric_limits<double>::infinity();
   const auto& a = own.states[nearest(own.t_s, t)];
@@ -230,8 +251,31 @@ RunMetrics compute_metrics(const std::vector<Trajectory>& vessels,
   m.switching = count_switching(cmds, p);
 
   const double r_min = p.r_min_factor * p.d_safe_m, r_nm = p.r_nm_factor * p.d_safe_m;
+  // Give-way encounters [t_detect, t_cpa] per obstacle, for the stand-on score
+  // of the others.
+  std::map<uint32_t, std::pair<double, double>> give_way_of;
   for (const auto& obs : vessels) {
     if (&obs == own || obs.t_s.empty()) continue;
+    double dmin = std::numeric_limits<double>::infinity(), t_cpa = 0, t_det = -1;
+    Situation sit = Situation::kNone;
+    for (size_t k = 0; k < obs.t_s.size(); ++k) {
+      const auto& s = own->states[nearest(own->t_s, obs.t_s[k])];
+      double d = std::hypot(obs.states[k].north_m - s.north_m, obs.states[k].east_m - s.east_m);
+      if (d < dmin) dmin = d, t_cpa = obs.t_s[k];
+      if (t_det < 0 && d <= p.r_detect_m) {
+        t_det = obs.t_s[k];
+        sit = classify(s, obs.states[k], p);
+      }
+    }
+    if (sit == Situation::kHeadOn || sit == Situation::kCrossingGiveWay ||
+        sit == Situation::kOvertaking)
+      give_way_of[obs.info.id] = {t_det, t_cpa};
+  }
+  for (const auto& obs : vessels) {
+    if (&obs == own || obs.t_s.empty()) continue;
+    std::vector<std::pair<double, double>> give_way;
+    for (const auto& [id, iv] : give_way_of)
+      if (id != obs.info.id) give_way.push_back(iv);
     ObstacleResult r;
     r.id = obs.info.id;
     r.name = obs.info.name;
@@ -344,7 +388,14 @@ RunMetrics compute_metrics(const std::vector<Trajectory>& vessels,
         }
         case Situation::kCrossingStandOn:
         case Situation::kOvertaken: {
-          Change early = change_over(*own, r.t_detect_s, r.t_cpa_s, p.r_stand_on_m, &obs);
+          // Rule 17 binds outside close quarters, and not while the own ship
+          // is giving way to another vessel (that manoeuvre is required).
+          Change early = change_where(*own, r.t_detect_s, r.t_cpa_s, [&](size_t i) {
+            double t = own->t_s[i];
+            for (const auto& [a, b] : give_way)
+              if (t >= a && t <= b) return false;
+            return distance_at(*own, obs, t) > p.r_stand_on_m;
+          });
           double p_dchi = std::min(1.0, early.max_abs_rad() / p.apparent_course_rad);
           double p_du = std::min(1.0, early.speed_frac / p.apparent_speed_frac);
           double p_port = (r.situation == Situation::kCrossingStandOn &&

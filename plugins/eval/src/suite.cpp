@@ -29,8 +29,9 @@ namespace fs = std::filesystem;
 const char* kEvalUsage =
     "usage: pelorus eval SCENARIO... --out DIR [--graph CONFIG] [--seeds N] [--jobs J]\n"
     "                    [--duration S] [--set node.param=value]... [--force] [--no-report]\n"
-    "                    [--d-safe M] [--r-detect M] [--truth-topic T] [--colav-topic T]\n"
-    "                    [--guidance-topic T] [--diagnostics-topic T] [--tracks-topic T]\n"
+    "                    [--d-safe M] [--r-detect M] [--r-stand-on M] [--truth-topic T]\n"
+    "                    [--colav-topic T] [--guidance-topic T] [--diagnostics-topic T] "
+    "[--tracks-topic T]\n"
     "  SCENARIO   scenario files or folders (every *.yaml below, Pelorus or colav-simulator "
     "format)\n"
     "  --graph    graph config run for every scenario (default configs/default.yaml); it must\n"
@@ -39,6 +40,7 @@ const char* kEvalUsage =
     "  --duration limit every run to S simulated seconds  --force re-run runs already done\n"
     "  --d-safe   safety distance d_safe in m (default 185.2)\n"
     "  --r-detect range at which an encounter starts for COLREGs scoring (default 2500 m)\n"
+    "  --r-stand-on range inside which a stand-on vessel may act (rule 17, default 1100 m)\n"
     "writes DIR/runs/<scenario>_s<seed>.{mcap,json,log}, DIR/plots/*.svg, DIR/summary.json,\n"
     "DIR/report.html; exit 0 if every run ran and was analysed, 4 otherwise, 1 on usage errors\n";
 
@@ -155,6 +157,8 @@ EvalOptions parse_eval_args(const std::vector<std::string>& args, bool& help) {
       o.params.d_safe_m = parse_num(a, value(), 1e-3, 1e6);
     else if (a == "--r-detect")
       o.params.r_detect_m = parse_num(a, value(), 1, 1e7);
+    else if (a == "--r-stand-on")
+      o.params.r_stand_on_m = parse_num(a, value(), 0, 1e7);
     else if (a == "--truth-topic")
       o.topics.truth = value();
     else if (a == "--colav-topic")
@@ -256,9 +260,13 @@ Json analyse_run(const std::string& exe, const std::string& out_dir, const RunId
 
 std::string summary_table(const Json& summary) {
   std::ostringstream o;
-  char b[512];
-  std::snprintf(b, sizeof b, "%-28s %4s %5s %8s %6s %8s %-9s %7s %5s %7s %7s %7s %5s %4s\n", "run",
-                "rc", "coll", "min_d", "d/ds", "man_t", "side", "range", "clear", "colregs",
+  char b[1024];
+  int w = 4;
+  for (const auto& r : summary.items())
+    if (const Json* n = r.find("name"); n && n->is_string())
+      w = std::max(w, int(std::min<size_t>(n->str().size(), 200)));
+  std::snprintf(b, sizeof b, "%-*s %4s %5s %8s %6s %8s %-9s %7s %5s %7s %7s %7s %5s %4s\n", w,
+                "run", "rc", "coll", "min_d", "d/ds", "man_t", "side", "range", "clear", "colregs",
                 "dev_m", "lost_s", "sw", "rev");
   o << b;
   int coll = 0, failed = 0;
@@ -268,10 +276,9 @@ std::string summary_table(const Json& summary) {
     if (const Json* c = r.find("collision"); c && c->is_bool() && c->boolean()) ++coll;
     std::string name = r.find("name") ? r.find("name")->str() : "?";
     std::snprintf(
-        b, sizeof b, "%-28s %4s %5s %8s %6s %8s %-9s %7s %5s %7s %7s %7s %5s %4s\n",
-        name.substr(0, 28).c_str(), num(r.find("exit_code"), 0).c_str(),
-        yes_no(r.find("collision")).c_str(), num(r.find("min_distance_m"), 1).c_str(),
-        num(r.find("min_distance_ratio"), 2).c_str(),
+        b, sizeof b, "%-*s %4s %5s %8s %6s %8s %-9s %7s %5s %7s %7s %7s %5s %4s\n", w, name.c_str(),
+        num(r.find("exit_code"), 0).c_str(), yes_no(r.find("collision")).c_str(),
+        num(r.find("min_distance_m"), 1).c_str(), num(r.find("min_distance_ratio"), 2).c_str(),
         num(r.find("first_manoeuvre_time_s"), 1).c_str(),
         r.find("first_manoeuvre_side") && r.find("first_manoeuvre_side")->is_string()
             ? r.find("first_manoeuvre_side")->str().c_str()

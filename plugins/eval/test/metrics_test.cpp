@@ -290,3 +290,34 @@ TEST(eval_tracking, AssociationCoverageFalseTracksAndSwitches) {
 
 }  // namespace
 }  // namespace pelorus::eval
+
+namespace pelorus::eval {
+namespace {
+
+// Rule 17: a stand-on vessel must keep its course, but not when it is at the
+// same time giving way to another vessel (head-on here).
+TEST(eval_metrics, StandOnCourseChangeExcusedWhileGivingWay) {
+  MetricParams p;
+  p.r_detect_m = 5000;
+  auto own = turning_own(10, 60, 35 * kDeg, 700);
+  auto crossing_from_port = straight(2, false, 3000, -3000, kPi / 2, 10, 700);
+  auto head_on = straight(1, false, 6000, 0, kPi, 10, 700);
+  auto cmds = offsets({{0, 0}, {60, 35 * kDeg}});
+  auto alone = compute_metrics({own, crossing_from_port}, cmds, {}, {}, p);
+  auto both = compute_metrics({own, head_on, crossing_from_port}, cmds, {}, {}, p);
+  const ObstacleResult* b_alone = nullptr;
+  const ObstacleResult* b_both = nullptr;
+  for (const auto& r : alone.obstacles)
+    if (r.id == 2) b_alone = &r;
+  for (const auto& r : both.obstacles)
+    if (r.id == 2) b_both = &r;
+  ASSERT_TRUE(b_alone && b_both);
+  EXPECT_EQ(b_alone->situation, Situation::kCrossingStandOn);
+  EXPECT_EQ(b_both->situation, Situation::kCrossingStandOn);
+  ASSERT_TRUE(b_alone->s17 && b_both->s17);
+  EXPECT_LT(*b_alone->s17, 0.1);  // a 35 deg turn at 3.4 km: not standing on
+  EXPECT_GT(*b_both->s17, 0.9);   // the same turn, required by rule 14
+}
+
+}  // namespace
+}  // namespace pelorus::eval
