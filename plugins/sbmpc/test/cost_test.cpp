@@ -119,7 +119,7 @@ TEST(sbmpc_cost_branches, NineBranchesAsSectionIIID) {
 //   c R = 1 * 5^2 * (185.2/100)^4 / 200 = 1.47048...
 //   mu  = kappa = 3 (obstacle on starboard, crossing/head-on, within d_close)
 //   tau = 0, f = 0 (nominal from nominal), g = 0  ->  H = cR + 3
-class ExactComposition : public ::testing::Test {
+class sbmpc_cost_exact : public ::testing::Test {
  protected:
   Params params() {
     Params p;
@@ -143,7 +143,7 @@ class ExactComposition : public ::testing::Test {
   }
 };
 
-TEST_F(ExactComposition, NominalBehaviourCostMatchesHandComputation) {
+TEST_F(sbmpc_cost_exact, NominalBehaviourCostMatchesHandComputation) {
   Sbmpc mpc(params(), marine::telemetron_params());
   const Decision& d = mpc.decide(input());
   ASSERT_TRUE(d.active);
@@ -160,7 +160,7 @@ TEST_F(ExactComposition, NominalBehaviourCostMatchesHandComputation) {
   EXPECT_EQ(d.obstacles[0].situation, Situation::kHeadOn);
 }
 
-TEST_F(ExactComposition, LossFactorScalesOnlyTheCollisionPart) {
+TEST_F(sbmpc_cost_exact, LossFactorScalesOnlyTheCollisionPart) {
   Sbmpc mpc(params(), marine::telemetron_params());
   const Decision& d = mpc.decide(input(0.5));
   const BehaviourCost& b = d.behaviours[mpc.nominal_index()];
@@ -169,7 +169,7 @@ TEST_F(ExactComposition, LossFactorScalesOnlyTheCollisionPart) {
   EXPECT_NEAR(b.total, 0.5 * cr + 3.0, 1e-6);
 }
 
-TEST_F(ExactComposition, LengthWidensSafetyRadius) {
+TEST_F(sbmpc_cost_exact, LengthWidensSafetyRadius) {
   Sbmpc mpc(params(), marine::telemetron_params());
   auto in = input();
   in.obstacles[0].length_m = 20;  // d_safe_i = 185.2 + 10
@@ -178,7 +178,7 @@ TEST_F(ExactComposition, LengthWidensSafetyRadius) {
               25.0 * std::pow(195.2 / 100.0, 4) / 200.0, 1e-6);
 }
 
-TEST_F(ExactComposition, ColregsCostOnlyInsideDClose) {
+TEST_F(sbmpc_cost_exact, ColregsCostOnlyInsideDClose) {
   Params p = params();
   p.d_safe_m = 100;
   p.d_close_m = 150;

@@ -96,7 +96,7 @@ int h_connected(const pel_host_t*, uint32_t) {
   return 1;
 }
 
-class SbmpcPlugin : public ::testing::Test {
+class sbmpc_plugin : public ::testing::Test {
  protected:
   void SetUp() override {
     const std::string path = std::string(PELORUS_PLUGIN_DIR) + "/pelorus_sbmpc.so";
@@ -168,7 +168,7 @@ class SbmpcPlugin : public ::testing::Test {
   FakeHost fake_;
 };
 
-TEST_F(SbmpcPlugin, DescriptorHasDocumentedPorts) {
+TEST_F(sbmpc_plugin, DescriptorHasDocumentedPorts) {
   ASSERT_EQ(fake_.desc->input_count, 3u);
   EXPECT_STREQ(fake_.desc->inputs[0].name, "nav");
   EXPECT_TRUE(fake_.desc->inputs[0].flags & PEL_PORT_REQUIRED);
@@ -178,7 +178,7 @@ TEST_F(SbmpcPlugin, DescriptorHasDocumentedPorts) {
   EXPECT_EQ(fake_.desc->kind, uint32_t(PEL_KIND_COLLISION_AVOIDANCE));
 }
 
-TEST_F(SbmpcPlugin, HeadOnFromMessagesTurnsStarboardNED) {
+TEST_F(sbmpc_plugin, HeadOnFromMessagesTurnsStarboardNED) {
   nav(0);
   obstacles(0);
   const pel_colav_command_t c = step(0);
@@ -188,7 +188,7 @@ TEST_F(SbmpcPlugin, HeadOnFromMessagesTurnsStarboardNED) {
   EXPECT_EQ(fake_.last_behaviours, 39u);
 }
 
-TEST_F(SbmpcPlugin, AlwaysCommandsThenHoldsThenStopsWhenBlind) {
+TEST_F(sbmpc_plugin, AlwaysCommandsThenHoldsThenStopsWhenBlind) {
   // No inputs at all: nominal command, not active.
   pel_colav_command_t c = step(0);
   EXPECT_EQ(c.active, 0u);
