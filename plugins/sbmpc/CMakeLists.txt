@@ -13,6 +13,11 @@ pel_add_gtest(sbmpc_test
   SOURCES test/cost_test.cpp test/colregs_test.cpp test/decision_test.cpp
   LIBS pelorus_sbmpc_core)
 
+# Obstacle manager core -> SB-MPC core (both in this project's plugins/ folders).
+pel_add_gtest(sbmpc_chain_test
+  SOURCES test/chain_test.cpp
+  LIBS pelorus_sbmpc_core pelorus_obstacle_manager_core)
+
 # The plugin library through the C ABI with a fake host (fallback behaviour).
 pel_add_gtest(sbmpc_plugin_test
   SOURCES test/plugin_test.cpp
