@@ -49,17 +49,36 @@ std::optional<std::pair<size_t, size_t>> find_self_intersection(const std::vecto
     // A triangle cannot cross itself; it can only be degenerate (checked by area).
     return std::nullopt;
   }
-  // O(n^2) is fine for hand-written scenario polygons; imported coastlines
-  // are checked once at load time.
+  // Sweep along north: only edges whose north extents overlap can meet. Real
+  // coastlines (tens of thousands of vertices) then cost about n log n
+  // instead of n^2; the worst case stays quadratic.
+  std::vector<size_t> order(n);
+  std::vector<double> lo(n), hi(n);
   for (size_t i = 0; i < n; ++i) {
+    order[i] = i;
+    lo[i] = std::min(poly[i].north_m, poly[(i + 1) % n].north_m);
+    hi[i] = std::max(poly[i].north_m, poly[(i + 1) % n].north_m);
+  }
+  std::sort(order.begin(), order.end(),
+            [&](size_t a, size_t b) { return lo[a] < lo[b] || (lo[a] == lo[b] && a < b); });
+  std::optional<std::pair<size_t, size_t>> best;
+  for (size_t oi = 0; oi < n; ++oi) {
+    const size_t i = order[oi];
     const PointNE a1 = poly[i], a2 = poly[(i + 1) % n];
-    for (size_t j = i + 1; j < n; ++j) {
-      const bool adjacent = (j == i + 1) || (i == 0 && j == n - 1);
+    const double e_lo = std::min(a1.east_m, a2.east_m), e_hi = std::max(a1.east_m, a2.east_m);
+    for (size_t oj = oi + 1; oj < n && lo[order[oj]] <= hi[i]; ++oj) {
+      const size_t j = order[oj];
+      const size_t x = std::min(i, j), y = std::max(i, j);
+      const bool adjacent = (y == x + 1) || (x == 0 && y == n - 1);
       if (adjacent) continue;
-      if (segments_intersect(a1, a2, poly[j], poly[(j + 1) % n])) return std::make_pair(i, j);
+      const PointNE b1 = poly[j], b2 = poly[(j + 1) % n];
+      if (std::max(b1.east_m, b2.east_m) < e_lo || std::min(b1.east_m, b2.east_m) > e_hi) continue;
+      // Report the smallest pair so the message does not depend on the sweep order.
+      if (segments_intersect(a1, a2, b1, b2) && (!best || std::make_pair(x, y) < *best))
+        best = std::make_pair(x, y);
     }
   }
-  return std::nullopt;
+  return best;
 }
 
 double signed_area(const std::vector<PointNE>& poly) {

@@ -33,7 +33,7 @@ bool has_warning(const Scenario& s, const std::string& needle) {
 
 }  // namespace
 
-TEST(ColavImport, AllImazuCasesLoad) {
+TEST(scenario_ColavImport, AllImazuCasesLoad) {
   // Cases 1-4 have one target, 5-11 two, 12-22 three (reference table).
   for (int i = 1; i <= 22; ++i) {
     SCOPED_TRACE(imazu(i));
@@ -61,7 +61,7 @@ TEST(ColavImport, AllImazuCasesLoad) {
   }
 }
 
-TEST(ColavImport, RelativeGeometryMatchesImazuTable) {
+TEST(scenario_ColavImport, RelativeGeometryMatchesImazuTable) {
   struct Target {
     double dn, de, u, chi_deg;
   };
@@ -97,7 +97,7 @@ TEST(ColavImport, RelativeGeometryMatchesImazuTable) {
   }
 }
 
-TEST(ColavImport, LocalFrameIsAtMapOrigin) {
+TEST(scenario_ColavImport, LocalFrameIsAtMapOrigin) {
   const Scenario s = load_scenario(imazu(1));
   // csog_state [7044940, 275000] minus map_origin_enu [east 267492.637968, north 7041883.359532].
   EXPECT_NEAR(s.own_ship.start.north_m, 7044940.0 - 7041883.359532, 1e-6);
@@ -106,7 +106,7 @@ TEST(ColavImport, LocalFrameIsAtMapOrigin) {
   EXPECT_EQ(*s.origin.utm_zone, 33);
 }
 
-TEST(ColavImport, Case22DuplicatesCase15InTheData) {
+TEST(scenario_ColavImport, Case22DuplicatesCase15InTheData) {
   // Documented in scenarios/imazu/README.md: the suite's imazu22 repeats 15.
   const Scenario a = load_scenario(imazu(15)), b = load_scenario(imazu(22));
   ASSERT_EQ(a.vessels.size(), b.vessels.size());
@@ -117,7 +117,7 @@ TEST(ColavImport, Case22DuplicatesCase15InTheData) {
   }
 }
 
-TEST(ColavImport, BasicEncountersLoad) {
+TEST(scenario_ColavImport, BasicEncountersLoad) {
   const char* names[] = {"head_on",           "head_on_sbmpc", "crossing_give_way",
                          "crossing_stand_on", "overtaking",    "overtaken"};
   for (const char* n : names) {
@@ -133,7 +133,7 @@ TEST(ColavImport, BasicEncountersLoad) {
   EXPECT_TRUE(has_warning(s, "colav"));  // its SB-MPC block is reported as ignored
 }
 
-TEST(ColavImport, ModelNameMapsToVesselDir) {
+TEST(scenario_ColavImport, ModelNameMapsToVesselDir) {
   const fs::path dir = fs::temp_directory_path() / "pelorus_colav_vessels";
   fs::create_directories(dir);
   { std::ofstream(dir / "telemetron.yaml") << "# placeholder\n"; }
@@ -144,7 +144,7 @@ TEST(ColavImport, ModelNameMapsToVesselDir) {
   fs::remove_all(dir);
 }
 
-TEST(ColavImport, BadColavFilesAreRejectedWithPosition) {
+TEST(scenario_ColavImport, BadColavFilesAreRejectedWithPosition) {
   auto expect_error = [](const std::string& text, int line, const std::string& needle) {
     try {
       parse_scenario(text, "bad_colav.yaml");
@@ -164,7 +164,7 @@ TEST(ColavImport, BadColavFilesAreRejectedWithPosition) {
       5, "one speed per waypoint");
 }
 
-TEST(Geometry, UtmInverseKnownPoints) {
+TEST(scenario_Geometry, UtmInverseKnownPoints) {
   // On the central meridian at the equator.
   auto [lat0, lon0] = utm_to_latlon(33, 0.0, 500000.0);
   EXPECT_NEAR(lat0, 0.0, 1e-12);
@@ -181,7 +181,7 @@ TEST(Geometry, UtmInverseKnownPoints) {
   EXPECT_NEAR(lon33 / kDegToRad, 10.34, 0.1);
 }
 
-TEST(Geometry, LatLonRoundTripAndPolygons) {
+TEST(scenario_Geometry, LatLonRoundTripAndPolygons) {
   const double lat0 = 63.44 * kDegToRad, lon0 = 10.4 * kDegToRad;
   const PointNE p{1234.5, -2345.6};
   const auto [lat, lon] = ne_to_latlon(lat0, lon0, p);

@@ -26,7 +26,7 @@ Origin piren() {
 }
 }  // namespace
 
-TEST(LandCsv, LoadsTheTrondheimPolygons) {
+TEST(scenario_LandCsv, LoadsTheTrondheimPolygons) {
   const LandFileResult r = load_psbmpc_land_csv(kCsv, 32, piren());
   // 61 polygons announced by the data README; with repeated vertices removed
   // none is degenerate or self-crossing.
@@ -57,7 +57,7 @@ TEST(LandCsv, LoadsTheTrondheimPolygons) {
   EXPECT_EQ(land_at(63.4800, 10.4500), 0);
 }
 
-TEST(LandCsv, MalformedFilesAreRejected) {
+TEST(scenario_LandCsv, MalformedFilesAreRejected) {
   const fs::path p = fs::temp_directory_path() / "pelorus_bad_land.csv";
   std::ofstream(p) << "2,4\n1,2,x,4\n1,2,3,4\n";
   try {
@@ -73,7 +73,7 @@ TEST(LandCsv, MalformedFilesAreRejected) {
   EXPECT_THROW(load_psbmpc_land_csv(kCsv, 32, none), ScenarioError);
 }
 
-TEST(LandCsv, ScenarioKeyLandFiles) {
+TEST(scenario_LandCsv, ScenarioKeyLandFiles) {
   const fs::path dir = fs::temp_directory_path() / "pelorus_land_scn";
   fs::create_directories(dir);
   std::ofstream(dir / "boat.yaml") << "# placeholder\n";

@@ -15,7 +15,7 @@ using namespace pelorus::scenario;
 
 namespace {
 
-class LoaderTest : public ::testing::Test {
+class scenario_Loader : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = fs::temp_directory_path() /
@@ -91,7 +91,7 @@ areas:
 
 }  // namespace
 
-TEST_F(LoaderTest, ReadsAndConvertsAGoodFile) {
+TEST_F(scenario_Loader, ReadsAndConvertsAGoodFile) {
   const Scenario s = parse(kGood);
   EXPECT_EQ(s.name, "good");
   EXPECT_EQ(s.format, SourceFormat::kPelorus);
@@ -124,7 +124,7 @@ TEST_F(LoaderTest, ReadsAndConvertsAGoodFile) {
   EXPECT_EQ(s.areas[0].vertices.size(), 4u);  // closing vertex dropped
 }
 
-TEST_F(LoaderTest, WriterRoundTrips) {
+TEST_F(scenario_Loader, WriterRoundTrips) {
   const Scenario a = parse(kGood);
   const Scenario b = parse(write_scenario(a, dir_.string()));
   EXPECT_EQ(b.name, a.name);
@@ -145,7 +145,7 @@ TEST_F(LoaderTest, WriterRoundTrips) {
   EXPECT_EQ(b.areas[0].vertices.size(), 4u);
 }
 
-TEST_F(LoaderTest, RejectsUnknownKey) {
+TEST_F(scenario_Loader, RejectsUnknownKey) {
   expect_error("schema: pelorus.scenario/1\nduration_s: 10\nspeeed: 3\n", 3,
                "unknown key 'speeed'");
   std::string t = kGood;
@@ -153,7 +153,7 @@ TEST_F(LoaderTest, RejectsUnknownKey) {
   expect_error(t, 17, "unknown key 'lenght_m'");
 }
 
-TEST_F(LoaderTest, RejectsNaNAndInfinity) {
+TEST_F(scenario_Loader, RejectsNaNAndInfinity) {
   std::string t = kGood;
   t.replace(t.find("{north_m: 0, east_m: 3000}"), 26, "{north_m: .nan, east_m: 3000}");
   expect_error(t, 13, "not a finite number");
@@ -162,7 +162,7 @@ TEST_F(LoaderTest, RejectsNaNAndInfinity) {
   expect_error(t, 4, "not a finite number");
 }
 
-TEST_F(LoaderTest, RejectsNegativeLength) {
+TEST_F(scenario_Loader, RejectsNegativeLength) {
   std::string t = kGood;
   t.replace(t.find("length_m: 14"), 12, "length_m: -14");
   expect_error(t, 22, "must not be negative");
@@ -171,7 +171,7 @@ TEST_F(LoaderTest, RejectsNegativeLength) {
   expect_error(t, 10, "must be positive");
 }
 
-TEST_F(LoaderTest, RejectsEmptyWaypointList) {
+TEST_F(scenario_Loader, RejectsEmptyWaypointList) {
   std::string t = kGood;
   const size_t a = t.find("  waypoints:\n    - {north_m: 0, east_m: 0");
   const size_t b = t.find("vessels:");
@@ -184,7 +184,7 @@ TEST_F(LoaderTest, RejectsEmptyWaypointList) {
   expect_error(t, 20, "empty waypoint list");
 }
 
-TEST_F(LoaderTest, RejectsSelfCrossingPolygon) {
+TEST_F(scenario_Loader, RejectsSelfCrossingPolygon) {
   std::string t = kGood;
   // A bow-tie: edges 0-1 and 2-3 cross.
   t.replace(t.find("[[500, 500], [500, 600], [600, 600], [600, 500], [500, 500]]"), 60,
@@ -192,7 +192,7 @@ TEST_F(LoaderTest, RejectsSelfCrossingPolygon) {
   expect_error(t, 37, "crosses itself");
 }
 
-TEST_F(LoaderTest, RejectsOtherProblemsWithPositions) {
+TEST_F(scenario_Loader, RejectsOtherProblemsWithPositions) {
   expect_error("schema: pelorus.scenario/2\nduration_s: 10\n", 1, "unsupported schema");
   expect_error("name: x\nduration_s: 10\n", 1, "unknown scenario format");
   // An unclosed flow sequence is only detected at the end of the input (line 3).
@@ -217,7 +217,7 @@ TEST_F(LoaderTest, RejectsOtherProblemsWithPositions) {
   expect_error(t, 13, "needs 'origin'");
 }
 
-TEST(Scenario, ClampOwnSpeedsReportsOnce) {
+TEST(scenario_Scenario, ClampOwnSpeedsReportsOnce) {
   Scenario s;
   s.own_mission = {{0, 0, 10.0}, {100, 0, 10.0}, {200, 0, 5.0}};
   EXPECT_TRUE(clamp_own_speeds(s, 9.7));

@@ -69,7 +69,7 @@ void expect_same_situation(const Scenario& ours, const Scenario& orig) {
 }
 }  // namespace
 
-TEST(ScenarioFiles, EveryShippedScenarioLoads) {
+TEST(scenario_Files, EveryShippedScenarioLoads) {
   size_t n = 0;
   std::vector<fs::path> files;
   for (const auto& e : fs::recursive_directory_iterator(kScenarios))
@@ -87,7 +87,7 @@ TEST(ScenarioFiles, EveryShippedScenarioLoads) {
   EXPECT_EQ(n, 21u + 6u + 3u);  // Imazu 1-21, basic encounters, paper Fig. 3-5
 }
 
-TEST(ScenarioFiles, ImazuConversionsMatchTheOriginals) {
+TEST(scenario_Files, ImazuConversionsMatchTheOriginals) {
   for (int i = 1; i <= 21; ++i) {
     char name[32];
     std::snprintf(name, sizeof name, "imazu%02d.yaml", i);
@@ -99,7 +99,7 @@ TEST(ScenarioFiles, ImazuConversionsMatchTheOriginals) {
   EXPECT_FALSE(fs::exists(kScenarios / "imazu" / "imazu22.yaml"));
 }
 
-TEST(ScenarioFiles, BasicEncounterConversionsMatchTheOriginals) {
+TEST(scenario_Files, BasicEncounterConversionsMatchTheOriginals) {
   for (const char* n : {"head_on", "head_on_sbmpc", "crossing_give_way", "crossing_stand_on",
                         "overtaking", "overtaken"}) {
     SCOPED_TRACE(n);

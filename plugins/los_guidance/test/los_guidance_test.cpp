@@ -30,7 +30,7 @@ pel_nav_state_t nav_at(double n, double e) {
 }
 }  // namespace
 
-TEST(LosGuidanceNode, InlineWaypoints) {
+TEST(los_guidance_Node, InlineWaypoints) {
   FakeHost h(LOS_GUIDANCE_PLUGIN, "org.pelorus.los_guidance");
   h.set("waypoints", "[{north: 0, east: 0, speed: 3}, {north: 1000, east: 0, speed: 4}]");
   std::vector<pel_guidance_reference_t> out;
@@ -56,7 +56,7 @@ TEST(LosGuidanceNode, InlineWaypoints) {
   EXPECT_EQ(out.back().finished, 1u);
 }
 
-TEST(LosGuidanceNode, ConfigErrors) {
+TEST(los_guidance_Node, ConfigErrors) {
   {
     FakeHost h(LOS_GUIDANCE_PLUGIN, "org.pelorus.los_guidance");
     EXPECT_EQ(h.create_and_configure(), PEL_ERR_CONFIG);
@@ -84,7 +84,7 @@ TEST(LosGuidanceNode, ConfigErrors) {
   }
 }
 
-TEST(LosGuidanceNode, ScenarioMissionAndSpeedClamp) {
+TEST(los_guidance_Node, ScenarioMissionAndSpeedClamp) {
   if (!fs::exists(kTelemetron)) GTEST_SKIP();
   FakeHost h(LOS_GUIDANCE_PLUGIN, "org.pelorus.los_guidance");
   h.set("scenario", std::string(PELORUS_DATA_DIR) + "/imazu/imazu_cases/imazu01.yaml");
@@ -108,7 +108,7 @@ TEST(LosGuidanceNode, ScenarioMissionAndSpeedClamp) {
 // the first leg is done, |cross-track error| stays below 25 m at all times
 // (the overshoot of the 90 deg turns at 5 m/s) and below 2 m once 90 s have
 // passed since the last waypoint switch.
-TEST(LosGuidanceEndToEnd, WaypointMissionCrossTrackBound) {
+TEST(los_guidance_EndToEnd, WaypointMissionCrossTrackBound) {
   if (!fs::exists(kTelemetron)) GTEST_SKIP();
   const fs::path scen = fs::temp_directory_path() / "pelorus_los_e2e.yaml";
   std::ofstream(scen) << "schema: pelorus.scenario/1\nname: e2e\nduration_s: 1000\n"
@@ -258,7 +258,7 @@ size_t column(const std::vector<std::string>& header, const std::string& name) {
 
 }  // namespace
 
-class PelorusHost : public ::testing::Test {
+class los_guidance_Host : public ::testing::Test {
  protected:
   void SetUp() override {
     if (!have_host_and_autopilot()) GTEST_SKIP() << "needs PELORUS_BIN and the autopilot_pd plugin";
@@ -272,9 +272,9 @@ class PelorusHost : public ::testing::Test {
   fs::path dir_;
 };
 
-// Same bound as LosGuidanceEndToEnd, now with the autopilot_pd plugin and the
+// Same bound as los_guidance_EndToEnd, now with the autopilot_pd plugin and the
 // host's scheduler (actuator fed back with one tick delay).
-TEST_F(PelorusHost, MissionCrossTrackBound) {
+TEST_F(los_guidance_Host, MissionCrossTrackBound) {
   const fs::path summary = dir_ / "summary.json";
   ASSERT_EQ(run_graph(dir_, "--seed 5 --set sim.summary_out=" + summary.string()), 0)
       << slurp(dir_ / "log.txt");
@@ -312,7 +312,7 @@ TEST_F(PelorusHost, MissionCrossTrackBound) {
               worst_settled);
 }
 
-TEST_F(PelorusHost, SameSeedSameTrajectoriesOtherSeedOtherNoise) {
+TEST_F(los_guidance_Host, SameSeedSameTrajectoriesOtherSeedOtherNoise) {
   auto run = [&](const std::string& seed, const std::string& tag) {
     const fs::path d = dir_ / tag;
     fs::create_directories(d);

@@ -19,7 +19,7 @@ const std::string kSrc = PELORUS_SOURCE_DIR;
 const std::string kFig4 = kSrc + "/scenarios/paper/fig4_noncooperating_headon_crossing_port.yaml";
 }  // namespace
 
-class SimWorldNode : public ::testing::Test {
+class sim_world_Node : public ::testing::Test {
  protected:
   void SetUp() override {
     if (!fs::exists(kSrc + "/configs/vessels/telemetron.yaml"))
@@ -27,7 +27,7 @@ class SimWorldNode : public ::testing::Test {
   }
 };
 
-TEST_F(SimWorldNode, DescriptorMatchesManifest) {
+TEST_F(sim_world_Node, DescriptorMatchesManifest) {
   FakeHost h(kPlugin, "org.pelorus.sim_world");
   const pel_plugin_descriptor_t* d = h.descriptor();
   EXPECT_EQ(d->kind, uint32_t(PEL_KIND_SIMULATOR));
@@ -47,7 +47,7 @@ TEST_F(SimWorldNode, DescriptorMatchesManifest) {
         << d->params[i].name;
 }
 
-TEST_F(SimWorldNode, PublishesNavAndTruthAndStopsAtTheEnd) {
+TEST_F(sim_world_Node, PublishesNavAndTruthAndStopsAtTheEnd) {
   FakeHost h(kPlugin, "org.pelorus.sim_world");
   const fs::path out = fs::temp_directory_path() / "pelorus_sim_world_summary.json";
   fs::remove(out);
@@ -102,7 +102,7 @@ TEST_F(SimWorldNode, PublishesNavAndTruthAndStopsAtTheEnd) {
   EXPECT_TRUE(logged);
 }
 
-TEST_F(SimWorldNode, BadScenarioIsAConfigErrorWithPosition) {
+TEST_F(sim_world_Node, BadScenarioIsAConfigErrorWithPosition) {
   const fs::path bad = fs::temp_directory_path() / "pelorus_bad_scenario.yaml";
   std::ofstream(bad) << "schema: pelorus.scenario/1\nduration_s: -5\n";
   FakeHost h(kPlugin, "org.pelorus.sim_world");
@@ -112,7 +112,7 @@ TEST_F(SimWorldNode, BadScenarioIsAConfigErrorWithPosition) {
   EXPECT_NE(h.last_error().find("must not be negative"), std::string::npos) << h.last_error();
 }
 
-TEST_F(SimWorldNode, ColavFileNeedsAVesselForTheOwnShip) {
+TEST_F(sim_world_Node, ColavFileNeedsAVesselForTheOwnShip) {
   FakeHost h(kPlugin, "org.pelorus.sim_world");
   h.set("scenario", std::string(PELORUS_DATA_DIR) + "/imazu/imazu_cases/imazu05.yaml");
   EXPECT_EQ(h.create_and_configure(), PEL_ERR_CONFIG);
@@ -132,7 +132,7 @@ TEST_F(SimWorldNode, ColavFileNeedsAVesselForTheOwnShip) {
   EXPECT_EQ(map_warnings, 1);
 }
 
-TEST_F(SimWorldNode, NonFiniteActuatorCommandIsIgnored) {
+TEST_F(sim_world_Node, NonFiniteActuatorCommandIsIgnored) {
   FakeHost h(kPlugin, "org.pelorus.sim_world");
   h.set("scenario", kFig4);
   h.set("nav_noise", "false");

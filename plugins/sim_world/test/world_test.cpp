@@ -78,14 +78,14 @@ struct Loop {
 
 }  // namespace
 
-class WorldTest : public ::testing::Test {
+class sim_world_World : public ::testing::Test {
  protected:
   void SetUp() override {
     if (!fs::exists(kTelemetron)) GTEST_SKIP() << "no " << kTelemetron << " (libs/marine owner)";
   }
 };
 
-TEST_F(WorldTest, KinematicConstantVelocityAndSchedule) {
+TEST_F(sim_world_World, KinematicConstantVelocityAndSchedule) {
   sc::Scenario s = base_scenario();
   s.vessels.push_back(
       target("cv", {1000, 1000, sc::kPi / 2, 0, 4.0}, sc::BehaviourType::kConstantVelocity));
@@ -112,7 +112,7 @@ TEST_F(WorldTest, KinematicConstantVelocityAndSchedule) {
   EXPECT_NEAR(t[2].speed, 0.0, 1e-9);  // stopped at 0.2 m/s^2 within 10 s of t = 200
 }
 
-TEST_F(WorldTest, WaypointRouteIsFollowed) {
+TEST_F(sim_world_World, WaypointRouteIsFollowed) {
   sc::Scenario s = base_scenario(1000);
   sc::Vessel r = target("route", {0, 2000, 0, 0, 5.0}, sc::BehaviourType::kWaypoints);
   r.behaviour.waypoints = {{1000, 2000, 5.0}, {1000, 3000, 5.0}};
@@ -129,7 +129,7 @@ TEST_F(WorldTest, WaypointRouteIsFollowed) {
   EXPECT_NEAR(marine::angle_diff(t.course, sc::kPi / 2), 0.0, 0.05);  // holds the last leg's course
 }
 
-TEST_F(WorldTest, ColregsHeadOnTurnsStarboardAndNonCooperatingWrongWay) {
+TEST_F(sim_world_World, ColregsHeadOnTurnsStarboardAndNonCooperatingWrongWay) {
   for (auto type : {sc::BehaviourType::kColregs, sc::BehaviourType::kNonCooperating}) {
     sc::Scenario s = base_scenario();
     sc::Vessel v = target("ho", {3000, 20, -sc::kPi, 0, 5.0}, type);
@@ -154,7 +154,7 @@ TEST_F(WorldTest, ColregsHeadOnTurnsStarboardAndNonCooperatingWrongWay) {
   }
 }
 
-TEST_F(WorldTest, ColregsStandOnVesselKeepsCourse) {
+TEST_F(sim_world_World, ColregsStandOnVesselKeepsCourse) {
   sc::Scenario s = base_scenario();
   // Own ship approaches from this vessel's port side (vessel heads west, own
   // ship comes from the south): the vessel is stand-on.
@@ -168,7 +168,7 @@ TEST_F(WorldTest, ColregsStandOnVesselKeepsCourse) {
   }
 }
 
-TEST_F(WorldTest, CurrentCarriesAnUnpoweredShip) {
+TEST_F(sim_world_World, CurrentCarriesAnUnpoweredShip) {
   sc::Scenario s = base_scenario(100);
   s.own_ship.start.speed_mps = 0.0;
   s.environment.current_east_mps = 0.5;
@@ -182,7 +182,7 @@ TEST_F(WorldTest, CurrentCarriesAnUnpoweredShip) {
   EXPECT_NEAR(t.north, 0.0, 1.0);
 }
 
-TEST_F(WorldTest, NoiseIsSeededAndDeterministic) {
+TEST_F(sim_world_World, NoiseIsSeededAndDeterministic) {
   sc::Scenario s = base_scenario(60);
   s.environment.nav_noise = {1.0, 0.01, 0.1, 0.01, 0.01};
   s.vessels.push_back(target("cv", {1000, 100, -sc::kPi, 0, 3.0}, sc::BehaviourType::kColregs));
@@ -214,7 +214,7 @@ TEST_F(WorldTest, NoiseIsSeededAndDeterministic) {
   EXPECT_GT(differing, a.size() / 4);
 }
 
-TEST_F(WorldTest, NoiseHasTheRequestedSpread) {
+TEST_F(sim_world_World, NoiseHasTheRequestedSpread) {
   sc::Scenario s = base_scenario(10);
   s.environment.nav_noise.position_m = 2.0;
   World w(s, WorldConfig{});
@@ -234,7 +234,7 @@ TEST_F(WorldTest, NoiseHasTheRequestedSpread) {
   EXPECT_EQ(q.nav().north, q.own_state().north);
 }
 
-TEST_F(WorldTest, UnreachableImazuSpeedIsReportedOnce) {
+TEST_F(sim_world_World, UnreachableImazuSpeedIsReportedOnce) {
   sc::LoadOptions opt;
   opt.vessel_dir = kVessels;
   const sc::Scenario s =
@@ -250,7 +250,7 @@ TEST_F(WorldTest, UnreachableImazuSpeedIsReportedOnce) {
   EXPECT_LT(w.own_model().max_surge_speed(), 10.0);
 }
 
-TEST_F(WorldTest, PaperScenariosNeedAvoidance) {
+TEST_F(sim_world_World, PaperScenariosNeedAvoidance) {
   // Without any avoidance (own ship on its mission, obstacles on their
   // routes/schedules, no COLREGs reactions) every obstacle comes within
   // d_safe = 185.2 m, and none is within d_init = 1852 m at the start.
@@ -273,7 +273,7 @@ TEST_F(WorldTest, PaperScenariosNeedAvoidance) {
   }
 }
 
-TEST_F(WorldTest, SummaryJson) {
+TEST_F(sim_world_World, SummaryJson) {
   sc::Scenario s = base_scenario(100);
   s.vessels.push_back(target("a \"quoted\" name", {500, 0, -sc::kPi, 0, 0.0},
                              sc::BehaviourType::kConstantVelocity));

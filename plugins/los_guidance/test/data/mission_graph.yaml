@@ -1,5 +1,5 @@
 # Closed loop own ship + simulator + LOS guidance + PD autopilot, no collision
-# avoidance (los_guidance_tests, PelorusHost.*).
+# avoidance (los_guidance_tests, los_guidance_Host.*).
 schema: pelorus.graph/1
 name: los_mission
 vars:

@@ -1,4 +1,4 @@
-# End-to-end test mission (los_guidance_tests, PelorusHost.*): three legs with
+# End-to-end test mission (los_guidance_tests, los_guidance_Host.*): three legs with
 # 90 deg turns at 5 m/s in open water, Seapath-like navigation noise, one
 # constant-velocity vessel far off the route so ground truth has two entries.
 schema: pelorus.scenario/1
