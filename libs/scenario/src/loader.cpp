@@ -171,6 +171,9 @@ struct Parser {
         sp = last_speed;  // later waypoints inherit the speed of the previous leg
       }
       last_speed = sp;
+      // A zero-length leg has no direction: LOS would steer an arbitrary course.
+      if (!out.empty() && out.back().north_m == p.north_m && out.back().east_m == p.east_m)
+        fail(c, n[i], w + " repeats the previous waypoint (zero-length leg)");
       out.push_back({p.north_m, p.east_m, *sp});
     }
     return out;
@@ -415,6 +418,12 @@ struct Parser {
           a.vertices.front().east_m == a.vertices.back().east_m)
         a.vertices.pop_back();
       if (a.vertices.size() < 3) fail(c, pts, what + " needs at least 3 distinct points");
+      for (size_t k = 1; k < a.vertices.size(); ++k)
+        if (a.vertices[k].north_m == a.vertices[k - 1].north_m &&
+            a.vertices[k].east_m == a.vertices[k - 1].east_m)
+          fail(c, pts[k],
+               "polygon " + what + " repeats vertex " + std::to_string(k - 1) + " at " +
+                   std::to_string(k));
       if (auto x = find_self_intersection(a.vertices)) {
         fail(c, pts[x->second],
              "polygon " + what + " ('" + a.name + "') crosses itself: edge " +

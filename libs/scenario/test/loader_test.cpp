@@ -217,6 +217,20 @@ TEST_F(scenario_Loader, RejectsOtherProblemsWithPositions) {
   expect_error(t, 13, "needs 'origin'");
 }
 
+TEST_F(scenario_Loader, RejectsDegenerateGeometry) {
+  std::string t = kGood;
+  t.replace(t.find("{north_m: 0, east_m: 3000}"), 26, "{north_m: 0, east_m: 0}");
+  expect_error(t, 13, "zero-length leg");
+  t = kGood;
+  t.replace(t.find("[[500, 500], [500, 600], [600, 600], [600, 500], [500, 500]]"), 60,
+            "[[500, 500], [500, 600], [500, 600], [600, 500]]");
+  expect_error(t, 37, "repeats vertex 1 at 2");
+  t = kGood;
+  t.replace(t.find("[[500, 500], [500, 600], [600, 600], [600, 500], [500, 500]]"), 60,
+            "[[500, 500], [500, 600], [500, 700]]");
+  expect_error(t, 37, "zero area");
+}
+
 TEST(scenario_Scenario, ClampOwnSpeedsReportsOnce) {
   Scenario s;
   s.own_mission = {{0, 0, 10.0}, {100, 0, 10.0}, {200, 0, 5.0}};
