@@ -35,6 +35,7 @@ plugins:
       magnetic_variation_deg: {type: double, default: 0.0, unit: deg, range: [-180, 180]}
       nav_max_age_s: {type: double, default: 5.0, unit: s, range: [0.01, 3600]}
       ais_max_age_s: {type: double, default: 360.0, unit: s, range: [1, 86400]}
+      ais_fix_time_from_second: {type: bool, default: false, description: "wall clock only: AIS fix time from the message's UTC second"}
       log_rejections: {type: int, default: 20, range: [0, 1000000]}
   - id: org.pelorus.nmea.output
     kind: hardware_driver

@@ -8,6 +8,10 @@
 
 namespace pelorus::nmea {
 
+Json Json::null() {
+  return Json();
+}
+
 Json Json::boolean(bool v) {
   Json j;
   j.kind_ = Kind::kBool;

@@ -8,7 +8,8 @@
 schema: pelorus.graph/1
 name: halo-replay
 vars:
-  capture: ../../../shared/data/navico-halo-pcap/halo_and_0183.pcap   # relative to this file
+  # Relative to this file once it lives in configs/ (from the draft folder: --set vars.capture=...).
+  capture: ../../shared/data/navico-halo-pcap/halo_and_0183.pcap
   origin_lat: 53.179           # near the capture's GLL positions (Harlingen, NL)
   origin_lon: 5.268
   arpa_file: halo-replay-arpa.nmea

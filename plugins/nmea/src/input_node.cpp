@@ -54,6 +54,9 @@ class NmeaInput : public Node {
         .param_double("nav_max_age_s", 5.0, 0.01, 3600, "s",
                       "a nav component older than this loses its valid bit")
         .param_double("ais_max_age_s", 360.0, 1, 86400, "s", "drop AIS targets not heard for this")
+        .param_bool("ais_fix_time_from_second", false,
+                    "wall clock only: date AIS positions by their UTC-second field instead of "
+                    "the arrival time")
         .param_int("log_rejections", 20, 0, 1000000,
                    "log the first N rejected lines at warn level (all are counted)");
   }
@@ -94,6 +97,7 @@ class NmeaInput : public Node {
     own_ = std::make_unique<OwnShip>(frame, no);
     AisOptions ao;
     ao.max_age_s = param_double("ais_max_age_s");
+    ao.fix_time_from_second = param_bool("ais_fix_time_from_second");
     ais_ = std::make_unique<AisTable>(frame, ao);
     log_rejections_ = param_int("log_rejections");
   }

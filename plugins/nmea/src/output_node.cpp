@@ -12,6 +12,7 @@
 #include <map>
 #include <pelorus/sdk/plugin.hpp>
 
+#include "fusion.hpp"
 #include "state.hpp"
 
 namespace pelorus::nmea_plugin {
@@ -137,7 +138,10 @@ class NmeaOutput : public Node {
       char status = terminated ? 'L' : (tr.status == PEL_TRACK_PRELIMINARY ? 'Q' : 'T');
       double dn = tr.state[0] - own_n, de = tr.state[1] - own_e;
       double vn = tr.state[2], ve = tr.state[3];
-      std::string name = "TRK" + std::to_string(tr.id);
+      // AIS-only tracks of the fusion node carry the MMSI in their id.
+      std::string name = tr.id >= kAisTrackIdBase && tr.id - kAisTrackIdBase < (1ull << 30)
+                             ? "AIS" + std::to_string(tr.id - kAisTrackIdBase)
+                             : "TRK" + std::to_string(tr.id);
       if (send_ttm_) {
         Ttm m;
         m.talker = talker_;

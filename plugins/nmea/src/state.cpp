@@ -143,6 +143,16 @@ bool AisTable::update(const Json& message, int64_t now) {
   if (!s.is_position || !s.lat_deg) return false;
   e.has_position = true;
   t.report_stamp_ns = now;
+  if (opts_.fix_time_from_second) {
+    const Json* sec = message.find("second");
+    if (sec && sec->is_number() && sec->as_int() >= 0 && sec->as_int() < 60) {
+      // The fix is at most 59 s old: the last instant before `now` whose UTC
+      // second matches.
+      int64_t now_s = now / 1000000000LL;
+      int64_t lag_s = ((now_s % 60) - sec->as_int() + 60) % 60;
+      t.report_stamp_ns = (now_s - lag_s) * 1000000000LL;
+    }
+  }
   t.msg_type = static_cast<uint32_t>(s.type);
   t.lat_rad = *s.lat_deg * deg;
   t.lon_rad = *s.lon_deg * deg;

@@ -53,6 +53,11 @@ class OwnShip {
 
 struct AisOptions {
   double max_age_s = 360.0;  // targets without a position report this long are dropped
+  // With a wall clock (now_ns = ns since the epoch), date the position by the
+  // UTC second the transponder puts in the message (field "second", 0-59)
+  // instead of by its arrival: removes the slot/relay latency from the
+  // prediction. Off for simulated clocks, where now_ns is not UTC.
+  bool fix_time_from_second = false;
 };
 
 class AisTable {

@@ -11,6 +11,7 @@
 
 #include "fake_host.hpp"
 #include "fusion.hpp"
+#include "pelorus/nmea/ais.hpp"
 #include "pelorus/nmea/geo.hpp"
 #include "pelorus/nmea/json.hpp"
 #include "pelorus/nmea/sentence.hpp"
@@ -434,4 +435,25 @@ TEST(NmeaPluginCommand, DecodeGoldenFileAndRejectLines) {
   EXPECT_DOUBLE_EQ(j1.find("heading")->as_double(), 12.0);
   EXPECT_EQ(j2.find("reason")->as_string(), "no_start_delimiter");
   EXPECT_EQ(j2.find("line")->as_int(), 3);
+}
+
+TEST(NmeaPluginAisTable, FixTimeFromUtcSecondAndStaleTargetsDropped) {
+  // Type 1 from typeexamples.nmea: position with "second": 56.
+  auto d = decode_ais_payload("15N1u<PP1FJuvSRHOE6QIwwh0HQ6", 0);
+  ASSERT_TRUE(d.message);
+  LocalFrame f(42.8, -70.35);
+  const int64_t now = (60LL * 28333333 + 58) * 1000000000LL + 400000000LL;  // UTC second 58.4
+  AisOptions by_second;
+  by_second.fix_time_from_second = true;
+  AisTable a(f, by_second);
+  ASSERT_TRUE(a.update(*d.message, now));
+  auto snap = a.snapshot(now);
+  ASSERT_EQ(snap.size(), 1u);
+  EXPECT_EQ(snap[0].report_stamp_ns, (60LL * 28333333 + 56) * 1000000000LL);
+  AisTable b(f, AisOptions{});
+  ASSERT_TRUE(b.update(*d.message, now));
+  EXPECT_EQ(b.snapshot(now)[0].report_stamp_ns, now);
+  // Older than ais_max_age_s (360 s): gone.
+  EXPECT_TRUE(b.snapshot(now + 361 * 1000000000LL).empty());
+  EXPECT_EQ(b.size(), 0u);
 }

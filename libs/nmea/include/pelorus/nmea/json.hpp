@@ -20,7 +20,7 @@ class Json {
   enum class Kind { kNull, kBool, kInt, kDouble, kString, kObject, kArray };
 
   Json() = default;
-  static Json null() { return Json(); }
+  static Json null();
   static Json boolean(bool v);
   static Json integer(int64_t v);
   static Json number(double v);
