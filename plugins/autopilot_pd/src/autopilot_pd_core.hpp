@@ -46,6 +46,7 @@ class AutopilotPdCore {
   /// `why` set when no command can be computed (no guidance yet, invalid nav).
   std::optional<CoreOutput> on_nav(const pel_nav_state_t& nav, std::string* why);
 
+  bool has_guidance() const { return guidance_.has_value(); }
   const marine::Autopilot& autopilot() const { return autopilot_; }
   const CoreConfig& config() const { return cfg_; }
 

@@ -117,10 +117,18 @@ class AutopilotPdNode : public Node {
     std::string why;
     const auto out = core_->on_nav(nav_, &why);
     if (!out) {
+      // The first nav of a run usually arrives before the first guidance (same
+      // tick, scheduling order): expected, so only noted; later gaps are warnings.
+      if (!published_ && !core_->has_guidance()) {
+        if (!startup_noted_) log_info(why + " (waiting)");
+        startup_noted_ = true;
+        return;
+      }
       warn_limited(why);
       return;
     }
     publish(0, out->command);
+    published_ = true;
   }
 
  private:
@@ -147,6 +155,8 @@ class AutopilotPdNode : public Node {
   std::unique_ptr<AutopilotPdCore> core_;
   pel_nav_state_t nav_{};
   bool fresh_nav_ = false;
+  bool published_ = false;
+  bool startup_noted_ = false;
   uint64_t warnings_ = 0;
 };
 

@@ -292,7 +292,7 @@ TEST(autopilot_pd_Module, PublishesOneCommandPerNav) {
   s.u = 5.0;
   s.heading = marine::deg2rad(179.0);
   const pel_nav_state_t nav = nav_of(s, 100 * kMs);
-  // Nav before any guidance: nothing published, a warning logged.
+  // Nav before any guidance: nothing published, noted in the log.
   ASSERT_EQ(m.inst->on_input(m.inst, 0, &nav), PEL_OK);
   ASSERT_EQ(m.inst->step(m.inst, 100 * kMs), PEL_OK);
   EXPECT_TRUE(m.published.empty());
