@@ -4,6 +4,7 @@
 // same work with direct function calls and a copy (what any framework must at
 // least do), measured in the same run.
 #include <benchmark/benchmark.h>
+#include <pelorus/abi/messages.h>
 #include <spdlog/spdlog.h>
 
 #include <cstring>
@@ -14,13 +15,14 @@
 #include "loader.hpp"
 #include "runtime.hpp"
 
-#include <pelorus/abi/messages.h>
-
 namespace {
 
 std::string chain_yaml(int nodes, double rate_hz) {
-  std::string y = "nodes:\n  n0: {plugin: org.pelorus.bench.counter, rate_hz: " + std::to_string(rate_hz) + "}\n";
-  for (int i = 1; i < nodes; ++i) y += "  n" + std::to_string(i) + ": {plugin: org.pelorus.bench.relay, trigger: in}\n";
+  std::string y =
+      "nodes:\n  n0: {plugin: org.pelorus.bench.counter, rate_hz: " + std::to_string(rate_hz) +
+      "}\n";
+  for (int i = 1; i < nodes; ++i)
+    y += "  n" + std::to_string(i) + ": {plugin: org.pelorus.bench.relay, trigger: in}\n";
   y += "connections:\n";
   for (int i = 1; i < nodes; ++i)
     y += "  - {from: n" + std::to_string(i - 1) + ".out, to: n" + std::to_string(i) + ".in}\n";
@@ -48,10 +50,12 @@ void BM_HostChain50(benchmark::State& state) {
   for (auto _ : state) pelorus::host::run_graph(g, opt);
   double ticks = rate * seconds + 1;
   double messages = ticks * (nodes - 1);
-  state.counters["s_per_message"] = benchmark::Counter(messages * double(state.iterations()),
-                                                        benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
-  state.counters["s_per_tick"] = benchmark::Counter(ticks * double(state.iterations()),
-                                                     benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["s_per_message"] =
+      benchmark::Counter(messages * double(state.iterations()),
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["s_per_tick"] =
+      benchmark::Counter(ticks * double(state.iterations()),
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_HostChain50)->Unit(benchmark::kMillisecond);
 
@@ -63,13 +67,15 @@ void BM_DirectCallChain50_Baseline(benchmark::State& state) {
   std::vector<std::function<void(const pel_nav_state_t&)>> chain(nodes);
   double sink = 0;
   for (int i = nodes - 1; i >= 0; --i) {
-    if (i == nodes - 1) chain[i] = [&](const pel_nav_state_t& m) { sink += m.north_m; };
-    else chain[i] = [&, i](const pel_nav_state_t& m) {
-      pel_nav_state_t c;
-      std::memcpy(&c, &m, sizeof c);
-      c.north_m += 1;
-      chain[i + 1](c);
-    };
+    if (i == nodes - 1)
+      chain[i] = [&](const pel_nav_state_t& m) { sink += m.north_m; };
+    else
+      chain[i] = [&, i](const pel_nav_state_t& m) {
+        pel_nav_state_t c;
+        std::memcpy(&c, &m, sizeof c);
+        c.north_m += 1;
+        chain[i + 1](c);
+      };
   }
   for (auto _ : state) {
     for (int t = 0; t < int(ticks); ++t) {
@@ -79,8 +85,9 @@ void BM_DirectCallChain50_Baseline(benchmark::State& state) {
     }
     benchmark::DoNotOptimize(sink);
   }
-  state.counters["s_per_message"] = benchmark::Counter(ticks * (nodes - 1) * double(state.iterations()),
-                                                       benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["s_per_message"] =
+      benchmark::Counter(ticks * (nodes - 1) * double(state.iterations()),
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_DirectCallChain50_Baseline)->Unit(benchmark::kMillisecond);
 

@@ -1,9 +1,8 @@
 // Trivial nodes for the message-passing benchmark (same shapes as the test
 // plugins, separate ids so that a benchmark build never depends on tests).
-#include <pelorus/sdk/plugin.hpp>
-
 #include <cmath>
 #include <fstream>
+#include <pelorus/sdk/plugin.hpp>
 
 namespace {
 

@@ -63,7 +63,8 @@ std::vector<std::string> split(const std::string& s, char sep) {
   return out;
 }
 
-std::vector<std::string> search_path(const std::vector<std::string>& cli, const std::vector<std::string>& graph) {
+std::vector<std::string> search_path(const std::vector<std::string>& cli,
+                                     const std::vector<std::string>& graph) {
   std::vector<std::string> dirs = cli;
   if (const char* env = std::getenv("PELORUS_PLUGIN_PATH"))
     for (auto& d : split(env, ':')) dirs.push_back(d);
@@ -91,7 +92,9 @@ void setup_logging(const std::string& level) {
   spdlog::set_level(spdlog::level::from_str(level));
 }
 
-void on_signal(int) { g_stop_requested.store(true); }
+void on_signal(int) {
+  g_stop_requested.store(true);
+}
 
 void print_load_problems(const PluginRegistry& reg) {
   for (const auto& e : reg.errors()) spdlog::warn("plugin library {}: {}", e.path, e.reason);
@@ -137,10 +140,14 @@ int cmd_run(int argc, char** argv, bool validate_only) {
   for (int i = 0; i < argc; ++i) {
     std::string a = argv[i], v;
     if (a == "--help" || a == "-h") {
-      std::cout << (validate_only ? "usage: pelorus validate CONFIG [--set node.param=value]... [--plugin-path DIR]...\n"
-                                  : "usage: pelorus run CONFIG [--duration S] [--clock sim|wall] [--realtime-factor X]\n"
-                                    "                   [--seed N] [--record FILE | --no-record] [--set node.param=value]...\n"
-                                    "                   [--plugin-path DIR]... [--log-level LEVEL]\n");
+      std::cout << (validate_only
+                        ? "usage: pelorus validate CONFIG [--set node.param=value]... "
+                          "[--plugin-path DIR]...\n"
+                        : "usage: pelorus run CONFIG [--duration S] [--clock sim|wall] "
+                          "[--realtime-factor X]\n"
+                          "                   [--seed N] [--record FILE | --no-record] [--set "
+                          "node.param=value]...\n"
+                          "                   [--plugin-path DIR]... [--log-level LEVEL]\n");
       return 0;
     }
     auto num = [&](double& d) {
@@ -153,14 +160,26 @@ int cmd_run(int argc, char** argv, bool validate_only) {
       }
       return true;
     };
-    if (a == "--set") { if (!take(i, argc, argv, v)) return kExitUsage; c.sets.push_back(v); }
-    else if (a == "--plugin-path") { if (!take(i, argc, argv, v)) return kExitUsage; c.plugin_paths.push_back(v); }
-    else if (a == "--log-level") { if (!take(i, argc, argv, c.log_level)) return kExitUsage; }
-    else if (!validate_only && a == "--duration") { if (!num(opt.duration_s)) return kExitUsage; }
-    else if (!validate_only && a == "--realtime-factor") { if (!num(opt.realtime_factor)) return kExitUsage; }
-    else if (!validate_only && a == "--seed") { double s; if (!num(s)) return kExitUsage; opt.seed = int64_t(s); }
-    else if (!validate_only && a == "--record") { if (!take(i, argc, argv, opt.record_path)) return kExitUsage; }
-    else if (!validate_only && a == "--no-record") opt.no_record = true;
+    if (a == "--set") {
+      if (!take(i, argc, argv, v)) return kExitUsage;
+      c.sets.push_back(v);
+    } else if (a == "--plugin-path") {
+      if (!take(i, argc, argv, v)) return kExitUsage;
+      c.plugin_paths.push_back(v);
+    } else if (a == "--log-level") {
+      if (!take(i, argc, argv, c.log_level)) return kExitUsage;
+    } else if (!validate_only && a == "--duration") {
+      if (!num(opt.duration_s)) return kExitUsage;
+    } else if (!validate_only && a == "--realtime-factor") {
+      if (!num(opt.realtime_factor)) return kExitUsage;
+    } else if (!validate_only && a == "--seed") {
+      double s;
+      if (!num(s)) return kExitUsage;
+      opt.seed = int64_t(s);
+    } else if (!validate_only && a == "--record") {
+      if (!take(i, argc, argv, opt.record_path)) return kExitUsage;
+    } else if (!validate_only && a == "--no-record")
+      opt.no_record = true;
     else if (!validate_only && a == "--clock") {
       if (!take(i, argc, argv, opt.clock_mode)) return kExitUsage;
       if (opt.clock_mode != "sim" && opt.clock_mode != "wall") {
@@ -170,7 +189,8 @@ int cmd_run(int argc, char** argv, bool validate_only) {
     } else if (!a.empty() && a[0] == '-') {
       std::cerr << "error: unknown option '" << a << "' (see --help)\n";
       return kExitUsage;
-    } else if (config.empty()) config = a;
+    } else if (config.empty())
+      config = a;
     else {
       std::cerr << "error: unexpected argument '" << a << "'\n";
       return kExitUsage;
@@ -183,8 +203,8 @@ int cmd_run(int argc, char** argv, bool validate_only) {
   int rc = prepare(config, c, reg, graph);
   if (rc != kExitOk) return rc;
   if (validate_only) {
-    std::cout << config << ": valid (" << graph.nodes.size() << " nodes, " << graph.connections.size()
-              << " connections)\n";
+    std::cout << config << ": valid (" << graph.nodes.size() << " nodes, "
+              << graph.connections.size() << " connections)\n";
     return kExitOk;
   }
   return run_graph(graph, opt);
@@ -199,16 +219,25 @@ std::string json_str(const std::string& s) {
   std::string o = "\"";
   for (char ch : s) {
     switch (ch) {
-      case '"': o += "\\\""; break;
-      case '\\': o += "\\\\"; break;
-      case '\n': o += "\\n"; break;
-      case '\t': o += "\\t"; break;
+      case '"':
+        o += "\\\"";
+        break;
+      case '\\':
+        o += "\\\\";
+        break;
+      case '\n':
+        o += "\\n";
+        break;
+      case '\t':
+        o += "\\t";
+        break;
       default:
         if (static_cast<unsigned char>(ch) < 0x20) {
           char b[8];
           std::snprintf(b, sizeof b, "\\u%04x", ch);
           o += b;
-        } else o += ch;
+        } else
+          o += ch;
     }
   }
   return o + "\"";
@@ -219,10 +248,18 @@ int cmd_plugins(int argc, char** argv) {
   bool json = false;
   for (int i = 0; i < argc; ++i) {
     std::string a = argv[i], v;
-    if (a == "--path") { if (!take(i, argc, argv, v)) return kExitUsage; dirs.push_back(v); }
-    else if (a == "--json") json = true;
-    else if (a == "--help" || a == "-h") { std::cout << "usage: pelorus plugins [--path DIR]... [--json]\n"; return 0; }
-    else { std::cerr << "error: unknown option '" << a << "'\n"; return kExitUsage; }
+    if (a == "--path") {
+      if (!take(i, argc, argv, v)) return kExitUsage;
+      dirs.push_back(v);
+    } else if (a == "--json")
+      json = true;
+    else if (a == "--help" || a == "-h") {
+      std::cout << "usage: pelorus plugins [--path DIR]... [--json]\n";
+      return 0;
+    } else {
+      std::cerr << "error: unknown option '" << a << "'\n";
+      return kExitUsage;
+    }
   }
   setup_logging("warn");
   PluginRegistry reg;
@@ -232,22 +269,30 @@ int cmd_plugins(int argc, char** argv) {
     bool first = true;
     for (const auto& [id, p] : reg.plugins()) {
       const auto* d = p.desc;
-      std::cout << (first ? "" : ",") << "\n {\"id\": " << json_str(id) << ", \"kind\": " << json_str(kind_name(d->kind))
-                << ", \"version\": " << json_str(d->version) << ", \"library\": " << json_str(p.library->path)
-                << ", \"inputs\": [";
+      std::cout << (first ? "" : ",") << "\n {\"id\": " << json_str(id)
+                << ", \"kind\": " << json_str(kind_name(d->kind))
+                << ", \"version\": " << json_str(d->version)
+                << ", \"library\": " << json_str(p.library->path) << ", \"inputs\": [";
       for (uint32_t i = 0; i < d->input_count; ++i)
-        std::cout << (i ? "," : "") << "{\"name\": " << json_str(d->inputs[i].name) << ", \"schema\": "
-                  << json_str(std::string(d->inputs[i].schema) + "/" + std::to_string(d->inputs[i].schema_version))
-                  << ", \"required\": " << ((d->inputs[i].flags & PEL_PORT_REQUIRED) ? "true" : "false") << "}";
+        std::cout << (i ? "," : "") << "{\"name\": " << json_str(d->inputs[i].name)
+                  << ", \"schema\": "
+                  << json_str(std::string(d->inputs[i].schema) + "/" +
+                              std::to_string(d->inputs[i].schema_version))
+                  << ", \"required\": "
+                  << ((d->inputs[i].flags & PEL_PORT_REQUIRED) ? "true" : "false") << "}";
       std::cout << "], \"outputs\": [";
       for (uint32_t i = 0; i < d->output_count; ++i)
-        std::cout << (i ? "," : "") << "{\"name\": " << json_str(d->outputs[i].name) << ", \"schema\": "
-                  << json_str(std::string(d->outputs[i].schema) + "/" + std::to_string(d->outputs[i].schema_version)) << "}";
+        std::cout << (i ? "," : "") << "{\"name\": " << json_str(d->outputs[i].name)
+                  << ", \"schema\": "
+                  << json_str(std::string(d->outputs[i].schema) + "/" +
+                              std::to_string(d->outputs[i].schema_version))
+                  << "}";
       std::cout << "], \"params\": [";
       for (uint32_t i = 0; i < d->param_count; ++i)
-        std::cout << (i ? "," : "") << "{\"name\": " << json_str(d->params[i].name) << ", \"type\": "
-                  << json_str(param_type(d->params[i].type)) << ", \"default\": "
-                  << (d->params[i].default_yaml ? json_str(d->params[i].default_yaml) : "null") << "}";
+        std::cout << (i ? "," : "") << "{\"name\": " << json_str(d->params[i].name)
+                  << ", \"type\": " << json_str(param_type(d->params[i].type)) << ", \"default\": "
+                  << (d->params[i].default_yaml ? json_str(d->params[i].default_yaml) : "null")
+                  << "}";
       std::cout << "]}";
       first = false;
     }
@@ -260,7 +305,8 @@ int cmd_plugins(int argc, char** argv) {
     std::cout << "], \"errors\": [";
     first = true;
     for (const auto& e : reg.errors()) {
-      std::cout << (first ? "" : ", ") << "{\"library\": " << json_str(e.path) << ", \"reason\": " << json_str(e.reason) << "}";
+      std::cout << (first ? "" : ", ") << "{\"library\": " << json_str(e.path)
+                << ", \"reason\": " << json_str(e.reason) << "}";
       first = false;
     }
     std::cout << "]}\n";
@@ -268,27 +314,34 @@ int cmd_plugins(int argc, char** argv) {
   }
   for (const auto& [id, p] : reg.plugins()) {
     const auto* d = p.desc;
-    std::cout << id << "  (" << kind_name(d->kind) << ", " << d->version << ")  " << d->name << "\n";
+    std::cout << id << "  (" << kind_name(d->kind) << ", " << d->version << ")  " << d->name
+              << "\n";
     if (d->description && *d->description) std::cout << "    " << d->description << "\n";
     std::cout << "    library: " << p.library->path << "\n";
     for (uint32_t i = 0; i < d->input_count; ++i)
-      std::cout << "    in  " << d->inputs[i].name << " : " << d->inputs[i].schema << "/" << d->inputs[i].schema_version
+      std::cout << "    in  " << d->inputs[i].name << " : " << d->inputs[i].schema << "/"
+                << d->inputs[i].schema_version
                 << ((d->inputs[i].flags & PEL_PORT_REQUIRED) ? " (required)" : "") << "\n";
     for (uint32_t i = 0; i < d->output_count; ++i)
-      std::cout << "    out " << d->outputs[i].name << " : " << d->outputs[i].schema << "/" << d->outputs[i].schema_version << "\n";
+      std::cout << "    out " << d->outputs[i].name << " : " << d->outputs[i].schema << "/"
+                << d->outputs[i].schema_version << "\n";
     for (uint32_t i = 0; i < d->param_count; ++i) {
       const auto& pd = d->params[i];
       std::cout << "    param " << pd.name << " : " << param_type(pd.type);
-      if (pd.default_yaml) std::cout << " = " << pd.default_yaml;
-      else if (pd.flags & PEL_PARAM_REQUIRED) std::cout << " (required)";
-      if (pd.flags & (PEL_PARAM_HAS_MIN | PEL_PARAM_HAS_MAX)) std::cout << " in [" << pd.min << ", " << pd.max << "]";
+      if (pd.default_yaml)
+        std::cout << " = " << pd.default_yaml;
+      else if (pd.flags & PEL_PARAM_REQUIRED)
+        std::cout << " (required)";
+      if (pd.flags & (PEL_PARAM_HAS_MIN | PEL_PARAM_HAS_MAX))
+        std::cout << " in [" << pd.min << ", " << pd.max << "]";
       if (pd.unit && *pd.unit) std::cout << " " << pd.unit;
       if (pd.description && *pd.description) std::cout << "  — " << pd.description;
       std::cout << "\n";
     }
   }
   for (const auto& [name, c] : reg.commands())
-    std::cout << "command " << name << "  — " << (c.desc->summary ? c.desc->summary : "") << "  (" << c.library->path << ")\n";
+    std::cout << "command " << name << "  — " << (c.desc->summary ? c.desc->summary : "") << "  ("
+              << c.library->path << ")\n";
   for (const auto& e : reg.errors()) std::cout << "error: " << e.path << ": " << e.reason << "\n";
   return reg.errors().empty() ? kExitOk : kExitPluginLoad;
 }
@@ -298,15 +351,34 @@ std::string field_value(const Field& f, const uint8_t* base, bool json) {
   const uint8_t* p = base + f.offset;
   std::ostringstream o;
   o.precision(17);
-  auto rd = [&](auto v) { std::memcpy(&v, p, sizeof v); return v; };
+  auto rd = [&](auto v) {
+    std::memcpy(&v, p, sizeof v);
+    return v;
+  };
   switch (f.type) {
-    case FieldType::F64: { double v = rd(0.0); if (json && !std::isfinite(v)) o << "null"; else o << v; break; }
-    case FieldType::I64: o << rd(int64_t(0)); break;
-    case FieldType::U64: o << rd(uint64_t(0)); break;
-    case FieldType::I32: o << rd(int32_t(0)); break;
-    case FieldType::U32: o << rd(uint32_t(0)); break;
+    case FieldType::F64: {
+      double v = rd(0.0);
+      if (json && !std::isfinite(v))
+        o << "null";
+      else
+        o << v;
+      break;
+    }
+    case FieldType::I64:
+      o << rd(int64_t(0));
+      break;
+    case FieldType::U64:
+      o << rd(uint64_t(0));
+      break;
+    case FieldType::I32:
+      o << rd(int32_t(0));
+      break;
+    case FieldType::U32:
+      o << rd(uint32_t(0));
+      break;
     case FieldType::Chars: {
-      std::string s(reinterpret_cast<const char*>(p), strnlen(reinterpret_cast<const char*>(p), f.count));
+      std::string s(reinterpret_cast<const char*>(p),
+                    strnlen(reinterpret_cast<const char*>(p), f.count));
       o << (json ? json_str(s) : s);
       break;
     }
@@ -329,15 +401,24 @@ int cmd_export(int argc, char** argv) {
   bool list = false;
   for (int i = 0; i < argc; ++i) {
     std::string a = argv[i];
-    if (a == "--topic") { if (!take(i, argc, argv, topic)) return kExitUsage; }
-    else if (a == "--format") { if (!take(i, argc, argv, format)) return kExitUsage; }
-    else if (a == "--out") { if (!take(i, argc, argv, out_path)) return kExitUsage; }
-    else if (a == "--list") list = true;
+    if (a == "--topic") {
+      if (!take(i, argc, argv, topic)) return kExitUsage;
+    } else if (a == "--format") {
+      if (!take(i, argc, argv, format)) return kExitUsage;
+    } else if (a == "--out") {
+      if (!take(i, argc, argv, out_path)) return kExitUsage;
+    } else if (a == "--list")
+      list = true;
     else if (a == "--help" || a == "-h") {
-      std::cout << "usage: pelorus export RECORDING (--list | --topic /node/port [--format csv|jsonl] [--out FILE])\n";
+      std::cout << "usage: pelorus export RECORDING (--list | --topic /node/port [--format "
+                   "csv|jsonl] [--out FILE])\n";
       return 0;
-    } else if (file.empty()) file = a;
-    else { std::cerr << "error: unexpected argument '" << a << "'\n"; return kExitUsage; }
+    } else if (file.empty())
+      file = a;
+    else {
+      std::cerr << "error: unexpected argument '" << a << "'\n";
+      return kExitUsage;
+    }
   }
   if (file.empty() || (!list && topic.empty()) || (format != "csv" && format != "jsonl")) {
     std::cerr << "error: usage: pelorus export RECORDING --topic NAME [--format csv|jsonl]\n";
@@ -345,70 +426,94 @@ int cmd_export(int argc, char** argv) {
   }
   McapReader r;
   std::string err;
-  if (!r.open(file, &err)) { std::cerr << "error: " << err << "\n"; return kExitRuntime; }
+  if (!r.open(file, &err)) {
+    std::cerr << "error: " << err << "\n";
+    return kExitRuntime;
+  }
   std::ofstream fout;
   if (!out_path.empty()) fout.open(out_path);
   std::ostream& out = out_path.empty() ? std::cout : fout;
   bool header_done = false;
   bool found = false;
   std::map<uint16_t, size_t> counts;
-  bool ok = r.for_each([&](const McapMessage& m) {
-    counts[m.channel]++;
-    if (list) return;
-    const auto& ch = r.channels().at(m.channel);
-    if (ch.topic != topic) return;
-    found = true;
-    std::string sname = r.schemas().at(ch.schema_id).name;
-    sname = sname.substr(0, sname.rfind('/'));
-    const Schema* s = find_schema(sname);
-    if (!s) return;
-    MessageBuffer buf;
-    std::string e;
-    if (!deserialise(*s, m.data, m.size, buf, &e)) { spdlog::warn("message {}: {}", m.sequence, e); return; }
-    const auto* base = static_cast<const uint8_t*>(buf.view());
-    if (format == "jsonl") {
-      out << "{\"log_time_ns\": " << m.log_time;
-      for (const auto& f : s->fields) out << ", \"" << f.name << "\": " << field_value(f, base, true);
-      for (const auto& sp : s->spans) {
+  bool ok = r.for_each(
+      [&](const McapMessage& m) {
+        counts[m.channel]++;
+        if (list) return;
+        const auto& ch = r.channels().at(m.channel);
+        if (ch.topic != topic) return;
+        found = true;
+        std::string sname = r.schemas().at(ch.schema_id).name;
+        sname = sname.substr(0, sname.rfind('/'));
+        const Schema* s = find_schema(sname);
+        if (!s) return;
+        MessageBuffer buf;
+        std::string e;
+        if (!deserialise(*s, m.data, m.size, buf, &e)) {
+          spdlog::warn("message {}: {}", m.sequence, e);
+          return;
+        }
+        const auto* base = static_cast<const uint8_t*>(buf.view());
+        if (format == "jsonl") {
+          out << "{\"log_time_ns\": " << m.log_time;
+          for (const auto& f : s->fields)
+            out << ", \"" << f.name << "\": " << field_value(f, base, true);
+          for (const auto& sp : s->spans) {
+            pel_span_t span;
+            std::memcpy(&span, base + sp.offset, sizeof span);
+            if (sp.item_fields.empty()) {
+              out << ", \"" << sp.name << "_count\": " << span.count;
+              continue;
+            }
+            out << ", \"" << sp.name << "\": [";
+            for (uint32_t i = 0; i < span.count; ++i) {
+              const auto* item = static_cast<const uint8_t*>(span.data) + size_t(i) * span.stride;
+              out << (i ? ", " : "") << "{";
+              for (size_t k = 0; k < sp.item_fields.size(); ++k)
+                out << (k ? ", " : "") << "\"" << sp.item_fields[k].name
+                    << "\": " << field_value(sp.item_fields[k], item, true);
+              out << "}";
+            }
+            out << "]";
+          }
+          out << "}\n";
+          return;
+        }
+        // CSV: one row per message, or per item of the first span that has fields.
+        const SpanInfo* sp = nullptr;
+        for (const auto& x : s->spans)
+          if (!x.item_fields.empty()) {
+            sp = &x;
+            break;
+          }
+        if (!header_done) {
+          out << "log_time_ns";
+          for (const auto& f : s->fields) out << "," << f.name;
+          if (sp)
+            for (const auto& f : sp->item_fields) out << "," << sp->name << "." << f.name;
+          out << "\n";
+          header_done = true;
+        }
+        std::string prefix = std::to_string(m.log_time);
+        for (const auto& f : s->fields) prefix += "," + field_value(f, base, false);
+        if (!sp) {
+          out << prefix << "\n";
+          return;
+        }
         pel_span_t span;
-        std::memcpy(&span, base + sp.offset, sizeof span);
-        if (sp.item_fields.empty()) { out << ", \"" << sp.name << "_count\": " << span.count; continue; }
-        out << ", \"" << sp.name << "\": [";
+        std::memcpy(&span, base + sp->offset, sizeof span);
         for (uint32_t i = 0; i < span.count; ++i) {
           const auto* item = static_cast<const uint8_t*>(span.data) + size_t(i) * span.stride;
-          out << (i ? ", " : "") << "{";
-          for (size_t k = 0; k < sp.item_fields.size(); ++k)
-            out << (k ? ", " : "") << "\"" << sp.item_fields[k].name << "\": " << field_value(sp.item_fields[k], item, true);
-          out << "}";
+          out << prefix;
+          for (const auto& f : sp->item_fields) out << "," << field_value(f, item, false);
+          out << "\n";
         }
-        out << "]";
-      }
-      out << "}\n";
-      return;
-    }
-    // CSV: one row per message, or per item of the first span that has fields.
-    const SpanInfo* sp = nullptr;
-    for (const auto& x : s->spans) if (!x.item_fields.empty()) { sp = &x; break; }
-    if (!header_done) {
-      out << "log_time_ns";
-      for (const auto& f : s->fields) out << "," << f.name;
-      if (sp) for (const auto& f : sp->item_fields) out << "," << sp->name << "." << f.name;
-      out << "\n";
-      header_done = true;
-    }
-    std::string prefix = std::to_string(m.log_time);
-    for (const auto& f : s->fields) prefix += "," + field_value(f, base, false);
-    if (!sp) { out << prefix << "\n"; return; }
-    pel_span_t span;
-    std::memcpy(&span, base + sp->offset, sizeof span);
-    for (uint32_t i = 0; i < span.count; ++i) {
-      const auto* item = static_cast<const uint8_t*>(span.data) + size_t(i) * span.stride;
-      out << prefix;
-      for (const auto& f : sp->item_fields) out << "," << field_value(f, item, false);
-      out << "\n";
-    }
-  }, &err);
-  if (!ok) { std::cerr << "error: " << file << ": " << err << "\n"; return kExitRuntime; }
+      },
+      &err);
+  if (!ok) {
+    std::cerr << "error: " << file << ": " << err << "\n";
+    return kExitRuntime;
+  }
   if (list) {
     for (const auto& [id, ch] : r.channels()) {
       std::string sname = r.schemas().count(ch.schema_id) ? r.schemas().at(ch.schema_id).name : "?";
@@ -428,10 +533,18 @@ std::string g_plugin_path_str;
 
 void t_log(const pel_tool_host_t*, pel_log_level_t level, const char* msg) {
   switch (level) {
-    case PEL_LOG_ERROR: spdlog::error("{}", msg); break;
-    case PEL_LOG_WARN: spdlog::warn("{}", msg); break;
-    case PEL_LOG_DEBUG: case PEL_LOG_TRACE: spdlog::debug("{}", msg); break;
-    default: spdlog::info("{}", msg);
+    case PEL_LOG_ERROR:
+      spdlog::error("{}", msg);
+      break;
+    case PEL_LOG_WARN:
+      spdlog::warn("{}", msg);
+      break;
+    case PEL_LOG_DEBUG:
+    case PEL_LOG_TRACE:
+      spdlog::debug("{}", msg);
+      break;
+    default:
+      spdlog::info("{}", msg);
   }
 }
 int t_run_graph(const pel_tool_host_t*, const char* config, int argc, const char* const* args) {
@@ -451,7 +564,8 @@ int main(int argc, char** argv) {
   if (g_exe_path.empty()) g_exe_path = argv[0];
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
-  if (argc < 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h" || std::string(argv[1]) == "help") {
+  if (argc < 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h" ||
+      std::string(argv[1]) == "help") {
     setup_logging("warn");
     PluginRegistry reg;
     reg.scan(search_path({}, {}));
@@ -468,8 +582,8 @@ int main(int argc, char** argv) {
   }
   std::string cmd = argv[1];
   if (cmd == "--version" || cmd == "version") {
-    std::printf("pelorus %s (ABI %u.%u.%u)\n", PELORUS_VERSION, PEL_ABI_VERSION_MAJOR, PEL_ABI_VERSION_MINOR,
-                PEL_ABI_VERSION_PATCH);
+    std::printf("pelorus %s (ABI %u.%u.%u)\n", PELORUS_VERSION, PEL_ABI_VERSION_MAJOR,
+                PEL_ABI_VERSION_MINOR, PEL_ABI_VERSION_PATCH);
     return 0;
   }
   if (cmd == "run") return cmd_run(argc - 2, argv + 2, false);

@@ -36,8 +36,9 @@ std::string join(const std::vector<std::string>& v, const char* sep = ", ") {
   return s;
 }
 
-void check_keys(const YAML::Node& map, const std::string& file, const std::set<std::string>& allowed,
-                const std::string& what, std::vector<std::string>& errors) {
+void check_keys(const YAML::Node& map, const std::string& file,
+                const std::set<std::string>& allowed, const std::string& what,
+                std::vector<std::string>& errors) {
   for (auto it = map.begin(); it != map.end(); ++it) {
     std::string key = it->first.as<std::string>("");
     if (!allowed.count(key)) {
@@ -88,24 +89,28 @@ struct Loader {
     stack.push_back(path);
     std::string dir = fs::path(path).parent_path().string();
     check_keys(root, path,
-               {"schema", "name", "description", "include", "vars", "plugin_path", "clock", "record",
-                "nodes", "connections"},
+               {"schema", "name", "description", "include", "vars", "plugin_path", "clock",
+                "record", "nodes", "connections"},
                "the graph", errors);
     if (auto s = root["schema"]) {
       if (s.as<std::string>("") != "pelorus.graph/1")
-        errors.push_back(loc_of(path, s).str() + ": unsupported schema '" +
-                         s.as<std::string>("") + "' (expected pelorus.graph/1)");
+        errors.push_back(loc_of(path, s).str() + ": unsupported schema '" + s.as<std::string>("") +
+                         "' (expected pelorus.graph/1)");
     }
     if (auto inc = root["include"]) {
       std::vector<YAML::Node> items;
-      if (inc.IsScalar()) items.push_back(inc);
-      else if (inc.IsSequence()) for (auto x : inc) items.push_back(x);
-      else errors.push_back(loc_of(path, inc).str() + ": 'include' must be a path or a list of paths");
+      if (inc.IsScalar())
+        items.push_back(inc);
+      else if (inc.IsSequence())
+        for (auto x : inc) items.push_back(x);
+      else
+        errors.push_back(loc_of(path, inc).str() + ": 'include' must be a path or a list of paths");
       for (auto& x : items) {
         fs::path p = x.as<std::string>("");
         if (p.is_relative()) p = fs::path(dir) / p;
         if (!fs::exists(p)) {
-          errors.push_back(loc_of(path, x).str() + ": included file '" + p.string() + "' not found");
+          errors.push_back(loc_of(path, x).str() + ": included file '" + p.string() +
+                           "' not found");
           continue;
         }
         file(p.string());
@@ -114,12 +119,15 @@ struct Loader {
     if (stack.size() == 1 || g.name.empty())
       if (auto n = root["name"]) g.name = n.as<std::string>("");
     if (auto v = root["vars"]) {
-      if (!v.IsMap()) errors.push_back(loc_of(path, v).str() + ": 'vars' must be a mapping");
-      else for (auto it = v.begin(); it != v.end(); ++it)
-        g.vars[it->first.as<std::string>()] = {it->second, loc_of(path, it->second), dir};
+      if (!v.IsMap())
+        errors.push_back(loc_of(path, v).str() + ": 'vars' must be a mapping");
+      else
+        for (auto it = v.begin(); it != v.end(); ++it)
+          g.vars[it->first.as<std::string>()] = {it->second, loc_of(path, it->second), dir};
     }
     if (auto c = root["clock"]) {
-      if (!c.IsMap()) errors.push_back(loc_of(path, c).str() + ": 'clock' must be a mapping");
+      if (!c.IsMap())
+        errors.push_back(loc_of(path, c).str() + ": 'clock' must be a mapping");
       else {
         check_keys(c, path, {"mode", "realtime_factor", "duration_s", "seed"}, "'clock'", errors);
         for (auto it = c.begin(); it != c.end(); ++it)
@@ -133,69 +141,84 @@ struct Loader {
         if (p.is_relative()) p = fs::path(dir) / p;
         g.plugin_paths.push_back(p.lexically_normal().string());
       };
-      if (pp.IsScalar()) add(pp);
-      else if (pp.IsSequence()) for (auto x : pp) add(x);
+      if (pp.IsScalar())
+        add(pp);
+      else if (pp.IsSequence())
+        for (auto x : pp) add(x);
     }
     if (auto nodes = root["nodes"]) {
-      if (!nodes.IsMap()) errors.push_back(loc_of(path, nodes).str() + ": 'nodes' must be a mapping of instance name -> node");
-      else for (auto it = nodes.begin(); it != nodes.end(); ++it) {
-        std::string name = it->first.as<std::string>("");
-        Location nl = loc_of(path, it->first);
-        static const std::regex ident("[A-Za-z_][A-Za-z0-9_]*");
-        if (!std::regex_match(name, ident)) {
-          errors.push_back(nl.str() + ": node name '" + name + "' must be an identifier ([A-Za-z_][A-Za-z0-9_]*)");
-          continue;
-        }
-        YAML::Node body = it->second;  // by value: the iterator yields a temporary
-        if (!body.IsMap()) {
-          errors.push_back(nl.str() + ": node '" + name + "' must be a mapping");
-          continue;
-        }
-        check_keys(body, path, {"plugin", "rate_hz", "trigger", "params", "on_error", "enabled", "description"},
-                   "node '" + name + "'", errors);
-        RawNode& n = node(name, nl);
-        for (auto f = body.begin(); f != body.end(); ++f) {
-          std::string key = f->first.as<std::string>("");
-          if (key == "params") {
-            if (!f->second.IsMap()) {
-              if (!f->second.IsNull())
-                errors.push_back(loc_of(path, f->second).str() + ": 'params' of node '" + name + "' must be a mapping");
-              continue;
+      if (!nodes.IsMap())
+        errors.push_back(loc_of(path, nodes).str() +
+                         ": 'nodes' must be a mapping of instance name -> node");
+      else
+        for (auto it = nodes.begin(); it != nodes.end(); ++it) {
+          std::string name = it->first.as<std::string>("");
+          Location nl = loc_of(path, it->first);
+          static const std::regex ident("[A-Za-z_][A-Za-z0-9_]*");
+          if (!std::regex_match(name, ident)) {
+            errors.push_back(nl.str() + ": node name '" + name +
+                             "' must be an identifier ([A-Za-z_][A-Za-z0-9_]*)");
+            continue;
+          }
+          YAML::Node body = it->second;  // by value: the iterator yields a temporary
+          if (!body.IsMap()) {
+            errors.push_back(nl.str() + ": node '" + name + "' must be a mapping");
+            continue;
+          }
+          check_keys(
+              body, path,
+              {"plugin", "rate_hz", "trigger", "params", "on_error", "enabled", "description"},
+              "node '" + name + "'", errors);
+          RawNode& n = node(name, nl);
+          for (auto f = body.begin(); f != body.end(); ++f) {
+            std::string key = f->first.as<std::string>("");
+            if (key == "params") {
+              if (!f->second.IsMap()) {
+                if (!f->second.IsNull())
+                  errors.push_back(loc_of(path, f->second).str() + ": 'params' of node '" + name +
+                                   "' must be a mapping");
+                continue;
+              }
+              for (auto p = f->second.begin(); p != f->second.end(); ++p)
+                n.params[p->first.as<std::string>("")] = {p->second, loc_of(path, p->first), dir};
+            } else {
+              n.fields[key] = {f->second, loc_of(path, f->second), dir};
             }
-            for (auto p = f->second.begin(); p != f->second.end(); ++p)
-              n.params[p->first.as<std::string>("")] = {p->second, loc_of(path, p->first), dir};
-          } else {
-            n.fields[key] = {f->second, loc_of(path, f->second), dir};
           }
         }
-      }
     }
     if (auto conns = root["connections"]) {
-      if (!conns.IsSequence()) errors.push_back(loc_of(path, conns).str() + ": 'connections' must be a list");
-      else for (auto c : conns) {
-        if (!c.IsMap()) {
-          errors.push_back(loc_of(path, c).str() + ": a connection must be a mapping {from: node.port, to: node.port}");
-          continue;
+      if (!conns.IsSequence())
+        errors.push_back(loc_of(path, conns).str() + ": 'connections' must be a list");
+      else
+        for (auto c : conns) {
+          if (!c.IsMap()) {
+            errors.push_back(loc_of(path, c).str() +
+                             ": a connection must be a mapping {from: node.port, to: node.port}");
+            continue;
+          }
+          check_keys(c, path, {"from", "to", "delay", "enabled"}, "a connection", errors);
+          RawConnection rc;
+          rc.loc = loc_of(path, c);
+          if (!c["from"] || !c["to"]) {
+            errors.push_back(rc.loc.str() + ": a connection needs both 'from' and 'to'");
+            continue;
+          }
+          rc.from = {c["from"], loc_of(path, c["from"]), dir};
+          rc.to = {c["to"], loc_of(path, c["to"]), dir};
+          if (c["delay"]) rc.delay = Sourced{c["delay"], loc_of(path, c["delay"]), dir};
+          if (c["enabled"]) rc.enabled = Sourced{c["enabled"], loc_of(path, c["enabled"]), dir};
+          // An overlay restating a connection replaces it rather than wiring it twice.
+          auto same =
+              std::find_if(g.connections.begin(), g.connections.end(), [&](const RawConnection& o) {
+                return o.from.value.as<std::string>("") == rc.from.value.as<std::string>("") &&
+                       o.to.value.as<std::string>("") == rc.to.value.as<std::string>("");
+              });
+          if (same != g.connections.end())
+            *same = rc;
+          else
+            g.connections.push_back(rc);
         }
-        check_keys(c, path, {"from", "to", "delay", "enabled"}, "a connection", errors);
-        RawConnection rc;
-        rc.loc = loc_of(path, c);
-        if (!c["from"] || !c["to"]) {
-          errors.push_back(rc.loc.str() + ": a connection needs both 'from' and 'to'");
-          continue;
-        }
-        rc.from = {c["from"], loc_of(path, c["from"]), dir};
-        rc.to = {c["to"], loc_of(path, c["to"]), dir};
-        if (c["delay"]) rc.delay = Sourced{c["delay"], loc_of(path, c["delay"]), dir};
-        if (c["enabled"]) rc.enabled = Sourced{c["enabled"], loc_of(path, c["enabled"]), dir};
-        // An overlay restating a connection replaces it rather than wiring it twice.
-        auto same = std::find_if(g.connections.begin(), g.connections.end(), [&](const RawConnection& o) {
-          return o.from.value.as<std::string>("") == rc.from.value.as<std::string>("") &&
-                 o.to.value.as<std::string>("") == rc.to.value.as<std::string>("");
-        });
-        if (same != g.connections.end()) *same = rc;
-        else g.connections.push_back(rc);
-      }
     }
     stack.pop_back();
   }
@@ -217,7 +240,8 @@ bool expand(const std::string& in, const std::map<std::string, std::string>& var
       std::string name = in.substr(i + 2, end - i - 2);
       auto it = vars.find(name);
       if (it == vars.end()) {
-        err = "unknown variable '${" + name + "}' (define it under 'vars:' or with --set vars." + name + "=...)";
+        err = "unknown variable '${" + name + "}' (define it under 'vars:' or with --set vars." +
+              name + "=...)";
         return false;
       }
       out += it->second;
@@ -305,13 +329,20 @@ bool as_double(const YAML::Node& n, double& out) {
 
 const char* type_name(uint32_t t) {
   switch (t) {
-    case PEL_PARAM_BOOL: return "bool";
-    case PEL_PARAM_INT: return "integer";
-    case PEL_PARAM_DOUBLE: return "number";
-    case PEL_PARAM_STRING: return "string";
-    case PEL_PARAM_PATH: return "path";
-    case PEL_PARAM_DOUBLE_ARRAY: return "list of numbers";
-    case PEL_PARAM_YAML: return "YAML value";
+    case PEL_PARAM_BOOL:
+      return "bool";
+    case PEL_PARAM_INT:
+      return "integer";
+    case PEL_PARAM_DOUBLE:
+      return "number";
+    case PEL_PARAM_STRING:
+      return "string";
+    case PEL_PARAM_PATH:
+      return "path";
+    case PEL_PARAM_DOUBLE_ARRAY:
+      return "list of numbers";
+    case PEL_PARAM_YAML:
+      return "YAML value";
   }
   return "?";
 }
@@ -341,10 +372,12 @@ RawGraph load_raw_graph(const std::string& path, const std::vector<std::string>&
     auto eq = o.find('=');
     auto dot = o.find('.');
     if (eq == std::string::npos || dot == std::string::npos || dot > eq) {
-      errors.push_back(loc.str() + ": expected node.param=value, vars.name=value or clock.key=value");
+      errors.push_back(loc.str() +
+                       ": expected node.param=value, vars.name=value or clock.key=value");
       continue;
     }
-    std::string head = o.substr(0, dot), key = o.substr(dot + 1, eq - dot - 1), val = o.substr(eq + 1);
+    std::string head = o.substr(0, dot), key = o.substr(dot + 1, eq - dot - 1),
+                val = o.substr(eq + 1);
     YAML::Node v;
     try {
       v = YAML::Load(val);
@@ -353,17 +386,23 @@ RawGraph load_raw_graph(const std::string& path, const std::vector<std::string>&
     }
     if (val.empty()) v = YAML::Node("");
     Sourced s{v, loc, cwd};
-    if (head == "vars") g.vars[key] = s;
-    else if (head == "clock") g.clock[key] = s;
+    if (head == "vars")
+      g.vars[key] = s;
+    else if (head == "clock")
+      g.clock[key] = s;
     else {
-      auto it = std::find_if(g.nodes.begin(), g.nodes.end(), [&](const RawNode& n) { return n.name == head; });
+      auto it = std::find_if(g.nodes.begin(), g.nodes.end(),
+                             [&](const RawNode& n) { return n.name == head; });
       if (it == g.nodes.end()) {
         errors.push_back(loc.str() + ": no node named '" + head + "' in the graph");
         continue;
       }
-      static const std::set<std::string> fields = {"plugin", "rate_hz", "trigger", "on_error", "enabled"};
-      if (fields.count(key)) it->fields[key] = s;
-      else it->params[key] = s;
+      static const std::set<std::string> fields = {"plugin", "rate_hz", "trigger", "on_error",
+                                                   "enabled"};
+      if (fields.count(key))
+        it->fields[key] = s;
+      else
+        it->params[key] = s;
     }
   }
   return g;
@@ -377,8 +416,10 @@ Graph resolve_graph(const RawGraph& raw, const PluginRegistry& registry,
   g.plugin_paths = raw.plugin_paths;
   // Variables first: they may refer to each other only by plain value.
   for (const auto& [k, v] : raw.vars) {
-    if (v.value.IsScalar()) g.vars[k] = v.value.Scalar();
-    else errors.push_back(v.loc.str() + ": variable '" + k + "' must be a scalar");
+    if (v.value.IsScalar())
+      g.vars[k] = v.value.Scalar();
+    else
+      errors.push_back(v.loc.str() + ": variable '" + k + "' must be a scalar");
   }
   // Paths in vars are relative to the file that defines them; resolve those that look like files.
   for (const auto& [k, v] : raw.vars) {
@@ -393,13 +434,18 @@ Graph resolve_graph(const RawGraph& raw, const PluginRegistry& registry,
     double d = 0;
     if (k == "mode") {
       std::string m = val.as<std::string>("");
-      if (m != "sim" && m != "wall") errors.push_back(v.loc.str() + ": clock.mode must be 'sim' or 'wall', not '" + m + "'");
-      else g.clock.mode = m;
+      if (m != "sim" && m != "wall")
+        errors.push_back(v.loc.str() + ": clock.mode must be 'sim' or 'wall', not '" + m + "'");
+      else
+        g.clock.mode = m;
     } else if (!as_double(val, d) || !std::isfinite(d) || d < 0) {
       errors.push_back(v.loc.str() + ": clock." + k + " must be a finite number >= 0");
-    } else if (k == "realtime_factor") g.clock.realtime_factor = d;
-    else if (k == "duration_s") g.clock.duration_s = d;
-    else if (k == "seed") g.clock.seed = uint64_t(d);
+    } else if (k == "realtime_factor")
+      g.clock.realtime_factor = d;
+    else if (k == "duration_s")
+      g.clock.duration_s = d;
+    else if (k == "seed")
+      g.clock.seed = uint64_t(d);
   }
   if (raw.record) {
     YAML::Node r = expand_node(raw.record->value, g.vars, raw.record->loc, errors);
@@ -432,7 +478,8 @@ Graph resolve_graph(const RawGraph& raw, const PluginRegistry& registry,
       }
     }
     if (!f.count("plugin")) {
-      errors.push_back(rn.loc.str() + ": node '" + rn.name + "' has no 'plugin' (a plugin id such as org.pelorus.ipda)");
+      errors.push_back(rn.loc.str() + ": node '" + rn.name +
+                       "' has no 'plugin' (a plugin id such as org.pelorus.ipda)");
       continue;
     }
     n.plugin_id = f["plugin"].as<std::string>("");
@@ -441,8 +488,10 @@ Graph resolve_graph(const RawGraph& raw, const PluginRegistry& registry,
     if (!n.plugin) {
       std::vector<std::string> known;
       for (const auto& [id, _] : registry.plugins()) known.push_back(id);
-      std::string msg = ploc.str() + ": node '" + rn.name + "': unknown plugin id '" + n.plugin_id + "'";
-      msg += known.empty() ? " (no plugins found on the plugin path)" : " (known: " + join(known) + ")";
+      std::string msg =
+          ploc.str() + ": node '" + rn.name + "': unknown plugin id '" + n.plugin_id + "'";
+      msg += known.empty() ? " (no plugins found on the plugin path)"
+                           : " (known: " + join(known) + ")";
       for (const auto& e : registry.errors()) msg += "\n  note: " + e.path + ": " + e.reason;
       errors.push_back(msg);
       continue;
@@ -451,8 +500,10 @@ Graph resolve_graph(const RawGraph& raw, const PluginRegistry& registry,
     if (f.count("rate_hz")) {
       double r = 0;
       if (!as_double(f["rate_hz"], r) || !std::isfinite(r) || r <= 0 || r > 1e6)
-        errors.push_back(rn.fields.at("rate_hz").loc.str() + ": rate_hz must be a number in (0, 1e6]");
-      else n.rate_hz = r;
+        errors.push_back(rn.fields.at("rate_hz").loc.str() +
+                         ": rate_hz must be a number in (0, 1e6]");
+      else
+        n.rate_hz = r;
     }
     if (f.count("trigger")) {
       std::string t = f["trigger"].as<std::string>("");
@@ -461,15 +512,17 @@ Graph resolve_graph(const RawGraph& raw, const PluginRegistry& registry,
       if (n.trigger_port < 0) {
         std::vector<std::string> ins;
         for (uint32_t i = 0; i < d->input_count; ++i) ins.push_back(d->inputs[i].name);
-        errors.push_back(rn.fields.at("trigger").loc.str() + ": trigger '" + t + "' is not an input of " +
-                         n.plugin_id + " (inputs: " + join(ins) + ")");
+        errors.push_back(rn.fields.at("trigger").loc.str() + ": trigger '" + t +
+                         "' is not an input of " + n.plugin_id + " (inputs: " + join(ins) + ")");
       }
     }
     if (f.count("on_error")) {
       std::string p = f["on_error"].as<std::string>("");
       if (p != "stop" && p != "continue" && p != "deactivate")
-        errors.push_back(rn.fields.at("on_error").loc.str() + ": on_error must be stop, continue or deactivate");
-      else n.on_error = p;
+        errors.push_back(rn.fields.at("on_error").loc.str() +
+                         ": on_error must be stop, continue or deactivate");
+      else
+        n.on_error = p;
     }
     // ---- parameters against the plugin's schema
     for (const auto& [k, v] : rn.params) {
@@ -478,8 +531,10 @@ Graph resolve_graph(const RawGraph& raw, const PluginRegistry& registry,
       if (!known) {
         std::vector<std::string> names;
         for (uint32_t i = 0; i < d->param_count; ++i) names.push_back(d->params[i].name);
-        errors.push_back(v.loc.str() + ": node '" + rn.name + "': unknown parameter '" + k + "' for " +
-                         n.plugin_id + (names.empty() ? " (it takes none)" : " (expected one of: " + join(names) + ")"));
+        errors.push_back(
+            v.loc.str() + ": node '" + rn.name + "': unknown parameter '" + k + "' for " +
+            n.plugin_id +
+            (names.empty() ? " (it takes none)" : " (expected one of: " + join(names) + ")"));
       }
     }
     n.params.resize(d->param_count);
@@ -506,9 +561,11 @@ Graph resolve_graph(const RawGraph& raw, const PluginRegistry& registry,
         }
       } else {
         if (pd.flags & PEL_PARAM_REQUIRED)
-          errors.push_back(rn.loc.str() + ": node '" + rn.name + "': required parameter '" + pd.name +
-                           "' (" + type_name(pd.type) + (pd.description && *pd.description ? ": " + std::string(pd.description) : "") +
-                           ") is missing");
+          errors.push_back(
+              rn.loc.str() + ": node '" + rn.name + "': required parameter '" + pd.name + "' (" +
+              type_name(pd.type) +
+              (pd.description && *pd.description ? ": " + std::string(pd.description) : "") +
+              ") is missing");
         continue;
       }
       std::string where = vloc.str() + ": node '" + rn.name + "': parameter '" + pd.name + "'";
@@ -517,7 +574,8 @@ Graph resolve_graph(const RawGraph& raw, const PluginRegistry& registry,
           errors.push_back(where + " must be finite, got " + fmt_num(x));
           return false;
         }
-        if (((pd.flags & PEL_PARAM_HAS_MIN) && x < pd.min) || ((pd.flags & PEL_PARAM_HAS_MAX) && x > pd.max)) {
+        if (((pd.flags & PEL_PARAM_HAS_MIN) && x < pd.min) ||
+            ((pd.flags & PEL_PARAM_HAS_MAX) && x > pd.max)) {
           errors.push_back(where + " = " + fmt_num(x) + " is out of range [" +
                            ((pd.flags & PEL_PARAM_HAS_MIN) ? fmt_num(pd.min) : "-inf") + ", " +
                            ((pd.flags & PEL_PARAM_HAS_MAX) ? fmt_num(pd.max) : "inf") + "]" +
@@ -530,27 +588,42 @@ Graph resolve_graph(const RawGraph& raw, const PluginRegistry& registry,
       switch (pd.type) {
         case PEL_PARAM_BOOL: {
           bool b;
-          if (!val.IsScalar() || !as_bool(val, b)) { errors.push_back(where + " must be true or false"); ok = false; }
-          else out.i = b;
+          if (!val.IsScalar() || !as_bool(val, b)) {
+            errors.push_back(where + " must be true or false");
+            ok = false;
+          } else
+            out.i = b;
           break;
         }
         case PEL_PARAM_INT: {
           double x;
-          if (!as_double(val, x) || std::floor(x) != x) { errors.push_back(where + " must be an integer"); ok = false; }
-          else if (range_ok(x)) out.i = int64_t(x);
-          else ok = false;
+          if (!as_double(val, x) || std::floor(x) != x) {
+            errors.push_back(where + " must be an integer");
+            ok = false;
+          } else if (range_ok(x))
+            out.i = int64_t(x);
+          else
+            ok = false;
           break;
         }
         case PEL_PARAM_DOUBLE: {
           double x;
-          if (!as_double(val, x)) { errors.push_back(where + " must be a number"); ok = false; }
-          else if (range_ok(x)) out.d = x;
-          else ok = false;
+          if (!as_double(val, x)) {
+            errors.push_back(where + " must be a number");
+            ok = false;
+          } else if (range_ok(x))
+            out.d = x;
+          else
+            ok = false;
           break;
         }
         case PEL_PARAM_STRING:
         case PEL_PARAM_PATH: {
-          if (!val.IsScalar() && !val.IsNull()) { errors.push_back(where + " must be a string"); ok = false; break; }
+          if (!val.IsScalar() && !val.IsNull()) {
+            errors.push_back(where + " must be a string");
+            ok = false;
+            break;
+          }
           std::string s = val.IsNull() ? "" : val.Scalar();
           if (pd.type == PEL_PARAM_PATH && !s.empty()) {
             fs::path p = s;
@@ -562,12 +635,23 @@ Graph resolve_graph(const RawGraph& raw, const PluginRegistry& registry,
           break;
         }
         case PEL_PARAM_DOUBLE_ARRAY: {
-          if (!val.IsSequence()) { errors.push_back(where + " must be a list of numbers"); ok = false; break; }
+          if (!val.IsSequence()) {
+            errors.push_back(where + " must be a list of numbers");
+            ok = false;
+            break;
+          }
           std::vector<double> a;
           for (auto x : val) {
             double v;
-            if (!as_double(x, v)) { errors.push_back(where + " must contain only numbers"); ok = false; break; }
-            if (!range_ok(v)) { ok = false; break; }
+            if (!as_double(x, v)) {
+              errors.push_back(where + " must contain only numbers");
+              ok = false;
+              break;
+            }
+            if (!range_ok(v)) {
+              ok = false;
+              break;
+            }
             a.push_back(v);
           }
           n.arrays.push_back(std::make_shared<const std::vector<double>>(a));
@@ -607,7 +691,8 @@ Graph resolve_graph(const RawGraph& raw, const PluginRegistry& registry,
     if (std::find(disabled.begin(), disabled.end(), nn) != disabled.end()) return 0;  // dropped
     auto it = index.find(nn);
     if (it == index.end()) {
-      bool exists = std::any_of(raw.nodes.begin(), raw.nodes.end(), [&](const RawNode& r) { return r.name == nn; });
+      bool exists = std::any_of(raw.nodes.begin(), raw.nodes.end(),
+                                [&](const RawNode& r) { return r.name == nn; });
       if (!exists) errors.push_back(s.loc.str() + ": no node named '" + nn + "'");
       return -1;
     }
@@ -616,11 +701,15 @@ Graph resolve_graph(const RawGraph& raw, const PluginRegistry& registry,
     uint32_t count = output ? d->output_count : d->input_count;
     const pel_port_descriptor_t* ports = output ? d->outputs : d->inputs;
     for (uint32_t i = 0; i < count; ++i)
-      if (pn == ports[i].name) { port = i; return 1; }
+      if (pn == ports[i].name) {
+        port = i;
+        return 1;
+      }
     std::vector<std::string> names;
     for (uint32_t i = 0; i < count; ++i) names.push_back(ports[i].name);
-    errors.push_back(s.loc.str() + ": '" + pn + "' is not an " + (output ? "output" : "input") + " of node '" + nn +
-                     "' (" + tmp[node].plugin_id + " " + (output ? "outputs" : "inputs") + ": " +
+    errors.push_back(s.loc.str() + ": '" + pn + "' is not an " + (output ? "output" : "input") +
+                     " of node '" + nn + "' (" + tmp[node].plugin_id + " " +
+                     (output ? "outputs" : "inputs") + ": " +
                      (names.empty() ? "none" : join(names)) + ")");
     return -1;
   };
@@ -629,7 +718,8 @@ Graph resolve_graph(const RawGraph& raw, const PluginRegistry& registry,
     if (rc.enabled) {
       bool en = true;
       YAML::Node v = expand_node(rc.enabled->value, g.vars, rc.enabled->loc, errors);
-      if (!as_bool(v, en)) errors.push_back(rc.enabled->loc.str() + ": 'enabled' must be true or false");
+      if (!as_bool(v, en))
+        errors.push_back(rc.enabled->loc.str() + ": 'enabled' must be true or false");
       if (!en) continue;
     }
     ResolvedConnection c;
@@ -639,22 +729,24 @@ Graph resolve_graph(const RawGraph& raw, const PluginRegistry& registry,
     if (a <= 0 || b <= 0) continue;
     if (rc.delay) {
       bool dl = false;
-      if (!as_bool(rc.delay->value, dl)) errors.push_back(rc.delay->loc.str() + ": 'delay' must be true or false");
+      if (!as_bool(rc.delay->value, dl))
+        errors.push_back(rc.delay->loc.str() + ": 'delay' must be true or false");
       c.delay = dl;
     }
     const auto& out = tmp[c.from_node].plugin->desc->outputs[c.from_port];
     const auto& in = tmp[c.to_node].plugin->desc->inputs[c.to_port];
     c.text = tmp[c.from_node].name + "." + out.name + " -> " + tmp[c.to_node].name + "." + in.name;
     if (std::string(out.schema) != in.schema || out.schema_version != in.schema_version) {
-      errors.push_back(rc.loc.str() + ": type mismatch on " + c.text + ": output is " + out.schema + "/" +
-                       std::to_string(out.schema_version) + ", input expects " + in.schema + "/" +
-                       std::to_string(in.schema_version));
+      errors.push_back(rc.loc.str() + ": type mismatch on " + c.text + ": output is " + out.schema +
+                       "/" + std::to_string(out.schema_version) + ", input expects " + in.schema +
+                       "/" + std::to_string(in.schema_version));
       continue;
     }
     auto key = std::make_pair(c.to_node, c.to_port);
     if (wired.count(key) && !(in.flags & PEL_PORT_MULTIPLE)) {
       errors.push_back(rc.loc.str() + ": input " + tmp[c.to_node].name + "." + in.name +
-                       " is already wired at " + wired[key].str() + " (an input takes one connection)");
+                       " is already wired at " + wired[key].str() +
+                       " (an input takes one connection)");
       continue;
     }
     wired[key] = rc.loc;
@@ -664,8 +756,8 @@ Graph resolve_graph(const RawGraph& raw, const PluginRegistry& registry,
     const auto* d = tmp[i].plugin->desc;
     for (uint32_t p = 0; p < d->input_count; ++p)
       if ((d->inputs[p].flags & PEL_PORT_REQUIRED) && !wired.count({i, p}))
-        errors.push_back(tmp[i].loc.str() + ": node '" + tmp[i].name + "': required input '" + d->inputs[p].name +
-                         "' (" + d->inputs[p].schema + ") is not connected");
+        errors.push_back(tmp[i].loc.str() + ": node '" + tmp[i].name + "': required input '" +
+                         d->inputs[p].name + "' (" + d->inputs[p].schema + ") is not connected");
   }
 
   // ---- cycles and order: Kahn over undelayed connections, ties by declaration order.
@@ -677,7 +769,8 @@ Graph resolve_graph(const RawGraph& raw, const PluginRegistry& registry,
       adj[c.from_node].push_back(c.to_node);
       indeg[c.to_node]++;
     } else if (!c.delay) {
-      errors.push_back(c.loc.str() + ": connection " + c.text + " feeds a node back into itself without 'delay: true'");
+      errors.push_back(c.loc.str() + ": connection " + c.text +
+                       " feeds a node back into itself without 'delay: true'");
     }
   std::vector<size_t> order;
   std::set<std::pair<size_t, size_t>> ready;  // (declaration order, index)
@@ -733,9 +826,11 @@ Graph resolve_graph(const RawGraph& raw, const PluginRegistry& registry,
   e << YAML::BeginMap << YAML::Key << "schema" << YAML::Value << "pelorus.graph/1";
   e << YAML::Key << "nodes" << YAML::Value << YAML::BeginMap;
   for (const auto& nd : g.nodes) {
-    e << YAML::Key << nd.name << YAML::Value << YAML::BeginMap << YAML::Key << "plugin" << YAML::Value << nd.plugin_id;
+    e << YAML::Key << nd.name << YAML::Value << YAML::BeginMap << YAML::Key << "plugin"
+      << YAML::Value << nd.plugin_id;
     if (nd.rate_hz > 0) e << YAML::Key << "rate_hz" << YAML::Value << nd.rate_hz;
-    if (nd.trigger_port >= 0) e << YAML::Key << "trigger" << YAML::Value << nd.plugin->desc->inputs[nd.trigger_port].name;
+    if (nd.trigger_port >= 0)
+      e << YAML::Key << "trigger" << YAML::Value << nd.plugin->desc->inputs[nd.trigger_port].name;
     e << YAML::Key << "params" << YAML::Value << YAML::BeginMap;
     for (const auto& [k, v] : nd.param_text) e << YAML::Key << k << YAML::Value << v;
     e << YAML::EndMap << YAML::EndMap;

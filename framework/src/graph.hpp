@@ -38,7 +38,8 @@ struct RawNode {
   std::string name;
   Location loc;
   size_t order = 0;
-  std::map<std::string, Sourced> fields;  // plugin, rate_hz, trigger, on_error, enabled, description
+  std::map<std::string, Sourced>
+      fields;  // plugin, rate_hz, trigger, on_error, enabled, description
   std::map<std::string, Sourced> params;
 };
 
@@ -49,9 +50,9 @@ struct RawConnection {
 };
 
 struct ClockSettings {
-  std::string mode = "sim";   // sim | wall
-  double realtime_factor = 0; // sim only; 0 = as fast as possible
-  double duration_s = 0;      // 0 = until a node requests stop (or SIGINT)
+  std::string mode = "sim";    // sim | wall
+  double realtime_factor = 0;  // sim only; 0 = as fast as possible
+  double duration_s = 0;       // 0 = until a node requests stop (or SIGINT)
   uint64_t seed = 1;
 };
 
@@ -62,7 +63,7 @@ struct ResolvedNode {
   const PluginInfo* plugin = nullptr;
   double rate_hz = 0;
   int trigger_port = -1;
-  std::string on_error = "stop";  // stop | continue | deactivate
+  std::string on_error = "stop";          // stop | continue | deactivate
   std::vector<pel_param_value_t> params;  // by descriptor index
   // Heap storage for the strings and arrays the param values point into, so
   // that copies and moves of the node never invalidate those pointers.
@@ -87,7 +88,7 @@ struct Graph {
   std::map<std::string, std::string> vars;
   std::deque<ResolvedNode> nodes;  // in scheduling order (topological, then declaration)
   std::vector<ResolvedConnection> connections;
-  std::string resolved_yaml;       // the merged config, for the recording
+  std::string resolved_yaml;  // the merged config, for the recording
 };
 
 struct RawGraph {

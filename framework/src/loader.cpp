@@ -11,16 +11,26 @@ namespace fs = std::filesystem;
 
 std::string kind_name(uint32_t kind) {
   switch (kind) {
-    case PEL_KIND_HARDWARE_DRIVER: return "hardware-driver";
-    case PEL_KIND_SENSOR_PROCESSING: return "sensor-processing";
-    case PEL_KIND_TRACKER: return "tracker";
-    case PEL_KIND_OBSTACLE_MANAGER: return "obstacle-manager";
-    case PEL_KIND_COLLISION_AVOIDANCE: return "collision-avoidance";
-    case PEL_KIND_GUIDANCE: return "guidance";
-    case PEL_KIND_CONTROLLER: return "controller";
-    case PEL_KIND_SIMULATOR: return "simulator";
-    case PEL_KIND_EVALUATION: return "evaluation";
-    default: return "other";
+    case PEL_KIND_HARDWARE_DRIVER:
+      return "hardware-driver";
+    case PEL_KIND_SENSOR_PROCESSING:
+      return "sensor-processing";
+    case PEL_KIND_TRACKER:
+      return "tracker";
+    case PEL_KIND_OBSTACLE_MANAGER:
+      return "obstacle-manager";
+    case PEL_KIND_COLLISION_AVOIDANCE:
+      return "collision-avoidance";
+    case PEL_KIND_GUIDANCE:
+      return "guidance";
+    case PEL_KIND_CONTROLLER:
+      return "controller";
+    case PEL_KIND_SIMULATOR:
+      return "simulator";
+    case PEL_KIND_EVALUATION:
+      return "evaluation";
+    default:
+      return "other";
   }
 }
 

@@ -9,8 +9,13 @@ namespace {
 
 const uint8_t kMagic[8] = {0x89, 'M', 'C', 'A', 'P', '0', '\r', '\n'};
 enum : uint8_t {
-  OP_HEADER = 0x01, OP_FOOTER = 0x02, OP_SCHEMA = 0x03, OP_CHANNEL = 0x04, OP_MESSAGE = 0x05,
-  OP_METADATA = 0x0C, OP_DATA_END = 0x0F
+  OP_HEADER = 0x01,
+  OP_FOOTER = 0x02,
+  OP_SCHEMA = 0x03,
+  OP_CHANNEL = 0x04,
+  OP_MESSAGE = 0x05,
+  OP_METADATA = 0x0C,
+  OP_DATA_END = 0x0F
 };
 
 void put_u16(std::vector<uint8_t>& b, uint16_t v) {
@@ -81,7 +86,9 @@ struct Cursor {
 
 }  // namespace
 
-McapWriter::~McapWriter() { close(); }
+McapWriter::~McapWriter() {
+  close();
+}
 
 bool McapWriter::open(const std::string& path, std::string* error) {
   f_ = std::fopen(path.c_str(), "wb");

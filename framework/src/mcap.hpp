@@ -22,7 +22,8 @@ class McapWriter {
   McapWriter& operator=(const McapWriter&) = delete;
 
   bool open(const std::string& path, std::string* error);
-  uint16_t add_schema(const std::string& name, const std::string& encoding, const std::string& data);
+  uint16_t add_schema(const std::string& name, const std::string& encoding,
+                      const std::string& data);
   uint16_t add_channel(uint16_t schema_id, const std::string& topic, const std::string& encoding,
                        const std::map<std::string, std::string>& metadata);
   void add_metadata(const std::string& name, const std::map<std::string, std::string>& kv);

@@ -71,12 +71,12 @@ struct Runtime {
   McapWriter rec;
   bool recording = false;
   bool wall = false;
-  int64_t now = 0;          // scheduler time, ns since start
-  int64_t wall_epoch = 0;   // wall clock at start, ns since the Unix epoch
+  int64_t now = 0;         // scheduler time, ns since start
+  int64_t wall_epoch = 0;  // wall clock at start, ns since the Unix epoch
   uint64_t seed = 1;
   bool stop = false;
   std::string stop_reason;
-  int failure = 0;          // exit code if a node failed
+  int failure = 0;  // exit code if a node failed
   uint64_t delivered = 0;
   explicit Runtime(Graph& gr) : g(gr) {}
 
@@ -133,21 +133,35 @@ struct Runtime {
 };
 
 // ---- host services (C callbacks) --------------------------------------------
-NodeRt& self(const pel_host_t* h) { return *static_cast<NodeRt*>(h->host_data); }
+NodeRt& self(const pel_host_t* h) {
+  return *static_cast<NodeRt*>(h->host_data);
+}
 
 void h_log(const pel_host_t* h, pel_log_level_t level, const char* msg) {
   auto& n = self(h);
   auto lvl = spdlog::level::info;
   switch (level) {
-    case PEL_LOG_TRACE: lvl = spdlog::level::trace; break;
-    case PEL_LOG_DEBUG: lvl = spdlog::level::debug; break;
-    case PEL_LOG_INFO: lvl = spdlog::level::info; break;
-    case PEL_LOG_WARN: lvl = spdlog::level::warn; break;
-    case PEL_LOG_ERROR: lvl = spdlog::level::err; break;
+    case PEL_LOG_TRACE:
+      lvl = spdlog::level::trace;
+      break;
+    case PEL_LOG_DEBUG:
+      lvl = spdlog::level::debug;
+      break;
+    case PEL_LOG_INFO:
+      lvl = spdlog::level::info;
+      break;
+    case PEL_LOG_WARN:
+      lvl = spdlog::level::warn;
+      break;
+    case PEL_LOG_ERROR:
+      lvl = spdlog::level::err;
+      break;
   }
   n.log->log(lvl, "{}", msg ? msg : "");
 }
-int64_t h_now(const pel_host_t* h) { return self(h).rt->clock_now(); }
+int64_t h_now(const pel_host_t* h) {
+  return self(h).rt->clock_now();
+}
 uint64_t h_seed(const pel_host_t* h) {
   auto& n = self(h);
   return splitmix(n.rt->seed ^ fnv1a(n.spec->name));
@@ -178,15 +192,16 @@ pel_status_t h_publish(const pel_host_t* h, uint32_t port, const void* msg) {
   auto& n = self(h);
   Runtime& rt = *n.rt;
   if (port >= n.outputs.size()) {
-    n.log->error("publish on output index {} but the plugin declares {} outputs", port, n.outputs.size());
+    n.log->error("publish on output index {} but the plugin declares {} outputs", port,
+                 n.outputs.size());
     return PEL_ERR_INVALID_ARGUMENT;
   }
   OutputRoute& out = n.outputs[port];
   if (!out.schema) return PEL_ERR_UNSUPPORTED;
   std::string err = validate_message(*out.schema, msg);
   if (!err.empty()) {
-    n.log->error("malformed message on output '{}' ({}): {}", n.spec->plugin->desc->outputs[port].name,
-                 out.schema->name, err);
+    n.log->error("malformed message on output '{}' ({}): {}",
+                 n.spec->plugin->desc->outputs[port].name, out.schema->name, err);
     return PEL_ERR_INVALID_ARGUMENT;
   }
   n.published++;
@@ -197,8 +212,8 @@ pel_status_t h_publish(const pel_host_t* h, uint32_t port, const void* msg) {
     auto bytes = buf->serialise(*out.schema);
     pel_header_t hd;
     std::memcpy(&hd, msg, sizeof hd);
-    rt.rec.write_message(out.channel, out.sequence++, uint64_t(rt.clock_now()), uint64_t(hd.stamp_ns),
-                         bytes.data(), bytes.size());
+    rt.rec.write_message(out.channel, out.sequence++, uint64_t(rt.clock_now()),
+                         uint64_t(hd.stamp_ns), bytes.data(), bytes.size());
   }
   std::shared_ptr<const MessageBuffer> cbuf = buf;
   for (auto [node, p] : out.direct) rt.queue.push_back({node, p, cbuf});
@@ -227,9 +242,12 @@ int run_graph(Graph& g, const RunOptions& opt) {
   rt.wall = clock.mode == "wall";
   rt.seed = clock.seed;
   rt.wall_epoch = std::chrono::duration_cast<std::chrono::nanoseconds>(
-                      std::chrono::system_clock::now().time_since_epoch()).count();
+                      std::chrono::system_clock::now().time_since_epoch())
+                      .count();
 
-  std::string record = opt.no_record ? "" : (!opt.record_path.empty() ? opt.record_path : g.record_path.value_or(""));
+  std::string record =
+      opt.no_record ? ""
+                    : (!opt.record_path.empty() ? opt.record_path : g.record_path.value_or(""));
   if (!record.empty()) {
     std::error_code ec;
     auto parent = std::filesystem::path(record).parent_path();
@@ -252,8 +270,10 @@ int run_graph(Graph& g, const RunOptions& opt) {
     const auto* d = n.spec->plugin->desc;
     n.outputs.resize(d->output_count);
     n.input_connected.assign(d->input_count, 0);
-    for (uint32_t p = 0; p < d->output_count; ++p) n.outputs[p].schema = find_schema(d->outputs[p].schema);
-    if (n.spec->rate_hz > 0) n.period_ns = std::max<int64_t>(1, std::llround(1e9 / n.spec->rate_hz));
+    for (uint32_t p = 0; p < d->output_count; ++p)
+      n.outputs[p].schema = find_schema(d->outputs[p].schema);
+    if (n.spec->rate_hz > 0)
+      n.period_ns = std::max<int64_t>(1, std::llround(1e9 / n.spec->rate_hz));
   }
   for (const auto& c : g.connections) {
     auto& r = rt.nodes[c.from_node].outputs[c.from_port];
@@ -263,29 +283,34 @@ int run_graph(Graph& g, const RunOptions& opt) {
   if (rt.recording) {
     std::map<std::string, uint16_t> schema_ids;
     for (const auto& s : all_schemas())
-      schema_ids[s.name] = rt.rec.add_schema(s.name + "/" + std::to_string(s.version), "pelorus-c", describe_schema(s));
+      schema_ids[s.name] = rt.rec.add_schema(s.name + "/" + std::to_string(s.version), "pelorus-c",
+                                             describe_schema(s));
     for (auto& n : rt.nodes) {
       const auto* d = n.spec->plugin->desc;
       for (uint32_t p = 0; p < d->output_count; ++p) {
         auto& out = n.outputs[p];
         if (!out.schema) continue;
         out.recorded = true;
-        out.channel = rt.rec.add_channel(schema_ids[out.schema->name], "/" + n.spec->name + "/" + d->outputs[p].name,
-                                         "pelorus-c", {{"node", n.spec->name}, {"plugin", n.spec->plugin_id}});
+        out.channel = rt.rec.add_channel(schema_ids[out.schema->name],
+                                         "/" + n.spec->name + "/" + d->outputs[p].name, "pelorus-c",
+                                         {{"node", n.spec->name}, {"plugin", n.spec->plugin_id}});
       }
     }
     std::map<std::string, std::string> meta{{"config", g.resolved_yaml},
                                             {"seed", std::to_string(clock.seed)},
                                             {"clock", clock.mode},
                                             {"host_version", PELORUS_VERSION}};
-    for (auto& n : rt.nodes) meta["plugin." + n.spec->name] = n.spec->plugin_id + " " + n.spec->plugin->desc->version;
+    for (auto& n : rt.nodes)
+      meta["plugin." + n.spec->name] = n.spec->plugin_id + " " + n.spec->plugin->desc->version;
     rt.rec.add_metadata("pelorus.run", meta);
   }
   for (auto& n : rt.nodes) {
     for (uint32_t p = 0; p < n.spec->plugin->desc->output_count; ++p)
       if (!n.outputs[p].schema)
-        spdlog::warn("node '{}': output '{}' has schema '{}' unknown to this host; it is not routed", n.spec->name,
-                     n.spec->plugin->desc->outputs[p].name, n.spec->plugin->desc->outputs[p].schema);
+        spdlog::warn(
+            "node '{}': output '{}' has schema '{}' unknown to this host; it is not routed",
+            n.spec->name, n.spec->plugin->desc->outputs[p].name,
+            n.spec->plugin->desc->outputs[p].schema);
   }
 
   // ---- lifecycle: create, configure, activate
@@ -304,7 +329,8 @@ int run_graph(Graph& g, const RunOptions& opt) {
     n.host.request_stop = h_request_stop;
     n.host.input_connected = h_input_connected;
     char err[512] = {0};
-    n.inst = n.spec->plugin->library->factory->create(n.spec->plugin_id.c_str(), &n.host, err, sizeof err);
+    n.inst = n.spec->plugin->library->factory->create(n.spec->plugin_id.c_str(), &n.host, err,
+                                                      sizeof err);
     if (!n.inst) {
       spdlog::error("node '{}': cannot create {}: {}", n.spec->name, n.spec->plugin_id, err);
       result = kExitRuntime;
@@ -312,7 +338,8 @@ int run_graph(Graph& g, const RunOptions& opt) {
     }
     created.push_back(&n);
   }
-  auto lifecycle = [&](const char* what, pel_status_t (*const pel_plugin_t::*fn)(const pel_plugin_t*)) {
+  auto lifecycle = [&](const char* what,
+                       pel_status_t (*const pel_plugin_t::*fn)(const pel_plugin_t*)) {
     for (NodeRt* n : created) {
       pel_status_t st = (n->inst->*fn)(n->inst);
       if (st != PEL_OK) {
@@ -368,7 +395,8 @@ int run_graph(Graph& g, const RunOptions& opt) {
         auto target = t0 + std::chrono::nanoseconds(int64_t(double(next) / f));
         // Sleep in slices so that SIGINT is honoured promptly.
         while (std::chrono::steady_clock::now() < target && !g_stop_requested.load())
-          std::this_thread::sleep_until(std::min(target, std::chrono::steady_clock::now() + std::chrono::milliseconds(50)));
+          std::this_thread::sleep_until(
+              std::min(target, std::chrono::steady_clock::now() + std::chrono::milliseconds(50)));
       }
       rt.now = next;
       ticks++;
@@ -397,7 +425,8 @@ int run_graph(Graph& g, const RunOptions& opt) {
     if (n->active) {
       n->active = false;
       if (n->inst->deactivate(n->inst) != PEL_OK)
-        spdlog::warn("node '{}': deactivate failed: {}", n->spec->name, n->inst->last_error(n->inst));
+        spdlog::warn("node '{}': deactivate failed: {}", n->spec->name,
+                     n->inst->last_error(n->inst));
     }
   }
   rt.drain();  // messages published during deactivate go to the recording only

@@ -21,16 +21,22 @@
 namespace pelorus::host {
 
 struct RunOptions {
-  std::string clock_mode;         // overrides the graph's clock if non-empty
-  double duration_s = -1;         // < 0: the graph's
-  double realtime_factor = -1;    // < 0: the graph's
-  int64_t seed = -1;              // < 0: the graph's
-  std::string record_path;        // empty: the graph's (if any)
+  std::string clock_mode;       // overrides the graph's clock if non-empty
+  double duration_s = -1;       // < 0: the graph's
+  double realtime_factor = -1;  // < 0: the graph's
+  int64_t seed = -1;            // < 0: the graph's
+  std::string record_path;      // empty: the graph's (if any)
   bool no_record = false;
 };
 
-enum ExitCode { kExitOk = 0, kExitUsage = 1, kExitConfig = 2, kExitPluginLoad = 3, kExitRuntime = 4,
-                kExitInterrupted = 130 };
+enum ExitCode {
+  kExitOk = 0,
+  kExitUsage = 1,
+  kExitConfig = 2,
+  kExitPluginLoad = 3,
+  kExitRuntime = 4,
+  kExitInterrupted = 130
+};
 
 /// Set from a signal handler; the scheduler stops after the current tick.
 extern std::atomic<bool> g_stop_requested;

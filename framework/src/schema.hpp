@@ -25,15 +25,15 @@ struct Field {
 
 struct SpanInfo {
   const char* name;
-  size_t offset;       // offset of the pel_span_t in the message struct
-  size_t item_size;    // sizeof the item type the host knows
+  size_t offset;     // offset of the pel_span_t in the message struct
+  size_t item_size;  // sizeof the item type the host knows
   std::vector<Field> item_fields;
 };
 
 struct Schema {
   std::string name;
   uint32_t version;
-  size_t size;         // sizeof the message struct the host knows
+  size_t size;  // sizeof the message struct the host knows
   std::vector<Field> fields;
   std::vector<SpanInfo> spans;
 };

@@ -44,7 +44,7 @@ struct Outcome {
   std::string log;
   std::vector<double> closest;  // per other vessel, m
   double distance_sailed = 0;
-  double first_time = -1;       // s, -1 = no manoeuvre
+  double first_time = -1;  // s, -1 = no manoeuvre
   std::string first_side = "none";
   double max_abs_offset_deg = 0;
 };
@@ -56,22 +56,28 @@ Outcome run(const std::string& config, const std::string& scenario, const std::s
   fs::remove_all(dir);
   fs::create_directories(dir);
   std::string src = PELORUS_SOURCE_DIR;
-  o.log = sh(bin() + " run " + src + "/configs/" + config + " --set vars.scenario=" + src + "/scenarios/" + scenario +
-                 " --set sim.summary_out=" + (dir / "summary.json").string() + " --record " + (dir / "run.mcap").string() +
-                 " --log-level warn " + extra,
+  o.log = sh(bin() + " run " + src + "/configs/" + config + " --set vars.scenario=" + src +
+                 "/scenarios/" + scenario +
+                 " --set sim.summary_out=" + (dir / "summary.json").string() + " --record " +
+                 (dir / "run.mcap").string() + " --log-level warn " + extra,
              &o.code);
   std::ifstream f(dir / "summary.json");
   std::stringstream ss;
   ss << f.rdbuf();
   std::string js = ss.str();
   std::regex ca("\"closest_approach_m\": ([0-9.eE+-]+)");
-  for (std::sregex_iterator it(js.begin(), js.end(), ca), end; it != end; ++it) o.closest.push_back(std::stod((*it)[1]));
+  for (std::sregex_iterator it(js.begin(), js.end(), ca), end; it != end; ++it)
+    o.closest.push_back(std::stod((*it)[1]));
   std::smatch m;
-  if (std::regex_search(js, m, std::regex("\"distance_sailed_m\": ([0-9.eE+-]+)"))) o.distance_sailed = std::stod(m[1]);
+  if (std::regex_search(js, m, std::regex("\"distance_sailed_m\": ([0-9.eE+-]+)")))
+    o.distance_sailed = std::stod(m[1]);
   // First manoeuvre: first command with |chi_m| >= 15 deg or u_m < 1.
-  std::istringstream csv(sh(bin() + " export " + (dir / "run.mcap").string() + " --topic /colav/colav --format csv"));
+  std::istringstream csv(
+      sh(bin() + " export " + (dir / "run.mcap").string() + " --topic /colav/colav --format csv"));
   std::string line;
-  std::getline(csv, line);  // header: log_time_ns,header.stamp_ns,mode,active,course_offset_rad,speed_factor,...
+  std::getline(
+      csv,
+      line);  // header: log_time_ns,header.stamp_ns,mode,active,course_offset_rad,speed_factor,...
   while (std::getline(csv, line)) {
     std::vector<std::string> c;
     std::stringstream ls(line);
@@ -82,7 +88,8 @@ Outcome run(const std::string& config, const std::string& scenario, const std::s
     o.max_abs_offset_deg = std::max(o.max_abs_offset_deg, std::abs(chi) * 180 / kPi);
     if (o.first_time < 0 && (std::abs(chi) >= 15 * kPi / 180 - 1e-9 || um < 1)) {
       o.first_time = t;
-      o.first_side = std::abs(chi) >= 15 * kPi / 180 - 1e-9 ? (chi > 0 ? "starboard" : "port") : "speed";
+      o.first_side =
+          std::abs(chi) >= 15 * kPi / 180 - 1e-9 ? (chi > 0 ? "starboard" : "port") : "speed";
     }
   }
   return o;
@@ -153,7 +160,8 @@ TEST(E2eGroundTruth, PaperFig5CrossingFromBothSides_NED) {
 TEST(E2eGroundTruth, ImazuMultiShipCasesNoCollision) {
   // Hull contact would be well below 20 m for these vessel sizes; d_safe is
   // asserted where the geometry allows it (see plugins/sbmpc/README.md).
-  for (const char* c : {"imazu/imazu05.yaml", "imazu/imazu08.yaml", "imazu/imazu15.yaml", "imazu/imazu20.yaml"}) {
+  for (const char* c :
+       {"imazu/imazu05.yaml", "imazu/imazu08.yaml", "imazu/imazu15.yaml", "imazu/imazu20.yaml"}) {
     auto o = run("ground-truth.yaml", c);
     ASSERT_EQ(o.code, 0) << c << ": " << describe(o);
     EXPECT_GE(min_of(o.closest), kDsafe) << c << ": " << describe(o);

@@ -41,8 +41,8 @@ Result sh(const std::string& cmd) {
 }
 
 Result pelorus(const std::string& args) {
-  return sh("cd " + fs::temp_directory_path().string() + " && PELORUS_PLUGIN_PATH=" + kTestPlugins + " " + bin() +
-            " " + args);
+  return sh("cd " + fs::temp_directory_path().string() + " && PELORUS_PLUGIN_PATH=" + kTestPlugins +
+            " " + bin() + " " + args);
 }
 
 std::string tmpdir(const std::string& name) {
@@ -97,74 +97,90 @@ TEST_P(FrameworkBadConfig, RejectedWithLocationAndReason) {
   auto r = pelorus("validate " + file);
   EXPECT_EQ(r.code, 2) << r.out;
   EXPECT_NE(r.out.find(file + c.expect_location), std::string::npos)
-      << "expected location " << c.expect_location << " in:\n" << r.out;
-  EXPECT_NE(r.out.find(c.expect_text), std::string::npos) << "expected '" << c.expect_text << "' in:\n" << r.out;
+      << "expected location " << c.expect_location << " in:\n"
+      << r.out;
+  EXPECT_NE(r.out.find(c.expect_text), std::string::npos)
+      << "expected '" << c.expect_text << "' in:\n"
+      << r.out;
 }
 
 INSTANTIATE_TEST_SUITE_P(
     AllClasses, FrameworkBadConfig,
     ::testing::Values(
         BadCase{"unknown_top_key", "nodez: {}\n", ":1:1", "unknown key 'nodez'"},
-        BadCase{"unknown_node_key",
-                "nodes:\n  a: {plugin: org.pelorus.test.counter, rate: 3}\n", ":2:41", "unknown key 'rate'"},
+        BadCase{"unknown_node_key", "nodes:\n  a: {plugin: org.pelorus.test.counter, rate: 3}\n",
+                ":2:41", "unknown key 'rate'"},
         BadCase{"unknown_plugin", "nodes:\n  a:\n    plugin: org.example.nope\n", ":3:13",
                 "unknown plugin id 'org.example.nope'"},
-        BadCase{"missing_input", "nodes:\n  p: {plugin: org.pelorus.test.params, params: {needed: 0}}\n", ":2:3",
+        BadCase{"missing_input",
+                "nodes:\n  p: {plugin: org.pelorus.test.params, params: {needed: 0}}\n", ":2:3",
                 "required input 'in'"},
         BadCase{"wired_twice",
-                "nodes:\n  a: {plugin: org.pelorus.test.counter, rate_hz: 1}\n  b: {plugin: org.pelorus.test.counter, rate_hz: 1}\n"
+                "nodes:\n  a: {plugin: org.pelorus.test.counter, rate_hz: 1}\n  b: {plugin: "
+                "org.pelorus.test.counter, rate_hz: 1}\n"
                 "  p: {plugin: org.pelorus.test.params, params: {needed: 0}}\nconnections:\n"
                 "  - {from: a.out, to: p.in}\n  - {from: b.out, to: p.in}\n",
                 ":7:5", "already wired at"},
         BadCase{"type_mismatch",
-                "nodes:\n  a: {plugin: org.pelorus.test.counter, rate_hz: 1}\n  r: {plugin: org.pelorus.test.relay}\n"
+                "nodes:\n  a: {plugin: org.pelorus.test.counter, rate_hz: 1}\n  r: {plugin: "
+                "org.pelorus.test.relay}\n"
                 "connections:\n  - {from: a.tracks, to: r.in}\n",
                 ":5:5", "type mismatch"},
         BadCase{"unknown_port",
-                "nodes:\n  a: {plugin: org.pelorus.test.counter, rate_hz: 1}\n  r: {plugin: org.pelorus.test.relay}\n"
+                "nodes:\n  a: {plugin: org.pelorus.test.counter, rate_hz: 1}\n  r: {plugin: "
+                "org.pelorus.test.relay}\n"
                 "connections:\n  - {from: a.outt, to: r.in}\n",
                 ":5:12", "'outt' is not an output"},
         BadCase{"cycle",
-                "nodes:\n  a: {plugin: org.pelorus.test.relay, trigger: in}\n  b: {plugin: org.pelorus.test.relay, trigger: in}\n"
+                "nodes:\n  a: {plugin: org.pelorus.test.relay, trigger: in}\n  b: {plugin: "
+                "org.pelorus.test.relay, trigger: in}\n"
                 "connections:\n  - {from: a.out, to: b.in}\n  - {from: b.out, to: a.in}\n",
                 ":", "cycle without a declared delay"},
         BadCase{"param_type",
-                "nodes:\n  s: {plugin: org.pelorus.test.counter, rate_hz: 1}\n  p:\n    plugin: org.pelorus.test.params\n"
+                "nodes:\n  s: {plugin: org.pelorus.test.counter, rate_hz: 1}\n  p:\n    plugin: "
+                "org.pelorus.test.params\n"
                 "    params: {needed: 0, gain: abc}\nconnections:\n  - {from: s.out, to: p.in}\n",
                 ":5:25", "parameter 'gain' must be a number"},
         BadCase{"param_range",
-                "nodes:\n  s: {plugin: org.pelorus.test.counter, rate_hz: 1}\n  p:\n    plugin: org.pelorus.test.params\n"
-                "    params:\n      needed: 0\n      count: 9\nconnections:\n  - {from: s.out, to: p.in}\n",
+                "nodes:\n  s: {plugin: org.pelorus.test.counter, rate_hz: 1}\n  p:\n    plugin: "
+                "org.pelorus.test.params\n"
+                "    params:\n      needed: 0\n      count: 9\nconnections:\n  - {from: s.out, to: "
+                "p.in}\n",
                 ":7:7", "out of range [1, 5]"},
         BadCase{"param_nan",
-                "nodes:\n  s: {plugin: org.pelorus.test.counter, rate_hz: 1}\n  p:\n    plugin: org.pelorus.test.params\n"
+                "nodes:\n  s: {plugin: org.pelorus.test.counter, rate_hz: 1}\n  p:\n    plugin: "
+                "org.pelorus.test.params\n"
                 "    params: {needed: .nan}\nconnections:\n  - {from: s.out, to: p.in}\n",
                 ":5:14", "must be finite"},
         BadCase{"param_missing",
-                "nodes:\n  s: {plugin: org.pelorus.test.counter, rate_hz: 1}\n  p: {plugin: org.pelorus.test.params}\n"
+                "nodes:\n  s: {plugin: org.pelorus.test.counter, rate_hz: 1}\n  p: {plugin: "
+                "org.pelorus.test.params}\n"
                 "connections:\n  - {from: s.out, to: p.in}\n",
                 ":3:3", "required parameter 'needed'"},
         BadCase{"param_unknown",
-                "nodes:\n  s: {plugin: org.pelorus.test.counter, rate_hz: 1, params: {gainz: 1}}\n", ":2:62",
-                "unknown parameter 'gainz'"},
-        BadCase{"bad_rate", "nodes:\n  s: {plugin: org.pelorus.test.counter, rate_hz: -2}\n", ":2:50",
-                "rate_hz must be a number"},
-        BadCase{"bad_trigger", "nodes:\n  r: {plugin: org.pelorus.test.relay, trigger: nope}\n", ":2:48",
-                "trigger 'nope' is not an input"},
+                "nodes:\n  s: {plugin: org.pelorus.test.counter, rate_hz: 1, params: {gainz: 1}}\n",
+                ":2:62", "unknown parameter 'gainz'"},
+        BadCase{"bad_rate", "nodes:\n  s: {plugin: org.pelorus.test.counter, rate_hz: -2}\n",
+                ":2:50", "rate_hz must be a number"},
+        BadCase{"bad_trigger", "nodes:\n  r: {plugin: org.pelorus.test.relay, trigger: nope}\n",
+                ":2:48", "trigger 'nope' is not an input"},
         BadCase{"yaml_syntax", "nodes:\n  a: {plugin: [\n", ":3:1", "YAML syntax error"},
-        BadCase{"unknown_var", "nodes:\n  s: {plugin: org.pelorus.test.counter, rate_hz: \"${speed}\"}\n", ":2:",
-                "unknown variable '${speed}'"}),
+        BadCase{"unknown_var",
+                "nodes:\n  s: {plugin: org.pelorus.test.counter, rate_hz: \"${speed}\"}\n",
+                ":2:", "unknown variable '${speed}'"}),
     [](const ::testing::TestParamInfo<BadCase>& i) { return std::string(i.param.name); });
 
 TEST(FrameworkRun, PipelineRunsTriggersAndStops) {
   auto d = tmpdir("pipeline");
-  auto r = pelorus("run " + kConfigs + "/pipeline.yaml --set vars.out=" + d + "/sink.txt --no-record");
+  auto r =
+      pelorus("run " + kConfigs + "/pipeline.yaml --set vars.out=" + d + "/sink.txt --no-record");
   ASSERT_EQ(r.code, 0) << r.out;
   std::istringstream s(slurp(d + "/sink.txt"));
   long count = 0;
   double last = 0, tracks = 0;
   s >> count >> last >> tracks;
-  // 10 s at 10 Hz with phase 0: steps at 0.0 .. 10.0 s inclusive of the first, exclusive past the end.
+  // 10 s at 10 Hz with phase 0: steps at 0.0 .. 10.0 s inclusive of the first, exclusive past the
+  // end.
   EXPECT_EQ(count, 101);
   EXPECT_DOUBLE_EQ(last, 101 + 100);  // the relay adds 100 to the source's count
   EXPECT_EQ(tracks, 3 * 101);
@@ -172,7 +188,8 @@ TEST(FrameworkRun, PipelineRunsTriggersAndStops) {
 
 TEST(FrameworkRun, OverlayChangesOneValue) {
   auto d = tmpdir("overlay");
-  auto r = pelorus("run " + kConfigs + "/pipeline-overlay.yaml --set vars.out=" + d + "/sink.txt --duration 1");
+  auto r = pelorus("run " + kConfigs + "/pipeline-overlay.yaml --set vars.out=" + d +
+                   "/sink.txt --duration 1");
   ASSERT_EQ(r.code, 0) << r.out;
   std::istringstream s(slurp(d + "/sink.txt"));
   long count = 0;
@@ -184,7 +201,8 @@ TEST(FrameworkRun, OverlayChangesOneValue) {
 
 TEST(FrameworkRun, SetOverridesParamAndRequestStop) {
   auto d = tmpdir("stop");
-  auto r = pelorus("run " + kConfigs + "/pipeline.yaml --set vars.out=" + d + "/sink.txt --set source.stop_after=5");
+  auto r = pelorus("run " + kConfigs + "/pipeline.yaml --set vars.out=" + d +
+                   "/sink.txt --set source.stop_after=5");
   ASSERT_EQ(r.code, 0) << r.out;
   EXPECT_NE(r.out.find("requested stop"), std::string::npos) << r.out;
   std::istringstream s(slurp(d + "/sink.txt"));
@@ -196,14 +214,15 @@ TEST(FrameworkRun, SetOverridesParamAndRequestStop) {
 TEST(FrameworkRecord, SameSeedGivesByteIdenticalRecordings) {
   auto d = tmpdir("determinism");
   for (const char* n : {"a", "b"}) {
-    auto r = pelorus("run " + kConfigs + "/pipeline.yaml --set vars.out=" + d + "/s.txt --seed 3 --record " + d + "/" + n +
-                     ".mcap");
+    auto r = pelorus("run " + kConfigs + "/pipeline.yaml --set vars.out=" + d +
+                     "/s.txt --seed 3 --record " + d + "/" + n + ".mcap");
     ASSERT_EQ(r.code, 0) << r.out;
   }
   auto a = slurp(d + "/a.mcap"), b = slurp(d + "/b.mcap");
   ASSERT_GT(a.size(), 1000u);
   EXPECT_EQ(a, b);
-  auto r = pelorus("run " + kConfigs + "/pipeline.yaml --set vars.out=" + d + "/s.txt --seed 4 --record " + d + "/c.mcap");
+  auto r = pelorus("run " + kConfigs + "/pipeline.yaml --set vars.out=" + d +
+                   "/s.txt --seed 4 --record " + d + "/c.mcap");
   ASSERT_EQ(r.code, 0) << r.out;
   EXPECT_NE(a, slurp(d + "/c.mcap")) << "the seed must reach the nodes";
   EXPECT_EQ(a.substr(0, 8), std::string("\x89MCAP0\r\n", 8));
@@ -212,13 +231,15 @@ TEST(FrameworkRecord, SameSeedGivesByteIdenticalRecordings) {
 
 TEST(FrameworkRecord, ExportCsvAndJsonl) {
   auto d = tmpdir("export");
-  auto r = pelorus("run " + kConfigs + "/pipeline.yaml --set vars.out=" + d + "/s.txt --duration 1 --record " + d + "/r.mcap");
+  auto r = pelorus("run " + kConfigs + "/pipeline.yaml --set vars.out=" + d +
+                   "/s.txt --duration 1 --record " + d + "/r.mcap");
   ASSERT_EQ(r.code, 0) << r.out;
   auto l = pelorus("export " + d + "/r.mcap --list");
   EXPECT_NE(l.out.find("/relay/out"), std::string::npos) << l.out;
   auto csv = pelorus("export " + d + "/r.mcap --topic /relay/out --format csv");
   ASSERT_EQ(csv.code, 0) << csv.out;
-  EXPECT_NE(csv.out.find("log_time_ns,header.stamp_ns,valid,north_m"), std::string::npos) << csv.out;
+  EXPECT_NE(csv.out.find("log_time_ns,header.stamp_ns,valid,north_m"), std::string::npos)
+      << csv.out;
   EXPECT_NE(csv.out.find(",111,"), std::string::npos) << "last relay value 11 + 100:\n" << csv.out;
   auto js = pelorus("export " + d + "/r.mcap --topic /source/tracks --format jsonl");
   ASSERT_EQ(js.code, 0) << js.out;
@@ -228,20 +249,25 @@ TEST(FrameworkRecord, ExportCsvAndJsonl) {
 }
 
 TEST(FrameworkAbi, OtherMajorVersionIsRefusedNamingFileAndVersions) {
-  auto r = sh(bin() + " plugins --path " + std::string(PELORUS_BINARY_DIR) + "/test-plugins-badabi");
+  auto r =
+      sh(bin() + " plugins --path " + std::string(PELORUS_BINARY_DIR) + "/test-plugins-badabi");
   EXPECT_EQ(r.code, 3) << r.out;
   EXPECT_NE(r.out.find("pelorus_test_bad_abi.so"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("plugin ABI 1.0 is incompatible with host ABI 0.1"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("plugin ABI 1.0 is incompatible with host ABI 0.1"), std::string::npos)
+      << r.out;
   // A graph needing a plugin from a refused library exits with the load-error code.
   auto d = tmpdir("badabi");
   auto g = write(d, "g.yaml", "nodes:\n  x: {plugin: org.pelorus.test.whatever, rate_hz: 1}\n");
-  auto v = sh(bin() + " validate " + g + " --plugin-path " + std::string(PELORUS_BINARY_DIR) + "/test-plugins-badabi");
+  auto v = sh(bin() + " validate " + g + " --plugin-path " + std::string(PELORUS_BINARY_DIR) +
+              "/test-plugins-badabi");
   EXPECT_EQ(v.code, 3) << v.out;
 }
 
 TEST(FrameworkFaults, ThrowingStepStopsRunWithNodeName) {
   auto d = tmpdir("throw");
-  auto g = write(d, "g.yaml", "nodes:\n  bad: {plugin: org.pelorus.test.faulty, rate_hz: 1, params: {mode: throw}}\n");
+  auto g = write(
+      d, "g.yaml",
+      "nodes:\n  bad: {plugin: org.pelorus.test.faulty, rate_hz: 1, params: {mode: throw}}\n");
   auto r = pelorus("run " + g + " --duration 5");
   EXPECT_EQ(r.code, 4) << r.out;
   EXPECT_NE(r.out.find("[bad] step failed"), std::string::npos) << r.out;
@@ -251,8 +277,10 @@ TEST(FrameworkFaults, ThrowingStepStopsRunWithNodeName) {
 TEST(FrameworkFaults, ContinuePolicyKeepsRunning) {
   auto d = tmpdir("continue");
   auto g = write(d, "g.yaml",
-                 "nodes:\n  bad: {plugin: org.pelorus.test.faulty, rate_hz: 1, on_error: continue, params: {mode: error}}\n"
-                 "  src: {plugin: org.pelorus.test.counter, rate_hz: 1}\n  sink: {plugin: org.pelorus.test.sink, params: {out_file: " +
+                 "nodes:\n  bad: {plugin: org.pelorus.test.faulty, rate_hz: 1, on_error: continue, "
+                 "params: {mode: error}}\n"
+                 "  src: {plugin: org.pelorus.test.counter, rate_hz: 1}\n  sink: {plugin: "
+                 "org.pelorus.test.sink, params: {out_file: " +
                      d + "/s.txt}}\nconnections:\n  - {from: src.out, to: sink.in}\n");
   auto r = pelorus("run " + g + " --duration 4");
   EXPECT_EQ(r.code, 0) << r.out;
@@ -264,7 +292,9 @@ TEST(FrameworkFaults, ContinuePolicyKeepsRunning) {
 
 TEST(FrameworkFaults, MalformedMessageIsRejectedNotCrashing) {
   auto d = tmpdir("malformed");
-  auto g = write(d, "g.yaml", "nodes:\n  bad: {plugin: org.pelorus.test.faulty, rate_hz: 1, params: {mode: malformed}}\n");
+  auto g = write(
+      d, "g.yaml",
+      "nodes:\n  bad: {plugin: org.pelorus.test.faulty, rate_hz: 1, params: {mode: malformed}}\n");
   auto r = pelorus("run " + g + " --duration 3 --record " + d + "/r.mcap");
   EXPECT_EQ(r.code, 4) << r.out;
   EXPECT_NE(r.out.find("malformed message on output 'out'"), std::string::npos) << r.out;
@@ -276,7 +306,8 @@ TEST(FrameworkFaults, MalformedMessageIsRejectedNotCrashing) {
 TEST(FrameworkFaults, FatalDeactivatesUnderContinuePolicy) {
   auto d = tmpdir("fatal");
   auto g = write(d, "g.yaml",
-                 "nodes:\n  bad: {plugin: org.pelorus.test.faulty, rate_hz: 1, on_error: continue, params: {mode: fatal}}\n"
+                 "nodes:\n  bad: {plugin: org.pelorus.test.faulty, rate_hz: 1, on_error: continue, "
+                 "params: {mode: fatal}}\n"
                  "  src: {plugin: org.pelorus.test.counter, rate_hz: 1}\n");
   auto r = pelorus("run " + g + " --duration 3");
   EXPECT_EQ(r.code, 0) << r.out;
@@ -285,7 +316,9 @@ TEST(FrameworkFaults, FatalDeactivatesUnderContinuePolicy) {
 
 TEST(FrameworkFaults, ConfigureFailureIsAConfigError) {
   auto d = tmpdir("cfgfail");
-  auto g = write(d, "g.yaml", "nodes:\n  bad: {plugin: org.pelorus.test.faulty, rate_hz: 1, params: {mode: configure}}\n");
+  auto g = write(
+      d, "g.yaml",
+      "nodes:\n  bad: {plugin: org.pelorus.test.faulty, rate_hz: 1, params: {mode: configure}}\n");
   auto r = pelorus("run " + g);
   EXPECT_EQ(r.code, 2) << r.out;
   EXPECT_NE(r.out.find("node 'bad'"), std::string::npos) << r.out;
@@ -298,13 +331,16 @@ TEST(FrameworkAbi, PluginBuiltWithClangAndLibcxxExchangesMessages) {
   auto nm = sh("nm -D --defined-only " + so + " | grep -c ' _ZNSt3__1' || true");
   auto d = tmpdir("libcxx");
   // source (g++/libstdc++) -> relay from the libc++ build -> sink (g++).
-  auto g = write(d, "g.yaml",
-                 "nodes:\n  src: {plugin: org.pelorus.test.counter, rate_hz: 1}\n"
-                 "  relay: {plugin: org.pelorus.testcxx.relay, trigger: in, params: {add: 5}}\n"
-                 "  sink: {plugin: org.pelorus.test.sink, params: {out_file: " + d + "/s.txt}}\n"
-                 "connections:\n  - {from: src.out, to: relay.in}\n  - {from: relay.out, to: sink.in}\n");
-  auto r = sh("PELORUS_PLUGIN_PATH=" + kTestPlugins + ":" + std::string(PELORUS_BINARY_DIR) + "/test-plugins-libcxx " +
-              bin() + " run " + g + " --duration 2");
+  auto g = write(
+      d, "g.yaml",
+      "nodes:\n  src: {plugin: org.pelorus.test.counter, rate_hz: 1}\n"
+      "  relay: {plugin: org.pelorus.testcxx.relay, trigger: in, params: {add: 5}}\n"
+      "  sink: {plugin: org.pelorus.test.sink, params: {out_file: " +
+          d +
+          "/s.txt}}\n"
+          "connections:\n  - {from: src.out, to: relay.in}\n  - {from: relay.out, to: sink.in}\n");
+  auto r = sh("PELORUS_PLUGIN_PATH=" + kTestPlugins + ":" + std::string(PELORUS_BINARY_DIR) +
+              "/test-plugins-libcxx " + bin() + " run " + g + " --duration 2");
   ASSERT_EQ(r.code, 0) << r.out;
   std::istringstream s(slurp(d + "/s.txt"));
   long count = 0;
@@ -327,8 +363,9 @@ TEST(FrameworkCli, VersionAndHelp) {
 
 TEST(FrameworkRun, SigintFlushesRecordingOnWallClock) {
   auto d = tmpdir("sigint");
-  std::string cmd = "cd " + d + " && (PELORUS_PLUGIN_PATH=" + kTestPlugins + " " + bin() + " run " + kConfigs +
-                    "/pipeline.yaml --set vars.out=" + d + "/s.txt --clock wall --duration 60 --record " + d +
+  std::string cmd = "cd " + d + " && (PELORUS_PLUGIN_PATH=" + kTestPlugins + " " + bin() + " run " +
+                    kConfigs + "/pipeline.yaml --set vars.out=" + d +
+                    "/s.txt --clock wall --duration 60 --record " + d +
                     "/r.mcap & pid=$!; sleep 1.5; kill -INT $pid; wait $pid; echo rc=$?)";
   auto r = sh(cmd);
   EXPECT_NE(r.out.find("rc=130"), std::string::npos) << r.out;

@@ -2,4 +2,6 @@
 // that tests and tools can reuse it.
 #include "cli.hpp"
 
-int main(int argc, char** argv) { return pelorus::host::main(argc, argv); }
+int main(int argc, char** argv) {
+  return pelorus::host::main(argc, argv);
+}

@@ -1,7 +1,6 @@
 // The relay again, compiled by clang++ against libc++ (see CMakeLists.txt):
 // it shares no C++ runtime with the g++/libstdc++ host, only the C ABI.
 #include <pelorus/sdk/plugin.hpp>
-
 #include <string>
 
 namespace {
@@ -14,8 +13,13 @@ class CxxRelay : public pelorus::Node {
         .param_double("add", 1.0, -1e9, 1e9, "m", "added to north_m");
   }
   using Node::Node;
-  void configure() override { add_ = param_double("add"); log_info("libc++ relay adds " + std::to_string(add_)); }
-  void on_input(uint32_t, const void* msg) override { last_ = *static_cast<const pel_nav_state_t*>(msg); }
+  void configure() override {
+    add_ = param_double("add");
+    log_info("libc++ relay adds " + std::to_string(add_));
+  }
+  void on_input(uint32_t, const void* msg) override {
+    last_ = *static_cast<const pel_nav_state_t*>(msg);
+  }
   void step(int64_t now) override {
     auto m = last_;
     m.header.stamp_ns = now;

@@ -1,10 +1,9 @@
 // Small plugins that exercise the host: a periodic source, a triggered relay,
 // a sink that reports what it saw, a node that fails on purpose, and a node
 // with one parameter of every type. Built only for the framework tests.
-#include <pelorus/sdk/plugin.hpp>
-
 #include <cmath>
 #include <fstream>
+#include <pelorus/sdk/plugin.hpp>
 
 namespace {
 

@@ -37,19 +37,19 @@ typedef enum pel_plugin_kind {
   PEL_KIND_GUIDANCE = 6,
   PEL_KIND_CONTROLLER = 7,
   PEL_KIND_SIMULATOR = 8,
-  PEL_KIND_EVALUATION = 9          /* sinks that score or export */
+  PEL_KIND_EVALUATION = 9 /* sinks that score or export */
 } pel_plugin_kind_t;
 
 enum {
-  PEL_PORT_REQUIRED = 1u,   /* input: the graph must connect it */
-  PEL_PORT_MULTIPLE = 2u    /* input: may be connected to several outputs (merged in arrival order) */
+  PEL_PORT_REQUIRED = 1u, /* input: the graph must connect it */
+  PEL_PORT_MULTIPLE = 2u  /* input: may be connected to several outputs (merged in arrival order) */
 };
 
 typedef struct pel_port_descriptor {
-  const char* name;         /* identifier, unique among the plugin's inputs (or outputs) */
-  const char* schema;       /* e.g. PEL_SCHEMA_TRACKS */
-  uint32_t schema_version;  /* major version of the schema */
-  uint32_t flags;           /* PEL_PORT_* */
+  const char* name;        /* identifier, unique among the plugin's inputs (or outputs) */
+  const char* schema;      /* e.g. PEL_SCHEMA_TRACKS */
+  uint32_t schema_version; /* major version of the schema */
+  uint32_t flags;          /* PEL_PORT_* */
   const char* description;
 } pel_port_descriptor_t;
 
@@ -58,32 +58,33 @@ typedef enum pel_param_type {
   PEL_PARAM_INT = 1,
   PEL_PARAM_DOUBLE = 2,
   PEL_PARAM_STRING = 3,
-  PEL_PARAM_PATH = 4,         /* string resolved relative to the YAML file that sets it */
+  PEL_PARAM_PATH = 4, /* string resolved relative to the YAML file that sets it */
   PEL_PARAM_DOUBLE_ARRAY = 5,
-  PEL_PARAM_YAML = 6          /* any YAML subtree, handed over as YAML text */
+  PEL_PARAM_YAML = 6 /* any YAML subtree, handed over as YAML text */
 } pel_param_type_t;
 
 enum { PEL_PARAM_REQUIRED = 1u, PEL_PARAM_HAS_MIN = 2u, PEL_PARAM_HAS_MAX = 4u };
 
 typedef struct pel_param_descriptor {
   const char* name;
-  uint32_t type;            /* pel_param_type_t */
-  uint32_t flags;           /* PEL_PARAM_* */
-  const char* default_yaml; /* default as YAML text, NULL if none (then REQUIRED or optional-absent) */
-  double min;               /* inclusive; for numbers and array elements, if HAS_MIN */
-  double max;               /* inclusive, if HAS_MAX */
-  const char* unit;         /* "m", "s", "rad", "deg" (converted by the plugin), "" */
+  uint32_t type;  /* pel_param_type_t */
+  uint32_t flags; /* PEL_PARAM_* */
+  const char*
+      default_yaml; /* default as YAML text, NULL if none (then REQUIRED or optional-absent) */
+  double min;       /* inclusive; for numbers and array elements, if HAS_MIN */
+  double max;       /* inclusive, if HAS_MAX */
+  const char* unit; /* "m", "s", "rad", "deg" (converted by the plugin), "" */
   const char* description;
 } pel_param_descriptor_t;
 
 typedef struct pel_plugin_descriptor {
   uint32_t struct_size;
-  const char* id;           /* reverse-DNS, e.g. "org.pelorus.ipda" */
-  uint32_t kind;            /* pel_plugin_kind_t */
+  const char* id; /* reverse-DNS, e.g. "org.pelorus.ipda" */
+  uint32_t kind;  /* pel_plugin_kind_t */
   uint32_t reserved;
   const char* name;
   const char* vendor;
-  const char* version;      /* semantic version "1.2.3" */
+  const char* version; /* semantic version "1.2.3" */
   const char* description;
   const pel_port_descriptor_t* inputs;
   uint32_t input_count;
@@ -96,12 +97,12 @@ typedef struct pel_plugin_descriptor {
 
 /* A parameter value as the host resolved it (YAML default or graph value). */
 typedef struct pel_param_value {
-  uint32_t type;            /* pel_param_type_t of the descriptor */
-  uint32_t is_set;          /* 0 if absent and without default */
-  int64_t i;                /* BOOL (0/1) and INT */
-  double d;                 /* DOUBLE */
-  const char* s;            /* STRING, PATH (absolute), YAML text; valid until the instance is destroyed */
-  const double* array;      /* DOUBLE_ARRAY; valid until the instance is destroyed */
+  uint32_t type;   /* pel_param_type_t of the descriptor */
+  uint32_t is_set; /* 0 if absent and without default */
+  int64_t i;       /* BOOL (0/1) and INT */
+  double d;        /* DOUBLE */
+  const char* s;   /* STRING, PATH (absolute), YAML text; valid until the instance is destroyed */
+  const double* array; /* DOUBLE_ARRAY; valid until the instance is destroyed */
   uint32_t array_count;
   uint32_t reserved;
 } pel_param_value_t;
@@ -111,8 +112,8 @@ typedef struct pel_param_value {
 typedef struct pel_host {
   uint32_t struct_size;
   pel_version_t abi_version;
-  void* host_data;          /* opaque, host-owned */
-  const char* node_name;    /* instance name from the graph */
+  void* host_data;       /* opaque, host-owned */
+  const char* node_name; /* instance name from the graph */
 
   /* Routed to the host's logger named after the node. [any call] */
   void (*log)(const struct pel_host* host, pel_log_level_t level, const char* message);
@@ -137,7 +138,7 @@ typedef struct pel_host {
 /* One plugin instance. Created by the factory, destroyed by its own destroy(). */
 typedef struct pel_plugin {
   uint32_t struct_size;
-  void* plugin_data;        /* opaque, plugin-owned */
+  void* plugin_data; /* opaque, plugin-owned */
   /* Lifecycle, in this order: configure -> activate -> (on_input|step)* ->
    * deactivate -> destroy. configure reads parameters and may fail with
    * PEL_ERR_CONFIG; activate starts I/O. */
@@ -176,8 +177,8 @@ typedef struct pel_tool_host {
 } pel_tool_host_t;
 
 typedef struct pel_command_descriptor {
-  const char* name;         /* subcommand, e.g. "radar-info" */
-  const char* summary;      /* one line for `pelorus --help` */
+  const char* name;    /* subcommand, e.g. "radar-info" */
+  const char* summary; /* one line for `pelorus --help` */
   /* argv[0] is the command name. Writes its own output to stdout/stderr.
    * Returns a process exit code. Must not throw. */
   int (*run)(const pel_tool_host_t* host, int argc, const char* const* argv);

@@ -47,8 +47,8 @@ typedef enum pel_log_level {
  * minor version can read a newer producer's message and vice versa. */
 typedef struct pel_header {
   uint32_t struct_size;
-  uint32_t flags;    /* reserved, 0 */
-  int64_t stamp_ns;  /* time of validity on the host clock, ns (sim or wall time) */
+  uint32_t flags;   /* reserved, 0 */
+  int64_t stamp_ns; /* time of validity on the host clock, ns (sim or wall time) */
 } pel_header_t;
 
 /* Variable-length data inside a message: `count` items laid out `stride` bytes

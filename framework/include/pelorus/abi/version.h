@@ -23,7 +23,8 @@ typedef struct pel_version {
   uint32_t patch;
 } pel_version_t;
 
-#define PEL_ABI_VERSION_INIT {PEL_ABI_VERSION_MAJOR, PEL_ABI_VERSION_MINOR, PEL_ABI_VERSION_PATCH}
+#define PEL_ABI_VERSION_INIT \
+  { PEL_ABI_VERSION_MAJOR, PEL_ABI_VERSION_MINOR, PEL_ABI_VERSION_PATCH }
 
 /* Non-zero when a plugin built against `plugin` may be loaded by a host built against `host`. */
 static inline int pel_abi_compatible(pel_version_t host, pel_version_t plugin) {

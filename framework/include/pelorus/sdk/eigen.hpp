@@ -4,8 +4,9 @@
 // without copying so that filter code reads naturally.
 #pragma once
 
-#include <Eigen/Core>
 #include <pelorus/abi/messages.h>
+
+#include <Eigen/Core>
 
 namespace pelorus {
 
@@ -21,11 +22,15 @@ inline Eigen::Map<Eigen::Vector4d> state_of(pel_track_t& t) {
 inline Eigen::Map<const Mat4RowMajor> cov_of(const pel_track_t& t) {
   return Eigen::Map<const Mat4RowMajor>(t.cov);
 }
-inline Eigen::Map<Mat4RowMajor> cov_of(pel_track_t& t) { return Eigen::Map<Mat4RowMajor>(t.cov); }
+inline Eigen::Map<Mat4RowMajor> cov_of(pel_track_t& t) {
+  return Eigen::Map<Mat4RowMajor>(t.cov);
+}
 inline Eigen::Map<const Mat4RowMajor> cov_of(const pel_obstacle_t& o) {
   return Eigen::Map<const Mat4RowMajor>(o.cov);
 }
-inline Eigen::Map<Mat4RowMajor> cov_of(pel_obstacle_t& o) { return Eigen::Map<Mat4RowMajor>(o.cov); }
+inline Eigen::Map<Mat4RowMajor> cov_of(pel_obstacle_t& o) {
+  return Eigen::Map<Mat4RowMajor>(o.cov);
+}
 inline Eigen::Map<const Mat2RowMajor> cov_of(const pel_radar_plot_t& p) {
   return Eigen::Map<const Mat2RowMajor>(p.cov_ne);
 }

@@ -26,11 +26,17 @@ class Tracker : public Node {
   virtual void on_plots(const pel_radar_plots_t& plots) = 0;
   virtual void on_nav(const pel_nav_state_t& nav) { (void)nav; }
   void on_input(uint32_t port, const void* m) override {
-    if (port == kPlots) on_plots(*static_cast<const pel_radar_plots_t*>(m));
-    else if (port == kNav) on_nav(*static_cast<const pel_nav_state_t*>(m));
-    else on_extra_input(port, m);
+    if (port == kPlots)
+      on_plots(*static_cast<const pel_radar_plots_t*>(m));
+    else if (port == kNav)
+      on_nav(*static_cast<const pel_nav_state_t*>(m));
+    else
+      on_extra_input(port, m);
   }
-  virtual void on_extra_input(uint32_t port, const void* m) { (void)port; (void)m; }
+  virtual void on_extra_input(uint32_t port, const void* m) {
+    (void)port;
+    (void)m;
+  }
 };
 
 /// tracks [Tracks], truth [GroundTruth], nav [NavState] -> obstacles [Obstacles]
@@ -50,9 +56,12 @@ class ObstacleManager : public Node {
   virtual void on_truth(const pel_ground_truth_t& t) { (void)t; }
   virtual void on_nav(const pel_nav_state_t& n) { (void)n; }
   void on_input(uint32_t port, const void* m) override {
-    if (port == kTracks) on_tracks(*static_cast<const pel_tracks_t*>(m));
-    else if (port == kTruth) on_truth(*static_cast<const pel_ground_truth_t*>(m));
-    else if (port == kNav) on_nav(*static_cast<const pel_nav_state_t*>(m));
+    if (port == kTracks)
+      on_tracks(*static_cast<const pel_tracks_t*>(m));
+    else if (port == kTruth)
+      on_truth(*static_cast<const pel_ground_truth_t*>(m));
+    else if (port == kNav)
+      on_nav(*static_cast<const pel_nav_state_t*>(m));
   }
 };
 
@@ -75,9 +84,12 @@ class CollisionAvoidance : public Node {
   virtual void on_obstacles(const pel_obstacles_t& o) { (void)o; }
   virtual void on_guidance(const pel_guidance_reference_t& g) { (void)g; }
   void on_input(uint32_t port, const void* m) override {
-    if (port == kNav) on_nav(*static_cast<const pel_nav_state_t*>(m));
-    else if (port == kObstacles) on_obstacles(*static_cast<const pel_obstacles_t*>(m));
-    else if (port == kGuidance) on_guidance(*static_cast<const pel_guidance_reference_t*>(m));
+    if (port == kNav)
+      on_nav(*static_cast<const pel_nav_state_t*>(m));
+    else if (port == kObstacles)
+      on_obstacles(*static_cast<const pel_obstacles_t*>(m));
+    else if (port == kGuidance)
+      on_guidance(*static_cast<const pel_guidance_reference_t*>(m));
   }
 };
 
@@ -116,9 +128,12 @@ class Controller : public Node {
   virtual void on_guidance(const pel_guidance_reference_t& g) { (void)g; }
   virtual void on_colav(const pel_colav_command_t& c) { (void)c; }
   void on_input(uint32_t port, const void* m) override {
-    if (port == kNav) on_nav(*static_cast<const pel_nav_state_t*>(m));
-    else if (port == kGuidance) on_guidance(*static_cast<const pel_guidance_reference_t*>(m));
-    else if (port == kColav) on_colav(*static_cast<const pel_colav_command_t*>(m));
+    if (port == kNav)
+      on_nav(*static_cast<const pel_nav_state_t*>(m));
+    else if (port == kGuidance)
+      on_guidance(*static_cast<const pel_guidance_reference_t*>(m));
+    else if (port == kColav)
+      on_colav(*static_cast<const pel_colav_command_t*>(m));
   }
 };
 

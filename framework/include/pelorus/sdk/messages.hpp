@@ -19,11 +19,11 @@ namespace pelorus {
 template <class T>
 struct MessageTraits;
 
-#define PEL_SDK_MSG_TRAITS(T, SCHEMA, VERSION)          \
-  template <>                                           \
-  struct MessageTraits<T> {                             \
-    static constexpr const char* schema = SCHEMA;       \
-    static constexpr uint32_t version = VERSION;        \
+#define PEL_SDK_MSG_TRAITS(T, SCHEMA, VERSION)    \
+  template <>                                     \
+  struct MessageTraits<T> {                       \
+    static constexpr const char* schema = SCHEMA; \
+    static constexpr uint32_t version = VERSION;  \
   };
 
 PEL_SDK_MSG_TRAITS(pel_nav_state_t, PEL_SCHEMA_NAV_STATE, PEL_SCHEMA_NAV_STATE_VERSION)

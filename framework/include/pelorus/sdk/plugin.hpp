@@ -30,7 +30,6 @@
 #pragma once
 
 #include <pelorus/abi/pelorus.h>
-#include <pelorus/sdk/messages.hpp>
 
 #include <cstdio>
 #include <cstring>
@@ -38,6 +37,7 @@
 #include <exception>
 #include <functional>
 #include <memory>
+#include <pelorus/sdk/messages.hpp>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -75,10 +75,22 @@ class PluginSpec {
     desc_.version = keep("0.1.0");
     desc_.description = keep("");
   }
-  PluginSpec& name(std::string v) { desc_.name = keep(std::move(v)); return *this; }
-  PluginSpec& vendor(std::string v) { desc_.vendor = keep(std::move(v)); return *this; }
-  PluginSpec& version(std::string v) { desc_.version = keep(std::move(v)); return *this; }
-  PluginSpec& description(std::string v) { desc_.description = keep(std::move(v)); return *this; }
+  PluginSpec& name(std::string v) {
+    desc_.name = keep(std::move(v));
+    return *this;
+  }
+  PluginSpec& vendor(std::string v) {
+    desc_.vendor = keep(std::move(v));
+    return *this;
+  }
+  PluginSpec& version(std::string v) {
+    desc_.version = keep(std::move(v));
+    return *this;
+  }
+  PluginSpec& description(std::string v) {
+    desc_.description = keep(std::move(v));
+    return *this;
+  }
 
   template <class M>
   PluginSpec& input(std::string name, uint32_t flags = 0, std::string description = "") {
@@ -93,15 +105,17 @@ class PluginSpec {
     return *this;
   }
   /// Port with a schema the SDK has no traits for (third-party message types).
-  PluginSpec& raw_input(std::string name, std::string schema, uint32_t version, uint32_t flags = 0) {
+  PluginSpec& raw_input(std::string name, std::string schema, uint32_t version,
+                        uint32_t flags = 0) {
     inputs_.push_back({keep(std::move(name)), keep(std::move(schema)), version, flags, keep("")});
     return *this;
   }
 
-  PluginSpec& param_double(std::string name, double def, double min, double max,
-                           std::string unit, std::string description) {
-    return add_param(std::move(name), PEL_PARAM_DOUBLE, num(def), PEL_PARAM_HAS_MIN | PEL_PARAM_HAS_MAX,
-                     min, max, std::move(unit), std::move(description));
+  PluginSpec& param_double(std::string name, double def, double min, double max, std::string unit,
+                           std::string description) {
+    return add_param(std::move(name), PEL_PARAM_DOUBLE, num(def),
+                     PEL_PARAM_HAS_MIN | PEL_PARAM_HAS_MAX, min, max, std::move(unit),
+                     std::move(description));
   }
   PluginSpec& param_int(std::string name, int64_t def, int64_t min, int64_t max,
                         std::string description) {
@@ -120,7 +134,8 @@ class PluginSpec {
   /// A file path; relative values are resolved against the YAML file that sets them.
   /// An empty default makes the path optional; `required` makes the graph provide it.
   PluginSpec& param_path(std::string name, bool required, std::string description) {
-    return add_param(std::move(name), PEL_PARAM_PATH, required ? std::string() : std::string("\"\""),
+    return add_param(std::move(name), PEL_PARAM_PATH,
+                     required ? std::string() : std::string("\"\""),
                      required ? PEL_PARAM_REQUIRED : 0, 0, 0, "", std::move(description), required);
   }
   PluginSpec& param_array(std::string name, const std::vector<double>& def, double min, double max,
@@ -377,14 +392,18 @@ inline void tr_destroy(const pel_plugin_t* s) {
 inline const char* tr_last_error(const pel_plugin_t* s) {
   return static_cast<Instance*>(s->plugin_data)->last_error.c_str();
 }
-inline const void* tr_get_extension(const pel_plugin_t*, const char*) { return nullptr; }
+inline const void* tr_get_extension(const pel_plugin_t*, const char*) {
+  return nullptr;
+}
 
 inline void copy_error(char* buf, uint32_t size, const std::string& msg) {
   if (!buf || size == 0) return;
   std::snprintf(buf, size, "%s", msg.c_str());
 }
 
-PEL_SDK_HIDDEN inline uint32_t f_plugin_count() { return static_cast<uint32_t>(nodes().size()); }
+PEL_SDK_HIDDEN inline uint32_t f_plugin_count() {
+  return static_cast<uint32_t>(nodes().size());
+}
 PEL_SDK_HIDDEN inline const pel_plugin_descriptor_t* f_plugin_descriptor(uint32_t i) {
   try {
     if (i >= nodes().size()) return nullptr;
@@ -420,7 +439,9 @@ PEL_SDK_HIDDEN inline const pel_plugin_t* f_create(const char* id, const pel_hos
   }
   return nullptr;
 }
-PEL_SDK_HIDDEN inline uint32_t f_command_count() { return static_cast<uint32_t>(commands().size()); }
+PEL_SDK_HIDDEN inline uint32_t f_command_count() {
+  return static_cast<uint32_t>(commands().size());
+}
 PEL_SDK_HIDDEN inline const pel_command_descriptor_t* f_command_descriptor(uint32_t i) {
   return i < commands().size() ? &commands()[i].desc : nullptr;
 }
@@ -464,26 +485,31 @@ struct CommandRegistrar {
 
 /// Register a Node subclass with a static `PluginSpec spec()` and a
 /// constructor taking `const pel_host_t*`.
-#define PEL_REGISTER_NODE(Class)                                                 \
-  static ::pelorus::sdk_detail::NodeRegistrar<Class> PEL_SDK_CONCAT(pel_reg_node_, \
-                                                                    __COUNTER__)
+#define PEL_REGISTER_NODE(Class) \
+  static ::pelorus::sdk_detail::NodeRegistrar<Class> PEL_SDK_CONCAT(pel_reg_node_, __COUNTER__)
 
 /// Register `int fn(const pelorus::ToolHost&, const std::vector<std::string>& args)`
 /// as the subcommand `pelorus <name> args...` (args exclude the command name).
-#define PEL_REGISTER_COMMAND(name, summary, fn)                                        \
-  static ::pelorus::sdk_detail::CommandRegistrar<fn> PEL_SDK_CONCAT(pel_reg_cmd_, \
-                                                                    __COUNTER__)(name, summary)
+#define PEL_REGISTER_COMMAND(name, summary, fn)                                                 \
+  static ::pelorus::sdk_detail::CommandRegistrar<fn> PEL_SDK_CONCAT(pel_reg_cmd_, __COUNTER__)( \
+      name, summary)
 
 /// Defines the library's exported entry point. Exactly once per plugin library.
 #define PEL_PLUGIN_LIBRARY()                                                                   \
   namespace {                                                                                  \
-  pel_status_t pel_sdk_init() { return PEL_OK; }                                               \
+  pel_status_t pel_sdk_init() {                                                                \
+    return PEL_OK;                                                                             \
+  }                                                                                            \
   void pel_sdk_deinit() {}                                                                     \
-  const pel_plugin_factory_t pel_sdk_factory = {                                               \
-      sizeof(pel_plugin_factory_t),        &::pelorus::sdk_detail::f_plugin_count,             \
-      &::pelorus::sdk_detail::f_plugin_descriptor, &::pelorus::sdk_detail::f_create,           \
-      &::pelorus::sdk_detail::f_command_count, &::pelorus::sdk_detail::f_command_descriptor};  \
-  const pel_plugin_factory_t* pel_sdk_get_factory() { return &pel_sdk_factory; }               \
+  const pel_plugin_factory_t pel_sdk_factory = {sizeof(pel_plugin_factory_t),                  \
+                                                &::pelorus::sdk_detail::f_plugin_count,        \
+                                                &::pelorus::sdk_detail::f_plugin_descriptor,   \
+                                                &::pelorus::sdk_detail::f_create,              \
+                                                &::pelorus::sdk_detail::f_command_count,       \
+                                                &::pelorus::sdk_detail::f_command_descriptor}; \
+  const pel_plugin_factory_t* pel_sdk_get_factory() {                                          \
+    return &pel_sdk_factory;                                                                   \
+  }                                                                                            \
   }                                                                                            \
   extern "C" PEL_EXPORT const pel_plugin_entry_t pel_plugin_entry = {                          \
       sizeof(pel_plugin_entry_t), PEL_ABI_VERSION_INIT, &pel_sdk_init, &pel_sdk_deinit,        \

@@ -13,13 +13,17 @@ extern "C" {
 #define PEL_SCHEMA_AIS_TARGETS "pelorus.msg.AisTargets"
 #define PEL_SCHEMA_AIS_TARGETS_VERSION 1u
 
-enum { PEL_AIS_HAS_HEADING = 1u, PEL_AIS_HAS_DIMENSIONS = 2u, PEL_AIS_HAS_COURSE = 4u,
-       PEL_AIS_HAS_SPEED = 8u };
+enum {
+  PEL_AIS_HAS_HEADING = 1u,
+  PEL_AIS_HAS_DIMENSIONS = 2u,
+  PEL_AIS_HAS_COURSE = 4u,
+  PEL_AIS_HAS_SPEED = 8u
+};
 
 typedef struct pel_ais_target {
   uint32_t mmsi;
-  uint32_t flags;           /* PEL_AIS_HAS_* */
-  int64_t report_stamp_ns;  /* when the position was reported (received) */
+  uint32_t flags;          /* PEL_AIS_HAS_* */
+  int64_t report_stamp_ns; /* when the position was reported (received) */
   double lat_rad;
   double lon_rad;
   double north_m;
@@ -31,14 +35,14 @@ typedef struct pel_ais_target {
   double to_stern_m;
   double to_port_m;
   double to_starboard_m;
-  uint32_t msg_type;        /* last position message type */
+  uint32_t msg_type; /* last position message type */
   uint32_t nav_status;
   char name[24];
 } pel_ais_target_t;
 
 typedef struct pel_ais_targets {
   pel_header_t header;
-  pel_span_t targets;       /* of pel_ais_target_t */
+  pel_span_t targets; /* of pel_ais_target_t */
 } pel_ais_targets_t;
 
 #ifdef __cplusplus

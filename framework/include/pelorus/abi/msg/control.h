@@ -23,17 +23,17 @@ extern "C" {
 
 typedef struct pel_guidance_reference {
   pel_header_t header;
-  double course_rad;        /* chi_d */
-  double speed_mps;         /* u_d */
-  double cross_track_m;     /* signed, positive = own ship starboard of the path */
-  double along_track_m;     /* distance sailed along the current leg */
-  uint32_t leg;             /* index of the active leg (from waypoint leg .. leg+1) */
-  uint32_t finished;        /* 1 after the last waypoint */
+  double course_rad;    /* chi_d */
+  double speed_mps;     /* u_d */
+  double cross_track_m; /* signed, positive = own ship starboard of the path */
+  double along_track_m; /* distance sailed along the current leg */
+  uint32_t leg;         /* index of the active leg (from waypoint leg .. leg+1) */
+  uint32_t finished;    /* 1 after the last waypoint */
 } pel_guidance_reference_t;
 
 typedef enum pel_colav_mode {
-  PEL_COLAV_OFFSETS = 0,    /* apply course_offset_rad / speed_factor to guidance */
-  PEL_COLAV_REFERENCES = 1  /* use course_ref_rad / speed_ref_mps directly */
+  PEL_COLAV_OFFSETS = 0,   /* apply course_offset_rad / speed_factor to guidance */
+  PEL_COLAV_REFERENCES = 1 /* use course_ref_rad / speed_ref_mps directly */
 } pel_colav_mode_t;
 
 typedef struct pel_colav_command {
@@ -44,20 +44,20 @@ typedef struct pel_colav_command {
   double speed_factor;      /* u_m in [0, 1] (or more) */
   double course_ref_rad;    /* valid in PEL_COLAV_REFERENCES mode */
   double speed_ref_mps;
-  int32_t behaviour;        /* index into the diagnostics' behaviour list, -1 none */
+  int32_t behaviour; /* index into the diagnostics' behaviour list, -1 none */
   uint32_t reserved;
 } pel_colav_command_t;
 
 typedef struct pel_colav_behaviour_cost {
   double course_offset_rad;
   double speed_factor;
-  double total;             /* H^k */
-  double collision;         /* max over obstacles of the collision part */
-  double colregs;           /* ... of the COLREGs part */
-  double transitional;      /* ... of the transitional part */
-  double effort;            /* f */
-  double grounding;         /* g */
-  uint64_t worst_obstacle;  /* id of the obstacle giving the max, 0 if none */
+  double total;            /* H^k */
+  double collision;        /* max over obstacles of the collision part */
+  double colregs;          /* ... of the COLREGs part */
+  double transitional;     /* ... of the transitional part */
+  double effort;           /* f */
+  double grounding;        /* g */
+  uint64_t worst_obstacle; /* id of the obstacle giving the max, 0 if none */
 } pel_colav_behaviour_cost_t;
 
 typedef enum pel_colregs_situation {
@@ -71,31 +71,31 @@ typedef enum pel_colregs_situation {
 
 typedef struct pel_colav_obstacle_diag {
   uint64_t id;
-  uint32_t situation;       /* pel_colregs_situation_t at t0 */
-  uint32_t branches;        /* prediction branches evaluated */
+  uint32_t situation; /* pel_colregs_situation_t at t0 */
+  uint32_t branches;  /* prediction branches evaluated */
   double range_m;
-  double bearing_rad;       /* true bearing from own ship */
-  double cpa_m;             /* nominal CPA for the chosen behaviour */
+  double bearing_rad; /* true bearing from own ship */
+  double cpa_m;       /* nominal CPA for the chosen behaviour */
   double tcpa_s;
-  double cost;              /* this obstacle's term for the chosen behaviour */
+  double cost; /* this obstacle's term for the chosen behaviour */
   double loss_factor;
 } pel_colav_obstacle_diag_t;
 
 typedef struct pel_colav_diagnostics {
   pel_header_t header;
-  int32_t chosen;           /* index into behaviours */
+  int32_t chosen; /* index into behaviours */
   uint32_t active;
-  double compute_time_s;    /* wall time of the decision (diagnostic only, not deterministic) */
-  pel_span_t behaviours;    /* of pel_colav_behaviour_cost_t */
-  pel_span_t obstacles;     /* of pel_colav_obstacle_diag_t */
+  double compute_time_s; /* wall time of the decision (diagnostic only, not deterministic) */
+  pel_span_t behaviours; /* of pel_colav_behaviour_cost_t */
+  pel_span_t obstacles;  /* of pel_colav_obstacle_diag_t */
 } pel_colav_diagnostics_t;
 
 typedef struct pel_actuator_command {
   pel_header_t header;
-  double surge_force_n;     /* tau_X, body x */
-  double sway_force_n;      /* tau_Y, body y */
-  double yaw_moment_nm;     /* tau_N, positive turns to starboard */
-  double rudder_rad;        /* equivalent rudder angle if the vessel has one, else 0 */
+  double surge_force_n; /* tau_X, body x */
+  double sway_force_n;  /* tau_Y, body y */
+  double yaw_moment_nm; /* tau_N, positive turns to starboard */
+  double rudder_rad;    /* equivalent rudder angle if the vessel has one, else 0 */
 } pel_actuator_command_t;
 
 #ifdef __cplusplus

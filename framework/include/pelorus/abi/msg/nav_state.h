@@ -16,22 +16,26 @@ extern "C" {
 #define PEL_SCHEMA_NAV_STATE "pelorus.msg.NavState"
 #define PEL_SCHEMA_NAV_STATE_VERSION 1u
 
-enum { PEL_NAV_VALID_POSITION = 1u, PEL_NAV_VALID_HEADING = 2u, PEL_NAV_VALID_VELOCITY = 4u,
-       PEL_NAV_VALID_LATLON = 8u };
+enum {
+  PEL_NAV_VALID_POSITION = 1u,
+  PEL_NAV_VALID_HEADING = 2u,
+  PEL_NAV_VALID_VELOCITY = 4u,
+  PEL_NAV_VALID_LATLON = 8u
+};
 
 typedef struct pel_nav_state {
   pel_header_t header;
-  uint32_t valid;       /* PEL_NAV_VALID_* bits */
+  uint32_t valid; /* PEL_NAV_VALID_* bits */
   uint32_t reserved;
-  double north_m;       /* NED position relative to the graph origin */
+  double north_m; /* NED position relative to the graph origin */
   double east_m;
-  double heading_rad;   /* psi, bow direction, clockwise from north */
-  double surge_mps;     /* u, body x (forward) velocity relative to ground */
-  double sway_mps;      /* v, body y (starboard) velocity relative to ground */
-  double yaw_rate_radps;/* r, positive turning to starboard */
-  double course_rad;    /* chi, course over ground, clockwise from north */
-  double speed_mps;     /* U, speed over ground */
-  double lat_rad;       /* WGS-84, valid if PEL_NAV_VALID_LATLON */
+  double heading_rad;    /* psi, bow direction, clockwise from north */
+  double surge_mps;      /* u, body x (forward) velocity relative to ground */
+  double sway_mps;       /* v, body y (starboard) velocity relative to ground */
+  double yaw_rate_radps; /* r, positive turning to starboard */
+  double course_rad;     /* chi, course over ground, clockwise from north */
+  double speed_mps;      /* U, speed over ground */
+  double lat_rad;        /* WGS-84, valid if PEL_NAV_VALID_LATLON */
   double lon_rad;
 } pel_nav_state_t;
 

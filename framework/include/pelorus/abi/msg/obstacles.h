@@ -22,30 +22,30 @@ typedef enum pel_obstacle_status {
 enum { PEL_OBSTACLE_SRC_TRACK = 1u, PEL_OBSTACLE_SRC_TRUTH = 2u, PEL_OBSTACLE_SRC_AIS = 4u };
 
 typedef struct pel_obstacle {
-  uint64_t id;              /* obstacle id (= source track id for radar tracks) */
-  uint32_t status;          /* pel_obstacle_status_t */
-  uint32_t source;          /* PEL_OBSTACLE_SRC_* bits */
+  uint64_t id;     /* obstacle id (= source track id for radar tracks) */
+  uint32_t status; /* pel_obstacle_status_t */
+  uint32_t source; /* PEL_OBSTACLE_SRC_* bits */
   double north_m;
   double east_m;
   double v_north_mps;
   double v_east_mps;
   double speed_mps;
   double course_rad;
-  double sigma_speed_mps;   /* 1-sigma of speed */
-  double sigma_course_rad;  /* 1-sigma of course */
-  double cov[16];           /* 4x4 [north, east, v_north, v_east] */
-  double length_m;          /* L_i */
+  double sigma_speed_mps;  /* 1-sigma of speed */
+  double sigma_course_rad; /* 1-sigma of course */
+  double cov[16];          /* 4x4 [north, east, v_north, v_east] */
+  double length_m;         /* L_i */
   double width_m;
-  double age_s;             /* time since the source track started */
-  double time_lost_s;       /* t_lost, 0 while tracked */
-  double loss_factor;       /* l_i of eq. (4), 1 while tracked */
-  uint32_t mmsi;            /* 0 unless associated with AIS */
+  double age_s;       /* time since the source track started */
+  double time_lost_s; /* t_lost, 0 while tracked */
+  double loss_factor; /* l_i of eq. (4), 1 while tracked */
+  uint32_t mmsi;      /* 0 unless associated with AIS */
   uint32_t reserved;
 } pel_obstacle_t;
 
 typedef struct pel_obstacles {
   pel_header_t header;
-  pel_span_t obstacles;     /* of pel_obstacle_t */
+  pel_span_t obstacles; /* of pel_obstacle_t */
 } pel_obstacles_t;
 
 #ifdef __cplusplus

@@ -21,24 +21,24 @@ typedef enum pel_track_status {
 } pel_track_status_t;
 
 typedef struct pel_track {
-  uint64_t id;              /* never reused within a run */
-  uint32_t status;          /* pel_track_status_t */
+  uint64_t id;     /* never reused within a run */
+  uint32_t status; /* pel_track_status_t */
   uint32_t reserved;
-  double state[4];          /* north, east, v_north, v_east */
-  double cov[16];           /* 4x4 row-major, same order as state */
-  double existence;         /* IPDA existence probability 0..1 */
-  double speed_mps;         /* |v| */
-  double course_rad;        /* atan2(v_east, v_north) */
-  int64_t first_stamp_ns;   /* when the track was initiated */
-  int64_t last_update_ns;   /* time of the last associated plot */
-  double length_m;          /* estimated extent, 0 if unknown */
+  double state[4];        /* north, east, v_north, v_east */
+  double cov[16];         /* 4x4 row-major, same order as state */
+  double existence;       /* IPDA existence probability 0..1 */
+  double speed_mps;       /* |v| */
+  double course_rad;      /* atan2(v_east, v_north) */
+  int64_t first_stamp_ns; /* when the track was initiated */
+  int64_t last_update_ns; /* time of the last associated plot */
+  double length_m;        /* estimated extent, 0 if unknown */
 } pel_track_t;
 
 typedef struct pel_tracks {
   pel_header_t header;
   uint32_t scan;
   uint32_t reserved;
-  pel_span_t tracks;        /* of pel_track_t */
+  pel_span_t tracks; /* of pel_track_t */
 } pel_tracks_t;
 
 #ifdef __cplusplus
