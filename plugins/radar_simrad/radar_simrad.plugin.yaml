@@ -64,6 +64,7 @@ plugins:
       rpm: {type: double, default: 0, range: [0, 120], description: "if > 0, overrides period_s = 60/rpm"}
       sea_state: {type: double, default: 2, range: [0, 9], description: "Douglas sea state; 0 = no clutter"}
       k_distributed: {type: bool, default: true, description: "K-distributed clutter (false: Rayleigh)"}
+      auto_sea: {type: bool, default: true, description: "radar's automatic sea-clutter gain control (STC-like)"}
       p_d: {type: double, default: 0.94999999999999996, range: [0, 1], description: "probability a target shows in a revolution"}
       beamwidth_deg: {type: double, default: 5.2000000000000002, unit: "deg", range: [0.5, 30], description: "horizontal -3 dB beam width"}
       target_snr_db: {type: double, default: 75, unit: "dB", range: [0, 150], description: "SNR of 20 m^2 at 1 km"}

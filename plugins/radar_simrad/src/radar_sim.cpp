@@ -213,13 +213,14 @@ void SpokeSimulator::render_spoke(uint32_t idx, int64_t t_ns, uint8_t* out) {
 
   // Sea clutter: mean clutter-to-noise falls as r^-3 from 500 m; texture per 8-cell patch.
   double cnr_ref = 0.0, nu = 0.0;
+  const double residual = std::pow(10.0, cfg_.auto_sea_residual_db * cfg_.sea_state / 10.0);
   int clutter_end = 0;
   if (cfg_.sea_state > 0) {
     const double cnr_db = cfg_.clutter_ref_db + cfg_.clutter_db_per_state * cfg_.sea_state;
     cnr_ref = std::pow(10.0, cnr_db / 10.0);
     const double r_end = 500.0 * std::pow(10.0, (cnr_db + 10.0) / 30.0);
     clutter_end = std::min<int>(int(n), int(r_end / cell) + 1);
-    nu = cfg_.k_distributed ? std::max(0.3, 20.0 / std::pow(cfg_.sea_state, 1.5)) : 0.0;
+    nu = cfg_.k_distributed ? std::max(0.2, 10.0 / std::pow(cfg_.sea_state, 1.5)) : 0.0;
   }
   const double inv_step = 1.0 / cfg_.db_per_level;
   auto level_of = [&](double p) -> uint8_t {
@@ -230,11 +231,13 @@ void SpokeSimulator::render_spoke(uint32_t idx, int64_t t_ns, uint8_t* out) {
   double texture = 1.0;
   for (uint32_t k = 0; k < n; ++k) {
     const double r = (k + 0.5) * cell;
-    double clutter = 0.0;
+    double clutter = 0.0, gain = 1.0;
     if (int(k) < clutter_end) {
       if (k % 8 == 0) texture = nu > 0 ? rng_.gamma(nu) / nu : 1.0;
       const double x = std::max(r, 200.0) / 500.0;
-      clutter = cnr_ref * texture / (x * x * x);
+      const double mean = cnr_ref / (x * x * x);
+      clutter = mean * texture;
+      if (cfg_.auto_sea && mean > residual) gain = (1.0 + residual) / (1.0 + mean);
     }
     if (clutter == 0.0 && power_[k] == 0.0f) {
       // Noise only: sample the quantised level directly from its distribution.
@@ -244,7 +247,7 @@ void SpokeSimulator::render_spoke(uint32_t idx, int64_t t_ns, uint8_t* out) {
       out[k] = lv;
       continue;
     }
-    out[k] = level_of((1.0 + clutter) * rng_.exponential() + power_[k]);
+    out[k] = level_of(gain * ((1.0 + clutter) * rng_.exponential() + power_[k]));
   }
   // Main bang: the transmitter leaks into the first metres of every spoke.
   for (uint32_t k = 0; k < n && (k + 0.5) * cell < 12.0; ++k) out[k] = 15;

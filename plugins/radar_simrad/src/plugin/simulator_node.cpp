@@ -28,6 +28,7 @@ class SimulatorNode : public Node {
         .param_double("rpm", 0.0, 0.0, 120.0, "", "if > 0, overrides period_s = 60/rpm")
         .param_double("sea_state", 2.0, 0.0, 9.0, "", "Douglas sea state; 0 = no clutter")
         .param_bool("k_distributed", true, "K-distributed clutter (false: Rayleigh)")
+        .param_bool("auto_sea", true, "radar's automatic sea-clutter gain control (STC-like)")
         .param_double("p_d", 0.95, 0.0, 1.0, "", "probability a target shows in a revolution")
         .param_double("beamwidth_deg", 5.2, 0.5, 30.0, "deg", "horizontal -3 dB beam width")
         .param_double("target_snr_db", 75.0, 0.0, 150.0, "dB", "SNR of 20 m^2 at 1 km")
@@ -49,6 +50,7 @@ class SimulatorNode : public Node {
     c.period_s = param_double("rpm") > 0 ? 60.0 / param_double("rpm") : param_double("period_s");
     c.sea_state = param_double("sea_state");
     c.k_distributed = param_bool("k_distributed");
+    c.auto_sea = param_bool("auto_sea");
     c.p_d = param_double("p_d");
     c.beamwidth_rad = param_double("beamwidth_deg") * kDeg;
     c.target_snr_db_1km = param_double("target_snr_db");

@@ -77,6 +77,11 @@ struct SpokeSimConfig {
   double p_d = 0.95;          // per target and revolution
   double sea_state = 2;       // Douglas 0..9
   bool k_distributed = true;  // false: Rayleigh clutter (constant texture)
+  // The radar's automatic sea-clutter control: receiver gain at each range is reduced (like STC)
+  // so that the mean clutter-to-noise is at most auto_sea_residual_db per unit of sea state;
+  // spikes above the mean remain, and near targets are attenuated as on a real set.
+  bool auto_sea = true;
+  double auto_sea_residual_db = 2.0;
   // Mean clutter-to-noise at 500 m: clutter_ref_db + clutter_db_per_state * sea_state; it falls
   // as r^-3 outside 500 m and is flat inside 200 m.
   double clutter_ref_db = -4.0;
