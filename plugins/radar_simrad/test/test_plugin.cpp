@@ -431,3 +431,52 @@ TEST(radar_plugin, ManifestMatchesDescriptors) {
   EXPECT_EQ(committed, generated) << "regenerate with: " << cmd
                                   << " > plugins/radar_simrad/radar_simrad.plugin.yaml";
 }
+
+TEST_F(radar_loopback, DriverDiscoversGroupsFromBeacon) {
+  Sock locator, tx;
+  ASSERT_TRUE(open_rx(locator, "236.6.7.5", 6878));
+  ASSERT_TRUE(open_tx(tx));
+  FakeHost h("org.pelorus.radar_simrad.driver");
+  h.set("interface", "127.0.0.1");
+  h.set("discover", "true");
+  ASSERT_EQ(h.create_and_configure(), PEL_OK) << h.last_error;
+  ASSERT_EQ(h.activate(), PEL_OK) << h.last_error;
+  // The driver asks the locator group...
+  std::vector<uint8_t> buf(2048);
+  ssize_t n = -1;
+  for (int i = 0; i < 200 && n != 2; ++i) {
+    n = recv(locator.fd, buf.data(), buf.size(), 0);
+    if (n != 2) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  ASSERT_EQ(n, 2);
+  EXPECT_EQ(buf[0], 0x01);
+  EXPECT_EQ(buf[1], 0xB1);
+  // ... and a 4G answers with groups on unusual ports, which the driver must use.
+  rs::Beacon b;
+  b.serial = "1403302452";
+  b.radar = rs::make_endpoint(127, 0, 0, 1, 257);
+  b.a = {rs::make_endpoint(236, 6, 7, 8, 16978), rs::make_endpoint(236, 6, 7, 10, 16980),
+         rs::make_endpoint(236, 6, 7, 9, 16979)};
+  ASSERT_TRUE(send_to(tx, "236.6.7.5", 6878, rs::encode_beacon(b)));
+  int64_t t = 0;
+  for (int i = 0; i < 100; ++i) {
+    ASSERT_EQ(h.step(t += 10'000'000), PEL_OK) << h.last_error;
+    if (std::any_of(h.logs.begin(), h.logs.end(),
+                    [](auto& l) { return l.find("found by beacon") != std::string::npos; }))
+      break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  for (uint32_t f = 0; f < 4; ++f)
+    ASSERT_TRUE(send_to(tx, "236.6.7.8", 16978, frame_bytes(f * 32, 926.0)));
+  size_t spokes = 0;
+  for (int i = 0; i < 200 && spokes < 128; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    ASSERT_EQ(h.step(t += 10'000'000), PEL_OK);
+    spokes = 0;
+    for (auto& p : h.published)
+      if (p.port == 0)
+        spokes += reinterpret_cast<const pel_radar_spokes_t*>(p.bytes.data())->spokes.count;
+  }
+  EXPECT_EQ(spokes, 128u);
+  ASSERT_EQ(h.deactivate(), PEL_OK);
+}
