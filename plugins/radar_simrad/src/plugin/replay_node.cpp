@@ -131,6 +131,11 @@ class ReplayNode : public Node {
       m.datagrams_rejected = uint32_t(stream_->counters().rejected_datagrams.total());
       publish(1, m);
     };
+    h.on_reject = [this](const UdpDatagram& d, Reject r, Role) {
+      if (reject_logs_++ < 20)
+        log_warn(file_ + ": rejected datagram of " + std::to_string(d.payload.size()) +
+                 " bytes to " + Endpoint{d.dst_ip, d.dst_port}.str() + ": " + reject_name(r));
+    };
     stream_->set_handlers(h);
   }
 
@@ -148,6 +153,7 @@ class ReplayNode : public Node {
   uint32_t revolution_ = 0;
   SpokesBuilder builder_;
   pel_radar_status_t status_{};
+  uint64_t reject_logs_ = 0;
 };
 
 }  // namespace
