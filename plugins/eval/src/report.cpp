@@ -90,7 +90,10 @@ std::string open_svg(double w, double h, const std::string& title) {
     << "\" font-family=\"Helvetica, Arial, sans-serif\" font-size=\"11\">\n"
     << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
     << "<text x=\"" << w / 2 << "\" y=\"18\" text-anchor=\"middle\" font-size=\"13\" "
-    << "font-weight=\"bold\">" << xml_escape(title) << "</text>\n";
+    << "font-weight=\"bold\">"
+    << xml_escape(title.size() > size_t(w / 7.5) ? title.substr(0, size_t(w / 7.5) - 3) + "..."
+                                                 : title)
+    << "</text>\n";
   return o.str();
 }
 
@@ -230,15 +233,21 @@ std::string trajectory_svg(const RunRecording& rec, const RunMetrics& m, const s
   o << open_svg(f.W, f.H, title) << axes(f, "east [m]", "north [m]");
   // Tracker tracks under the true paths, dashed grey with their ids.
   std::map<uint64_t, std::pair<std::vector<double>, std::vector<double>>> tracks;
+  // Only confirmed scans: preliminary tracks are the tracker's hypotheses,
+  // terminated ones repeat their last position.
   for (const auto& p : rec.tracks) {
-    if (p.status == 2) continue;  // terminated: position repeated, not new
+    if (p.status != 1) continue;
     tracks[p.id].first.push_back(p.east_m);
     tracks[p.id].second.push_back(p.north_m);
   }
   for (const auto& [id, xy] : tracks) {
     o << polyline(f, xy.first, xy.second, "#555", 1, "4,3");
-    o << "<text x=\"" << f1(f.X(xy.first.back()) + 4) << "\" y=\"" << f1(f.Y(xy.second.back()) - 4)
-      << "\" fill=\"#555\" font-size=\"10\">T" << id << "</text>\n";
+    // Labels only for tracks that lived a while, or short clutter tracks
+    // bury the picture in numbers.
+    if (xy.first.size() >= 10)
+      o << "<text x=\"" << f1(f.X(xy.first.back()) + 4) << "\" y=\""
+        << f1(f.Y(xy.second.back()) - 4) << "\" fill=\"#555\" font-size=\"10\">T" << id
+        << "</text>\n";
   }
   std::vector<std::pair<std::string, std::string>> leg;
   size_t k = 0;
@@ -262,6 +271,7 @@ std::string trajectory_svg(const RunRecording& rec, const RunMetrics& m, const s
       const auto& so = own->states[nearest_idx(own->t_s, r.t_cpa_s)];
       const auto& sb = t.states[nearest_idx(t.t_s, r.t_cpa_s)];
       double rad = m.d_safe_m * f.pw() / (f.x1 - f.x0);
+      bool right = f.X(sb.east_m) > f.ml + 0.6 * f.pw();  // keep the label inside the frame
       o << "<circle cx=\"" << f1(f.X(so.east_m)) << "\" cy=\"" << f1(f.Y(so.north_m)) << "\" r=\""
         << f1(rad) << "\" fill=\"none\" stroke=\"" << col
         << "\" stroke-dasharray=\"3,2\" stroke-width=\"1\"/>\n"
@@ -269,14 +279,19 @@ std::string trajectory_svg(const RunRecording& rec, const RunMetrics& m, const s
         << "\" r=\"3\" fill=\"" << kOwn << "\"/>"
         << "<circle cx=\"" << f1(f.X(sb.east_m)) << "\" cy=\"" << f1(f.Y(sb.north_m))
         << "\" r=\"3\" fill=\"" << col << "\"/>\n"
-        << "<text x=\"" << f1(f.X(sb.east_m) + 5) << "\" y=\"" << f1(f.Y(sb.north_m) + 12)
+        << "<text x=\"" << f1(f.X(sb.east_m) + (right ? -5 : 5)) << "\" y=\""
+        << f1(f.Y(sb.north_m) + 12) << "\" text-anchor=\"" << (right ? "end" : "start")
         << "\" fill=\"" << col << "\">CPA " << f1(r.min_distance_m) << " m @ " << f1(r.t_cpa_s)
         << " s</text>\n";
     }
   }
-  if (!tracks.empty()) leg.push_back({"tracker tracks", "#555"});
+  leg.push_back({"d_safe circle around own ship at CPA", "#999"});
   std::vector<std::string> dashes(leg.size(), "");
-  if (!tracks.empty()) dashes.back() = "4,3";
+  dashes.back() = "3,2";
+  if (!tracks.empty()) {
+    leg.push_back({"tracker tracks (confirmed)", "#555"});
+    dashes.push_back("4,3");
+  }
   o << legend(f, leg, dashes) << "</svg>\n";
   return o.str();
 }
@@ -477,8 +492,8 @@ std::vector<std::string> write_run_plots(const std::string& out_dir, const std::
   fs::create_directories(fs::path(out_dir) / "plots");
   auto names = plot_files(run_name);
   std::vector<std::string> svgs = {
-      trajectory_svg(rec, m, run_name + ": trajectories (true paths, safety circles at CPA)"),
-      course_svg(rec, run_name + ": course"), speed_svg(rec, run_name + ": speed"),
+      trajectory_svg(rec, m, run_name + ": trajectories"), course_svg(rec, run_name + ": course"),
+      speed_svg(rec, run_name + ": speed"),
       cost_heatmap_svg(rec, run_name + ": SB-MPC cost of each behaviour")};
   std::vector<std::string> written;
   for (size_t i = 0; i < names.size(); ++i) {

@@ -29,6 +29,7 @@ namespace fs = std::filesystem;
 const char* kEvalUsage =
     "usage: pelorus eval SCENARIO... --out DIR [--graph CONFIG] [--seeds N] [--jobs J]\n"
     "                    [--duration S] [--set node.param=value]... [--force] [--no-report]\n"
+    "                    [--discard-recordings]\n"
     "                    [--d-safe M] [--r-detect M] [--r-stand-on M] [--truth-topic T]\n"
     "                    [--colav-topic T] [--guidance-topic T] [--diagnostics-topic T] "
     "[--tracks-topic T]\n"
@@ -41,6 +42,7 @@ const char* kEvalUsage =
     "  --d-safe   safety distance d_safe in m (default 185.2)\n"
     "  --r-detect range at which an encounter starts for COLREGs scoring (default 2500 m)\n"
     "  --r-stand-on range inside which a stand-on vessel may act (rule 17, default 1100 m)\n"
+    "  --discard-recordings  delete each run's MCAP once it is analysed (radar runs ~1 GB)\n"
     "writes DIR/runs/<scenario>_s<seed>.{mcap,json,log}, DIR/plots/*.svg, DIR/summary.json,\n"
     "DIR/report.html; exit 0 if every run ran and was analysed, 4 otherwise, 1 on usage errors\n";
 
@@ -153,6 +155,8 @@ EvalOptions parse_eval_args(const std::vector<std::string>& args, bool& help) {
       o.force = true;
     else if (a == "--no-report")
       o.report = false;
+    else if (a == "--discard-recordings")
+      o.discard_recordings = true;
     else if (a == "--d-safe")
       o.params.d_safe_m = parse_num(a, value(), 1e-3, 1e6);
     else if (a == "--r-detect")
@@ -420,6 +424,10 @@ int eval_main(const std::string& exe, const std::vector<std::string>& args) {
                                     (out / job.id.recording).string(), o.duration_s, o.sets),
                         log.string());
         j = analyse_run(exe, out.string(), job.id, o.topics, o.params);
+        // Radar-chain recordings hold every spoke (~1 GB per run); the JSON
+        // and plots are all the report and replay need.
+        if (o.discard_recordings && j.find("error") && j.find("error")->is_null())
+          fs::remove(out / job.id.recording, ec);
       } catch (const std::exception& e) {
         RunIdentity id = job.id;
         id.exit_code = 127;

@@ -54,9 +54,15 @@ RunRecording synthetic() {
                       " \"speed_factor\": 0.5, \"total\": null}]}"),
           r);
   }
-  add_tracks_line(Json::parse(R"({"header.stamp_ns": 5000000000, "scan": 1, "tracks": [{"id": 7,)"
-                              R"( "status": 1, "state": [990, 50, -5, 0]}]})"),
-                  r);
+  // Track 7 confirmed for 12 scans (labelled in the plot), track 8 only once.
+  for (int k = 0; k < 12; ++k)
+    add_tracks_line(Json::parse("{\"header.stamp_ns\": " + std::to_string(k * 1000000000LL) +
+                                ", \"scan\": 1, \"tracks\": [{\"id\": 7, \"status\": 1,"
+                                " \"state\": [990, 50, -5, 0]}" +
+                                (k == 0 ? ", {\"id\": 8, \"status\": 1, \"state\": [0, 9, 0, 0]}"
+                                        : std::string()) +
+                                "]}"),
+                    r);
   return r;
 }
 
@@ -72,7 +78,7 @@ TEST(eval_recording, ParsesExportLines) {
   EXPECT_DOUBLE_EQ(r.colav[20].course_offset_rad, 0.5);
   ASSERT_EQ(r.diagnostics.size(), 21u);
   EXPECT_TRUE(std::isnan(r.diagnostics[0].total[2]));  // null kept visible as NaN
-  ASSERT_EQ(r.tracks.size(), 1u);
+  ASSERT_EQ(r.tracks.size(), 13u);
   EXPECT_EQ(r.tracks[0].id, 7u);
   EXPECT_DOUBLE_EQ(r.tracks[0].north_m, 990);
 }
@@ -100,6 +106,7 @@ TEST(eval_report, PlotsContainTheData) {
   EXPECT_NE(traj.find("t&lt;1&gt;"), std::string::npos);  // escaped title
   EXPECT_NE(traj.find("CPA 50.0 m"), std::string::npos);
   EXPECT_NE(traj.find(">T7<"), std::string::npos);  // track id label
+  EXPECT_EQ(traj.find(">T8<"), std::string::npos);  // one-scan clutter track: no label
   EXPECT_NE(traj.find("ferry"), std::string::npos);
   std::string course = course_svg(r, "c");
   EXPECT_NE(course.find("commanded"), std::string::npos);

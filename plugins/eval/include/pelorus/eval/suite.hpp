@@ -29,6 +29,7 @@ struct EvalOptions {
   std::vector<std::string> sets;  // forwarded to every run as --set
   bool force = false;             // re-run even if the run's JSON exists
   bool report = true;
+  bool discard_recordings = false;  // delete each MCAP after a successful analysis
   Topics topics;
   MetricParams params;
 };
