@@ -124,6 +124,7 @@ void Sbmpc::sort_diag() {
 
 void Sbmpc::reset() {
   latched_.clear();
+  so_ended_.clear();
   chi_last_ = 0;
   u_last_ = 1;
   active_ = false;
@@ -270,7 +271,7 @@ void Sbmpc::run_all(const DecisionInput& in) {
   const size_t nb = beh_.size();
   auto work = [&](size_t first, size_t stride) {
     for (size_t k = first; k < nb; k += stride) {
-      predict(k, in);
+      if (!(nominal_done_ && int(k) == nominal_)) predict(k, in);
       evaluate(k);
     }
   };
@@ -368,20 +369,13 @@ const Decision& Sbmpc::decide(const DecisionInput& in) {
     }
     pr.sb0 = encounter_flags(p_, own0, rel0).starboard;
     const double range0 = std::hypot(rel0.r_n, rel0.r_e);
-    // Rule 17: the give-way vessel is expected to act. Keep course and speed while it is
-    // far, or while its present motion already passes clear of us.
-    bool nominal_clear = false;
-    {
-      const double dvn = vn - own0.dir_n * own0.speed, dve = ve - own0.dir_e * own0.speed;
-      const double v2 = dvn * dvn + dve * dve;
-      double tc = v2 > 0 ? -(rel0.r_n * dvn + rel0.r_e * dve) / v2 : 0.0;
-      tc = std::clamp(tc, 0.0, p_.horizon_s);
-      nominal_clear = std::hypot(rel0.r_n + dvn * tc, rel0.r_e + dve * tc) > pr.d_safe;
-    }
-    pr.stand_on = p_.stand_on_range_m > 0 &&
-                  (pr.s0 == Situation::kCrossingFromPort || pr.s0 == Situation::kOvertaken) &&
-                  (range0 > p_.stand_on_range_m || nominal_clear);
-    pr.w_coll = pr.stand_on ? p_.stand_on_collision_weight : 1.0;
+    // Rule 17 candidates; decided below once the nominal own trajectory is known.
+    pr.range0 = range0;
+    pr.so_candidate = p_.stand_on_range_m > 0 &&
+                      (pr.s0 == Situation::kCrossingFromPort || pr.s0 == Situation::kOvertaken) &&
+                      !so_ended_.count(o.id);
+    pr.stand_on = pr.so_candidate && range0 > p_.stand_on_range_m;
+    pr.w_coll = 1.0;
     pr.mu_so = p_.kappa_so;
     Branch br[9];
     pr.nb =
@@ -412,7 +406,14 @@ const Decision& Sbmpc::decide(const DecisionInput& in) {
     it = present ? std::next(it) : latched_.erase(it);
   }
 
+  for (auto it = so_ended_.begin(); it != so_ended_.end();) {
+    bool present = false;
+    for (const auto& pr : pre_) present |= pr.id == *it && pr.s0 != Situation::kNone;
+    it = present ? std::next(it) : so_ended_.erase(it);
+  }
+
   if (!active_) {
+    so_ended_.clear();
     latched_.clear();
     chi_last_ = 0;
     u_last_ = 1;
@@ -444,6 +445,37 @@ const Decision& Sbmpc::decide(const DecisionInput& in) {
       pr.cull_ok[b] = chord * chord <= 4.0 * (p_.d_close_m * p_.d_close_m - pr.d_safe_sq);
     }
 
+  // Rule 17 (stand-on): the give-way vessel is expected to act. Keep course and speed
+  // while it is far, or while its present motion (nominal branch) already passes clear of
+  // our nominal trajectory (behaviour (0, 1), predicted first). Judging by our nominal
+  // plan, not our current manoeuvre, matters: a manoeuvre that clears would otherwise
+  // switch the role back on and the plan would chatter. Once a stand-on ends for an
+  // obstacle it stays ended for the encounter.
+  nominal_done_ = false;
+  if (nominal_ >= 0) {
+    predict(size_t(nominal_), in);
+    nominal_done_ = true;
+  }
+  for (auto& pr : pre_) {
+    if (pr.so_candidate && !pr.stand_on && nominal_done_) {
+      const size_t base = size_t(nominal_) * n_;
+      const int nom = pr.nb == 9 ? 4 : 0;
+      double cpa = std::numeric_limits<double>::infinity();
+      double r0n = pr.n0 - on_[base], r0e = pr.e0 - oe_[base];
+      for (size_t j = 1; j < n_; ++j) {
+        const double t = double(j) * p_.sample_time_s;
+        const double r1n = pr.n0 + pr.vn[nom] * t - on_[base + j];
+        const double r1e = pr.e0 + pr.ve[nom] * t - oe_[base + j];
+        cpa = std::min(cpa, interval_cpa(r0n, r0e, r1n, r1e).d);
+        r0n = r1n;
+        r0e = r1e;
+      }
+      pr.stand_on = cpa > pr.d_safe;
+    }
+    if (pr.so_candidate && !pr.stand_on) so_ended_.insert(pr.id);
+    pr.w_coll = pr.stand_on ? p_.stand_on_collision_weight : 1.0;
+  }
+
   acc_.resize(beh_.size() * pre_.size());
   run_all(in);
 
@@ -458,12 +490,11 @@ const Decision& Sbmpc::decide(const DecisionInput& in) {
     double worst = 0;
     for (size_t i = 0; i < no; ++i) {
       const Acc& a = acc_[k * no + i];
-      if (a.total > worst || (!bc.worst_valid && a.total > 0)) {
-        if (a.total > worst) {
-          worst = a.total;
-          bc.worst_obstacle = pre_[i].id;
-          bc.worst_valid = true;
-        }
+      // Strictly greater: on a tie the lower id (obstacles are sorted) is reported.
+      if (a.total > worst) {
+        worst = a.total;
+        bc.worst_obstacle = pre_[i].id;
+        bc.worst_valid = true;
       }
       bc.collision = std::max(bc.collision, a.coll);
       bc.colregs = std::max(bc.colregs, a.colregs);

@@ -27,6 +27,7 @@
 #include <cstdint>
 #include <map>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -130,9 +131,9 @@ class Sbmpc {
   };
   struct Pre {  // one obstacle, pre-processed once per decision
     uint64_t id;
-    double l, w_coll, d_safe, d_safe_sq, n0, e0, mu_so;
+    double l, w_coll, d_safe, d_safe_sq, n0, e0, mu_so, range0;
     Situation s0;
-    bool sb0, stand_on, cull_ok[9];
+    bool sb0, stand_on, so_candidate, cull_ok[9];
     int nb;
     double vn[9], ve[9], sp[9];
   };
@@ -171,6 +172,8 @@ class Sbmpc {
   // encounter is passed (COLREGs roles do not change during an encounter, Rule 13(d);
   // re-classifying against the own ship's manoeuvred course flips them).
   std::map<uint64_t, Situation> latched_;
+  std::set<uint64_t> so_ended_;  // obstacles whose give-way failed: no stand-on again
+  bool nominal_done_ = false;
   double chi_last_ = 0, u_last_ = 1;
   bool active_ = false;
   Decision out_;
