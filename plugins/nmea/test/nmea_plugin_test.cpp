@@ -457,3 +457,40 @@ TEST(NmeaPluginAisTable, FixTimeFromUtcSecondAndStaleTargetsDropped) {
   EXPECT_TRUE(b.snapshot(now + 361 * 1000000000LL).empty());
   EXPECT_EQ(b.size(), 0u);
 }
+
+TEST(NmeaPluginGraph, HaloReplayConfigRunsEndToEnd) {
+  const char* env = std::getenv("PELORUS_BIN");
+  std::string bin = env && *env ? env : std::string(PELORUS_BINARY_DIR) + "/bin/pelorus";
+  ASSERT_TRUE(fs::exists(bin)) << bin;
+  // The draft lives here until it is moved to the top-level configs/.
+  fs::path cfg = fs::path(PELORUS_SOURCE_DIR) / "configs" / "halo-replay.yaml";
+  if (!fs::exists(cfg)) cfg = fs::path(NMEA_PLUGIN_SOURCE_DIR) / "configs" / "halo-replay.yaml";
+  ASSERT_TRUE(fs::exists(cfg)) << cfg;
+  fs::path arpa = temp_dir() / "halo-arpa.nmea";
+  fs::remove(arpa);
+  int status = 0;
+  std::string log =
+      run(bin + " run " + cfg.string() + " --no-record --set vars.capture=" + PELORUS_DATA_DIR +
+              "/navico-halo-pcap/halo_and_0183.pcap" + " --set vars.arpa_file=" + arpa.string() +
+              " 2>&1",
+          status);
+  ASSERT_EQ(status, 0) << log;
+  EXPECT_NE(log.find("0 rejected"), std::string::npos) << log;
+  std::ifstream in(arpa);
+  ASSERT_TRUE(in.good()) << log;
+  std::string l;
+  size_t ttm = 0, tll = 0, osd = 0;
+  while (std::getline(in, l)) {
+    auto p = parse_sentence(l);
+    ASSERT_TRUE(p.ok()) << l;
+    if (p.sentence->formatter == "TTM") {
+      ++ttm;
+      EXPECT_EQ(p.sentence->fields.at(10).substr(0, 3), "AIS") << l;  // AIS-only tracks
+    }
+    tll += p.sentence->formatter == "TLL";
+    osd += p.sentence->formatter == "OSD";
+  }
+  EXPECT_GT(ttm, 50u);
+  EXPECT_EQ(ttm, tll);
+  EXPECT_GT(osd, 3u);
+}
