@@ -29,7 +29,7 @@ namespace fs = std::filesystem;
 const char* kEvalUsage =
     "usage: pelorus eval SCENARIO... --out DIR [--graph CONFIG] [--seeds N] [--jobs J]\n"
     "                    [--duration S] [--set node.param=value]... [--force] [--no-report]\n"
-    "                    [--discard-recordings]\n"
+    "                    [--discard-recordings] [--reanalyse]\n"
     "                    [--d-safe M] [--r-detect M] [--r-stand-on M] [--truth-topic T]\n"
     "                    [--colav-topic T] [--guidance-topic T] [--diagnostics-topic T] "
     "[--tracks-topic T]\n"
@@ -43,6 +43,7 @@ const char* kEvalUsage =
     "  --r-detect range at which an encounter starts for COLREGs scoring (default 2500 m)\n"
     "  --r-stand-on range inside which a stand-on vessel may act (rule 17, default 1100 m)\n"
     "  --discard-recordings  delete each run's MCAP once it is analysed (radar runs ~1 GB)\n"
+    "  --reanalyse  analyse existing recordings again (new metric options) without running\n"
     "writes DIR/runs/<scenario>_s<seed>.{mcap,json,log}, DIR/plots/*.svg, DIR/summary.json,\n"
     "DIR/report.html; exit 0 if every run ran and was analysed, 4 otherwise, 1 on usage errors\n";
 
@@ -157,6 +158,8 @@ EvalOptions parse_eval_args(const std::vector<std::string>& args, bool& help) {
       o.report = false;
     else if (a == "--discard-recordings")
       o.discard_recordings = true;
+    else if (a == "--reanalyse")
+      o.reanalyse = true;
     else if (a == "--d-safe")
       o.params.d_safe_m = parse_num(a, value(), 1e-3, 1e6);
     else if (a == "--r-detect")
@@ -304,6 +307,7 @@ namespace {
 struct Job {
   RunIdentity id;
   bool done_before = false;
+  bool reanalyse = false;  // analyse the existing recording again, do not run
 };
 
 std::vector<std::string> worker_argv(const std::string& exe, const std::string& graph,
@@ -390,6 +394,10 @@ int eval_main(const std::string& exe, const std::vector<std::string>& args) {
       j.id.seed = seed;
       j.id.recording = "runs/" + j.id.name + ".mcap";
       j.done_before = !o.force && fs::exists(out / "runs" / (j.id.name + ".json"));
+      if (o.reanalyse && fs::exists(out / j.id.recording)) {
+        j.reanalyse = true;
+        j.done_before = false;
+      }
       jobs.push_back(std::move(j));
     }
   size_t todo = 0;
@@ -416,18 +424,36 @@ int eval_main(const std::string& exe, const std::vector<std::string>& args) {
       Job& job = jobs[order[k]];
       auto t0 = std::chrono::steady_clock::now();
       fs::path log = out / "runs" / (job.id.name + ".log");
-      fs::remove(log, ec);
+      std::error_code wec;  // per thread
       Json j;
+      std::optional<double> duration = o.duration_s;
+      std::vector<std::string> sets = o.sets;
       try {
-        job.id.exit_code =
-            run_process(worker_argv(exe, graph, job.id.scenario, job.id.seed,
-                                    (out / job.id.recording).string(), o.duration_s, o.sets),
-                        log.string());
+        if (job.reanalyse) {
+          // Keep what the run itself was: its exit code and arguments.
+          fs::path old_json = out / "runs" / (job.id.name + ".json");
+          if (fs::exists(old_json)) {
+            Json old = read_json_file(old_json);
+            job.id.exit_code = int(old.num_or("exit_code", 0));
+            const Json* d = old.find("duration_limit_s");
+            duration = (d && d->is_number()) ? std::optional<double>(d->number()) : std::nullopt;
+            sets.clear();
+            if (const Json* ss = old.find("sets"); ss && ss->is_array())
+              for (const auto& x : ss->items())
+                if (x.is_string()) sets.push_back(x.str());
+          }
+        } else {
+          fs::remove(log, wec);
+          job.id.exit_code =
+              run_process(worker_argv(exe, graph, job.id.scenario, job.id.seed,
+                                      (out / job.id.recording).string(), o.duration_s, o.sets),
+                          log.string());
+        }
         j = analyse_run(exe, out.string(), job.id, o.topics, o.params);
         // Radar-chain recordings hold every spoke (~1 GB per run); the JSON
         // and plots are all the report and replay need.
         if (o.discard_recordings && j.find("error") && j.find("error")->is_null())
-          fs::remove(out / job.id.recording, ec);
+          fs::remove(out / job.id.recording, wec);
       } catch (const std::exception& e) {
         RunIdentity id = job.id;
         id.exit_code = 127;
@@ -436,7 +462,7 @@ int eval_main(const std::string& exe, const std::vector<std::string>& args) {
       }
       double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       j.set("wall_time_s", wall);
-      j = with_run_args(std::move(j), o.duration_s, o.sets);
+      j = with_run_args(std::move(j), duration, sets);
       std::string line;
       try {
         write_json_file(out / "runs" / (job.id.name + ".json"), j);

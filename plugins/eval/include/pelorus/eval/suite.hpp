@@ -30,6 +30,7 @@ struct EvalOptions {
   bool force = false;             // re-run even if the run's JSON exists
   bool report = true;
   bool discard_recordings = false;  // delete each MCAP after a successful analysis
+  bool reanalyse = false;           // re-analyse runs whose MCAP exists instead of running
   Topics topics;
   MetricParams params;
 };
