@@ -67,6 +67,8 @@ plugins:
       auto_sea: {type: bool, default: true, description: "radar's automatic sea-clutter gain control (STC-like)"}
       p_d: {type: double, default: 0.94999999999999996, range: [0, 1], description: "probability a target shows in a revolution"}
       beamwidth_deg: {type: double, default: 5.2000000000000002, unit: "deg", range: [0.5, 30], description: "horizontal -3 dB beam width"}
+      range_jitter_m: {type: double, default: 0, unit: "m", range: [0, 1000], description: "per target and revolution range offset sigma (paper noise: 20)"}
+      bearing_jitter_deg: {type: double, default: 0, unit: "deg", range: [0, 45], description: "per target and revolution bearing offset sigma (paper noise: 2.3)"}
       target_snr_db: {type: double, default: 75, unit: "dB", range: [0, 150], description: "SNR of 20 m^2 at 1 km"}
       land_snr_db: {type: double, default: 60, unit: "dB", range: [0, 150], description: "land SNR at 1 km"}
       scenario: {type: path, default: "", description: "scenario file: its land areas are rendered"}

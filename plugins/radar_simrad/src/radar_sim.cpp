@@ -129,16 +129,26 @@ void SpokeSimulator::render_spoke(uint32_t idx, int64_t t_ns, uint8_t* out) {
   // Visibility per target is drawn once per revolution, in target order, so it is a function
   // of the seed and the truth sequence only.
   const uint64_t rev = uint64_t((t_ns - t0_) / std::max<int64_t>(1, int64_t(cfg_.period_s * 1e9)));
+  auto draw = [&](size_t j) {
+    visible_[j] = rng_.uniform() < cfg_.p_d;
+    const double a = rng_.normal(), b = rng_.normal();
+    jitter_r_[j] = cfg_.range_jitter_m * a;
+    jitter_b_[j] = cfg_.bearing_jitter_rad * b;
+  };
   if (rev != rev_) {
     rev_ = rev;
     visible_.assign(targets_.size(), 0);
-    for (size_t j = 0; j < targets_.size(); ++j) visible_[j] = rng_.uniform() < cfg_.p_d;
+    jitter_r_.assign(targets_.size(), 0.0);
+    jitter_b_.assign(targets_.size(), 0.0);
+    for (size_t j = 0; j < targets_.size(); ++j) draw(j);
   }
   if (visible_.size() != targets_.size()) {
     // The truth changed size mid-revolution: draw for the newcomers only.
     const size_t old = visible_.size();
     visible_.resize(targets_.size());
-    for (size_t j = old; j < targets_.size(); ++j) visible_[j] = rng_.uniform() < cfg_.p_d;
+    jitter_r_.resize(targets_.size());
+    jitter_b_.resize(targets_.size());
+    for (size_t j = old; j < targets_.size(); ++j) draw(j);
   }
 
   // Targets: scatterer grid over the hull, two-way Gaussian beam, Gaussian range response.
@@ -149,8 +159,14 @@ void SpokeSimulator::render_spoke(uint32_t idx, int64_t t_ns, uint8_t* out) {
   for (size_t j = 0; j < targets_.size(); ++j) {
     if (!visible_[j]) continue;
     const SimTarget& tg = targets_[j];
-    const double cn = tg.north_m + tg.v_north_mps * dt_t - pose.north_m;
-    const double ce = tg.east_m + tg.v_east_mps * dt_t - pose.east_m;
+    double cn = tg.north_m + tg.v_north_mps * dt_t - pose.north_m;
+    double ce = tg.east_m + tg.v_east_mps * dt_t - pose.east_m;
+    if (jitter_r_[j] != 0.0 || jitter_b_[j] != 0.0) {
+      const double r0 = std::max(1.0, std::hypot(cn, ce) + jitter_r_[j]);
+      const double b0 = std::atan2(ce, cn) + jitter_b_[j];
+      cn = r0 * std::cos(b0);
+      ce = r0 * std::sin(b0);
+    }
     const double R = std::hypot(cn, ce);
     const double L = std::max(tg.length_m, 0.5), W = std::max(tg.width_m, 0.5);
     if (R > range_m_ + L || R < 1.0) continue;

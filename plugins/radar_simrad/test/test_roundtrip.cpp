@@ -127,6 +127,37 @@ TEST(radar_roundtrip, SmallBoatAtEightNauticalMilesOnTwelveMileRange) {
       2 * 20.0 + 0.5 * 22224 / 1024);
 }
 
+TEST(radar_roundtrip, JitterReproducesThePapersPlotNoise) {
+  SpokeSimConfig sc;
+  sc.range_m = 5655;
+  sc.sea_state = 0;
+  sc.p_d = 1.0;
+  sc.range_jitter_m = 20;
+  sc.bearing_jitter_rad = 2.3 * kDeg;
+  // Targets 30 deg apart (a strong echo is smeared over ~12 deg by the beam, so closer ones
+  // merge into one blob) give many independent draws per revolution.
+  std::vector<SimTarget> ts;
+  for (int i = 0; i < 12; ++i) {
+    const double b = (15 + i * 30) * kDeg;
+    ts.push_back({uint32_t(i + 1), 3000 * std::cos(b), 3000 * std::sin(b), 0, 0, 0, 10, 4});
+  }
+  SimRun run = simulate(sc, ts, 6.05 * 2.8, {}, 0.0, 0.0);
+  ASSERT_EQ(run.scans.size(), 6u);
+  double sr = 0, sb = 0;
+  int n = 0;
+  for (auto& scan : run.scans)
+    for (auto& t : ts) {
+      const Plot* p = nearest(scan, t.north_m, t.east_m);
+      ASSERT_NE(p, nullptr);
+      sr += std::pow(p->range_m - 3000, 2);
+      sb += std::pow(wrap_pi(p->bearing_rad - std::atan2(t.east_m, t.north_m)), 2);
+      ++n;
+    }
+  // 72 draws: the sample sigma is within ~25 % of the configured one.
+  EXPECT_NEAR(std::sqrt(sr / n), 20.0, 5.0);
+  EXPECT_NEAR(std::sqrt(sb / n), 2.3 * kDeg, 0.6 * kDeg);
+}
+
 TEST(radar_roundtrip, DetectionProbabilityAndSeedDeterminism) {
   SpokeSimConfig sc;
   sc.range_m = 5655;

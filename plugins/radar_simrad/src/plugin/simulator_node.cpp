@@ -31,6 +31,10 @@ class SimulatorNode : public Node {
         .param_bool("auto_sea", true, "radar's automatic sea-clutter gain control (STC-like)")
         .param_double("p_d", 0.95, 0.0, 1.0, "", "probability a target shows in a revolution")
         .param_double("beamwidth_deg", 5.2, 0.5, 30.0, "deg", "horizontal -3 dB beam width")
+        .param_double("range_jitter_m", 0.0, 0.0, 1000.0, "m",
+                      "per target and revolution range offset sigma (paper noise: 20)")
+        .param_double("bearing_jitter_deg", 0.0, 0.0, 45.0, "deg",
+                      "per target and revolution bearing offset sigma (paper noise: 2.3)")
         .param_double("target_snr_db", 75.0, 0.0, 150.0, "dB", "SNR of 20 m^2 at 1 km")
         .param_double("land_snr_db", 60.0, 0.0, 150.0, "dB", "land SNR at 1 km")
         .param_path("scenario", false, "scenario file: its land areas are rendered")
@@ -53,6 +57,8 @@ class SimulatorNode : public Node {
     c.auto_sea = param_bool("auto_sea");
     c.p_d = param_double("p_d");
     c.beamwidth_rad = param_double("beamwidth_deg") * kDeg;
+    c.range_jitter_m = param_double("range_jitter_m");
+    c.bearing_jitter_rad = param_double("bearing_jitter_deg") * kDeg;
     c.target_snr_db_1km = param_double("target_snr_db");
     c.land_snr_db_1km = param_double("land_snr_db");
     c.send_heading = param_bool("send_heading");

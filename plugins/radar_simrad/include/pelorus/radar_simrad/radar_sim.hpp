@@ -74,7 +74,11 @@ struct SpokeSimConfig {
   double pulse_min_m = 7.5;         // range response length at short range settings
   double pulse_per_range = 0.0025;  // ... grows with the range setting
   double pulse_max_m = 120;
-  double p_d = 0.95;          // per target and revolution
+  double p_d = 0.95;  // per target and revolution
+  // Per target and revolution Gaussian offsets of the whole echo (heading-sensor error, glint,
+  // roll): 0 renders the geometry exactly; 20 m / 2.3 deg reproduces the paper's plot noise.
+  double range_jitter_m = 0.0;
+  double bearing_jitter_rad = 0.0;
   double sea_state = 2;       // Douglas 0..9
   bool k_distributed = true;  // false: Rayleigh clutter (constant texture)
   // The radar's automatic sea-clutter control: receiver gain at each range is reduced (like STC)
@@ -123,6 +127,7 @@ class SpokeSimulator {
   int64_t targets_ns_ = 0;
   std::vector<SimTarget> targets_;
   std::vector<uint8_t> visible_;  // per target, drawn once per revolution
+  std::vector<double> jitter_r_, jitter_b_;
   int64_t t0_ = 0;
   bool started_ = false;
   uint64_t next_spoke_ = 0;
