@@ -80,6 +80,22 @@ TEST(eval_end_to_end, TwoBasicEncountersWithGroundTruth) {
   ASSERT_EQ(rc, 0) << slurp(log2);
   EXPECT_NE(slurp(log2).find("2 already done"), std::string::npos) << slurp(log2);
   EXPECT_EQ(fs::last_write_time(out / "runs" / "head_on_s1.json"), stamp);
+
+  // Replay with a larger SB-MPC safety distance: same scenario and seed, the
+  // override alone changes the outcome, and the comparison report is written.
+  fs::path log3 = out / "replay.log";
+  rc = run_process(
+      {bin, "replay", (out / "runs" / "head_on_s1.mcap").string(), "--set", "colav.d_safe_m=400"},
+      log3.string());
+  ASSERT_EQ(rc, 0) << slurp(log3);
+  Json replay = Json::parse(slurp(out / "runs" / "head_on_s1_replay.json"));
+  EXPECT_EQ(replay.find("replay_of")->str(), "head_on_s1");
+  EXPECT_EQ(replay.find("seed")->number(), 1);
+  ASSERT_TRUE(replay.find("sets")->is_array());
+  EXPECT_EQ(replay.find("sets")->items().back().str(), "colav.d_safe_m=400");
+  Json orig = Json::parse(slurp(out / "runs" / "head_on_s1.json"));
+  EXPECT_NE(replay.find("min_distance_m")->number(), orig.find("min_distance_m")->number());
+  EXPECT_TRUE(fs::exists(out / "replay_head_on_s1.html"));
   fs::remove_all(out);
 }
 
