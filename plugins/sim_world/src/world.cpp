@@ -350,7 +350,7 @@ Truth World::truth_of(const Actor& a, uint32_t id) {
   Truth t;
   t.id = id;
   t.own_ship = id == 0;
-  t.cooperating = a.spec->cooperating;
+  t.cooperating = id != 0 && a.spec->cooperating;  // the flag describes obstacles
   t.name = a.spec->name;
   t.north = a.state.north;
   t.east = a.state.east;
@@ -406,7 +406,8 @@ std::string Summary::to_json() const {
   for (size_t i = 0; i < encounters.size(); ++i) {
     const Encounter& e = encounters[i];
     os << (i ? "," : "") << "\n    {\"id\": " << e.id << ", \"name\": \"" << json_escape(e.name)
-       << "\", \"closest_approach_m\": " << num(e.closest_m)
+       << "\", \"closest_approach_m\": "
+       << (e.closest_m > 1e299 ? std::string("null") : num(e.closest_m))
        << ", \"t_closest_s\": " << num(e.t_closest_s) << "}";
   }
   os << (encounters.empty() ? "" : "\n  ") << "],\n  \"area_entries\": [";

@@ -86,7 +86,7 @@ TEST_F(sim_world_Node, PublishesNavAndTruthAndStopsAtTheEnd) {
   EXPECT_GT(last_nav.north_m, 2000.0);
   ASSERT_EQ(last_truth.size(), 3u);
   EXPECT_EQ(last_truth[0].id, 0u);
-  EXPECT_EQ(last_truth[0].flags & PEL_VESSEL_OWN_SHIP, uint32_t(PEL_VESSEL_OWN_SHIP));
+  EXPECT_EQ(last_truth[0].flags, uint32_t(PEL_VESSEL_OWN_SHIP));
   EXPECT_STREQ(last_truth[1].name, "Munkholmen II");
   EXPECT_EQ(last_truth[1].flags, 0u);  // non-cooperating
   EXPECT_DOUBLE_EQ(last_truth[1].length_m, 14.0);
