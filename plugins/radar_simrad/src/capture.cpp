@@ -130,8 +130,8 @@ bool Ipv4Reassembler::add(int64_t stamp_ns, uint32_t src, uint32_t dst, uint16_t
     }
     p.total = int64_t(end);
   }
-  // Duplicate or overlapping fragments: a retransmitted identical fragment is harmless, but
-  // we cannot tell, so keep the first copy and ignore the overlapping part's new bytes.
+  // Duplicate or overlapping fragments: a retransmitted fragment carries the same bytes, so the
+  // later copy simply overwrites; conflicting overlaps (an attack, not a radar) stay undetected.
   if (p.data.size() < end) p.data.resize(end);
   std::copy(payload.begin(), payload.end(), p.data.begin() + offset);
   p.have.emplace_back(offset, uint32_t(end));
