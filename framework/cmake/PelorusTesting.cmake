@@ -34,8 +34,9 @@ function(pel_add_plugin name)
 endfunction()
 
 # pel_add_gtest(<name> SOURCES ... [LIBS ...])
-# Every test gets the paths it may need through the environment, so tests never
-# hard-code the build layout.
+# Every test gets the paths it may need as compile definitions (and the host
+# binary as $PELORUS_BIN), so tests never hard-code the build layout. The host
+# finds the in-tree plugins next to itself (<exe>/../plugins).
 function(pel_add_gtest name)
   if(NOT PELORUS_BUILD_TESTS)
     return()
@@ -52,6 +53,6 @@ function(pel_add_gtest name)
   gtest_discover_tests(${name}
     DISCOVERY_MODE PRE_TEST
     DISCOVERY_TIMEOUT 60
-    PROPERTIES ENVIRONMENT "PELORUS_PLUGIN_PATH=${PELORUS_PLUGIN_OUTPUT_DIR};PELORUS_BIN=$<TARGET_FILE:pelorus>")
+    PROPERTIES ENVIRONMENT "PELORUS_BIN=$<TARGET_FILE:pelorus>")
   add_dependencies(${name} pelorus pelorus_all_plugins)
 endfunction()
