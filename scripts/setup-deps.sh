@@ -8,7 +8,7 @@ PKGS=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libpcap-dev zlib1g-dev
   clang libc++-dev libc++abi-dev libclang-rt-14-dev
-  python3 python3-nmea2
+  python3 python3-nmea2 gpsd gpsd-clients
   valgrind
 )
 missing=()
