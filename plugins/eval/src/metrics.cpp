@@ -98,6 +98,20 @@ bool is_manoeuvre(const ColavSample& c, const MetricParams& p) {
          c.speed_factor < 1.0 - p.manoeuvre_speed_factor_eps;
 }
 
+// When a manoeuvre is already under way as an obstacle comes within
+// r_detect (typically for another vessel), the geometry at that moment is the
+// manoeuvre's, not the encounter's: classify from the last instant before the
+// ongoing manoeuvre began.
+double classification_time(double t_detect, const std::vector<ColavSample>& cmds,
+                           const MetricParams& p) {
+  size_t i = 0;
+  while (i < cmds.size() && cmds[i].t_s <= t_detect) ++i;
+  if (i == 0 || !is_manoeuvre(cmds[i - 1], p)) return t_detect;
+  size_t k = i - 1;
+  while (k > 0 && is_manoeuvre(cmds[k - 1], p)) --k;
+  return k > 0 ? cmds[k - 1].t_s : cmds[k].t_s;
+}
+
 double clamp01(double x) {
   return std::min(1.0, std::max(0.0, x));
 }
@@ -264,7 +278,8 @@ RunMetrics compute_metrics(const std::vector<Trajectory>& vessels,
       if (d < dmin) dmin = d, t_cpa = obs.t_s[k];
       if (t_det < 0 && d <= p.r_detect_m) {
         t_det = obs.t_s[k];
-        sit = classify(s, obs.states[k], p);
+        double tc = classification_time(t_det, cmds, p);
+        sit = classify(own->states[nearest(own->t_s, tc)], obs.states[nearest(obs.t_s, tc)], p);
       }
     }
     if (sit == Situation::kHeadOn || sit == Situation::kCrossingGiveWay ||
@@ -322,8 +337,10 @@ RunMetrics compute_metrics(const std::vector<Trajectory>& vessels,
 
     if (detected) {
       r.t_detect_s = obs.t_s[k_det];
-      const auto& own_det = own->states[nearest(own->t_s, r.t_detect_s)];
-      r.situation = classify(own_det, obs.states[k_det], p);
+      double tc = classification_time(r.t_detect_s, cmds, p);
+      r.t_classified_s = tc;
+      r.situation =
+          classify(own->states[nearest(own->t_s, tc)], obs.states[nearest(obs.t_s, tc)], p);
     }
     // The manoeuvre that answers this obstacle: the first one at or after detection.
     std::optional<double> t_man;
@@ -373,7 +390,8 @@ RunMetrics compute_metrics(const std::vector<Trajectory>& vessels,
         }
         case Situation::kCrossingGiveWay: {
           double a = g.alpha_rad;
-          double p_ahead = (a > -25 * kDeg && a < 165 * kDeg) ? 1.0 : 0.0;
+          // Passing ahead = forward of the crossing vessel's beam at CPA.
+          double p_ahead = std::fabs(a) < kPi / 2 ? 1.0 : 0.0;
           r.s16 = s16;
           r.s15 = clamp01(s16 - p.gamma_ahead_cr * p_ahead);
           r.score = r.s15;
@@ -608,6 +626,7 @@ Json metrics_json(const RunMetrics& m) {
     o.set("collision", r.collision);
     o.set("collision_circle", r.collision_circle);
     o.set("t_detect_s", r.t_detect_s >= 0 ? Json(r.t_detect_s) : Json());
+    o.set("t_classified_s", r.t_detect_s >= 0 ? Json(r.t_classified_s) : Json());
     o.set("range_at_manoeuvre_m", opt(r.range_at_manoeuvre_m));
     o.set("alpha_cpa_deg", r.alpha_cpa_rad / kDeg);
     o.set("beta_cpa_deg", r.beta_cpa_rad / kDeg);

@@ -131,10 +131,52 @@ TEST(eval_metrics, CpaOfCrossingMatchesClosedForm) {
   EXPECT_NEAR(m.min_distance_ratio, 250 * std::sqrt(2.0) / 185.2, 1e-6);
   ASSERT_EQ(m.obstacles.size(), 1u);
   EXPECT_EQ(m.obstacles[0].situation, Situation::kCrossingGiveWay);
-  // Own ship passes ahead of the crossing vessel without manoeuvring: rule 15
-  // gets the ahead penalty on top of the delay.
+  // No manoeuvre at all: full delay penalty.
   ASSERT_TRUE(m.obstacles[0].s15.has_value());
-  EXPECT_LT(*m.obstacles[0].s15, *m.obstacles[0].s16 + 1e-12);
+  EXPECT_DOUBLE_EQ(*m.obstacles[0].s15, 0.0);
+}
+
+// Rule 15's ahead penalty: crossing the give-way vessel's bow costs 0.5,
+// passing astern costs nothing. (The own ship sails straight; an early
+// command makes the delay small, and the not-apparent penalty is switched off
+// so only the ahead term differs.)
+TEST(eval_metrics, CrossingAheadVersusAstern) {
+  MetricParams p;
+  p.r_max_na = 0;
+  auto cmds = offsets({{0, 0}, {1, 20 * kDeg}});
+  auto ahead = compute_metrics(
+      {straight(0, true, 0, 0, 0, 10, 300), straight(1, false, 1000, 1500, -kPi / 2, 10, 300)},
+      cmds, {}, {}, p);
+  auto astern = compute_metrics(
+      {straight(0, true, 0, 0, 0, 10, 300), straight(1, false, 1000, 500, -kPi / 2, 10, 300)}, cmds,
+      {}, {}, p);
+  const auto& a = ahead.obstacles.at(0);
+  const auto& b = astern.obstacles.at(0);
+  EXPECT_EQ(a.situation, Situation::kCrossingGiveWay);
+  EXPECT_EQ(b.situation, Situation::kCrossingGiveWay);
+  EXPECT_NEAR(a.alpha_cpa_rad, 45 * kDeg, 1e-6);    // own ship on its starboard bow
+  EXPECT_NEAR(b.alpha_cpa_rad, -135 * kDeg, 1e-6);  // own ship on its port quarter
+  ASSERT_TRUE(a.s15 && a.s16 && b.s15 && b.s16);
+  EXPECT_GT(*a.s16, 0.9);
+  EXPECT_NEAR(*a.s15, *a.s16 - 0.5, 1e-9);
+  EXPECT_DOUBLE_EQ(*b.s15, *b.s16);
+}
+
+// A vessel that comes into range while the own ship is already turning for
+// another one is classified from the geometry before the turn.
+TEST(eval_metrics, ClassifiedBeforeAnOngoingManoeuvre) {
+  MetricParams p;
+  p.r_detect_m = 3000;
+  // Head-on vessel 4 km ahead; the own ship starts a 90 deg starboard turn
+  // at t=10 (for some other reason) and the head-on vessel enters r_detect at
+  // t=50, when the own ship already heads east.
+  auto own = turning_own(10, 10, 90 * kDeg, 300);
+  auto obs = straight(1, false, 4000, 0, kPi, 10, 300);
+  auto m = compute_metrics({own, obs}, offsets({{0, 0}, {5, 0}, {10, 90 * kDeg}}), {}, {}, p);
+  ASSERT_EQ(m.obstacles.size(), 1u);
+  EXPECT_GT(m.obstacles[0].t_detect_s, 40);
+  EXPECT_DOUBLE_EQ(m.obstacles[0].t_classified_s, 5);
+  EXPECT_EQ(m.obstacles[0].situation, Situation::kHeadOn);
 }
 
 TEST(eval_metrics, FirstManoeuvreSideAndSignConvention) {

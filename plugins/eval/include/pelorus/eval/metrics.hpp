@@ -181,7 +181,8 @@ struct ObstacleResult {
   bool collision = false;         // oriented rectangles
   bool collision_circle = false;  // d < (L_own + L_obs) / 2
   Situation situation = Situation::kNone;
-  double t_detect_s = -1;  // first time inside r_detect, -1 never
+  double t_detect_s = -1;      // first time inside r_detect, -1 never
+  double t_classified_s = -1;  // time of the geometry used for the situation (README)
   std::optional<double> range_at_manoeuvre_m;
   double alpha_cpa_rad = 0, beta_cpa_rad = 0;
   double s_range = 1, s_pose = 1, s_safety = 1;
