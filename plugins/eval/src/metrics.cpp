@@ -270,7 +270,7 @@ RunMetrics compute_metrics(const std::vector<Trajectory>& vessels,
   std::map<uint32_t, std::pair<double, double>> give_way_of;
   for (const auto& obs : vessels) {
     if (&obs == own || obs.t_s.empty()) continue;
-    double dmin = std::numeric_limits<double>::infinity(), t_cpa = 0, t_det = -1;
+    double dmin = std::numeric_limits<double>::infinity(), t_cpa = 0, t_det = -1, t_cls = -1;
     Situation sit = Situation::kNone;
     for (size_t k = 0; k < obs.t_s.size(); ++k) {
       const auto& s = own->states[nearest(own->t_s, obs.t_s[k])];
@@ -278,13 +278,15 @@ RunMetrics compute_metrics(const std::vector<Trajectory>& vessels,
       if (d < dmin) dmin = d, t_cpa = obs.t_s[k];
       if (t_det < 0 && d <= p.r_detect_m) {
         t_det = obs.t_s[k];
-        double tc = classification_time(t_det, cmds, p);
-        sit = classify(own->states[nearest(own->t_s, tc)], obs.states[nearest(obs.t_s, tc)], p);
+        t_cls = classification_time(t_det, cmds, p);
+        sit =
+            classify(own->states[nearest(own->t_s, t_cls)], obs.states[nearest(obs.t_s, t_cls)], p);
       }
     }
+    // From the start of the manoeuvre that answered it (t_cls backs up to it).
     if (sit == Situation::kHeadOn || sit == Situation::kCrossingGiveWay ||
         sit == Situation::kOvertaking)
-      give_way_of[obs.info.id] = {t_det, t_cpa};
+      give_way_of[obs.info.id] = {t_cls, t_cpa};
   }
   for (const auto& obs : vessels) {
     if (&obs == own || obs.t_s.empty()) continue;
