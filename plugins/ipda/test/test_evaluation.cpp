@@ -41,7 +41,7 @@ double brute_force(const std::vector<std::vector<double>>& c) {
 }
 }  // namespace
 
-TEST(IpdaEvaluation, HungarianIsOptimal) {
+TEST(ipda_evaluation, HungarianIsOptimal) {
   std::mt19937_64 rng(3);
   std::uniform_real_distribution<double> u(0.0, 10.0);
   for (int trial = 0; trial < 50; ++trial) {
@@ -77,7 +77,7 @@ TEST(IpdaEvaluation, HungarianIsOptimal) {
   }
 }
 
-TEST(IpdaEvaluation, GospaKnownValues) {
+TEST(ipda_evaluation, GospaKnownValues) {
   const double c = 20, p = 2, a = 2;
   EXPECT_DOUBLE_EQ(gospa({}, {}, c, p, a), 0.0);
   // One missed target: (c^p / alpha)^(1/p) = 20 / sqrt(2).
@@ -96,7 +96,7 @@ TEST(IpdaEvaluation, GospaKnownValues) {
               std::sqrt(36.0 + 36.0), 1e-9);
 }
 
-TEST(IpdaEvaluation, BreaksFalseTracksCoverage) {
+TEST(ipda_evaluation, BreaksFalseTracksCoverage) {
   Evaluator ev;
   // Target 1 moves east; track 10 follows it for 4 scans, then track 11 takes over (a break).
   // Track 99 sits 200 m away all the time (false). Track 50 is near target 2 only
@@ -127,14 +127,14 @@ TEST(IpdaEvaluation, BreaksFalseTracksCoverage) {
   EXPECT_EQ(r.targets[0].track_ids, (std::vector<uint64_t>{10, 11}));
 }
 
-TEST(IpdaEvaluation, SwitchingBackIsABreakToo) {
+TEST(ipda_evaluation, SwitchingBackIsABreakToo) {
   Evaluator ev;
   const uint64_t seq[] = {1, 2, 1, 1};
   for (int k = 0; k < 4; ++k) ev.add_scan(k, {truth(1, 0, 0)}, {est(seq[k], 1, 0)});
   EXPECT_EQ(ev.finish().track_breaks, 2u);
 }
 
-TEST(IpdaEvaluation, JsonReaderReportsTheByte) {
+TEST(ipda_evaluation, JsonReaderReportsTheByte) {
   json::Value v;
   std::string err;
   ASSERT_TRUE(

@@ -10,7 +10,7 @@
 
 using namespace pelorus::ipda;
 
-TEST(IpdaModels, TransitionMatchesPaperF) {
+TEST(ipda_models, TransitionMatchesPaperF) {
   const double T = 2.8;  // Table II
   const Mat4 F = ncv_transition(T);
   // F = blockdiag([[1, T], [0, 1]], [[1, T], [0, 1]]) for x = (pN, vN, pE, vE).
@@ -19,7 +19,7 @@ TEST(IpdaModels, TransitionMatchesPaperF) {
     for (int j = 0; j < 4; ++j) EXPECT_DOUBLE_EQ(F(i, j), expected[i][j]) << i << "," << j;
 }
 
-TEST(IpdaModels, ProcessNoiseMatchesPaperQ) {
+TEST(ipda_models, ProcessNoiseMatchesPaperQ) {
   const double T = 2.8, q = 0.05 * 0.05;
   const Mat4 Q = ncv_process_noise(T, q);
   // Q1 = q [[T^4/4, T^3/2], [T^3/2, T^2]] written out with T = 2.8:
@@ -37,21 +37,21 @@ TEST(IpdaModels, ProcessNoiseMatchesPaperQ) {
   EXPECT_NEAR(Q(1, 1), Q1(1, 1), 1e-15);
 }
 
-TEST(IpdaModels, MatricesUseTheActualInterval) {
+TEST(ipda_models, MatricesUseTheActualInterval) {
   // Two steps of T/2 give the same mean propagation as one of T.
   const Mat4 F = ncv_transition(1.0) * ncv_transition(1.5);
   EXPECT_TRUE(F.isApprox(ncv_transition(2.5)));
   EXPECT_TRUE(ncv_process_noise(0.0, 1.0).isZero());
 }
 
-TEST(IpdaModels, PositionMatrixPicksNorthEast) {
+TEST(ipda_models, PositionMatrixPicksNorthEast) {
   const Vec4 x(10.0, 1.0, -5.0, 2.0);
   const Vec2 z = position_matrix() * x;
   EXPECT_DOUBLE_EQ(z(0), 10.0);
   EXPECT_DOUBLE_EQ(z(1), -5.0);
 }
 
-TEST(IpdaModels, ConvertedCovarianceMatchesMonteCarlo) {
+TEST(ipda_models, ConvertedCovarianceMatchesMonteCarlo) {
   std::mt19937_64 rng(42);
   const double sr = 20.0, sb = 2.3 * std::numbers::pi / 180.0;  // Table II
   for (double r : {300.0, 1500.0, 5000.0}) {
@@ -83,7 +83,7 @@ TEST(IpdaModels, ConvertedCovarianceMatchesMonteCarlo) {
   }
 }
 
-TEST(IpdaModels, ConvertedCovarianceAxes) {
+TEST(ipda_models, ConvertedCovarianceAxes) {
   // Target due north: range noise along north, bearing noise (r sigma_b) along east.
   const Mat2 R = polar_to_ned_covariance(1000.0, 0.0, 20.0, 0.01);
   EXPECT_NEAR(R(0, 0), 400.0, 1e-9);
@@ -95,7 +95,7 @@ TEST(IpdaModels, ConvertedCovarianceAxes) {
   EXPECT_NEAR(E(1, 1), 400.0, 1e-9);
 }
 
-TEST(IpdaModels, GateThresholdIsChiSquare2) {
+TEST(ipda_models, GateThresholdIsChiSquare2) {
   EXPECT_NEAR(gate_threshold_2dof(0.99), 9.2103, 1e-4);
   EXPECT_NEAR(gate_threshold_2dof(0.95), 5.9915, 1e-4);
 }

@@ -18,8 +18,10 @@ using namespace pelorus::ipda;
 namespace {
 
 std::string bin() {
-  const char* b = std::getenv("PELORUS_BIN");
-  return b ? b : "";
+  if (const char* b = std::getenv("PELORUS_BIN")) return b;
+  // ctest normally sets PELORUS_BIN; fall back to the build tree's binary.
+  const std::string p = std::string(PELORUS_BINARY_DIR) + "/bin/pelorus";
+  return std::filesystem::exists(p) ? p : std::string();
 }
 
 int run(const std::string& args, std::string* out) {
@@ -43,7 +45,7 @@ const std::string kScenario = std::string(PELORUS_DATA_DIR) + "/autoferry-sensor
 
 }  // namespace
 
-TEST(IpdaPlugin, TrackEvalThroughTheHostMatchesTheDirectReplay) {
+TEST(ipda_plugin, TrackEvalThroughTheHostMatchesTheDirectReplay) {
   if (bin().empty()) GTEST_SKIP() << "PELORUS_BIN not set";
   if (!std::filesystem::exists(kScenario)) GTEST_SKIP() << "no dataset";
   const auto tracks_file = std::filesystem::temp_directory_path() / "ipda_plugin_test_tracks.jsonl";
@@ -88,7 +90,9 @@ TEST(IpdaPlugin, TrackEvalThroughTheHostMatchesTheDirectReplay) {
       EXPECT_EQ(number(ta[k], "id"), number(tb[k], "id"));
       EXPECT_NEAR(number(ta[k], "north"), number(tb[k], "north"), 1e-6);
       EXPECT_NEAR(number(ta[k], "ve"), number(tb[k], "ve"), 1e-6);
-      EXPECT_GE(number(ta[k], "existence"), 0.95);
+      // Confirmed once above P_C, kept until below P_T.
+      EXPECT_GE(number(ta[k], "existence"), 0.1);
+      EXPECT_LE(number(ta[k], "existence"), 1.0);
     }
     ++i;
   }
@@ -96,7 +100,7 @@ TEST(IpdaPlugin, TrackEvalThroughTheHostMatchesTheDirectReplay) {
   std::filesystem::remove(tracks_file);
 }
 
-TEST(IpdaPlugin, SetOverridesReachTheTracker) {
+TEST(ipda_plugin, SetOverridesReachTheTracker) {
   if (bin().empty()) GTEST_SKIP() << "PELORUS_BIN not set";
   if (!std::filesystem::exists(kScenario)) GTEST_SKIP() << "no dataset";
   std::string a, b;
@@ -115,7 +119,7 @@ TEST(IpdaPlugin, SetOverridesReachTheTracker) {
   EXPECT_LT(number(vb, "confirmed_tracks"), number(va, "confirmed_tracks"));
 }
 
-TEST(IpdaPlugin, BadArgumentsFailWithoutOutput) {
+TEST(ipda_plugin, BadArgumentsFailWithoutOutput) {
   if (bin().empty()) GTEST_SKIP() << "PELORUS_BIN not set";
   std::string out;
   EXPECT_EQ(

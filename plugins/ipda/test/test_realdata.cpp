@@ -30,7 +30,7 @@ std::map<std::string, double> committed() {
 }
 }  // namespace
 
-TEST(IpdaRealData, GospaDoesNotRegress) {
+TEST(ipda_realdata, GospaDoesNotRegress) {
   const std::string root = std::string(PELORUS_DATA_DIR) + "/autoferry-sensor-fusion";
   if (!std::filesystem::exists(root)) GTEST_SKIP() << "no dataset at " << root;
   EvalConfig cfg;
@@ -49,7 +49,7 @@ TEST(IpdaRealData, GospaDoesNotRegress) {
   }
 }
 
-TEST(IpdaRealData, ReplayIsDeterministic) {
+TEST(ipda_realdata, ReplayIsDeterministic) {
   const std::string dir = std::string(PELORUS_DATA_DIR) + "/autoferry-sensor-fusion/scenario2";
   if (!std::filesystem::exists(dir)) GTEST_SKIP() << "no dataset at " << dir;
   EvalConfig cfg;
@@ -63,7 +63,7 @@ TEST(IpdaRealData, ReplayIsDeterministic) {
   EXPECT_EQ(a.tracks_lines.size(), sc.scans.size());
 }
 
-TEST(IpdaRealData, LoaderRejectsBrokenFilesWithTheirName) {
+TEST(ipda_realdata, LoaderRejectsBrokenFilesWithTheirName) {
   const auto tmp = std::filesystem::temp_directory_path() / "ipda_loader_test";
   std::filesystem::create_directories(tmp);
   {

@@ -85,7 +85,7 @@ double expected_existence(const TrackerParams& p, const TrackEstimate& prev, dou
 
 }  // namespace
 
-TEST(IpdaTracker, ExistenceFollowsTheEquationsUpAndDown) {
+TEST(ipda_tracker, ExistenceFollowsTheEquationsUpAndDown) {
   const TrackerParams p = base_params();
   Tracker tr(p);
   const double dt = 1.0;
@@ -146,7 +146,7 @@ TEST(IpdaTracker, ExistenceFollowsTheEquationsUpAndDown) {
   EXPECT_EQ(tr.track_count(), 0u);
 }
 
-TEST(IpdaTracker, SurvivalDependsOnElapsedTime) {
+TEST(ipda_tracker, SurvivalDependsOnElapsedTime) {
   // With no plots and P_D tiny, existence decays only through P_S(dt).
   TrackerParams p = base_params();
   p.detection_probability = 0.01;
@@ -162,7 +162,7 @@ TEST(IpdaTracker, SurvivalDependsOnElapsedTime) {
   EXPECT_NEAR(r.preliminary[0].existence, rp * (1 - pd * pg) / (1 - rp * pd * pg), 1e-12);
 }
 
-TEST(IpdaTracker, ReappearingTargetGetsANewId) {
+TEST(ipda_tracker, ReappearingTargetGetsANewId) {
   const TrackerParams p = base_params();
   Tracker tr(p);
   double t = 0;
@@ -185,7 +185,7 @@ TEST(IpdaTracker, ReappearingTargetGetsANewId) {
   EXPECT_GT(second, first);
 }
 
-TEST(IpdaTracker, BadPlotsAreRejectedWithAReasonAndTheRestIsUsed) {
+TEST(ipda_tracker, BadPlotsAreRejectedWithAReasonAndTheRestIsUsed) {
   Tracker tr(base_params());
   Plot nan_plot = plot_at(100.0, 100.0);
   nan_plot.north = std::numeric_limits<double>::quiet_NaN();
@@ -208,7 +208,7 @@ TEST(IpdaTracker, BadPlotsAreRejectedWithAReasonAndTheRestIsUsed) {
   EXPECT_EQ(r.preliminary.size(), 1u);  // only the good plot started a track
 }
 
-TEST(IpdaTracker, PlotSigmasAreCheckedWhenUsed) {
+TEST(ipda_tracker, PlotSigmasAreCheckedWhenUsed) {
   TrackerParams p = base_params();
   p.use_plot_sigmas = true;
   Tracker tr(p);
@@ -219,7 +219,7 @@ TEST(IpdaTracker, PlotSigmasAreCheckedWhenUsed) {
   EXPECT_NE(r.rejections[0].find("sigma_range"), std::string::npos);
 }
 
-TEST(IpdaTracker, TimeGoingBackwardsIsRejectedAndTrackingContinues) {
+TEST(ipda_tracker, TimeGoingBackwardsIsRejectedAndTrackingContinues) {
   Tracker tr(base_params());
   for (int k = 0; k < 12; ++k) tr.process(scan_at(10.0 + k, {plot_at(600.0 + 2.0 * k, 0.0)}));
   const size_t tracks = tr.track_count();
@@ -236,7 +236,7 @@ TEST(IpdaTracker, TimeGoingBackwardsIsRejectedAndTrackingContinues) {
   EXPECT_EQ(next.confirmed.size(), 1u);
 }
 
-TEST(IpdaTracker, InvalidParametersThrowNamingTheField) {
+TEST(ipda_tracker, InvalidParametersThrowNamingTheField) {
   TrackerParams p = base_params();
   p.detection_probability = 1.5;
   try {
@@ -257,7 +257,7 @@ TEST(IpdaTracker, InvalidParametersThrowNamingTheField) {
   EXPECT_EQ(q.clutter_model, "nonparametric");
 }
 
-TEST(IpdaTracker, DefaultsOfTheTableMatchTheStruct) {
+TEST(ipda_tracker, DefaultsOfTheTableMatchTheStruct) {
   const TrackerParams defaults;
   for (const ParamInfo& info : tracker_param_table()) {
     TrackerParams p;
@@ -268,7 +268,7 @@ TEST(IpdaTracker, DefaultsOfTheTableMatchTheStruct) {
   EXPECT_EQ(validate_tracker_params(defaults), "");
 }
 
-TEST(IpdaTracker, SpatialIndexDoesNotChangeResults) {
+TEST(ipda_tracker, SpatialIndexDoesNotChangeResults) {
   // Same scans with a fine grid and with one huge cell (every gate sees every plot).
   TrackerParams fine = base_params();
   fine.clutter_density = 2e-5;
@@ -297,7 +297,7 @@ TEST(IpdaTracker, SpatialIndexDoesNotChangeResults) {
   EXPECT_GE(a.track_count(), 20u);
 }
 
-TEST(IpdaTracker, ClutterMapSuppressesPersistentClutterButNotAMover) {
+TEST(ipda_tracker, ClutterMapSuppressesPersistentClutterButNotAMover) {
   auto run = [](bool map) {
     TrackerParams p = base_params();
     p.clutter_map = map;
@@ -326,7 +326,7 @@ TEST(IpdaTracker, ClutterMapSuppressesPersistentClutterButNotAMover) {
   EXPECT_EQ(with.second, 1u);
 }
 
-TEST(IpdaTracker, VisibilityModelCarriesATrackThroughAnOcclusion) {
+TEST(ipda_tracker, VisibilityModelCarriesATrackThroughAnOcclusion) {
   auto run = [](bool visibility) {
     TrackerParams p = base_params();
     p.visibility_model = visibility;
@@ -346,7 +346,7 @@ TEST(IpdaTracker, VisibilityModelCarriesATrackThroughAnOcclusion) {
   EXPECT_EQ(run(true), 1u);
 }
 
-TEST(IpdaTracker, DuplicateTracksOnOneTargetAreMerged) {
+TEST(ipda_tracker, DuplicateTracksOnOneTargetAreMerged) {
   // Two boats side by side 25 m apart; the second closes in and its echo merges
   // with the first one's, so both tracks end up on one target.
   auto run = [](double speed_diff, double threshold) {
@@ -382,7 +382,7 @@ TEST(IpdaTracker, DuplicateTracksOnOneTargetAreMerged) {
   EXPECT_EQ(left_off, 2u);
 }
 
-TEST(IpdaTracker, NonParametricClutterRuns) {
+TEST(ipda_tracker, NonParametricClutterRuns) {
   TrackerParams p = base_params();
   p.clutter_model = "nonparametric";
   Tracker tr(p);
