@@ -13,23 +13,23 @@
 # land echoes), so the non-parametric clutter density (m_k / V_k per gate) is used; the
 # clutter map does not change the result with it and is off.
 tracker:
-  process_noise: 0.1448           # (0.38 m/s^2)^2: manoeuvring leisure craft + antenna offset
+  process_noise: 0.1373           # (0.37 m/s^2)^2: manoeuvring leisure craft + antenna offset
   sigma_range_m: 1.0
-  sigma_bearing_deg: 0.5386
+  sigma_bearing_deg: 0.4889
   sigma_cartesian_m: 0.0
-  detection_probability: 0.8143
+  detection_probability: 0.8961
   gate_probability: 0.99
   clutter_model: nonparametric
-  clutter_density: 3.238e-05      # only a floor with the non-parametric model
+  clutter_density: 2.993e-05      # only a floor with the non-parametric model
   clutter_map: false
   survival_probability: 0.9804    # per markov_interval_s
   markov_interval_s: 2.8
   visibility_model: true
-  visibility_loss_probability: 0.02
-  visibility_recovery_probability: 0.3691
-  initial_existence: 0.08328
+  visibility_loss_probability: 0.02506
+  visibility_recovery_probability: 0.3906
+  initial_existence: 0.07763
   termination_grace_scans: 1
-  max_speed_mps: 4.516            # velocity prior sigma_v = v_max / sqrt(3) = 2.6 m/s
+  max_speed_mps: 4.381            # velocity prior sigma_v = v_max / sqrt(3) = 2.5 m/s
   confirm_threshold: 0.95         # P_C, Table II
   terminate_threshold: 0.1        # P_T, Table II
 source:
