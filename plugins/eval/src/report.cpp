@@ -434,10 +434,19 @@ std::string cost_heatmap_svg(const RunRecording& rec, const std::string& title) 
   f.fit(rec.diagnostics.front().t_s, rec.diagnostics.back().t_s, 0, double(rows.size()));
   std::ostringstream o;
   o << open_svg(f.W, f.H + 18, title);
+  // Cells are collected per row and neighbours of equal (quantised) colour
+  // merged, which keeps a 1000 s run's map in tens of kilobytes.
+  struct Cell {
+    double x0, x1;
+    std::string fill;
+    double y = 0;  // chosen markers only
+  };
+  std::vector<std::vector<Cell>> cells(rows.size());
+  std::vector<Cell> chosen;
   for (size_t i = 0; i < n; i += stride) {
     const auto& d = rec.diagnostics[i];
     double t_next = i + stride < n ? rec.diagnostics[i + stride].t_s : d.t_s + 1;
-    double x = f.X(d.t_s), w = std::max(1.0, f.X(std::min(f.x1, t_next)) - x);
+    double x0 = f.X(d.t_s), x1 = std::max(x0 + 1.0, f.X(std::min(f.x1, t_next)));
     // Per decision, log(1 + cost) scaled between that decision's best and worst,
     // so the ranking at every time is visible whatever the cost magnitude.
     double lo = 1e300, hi = -1e300;
@@ -450,15 +459,32 @@ std::string cost_heatmap_svg(const RunRecording& rec, const std::string& title) 
                          std::lround(d.course_offset_rad[b] / kDeg * 10)}];
       double v = std::log1p(std::max(0.0, d.total[b]));
       double u = (hi > lo && std::isfinite(v)) ? (v - lo) / (hi - lo) : 0.0;
-      double y = f.mt + cell_h * double(row);
-      o << "<rect x=\"" << f1(x) << "\" y=\"" << f1(y) << "\" width=\"" << f1(w + 0.3)
-        << "\" height=\"" << f1(cell_h) << "\" fill=\"" << ramp(u) << "\"/>";
-      if (int(b) == d.chosen)
-        o << "<rect x=\"" << f1(x) << "\" y=\"" << f1(y + cell_h * 0.3) << "\" width=\""
-          << f1(std::max(1.0, w)) << "\" height=\"" << f1(cell_h * 0.4) << "\" fill=\"white\"/>";
+      if (std::isfinite(v)) u = std::round(u * 24) / 24;
+      std::string fill = ramp(std::isfinite(v) ? u : 1.0);
+      auto& r = cells[row];
+      if (!r.empty() && r.back().fill == fill && std::fabs(r.back().x1 - x0) < 0.6)
+        r.back().x1 = x1;
+      else
+        r.push_back({x0, x1, fill});
+      if (int(b) == d.chosen) {
+        double y = f.mt + cell_h * double(row);
+        if (!chosen.empty() && std::fabs(chosen.back().x1 - x0) < 0.6 && chosen.back().y == y)
+          chosen.back().x1 = x1;
+        else
+          chosen.push_back({x0, x1, "white", y});
+      }
     }
+  }
+  for (size_t row = 0; row < cells.size(); ++row) {
+    double y = f.mt + cell_h * double(row);
+    for (const auto& c : cells[row])
+      o << "<rect x=\"" << f1(c.x0) << "\" y=\"" << f1(y) << "\" width=\"" << f1(c.x1 - c.x0 + 0.3)
+        << "\" height=\"" << f1(cell_h) << "\" fill=\"" << c.fill << "\"/>";
     o << "\n";
   }
+  for (const auto& c : chosen)
+    o << "<rect x=\"" << f1(c.x0) << "\" y=\"" << f1(c.y + cell_h * 0.3) << "\" width=\""
+      << f1(c.x1 - c.x0) << "\" height=\"" << f1(cell_h * 0.4) << "\" fill=\"white\"/>\n";
   for (const auto& [k, row] : rows) {
     char b[48];
     std::snprintf(b, sizeof b, "%+.0f deg, x%.2f", double(k.second) / 10,
