@@ -88,7 +88,7 @@ TEST(sbmpc_colregs_violation, JohansenIndicatorStarboardNED) {
   EXPECT_FALSE(colregs_violation(encounter_flags(p, kOwnNorth, rel(-45, 90, 5))));
 }
 
-TEST(sbmpc_colregs_classify, HeadOnEitherBow) {
+TEST(sbmpc_colregs_classify, HeadOnEitherBowNED) {
   const Params p;
   EXPECT_EQ(classify(p, kOwnNorth, rel(2, 180, 5)), Situation::kHeadOn);
   EXPECT_EQ(classify(p, kOwnNorth, rel(-2, 180, 5)), Situation::kHeadOn);

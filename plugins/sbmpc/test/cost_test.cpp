@@ -69,7 +69,7 @@ TEST(sbmpc_cost_effort, OffsetsAreRadiansNotDegrees) {
   EXPECT_LT(effort_cost(p, 15 * kDeg, 1, 15 * kDeg, 1), 0.2);
 }
 
-TEST(sbmpc_cost_effort, FirstAlterationMustBeReadilyApparent) {
+TEST(sbmpc_cost_effort, FirstAlterationMustBeReadilyApparentNED) {
   Params p;  // k_apparent 1, 30 deg
   const double a = 15 * kDeg;
   EXPECT_NEAR(effort_cost(p, a, 1, 0, 1), 1.5 * a * a + 0.5 * a * a + 1.0, 1e-12);
@@ -93,7 +93,7 @@ TEST(sbmpc_cost_grounding, RiskAndMapGeometry) {
   EXPECT_THROW(GroundingMap({{{0, 0}, {1, 1}}}), std::invalid_argument);
 }
 
-TEST(sbmpc_cost_branches, NineBranchesAsSectionIIID) {
+TEST(sbmpc_cost_branches, NineBranchesAsSectionIIIDStarboardWiderNED) {
   Params p;
   Branch b[9];
   // sigma_u 0.3 < 2, sigma_chi 0.5 > 0.31 limit

@@ -191,7 +191,7 @@ TEST(sbmpc_pitfall, EveryObstacleBranchIsUsed) {
   }
 }
 
-TEST(sbmpc_pitfall, ModerateOffsetPreferredOverNinetyDegrees) {
+TEST(sbmpc_pitfall, ModerateStarboardOffsetPreferredOverNinetyDegreesNED) {
   Sbmpc mpc(Params{}, vessel());
   DecisionInput in = own_north();
   in.obstacles = {obst(1, 1800, 0, 5, 180)};
