@@ -64,3 +64,4 @@ params:
   los_acceptance_radius_m: {type: double, default: 20.0, unit: m}
   stale_timeout_s: {type: double, default: 10.0, unit: s}
   fallback_hold_s: {type: double, default: 10.0, unit: s}
+  report_compute_time: {type: bool, default: false, description: "wall time of each decision in diagnostics (breaks byte-identical sim recordings)"}

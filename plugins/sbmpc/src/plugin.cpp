@@ -106,7 +106,10 @@ class SbmpcNode : public Node {
         .param_double("stale_timeout_s", 10.0, 0.1, 3600, "s",
                       "nav/obstacles older than this count as missing")
         .param_double("fallback_hold_s", 10.0, 0, 3600, "s",
-                      "hold the last command this long before commanding stop");
+                      "hold the last command this long before commanding stop")
+        .param_bool("report_compute_time", false,
+                    "fill diagnostics.compute_time_s with the wall time of each decision "
+                    "(off by default: it would make simulated recordings differ run to run)");
   }
 
   using Node::Node;
@@ -159,6 +162,7 @@ class SbmpcNode : public Node {
     p.threads = static_cast<int>(param_int("threads"));
     stale_ns_ = int64_t(param_double("stale_timeout_s") * 1e9);
     hold_ns_ = int64_t(param_double("fallback_hold_s") * 1e9);
+    report_compute_time_ = param_bool("report_compute_time");
 
     marine::VesselParams vessel = marine::telemetron_params();
     std::vector<std::vector<std::array<double, 2>>> polys;
@@ -328,7 +332,7 @@ class SbmpcNode : public Node {
     auto diag = make_message<pel_colav_diagnostics_t>(now_ns);
     diag.chosen = d.chosen;
     diag.active = cmd.active;
-    diag.compute_time_s = dt_s;
+    diag.compute_time_s = report_compute_time_ ? dt_s : 0.0;
     diag.behaviours = make_span(beh_);
     diag.obstacles = make_span(od_);
     publish(kDiag, diag);
@@ -373,6 +377,7 @@ class SbmpcNode : public Node {
   pel_colav_command_t last_cmd_{};
   int64_t last_ok_ns_ = -1;
   bool stopped_ = false;
+  bool report_compute_time_ = false;
   std::vector<pel_colav_behaviour_cost_t> beh_;
   std::vector<pel_colav_obstacle_diag_t> od_;
 };
