@@ -105,6 +105,8 @@ plugins:
       use_radar_heading: {type: bool, default: false, description: "bearing from the spoke's heading field when valid (else nav heading + angle)"}
       scenario: {type: path, default: "", description: "scenario file: its land areas are masked"}
       land: {type: yaml, description: "extra land polygons to mask: [[[n, e], ...], ...]"}
+      land_margin_m: {type: double, default: 30, unit: "m", range: [0, 10000], description: "mask this close to land too"}
+      land_margin_deg: {type: double, default: 3, unit: "deg", range: [0, 30], description: "mask this far in bearing from land too (beam smear)"}
       scan_period_s: {type: double, default: 2.7999999999999998, unit: "s", range: [0.1, 60], description: "nominal revolution time (for the message)"}
   - id: org.pelorus.radar_simrad.plot_simulator
     kind: simulator

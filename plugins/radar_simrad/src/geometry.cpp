@@ -24,6 +24,17 @@ bool Polygon::contains(double n, double e) const {
   return in;
 }
 
+double Polygon::distance_to_edge(double n, double e) const {
+  double best = 1e300;
+  for (size_t i = 0, j = pts.size() - 1; i < pts.size(); j = i++) {
+    const double an = pts[j].n, ae = pts[j].e, bn = pts[i].n - an, be = pts[i].e - ae;
+    const double len2 = bn * bn + be * be;
+    const double t = len2 > 0 ? std::clamp(((n - an) * bn + (e - ae) * be) / len2, 0.0, 1.0) : 0.0;
+    best = std::min(best, std::hypot(n - an - t * bn, e - ae - t * be));
+  }
+  return best;
+}
+
 void Polygon::ray_crossings(double n0, double e0, double b, std::vector<double>& out) const {
   if (pts.size() < 3) return;
   const double dn = std::cos(b), de = std::sin(b);

@@ -85,14 +85,31 @@ void PlotExtractor::detect(const SpokeData& s) {
     for (uint32_t i = start; i < n; ++i) {
       if (!mask_[i]) continue;
       const double r = (i + 0.5) * cell;
-      const double pn = s.pose.north_m + r * c, pe = s.pose.east_m + r * sn;
-      for (const auto& poly : cfg_.land)
-        if (poly.contains(pn, pe)) {
-          mask_[i] = 0;
-          break;
-        }
+      if (on_land(s.pose, r, s.bearing_rad, c, sn)) mask_[i] = 0;
     }
   }
+}
+
+bool PlotExtractor::on_land(const Pose& pose, double r, double b, double c, double sn) const {
+  const double pn = pose.north_m + r * c, pe = pose.east_m + r * sn;
+  const double m = cfg_.land_margin_m, a = cfg_.land_margin_rad;
+  for (const auto& poly : cfg_.land) {
+    // Cheap reject: outside the polygon's box grown by both margins.
+    const double grow = m + r * a;
+    if (pn < poly.min_n - grow || pn > poly.max_n + grow || pe < poly.min_e - grow ||
+        pe > poly.max_e + grow)
+      continue;
+    if (poly.contains(pn, pe)) return true;
+    if (m > 0 && poly.distance_to_edge(pn, pe) <= m) return true;
+    if (a > 0) {
+      for (double f : {-1.0, -0.5, 0.5, 1.0}) {
+        const double bb = b + f * a;
+        if (poly.contains(pose.north_m + r * std::cos(bb), pose.east_m + r * std::sin(bb)))
+          return true;
+      }
+    }
+  }
+  return false;
 }
 
 void PlotExtractor::connect(const std::vector<Run>& prev, std::vector<Run>& cur) {

@@ -41,6 +41,9 @@ class ExtractorNode : public Node {
                     "bearing from the spoke's heading field when valid (else nav heading + angle)")
         .param_path("scenario", false, "scenario file: its land areas are masked")
         .param_yaml("land", "", false, "extra land polygons to mask: [[[n, e], ...], ...]")
+        .param_double("land_margin_m", 30.0, 0.0, 10000.0, "m", "mask this close to land too")
+        .param_double("land_margin_deg", 3.0, 0.0, 30.0, "deg",
+                      "mask this far in bearing from land too (beam smear)")
         .param_double("scan_period_s", 2.8, 0.1, 60.0, "s",
                       "nominal revolution time (for the message)");
   }
@@ -69,6 +72,8 @@ class ExtractorNode : public Node {
     c.sigma_bearing_rad = param_double("sigma_bearing_deg") * kDeg;
     c.cov_floor_m2 = param_double("cov_floor_m2");
     c.land = load_land(param_string("scenario"), param_string("land"));
+    c.land_margin_m = param_double("land_margin_m");
+    c.land_margin_rad = param_double("land_margin_deg") * kDeg;
     use_radar_heading_ = param_bool("use_radar_heading");
     period_ = param_double("scan_period_s");
     ex_ = std::make_unique<PlotExtractor>(c);

@@ -21,6 +21,8 @@ struct Polygon {
   double min_n = 0, max_n = 0, min_e = 0, max_e = 0;
   void update_bounds();
   bool contains(double n, double e) const;
+  // Distance from (n, e) to the nearest edge (m); used to widen land masks by a margin.
+  double distance_to_edge(double n, double e) const;
   // Ray from (n0,e0) along bearing b (clockwise from north): sorted distances where it crosses
   // an edge, appended to `out`.
   void ray_crossings(double n0, double e0, double b, std::vector<double>& out) const;

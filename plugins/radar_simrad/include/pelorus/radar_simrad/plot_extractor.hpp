@@ -45,6 +45,10 @@ struct ExtractorConfig {
   double sigma_bearing_rad = 2.3 * std::numbers::pi / 180.0;
   double cov_floor_m2 = 0.0;
   std::vector<Polygon> land;  // cells inside are masked
+  // Land echoes spill outside their polygon: by the beam's smear across (angular) and the pulse
+  // and chart error (metric). Cells within either margin of land are masked too.
+  double land_margin_m = 30.0;
+  double land_margin_rad = 3.0 * std::numbers::pi / 180.0;
 };
 
 struct SpokeData {
@@ -96,6 +100,7 @@ class PlotExtractor {
   void unite(uint32_t a, uint32_t b);
   void detect(const SpokeData& s);
   void connect(const std::vector<Run>& prev, std::vector<Run>& cur);
+  bool on_land(const Pose& pose, double r, double b, double c, double sn) const;
 
   ExtractorConfig cfg_;
   uint32_t n_spokes_;
