@@ -412,6 +412,9 @@ int eval_main(const std::string& exe, const std::vector<std::string>& args) {
   size_t finished = 0;
   std::vector<std::string> lines;  // plain progress lines waiting to be printed
   std::atomic<size_t> next{0};
+  // A worker killed by Ctrl-C (exit 130) is not a result: its JSON is not
+  // written, so the run is redone on resume, and no further runs start.
+  std::atomic<bool> interrupted{false};
   std::vector<size_t> order;
   for (size_t i = 0; i < jobs.size(); ++i)
     if (!jobs[i].done_before) order.push_back(i);
@@ -422,6 +425,12 @@ int eval_main(const std::string& exe, const std::vector<std::string>& args) {
       size_t k = next.fetch_add(1);
       if (k >= order.size()) return;
       Job& job = jobs[order[k]];
+      if (interrupted) {
+        std::lock_guard<std::mutex> g(mu);
+        ++finished;
+        cv.notify_all();
+        continue;
+      }
       auto t0 = std::chrono::steady_clock::now();
       fs::path log = out / "runs" / (job.id.name + ".log");
       std::error_code wec;  // per thread
@@ -464,6 +473,14 @@ int eval_main(const std::string& exe, const std::vector<std::string>& args) {
       j.set("wall_time_s", wall);
       j = with_run_args(std::move(j), duration, sets);
       std::string line;
+      if (job.id.exit_code == 130) {
+        interrupted = true;
+        std::lock_guard<std::mutex> g(mu);
+        ++finished;
+        lines.push_back(job.id.name + ": interrupted, will be re-run on resume\n");
+        cv.notify_all();
+        continue;
+      }
       try {
         write_json_file(out / "runs" / (job.id.name + ".json"), j);
       } catch (const std::exception& e) {
@@ -528,6 +545,9 @@ int eval_main(const std::string& exe, const std::vector<std::string>& args) {
     fs::path p = out / "runs" / (job.id.name + ".json");
     Json j;
     try {
+      if (!fs::exists(p))
+        throw std::runtime_error(
+            "not run: the suite was interrupted (run the command again to resume)");
       j = read_json_file(p);
     } catch (const std::exception& e) {
       RunIdentity id = job.id;
@@ -545,6 +565,10 @@ int eval_main(const std::string& exe, const std::vector<std::string>& args) {
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 4;
+  }
+  if (interrupted) {
+    std::cerr << "eval: interrupted; finished runs are kept, run the same command to resume\n";
+    return 130;
   }
   std::cout << summary_table(summary);
   std::cout << "summary: " << (out / "summary.json").string() << "\n";
