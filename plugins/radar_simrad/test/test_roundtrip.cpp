@@ -217,7 +217,20 @@ TEST(radar_roundtrip, LandIsPaintedAndMasked) {
   ExtractorConfig masked;
   masked.land = {island};
   SimRun clean = simulate(sc, {}, 1.05 * 2.8, masked, 0.0, 0.0);
-  for (auto& pl : clean.scans.back()) EXPECT_FALSE(island.contains(pl.north_m, pl.east_m));
+  island.update_bounds();
+  for (auto& pl : clean.scans.back()) {
+    EXPECT_FALSE(island.contains(pl.north_m, pl.east_m));
+    // The margins also remove the beam-smeared fringe around the coast.
+    EXPECT_GT(island.distance_to_edge(pl.north_m, pl.east_m), 100.0);
+  }
+  ExtractorConfig exact = masked;
+  exact.land_margin_m = 0;
+  exact.land_margin_rad = 0;
+  SimRun fringe = simulate(sc, {}, 1.05 * 2.8, exact, 0.0, 0.0);
+  size_t near_coast = 0;
+  for (auto& pl : fringe.scans.back())
+    near_coast += island.distance_to_edge(pl.north_m, pl.east_m) < 200;
+  EXPECT_GT(near_coast, 0u);  // without margins the smear outside the chart shows up
 }
 
 // ---- extractor alone -----------------------------------------------------------------------
