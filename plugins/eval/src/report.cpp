@@ -461,11 +461,11 @@ std::string cost_heatmap_svg(const RunRecording& rec, const std::string& title) 
       double u = (hi > lo && std::isfinite(v)) ? (v - lo) / (hi - lo) : 0.0;
       if (std::isfinite(v)) u = std::round(u * 24) / 24;
       std::string fill = ramp(std::isfinite(v) ? u : 1.0);
-      auto& r = cells[row];
-      if (!r.empty() && r.back().fill == fill && std::fabs(r.back().x1 - x0) < 0.6)
-        r.back().x1 = x1;
+      auto& line = cells[row];
+      if (!line.empty() && line.back().fill == fill && std::fabs(line.back().x1 - x0) < 0.6)
+        line.back().x1 = x1;
       else
-        r.push_back({x0, x1, fill});
+        line.push_back({x0, x1, fill});
       if (int(b) == d.chosen) {
         double y = f.mt + cell_h * double(row);
         if (!chosen.empty() && std::fabs(chosen.back().x1 - x0) < 0.6 && chosen.back().y == y)
