@@ -620,9 +620,11 @@ void write_report(const std::string& out_dir, const Json& summary, const std::st
     h << "<section id=\"run-" << xml_escape(name) << "\"><h2>" << xml_escape(name) << "</h2>\n"
       << "<p class=\"small\">scenario " << cell(r.find("scenario")) << ", seed "
       << cell(r.find("seed"), 0) << ", graph " << cell(r.find("graph"))
-      << " &middot; <a href=\"runs/" << xml_escape(name)
-      << ".json\">run JSON</a> &middot; <a href=\"" << cell(r.find("recording"))
-      << "\">recording</a> &middot; <a href=\"#top\">top</a></p>\n";
+      << " &middot; <a href=\"runs/" << xml_escape(name) << ".json\">run JSON</a> &middot; ";
+    if (const Json* rec = r.find("recording");
+        rec && rec->is_string() && fs::exists(fs::path(out_dir) / rec->str()))
+      h << "<a href=\"" << xml_escape(rec->str()) << "\">recording</a> &middot; ";
+    h << "<a href=\"#top\">top</a></p>\n";
     if (const Json* t = r.find("tracking"); t && t->is_object())
       h << "<p class=\"small\">tracking (radar chain): position RMSE "
         << cell(t->find("position_rmse_m")) << " m, coverage " << cell(t->find("coverage"), 2)

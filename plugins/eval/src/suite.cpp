@@ -461,8 +461,10 @@ int eval_main(const std::string& exe, const std::vector<std::string>& args) {
         j = analyse_run(exe, out.string(), job.id, o.topics, o.params);
         // Radar-chain recordings hold every spoke (~1 GB per run); the JSON
         // and plots are all the report and replay need.
-        if (o.discard_recordings && j.find("error") && j.find("error")->is_null())
+        if (o.discard_recordings && j.find("error") && j.find("error")->is_null()) {
           fs::remove(out / job.id.recording, wec);
+          j.set("recording", Json());
+        }
       } catch (const std::exception& e) {
         RunIdentity id = job.id;
         id.exit_code = 127;
