@@ -15,6 +15,9 @@ vars:
   vessel: vessels/telemetron.yaml
   perception: radar          # radar | plots | truth
 clock: {mode: sim, seed: 1}
+# Raw radar video is ~0.8 GB per run; keep it out of the recording unless asked
+# for (`--set` cannot clear a list: record it with an overlay without this key).
+record_exclude: [/radar_sim/spokes]
 
 nodes:
   sim:

@@ -34,8 +34,8 @@ usage: pelorus <command> [options]
 commands:
   run CONFIG        run a graph (default configs/default.yaml)
       [--duration S] [--clock sim|wall] [--realtime-factor X] [--seed N]
-      [--record FILE | --no-record] [--set node.param=value]... [--plugin-path DIR]...
-      [--log-level trace|debug|info|warn|error]
+      [--record FILE | --no-record] [--record-exclude TOPIC_GLOB]...
+      [--set node.param=value]... [--plugin-path DIR]... [--log-level trace|debug|info|warn|error]
   validate CONFIG   check a graph strictly without running it [--set ...] [--plugin-path DIR]
   plugins           list plugins and commands on the plugin path [--path DIR]... [--json]
   export RECORDING  export a recorded topic: --topic NAME [--format csv|jsonl] [--out FILE]
@@ -145,8 +145,9 @@ int cmd_run(int argc, char** argv, bool validate_only) {
                           "[--plugin-path DIR]...\n"
                         : "usage: pelorus run CONFIG [--duration S] [--clock sim|wall] "
                           "[--realtime-factor X]\n"
-                          "                   [--seed N] [--record FILE | --no-record] [--set "
-                          "node.param=value]...\n"
+                          "                   [--seed N] [--record FILE | --no-record] "
+                          "[--record-exclude TOPIC_GLOB]...\n"
+                          "                   [--set node.param=value]...\n"
                           "                   [--plugin-path DIR]... [--log-level LEVEL]\n");
       return 0;
     }
@@ -180,7 +181,10 @@ int cmd_run(int argc, char** argv, bool validate_only) {
       if (!take(i, argc, argv, opt.record_path)) return kExitUsage;
     } else if (!validate_only && a == "--no-record")
       opt.no_record = true;
-    else if (!validate_only && a == "--clock") {
+    else if (!validate_only && a == "--record-exclude") {
+      if (!take(i, argc, argv, v)) return kExitUsage;
+      opt.record_exclude.push_back(v);
+    } else if (!validate_only && a == "--clock") {
       if (!take(i, argc, argv, opt.clock_mode)) return kExitUsage;
       if (opt.clock_mode != "sim" && opt.clock_mode != "wall") {
         std::cerr << "error: --clock must be sim or wall\n";

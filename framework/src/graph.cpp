@@ -90,7 +90,7 @@ struct Loader {
     std::string dir = fs::path(path).parent_path().string();
     check_keys(root, path,
                {"schema", "name", "description", "include", "vars", "plugin_path", "clock",
-                "record", "nodes", "connections"},
+                "record", "record_exclude", "nodes", "connections"},
                "the graph", errors);
     if (auto s = root["schema"]) {
       if (s.as<std::string>("") != "pelorus.graph/1")
@@ -135,6 +135,15 @@ struct Loader {
       }
     }
     if (auto r = root["record"]) g.record = Sourced{r, loc_of(path, r), dir};
+    if (auto rx = root["record_exclude"]) {
+      if (!rx.IsSequence()) {
+        errors.push_back(
+            loc_of(path, rx).str() +
+            ": 'record_exclude' must be a list of topic globs such as /radar_sim/spokes");
+      } else {
+        for (auto x : rx) g.record_exclude.push_back(x.as<std::string>(""));
+      }
+    }
     if (auto pp = root["plugin_path"]) {
       auto add = [&](const YAML::Node& x) {
         fs::path p = x.as<std::string>("");
@@ -414,6 +423,7 @@ Graph resolve_graph(const RawGraph& raw, const PluginRegistry& registry,
   g.file = raw.file;
   g.name = raw.name;
   g.plugin_paths = raw.plugin_paths;
+  g.record_exclude = raw.record_exclude;
   // Variables first: they may refer to each other only by plain value.
   for (const auto& [k, v] : raw.vars) {
     if (v.value.IsScalar())

@@ -84,6 +84,7 @@ struct Graph {
   std::string name;
   ClockSettings clock;
   std::optional<std::string> record_path;  // from the config (absolute)
+  std::vector<std::string> record_exclude; // topic globs left out of the recording
   std::vector<std::string> plugin_paths;
   std::map<std::string, std::string> vars;
   std::deque<ResolvedNode> nodes;  // in scheduling order (topological, then declaration)
@@ -97,6 +98,7 @@ struct RawGraph {
   std::map<std::string, Sourced> vars;
   std::map<std::string, Sourced> clock;
   std::optional<Sourced> record;
+  std::vector<std::string> record_exclude;
   std::vector<std::string> plugin_paths;
   std::vector<RawNode> nodes;
   std::vector<RawConnection> connections;

@@ -1,5 +1,6 @@
 #include "runtime.hpp"
 
+#include <fnmatch.h>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
@@ -285,11 +286,20 @@ int run_graph(Graph& g, const RunOptions& opt) {
     for (const auto& s : all_schemas())
       schema_ids[s.name] = rt.rec.add_schema(s.name + "/" + std::to_string(s.version), "pelorus-c",
                                              describe_schema(s));
+    std::vector<std::string> exclude = g.record_exclude;
+    exclude.insert(exclude.end(), opt.record_exclude.begin(), opt.record_exclude.end());
     for (auto& n : rt.nodes) {
       const auto* d = n.spec->plugin->desc;
       for (uint32_t p = 0; p < d->output_count; ++p) {
         auto& out = n.outputs[p];
         if (!out.schema) continue;
+        std::string topic = "/" + n.spec->name + "/" + d->outputs[p].name;
+        bool skip = false;
+        for (const auto& x : exclude) skip |= fnmatch(x.c_str(), topic.c_str(), 0) == 0;
+        if (skip) {
+          spdlog::debug("not recording {} (record_exclude)", topic);
+          continue;
+        }
         out.recorded = true;
         out.channel = rt.rec.add_channel(schema_ids[out.schema->name],
                                          "/" + n.spec->name + "/" + d->outputs[p].name, "pelorus-c",

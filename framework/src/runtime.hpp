@@ -15,6 +15,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "graph.hpp"
 
@@ -27,6 +28,7 @@ struct RunOptions {
   int64_t seed = -1;            // < 0: the graph's
   std::string record_path;      // empty: the graph's (if any)
   bool no_record = false;
+  std::vector<std::string> record_exclude;  // extra topic globs to leave out
 };
 
 enum ExitCode {

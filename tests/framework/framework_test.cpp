@@ -391,3 +391,21 @@ TEST(FrameworkCli, PluginsListsEveryInTreePlugin) {
   auto v = sh(bin() + " validate " + std::string(PELORUS_SOURCE_DIR) + "/configs/default.yaml");
   EXPECT_EQ(v.code, 0) << v.out;
 }
+
+TEST(FrameworkRecord, ExcludedTopicsAreNotRecorded) {
+  auto d = tmpdir("exclude");
+  auto g = write(d, "g.yaml",
+                 "include: " + kConfigs + "/pipeline.yaml\nrecord_exclude: [/source/track*]\n");
+  auto r = pelorus("run " + g + " --set vars.out=" + d + "/s.txt --duration 1 --record " + d +
+                   "/r.mcap --record-exclude /relay/*");
+  ASSERT_EQ(r.code, 0) << r.out;
+  auto l = pelorus("export " + d + "/r.mcap --list");
+  EXPECT_NE(l.out.find("/source/out"), std::string::npos) << l.out;
+  EXPECT_EQ(l.out.find("/source/tracks"), std::string::npos) << l.out;
+  EXPECT_EQ(l.out.find("/relay/out"), std::string::npos) << l.out;
+  // Excluded topics are still delivered: the sink saw the relay's messages.
+  std::istringstream s(slurp(d + "/s.txt"));
+  long count = 0;
+  s >> count;
+  EXPECT_EQ(count, 11);
+}
