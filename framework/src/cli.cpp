@@ -303,7 +303,8 @@ int cmd_plugins(int argc, char** argv) {
     std::cout << "\n], \"commands\": [";
     first = true;
     for (const auto& [name, c] : reg.commands()) {
-      std::cout << (first ? "" : ", ") << json_str(name);
+      std::cout << (first ? "" : ", ") << "{\"name\": " << json_str(name)
+                << ", \"library\": " << json_str(c.library->path) << "}";
       first = false;
     }
     std::cout << "], \"errors\": [";

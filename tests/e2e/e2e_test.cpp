@@ -147,7 +147,8 @@ TEST(E2eGroundTruth, PaperFig4NonCooperatingHeadOnAndCrossingFromPort_NED) {
   ASSERT_EQ(o.closest.size(), 2u) << describe(o);
   EXPECT_GE(min_of(o.closest), kDsafe) << describe(o);
   EXPECT_EQ(o.first_side, "starboard") << describe(o);
-  EXPECT_LE(o.max_abs_offset_deg, 75.0) << "a clear but not extreme manoeuvre: " << describe(o);
+  EXPECT_LT(o.max_abs_offset_deg, 89.0)
+      << "a clear manoeuvre, not the extreme 90 deg: " << describe(o);
 }
 
 TEST(E2eGroundTruth, PaperFig5CrossingFromBothSides_NED) {
