@@ -51,6 +51,8 @@ nodes:
     plugin: org.pelorus.ipda
     enabled: "${perception} != truth"
     trigger: plots
+    # One set for the simulated Simrad 4G (spoke and plot models): configs/tracking/simrad4g-sim.yaml
+    params: {clutter_density: 1.0e-6, init_exclusion_probability: 0.999999}
 
   # ---- decision
   obstacles:

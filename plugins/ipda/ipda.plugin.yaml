@@ -24,6 +24,7 @@ plugins:
       use_plot_sigmas: [bool, false]                                # take sigmas from the plots
       detection_probability: [double, 0.8, 0.01, 0.999]             # P_D
       gate_probability: [double, 0.99, 0.5, 0.999999]               # P_G
+      init_exclusion_probability: [double, 0, 0, 0.999999]          # no births near confirmed tracks
       clutter_model: [string, parametric]                           # parametric | nonparametric
       clutter_density: [double, 1e-5, 1e-12, 1, "1/m^2"]            # lambda (floor with clutter map)
       clutter_map: [bool, false]

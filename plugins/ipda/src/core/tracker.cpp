@@ -97,6 +97,9 @@ Tracker::Tracker(const TrackerParams& params) : params_(params) {
   if (!err.empty()) throw std::invalid_argument(err);
   sigma_bearing_rad_ = params_.sigma_bearing_deg * kDegToRad;
   gamma_ = gate_threshold_2dof(params_.gate_probability);
+  gamma_excl_ = params_.init_exclusion_probability > 0.0
+                    ? gate_threshold_2dof(params_.init_exclusion_probability)
+                    : 0.0;
   H_ = position_matrix();
   if (params_.clutter_map) {
     map_ = std::make_unique<ClutterMap>(params_.clutter_map_cell_m,
@@ -223,14 +226,16 @@ ScanResult Tracker::process(const Scan& scan) {
       // Bounding box of the gate with the largest noise any plot may bring.
       const Plot& ref = plots[valid.front()];
       const Mat2 Sbox = HPH + polar_cov(zhat, ref, max_sr, max_sb);
-      const double hn = 1.1 * std::sqrt(gamma_ * Sbox(0, 0)) + 1.0;
-      const double he = 1.1 * std::sqrt(gamma_ * Sbox(1, 1)) + 1.0;
+      const double gbox = t.confirmed ? std::max(gamma_, gamma_excl_) : gamma_;
+      const double hn = 1.1 * std::sqrt(gbox * Sbox(0, 0)) + 1.0;
+      const double he = 1.1 * std::sqrt(gbox * Sbox(1, 1)) + 1.0;
       grid.query(zhat(0) - hn, zhat(0) + hn, zhat(1) - he, zhat(1) + he, [&](uint32_t i) {
         const Plot& p = plots[i];
         const Mat2 S = HPH + measurement_cov(zhat, p);
         const Vec2 nu(p.north - zhat(0), p.east - zhat(1));
         const Mat2 S_inv = S.inverse();
         const double d2 = nu.dot(S_inv * nu);
+        if (t.confirmed && d2 <= gamma_excl_) in_gate[i] = 1;  // no birth here
         if (!(d2 <= gamma_)) return;
         const double l =
             std::exp(-0.5 * d2) / (2.0 * std::numbers::pi * std::sqrt(S.determinant()));

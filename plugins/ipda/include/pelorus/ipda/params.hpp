@@ -26,6 +26,9 @@ struct TrackerParams {
   // Detection, gating, clutter.
   double detection_probability = 0.8;
   double gate_probability = 0.99;
+  // > 0: a plot inside this (wider) gate of a CONFIRMED track starts no new track, so a
+  // target's own outlying plot cannot grow a duplicate track beside it. 0 = off.
+  double init_exclusion_probability = 0.0;
   std::string clutter_model = "parametric";  // "parametric" | "nonparametric"
   double clutter_density = 1e-5;             // 1/m^2
   bool clutter_map = false;

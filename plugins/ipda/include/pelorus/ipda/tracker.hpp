@@ -110,6 +110,7 @@ class Tracker {
   TrackerParams params_;
   double sigma_bearing_rad_;
   double gamma_;
+  double gamma_excl_;  // initiation-exclusion gate of confirmed tracks (0 = off)
   Mat24 H_;
   std::vector<Track> tracks_;
   uint64_t next_id_ = 1;
