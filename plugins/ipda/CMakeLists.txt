@@ -47,6 +47,11 @@ if(PELORUS_BUILD_TESTS)
     target_compile_definitions(ipda_plugin_test PRIVATE
       IPDA_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/../../configs/tracking/autoferry.yaml")
   endif()
+  # pelorus_radar_sim (plugins/radar_simrad) is defined later in the glob order; the name is
+  # resolved at generate time.
+  pel_add_gtest(ipda_sim_test SOURCES test/test_sim.cpp LIBS pelorus_ipda_eval pelorus_radar_sim)
+  target_compile_definitions(ipda_sim_test PRIVATE
+    IPDA_SIM_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/../../configs/tracking/simrad4g-sim.yaml")
   target_compile_definitions(ipda_realdata_test PRIVATE
     IPDA_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/test/data"
     IPDA_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/../../configs/tracking/autoferry.yaml")
