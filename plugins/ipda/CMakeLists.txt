@@ -24,6 +24,14 @@ add_executable(ipda_replay tools/ipda_replay.cpp)
 target_link_libraries(ipda_replay PRIVATE pelorus_ipda_eval)
 target_compile_options(ipda_replay PRIVATE ${PELORUS_WARNINGS})
 
+# IMO MSC.192(79) accuracy sweep (tool, not a test): IPDA core + plot-level 4G model.
+add_executable(ipda_imo_accuracy tools/ipda_imo_accuracy.cpp)
+target_include_directories(ipda_imo_accuracy PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/test)
+target_link_libraries(ipda_imo_accuracy PRIVATE pelorus_ipda_eval pelorus_radar_sim)
+target_compile_options(ipda_imo_accuracy PRIVATE ${PELORUS_WARNINGS})
+target_compile_definitions(ipda_imo_accuracy PRIVATE
+  IPDA_SIM_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/../../configs/tracking/simrad4g-sim.yaml")
+
 # --- plugin library (tracker, autoferry source, track scorer, track-eval) ------
 if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/src/plugin/ipda_plugin.cpp" AND COMMAND pel_add_plugin)
   pel_add_plugin(ipda
@@ -59,7 +67,10 @@ endif()
 
 # --- benchmark ------------------------------------------------------------------
 if(PELORUS_BUILD_BENCHMARKS)
-  add_executable(bench_ipda bench/bench_ipda.cpp)
-  target_link_libraries(bench_ipda PRIVATE pelorus_ipda_core benchmark::benchmark)
+  add_executable(bench_ipda bench/bench_ipda.cpp bench/bench_capacity.cpp)
+  target_include_directories(bench_ipda PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/test)
+  target_link_libraries(bench_ipda PRIVATE pelorus_ipda_eval pelorus_radar_sim benchmark::benchmark)
+  target_compile_definitions(bench_ipda PRIVATE
+    IPDA_SIM_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/../../configs/tracking/simrad4g-sim.yaml")
   target_compile_options(bench_ipda PRIVATE ${PELORUS_WARNINGS})
 endif()
