@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <regex>
 #include <sstream>
 #include <string>
@@ -189,4 +190,47 @@ TEST(E2eDeterminism, SameSeedSameRecording) {
   ASSERT_EQ(a.code, 0) << describe(a);
   ASSERT_GT(ra.size(), 10000u);
   EXPECT_TRUE(ra == rb) << "recordings of the full closed loop differ between identical runs";
+}
+
+// ---- `pelorus eval` on a small suite (issue acceptance: Imazu 1-4 + the paper's three, 2 seeds)
+
+TEST(E2eEval, SmallSuiteNoCollisionAndRuleCompliantFirstManoeuvre_NED) {
+  std::string src = PELORUS_SOURCE_DIR;
+  fs::path out = fs::temp_directory_path() / "pelorus_e2e" / "eval_suite";
+  fs::remove_all(out);
+  int code = -1;
+  std::string log =
+      sh(bin() + " eval " + src + "/scenarios/imazu/imazu01.yaml " + src +
+             "/scenarios/imazu/imazu02.yaml " + src + "/scenarios/imazu/imazu03.yaml " + src +
+             "/scenarios/imazu/imazu04.yaml " + src + "/scenarios/paper --graph " + src +
+             "/configs/ground-truth.yaml --seeds 2 --jobs 2 " +
+             "--discard-recordings --no-report --out " + out.string(),
+         &code);
+  ASSERT_EQ(code, 0) << log;
+  // summary.json is a list of run objects; python3 (a listed dependency) flattens it.
+  std::string rows =
+      sh("python3 -c 'import json,sys\nfor r in json.load(open(sys.argv[1])):\n"
+         "  print(r[\"scenario\"], str(r[\"collision\"]).lower(), r[\"min_distance_m\"], "
+         "r[\"first_manoeuvre_side\"])' " +
+         (out / "summary.json").string());
+  std::map<std::string, int> seen;
+  std::istringstream in(rows);
+  std::string scen_path, collision, side;
+  double min_d = 0;
+  while (in >> scen_path >> collision >> min_d >> side) {
+    std::string scen = fs::path(scen_path).stem().string();
+    seen[scen]++;
+    EXPECT_EQ(collision, "false") << scen;
+    EXPECT_GE(min_d, kDsafe) << scen;
+    if (scen == "imazu04") {
+      // Own ship stands on for a vessel crossing from port (Rule 17): no turn to port;
+      // a late speed reduction or a starboard turn once the give-way vessel fails is allowed.
+      EXPECT_NE(side, "port") << scen;
+    } else {
+      EXPECT_EQ(side, "starboard") << scen;
+    }
+  }
+  const std::string& js = rows;
+  EXPECT_EQ(seen.size(), 7u) << js.substr(0, 2000);
+  for (const auto& [s, n] : seen) EXPECT_EQ(n, 2) << s;
 }
