@@ -1,15 +1,16 @@
 #!/usr/bin/env bash
-# The main job: build, then run the default closed-loop simulation (radar -> IPDA ->
-# obstacle manager -> SB-MPC -> autopilot on the paper's Fig. 4 scenario) and report.
+# The main job: build, then run the default closed-loop simulation (spoke-level Simrad 4G
+# radar -> plot extraction -> IPDA -> obstacle manager -> SB-MPC -> LOS + autopilot on the
+# Telemetron-class boat, paper Fig. 4 scenario), then score it and write the HTML report.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/build.sh
 mkdir -p out
 ./build/bin/pelorus run configs/default.yaml --record out/default.mcap "$@"
-if ./build/bin/pelorus --help 2>/dev/null | grep -q '^  eval '; then
-  ./build/bin/pelorus eval configs/scenarios/default.yaml --graph configs/default.yaml --seeds 1 --out out/default-eval \
-    || echo "report step failed (see above)" >&2
-fi
-echo "recording: out/default.mcap  (inspect with: ./build/bin/pelorus export out/default.mcap --list)"
-[[ -f out/default-eval/report.html ]] && echo "report:    out/default-eval/report.html"
-exit 0
+# Scoring re-runs the same graph and seed in a worker and writes the report.
+./build/bin/pelorus eval scenarios/paper/fig4_noncooperating_headon_crossing_port.yaml \
+  --graph configs/default.yaml --seeds 1 --force --out out/default-eval
+echo
+echo "recording: out/default.mcap   (topics: ./build/bin/pelorus export out/default.mcap --list)"
+echo "summary:   out/default-eval/summary.json"
+echo "report:    out/default-eval/report.html"
