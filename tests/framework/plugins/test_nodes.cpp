@@ -5,12 +5,17 @@
 #include <fstream>
 #include <pelorus/sdk/plugin.hpp>
 
+// The benchmark builds this same file with its own id prefix (bench/CMakeLists.txt).
+#ifndef PEL_TEST_ID_PREFIX
+#define PEL_TEST_ID_PREFIX "org.pelorus.test."
+#endif
+
 namespace {
 
 class Counter : public pelorus::Node {
  public:
   static pelorus::PluginSpec spec() {
-    return pelorus::PluginSpec("org.pelorus.test.counter", PEL_KIND_SIMULATOR)
+    return pelorus::PluginSpec(PEL_TEST_ID_PREFIX "counter", PEL_KIND_SIMULATOR)
         .description("publishes NavState with north_m = step count")
         .output<pel_nav_state_t>("out")
         .output<pel_tracks_t>("tracks")
@@ -54,7 +59,7 @@ class Counter : public pelorus::Node {
 class Relay : public pelorus::Node {
  public:
   static pelorus::PluginSpec spec() {
-    return pelorus::PluginSpec("org.pelorus.test.relay", PEL_KIND_OTHER)
+    return pelorus::PluginSpec(PEL_TEST_ID_PREFIX "relay", PEL_KIND_OTHER)
         .input<pel_nav_state_t>("in", PEL_PORT_REQUIRED)
         .output<pel_nav_state_t>("out")
         .param_double("add", 1.0, -1e9, 1e9, "m", "added to north_m");
@@ -82,7 +87,7 @@ class Relay : public pelorus::Node {
 class Sink : public pelorus::Node {
  public:
   static pelorus::PluginSpec spec() {
-    return pelorus::PluginSpec("org.pelorus.test.sink", PEL_KIND_EVALUATION)
+    return pelorus::PluginSpec(PEL_TEST_ID_PREFIX "sink", PEL_KIND_EVALUATION)
         .input<pel_nav_state_t>("in", PEL_PORT_MULTIPLE)
         .input<pel_tracks_t>("tracks")
         .param_path("out_file", false, "where to write 'count last_north tracks' at deactivate");
@@ -116,7 +121,7 @@ class Sink : public pelorus::Node {
 class Faulty : public pelorus::Node {
  public:
   static pelorus::PluginSpec spec() {
-    return pelorus::PluginSpec("org.pelorus.test.faulty", PEL_KIND_OTHER)
+    return pelorus::PluginSpec(PEL_TEST_ID_PREFIX "faulty", PEL_KIND_OTHER)
         .output<pel_tracks_t>("out")
         .param_string("mode", "throw", "throw | error | malformed | fatal | configure");
   }
@@ -144,7 +149,7 @@ class Faulty : public pelorus::Node {
 class Params : public pelorus::Node {
  public:
   static pelorus::PluginSpec spec() {
-    return pelorus::PluginSpec("org.pelorus.test.params", PEL_KIND_OTHER)
+    return pelorus::PluginSpec(PEL_TEST_ID_PREFIX "params", PEL_KIND_OTHER)
         .input<pel_nav_state_t>("in", PEL_PORT_REQUIRED)
         .param_double("gain", 1.0, 0.0, 10.0, "", "a bounded number")
         .param_int("count", 3, 1, 5, "a bounded integer")
