@@ -179,6 +179,17 @@ TEST(E2eRadarPlots, PaperFig4ThroughTrackerKeepsDsafe_NED) {
   EXPECT_EQ(o.first_side, "starboard") << describe(o);
 }
 
+TEST(E2eSpokeRadar, DefaultGraphFig4KeepsDsafeAndTurnsStarboard_NED) {
+  // The README's main job: spoke-level Simrad 4G simulator -> plot extraction -> IPDA ->
+  // obstacle manager -> SB-MPC. Both CPAs of the Fig. 4 run fall before 700 s.
+  auto o =
+      run("default.yaml", "paper/fig4_noncooperating_headon_crossing_port.yaml", "--duration 700");
+  ASSERT_EQ(o.code, 0) << describe(o);
+  ASSERT_EQ(o.closest.size(), 2u) << describe(o);
+  EXPECT_GE(min_of(o.closest), kDsafe) << describe(o);
+  EXPECT_EQ(o.first_side, "starboard") << describe(o);
+}
+
 TEST(E2eDeterminism, SameSeedSameRecording) {
   auto a = run("plots.yaml", "basic/head_on.yaml", "--seed 5 --duration 200");
   auto p = fs::temp_directory_path() / "pelorus_e2e" / "head_on_plots" / "run.mcap";
