@@ -4,6 +4,7 @@
 // simulator's summary, first manoeuvre from the recorded ColavCommand).
 // Sides are in NED: a positive course offset is a turn to starboard.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <array>
 #include <cmath>
@@ -20,6 +21,11 @@
 namespace fs = std::filesystem;
 
 namespace {
+
+// Per process, so that concurrent test runs (ctest -j, two checkouts) never share files.
+fs::path e2e_tmp() {
+  return fs::temp_directory_path() / ("pelorus_e2e_" + std::to_string(getpid()));
+}
 
 constexpr double kDsafe = 185.2;
 const double kPi = std::acos(-1.0);
@@ -53,7 +59,7 @@ struct Outcome {
 Outcome run(const std::string& config, const std::string& scenario, const std::string& extra = "") {
   Outcome o;
   std::string name = fs::path(scenario).stem().string() + "_" + fs::path(config).stem().string();
-  fs::path dir = fs::temp_directory_path() / "pelorus_e2e" / name;
+  fs::path dir = e2e_tmp() / name;
   fs::remove_all(dir);
   fs::create_directories(dir);
   std::string src = PELORUS_SOURCE_DIR;
@@ -192,7 +198,7 @@ TEST(E2eSpokeRadar, DefaultGraphFig4KeepsDsafeAndTurnsStarboard_NED) {
 
 TEST(E2eDeterminism, SameSeedSameRecording) {
   auto a = run("plots.yaml", "basic/head_on.yaml", "--seed 5 --duration 200");
-  auto p = fs::temp_directory_path() / "pelorus_e2e" / "head_on_plots" / "run.mcap";
+  auto p = e2e_tmp() / "head_on_plots" / "run.mcap";
   std::ifstream fa(p, std::ios::binary);
   std::string ra((std::istreambuf_iterator<char>(fa)), {});
   auto b = run("plots.yaml", "basic/head_on.yaml", "--seed 5 --duration 200");
@@ -207,7 +213,7 @@ TEST(E2eDeterminism, SameSeedSameRecording) {
 
 TEST(E2eEval, SmallSuiteNoCollisionAndRuleCompliantFirstManoeuvre_NED) {
   std::string src = PELORUS_SOURCE_DIR;
-  fs::path out = fs::temp_directory_path() / "pelorus_e2e" / "eval_suite";
+  fs::path out = e2e_tmp() / "eval_suite";
   fs::remove_all(out);
   int code = -1;
   std::string log =

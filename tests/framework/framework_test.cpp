@@ -2,6 +2,7 @@
 // errors with locations, scheduling, recording determinism, ABI refusal,
 // fault isolation, export, and plugins built with another compiler.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <array>
 #include <cstdio>
@@ -46,7 +47,7 @@ Result pelorus(const std::string& args) {
 }
 
 std::string tmpdir(const std::string& name) {
-  auto d = fs::temp_directory_path() / ("pelorus_fw_" + name);
+  auto d = fs::temp_directory_path() / ("pelorus_fw_" + std::to_string(getpid()) + "_" + name);
   fs::remove_all(d);
   fs::create_directories(d);
   return d.string();
