@@ -597,10 +597,8 @@ int main(int argc, char** argv) {
   if (cmd == "export") return cmd_export(argc - 2, argv + 2);
   // Plugin-provided subcommands.
   setup_logging("info");
-  std::vector<std::string> extra_paths;
-  if (const char* env = std::getenv("PELORUS_PLUGIN_PATH")) (void)env;
   PluginRegistry reg;
-  auto dirs = search_path(extra_paths, {});
+  auto dirs = search_path({}, {});
   reg.scan(dirs);
   if (const auto* c = reg.find_command(cmd)) {
     g_plugin_path_str = join_path(dirs);

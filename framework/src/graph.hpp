@@ -83,8 +83,8 @@ struct Graph {
   std::string file;
   std::string name;
   ClockSettings clock;
-  std::optional<std::string> record_path;  // from the config (absolute)
-  std::vector<std::string> record_exclude; // topic globs left out of the recording
+  std::optional<std::string> record_path;   // from the config (absolute)
+  std::vector<std::string> record_exclude;  // topic globs left out of the recording
   std::vector<std::string> plugin_paths;
   std::map<std::string, std::string> vars;
   std::deque<ResolvedNode> nodes;  // in scheduling order (topological, then declaration)

@@ -70,8 +70,11 @@ bool PluginRegistry::load_file(const std::string& path) {
   }
   lib->entry = &lib->lib.get<const pel_plugin_entry_t>(PEL_ENTRY_SYMBOL);
   const auto* e = lib->entry;
-  if (e->struct_size < sizeof(pel_plugin_entry_t) - 0 && e->struct_size < 8) {
-    errors_.push_back({path, "entry struct too small"});
+  // Every field of the 0.x entry is used; a smaller struct cannot be one.
+  if (e->struct_size < sizeof(pel_plugin_entry_t)) {
+    errors_.push_back({path, "entry struct has " + std::to_string(e->struct_size) +
+                                 " bytes, expected at least " +
+                                 std::to_string(sizeof(pel_plugin_entry_t))});
     return false;
   }
   pel_version_t host_v = PEL_ABI_VERSION_INIT;

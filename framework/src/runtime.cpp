@@ -90,19 +90,18 @@ struct Runtime {
     std::string reason = n.inst->last_error ? n.inst->last_error(n.inst) : "";
     n.log->error("{} failed (status {}): {}", what, int(st), reason);
     const std::string& pol = n.spec->on_error;
-    if (st == PEL_ERR_FATAL || pol == "stop") {
-      if (st == PEL_ERR_FATAL && pol != "stop") {
-        n.log->error("fatal error: node deactivated");
-        n.active = false;
-        return false;
-      }
+    if (pol == "stop") {
       stop = true;
       failure = kExitRuntime;
       stop_reason = "node '" + n.spec->name + "' " + what + " failed: " + reason;
       return false;
     }
-    if (pol == "deactivate") {
-      n.log->warn("deactivated after the error (on_error: deactivate)");
+    // A fatal status ends the node even under `continue`: it said it is unusable.
+    if (st == PEL_ERR_FATAL || pol == "deactivate") {
+      if (st == PEL_ERR_FATAL)
+        n.log->error("fatal error: node deactivated");
+      else
+        n.log->warn("deactivated after the error (on_error: deactivate)");
       n.active = false;
       return false;
     }
@@ -208,14 +207,16 @@ pel_status_t h_publish(const pel_host_t* h, uint32_t port, const void* msg) {
   n.published++;
   if (!out.recorded && out.direct.empty() && out.delayed.empty()) return PEL_OK;
   auto buf = std::make_shared<MessageBuffer>();
-  copy_message(*out.schema, msg, *buf);
+  // One copy per publish: recorded as is, then its spans are pointed into it
+  // for every subscriber.
+  serialise_into(*out.schema, msg, *buf);
   if (out.recorded) {
-    auto bytes = buf->serialise(*out.schema);
     pel_header_t hd;
     std::memcpy(&hd, msg, sizeof hd);
     rt.rec.write_message(out.channel, out.sequence++, uint64_t(rt.clock_now()),
-                         uint64_t(hd.stamp_ns), bytes.data(), bytes.size());
+                         uint64_t(hd.stamp_ns), buf->bytes(), buf->size);
   }
+  patch_spans(*out.schema, *buf, nullptr);  // cannot fail: the host laid the buffer out
   std::shared_ptr<const MessageBuffer> cbuf = buf;
   for (auto [node, p] : out.direct) rt.queue.push_back({node, p, cbuf});
   for (auto [node, p] : out.delayed) rt.delayed.push_back({node, p, cbuf});

@@ -225,7 +225,7 @@ std::string validate_message(const Schema& schema, const void* msg) {
   return {};
 }
 
-void copy_message(const Schema& schema, const void* msg, MessageBuffer& out) {
+void serialise_into(const Schema& schema, const void* msg, MessageBuffer& out) {
   pel_header_t h;
   std::memcpy(&h, msg, sizeof h);
   size_t fixed = pad8(std::max<size_t>(h.struct_size, schema.size));
@@ -238,57 +238,61 @@ void copy_message(const Schema& schema, const void* msg, MessageBuffer& out) {
   }
   out.words_.assign(total / 8, 0);
   out.struct_size = h.struct_size;
+  out.size = total;
   auto* base = reinterpret_cast<uint8_t*>(out.words_.data());
   std::memcpy(base, msg, h.struct_size);
   size_t pos = fixed;
   for (size_t i = 0; i < spans.size(); ++i) {
     size_t n = size_t(spans[i].count) * spans[i].stride;
     if (n) std::memcpy(base + pos, spans[i].data, n);
-    pel_span_t patched{n ? base + pos : nullptr, spans[i].count, spans[i].stride};
-    std::memcpy(base + schema.spans[i].offset, &patched, sizeof patched);
+    // The producer's pointer means nothing outside its call: store null.
+    std::memset(base + schema.spans[i].offset + offsetof(pel_span_t, data), 0, sizeof(void*));
     pos += pad8(n);
   }
 }
 
-std::vector<uint8_t> MessageBuffer::serialise(const Schema& schema) const {
-  std::vector<uint8_t> bytes(byte_size());
-  std::memcpy(bytes.data(), words_.data(), bytes.size());
-  for (const auto& sp : schema.spans) {
-    std::memset(bytes.data() + sp.offset + offsetof(pel_span_t, data), 0, sizeof(void*));
-  }
-  return bytes;
-}
-
-bool deserialise(const Schema& schema, const uint8_t* data, size_t size, MessageBuffer& out,
-                 std::string* error) {
-  auto fail = [&](const std::string& e) {
-    if (error) *error = e;
-    return false;
-  };
-  if (size < sizeof(pel_header_t)) return fail("message shorter than its header");
-  pel_header_t h;
-  std::memcpy(&h, data, sizeof h);
-  if (h.struct_size < schema.size || h.struct_size > size)
-    return fail("struct_size " + std::to_string(h.struct_size) + " inconsistent with " +
-                std::to_string(size) + " bytes");
-  size_t fixed = pad8(h.struct_size);
-  size_t pos = fixed;
-  out.words_.assign((pad8(std::max<size_t>(size, pad8(schema.size)))) / 8 + 1, 0);
-  out.struct_size = h.struct_size;
-  auto* base = reinterpret_cast<uint8_t*>(out.words_.data());
-  std::memcpy(base, data, size);
+bool patch_spans(const Schema& schema, MessageBuffer& buf, std::string* error) {
+  auto* base = reinterpret_cast<uint8_t*>(buf.words_.data());
+  size_t pos = pad8(buf.struct_size);
   for (const auto& sp : schema.spans) {
     pel_span_t span;
     std::memcpy(&span, base + sp.offset, sizeof span);
     size_t n = size_t(span.count) * span.stride;
-    if (span.count && span.stride < sp.item_size)
-      return fail("bad stride in span " + std::string(sp.name));
-    if (pos + n > size) return fail("span '" + std::string(sp.name) + "' runs past the end");
+    if (span.count && span.stride < sp.item_size) {
+      if (error) *error = "bad stride in span " + std::string(sp.name);
+      return false;
+    }
+    if (pos + n > buf.size) {
+      if (error) *error = "span '" + std::string(sp.name) + "' runs past the end";
+      return false;
+    }
     span.data = n ? base + pos : nullptr;
     std::memcpy(base + sp.offset, &span, sizeof span);
     pos += pad8(n);
   }
   return true;
+}
+
+bool deserialise(const Schema& schema, const uint8_t* data, size_t size, MessageBuffer& out,
+                 std::string* error) {
+  if (size < sizeof(pel_header_t)) {
+    if (error) *error = "message shorter than its header";
+    return false;
+  }
+  pel_header_t h;
+  std::memcpy(&h, data, sizeof h);
+  if (h.struct_size < schema.size || h.struct_size > size) {
+    if (error)
+      *error = "struct_size " + std::to_string(h.struct_size) + " inconsistent with " +
+               std::to_string(size) + " bytes";
+    return false;
+  }
+  // Room for the whole struct the host knows even if the bytes end early.
+  out.words_.assign(pad8(std::max(size, schema.size)) / 8, 0);
+  out.struct_size = h.struct_size;
+  out.size = size;
+  std::memcpy(out.words_.data(), data, size);
+  return patch_spans(schema, out, error);
 }
 
 std::string describe_schema(const Schema& schema) {

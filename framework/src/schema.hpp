@@ -46,20 +46,23 @@ const std::vector<Schema>& all_schemas();
 std::string validate_message(const Schema& schema, const void* msg);
 
 /// An 8-byte aligned message buffer: first the struct (at least schema.size
-/// bytes, zero-padded), then span payloads. Pointers inside are patched to
-/// point into the buffer, so `data()` is directly a message view.
+/// bytes, zero-padded), then the span payloads. After serialise_into() its
+/// first `size` bytes are the serialised form (span pointers null); after
+/// patch_spans() the spans point into the buffer, so `view()` is a message.
 class MessageBuffer {
  public:
   const void* view() const { return words_.data(); }
-  /// Serialised bytes (pointers zeroed) for recording.
-  std::vector<uint8_t> serialise(const Schema& schema) const;
-  size_t byte_size() const { return words_.size() * 8; }
+  const uint8_t* bytes() const { return reinterpret_cast<const uint8_t*>(words_.data()); }
   std::vector<uint64_t> words_;
   uint32_t struct_size = 0;
+  size_t size = 0;  // bytes of the serialised form
 };
 
-/// Deep copy of a validated message into a buffer.
-void copy_message(const Schema& schema, const void* msg, MessageBuffer& out);
+/// Deep copy of a validated message into its serialised form.
+void serialise_into(const Schema& schema, const void* msg, MessageBuffer& out);
+/// Points the spans of a serialised buffer at its payloads; false (with reason)
+/// if they do not fit, which only happens for bytes read from outside.
+bool patch_spans(const Schema& schema, MessageBuffer& buf, std::string* error);
 /// Rebuild a view from serialised bytes; false (with reason) if malformed.
 bool deserialise(const Schema& schema, const uint8_t* data, size_t size, MessageBuffer& out,
                  std::string* error);
