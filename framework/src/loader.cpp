@@ -29,6 +29,8 @@ std::string kind_name(uint32_t kind) {
       return "simulator";
     case PEL_KIND_EVALUATION:
       return "evaluation";
+    case PEL_KIND_TRANSPORT:
+      return "transport";
     default:
       return "other";
   }

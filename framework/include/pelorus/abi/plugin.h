@@ -37,7 +37,8 @@ typedef enum pel_plugin_kind {
   PEL_KIND_GUIDANCE = 6,
   PEL_KIND_CONTROLLER = 7,
   PEL_KIND_SIMULATOR = 8,
-  PEL_KIND_EVALUATION = 9 /* sinks that score or export */
+  PEL_KIND_EVALUATION = 9, /* sinks that score or export */
+  PEL_KIND_TRANSPORT = 10  /* carries connections between processes (abi/transport.h) */
 } pel_plugin_kind_t;
 
 enum {

@@ -237,6 +237,12 @@ class Node {
   /// Periodic (rate_hz) or triggered step.
   virtual void step(int64_t now_ns) { (void)now_ns; }
   virtual void deactivate() {}
+  /// Optional versioned interface (e.g. PEL_EXT_TRANSPORT); the pointer must
+  /// stay valid until the instance is destroyed. Must not throw.
+  virtual const void* extension(const char* id) noexcept {
+    (void)id;
+    return nullptr;
+  }
 
   // ---- host services -------------------------------------------------------
   const pel_host_t* host() const { return host_; }
@@ -392,8 +398,9 @@ inline void tr_destroy(const pel_plugin_t* s) {
 inline const char* tr_last_error(const pel_plugin_t* s) {
   return static_cast<Instance*>(s->plugin_data)->last_error.c_str();
 }
-inline const void* tr_get_extension(const pel_plugin_t*, const char*) {
-  return nullptr;
+inline const void* tr_get_extension(const pel_plugin_t* s, const char* id) {
+  if (!id) return nullptr;
+  return static_cast<Instance*>(s->plugin_data)->node->extension(id);
 }
 
 inline void copy_error(char* buf, uint32_t size, const std::string& msg) {
