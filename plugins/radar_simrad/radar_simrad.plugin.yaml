@@ -79,6 +79,12 @@ plugins:
       udp_interface: {type: string, default: "127.0.0.1", description: "interface for send_udp"}
       udp_data_group: {type: string, default: "236.6.7.8:6678", description: "spoke group for send_udp"}
       udp_report_group: {type: string, default: "236.6.7.9:6679", description: "report group for send_udp"}
+      false_plot_rcs_m2: {type: double, default: 20, unit: "m^2", range: [0.1, 100000], description: "radar cross-section of each spurious echo (a point scatterer)"}
+      track_loss: {type: string, default: "", description: "track loss: no returns of target ID (GroundTruth id, 0 = all) for DURATION_S from START_S (sim time): 'ID:START_S:DURATION_S[,...]'"}
+      false_plots_per_scan: {type: double, default: 0, range: [0, 1000], description: "mean new spurious earth-fixed echoes per scan (Poisson); 0 = off"}
+      false_plot_scans: {type: int, default: 1, range: [1, 10000], description: "scans each spurious echo persists at its position (> 1 can form false tracks)"}
+      false_plot_min_range_m: {type: double, default: 200, unit: "m", range: [0, 200000], description: "spurious echoes lie beyond this range from the own ship"}
+      false_plot_max_range_m: {type: double, default: 0, unit: "m", range: [0, 200000], description: "... and within this range (0 = the radar's range)"}
   - id: org.pelorus.radar_simrad.plot_extractor
     kind: sensor-processing
     name: "Radar plot extraction"
@@ -127,3 +133,9 @@ plugins:
       min_range_m: {type: double, default: 50, unit: "m", range: [0, 10000], description: "blind zone"}
       max_range_m: {type: double, default: 22224, unit: "m", range: [10, 200000], description: "range limit (12 NM)"}
       cov_floor_m2: {type: double, default: 0, unit: "m^2", range: [0, 1000000], description: "added to the converted covariance diagonal"}
+      noise_scale: {type: double, default: 1, range: [0, 100], description: "true measurement noise = noise_scale x sigma (plots still report sigma)"}
+      track_loss: {type: string, default: "", description: "track loss: no returns of target ID (GroundTruth id, 0 = all) for DURATION_S from START_S (sim time): 'ID:START_S:DURATION_S[,...]'"}
+      false_plots_per_scan: {type: double, default: 0, range: [0, 1000], description: "mean new spurious earth-fixed echoes per scan (Poisson); 0 = off"}
+      false_plot_scans: {type: int, default: 1, range: [1, 10000], description: "scans each spurious echo persists at its position (> 1 can form false tracks)"}
+      false_plot_min_range_m: {type: double, default: 200, unit: "m", range: [0, 200000], description: "spurious echoes lie beyond this range from the own ship"}
+      false_plot_max_range_m: {type: double, default: 0, unit: "m", range: [0, 200000], description: "... and within this range (0 = the radar's range)"}

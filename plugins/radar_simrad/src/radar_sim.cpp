@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <stdexcept>
 
 namespace pelorus::radar_simrad {
 namespace {
@@ -13,24 +14,12 @@ uint64_t splitmix(uint64_t& x) {
   z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
   return z ^ (z >> 31);
 }
-uint64_t rotl(uint64_t x, int k) {
-  return (x << k) | (x >> (64 - k));
-}
 constexpr double kPi = std::numbers::pi;
 
 }  // namespace
 
 Rng::Rng(uint64_t seed) {
   for (auto& s : s_) s = splitmix(seed);
-}
-
-uint64_t Rng::next() {
-  const uint64_t r = rotl(s_[1] * 5, 7) * 9;
-  const uint64_t t = s_[1] << 17;
-  s_[2] ^= s_[0], s_[3] ^= s_[1], s_[1] ^= s_[2], s_[0] ^= s_[3];
-  s_[2] ^= t;
-  s_[3] = rotl(s_[3], 45);
-  return r;
 }
 
 double Rng::normal() {
@@ -79,6 +68,70 @@ uint32_t Rng::poisson(double mean) {
   return k;
 }
 
+bool any_loss(std::span<const TrackLoss> losses, uint32_t id, int64_t t_ns) {
+  for (const auto& l : losses)
+    if (l.covers(id, t_ns)) return true;
+  return false;
+}
+
+std::vector<TrackLoss> parse_track_loss(const std::string& text) {
+  std::vector<TrackLoss> out;
+  size_t pos = 0;
+  while (pos < text.size()) {
+    size_t end = text.find(',', pos);
+    if (end == std::string::npos) end = text.size();
+    const std::string item = text.substr(pos, end - pos);
+    pos = end + 1;
+    if (item.find_first_not_of(" \t") == std::string::npos) continue;
+    double v[3];
+    size_t p = 0;
+    bool ok = true;
+    for (int k = 0; k < 3 && ok; ++k) {
+      const size_t q = k < 2 ? item.find(':', p) : item.size();
+      if (q == std::string::npos) {
+        ok = false;
+        break;
+      }
+      const std::string f = item.substr(p, q - p);
+      char* e = nullptr;
+      v[k] = std::strtod(f.c_str(), &e);
+      ok = !f.empty() && e && *e == 0 && std::isfinite(v[k]) && v[k] >= 0;
+      p = q + 1;
+    }
+    if (ok && (v[0] != std::floor(v[0]) || v[0] > 4294967295.0)) ok = false;
+    if (!ok)
+      throw std::invalid_argument("track loss '" + item +
+                                  "': expected TARGET_ID:START_S:DURATION_S (numbers >= 0, the "
+                                  "id an integer, 0 = every target)");
+    TrackLoss l;
+    l.target_id = uint32_t(v[0]);
+    l.start_ns = int64_t(std::llround(v[1] * 1e9));
+    l.end_ns = l.start_ns + int64_t(std::llround(v[2] * 1e9));
+    out.push_back(l);
+  }
+  return out;
+}
+
+FalseEchoes::FalseEchoes(FalseEchoConfig cfg, uint64_t seed)
+    : cfg_(cfg), rng_(seed ^ 0xFA15EEC0u) {  // own stream: the knob leaves the rest unchanged
+  cfg_.scans = std::max<uint32_t>(1, cfg_.scans);
+}
+
+void FalseEchoes::new_scan(uint64_t scan, const Pose& own, double radar_range_m) {
+  std::erase_if(echoes_, [&](const Echo& e) { return e.last_scan < scan; });
+  if (!(cfg_.per_scan > 0)) return;
+  const double r1 =
+      cfg_.max_range_m > 0 ? std::min(cfg_.max_range_m, radar_range_m) : radar_range_m;
+  const double r0 = std::min(std::max(cfg_.min_range_m, 0.0), r1);
+  const uint32_t n = rng_.poisson(cfg_.per_scan);
+  for (uint32_t i = 0; i < n; ++i) {
+    const double r = std::sqrt(r0 * r0 + rng_.uniform() * (r1 * r1 - r0 * r0));
+    const double b = 2 * kPi * rng_.uniform();
+    echoes_.push_back(
+        {own.north_m + r * std::cos(b), own.east_m + r * std::sin(b), scan + cfg_.scans - 1});
+  }
+}
+
 Pose OwnMotion::at(int64_t t_ns) const {
   const double dt = double(t_ns - stamp_ns) * 1e-9;
   return Pose{pose.north_m + v_north_mps * dt, pose.east_m + v_east_mps * dt,
@@ -87,7 +140,8 @@ Pose OwnMotion::at(int64_t t_ns) const {
 
 // ---- spoke simulator ----------------------------------------------------------------------
 
-SpokeSimulator::SpokeSimulator(SpokeSimConfig cfg) : cfg_(std::move(cfg)), rng_(cfg_.seed) {
+SpokeSimulator::SpokeSimulator(SpokeSimConfig cfg)
+    : cfg_(std::move(cfg)), rng_(cfg_.seed), false_(cfg_.false_echoes, cfg_.seed) {
   cfg_.spokes_per_rev = std::max<uint32_t>(1, cfg_.spokes_per_rev);
   cfg_.samples = std::clamp<uint32_t>(cfg_.samples, 1, kSamplesPerSpoke);
   auto [large, small] = encode_range_gen3(cfg_.range_m);
@@ -141,6 +195,7 @@ void SpokeSimulator::render_spoke(uint32_t idx, int64_t t_ns, uint8_t* out) {
     jitter_r_.assign(targets_.size(), 0.0);
     jitter_b_.assign(targets_.size(), 0.0);
     for (size_t j = 0; j < targets_.size(); ++j) draw(j);
+    false_.new_scan(rev, pose, range_m_);
   }
   if (visible_.size() != targets_.size()) {
     // The truth changed size mid-revolution: draw for the newcomers only.
@@ -156,9 +211,27 @@ void SpokeSimulator::render_spoke(uint32_t idx, int64_t t_ns, uint8_t* out) {
   const double sig_p = std::max(pulse_m_ / 2.355, 0.5 * cell);
   const double bw = std::max(cfg_.beamwidth_rad, 1e-4);
   const double dt_t = double(t_ns - targets_ns_) * 1e-9;
+  // One point scatterer of relative strength `per` (1 = 20 m^2) at (pn, pe) from the antenna.
+  auto scatter = [&](double pn, double pe, double per) {
+    const double r = std::hypot(pn, pe);
+    if (r >= range_m_ || r < 1.0) return;
+    const double d = wrap_pi(beam - std::atan2(pe, pn)) / bw;
+    const double g2 = std::exp(-8.0 * std::numbers::ln2 * d * d);
+    if (g2 < 1e-4) return;
+    const double rk = r / 1000.0;
+    const double s = snr_1km * per * g2 / (rk * rk * rk * rk);
+    const int c0 = std::max(0, int((r - 3 * sig_p) / cell));
+    const int c1 = std::min(int(n) - 1, int((r + 3 * sig_p) / cell));
+    for (int k = c0; k <= c1; ++k) {
+      const double x = ((k + 0.5) * cell - r) / sig_p;
+      power_[k] += float(s * std::exp(-0.5 * x * x));
+    }
+    any_signal = true;
+  };
   for (size_t j = 0; j < targets_.size(); ++j) {
     if (!visible_[j]) continue;
     const SimTarget& tg = targets_[j];
+    if (!cfg_.track_loss.empty() && any_loss(cfg_.track_loss, tg.id, t_ns)) continue;
     double cn = tg.north_m + tg.v_north_mps * dt_t - pose.north_m;
     double ce = tg.east_m + tg.v_east_mps * dt_t - pose.east_m;
     if (jitter_r_[j] != 0.0 || jitter_b_[j] != 0.0) {
@@ -181,23 +254,14 @@ void SpokeSimulator::render_spoke(uint32_t idx, int64_t t_ns, uint8_t* out) {
       const double u = nl == 1 ? 0.0 : L * (double(a) / (nl - 1) - 0.5);
       for (int b = 0; b < nw; ++b) {
         const double v = nw == 1 ? 0.0 : W * (double(b) / (nw - 1) - 0.5);
-        const double pn = cn + u * ch - v * sh, pe = ce + u * sh + v * ch;
-        const double r = std::hypot(pn, pe);
-        if (r >= range_m_ || r < 1.0) continue;
-        const double d = wrap_pi(beam - std::atan2(pe, pn)) / bw;
-        const double g2 = std::exp(-8.0 * std::numbers::ln2 * d * d);
-        if (g2 < 1e-4) continue;
-        const double rk = r / 1000.0;
-        const double s = snr_1km * per * g2 / (rk * rk * rk * rk);
-        const int c0 = std::max(0, int((r - 3 * sig_p) / cell));
-        const int c1 = std::min(int(n) - 1, int((r + 3 * sig_p) / cell));
-        for (int k = c0; k <= c1; ++k) {
-          const double x = ((k + 0.5) * cell - r) / sig_p;
-          power_[k] += float(s * std::exp(-0.5 * x * x));
-        }
-        any_signal = true;
+        scatter(cn + u * ch - v * sh, ce + u * sh + v * ch, per);
       }
     }
+  }
+  for (const auto& e : false_.echoes()) {
+    const double cn = e.north_m - pose.north_m, ce = e.east_m - pose.east_m;
+    if (std::abs(wrap_pi(beam - std::atan2(ce, cn))) > 1.5 * bw) continue;
+    scatter(cn, ce, cfg_.false_echo_rcs_m2 / 20.0);
   }
 
   // Land: fill the parts of the beam that lie inside a polygon.
@@ -308,6 +372,12 @@ void SpokeSimulator::render_until(int64_t t_ns, const FrameFn& fn, uint32_t fram
 
 // ---- plot simulator -----------------------------------------------------------------------
 
+PlotSimulator::PlotSimulator(PlotSimConfig cfg)
+    : cfg_(std::move(cfg)),
+      rng_(cfg_.seed),
+      false_(cfg_.false_echoes, cfg_.seed),
+      false_noise_(cfg_.seed ^ 0x0DDBA11u) {}
+
 Plot PlotSimulator::make_plot(int64_t t, const Pose& own, double r, double b) const {
   Plot p;
   p.stamp_ns = t;
@@ -335,8 +405,10 @@ std::vector<Plot> PlotSimulator::scan(int64_t t, const Pose& own,
     const double u = rng_.uniform();
     const double nr = rng_.normal(), nb = rng_.normal();
     if (r < cfg_.min_range_m || r > cfg_.max_range_m || u >= cfg_.p_d) continue;
-    const double rm = std::max(0.0, r + cfg_.sigma_range_m * nr);
-    Plot p = make_plot(t, own, rm, std::atan2(de, dn) + cfg_.sigma_bearing_rad * nb);
+    if (!cfg_.track_loss.empty() && any_loss(cfg_.track_loss, tg.id, t)) continue;
+    const double ks = cfg_.noise_scale;
+    const double rm = std::max(0.0, r + ks * cfg_.sigma_range_m * nr);
+    Plot p = make_plot(t, own, rm, std::atan2(de, dn) + ks * cfg_.sigma_bearing_rad * nb);
     p.extent_range_m = tg.length_m;
     p.extent_cross_m = tg.width_m;
     p.amplitude = 1.0;
@@ -350,6 +422,19 @@ std::vector<Plot> PlotSimulator::scan(int64_t t, const Pose& own,
     const double b = 2 * kPi * rng_.uniform();
     Plot p = make_plot(t, own, r, b);
     p.amplitude = 0.5;
+    out.push_back(p);
+  }
+  // Persistent false echoes: measured like a target, so a tracker can confirm them.
+  false_.new_scan(scan_++, own, cfg_.max_range_m);
+  for (const auto& e : false_.echoes()) {
+    const double dn = e.north_m - own.north_m, de = e.east_m - own.east_m;
+    const double r = std::hypot(dn, de);
+    const double nr = false_noise_.normal(), nb = false_noise_.normal();
+    if (r < cfg_.min_range_m || r > cfg_.max_range_m) continue;
+    const double ks = cfg_.noise_scale;
+    Plot p = make_plot(t, own, std::max(0.0, r + ks * cfg_.sigma_range_m * nr),
+                       std::atan2(de, dn) + ks * cfg_.sigma_bearing_rad * nb);
+    p.amplitude = 0.25;
     out.push_back(p);
   }
   return out;

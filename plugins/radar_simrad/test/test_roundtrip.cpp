@@ -373,3 +373,135 @@ TEST(radar_plotsim, StatisticsMatchConfiguration) {
   for (int k = 0; k < 50; ++k)
     for (auto& p : sim.scan(k, Pose{}, std::span(&far, 1))) EXPECT_NE(p.amplitude, 1.0);
 }
+
+// ---- robustness knobs ---------------------------------------------------------------------
+
+namespace {
+int plots_near(const std::vector<Plot>& plots, double n, double e, double gate) {
+  int k = 0;
+  for (auto& p : plots) k += std::hypot(p.north_m - n, p.east_m - e) < gate;
+  return k;
+}
+}  // namespace
+
+TEST(radar_knobs, ParseTrackLoss) {
+  auto l = parse_track_loss("1:300:60, 0:10.5:2");
+  ASSERT_EQ(l.size(), 2u);
+  EXPECT_EQ(l[0].target_id, 1u);
+  EXPECT_EQ(l[0].start_ns, 300'000'000'000);
+  EXPECT_EQ(l[0].end_ns, 360'000'000'000);
+  EXPECT_TRUE(l[1].covers(7, 11'000'000'000));   // id 0 = every target
+  EXPECT_FALSE(l[1].covers(7, 12'500'000'000));  // end is exclusive
+  EXPECT_TRUE(parse_track_loss("").empty());
+  for (const char* bad : {"1:300", "a:1:2", "1:-3:4", "1.5:0:1", "1:2:3:4"})
+    EXPECT_THROW(parse_track_loss(bad), std::invalid_argument) << bad;
+}
+
+TEST(radar_knobs, SpokeTrackLossDropsReturnsOnlyInTheWindow) {
+  SpokeSimConfig sc;
+  sc.range_m = 5655;
+  sc.sea_state = 0;
+  sc.p_d = 1.0;
+  sc.seed = 4;
+  // Scans are 2.8 s; the window covers the (whole) revolutions 2 and 3 of target 1 only.
+  sc.track_loss = parse_track_loss("1:5.6:5.6");
+  SimTarget a{1, 3000, 1000, 0, 0, 0, 20, 6}, b{2, -2000, -1500, 0, 0, 0, 20, 6};
+  SimRun run = simulate(sc, {a, b}, 7.05 * 2.8, {}, 0.0, 0.0);
+  ASSERT_EQ(run.scans.size(), 7u);
+  for (size_t k = 0; k < run.scans.size(); ++k) {
+    const bool lost = k == 2 || k == 3;
+    EXPECT_EQ(plots_near(run.scans[k], a.north_m, a.east_m, 100), lost ? 0 : 1) << "scan " << k;
+    EXPECT_EQ(plots_near(run.scans[k], b.north_m, b.east_m, 100), 1) << "scan " << k;
+  }
+}
+
+TEST(radar_knobs, SpokeFalseEchoesPersistAndLeaveTheRestUnchanged) {
+  SpokeSimConfig sc;
+  sc.range_m = 5655;
+  sc.sea_state = 0;
+  sc.p_d = 1.0;
+  sc.seed = 9;
+  SimTarget a{1, 3000, 1000, 0, 0, 0, 20, 6};
+  SimRun base = simulate(sc, {a}, 8.05 * 2.8, {}, 0.0, 0.0);
+  sc.false_echoes.per_scan = 2.0;
+  sc.false_echoes.scans = 3;
+  sc.false_echoes.min_range_m = 500;
+  SimRun run = simulate(sc, {a}, 8.05 * 2.8, {}, 0.0, 0.0);
+  ASSERT_EQ(run.scans.size(), base.scans.size());
+  // Same seed: the target's plot is bit-identical with the knob on (separate random stream).
+  size_t extra = 0;
+  for (size_t k = 0; k < run.scans.size(); ++k) {
+    const Plot* p0 = nearest(base.scans[k], a.north_m, a.east_m);
+    const Plot* p1 = nearest(run.scans[k], a.north_m, a.east_m);
+    ASSERT_TRUE(p0 && p1);
+    EXPECT_EQ(p0->range_m, p1->range_m);
+    extra += run.scans[k].size() - base.scans[k].size();
+  }
+  // ~2 new echoes per scan alive for 3 scans: ~6 spurious plots per scan in steady state
+  // (fewer in the first two scans; nearby echoes can merge into one blob).
+  EXPECT_GT(extra, 2.0 * run.scans.size());
+  EXPECT_LT(extra, 10.0 * run.scans.size());
+  // Persistence: some spurious plot repeats at the same place in the next scan.
+  int repeats = 0;
+  for (size_t k = 1; k < run.scans.size(); ++k)
+    for (auto& p : run.scans[k])
+      if (std::hypot(p.north_m - a.north_m, p.east_m - a.east_m) > 100 &&
+          plots_near(run.scans[k - 1], p.north_m, p.east_m, 30) > 0)
+        ++repeats;
+  EXPECT_GT(repeats, int(run.scans.size()));
+}
+
+TEST(radar_knobs, PlotModelTrackLossFalsePlotsAndNoiseScale) {
+  PlotSimConfig c;
+  c.p_d = 1.0;
+  c.clutter_per_km2 = 0.0;
+  c.max_range_m = 10000;
+  c.seed = 5;
+  c.track_loss = parse_track_loss("1:100:50");
+  PlotSimulator sim(c);
+  SimTarget t{1, 4000, 3000, 0, 0, 0, 20, 6};
+  for (int s = 0; s < 200; ++s) {
+    const int64_t ns = int64_t(s) * 1'000'000'000;
+    auto plots = sim.scan(ns, Pose{}, std::span(&t, 1));
+    EXPECT_EQ(plots.size(), (s >= 100 && s < 150) ? 0u : 1u) << s;
+  }
+  // False plots at the configured rate: 3 new per scan, each lasting 4 scans -> 12 per scan.
+  c.track_loss.clear();
+  c.false_echoes.per_scan = 3.0;
+  c.false_echoes.scans = 4;
+  c.false_echoes.min_range_m = 1000;
+  c.false_echoes.max_range_m = 5000;
+  PlotSimulator fs(c);
+  const int scans = 1000;
+  double n_false = 0;
+  for (int s = 0; s < scans; ++s)
+    for (auto& p : fs.scan(s, Pose{}, std::span(&t, 1)))
+      if (p.amplitude != 1.0) {
+        ++n_false;
+        EXPECT_GT(p.range_m, 1000 - 4 * 20.0);
+        EXPECT_LT(p.range_m, 5000 + 4 * 20.0);
+      }
+  const double expect = 3.0 * 4 * scans - 3.0 * 6;  // the first 3 scans have fewer alive
+  EXPECT_NEAR(n_false, expect, 4 * std::sqrt(3.0 * scans) * 4);
+  // Noise scale: the measured spread doubles, the reported sigma stays the nominal one.
+  auto spread = [&](double scale) {
+    PlotSimConfig q;
+    q.p_d = 1.0;
+    q.clutter_per_km2 = 0.0;
+    q.noise_scale = scale;
+    q.seed = 8;
+    PlotSimulator ps(q);
+    double sr = 0;
+    int n = 0;
+    for (int s = 0; s < 2000; ++s)
+      for (auto& p : ps.scan(s, Pose{}, std::span(&t, 1))) {
+        sr += (p.range_m - 5000) * (p.range_m - 5000);
+        ++n;
+        EXPECT_EQ(p.sigma_range_m, q.sigma_range_m);
+      }
+    return std::sqrt(sr / n);
+  };
+  EXPECT_NEAR(spread(1.0), 20.0, 1.5);
+  EXPECT_NEAR(spread(2.0), 40.0, 3.0);
+  EXPECT_NEAR(spread(0.0), 0.0, 1e-9);
+}

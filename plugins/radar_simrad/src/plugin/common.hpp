@@ -63,6 +63,12 @@ HeaderVariant parse_variant(const std::string& text, const std::string& param);
 // list of polygons, each a list of [north_m, east_m] pairs. Throws ConfigError.
 std::vector<Polygon> load_land(const std::string& scenario, const std::string& land_yaml);
 
+// The robustness knobs both radar simulators share (track loss, persistent false plots): their
+// parameters, and reading them back. Throws ConfigError naming the parameter.
+PluginSpec& add_robustness_params(PluginSpec& spec);
+std::vector<TrackLoss> track_loss_param(const Node& node);
+FalseEchoConfig false_plots_param(const Node& node);
+
 std::vector<SimTarget> targets_from_truth(const pel_ground_truth_t& gt, bool* own_found,
                                           OwnMotion* own);
 

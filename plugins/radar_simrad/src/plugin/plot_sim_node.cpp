@@ -11,27 +11,33 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 class PlotSimNode : public Node {
  public:
   static PluginSpec spec() {
-    return PluginSpec("org.pelorus.radar_simrad.plot_simulator", PEL_KIND_SIMULATOR)
-        .name("Plot-level radar model")
-        .vendor("Pelorus")
-        .version("0.1.0")
-        .description(
-            "Once per scan period: each other vessel within range is detected with P_D and "
-            "measured with polar noise; Poisson clutter uniform over the covered annulus. Plots "
-            "carry the converted NED covariance. Step at >= 1/period_s.")
-        .input<pel_nav_state_t>("nav", 0, "own ship; else the truth's own ship")
-        .input<pel_ground_truth_t>("truth", PEL_PORT_REQUIRED, "vessels")
-        .output<pel_radar_plots_t>("plots", "one message per scan")
-        .param_double("period_s", 2.8, 0.1, 60.0, "s", "scan period (paper T_r = 2.8 s)")
-        .param_double("p_d", 0.9, 0.0, 1.0, "", "detection probability")
-        .param_double("sigma_range_m", 20.0, 0.0, 1000.0, "m", "range noise (paper 20 m)")
-        .param_double("sigma_bearing_deg", 2.3, 0.0, 45.0, "deg", "bearing noise (paper 2.3)")
-        .param_double("clutter_per_km2", 0.01, 0.0, 100.0, "1/km^2",
-                      "false plots per km^2 per scan")
-        .param_double("min_range_m", 50.0, 0.0, 10000.0, "m", "blind zone")
-        .param_double("max_range_m", 22224.0, 10.0, 200000.0, "m", "range limit (12 NM)")
-        .param_double("cov_floor_m2", 0.0, 0.0, 1e6, "m^2",
-                      "added to the converted covariance diagonal");
+    PluginSpec s =
+        PluginSpec("org.pelorus.radar_simrad.plot_simulator", PEL_KIND_SIMULATOR)
+            .name("Plot-level radar model")
+            .vendor("Pelorus")
+            .version("0.1.0")
+            .description(
+                "Once per scan period: each other vessel within range is detected with P_D and "
+                "measured with polar noise; Poisson clutter uniform over the covered annulus. "
+                "Plots "
+                "carry the converted NED covariance. Step at >= 1/period_s.")
+            .input<pel_nav_state_t>("nav", 0, "own ship; else the truth's own ship")
+            .input<pel_ground_truth_t>("truth", PEL_PORT_REQUIRED, "vessels")
+            .output<pel_radar_plots_t>("plots", "one message per scan")
+            .param_double("period_s", 2.8, 0.1, 60.0, "s", "scan period (paper T_r = 2.8 s)")
+            .param_double("p_d", 0.9, 0.0, 1.0, "", "detection probability")
+            .param_double("sigma_range_m", 20.0, 0.0, 1000.0, "m", "range noise (paper 20 m)")
+            .param_double("sigma_bearing_deg", 2.3, 0.0, 45.0, "deg", "bearing noise (paper 2.3)")
+            .param_double("clutter_per_km2", 0.01, 0.0, 100.0, "1/km^2",
+                          "false plots per km^2 per scan")
+            .param_double("min_range_m", 50.0, 0.0, 10000.0, "m", "blind zone")
+            .param_double("max_range_m", 22224.0, 10.0, 200000.0, "m", "range limit (12 NM)")
+            .param_double("cov_floor_m2", 0.0, 0.0, 1e6, "m^2",
+                          "added to the converted covariance diagonal")
+            .param_double(
+                "noise_scale", 1.0, 0.0, 100.0, "",
+                "true measurement noise = noise_scale x sigma (plots still report sigma)");
+    return add_robustness_params(s);
   }
   using Node::Node;
 
@@ -44,6 +50,9 @@ class PlotSimNode : public Node {
     c.min_range_m = param_double("min_range_m");
     c.max_range_m = param_double("max_range_m");
     c.cov_floor_m2 = param_double("cov_floor_m2");
+    c.noise_scale = param_double("noise_scale");
+    c.track_loss = track_loss_param(*this);
+    c.false_echoes = false_plots_param(*this);
     if (c.max_range_m <= c.min_range_m)
       throw ConfigError("parameter 'max_range_m' must exceed 'min_range_m'");
     c.seed = seed();

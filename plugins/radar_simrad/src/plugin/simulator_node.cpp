@@ -12,39 +12,45 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 class SimulatorNode : public Node {
  public:
   static PluginSpec spec() {
-    return PluginSpec("org.pelorus.radar_simrad.simulator", PEL_KIND_SIMULATOR)
-        .name("Simrad Broadband 4G spoke-level simulator")
-        .vendor("Pelorus")
-        .version("0.1.0")
-        .description(
-            "Renders ground truth (extended vessels), land, sea clutter and noise into real 4G "
-            "spoke frames, published as RadarSpokes and optionally sent as UDP multicast "
-            "(loopback) to a driver. Step at >= 10 Hz; frames are emitted when due.")
-        .input<pel_nav_state_t>("nav", 0, "own ship (antenna) pose; else the truth's own ship")
-        .input<pel_ground_truth_t>("truth", PEL_PORT_REQUIRED, "vessels to render")
-        .output<pel_radar_spokes_t>("spokes", "one message per 32-spoke frame")
-        .param_double("range_m", 22224.0, 50.0, 72704.0, "m", "range setting (nearest 4G code)")
-        .param_double("period_s", 2.8, 0.5, 10.0, "s", "revolution time (paper Table II)")
-        .param_double("rpm", 0.0, 0.0, 120.0, "", "if > 0, overrides period_s = 60/rpm")
-        .param_double("sea_state", 2.0, 0.0, 9.0, "", "Douglas sea state; 0 = no clutter")
-        .param_bool("k_distributed", true, "K-distributed clutter (false: Rayleigh)")
-        .param_bool("auto_sea", true, "radar's automatic sea-clutter gain control (STC-like)")
-        .param_double("p_d", 0.95, 0.0, 1.0, "", "probability a target shows in a revolution")
-        .param_double("beamwidth_deg", 5.2, 0.5, 30.0, "deg", "horizontal -3 dB beam width")
-        .param_double("range_jitter_m", 0.0, 0.0, 1000.0, "m",
-                      "per target and revolution range offset sigma (paper noise: 20)")
-        .param_double("bearing_jitter_deg", 0.0, 0.0, 45.0, "deg",
-                      "per target and revolution bearing offset sigma (paper noise: 2.3)")
-        .param_double("target_snr_db", 75.0, 0.0, 150.0, "dB", "SNR of 20 m^2 at 1 km")
-        .param_double("land_snr_db", 60.0, 0.0, 150.0, "dB", "land SNR at 1 km")
-        .param_path("scenario", false, "scenario file: its land areas are rendered")
-        .param_yaml("land", "", false, "extra land polygons: [[[n, e], [n, e], ...], ...] (m, NED)")
-        .param_bool("send_heading", true, "fill the spoke heading field (true heading)")
-        .param_bool("publish", true, "publish spokes in-process")
-        .param_bool("send_udp", false, "also send the frames (and 1 Hz reports) as UDP multicast")
-        .param_string("udp_interface", "127.0.0.1", "interface for send_udp")
-        .param_string("udp_data_group", "236.6.7.8:6678", "spoke group for send_udp")
-        .param_string("udp_report_group", "236.6.7.9:6679", "report group for send_udp");
+    PluginSpec s =
+        PluginSpec("org.pelorus.radar_simrad.simulator", PEL_KIND_SIMULATOR)
+            .name("Simrad Broadband 4G spoke-level simulator")
+            .vendor("Pelorus")
+            .version("0.1.0")
+            .description(
+                "Renders ground truth (extended vessels), land, sea clutter and noise into real 4G "
+                "spoke frames, published as RadarSpokes and optionally sent as UDP multicast "
+                "(loopback) to a driver. Step at >= 10 Hz; frames are emitted when due.")
+            .input<pel_nav_state_t>("nav", 0, "own ship (antenna) pose; else the truth's own ship")
+            .input<pel_ground_truth_t>("truth", PEL_PORT_REQUIRED, "vessels to render")
+            .output<pel_radar_spokes_t>("spokes", "one message per 32-spoke frame")
+            .param_double("range_m", 22224.0, 50.0, 72704.0, "m", "range setting (nearest 4G code)")
+            .param_double("period_s", 2.8, 0.5, 10.0, "s", "revolution time (paper Table II)")
+            .param_double("rpm", 0.0, 0.0, 120.0, "", "if > 0, overrides period_s = 60/rpm")
+            .param_double("sea_state", 2.0, 0.0, 9.0, "", "Douglas sea state; 0 = no clutter")
+            .param_bool("k_distributed", true, "K-distributed clutter (false: Rayleigh)")
+            .param_bool("auto_sea", true, "radar's automatic sea-clutter gain control (STC-like)")
+            .param_double("p_d", 0.95, 0.0, 1.0, "", "probability a target shows in a revolution")
+            .param_double("beamwidth_deg", 5.2, 0.5, 30.0, "deg", "horizontal -3 dB beam width")
+            .param_double("range_jitter_m", 0.0, 0.0, 1000.0, "m",
+                          "per target and revolution range offset sigma (paper noise: 20)")
+            .param_double("bearing_jitter_deg", 0.0, 0.0, 45.0, "deg",
+                          "per target and revolution bearing offset sigma (paper noise: 2.3)")
+            .param_double("target_snr_db", 75.0, 0.0, 150.0, "dB", "SNR of 20 m^2 at 1 km")
+            .param_double("land_snr_db", 60.0, 0.0, 150.0, "dB", "land SNR at 1 km")
+            .param_path("scenario", false, "scenario file: its land areas are rendered")
+            .param_yaml("land", "", false,
+                        "extra land polygons: [[[n, e], [n, e], ...], ...] (m, NED)")
+            .param_bool("send_heading", true, "fill the spoke heading field (true heading)")
+            .param_bool("publish", true, "publish spokes in-process")
+            .param_bool("send_udp", false,
+                        "also send the frames (and 1 Hz reports) as UDP multicast")
+            .param_string("udp_interface", "127.0.0.1", "interface for send_udp")
+            .param_string("udp_data_group", "236.6.7.8:6678", "spoke group for send_udp")
+            .param_string("udp_report_group", "236.6.7.9:6679", "report group for send_udp")
+            .param_double("false_plot_rcs_m2", 20.0, 0.1, 1e5, "m^2",
+                          "radar cross-section of each spurious echo (a point scatterer)");
+    return add_robustness_params(s);
   }
   using Node::Node;
 
@@ -63,6 +69,9 @@ class SimulatorNode : public Node {
     c.land_snr_db_1km = param_double("land_snr_db");
     c.send_heading = param_bool("send_heading");
     c.land = load_land(param_string("scenario"), param_string("land"));
+    c.track_loss = track_loss_param(*this);
+    c.false_echoes = false_plots_param(*this);
+    c.false_echo_rcs_m2 = param_double("false_plot_rcs_m2");
     c.seed = seed();
     sim_ = std::make_unique<SpokeSimulator>(c);
     publish_ = param_bool("publish");

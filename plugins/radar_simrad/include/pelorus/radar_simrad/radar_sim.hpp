@@ -17,6 +17,13 @@
 //
 // Both are deterministic functions of their seed and inputs (own xoshiro256** generator, own
 // normal/gamma samplers: results do not depend on the standard library's distributions).
+//
+// Both also carry the robustness knobs of the paper's experiments, off by default: track loss
+// (a target's returns vanish for a time window), false echoes (spurious earth-fixed point
+// echoes that persist for a few scans, so a tracker can form false tracks from them) and, for
+// the plot model, a scale on the measurement noise (the reported sigma stays the nominal one, as
+// a tracker tuned for the paper's radar would assume). The knobs draw from their own generator,
+// so switching them on leaves every other random draw of a run unchanged.
 #pragma once
 
 #include <array>
@@ -24,6 +31,7 @@
 #include <functional>
 #include <numbers>
 #include <span>
+#include <string>
 #include <vector>
 
 #include "pelorus/radar_simrad/geometry.hpp"
@@ -35,7 +43,15 @@ namespace pelorus::radar_simrad {
 class Rng {
  public:
   explicit Rng(uint64_t seed = 1);
-  uint64_t next();
+  // Inline: the spoke simulator draws ~1000 numbers per spoke.
+  uint64_t next() {
+    const uint64_t r = rotl(s_[1] * 5, 7) * 9;
+    const uint64_t t = s_[1] << 17;
+    s_[2] ^= s_[0], s_[3] ^= s_[1], s_[1] ^= s_[2], s_[0] ^= s_[3];
+    s_[2] ^= t;
+    s_[3] = rotl(s_[3], 45);
+    return r;
+  }
   double uniform() { return double(next() >> 11) * 0x1.0p-53; }              // [0,1)
   double uniform_pos() { return (double(next() >> 11) + 0.5) * 0x1.0p-53; }  // (0,1)
   double normal();
@@ -44,9 +60,52 @@ class Rng {
   uint32_t poisson(double mean);
 
  private:
+  static uint64_t rotl(uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
   std::array<uint64_t, 4> s_;
   bool have_spare_ = false;
   double spare_ = 0;
+};
+
+// Track loss: no returns of target `target_id` (a GroundTruth vessel id; 0 = every target) for
+// simulated times in [start_ns, end_ns).
+struct TrackLoss {
+  uint32_t target_id = 0;
+  int64_t start_ns = 0, end_ns = 0;
+  bool covers(uint32_t id, int64_t t_ns) const {
+    return (target_id == 0 || target_id == id) && t_ns >= start_ns && t_ns < end_ns;
+  }
+};
+bool any_loss(std::span<const TrackLoss> losses, uint32_t id, int64_t t_ns);
+// "ID:START_S:DURATION_S[,ID:START_S:DURATION_S...]" (seconds of simulated time; "" = none).
+// Throws std::invalid_argument naming the bad entry.
+std::vector<TrackLoss> parse_track_loss(const std::string& text);
+
+// Spurious echoes: at every scan a Poisson number (mean `per_scan`) of new earth-fixed points,
+// uniform in area over the annulus [min_range_m, max_range_m] around the own ship (max 0 = the
+// radar's range), each lasting `scans` scans.
+struct FalseEchoConfig {
+  double per_scan = 0;
+  uint32_t scans = 1;
+  double min_range_m = 200;
+  double max_range_m = 0;
+};
+
+class FalseEchoes {
+ public:
+  struct Echo {
+    double north_m, east_m;
+    uint64_t last_scan;
+  };
+  FalseEchoes(FalseEchoConfig cfg, uint64_t seed);
+  // Ages out expired echoes and draws the new ones of scan `scan` (call once per scan).
+  void new_scan(uint64_t scan, const Pose& own, double radar_range_m);
+  const std::vector<Echo>& echoes() const { return echoes_; }
+  const FalseEchoConfig& config() const { return cfg_; }
+
+ private:
+  FalseEchoConfig cfg_;
+  Rng rng_;
+  std::vector<Echo> echoes_;
 };
 
 // A target's state at `stamp_ns`, propagated at constant velocity to each spoke's time.
@@ -96,6 +155,9 @@ struct SpokeSimConfig {
   double level_offset_db = 3.0;
   bool send_heading = true;  // fill the spoke heading field (true heading)
   std::vector<Polygon> land;
+  std::vector<TrackLoss> track_loss;
+  FalseEchoConfig false_echoes;  // rendered as point echoes of false_echo_rcs_m2
+  double false_echo_rcs_m2 = 20;
   uint64_t seed = 1;
 };
 
@@ -118,7 +180,6 @@ class SpokeSimulator {
   void render_spoke(uint32_t idx, int64_t t_ns, uint8_t* out);
 
  private:
-  void new_revolution(uint64_t rev);
   SpokeSimConfig cfg_;
   double range_m_;
   double pulse_m_;
@@ -136,6 +197,7 @@ class SpokeSimulator {
   std::vector<uint8_t> lines_;
   std::vector<double> crossings_;
   std::array<double, 16> noise_cdf_{};  // P(noise level <= k)
+  FalseEchoes false_;
 };
 
 struct PlotSimConfig {
@@ -146,12 +208,16 @@ struct PlotSimConfig {
   double min_range_m = 50;
   double max_range_m = 22224;
   double clutter_per_km2 = 0.01;  // mean false plots per km^2 per scan
+  // True measurement noise = noise_scale x sigma; plots still report sigma.
+  double noise_scale = 1.0;
+  std::vector<TrackLoss> track_loss;
+  FalseEchoConfig false_echoes;  // measured with the same (scaled) noise as targets
   uint64_t seed = 1;
 };
 
 class PlotSimulator {
  public:
-  explicit PlotSimulator(PlotSimConfig cfg) : cfg_(cfg), rng_(cfg.seed) {}
+  explicit PlotSimulator(PlotSimConfig cfg);
   const PlotSimConfig& config() const { return cfg_; }
   // One scan at `stamp_ns` seen from `own`; targets must already be at stamp_ns.
   std::vector<Plot> scan(int64_t stamp_ns, const Pose& own, std::span<const SimTarget> targets);
@@ -160,6 +226,9 @@ class PlotSimulator {
   Plot make_plot(int64_t t, const Pose& own, double r, double b) const;
   PlotSimConfig cfg_;
   Rng rng_;
+  FalseEchoes false_;
+  Rng false_noise_;
+  uint64_t scan_ = 0;
 };
 
 }  // namespace pelorus::radar_simrad
