@@ -7,11 +7,26 @@ add_library(pelorus_eval_core STATIC
   src/metrics.cpp
   src/process.cpp
   src/recording.cpp
+  src/png.cpp
   src/report.cpp
+  src/robustness.cpp
   src/suite.cpp)
 target_include_directories(pelorus_eval_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(pelorus_eval_core PUBLIC pelorus::scenario Threads::Threads)
 target_compile_options(pelorus_eval_core PRIVATE ${PELORUS_WARNINGS})
+
+# PNG copies of the plots: librsvg + cairo (Debian librsvg2-dev libcairo2-dev), optional.
+find_package(PkgConfig QUIET)
+if(PkgConfig_FOUND)
+  pkg_check_modules(PELORUS_RSVG QUIET IMPORTED_TARGET librsvg-2.0>=2.52 cairo)
+endif()
+if(PELORUS_RSVG_FOUND)
+  message(STATUS "eval: PNG export with librsvg ${PELORUS_RSVG_librsvg-2.0_VERSION}")
+  target_link_libraries(pelorus_eval_core PUBLIC PkgConfig::PELORUS_RSVG)
+  target_compile_definitions(pelorus_eval_core PUBLIC PELORUS_EVAL_HAVE_PNG)
+else()
+  message(STATUS "eval: librsvg-2.0/cairo not found: plots are SVG only (no PNG export)")
+endif()
 
 pel_add_plugin(eval
   SOURCES src/eval_plugin.cpp
@@ -21,6 +36,7 @@ pel_add_plugin(eval
 if(PELORUS_BUILD_TESTS)
   pel_add_gtest(eval_metrics_test
     SOURCES test/metrics_test.cpp test/json_test.cpp test/recording_test.cpp
+            test/robustness_test.cpp
     LIBS pelorus_eval_core)
   # Needs the host and the simulation plugins (the pel_add_gtest dependencies).
   pel_add_gtest(eval_e2e_test SOURCES test/e2e_test.cpp LIBS pelorus_eval_core)

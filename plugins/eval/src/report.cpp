@@ -10,6 +10,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "pelorus/eval/png.hpp"
+
 namespace pelorus::eval {
 
 namespace fs = std::filesystem;
@@ -514,7 +516,7 @@ std::vector<std::string> plot_files(const std::string& run_name) {
 }
 
 std::vector<std::string> write_run_plots(const std::string& out_dir, const std::string& run_name,
-                                         const RunRecording& rec, const RunMetrics& m) {
+                                         const RunRecording& rec, const RunMetrics& m, bool png) {
   fs::create_directories(fs::path(out_dir) / "plots");
   auto names = plot_files(run_name);
   std::vector<std::string> svgs = {
@@ -524,14 +526,22 @@ std::vector<std::string> write_run_plots(const std::string& out_dir, const std::
   std::vector<std::string> written;
   for (size_t i = 0; i < names.size(); ++i) {
     fs::path p = fs::path(out_dir) / names[i];
+    fs::path pp = fs::path(p).replace_extension(".png");
     if (svgs[i].empty()) {
       fs::remove(p);
+      fs::remove(pp);
       continue;
     }
-    std::ofstream f(p);
-    f << svgs[i];
-    if (!f) throw std::runtime_error("cannot write " + p.string());
+    {
+      std::ofstream f(p);
+      f << svgs[i];
+      if (!f) throw std::runtime_error("cannot write " + p.string());
+    }
     written.push_back(names[i]);
+    if (png && png_available()) {
+      svg_to_png(svgs[i], pp.string());
+      written.push_back(fs::path(names[i]).replace_extension(".png").string());
+    }
   }
   return written;
 }
@@ -658,7 +668,11 @@ void write_report(const std::string& out_dir, const Json& summary, const std::st
       if (svg.empty()) continue;
       h << "<figure style=\"display:inline-block;margin:0\">" << svg
         << "<figcaption class=\"small\"><a href=\"" << xml_escape(p) << "\">" << xml_escape(p)
-        << "</a></figcaption></figure>\n";
+        << "</a>";
+      const std::string png = fs::path(p).replace_extension(".png").string();
+      if (fs::exists(fs::path(out_dir) / png))
+        h << " &middot; <a href=\"" << xml_escape(png) << "\">PNG</a>";
+      h << "</figcaption></figure>\n";
     }
     h << "</div></section>\n";
   }

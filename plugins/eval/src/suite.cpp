@@ -18,6 +18,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "pelorus/eval/png.hpp"
 #include "pelorus/eval/process.hpp"
 #include "pelorus/eval/report.hpp"
 #include "pelorus/scenario/loader.hpp"
@@ -29,7 +30,10 @@ namespace fs = std::filesystem;
 const char* kEvalUsage =
     "usage: pelorus eval SCENARIO... --out DIR [--graph CONFIG] [--seeds N] [--jobs J]\n"
     "                    [--duration S] [--set node.param=value]... [--force] [--no-report]\n"
-    "                    [--discard-recordings] [--reanalyse]\n"
+    "                    [--discard-recordings] [--reanalyse] [--no-png]\n"
+    "                    [--track-loss ID:START_S:DURATION_S]... [--false-plots "
+    "RATE[:SCANS[:MAX_R]]]\n"
+    "                    [--radar-noise SCALE] [--non-cooperating] [--radar-node NAME]...\n"
     "                    [--d-safe M] [--r-detect M] [--r-stand-on M] [--truth-topic T]\n"
     "                    [--colav-topic T] [--guidance-topic T] [--diagnostics-topic T] "
     "[--tracks-topic T]\n"
@@ -44,7 +48,16 @@ const char* kEvalUsage =
     "  --r-stand-on range inside which a stand-on vessel may act (rule 17, default 1100 m)\n"
     "  --discard-recordings  delete each run's MCAP once it is analysed (radar runs ~1 GB)\n"
     "  --reanalyse  analyse existing recordings again (new metric options) without running\n"
-    "writes DIR/runs/<scenario>_s<seed>.{mcap,json,log}, DIR/plots/*.svg, DIR/summary.json,\n"
+    "robustness knobs (radar nodes radar_sim and plot_sim unless --radar-node NAME is given):\n"
+    "  --track-loss ID:START_S:DURATION_S  no radar returns of obstacle ID (0 = all) in the "
+    "window\n"
+    "  --false-plots RATE[:SCANS[:MAX_R]]  RATE new spurious echoes per scan, each lasting SCANS\n"
+    "             scans (default 1) within MAX_R m (default: radar range)\n"
+    "  --radar-noise SCALE  true measurement noise = SCALE x the paper's 20 m / 2.3 deg\n"
+    "  --non-cooperating   run a copy of each scenario whose colregs vessels never give way\n"
+    "  --no-png   skip the PNG copies of the plots (written when built with librsvg)\n"
+    "writes DIR/runs/<scenario>_s<seed>.{mcap,json,log}, DIR/plots/*.{svg,png}, "
+    "DIR/summary.json,\n"
     "DIR/report.html; exit 0 if every run ran and was analysed, 4 otherwise, 1 on usage errors\n";
 
 const char* kReplayUsage =
@@ -156,6 +169,8 @@ EvalOptions parse_eval_args(const std::vector<std::string>& args, bool& help) {
       o.force = true;
     else if (a == "--no-report")
       o.report = false;
+    else if (a == "--no-png")
+      o.png = false;
     else if (a == "--discard-recordings")
       o.discard_recordings = true;
     else if (a == "--reanalyse")
@@ -176,7 +191,22 @@ EvalOptions parse_eval_args(const std::vector<std::string>& args, bool& help) {
       o.topics.diagnostics = value();
     else if (a == "--tracks-topic")
       o.topics.tracks = value();
-    else if (!a.empty() && a[0] == '-')
+    else if (a == "--track-loss")
+      o.robust.track_loss.push_back(parse_track_loss_option(value()));
+    else if (a == "--false-plots")
+      parse_false_plots_option(value(), o.robust);
+    else if (a == "--radar-noise")
+      o.robust.radar_noise_scale = parse_num(a, value(), 0, 100);
+    else if (a == "--non-cooperating")
+      o.robust.non_cooperating = true;
+    else if (a == "--radar-node") {
+      if (!o.robust.radar_nodes_given) o.robust.radar_nodes.clear();
+      o.robust.radar_nodes_given = true;
+      std::string n = value();
+      if (n.empty() || n.find_first_of(".= ") != std::string::npos)
+        throw std::invalid_argument("--radar-node expects a node name, got '" + n + "'");
+      o.robust.radar_nodes.push_back(n);
+    } else if (!a.empty() && a[0] == '-')
       throw std::invalid_argument("unknown option '" + a + "'");
     else
       o.inputs.push_back(a);
@@ -243,7 +273,8 @@ PathInfo path_of_scenario(const std::string& scenario) {
 }
 
 Json analyse_run(const std::string& exe, const std::string& out_dir, const RunIdentity& id_in,
-                 const Topics& topics, const MetricParams& params) {
+                 const Topics& topics, const MetricParams& params, const Json* robustness,
+                 bool png) {
   RunIdentity id = id_in;
   fs::path dir(out_dir);
   std::string log = (dir / "runs" / (id.name + ".log")).string();
@@ -253,15 +284,18 @@ Json analyse_run(const std::string& exe, const std::string& out_dir, const RunId
     RunMetrics m =
         compute_metrics(trs, rec.colav, rec.guidance, path_of_scenario(id.scenario), params);
     m.tracking = tracking_metrics(trs, rec.tracks, params);
-    write_run_plots(out_dir, id.name, rec, m);
+    write_run_plots(out_dir, id.name, rec, m, png);
     Json j = run_json(id, &m);
     Json missing = Json::array();
     for (const auto& t : rec.missing_topics) missing.push(t);
     j.set("missing_topics", missing);
+    if (robustness) j.set("robustness", track_loss_effects(*robustness, trs, rec.colav));
     return j;
   } catch (const std::exception& e) {
     id.error = e.what();
-    return run_json(id, nullptr);
+    Json j = run_json(id, nullptr);
+    if (robustness) j.set("robustness", *robustness);
+    return j;
   }
 }
 
@@ -306,6 +340,7 @@ namespace {
 
 struct Job {
   RunIdentity id;
+  std::string scenario_source;  // the input file when the run uses a derived copy
   bool done_before = false;
   bool reanalyse = false;  // analyse the existing recording again, do not run
 };
@@ -384,12 +419,32 @@ int eval_main(const std::string& exe, const std::vector<std::string>& args) {
     return 1;
   }
   auto names = scenario_names(scenarios);
+  // Knobs first, so that an explicit --set of the same parameter wins.
+  std::vector<std::string> run_sets = robustness_sets(o.robust);
+  run_sets.insert(run_sets.end(), o.sets.begin(), o.sets.end());
+  const Json robust = robustness_json(o.robust);
+  std::vector<std::string> run_scenarios = scenarios;
+  if (o.robust.non_cooperating) {
+    for (size_t s = 0; s < scenarios.size(); ++s) {
+      try {
+        int changed = 0;
+        run_scenarios[s] =
+            write_non_cooperating(scenarios[s], (out / "scenarios").string(), names[s], &changed);
+        std::cerr << "eval: " << names[s] << ": " << changed
+                  << " colregs vessel(s) made non_cooperating -> " << run_scenarios[s] << "\n";
+      } catch (const std::exception& e) {
+        std::cerr << "error: --non-cooperating: " << scenarios[s] << ": " << e.what() << "\n";
+        return 1;
+      }
+    }
+  }
   std::vector<Job> jobs;
   for (size_t s = 0; s < scenarios.size(); ++s)
     for (int seed = 1; seed <= o.seeds; ++seed) {
       Job j;
       j.id.name = names[s] + "_s" + std::to_string(seed);
-      j.id.scenario = scenarios[s];
+      j.id.scenario = run_scenarios[s];
+      if (run_scenarios[s] != scenarios[s]) j.scenario_source = scenarios[s];
       j.id.graph = graph;
       j.id.seed = seed;
       j.id.recording = "runs/" + j.id.name + ".mcap";
@@ -403,6 +458,9 @@ int eval_main(const std::string& exe, const std::vector<std::string>& args) {
   size_t todo = 0;
   for (const auto& j : jobs) todo += !j.done_before;
   const bool tty = isatty(STDERR_FILENO) != 0;
+  if (o.png && !png_available())
+    std::cerr << "eval: PNG export unavailable: this build has no librsvg-2.0/cairo (install "
+                 "librsvg2-dev libcairo2-dev and reconfigure); plots are written as SVG only\n";
   std::cerr << "eval: " << jobs.size() << " runs (" << scenarios.size() << " scenarios x "
             << o.seeds << " seeds), " << (jobs.size() - todo) << " already done, " << o.jobs
             << " parallel; output " << out.string() << "\n";
@@ -436,7 +494,8 @@ int eval_main(const std::string& exe, const std::vector<std::string>& args) {
       std::error_code wec;  // per thread
       Json j;
       std::optional<double> duration = o.duration_s;
-      std::vector<std::string> sets = o.sets;
+      std::vector<std::string> sets = run_sets;
+      Json rob = robust;
       try {
         if (job.reanalyse) {
           // Keep what the run itself was: its exit code and arguments.
@@ -450,15 +509,16 @@ int eval_main(const std::string& exe, const std::vector<std::string>& args) {
             if (const Json* ss = old.find("sets"); ss && ss->is_array())
               for (const auto& x : ss->items())
                 if (x.is_string()) sets.push_back(x.str());
+            if (const Json* r = old.find("robustness"); r && r->is_object()) rob = *r;
           }
         } else {
           fs::remove(log, wec);
           job.id.exit_code =
               run_process(worker_argv(exe, graph, job.id.scenario, job.id.seed,
-                                      (out / job.id.recording).string(), o.duration_s, o.sets),
+                                      (out / job.id.recording).string(), o.duration_s, sets),
                           log.string());
         }
-        j = analyse_run(exe, out.string(), job.id, o.topics, o.params);
+        j = analyse_run(exe, out.string(), job.id, o.topics, o.params, &rob, o.png);
         // Radar-chain recordings hold every spoke (~1 GB per run); the JSON
         // and plots are all the report and replay need.
         if (o.discard_recordings && j.find("error") && j.find("error")->is_null()) {
@@ -470,7 +530,9 @@ int eval_main(const std::string& exe, const std::vector<std::string>& args) {
         id.exit_code = 127;
         id.error = e.what();
         j = run_json(id, nullptr);
+        j.set("robustness", rob);
       }
+      if (!job.scenario_source.empty()) j.set("scenario_source", job.scenario_source);
       double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       j.set("wall_time_s", wall);
       j = with_run_args(std::move(j), duration, sets);

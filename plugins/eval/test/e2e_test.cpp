@@ -3,6 +3,7 @@
 // the schema, a second invocation resumes instead of re-running, and the
 // SB-MPC gives way to starboard without contact.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <cstdlib>
@@ -96,6 +97,57 @@ TEST(eval_end_to_end, TwoBasicEncountersWithGroundTruth) {
   Json orig = Json::parse(slurp(out / "runs" / "head_on_s1.json"));
   EXPECT_NE(replay.find("min_distance_m")->number(), orig.find("min_distance_m")->number());
   EXPECT_TRUE(fs::exists(out / "replay_head_on_s1.html"));
+  fs::remove_all(out);
+}
+
+// The track-loss knob end to end on Imazu case 1 (head-on) with the plot-level radar, IPDA,
+// obstacle manager and SB-MPC: the head-on vessel's plots vanish for 12 s (about four scans)
+// right after the own ship has begun its starboard avoidance. The tracker coasts, the decision
+// holds: no contact, no reversal of the commanded offset, no abrupt course change in the window.
+// The knob is recorded in the run JSON and summary.json, and forwarded as radar node --set.
+TEST(eval_end_to_end, TrackLossDuringTheHeadOnAvoidance) {
+  fs::path src = PELORUS_SOURCE_DIR;
+  fs::path graph = src / "configs" / "plots.yaml";
+  if (!fs::exists(graph)) GTEST_SKIP() << graph << " does not exist yet";
+  const char* bin = std::getenv("PELORUS_BIN");
+  if (!bin || !*bin) bin = EVAL_PELORUS_BIN;
+  fs::path out = fs::temp_directory_path() / ("eval_e2e_trackloss_" + std::to_string(::getpid()));
+  fs::remove_all(out);
+  fs::create_directories(out);
+  std::vector<std::string> argv = {
+      bin,          "eval",         (src / "scenarios/imazu/imazu01.yaml").string(),
+      "--graph",    graph.string(), "--seeds",
+      "2",          "--jobs",       "2",
+      "--duration", "680",          "--no-report",
+      "--no-png",   "--track-loss", "1:590:12",
+      "--out",      out.string()};
+  fs::path log = out / "eval.log";
+  int rc = run_process(argv, log.string());
+  ASSERT_EQ(rc, 0) << slurp(log);
+  Json summary = Json::parse(slurp(out / "summary.json"));
+  ASSERT_EQ(summary.items().size(), 2u);
+  for (const auto& r : summary.items()) {
+    const std::string name = r.find("name")->str();
+    ASSERT_TRUE(r.find("error")->is_null()) << name << ": " << r.find("error")->dump();
+    EXPECT_FALSE(r.find("collision")->boolean()) << name;
+    EXPECT_GT(r.find("min_distance_m")->number(), 0.75 * r.find("d_safe_m")->number()) << name;
+    EXPECT_EQ(r.find("first_manoeuvre_side")->str(), "starboard") << name;
+    // The avoidance began before the loss, so the loss window tests holding the decision.
+    EXPECT_LT(r.find("first_manoeuvre_time_s")->number(), 590) << name;
+    const Json* rob = r.find("robustness");
+    ASSERT_TRUE(rob && rob->is_object()) << name;
+    ASSERT_EQ(rob->find("track_loss")->items().size(), 1u);
+    EXPECT_EQ(rob->find("track_loss")->items()[0].find("target")->number(), 1);
+    bool forwarded = false;
+    for (const auto& s : r.find("sets")->items())
+      forwarded |= s.str() == "plot_sim.track_loss=1:590:12";
+    EXPECT_TRUE(forwarded) << name;
+    const auto& w = rob->find("track_loss_windows")->items();
+    ASSERT_EQ(w.size(), 1u);
+    EXPECT_LE(w[0].find("commanded_offset_change_deg")->number(), 15.0 + 1e-6) << name;
+    EXPECT_LT(w[0].find("course_change_deg")->number(), 30.0) << name;
+    EXPECT_LT(w[0].find("max_yaw_rate_degps")->number(), 5.0) << name;
+  }
   fs::remove_all(out);
 }
 

@@ -2,11 +2,18 @@
 #include "pelorus/eval/recording.hpp"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
+#include "pelorus/eval/png.hpp"
+#ifdef PELORUS_EVAL_HAVE_PNG
+#include <cairo.h>
+#endif
 #include "pelorus/eval/report.hpp"
 #include "pelorus/eval/suite.hpp"
 
@@ -191,6 +198,80 @@ TEST(eval_suite, ArgumentErrorsAreNamed) {
   EXPECT_THROW(parse_eval_args({"s.yaml", "--out", "d", "--bogus"}, help), std::invalid_argument);
   parse_eval_args({"--help"}, help);
   EXPECT_TRUE(help);
+}
+
+uint32_t be32(const std::string& s, size_t at) {
+  return (uint32_t(uint8_t(s[at])) << 24) | (uint32_t(uint8_t(s[at + 1])) << 16) |
+         (uint32_t(uint8_t(s[at + 2])) << 8) | uint32_t(uint8_t(s[at + 3]));
+}
+std::string read_bytes(const fs::path& p) {
+  std::ifstream f(p, std::ios::binary);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
+
+TEST(eval_png, EveryPlotHasAValidNonBlankPng) {
+  if (!png_available()) {
+    // Without librsvg the failure must say why instead of writing nothing silently.
+    try {
+      svg_to_png("<svg/>", "/tmp/x.png");
+      FAIL() << "svg_to_png succeeded in a build without PNG support";
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find("librsvg"), std::string::npos);
+    }
+    GTEST_SKIP() << "built without librsvg-2.0: PNG export disabled";
+  }
+  fs::path dir = fs::temp_directory_path() / ("eval_png_test_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  RunRecording r = synthetic();
+  auto trs = trajectories(r.frames, r.vessels);
+  RunMetrics m = compute_metrics(trs, r.colav, r.guidance, {}, MetricParams{});
+  auto files = write_run_plots(dir.string(), "a_s1", r, m);
+  int pngs = 0;
+  for (const auto& svg_name : plot_files("a_s1")) {
+    fs::path svg = dir / svg_name, png = fs::path(svg).replace_extension(".png");
+    ASSERT_TRUE(fs::exists(svg)) << svg;
+    ASSERT_TRUE(fs::exists(png)) << png;
+    ++pngs;
+    const std::string b = read_bytes(png);
+    ASSERT_GT(b.size(), 33u);
+    EXPECT_EQ(b.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8)) << png;
+    EXPECT_EQ(b.substr(12, 4), "IHDR");
+    // 2x the SVG's declared size.
+    const std::string text = read_bytes(svg);
+    auto attr = [&](const char* name) {
+      auto p = text.find(std::string(name) + "=\"");
+      return p == std::string::npos ? -1.0 : std::stod(text.substr(p + std::strlen(name) + 2));
+    };
+    EXPECT_EQ(double(be32(b, 16)), std::ceil(2 * attr("width"))) << png;
+    EXPECT_EQ(double(be32(b, 20)), std::ceil(2 * attr("height"))) << png;
+#ifdef PELORUS_EVAL_HAVE_PNG
+    // Non-blank: decode it again and count pixels that are not the white background.
+    cairo_surface_t* s = cairo_image_surface_create_from_png(png.c_str());
+    ASSERT_EQ(cairo_surface_status(s), CAIRO_STATUS_SUCCESS);
+    const int w = cairo_image_surface_get_width(s), h = cairo_image_surface_get_height(s);
+    const int stride = cairo_image_surface_get_stride(s);
+    const unsigned char* px = cairo_image_surface_get_data(s);
+    long ink = 0;
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) {
+        uint32_t v;
+        std::memcpy(&v, px + y * stride + 4 * x, 4);
+        ink += (v & 0xFFFFFFu) != 0xFFFFFFu;
+      }
+    cairo_surface_destroy(s);
+    EXPECT_GT(ink, long(w) * h / 200) << png << ": almost blank";
+    EXPECT_LT(ink, long(w) * h) << png << ": no background";
+#endif
+  }
+  EXPECT_EQ(pngs, 4);
+  EXPECT_EQ(files.size(), 8u);
+  // Bad SVG: an error naming the file, no file left behind.
+  EXPECT_THROW(svg_to_png("<svg", (dir / "bad.png").string()), std::runtime_error);
+  EXPECT_FALSE(fs::exists(dir / "bad.png"));
+  fs::remove_all(dir);
 }
 
 }  // namespace

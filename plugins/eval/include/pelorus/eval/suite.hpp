@@ -16,6 +16,7 @@
 #include "pelorus/eval/json.hpp"
 #include "pelorus/eval/metrics.hpp"
 #include "pelorus/eval/recording.hpp"
+#include "pelorus/eval/robustness.hpp"
 
 namespace pelorus::eval {
 
@@ -29,10 +30,12 @@ struct EvalOptions {
   std::vector<std::string> sets;  // forwarded to every run as --set
   bool force = false;             // re-run even if the run's JSON exists
   bool report = true;
+  bool png = true;                  // PNG copies of the plots (when built with librsvg)
   bool discard_recordings = false;  // delete each MCAP after a successful analysis
   bool reanalyse = false;           // re-analyse runs whose MCAP exists instead of running
   Topics topics;
   MetricParams params;
+  RobustnessOptions robust;  // --track-loss, --false-plots, --radar-noise, --non-cooperating
 };
 
 /// Parses the command line of `pelorus eval`. Throws std::invalid_argument
@@ -55,9 +58,12 @@ std::vector<std::string> scenario_names(const std::vector<std::string>& scenario
 PathInfo path_of_scenario(const std::string& scenario);
 
 /// Decodes a finished run's recording and writes its JSON and plots into
-/// out_dir; returns the run JSON (with `error` set if the analysis failed).
+/// out_dir; returns the run JSON (with `error` set if the analysis failed). With `robustness`
+/// (the knobs, robustness_json()), the JSON gets it as `robustness`, with the own ship's
+/// behaviour in each track-loss window added.
 Json analyse_run(const std::string& exe, const std::string& out_dir, const RunIdentity& id,
-                 const Topics& topics, const MetricParams& params);
+                 const Topics& topics, const MetricParams& params, const Json* robustness = nullptr,
+                 bool png = true);
 
 /// The stdout table of a summary (array of run objects).
 std::string summary_table(const Json& summary);
