@@ -148,7 +148,12 @@ int cmd_run(int argc, char** argv, bool validate_only) {
                           "                   [--seed N] [--record FILE | --no-record] "
                           "[--record-exclude TOPIC_GLOB]...\n"
                           "                   [--set node.param=value]...\n"
-                          "                   [--plugin-path DIR]... [--log-level LEVEL]\n");
+                          "                   [--process NAME [--peer-timeout S]]\n"
+                          "                   [--plugin-path DIR]... [--log-level LEVEL]\n"
+                          "  --process NAME  run only the nodes placed in process NAME of a "
+                          "graph with\n"
+                          "                  'processes:'; the other processes run the other "
+                          "parts\n");
       return 0;
     }
     auto num = [&](double& d) {
@@ -184,6 +189,10 @@ int cmd_run(int argc, char** argv, bool validate_only) {
     else if (!validate_only && a == "--record-exclude") {
       if (!take(i, argc, argv, v)) return kExitUsage;
       opt.record_exclude.push_back(v);
+    } else if (!validate_only && a == "--process") {
+      if (!take(i, argc, argv, opt.process)) return kExitUsage;
+    } else if (!validate_only && a == "--peer-timeout") {
+      if (!num(opt.peer_timeout_s)) return kExitUsage;
     } else if (!validate_only && a == "--clock") {
       if (!take(i, argc, argv, opt.clock_mode)) return kExitUsage;
       if (opt.clock_mode != "sim" && opt.clock_mode != "wall") {
@@ -208,7 +217,16 @@ int cmd_run(int argc, char** argv, bool validate_only) {
   if (rc != kExitOk) return rc;
   if (validate_only) {
     std::cout << config << ": valid (" << graph.nodes.size() << " nodes, "
-              << graph.connections.size() << " connections)\n";
+              << graph.connections.size() << " connections";
+    if (!graph.processes.empty()) {
+      std::cout << "; processes:";
+      for (size_t p = 0; p < graph.processes.size(); ++p) {
+        size_t k = 0;
+        for (const auto& n : graph.nodes) k += n.process == p;
+        std::cout << (p ? ", " : " ") << graph.processes[p] << " (" << k << " nodes)";
+      }
+    }
+    std::cout << ")\n";
     return kExitOk;
   }
   return run_graph(graph, opt);

@@ -1,6 +1,7 @@
 #include "graph.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <functional>
@@ -90,7 +91,7 @@ struct Loader {
     std::string dir = fs::path(path).parent_path().string();
     check_keys(root, path,
                {"schema", "name", "description", "include", "vars", "plugin_path", "clock",
-                "record", "record_exclude", "nodes", "connections"},
+                "record", "record_exclude", "nodes", "connections", "processes", "transport"},
                "the graph", errors);
     if (auto s = root["schema"]) {
       if (s.as<std::string>("") != "pelorus.graph/1")
@@ -155,6 +156,63 @@ struct Loader {
       else if (pp.IsSequence())
         for (auto x : pp) add(x);
     }
+    if (auto pr = root["processes"]) {
+      // A list of names, or a mapping name -> {description}; order matters (the
+      // first is the default process and drives the simulated clock).
+      std::vector<std::pair<YAML::Node, YAML::Node>> items;
+      if (pr.IsSequence())
+        for (auto x : pr) items.push_back({x, YAML::Node()});
+      else if (pr.IsMap())
+        for (auto it = pr.begin(); it != pr.end(); ++it) items.push_back({it->first, it->second});
+      else
+        errors.push_back(loc_of(path, pr).str() +
+                         ": 'processes' must be a list of process names (or a mapping name -> "
+                         "{description: ...})");
+      for (auto& [k, body] : items) {
+        std::string name = k.as<std::string>("");
+        static const std::regex ident("[A-Za-z_][A-Za-z0-9_]*");
+        if (!std::regex_match(name, ident)) {
+          errors.push_back(loc_of(path, k).str() + ": process name '" + name +
+                           "' must be an identifier ([A-Za-z_][A-Za-z0-9_]*)");
+          continue;
+        }
+        if (body && body.IsMap())
+          check_keys(body, path, {"description"}, "process '" + name + "'", errors);
+        else if (body && !body.IsNull())
+          errors.push_back(loc_of(path, body).str() + ": process '" + name +
+                           "' must be a mapping {description: ...}");
+        bool dup = false;
+        for (auto& p : g.processes) dup |= p.first == name;
+        if (!dup) g.processes.push_back({name, loc_of(path, k)});
+      }
+    }
+    if (auto tr = root["transport"]) {
+      if (!tr.IsMap()) {
+        errors.push_back(loc_of(path, tr).str() +
+                         ": 'transport' must be a mapping {plugin: id, params: {...}}");
+      } else {
+        check_keys(tr, path, {"plugin", "params", "description"}, "'transport'", errors);
+        if (!g.transport) {
+          g.transport.emplace();
+          g.transport->name = "transport";
+          g.transport->loc = loc_of(path, tr);
+        }
+        for (auto f = tr.begin(); f != tr.end(); ++f) {
+          std::string key = f->first.as<std::string>("");
+          if (key == "params") {
+            if (f->second.IsMap())
+              for (auto p = f->second.begin(); p != f->second.end(); ++p)
+                g.transport->params[p->first.as<std::string>("")] = {p->second,
+                                                                     loc_of(path, p->first), dir};
+            else if (!f->second.IsNull())
+              errors.push_back(loc_of(path, f->second).str() +
+                               ": 'params' of 'transport' must be a mapping");
+          } else {
+            g.transport->fields[key] = {f->second, loc_of(path, f->second), dir};
+          }
+        }
+      }
+    }
     if (auto nodes = root["nodes"]) {
       if (!nodes.IsMap())
         errors.push_back(loc_of(path, nodes).str() +
@@ -174,10 +232,10 @@ struct Loader {
             errors.push_back(nl.str() + ": node '" + name + "' must be a mapping");
             continue;
           }
-          check_keys(
-              body, path,
-              {"plugin", "rate_hz", "trigger", "params", "on_error", "enabled", "description"},
-              "node '" + name + "'", errors);
+          check_keys(body, path,
+                     {"plugin", "rate_hz", "trigger", "params", "on_error", "enabled",
+                      "description", "process"},
+                     "node '" + name + "'", errors);
           RawNode& n = node(name, nl);
           for (auto f = body.begin(); f != body.end(); ++f) {
             std::string key = f->first.as<std::string>("");
@@ -206,7 +264,8 @@ struct Loader {
                              ": a connection must be a mapping {from: node.port, to: node.port}");
             continue;
           }
-          check_keys(c, path, {"from", "to", "delay", "enabled"}, "a connection", errors);
+          check_keys(c, path, {"from", "to", "delay", "enabled", "qos", "topic"}, "a connection",
+                     errors);
           RawConnection rc;
           rc.loc = loc_of(path, c);
           if (!c["from"] || !c["to"]) {
@@ -217,6 +276,8 @@ struct Loader {
           rc.to = {c["to"], loc_of(path, c["to"]), dir};
           if (c["delay"]) rc.delay = Sourced{c["delay"], loc_of(path, c["delay"]), dir};
           if (c["enabled"]) rc.enabled = Sourced{c["enabled"], loc_of(path, c["enabled"]), dir};
+          if (c["qos"]) rc.qos = Sourced{c["qos"], loc_of(path, c["qos"]), dir};
+          if (c["topic"]) rc.topic = Sourced{c["topic"], loc_of(path, c["topic"]), dir};
           // An overlay restating a connection replaces it rather than wiring it twice.
           auto same =
               std::find_if(g.connections.begin(), g.connections.end(), [&](const RawConnection& o) {
@@ -397,7 +458,16 @@ RawGraph load_raw_graph(const std::string& path, const std::vector<std::string>&
     Sourced s{v, loc, cwd};
     if (head == "vars")
       g.vars[key] = s;
-    else if (head == "clock")
+    else if (head == "transport") {
+      if (!g.transport) {
+        errors.push_back(loc.str() + ": the graph has no 'transport' section");
+        continue;
+      }
+      if (key == "plugin")
+        g.transport->fields[key] = s;
+      else
+        g.transport->params[key] = s;
+    } else if (head == "clock")
       g.clock[key] = s;
     else {
       auto it = std::find_if(g.nodes.begin(), g.nodes.end(),
@@ -406,8 +476,8 @@ RawGraph load_raw_graph(const std::string& path, const std::vector<std::string>&
         errors.push_back(loc.str() + ": no node named '" + head + "' in the graph");
         continue;
       }
-      static const std::set<std::string> fields = {"plugin", "rate_hz", "trigger", "on_error",
-                                                   "enabled"};
+      static const std::set<std::string> fields = {"plugin",   "rate_hz", "trigger",
+                                                   "on_error", "enabled", "process"};
       if (fields.count(key))
         it->fields[key] = s;
       else
@@ -467,13 +537,16 @@ Graph resolve_graph(const RawGraph& raw, const PluginRegistry& registry,
     }
   }
 
+  for (const auto& [name, _] : raw.processes) g.processes.push_back(name);
+
   // ---- nodes
   std::map<std::string, size_t> index;
   std::vector<const RawNode*> raws;
   std::vector<ResolvedNode> tmp;
   std::vector<std::string> disabled;
-  for (const auto& rn : raw.nodes) {
-    ResolvedNode n;
+  // One node (or the transport) against its plugin's schema: 1 = resolved,
+  // 0 = disabled, -1 = errors reported.
+  auto resolve_node = [&](const RawNode& rn, ResolvedNode& n) -> int {
     n.name = rn.name;
     n.loc = rn.loc;
     std::map<std::string, YAML::Node> f;
@@ -482,15 +555,12 @@ Graph resolve_graph(const RawGraph& raw, const PluginRegistry& registry,
       bool en = true;
       if (!as_bool(f["enabled"], en))
         errors.push_back(rn.fields.at("enabled").loc.str() + ": 'enabled' must be true or false");
-      if (!en) {
-        disabled.push_back(rn.name);
-        continue;
-      }
+      if (!en) return 0;
     }
     if (!f.count("plugin")) {
       errors.push_back(rn.loc.str() + ": node '" + rn.name +
                        "' has no 'plugin' (a plugin id such as org.pelorus.ipda)");
-      continue;
+      return -1;
     }
     n.plugin_id = f["plugin"].as<std::string>("");
     n.plugin = registry.find(n.plugin_id);
@@ -504,7 +574,7 @@ Graph resolve_graph(const RawGraph& raw, const PluginRegistry& registry,
                            : " (known: " + join(known) + ")";
       for (const auto& e : registry.errors()) msg += "\n  note: " + e.path + ": " + e.reason;
       errors.push_back(msg);
-      continue;
+      return -1;
     }
     const auto* d = n.plugin->desc;
     if (f.count("rate_hz")) {
@@ -683,6 +753,26 @@ Graph resolve_graph(const RawGraph& raw, const PluginRegistry& registry,
         n.param_text[pd.name] = to_yaml_text(val);
       }
     }
+    return 1;
+  };
+  for (const auto& rn : raw.nodes) {
+    ResolvedNode n;
+    int r = resolve_node(rn, n);
+    if (r == 0) disabled.push_back(rn.name);
+    if (r <= 0) continue;
+    if (auto it = rn.fields.find("process"); it != rn.fields.end()) {
+      YAML::Node v = expand_node(it->second.value, g.vars, it->second.loc, errors);
+      std::string pn = v.as<std::string>("");
+      auto pit = std::find(g.processes.begin(), g.processes.end(), pn);
+      if (g.processes.empty())
+        errors.push_back(it->second.loc.str() + ": node '" + rn.name + "' is placed in process '" +
+                         pn + "' but the graph declares no 'processes'");
+      else if (pit == g.processes.end())
+        errors.push_back(it->second.loc.str() + ": node '" + rn.name + "': unknown process '" + pn +
+                         "' (processes: " + join(g.processes) + ")");
+      else
+        n.process = size_t(pit - g.processes.begin());
+    }
     index[n.name] = tmp.size();
     raws.push_back(&rn);
     tmp.push_back(std::move(n));
@@ -739,7 +829,7 @@ Graph resolve_graph(const RawGraph& raw, const PluginRegistry& registry,
     if (a <= 0 || b <= 0) continue;
     if (rc.delay) {
       bool dl = false;
-      if (!as_bool(rc.delay->value, dl))
+      if (!as_bool(expand_node(rc.delay->value, g.vars, rc.delay->loc, errors), dl))
         errors.push_back(rc.delay->loc.str() + ": 'delay' must be true or false");
       c.delay = dl;
     }
@@ -760,7 +850,85 @@ Graph resolve_graph(const RawGraph& raw, const PluginRegistry& registry,
       continue;
     }
     wired[key] = rc.loc;
+    if (rc.qos) {
+      YAML::Node q = expand_node(rc.qos->value, g.vars, rc.qos->loc, errors);
+      std::string where = rc.qos->loc.str() + ": qos of " + c.text;
+      if (!q.IsMap()) {
+        errors.push_back(where +
+                         " must be a mapping {reliability, history_depth, deadline_s, "
+                         "liveliness_s}");
+      } else {
+        check_keys(rc.qos->value, rc.qos->loc.file,
+                   {"reliability", "history_depth", "deadline_s", "liveliness_s"}, "'qos'", errors);
+        if (auto r = q["reliability"]) {
+          std::string v = r.as<std::string>("");
+          if (v == "reliable" || v == "best_effort")
+            c.qos.reliable = v == "reliable";
+          else
+            errors.push_back(where + ": reliability must be 'reliable' or 'best_effort', not '" +
+                             v + "'");
+        }
+        double x = 0;
+        if (auto h = q["history_depth"]) {
+          if (!as_double(h, x) || std::floor(x) != x || x < 0 || x > 1e6)
+            errors.push_back(where +
+                             ": history_depth must be an integer in [0, 1e6] (0 = keep all)");
+          else
+            c.qos.history_depth = uint32_t(x);
+        }
+        if (auto d = q["deadline_s"]) {
+          if (!as_double(d, x) || !std::isfinite(x) || x < 0)
+            errors.push_back(where + ": deadline_s must be a finite number >= 0 s (0 = none)");
+          else
+            c.qos.deadline_s = x;
+        }
+        if (auto l = q["liveliness_s"]) {
+          if (!as_double(l, x) || !std::isfinite(x) || x < 0)
+            errors.push_back(where +
+                             ": liveliness_s must be a finite number >= 0 s (0 = infinite)");
+          else
+            c.qos.liveliness_s = x;
+        }
+      }
+    }
+    if (rc.topic) {
+      YAML::Node t = expand_node(rc.topic->value, g.vars, rc.topic->loc, errors);
+      static const std::regex topic_re("[A-Za-z_][A-Za-z0-9_]*(/[A-Za-z_][A-Za-z0-9_]*)*");
+      c.topic = t.as<std::string>("");
+      if (!std::regex_match(c.topic, topic_re))
+        errors.push_back(rc.topic->loc.str() + ": topic '" + c.topic +
+                         "' must be '/'-separated identifiers, e.g. pelorus/fig4/tracks");
+    } else {
+      std::string gname;
+      for (char ch : raw.name.empty() ? std::string("graph") : raw.name)
+        gname += std::isalnum(static_cast<unsigned char>(ch)) ? ch : '_';
+      if (!std::isalpha(static_cast<unsigned char>(gname[0]))) gname = "g" + gname;
+      c.topic = "pelorus/" + gname + "/" + tmp[c.from_node].name + "/" + out.name + "/" +
+                tmp[c.to_node].name + "/" + in.name;
+    }
     g.connections.push_back(c);
+  }
+  // ---- placement: a connection between processes needs a transport
+  if (raw.transport) {
+    ResolvedNode t;
+    if (resolve_node(*raw.transport, t) > 0) {
+      if (t.plugin->desc->kind != PEL_KIND_TRANSPORT)
+        errors.push_back(raw.transport->fields.at("plugin").loc.str() + ": plugin '" + t.plugin_id +
+                         "' is not a transport (its kind is not 'transport')");
+      else
+        g.transport = std::move(t);
+    }
+  }
+  if (!g.processes.empty() && !raw.transport) {
+    for (const auto& c : g.connections)
+      if (tmp[c.from_node].process != tmp[c.to_node].process) {
+        errors.push_back(c.loc.str() + ": connection " + c.text + " crosses processes '" +
+                         g.processes[tmp[c.from_node].process] + "' -> '" +
+                         g.processes[tmp[c.to_node].process] +
+                         "' but the graph has no 'transport' (e.g. transport: {plugin: "
+                         "org.pelorus.dds})");
+        break;
+      }
   }
   for (size_t i = 0; i < tmp.size(); ++i) {
     const auto* d = tmp[i].plugin->desc;
@@ -834,11 +1002,16 @@ Graph resolve_graph(const RawGraph& raw, const PluginRegistry& registry,
   // The resolved config, as recorded: deterministic text independent of includes.
   YAML::Emitter e;
   e << YAML::BeginMap << YAML::Key << "schema" << YAML::Value << "pelorus.graph/1";
+  // The transport's parameters are left out on purpose: the parts of a
+  // distributed run compare this text, and each host may need its own peers.
+  if (!g.processes.empty())
+    e << YAML::Key << "processes" << YAML::Value << YAML::Flow << g.processes;
   e << YAML::Key << "nodes" << YAML::Value << YAML::BeginMap;
   for (const auto& nd : g.nodes) {
     e << YAML::Key << nd.name << YAML::Value << YAML::BeginMap << YAML::Key << "plugin"
       << YAML::Value << nd.plugin_id;
     if (nd.rate_hz > 0) e << YAML::Key << "rate_hz" << YAML::Value << nd.rate_hz;
+    if (!g.processes.empty()) e << YAML::Key << "process" << YAML::Value << g.processes[nd.process];
     if (nd.trigger_port >= 0)
       e << YAML::Key << "trigger" << YAML::Value << nd.plugin->desc->inputs[nd.trigger_port].name;
     e << YAML::Key << "params" << YAML::Value << YAML::BeginMap;

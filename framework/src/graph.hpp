@@ -45,7 +45,7 @@ struct RawNode {
 
 struct RawConnection {
   Sourced from, to;
-  std::optional<Sourced> delay, enabled;
+  std::optional<Sourced> delay, enabled, qos, topic;
   Location loc;
 };
 
@@ -60,6 +60,7 @@ struct ResolvedNode {
   std::string name;
   std::string plugin_id;
   Location loc;
+  size_t process = 0;  // index into Graph::processes (0 when the graph declares none)
   const PluginInfo* plugin = nullptr;
   double rate_hz = 0;
   int trigger_port = -1;
@@ -72,11 +73,21 @@ struct ResolvedNode {
   std::map<std::string, std::string> param_text;  // resolved values as YAML (for the recording)
 };
 
+/// Quality of service of a connection that crosses processes (see abi/transport.h).
+struct ConnectionQos {
+  bool reliable = true;
+  uint32_t history_depth = 0;  // 0 = keep all
+  double deadline_s = 0;       // 0 = none
+  double liveliness_s = 2.0;   // lease: a silent publisher is declared lost after this long
+};
+
 struct ResolvedConnection {
   size_t from_node, from_port, to_node, to_port;
   bool delay = false;
   Location loc;
-  std::string text;  // "a.out -> b.in"
+  std::string text;   // "a.out -> b.in"
+  ConnectionQos qos;  // used only when the ends run in different processes
+  std::string topic;  // transport topic name (default: pelorus/<graph>/<from>/<port>/<to>/<port>)
 };
 
 struct Graph {
@@ -89,7 +100,11 @@ struct Graph {
   std::map<std::string, std::string> vars;
   std::deque<ResolvedNode> nodes;  // in scheduling order (topological, then declaration)
   std::vector<ResolvedConnection> connections;
-  std::string resolved_yaml;  // the merged config, for the recording
+  // Placement: named processes (the first is the default and drives the
+  // simulated clock); empty when the graph runs in one process only.
+  std::vector<std::string> processes;
+  std::optional<ResolvedNode> transport;  // the plugin carrying cross-process connections
+  std::string resolved_yaml;              // the merged config, for the recording
 };
 
 struct RawGraph {
@@ -102,6 +117,8 @@ struct RawGraph {
   std::vector<std::string> plugin_paths;
   std::vector<RawNode> nodes;
   std::vector<RawConnection> connections;
+  std::vector<std::pair<std::string, Location>> processes;
+  std::optional<RawNode> transport;
 };
 
 /// Parses CONFIG and its includes; applies `overrides` ("a.b=value"). Errors appended.

@@ -1,13 +1,16 @@
 #include "runtime.hpp"
 
 #include <fnmatch.h>
+#include <pelorus/abi/transport.h>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <deque>
 #include <filesystem>
+#include <set>
 #include <thread>
 
 #include "mcap.hpp"
@@ -42,6 +45,7 @@ struct Delivery {
 struct OutputRoute {
   const Schema* schema = nullptr;
   std::vector<std::pair<size_t, uint32_t>> direct, delayed;
+  std::vector<size_t> remote;  // indices into Runtime::writers
   uint16_t channel = 0;
   uint32_t sequence = 0;
   bool recorded = false;
@@ -56,12 +60,38 @@ struct NodeRt {
   std::shared_ptr<spdlog::logger> log;
   std::vector<OutputRoute> outputs;
   std::vector<int> input_connected;
+  std::vector<int> local_inputs;  // per input port: connections from nodes of this process
+  bool local = true;              // runs in this process
   bool active = false;
   int64_t period_ns = 0;
   int64_t next_due = 0;
   uint64_t ticks = 0;
   uint64_t periodic_steps = 0;
   uint64_t published = 0, received = 0, errors = 0;
+};
+
+// A connection whose source runs here and whose destination runs elsewhere.
+struct RemoteWriter {
+  size_t conn = 0;  // index into Graph::connections
+  uint32_t id = 0;  // transport writer id
+  uint64_t written = 0;
+};
+
+// A connection whose destination runs here and whose source runs elsewhere.
+struct RemoteReader {
+  size_t conn = 0;
+  uint32_t id = 0;
+  size_t to_node = 0;
+  uint32_t to_port = 0;
+  size_t from_process = 0;
+  const Schema* schema = nullptr;
+  std::deque<std::vector<uint8_t>> pending;  // taken from the transport, not yet delivered
+  uint64_t taken = 0, delivered = 0, malformed = 0;
+  // Until a publisher is first seen the link is "unknown" (a peer may start
+  // later) and the input still counts as connected; only a loss after that is
+  // reported.
+  enum class Link { kUnknown, kUp, kLost } link = Link::kUnknown;
+  uint64_t lost_events = 0, deadline_missed = 0, samples_lost = 0;
 };
 
 struct Runtime {
@@ -79,6 +109,13 @@ struct Runtime {
   std::string stop_reason;
   int failure = 0;  // exit code if a node failed
   uint64_t delivered = 0;
+  // distributed runs
+  const pel_transport_t* tp = nullptr;
+  std::vector<RemoteWriter> writers;
+  std::vector<RemoteReader> readers;
+  bool wrote_remote = false;  // during the current tick
+  uint16_t link_channel = 0;
+  uint32_t link_sequence = 0;
   explicit Runtime(Graph& gr) : g(gr) {}
 
   int64_t clock_now() const { return wall ? wall_epoch + now : now; }
@@ -205,7 +242,8 @@ pel_status_t h_publish(const pel_host_t* h, uint32_t port, const void* msg) {
     return PEL_ERR_INVALID_ARGUMENT;
   }
   n.published++;
-  if (!out.recorded && out.direct.empty() && out.delayed.empty()) return PEL_OK;
+  if (!out.recorded && out.direct.empty() && out.delayed.empty() && out.remote.empty())
+    return PEL_OK;
   auto buf = std::make_shared<MessageBuffer>();
   // One copy per publish: recorded as is, then its spans are pointed into it
   // for every subscriber.
@@ -216,11 +254,198 @@ pel_status_t h_publish(const pel_host_t* h, uint32_t port, const void* msg) {
     rt.rec.write_message(out.channel, out.sequence++, uint64_t(rt.clock_now()),
                          uint64_t(hd.stamp_ns), buf->bytes(), buf->size);
   }
+  for (size_t w : out.remote) {
+    RemoteWriter& rw = rt.writers[w];
+    // Only samples handed over count: a lockstep peer waits for each of them.
+    if (rt.tp->write(rt.tp, rw.id, buf->bytes(), buf->size) == PEL_OK) {
+      rw.written++;
+      rt.wrote_remote = true;
+    } else {
+      n.log->warn("transport write on {} failed: {}", rt.g.connections[rw.conn].topic,
+                  rt.tp->last_error(rt.tp));
+    }
+  }
   patch_spans(*out.schema, *buf, nullptr);  // cannot fail: the host laid the buffer out
   std::shared_ptr<const MessageBuffer> cbuf = buf;
   for (auto [node, p] : out.direct) rt.queue.push_back({node, p, cbuf});
   for (auto [node, p] : out.delayed) rt.delayed.push_back({node, p, cbuf});
   return PEL_OK;
+}
+
+// ---- distributed runs: control messages of the shared clock ------------------
+//
+// One reliable keep-all control topic per graph carries, per process:
+//   HELLO (start-up handshake: graph hash and the set of peers seen),
+//   DONE  (end of tick k: the proposed next time, a stop request, and for each
+//          connection it writes the cumulative number of samples written),
+//   BYE   (the process ends outside the lockstep, e.g. interrupted).
+// Every process takes the earliest proposal as the next tick and delivers on
+// each remote connection exactly the samples counted in the DONE of tick k, so
+// the interleaving never depends on network timing.
+enum ClockKind : uint32_t { kHello = 1, kDone = 2, kBye = 3 };
+constexpr uint32_t kClockMagic = 0x434C4550;  // "PELC"
+
+struct ClockMsg {
+  uint32_t kind = 0;
+  uint32_t process = 0;
+  uint64_t graph_hash = 0;
+  uint64_t tick = 0;
+  int64_t next = INT64_MAX;
+  uint32_t stop = 0;
+  uint32_t exit_code = 0;
+  uint64_t seen_mask = 0;
+  std::vector<std::pair<uint32_t, uint64_t>> counts;  // (connection index, written)
+  std::string reason;
+};
+
+template <class T>
+void put(std::vector<uint8_t>& b, T v) {
+  const auto* p = reinterpret_cast<const uint8_t*>(&v);
+  b.insert(b.end(), p, p + sizeof v);
+}
+template <class T>
+bool get(const uint8_t*& p, const uint8_t* end, T& v) {
+  if (size_t(end - p) < sizeof v) return false;
+  std::memcpy(&v, p, sizeof v);
+  p += sizeof v;
+  return true;
+}
+
+std::vector<uint8_t> encode(const ClockMsg& m) {
+  std::vector<uint8_t> b;
+  put(b, kClockMagic);
+  put(b, m.kind);
+  put(b, m.process);
+  put(b, uint32_t(m.counts.size()));
+  put(b, m.graph_hash);
+  put(b, m.tick);
+  put(b, m.next);
+  put(b, m.stop);
+  put(b, m.exit_code);
+  put(b, m.seen_mask);
+  for (auto [c, n] : m.counts) {
+    put(b, c);
+    put(b, n);
+  }
+  put(b, uint32_t(m.reason.size()));
+  b.insert(b.end(), m.reason.begin(), m.reason.end());
+  return b;
+}
+
+bool decode(const uint8_t* p, size_t size, ClockMsg& m) {
+  const uint8_t* end = p + size;
+  uint32_t magic = 0, n = 0, rl = 0;
+  if (!get(p, end, magic) || magic != kClockMagic) return false;
+  if (!get(p, end, m.kind) || !get(p, end, m.process) || !get(p, end, n) ||
+      !get(p, end, m.graph_hash) || !get(p, end, m.tick) || !get(p, end, m.next) ||
+      !get(p, end, m.stop) || !get(p, end, m.exit_code) || !get(p, end, m.seen_mask))
+    return false;
+  if (n > 1u << 20) return false;
+  m.counts.resize(n);
+  for (auto& [c, k] : m.counts)
+    if (!get(p, end, c) || !get(p, end, k)) return false;
+  if (!get(p, end, rl) || size_t(end - p) < rl) return false;
+  m.reason.assign(reinterpret_cast<const char*>(p), rl);
+  return true;
+}
+
+int64_t ns_of(double s) {
+  return s > 0 ? std::llround(s * 1e9) : 0;
+}
+
+pel_qos_t qos_of(const ConnectionQos& q) {
+  pel_qos_t o{};
+  o.struct_size = sizeof o;
+  o.reliability = q.reliable ? PEL_QOS_RELIABLE : PEL_QOS_BEST_EFFORT;
+  o.history_depth = q.history_depth;
+  o.deadline_ns = ns_of(q.deadline_s);
+  o.liveliness_lease_ns = ns_of(q.liveliness_s);
+  return o;
+}
+
+// Moves everything the transport holds for each reader into its pending queue.
+void take_all(Runtime& rt) {
+  for (auto& r : rt.readers) {
+    uint32_t count = 0;
+    rt.tp->take(
+        rt.tp, r.id,
+        [](void* user, const void* data, size_t size) {
+          auto* rr = static_cast<RemoteReader*>(user);
+          const auto* b = static_cast<const uint8_t*>(data);
+          rr->pending.emplace_back(b, b + size);
+          rr->taken++;
+        },
+        &r, &count);
+  }
+}
+
+// Queues up to `limit` pending samples of reader `r` for delivery.
+void deliver_pending(Runtime& rt, RemoteReader& r, uint64_t limit) {
+  while (!r.pending.empty() && r.delivered < limit) {
+    std::vector<uint8_t> bytes = std::move(r.pending.front());
+    r.pending.pop_front();
+    r.delivered++;
+    auto buf = std::make_shared<MessageBuffer>();
+    std::string err;
+    if (!deserialise(*r.schema, bytes.data(), bytes.size(), *buf, &err)) {
+      r.malformed++;
+      rt.nodes[r.to_node].log->error("dropped a malformed sample from {} ({} bytes): {}",
+                                     rt.g.connections[r.conn].topic, bytes.size(), err);
+      continue;
+    }
+    rt.queue.push_back({r.to_node, r.to_port, std::move(buf)});
+  }
+}
+
+// Liveliness of remote publishers, as the subscribing node sees it: a lost
+// link makes input_connected() report 0 for its port, is logged and recorded
+// on /_pelorus/links; a returning publisher sets it back.
+void update_links(Runtime& rt) {
+  for (auto& r : rt.readers) {
+    pel_endpoint_status_t st{};
+    st.struct_size = sizeof st;
+    if (rt.tp->reader_status(rt.tp, r.id, &st) != PEL_OK) continue;
+    const bool alive = st.alive > 0;
+    const auto& c = rt.g.connections[r.conn];
+    std::string event;
+    if (r.link == RemoteReader::Link::kUp && (!alive || st.lost_events > r.lost_events))
+      event = "lost";
+    else if (r.link != RemoteReader::Link::kUp && alive)
+      event = "alive";
+    if (st.deadline_missed > r.deadline_missed)
+      rt.nodes[r.to_node].log->warn("deadline missed on {} ({} so far)", c.text,
+                                    st.deadline_missed);
+    r.deadline_missed = st.deadline_missed;
+    if (st.samples_lost > r.samples_lost)
+      rt.nodes[r.to_node].log->warn("{} samples lost on {}", st.samples_lost - r.samples_lost,
+                                    c.text);
+    r.samples_lost = st.samples_lost;
+    r.lost_events = st.lost_events;
+    if (event.empty()) continue;
+    auto& n = rt.nodes[r.to_node];
+    const bool first = r.link == RemoteReader::Link::kUnknown;
+    r.link = event == "alive" ? RemoteReader::Link::kUp : RemoteReader::Link::kLost;
+    if (event == "alive" && first)
+      n.log->debug("link {} is up", c.text);
+    else if (event == "alive")
+      n.log->info("link {} is back (publisher alive again)", c.text);
+    else
+      n.log->warn("link {} lost: its publisher in process '{}' is not alive", c.text,
+                  rt.g.processes[r.from_process]);
+    int alive_remote = 0;
+    for (auto& o : rt.readers)
+      if (o.to_node == r.to_node && o.to_port == r.to_port && o.link != RemoteReader::Link::kLost)
+        alive_remote++;
+    n.input_connected[r.to_port] = (n.local_inputs[r.to_port] > 0 || alive_remote > 0) ? 1 : 0;
+    if (rt.recording && !first) {
+      std::string j = "{\"time_ns\": " + std::to_string(rt.clock_now()) + ", \"connection\": \"" +
+                      c.text + "\", \"topic\": \"" + c.topic + "\", \"status\": \"" + event +
+                      "\", \"matched\": " + std::to_string(st.matched) + "}";
+      rt.rec.write_message(rt.link_channel, rt.link_sequence++, uint64_t(rt.clock_now()),
+                           uint64_t(rt.clock_now()), reinterpret_cast<const uint8_t*>(j.data()),
+                           j.size());
+    }
+  }
 }
 
 std::shared_ptr<spdlog::logger> node_logger(const std::string& name) {
@@ -243,6 +468,24 @@ int run_graph(Graph& g, const RunOptions& opt) {
   if (opt.seed >= 0) clock.seed = uint64_t(opt.seed);
   rt.wall = clock.mode == "wall";
   rt.seed = clock.seed;
+  size_t local_proc = 0;
+  const bool distributed = !opt.process.empty();
+  if (distributed) {
+    auto it = std::find(g.processes.begin(), g.processes.end(), opt.process);
+    if (g.processes.empty()) {
+      spdlog::error("{}: --process {} given but the graph declares no 'processes'", g.file,
+                    opt.process);
+      return kExitConfig;
+    }
+    if (it == g.processes.end()) {
+      std::string all;
+      for (auto& p : g.processes) all += (all.empty() ? "" : ", ") + p;
+      spdlog::error("{}: unknown process '{}' (processes: {})", g.file, opt.process, all);
+      return kExitConfig;
+    }
+    local_proc = size_t(it - g.processes.begin());
+  }
+  auto is_local = [&](size_t node) { return !distributed || g.nodes[node].process == local_proc; };
   rt.wall_epoch = std::chrono::duration_cast<std::chrono::nanoseconds>(
                       std::chrono::system_clock::now().time_since_epoch())
                       .count();
@@ -270,17 +513,50 @@ int run_graph(Graph& g, const RunOptions& opt) {
     n.index = i;
     n.log = node_logger(n.spec->name);
     const auto* d = n.spec->plugin->desc;
+    n.local = is_local(i);
     n.outputs.resize(d->output_count);
     n.input_connected.assign(d->input_count, 0);
+    n.local_inputs.assign(d->input_count, 0);
     for (uint32_t p = 0; p < d->output_count; ++p)
       n.outputs[p].schema = find_schema(d->outputs[p].schema);
     if (n.spec->rate_hz > 0)
       n.period_ns = std::max<int64_t>(1, std::llround(1e9 / n.spec->rate_hz));
   }
-  for (const auto& c : g.connections) {
+  bool crosses = false;
+  for (size_t ci = 0; ci < g.connections.size(); ++ci) {
+    const auto& c = g.connections[ci];
+    bool from_here = is_local(c.from_node), to_here = is_local(c.to_node);
     auto& r = rt.nodes[c.from_node].outputs[c.from_port];
-    (c.delay ? r.delayed : r.direct).push_back({c.to_node, uint32_t(c.to_port)});
-    rt.nodes[c.to_node].input_connected[c.to_port] = 1;
+    if (from_here && to_here) {
+      (c.delay ? r.delayed : r.direct).push_back({c.to_node, uint32_t(c.to_port)});
+      rt.nodes[c.to_node].local_inputs[c.to_port]++;
+    } else if (from_here) {
+      r.remote.push_back(rt.writers.size());
+      rt.writers.push_back({ci, 0, 0});
+    } else if (to_here) {
+      RemoteReader rr;
+      rr.conn = ci;
+      rr.to_node = c.to_node;
+      rr.to_port = uint32_t(c.to_port);
+      rr.from_process = g.nodes[c.from_node].process;
+      rr.schema = rt.nodes[c.from_node].outputs[c.from_port].schema;
+      rt.readers.push_back(std::move(rr));
+    }
+    if (to_here) rt.nodes[c.to_node].input_connected[c.to_port] = 1;
+    crosses |= distributed && g.nodes[c.from_node].process != g.nodes[c.to_node].process;
+  }
+  // Processes that share this run: the lockstep waits for all of them.
+  std::vector<size_t> peers;
+  if (distributed)
+    for (size_t p = 0; p < g.processes.size(); ++p) {
+      if (p == local_proc) continue;
+      bool used = false;
+      for (const auto& nd : g.nodes) used |= nd.process == p;
+      if (used) peers.push_back(p);
+    }
+  if (distributed && (crosses || !peers.empty()) && !g.transport) {
+    spdlog::error("{}: the graph places nodes in several processes but has no 'transport'", g.file);
+    return kExitConfig;
   }
   if (rt.recording) {
     std::map<std::string, uint16_t> schema_ids;
@@ -290,6 +566,7 @@ int run_graph(Graph& g, const RunOptions& opt) {
     std::vector<std::string> exclude = g.record_exclude;
     exclude.insert(exclude.end(), opt.record_exclude.begin(), opt.record_exclude.end());
     for (auto& n : rt.nodes) {
+      if (!n.local) continue;
       const auto* d = n.spec->plugin->desc;
       for (uint32_t p = 0; p < d->output_count; ++p) {
         auto& out = n.outputs[p];
@@ -312,10 +589,21 @@ int run_graph(Graph& g, const RunOptions& opt) {
                                             {"clock", clock.mode},
                                             {"host_version", PELORUS_VERSION}};
     for (auto& n : rt.nodes)
-      meta["plugin." + n.spec->name] = n.spec->plugin_id + " " + n.spec->plugin->desc->version;
+      if (n.local)
+        meta["plugin." + n.spec->name] = n.spec->plugin_id + " " + n.spec->plugin->desc->version;
+    if (distributed) meta["process"] = opt.process;
     rt.rec.add_metadata("pelorus.run", meta);
+    if (!rt.readers.empty()) {
+      uint16_t ls =
+          rt.rec.add_schema("pelorus.LinkStatus", "jsonschema",
+                            R"({"type":"object","properties":{"time_ns":{"type":"integer"},)"
+                            R"("connection":{"type":"string"},"topic":{"type":"string"},)"
+                            R"("status":{"enum":["lost","alive"]},"matched":{"type":"integer"}}})");
+      rt.link_channel = rt.rec.add_channel(ls, "/_pelorus/links", "json", {});
+    }
   }
   for (auto& n : rt.nodes) {
+    if (!n.local) continue;
     for (uint32_t p = 0; p < n.spec->plugin->desc->output_count; ++p)
       if (!n.outputs[p].schema)
         spdlog::warn(
@@ -327,7 +615,7 @@ int run_graph(Graph& g, const RunOptions& opt) {
   // ---- lifecycle: create, configure, activate
   int result = kExitOk;
   std::vector<NodeRt*> created;
-  for (auto& n : rt.nodes) {
+  auto init_host = [](NodeRt& n) {
     n.host.struct_size = sizeof(pel_host_t);
     n.host.abi_version = PEL_ABI_VERSION_INIT;
     n.host.host_data = &n;
@@ -339,6 +627,273 @@ int run_graph(Graph& g, const RunOptions& opt) {
     n.host.seed = h_seed;
     n.host.request_stop = h_request_stop;
     n.host.input_connected = h_input_connected;
+  };
+  // The transport comes up before every node (so that nothing a node publishes
+  // in activate() is lost) and goes down after all of them.
+  NodeRt tnode;
+  bool transport_active = false;
+  const bool lockstep = distributed && !rt.wall && !peers.empty();
+  const uint64_t graph_hash = fnv1a(g.resolved_yaml);
+  uint32_t clock_writer = 0, clock_reader = 0;
+  auto fail_transport = [&](const std::string& what) {
+    spdlog::error("transport ({}): {}", g.transport ? g.transport->plugin_id : "-", what);
+    result = kExitRuntime;
+  };
+  if (distributed && g.transport && (crosses || !peers.empty())) {
+    tnode.spec = &*g.transport;
+    tnode.rt = &rt;
+    tnode.index = SIZE_MAX;
+    tnode.log = node_logger("transport");
+    init_host(tnode);
+    char err[512] = {0};
+    tnode.inst = tnode.spec->plugin->library->factory->create(tnode.spec->plugin_id.c_str(),
+                                                              &tnode.host, err, sizeof err);
+    if (!tnode.inst) {
+      fail_transport(std::string("cannot create: ") + err);
+    } else if (tnode.inst->configure(tnode.inst) != PEL_OK) {
+      fail_transport(std::string("configure failed: ") + tnode.inst->last_error(tnode.inst));
+      result = kExitConfig;
+    } else if (tnode.inst->activate(tnode.inst) != PEL_OK) {
+      fail_transport(std::string("activate failed: ") + tnode.inst->last_error(tnode.inst));
+    } else {
+      transport_active = true;
+      rt.tp = static_cast<const pel_transport_t*>(
+          tnode.inst->get_extension(tnode.inst, PEL_EXT_TRANSPORT));
+      if (!rt.tp || rt.tp->struct_size < sizeof(pel_transport_t))
+        fail_transport("the plugin does not provide " PEL_EXT_TRANSPORT);
+    }
+    if (result == kExitOk) {
+      for (auto& w : rt.writers) {
+        const auto& c = g.connections[w.conn];
+        const Schema* sc = rt.nodes[c.from_node].outputs[c.from_port].schema;
+        std::string type = sc ? sc->name + "/" + std::to_string(sc->version) : "";
+        pel_qos_t q = qos_of(c.qos);
+        if (!sc || rt.tp->open_writer(rt.tp, c.topic.c_str(), type.c_str(), &q, &w.id) != PEL_OK) {
+          fail_transport("cannot open a writer for " + c.text + " on topic " + c.topic + ": " +
+                         (sc ? rt.tp->last_error(rt.tp) : "schema unknown to this host"));
+          break;
+        }
+        spdlog::debug("{} -> transport topic {}", c.text, c.topic);
+      }
+    }
+    if (result == kExitOk) {
+      for (auto& r : rt.readers) {
+        const auto& c = g.connections[r.conn];
+        std::string type = r.schema ? r.schema->name + "/" + std::to_string(r.schema->version) : "";
+        pel_qos_t q = qos_of(c.qos);
+        if (!r.schema ||
+            rt.tp->open_reader(rt.tp, c.topic.c_str(), type.c_str(), &q, &r.id) != PEL_OK) {
+          fail_transport("cannot open a reader for " + c.text + " on topic " + c.topic + ": " +
+                         (r.schema ? rt.tp->last_error(rt.tp) : "schema unknown to this host"));
+          break;
+        }
+      }
+    }
+    if (result == kExitOk && lockstep) {
+      std::string gname;
+      for (char ch : g.name.empty() ? std::string("graph") : g.name)
+        gname += std::isalnum(static_cast<unsigned char>(ch)) ? ch : '_';
+      std::string topic = "pelorus/" + gname + "/_clock";
+      ConnectionQos cq;  // reliable, keep all
+      pel_qos_t q = qos_of(cq);
+      if (rt.tp->open_writer(rt.tp, topic.c_str(), "pelorus.Clock/1", &q, &clock_writer) !=
+              PEL_OK ||
+          rt.tp->open_reader(rt.tp, topic.c_str(), "pelorus.Clock/1", &q, &clock_reader) != PEL_OK)
+        fail_transport("cannot open the clock topic " + topic + ": " + rt.tp->last_error(rt.tp));
+    }
+  }
+
+  // ---- shared clock: control messages and the waits of the lockstep
+  std::deque<ClockMsg> inbox;
+  std::vector<uint64_t> deliver_limit(rt.readers.size(), 0);
+  auto send = [&](const ClockMsg& m) {
+    auto b = encode(m);
+    if (rt.tp->write(rt.tp, clock_writer, b.data(), b.size()) != PEL_OK)
+      spdlog::warn("transport: clock message not sent: {}", rt.tp->last_error(rt.tp));
+  };
+  auto poll_clock = [&] {
+    uint32_t count = 0;
+    rt.tp->take(
+        rt.tp, clock_reader,
+        [](void* user, const void* data, size_t size) {
+          ClockMsg m;
+          if (decode(static_cast<const uint8_t*>(data), size, m))
+            static_cast<std::deque<ClockMsg>*>(user)->push_back(std::move(m));
+        },
+        &inbox, &count);
+    // A transport may hand our own control messages back (same topic): ignore them.
+    for (auto it = inbox.begin(); it != inbox.end();)
+      it = it->process == local_proc ? inbox.erase(it) : std::next(it);
+  };
+  const int64_t peer_timeout_ns = ns_of(std::max(0.1, opt.peer_timeout_s));
+  auto peer_names = [&](const std::vector<size_t>& ps) {
+    std::string s;
+    for (size_t p : ps) s += (s.empty() ? "" : ", ") + g.processes[p];
+    return s;
+  };
+  // Start-up: every peer is there, runs the same graph, and every connection is matched.
+  auto handshake = [&]() -> bool {
+    const uint64_t all = [&] {
+      uint64_t m = 1ull << local_proc;
+      for (size_t p : peers) m |= 1ull << p;
+      return m;
+    }();
+    uint64_t seen = 1ull << local_proc, confirmed = 0;
+    auto start = std::chrono::steady_clock::now();
+    auto last_hello = start - std::chrono::seconds(1);
+    spdlog::info("process '{}': waiting for {}", opt.process, peer_names(peers));
+    for (;;) {
+      auto nowc = std::chrono::steady_clock::now();
+      if (nowc - last_hello > std::chrono::milliseconds(100)) {
+        ClockMsg h;
+        h.kind = kHello;
+        h.process = uint32_t(local_proc);
+        h.graph_hash = graph_hash;
+        h.seen_mask = seen;
+        send(h);
+        last_hello = nowc;
+      }
+      poll_clock();
+      for (auto it = inbox.begin(); it != inbox.end();) {
+        if (it->kind != kHello) {
+          ++it;
+          continue;
+        }
+        if (it->graph_hash != graph_hash) {
+          spdlog::error(
+              "process '{}' runs a different graph than this one ({}): check that both "
+              "use the same config and --set options",
+              it->process < g.processes.size() ? g.processes[it->process] : "?", g.file);
+          return false;
+        }
+        seen |= 1ull << it->process;
+        if ((it->seen_mask & all) == all) confirmed |= 1ull << it->process;
+        it = inbox.erase(it);
+      }
+      bool matched = true;
+      for (auto& w : rt.writers) {
+        pel_endpoint_status_t st{};
+        st.struct_size = sizeof st;
+        matched &= rt.tp->writer_status(rt.tp, w.id, &st) == PEL_OK && st.matched > 0;
+      }
+      for (auto& r : rt.readers) {
+        pel_endpoint_status_t st{};
+        st.struct_size = sizeof st;
+        matched &= rt.tp->reader_status(rt.tp, r.id, &st) == PEL_OK && st.matched > 0;
+      }
+      if ((confirmed | (1ull << local_proc)) == all && (seen & all) == all && matched) {
+        ClockMsg h;  // a last one, so that every peer sees our complete set
+        h.kind = kHello;
+        h.process = uint32_t(local_proc);
+        h.graph_hash = graph_hash;
+        h.seen_mask = seen;
+        send(h);
+        spdlog::info("process '{}': all processes connected", opt.process);
+        return true;
+      }
+      if (g_stop_requested.load()) return false;
+      if (nowc - start > std::chrono::nanoseconds(peer_timeout_ns)) {
+        std::vector<size_t> missing;
+        for (size_t p : peers)
+          if (!((seen >> p) & 1) || !((confirmed >> p) & 1)) missing.push_back(p);
+        spdlog::error("process '{}': no complete connection to {} after {:.0f} s", opt.process,
+                      missing.empty() ? std::string("the peers' endpoints") : peer_names(missing),
+                      std::chrono::duration<double>(nowc - start).count());
+        return false;
+      }
+      rt.tp->wait(rt.tp, 20'000'000);
+    }
+  };
+  // End of tick k: tell the peers, then wait for theirs and for every sample
+  // they counted. Returns false if a peer cannot be heard (failure set).
+  uint64_t tick_k = 0;
+  auto barrier = [&](int64_t& next, bool& stop, std::string& reason, int& peer_exit) -> bool {
+    ClockMsg d;
+    d.kind = kDone;
+    d.process = uint32_t(local_proc);
+    d.graph_hash = graph_hash;
+    d.tick = tick_k;
+    d.next = next;
+    d.stop = stop ? 1 : 0;
+    d.exit_code = uint32_t(rt.failure);
+    d.reason = stop ? rt.stop_reason : "";
+    for (auto& w : rt.writers) d.counts.push_back({uint32_t(w.conn), w.written});
+    send(d);
+    std::map<size_t, ClockMsg> got;
+    auto last_progress = std::chrono::steady_clock::now();
+    for (;;) {
+      poll_clock();
+      size_t before = got.size();
+      for (auto it = inbox.begin(); it != inbox.end();) {
+        if (it->kind == kHello) {
+          it = inbox.erase(it);
+        } else if (it->kind == kDone && it->tick == tick_k) {
+          got[it->process] = *it;
+          it = inbox.erase(it);
+        } else if (it->kind == kBye) {
+          // A BYE right behind this tick's DONE adds nothing; keep it for the
+          // end-of-run wait instead.
+          if (!got.count(it->process)) got[it->process] = *it;
+          ++it;
+        } else {
+          ++it;  // a later tick of a faster peer
+        }
+      }
+      bool bye = false;
+      for (auto& [p, m] : got) bye |= m.kind == kBye;
+      if (bye) break;
+      bool all = got.size() == peers.size();
+      if (all) {
+        take_all(rt);
+        for (size_t i = 0; i < rt.readers.size(); ++i) {
+          auto& r = rt.readers[i];
+          uint64_t need = 0;
+          for (auto [c, n] : got[r.from_process].counts)
+            if (c == r.conn) need = n;
+          deliver_limit[i] = need;
+          uint64_t have = r.taken;
+          if (have < need && g.connections[r.conn].qos.reliable) all = false;
+        }
+        if (all) break;
+      }
+      auto nowc = std::chrono::steady_clock::now();
+      if (got.size() != before) last_progress = nowc;
+      if (g_stop_requested.load()) {
+        rt.stop_reason = "interrupted";
+        return false;
+      }
+      if (nowc - last_progress > std::chrono::nanoseconds(peer_timeout_ns)) {
+        std::vector<size_t> missing;
+        for (size_t p : peers)
+          if (!got.count(p)) missing.push_back(p);
+        rt.stop_reason =
+            "no answer from process " +
+            (missing.empty() ? std::string("(samples missing)") : peer_names(missing)) + " for " +
+            std::to_string(opt.peer_timeout_s) +
+            " s at t = " + std::to_string(double(rt.now) * 1e-9) + " s";
+        rt.failure = kExitRuntime;
+        return false;
+      }
+      rt.tp->wait(rt.tp, 20'000'000);
+    }
+    for (auto& [p, m] : got) {
+      if (m.kind == kDone) next = std::min(next, m.next);
+      if (m.kind == kBye || m.stop) {
+        stop = true;
+        if (reason.empty())
+          reason = "process '" + g.processes[p] + "' " + (m.kind == kBye ? "ended" : "stopped") +
+                   (m.reason.empty() ? "" : ": " + m.reason);
+        if (m.exit_code != 0) peer_exit = kExitRuntime;
+      }
+    }
+    tick_k++;
+    return true;
+  };
+  if (result == kExitOk && lockstep && !handshake()) result = kExitRuntime;
+
+  for (auto& n : rt.nodes) {
+    if (!n.local || result != kExitOk) continue;
+    init_host(n);
     char err[512] = {0};
     n.inst = n.spec->plugin->library->factory->create(n.spec->plugin_id.c_str(), &n.host, err,
                                                       sizeof err);
@@ -383,16 +938,40 @@ int run_graph(Graph& g, const RunOptions& opt) {
   uint64_t ticks = 0;
   if (result == kExitOk) {
     for (;;) {
-      if (g_stop_requested.load()) {
+      if (g_stop_requested.load() && !rt.stop) {
         rt.stop = true;
         rt.stop_reason = "interrupted";
         result = kExitInterrupted;
       }
-      if (rt.stop) break;
+      if (rt.stop && !lockstep) break;
       int64_t next = INT64_MAX;
       for (auto& n : rt.nodes)
         if (n.active && n.period_ns > 0) next = std::min(next, n.next_due);
       if (!rt.delayed.empty()) next = std::min(next, rt.now + 1);
+      if (lockstep) {
+        // What we wrote this tick reaches the peers at the next tick, like a
+        // delayed connection; then every process agrees on time and stop.
+        if (rt.wrote_remote) next = std::min(next, rt.now + 1);
+        rt.wrote_remote = false;
+        bool stop = rt.stop;
+        std::string reason;
+        int peer_exit = 0;
+        if (!barrier(next, stop, reason, peer_exit)) {
+          if (rt.stop_reason == "interrupted") result = kExitInterrupted;
+          break;
+        }
+        if (stop) {
+          if (!rt.stop) {
+            rt.stop = true;
+            rt.stop_reason = reason;
+            if (peer_exit && !rt.failure) rt.failure = peer_exit;
+          }
+          break;
+        }
+      } else if (distributed && !rt.readers.empty()) {
+        // Wall clock: keep polling the links even when nothing local is due.
+        next = std::min(next, rt.now + 10'000'000);
+      }
       if (next == INT64_MAX) {
         rt.stop_reason = "no periodic node left to run";
         break;
@@ -411,9 +990,15 @@ int run_graph(Graph& g, const RunOptions& opt) {
       }
       rt.now = next;
       ticks++;
-      if (!rt.delayed.empty()) {
+      if (rt.tp) {
+        if (!lockstep) take_all(rt);
+        update_links(rt);
+      }
+      if (!rt.delayed.empty() || !rt.readers.empty()) {
         for (auto& d : rt.delayed) rt.queue.push_back(std::move(d));
         rt.delayed.clear();
+        for (size_t i = 0; i < rt.readers.size(); ++i)
+          deliver_pending(rt, rt.readers[i], lockstep ? deliver_limit[i] : UINT64_MAX);
         rt.drain();
       }
       for (auto& n : rt.nodes) {
@@ -442,6 +1027,39 @@ int run_graph(Graph& g, const RunOptions& opt) {
   }
   rt.drain();  // messages published during deactivate go to the recording only
   for (auto it = created.rbegin(); it != created.rend(); ++it) (*it)->inst->destroy((*it)->inst);
+  if (tnode.inst) {
+    if (lockstep && rt.tp && result != kExitConfig) {
+      // Peers still in the lockstep learn that we left instead of timing out;
+      // after a normal end, waiting for their BYE (briefly) makes sure they
+      // read our last DONE before this process takes its endpoints down.
+      ClockMsg bye;
+      bye.kind = kBye;
+      bye.process = uint32_t(local_proc);
+      bye.graph_hash = graph_hash;
+      bye.exit_code = uint32_t(result);
+      bye.reason = rt.stop_reason;
+      send(bye);
+      std::set<uint32_t> byes;
+      for (auto& m : inbox)
+        if (m.kind == kBye) byes.insert(m.process);
+      auto until = std::chrono::steady_clock::now() + std::chrono::seconds(2);
+      while (byes.size() < peers.size() && std::chrono::steady_clock::now() < until &&
+             !g_stop_requested.load()) {
+        rt.tp->wait(rt.tp, 10'000'000);
+        poll_clock();
+        for (auto& m : inbox)
+          if (m.kind == kBye) byes.insert(m.process);
+        inbox.clear();
+      }
+    }
+    for (auto& r : rt.readers)
+      if (r.malformed)
+        spdlog::warn("{}: {} malformed samples dropped", g.connections[r.conn].text, r.malformed);
+    rt.tp = nullptr;
+    if (transport_active && tnode.inst->deactivate(tnode.inst) != PEL_OK)
+      spdlog::warn("transport: deactivate failed: {}", tnode.inst->last_error(tnode.inst));
+    tnode.inst->destroy(tnode.inst);
+  }
   if (rt.recording) rt.rec.close();
   double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   spdlog::debug("{} ticks, {} messages delivered, {:.3f} s wall", ticks, rt.delivered, wall_s);

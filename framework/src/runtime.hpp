@@ -9,6 +9,18 @@
 //     each message goes to its subscribers in publish order via on_input, and a
 //     node whose trigger input received the message steps right after;
 //     messages published meanwhile join the end of the queue.
+//
+// Distributed runs (`--process NAME` on a graph with `processes:`): only the
+// local nodes run; a connection from a local to a remote node is written to
+// the graph's transport, one from a remote node is read from it. Such a
+// connection behaves like a delayed one: a message published at tick t
+// reaches the other process at the beginning of its next tick. On the
+// simulated clock the processes run in lockstep (see "shared clock" in
+// runtime.cpp): each tick they exchange a control message with their next due
+// time and how many messages they wrote on each connection; every process
+// then takes the earliest time as the next tick and delivers exactly the
+// messages written before it, so a distributed run is deterministic. On the
+// wall clock each process keeps its own clock and delivers what arrived.
 #pragma once
 
 #include <atomic>
@@ -29,6 +41,10 @@ struct RunOptions {
   std::string record_path;      // empty: the graph's (if any)
   bool no_record = false;
   std::vector<std::string> record_exclude;  // extra topic globs to leave out
+  // Distributed runs: run only the nodes placed in this process (empty = the
+  // whole graph in this process, placement ignored).
+  std::string process;
+  double peer_timeout_s = 60;  // sim clock: give up on a silent or missing peer after this long
 };
 
 enum ExitCode {

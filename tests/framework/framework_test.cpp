@@ -2,8 +2,10 @@
 // errors with locations, scheduling, recording determinism, ABI refusal,
 // fault isolation, export, and plugins built with another compiler.
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <cstdlib>
@@ -409,4 +411,156 @@ TEST(FrameworkRecord, ExcludedTopicsAreNotRecorded) {
   long count = 0;
   s >> count;
   EXPECT_EQ(count, 11);
+}
+
+// ---- distributed runs (placement in processes, the shared clock, link status)
+
+namespace {
+
+std::string split_args(const std::string& d) {
+  return kConfigs + "/split.yaml --set vars.spool=" + d + "/spool --set vars.out=" + d +
+         "/sink.txt";
+}
+
+// Starts `args` in the background; returns the pid.
+pid_t spawn(const std::string& args, const std::string& log) {
+  pid_t pid = fork();
+  if (pid == 0) {
+    std::string cmd = "cd " + fs::temp_directory_path().string() +
+                      " && PELORUS_PLUGIN_PATH=" + kTestPlugins + " exec " + bin() + " " + args +
+                      " > " + log + " 2>&1";
+    execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  return pid;
+}
+
+int wait_exit(pid_t pid) {
+  int st = 0;
+  waitpid(pid, &st, 0);
+  return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+}
+
+}  // namespace
+
+TEST(FrameworkDistributed, ValidateReportsPlacement) {
+  auto d = tmpdir("split_validate");
+  auto r = pelorus("validate " + split_args(d));
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("processes: a (1 nodes), b (2 nodes)"), std::string::npos) << r.out;
+}
+
+TEST(FrameworkDistributed, TwoProcessesMatchTheSingleProcessTwinExactly) {
+  auto d = tmpdir("split_run");
+  pid_t b = spawn("run " + split_args(d) + " --process b --record " + d + "/b.mcap", d + "/b.log");
+  auto a = pelorus("run " + split_args(d) + " --process a --record " + d + "/a.mcap");
+  int rb = wait_exit(b);
+  ASSERT_EQ(a.code, 0) << a.out;
+  ASSERT_EQ(rb, 0) << slurp(d + "/b.log");
+  std::string distributed = slurp(d + "/sink.txt");
+  // The same graph in one process, with the crossing connections delayed.
+  auto t = tmpdir("split_twin");
+  auto one = pelorus("run " + split_args(t) + " --set vars.delay=true --record " + t + "/one.mcap");
+  ASSERT_EQ(one.code, 0) << one.out;
+  EXPECT_EQ(distributed, slurp(t + "/sink.txt"));
+  EXPECT_FALSE(distributed.empty());
+  // Message by message, with times: the relay's output recorded by process b.
+  auto e1 = pelorus("export " + d + "/b.mcap --topic /relay/out --format csv");
+  auto e2 = pelorus("export " + t + "/one.mcap --topic /relay/out --format csv");
+  ASSERT_EQ(e1.code, 0) << e1.out;
+  EXPECT_EQ(e1.out, e2.out);
+  EXPECT_GT(std::count(e1.out.begin(), e1.out.end(), '\n'), 90);
+}
+
+TEST(FrameworkDistributed, StopRequestInOneProcessEndsBoth) {
+  auto d = tmpdir("split_stop");
+  // Both parts get the same graph (a different --set would be refused as another graph).
+  const std::string stop = " --set source.stop_after=25";
+  pid_t b = spawn("run " + split_args(d) + stop + " --process b --no-record", d + "/b.log");
+  auto a = pelorus("run " + split_args(d) + stop + " --process a --no-record");
+  int rb = wait_exit(b);
+  ASSERT_EQ(a.code, 0) << a.out;
+  ASSERT_EQ(rb, 0) << slurp(d + "/b.log");
+  EXPECT_NE(slurp(d + "/b.log").find("process 'a' stopped"), std::string::npos)
+      << slurp(d + "/b.log");
+  std::istringstream s(slurp(d + "/sink.txt"));
+  long count = 0;
+  s >> count;
+  EXPECT_EQ(count, 24);  // the 25th message would reach b only at the next tick
+}
+
+TEST(FrameworkDistributed, PartsRunningDifferentGraphsAreRefused) {
+  auto d = tmpdir("split_mismatch");
+  pid_t b =
+      spawn("run " + split_args(d) + " --process b --no-record --peer-timeout 5 --set relay.add=1",
+            d + "/b.log");
+  auto a = pelorus("run " + split_args(d) + " --process a --no-record --peer-timeout 5");
+  int rb = wait_exit(b);
+  EXPECT_EQ(a.code, 4) << a.out;
+  EXPECT_EQ(rb, 4) << slurp(d + "/b.log");
+  EXPECT_NE(a.out.find("process 'b' runs a different graph"), std::string::npos) << a.out;
+}
+
+TEST(FrameworkDistributed, MissingPeerIsReportedByName) {
+  auto d = tmpdir("split_alone");
+  auto r = pelorus("run " + split_args(d) + " --process b --no-record --peer-timeout 1");
+  EXPECT_EQ(r.code, 4) << r.out;
+  EXPECT_NE(r.out.find("no complete connection to a"), std::string::npos) << r.out;
+}
+
+TEST(FrameworkDistributed, UnknownProcessAndMissingTransportAreConfigErrors) {
+  auto d = tmpdir("split_bad");
+  auto r = pelorus("run " + split_args(d) + " --process c --no-record");
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("unknown process 'c' (processes: a, b)"), std::string::npos) << r.out;
+  std::string f = write(d, "notransport.yaml",
+                        "processes: [a, b]\nnodes:\n"
+                        "  s: {plugin: org.pelorus.test.counter, rate_hz: 1, process: a}\n"
+                        "  k: {plugin: org.pelorus.test.sink, process: b}\n"
+                        "connections:\n  - {from: s.out, to: k.in}\n");
+  r = pelorus("validate " + f);
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find(f + ":6:5: connection s.out -> k.in crosses processes 'a' -> 'b'"),
+            std::string::npos)
+      << r.out;
+  f = write(d, "badproc.yaml",
+            "processes: [a]\nnodes:\n  s: {plugin: org.pelorus.test.counter, rate_hz: 1, "
+            "process: x}\n");
+  r = pelorus("validate " + f);
+  EXPECT_NE(r.out.find(f + ":3:62: node 's': unknown process 'x' (processes: a)"),
+            std::string::npos)
+      << r.out;
+  f = write(d, "badqos.yaml",
+            "processes: [a, b]\ntransport: {plugin: org.pelorus.test.spool_transport, params: "
+            "{dir: x}}\nnodes:\n"
+            "  s: {plugin: org.pelorus.test.counter, rate_hz: 1, process: a}\n"
+            "  k: {plugin: org.pelorus.test.sink, process: b}\n"
+            "connections:\n  - {from: s.out, to: k.in, qos: {reliability: sometimes, depth: 3}}\n");
+  r = pelorus("validate " + f);
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("reliability must be 'reliable' or 'best_effort', not 'sometimes'"),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("unknown key 'depth' in 'qos'"), std::string::npos) << r.out;
+  f = write(d, "nottransport.yaml",
+            "processes: [a]\ntransport: {plugin: org.pelorus.test.counter}\nnodes:\n"
+            "  s: {plugin: org.pelorus.test.counter, rate_hz: 1}\n");
+  r = pelorus("validate " + f);
+  EXPECT_NE(r.out.find("is not a transport"), std::string::npos) << r.out;
+}
+
+TEST(FrameworkDistributed, LostPublisherOnWallClockIsReportedAndRecorded) {
+  auto d = tmpdir("split_wall");
+  // b outlives a by two seconds: it must notice the loss, keep running and record it.
+  pid_t b = spawn(
+      "run " + split_args(d) + " --process b --clock wall --duration 3 --record " + d + "/b.mcap",
+      d + "/b.log");
+  auto a = pelorus("run " + split_args(d) + " --process a --clock wall --duration 1 --no-record");
+  int rb = wait_exit(b);
+  ASSERT_EQ(a.code, 0) << a.out;
+  ASSERT_EQ(rb, 0) << slurp(d + "/b.log");
+  std::string log = slurp(d + "/b.log");
+  EXPECT_NE(log.find("link source.out -> relay.in lost"), std::string::npos) << log;
+  auto links = pelorus("export " + d + "/b.mcap --list");
+  EXPECT_NE(links.out.find("/_pelorus/links"), std::string::npos) << links.out;
 }

@@ -95,6 +95,8 @@ class ObstacleManagerNode : public Node {
     }
   }
 
+  void activate() override { tracks_were_up_ = input_connected(kTracks); }
+
   void on_input(uint32_t port, const void* msg) override {
     if (port == kTracks) {
       const auto& t = *static_cast<const pel_tracks_t*>(msg);
@@ -148,6 +150,16 @@ class ObstacleManagerNode : public Node {
   }
 
   void step(int64_t now_ns) override {
+    // A tracker in another process can vanish (link cut, process died): the
+    // host then reports the input as disconnected. Its tracks are treated as
+    // lost once (predicted open loop, loss factor, dropped after t_lost_max_s);
+    // the next scan from a returning tracker regains them.
+    const bool tracks_up = input_connected(kTracks);
+    if (tracks_were_up_ && !tracks_up) {
+      log_warn("tracker link lost: treating its tracks as lost");
+      mgr_->update(Source::kTrack, now_ns, {}, true);
+    }
+    tracks_were_up_ = tracks_up;
     const auto list = mgr_->obstacles(now_ns);
     out_.clear();
     for (const Obstacle& o : list) {
@@ -178,6 +190,7 @@ class ObstacleManagerNode : public Node {
 
  private:
   std::unique_ptr<ObstacleManager> mgr_;
+  bool tracks_were_up_ = false;
   std::vector<Measurement> scan_;
   std::vector<pel_obstacle_t> out_;
 };

@@ -38,22 +38,22 @@ typedef enum pel_reliability {
  * same values from the host (taken from the connection in the graph). */
 typedef struct pel_qos {
   uint32_t struct_size;
-  uint32_t reliability;         /* pel_reliability_t */
-  uint32_t history_depth;       /* keep-last depth; 0 = keep all */
-  uint32_t reserved;            /* 0 */
-  int64_t deadline_ns;          /* expected maximum period between samples; 0 = none */
-  int64_t liveliness_lease_ns;  /* a writer not heard of for this long is lost; 0 = infinite */
+  uint32_t reliability;        /* pel_reliability_t */
+  uint32_t history_depth;      /* keep-last depth; 0 = keep all */
+  uint32_t reserved;           /* 0 */
+  int64_t deadline_ns;         /* expected maximum period between samples; 0 = none */
+  int64_t liveliness_lease_ns; /* a writer not heard of for this long is lost; 0 = infinite */
 } pel_qos_t;
 
 /* What a reader or writer currently knows of its peers. */
 typedef struct pel_endpoint_status {
   uint32_t struct_size;
-  uint32_t matched;           /* remote endpoints currently matched */
-  uint32_t alive;             /* reader: matched writers whose liveliness holds; writer: = matched */
-  uint32_t reserved;          /* 0 */
-  uint64_t lost_events;       /* reader: times a matched writer lost liveliness (cumulative) */
-  uint64_t deadline_missed;   /* deadlines missed (cumulative) */
-  uint64_t samples_lost;      /* samples known to be lost (best effort gaps), cumulative */
+  uint32_t matched;         /* remote endpoints currently matched */
+  uint32_t alive;           /* reader: matched writers whose liveliness holds; writer: = matched */
+  uint32_t reserved;        /* 0 */
+  uint64_t lost_events;     /* reader: times a matched writer lost liveliness (cumulative) */
+  uint64_t deadline_missed; /* deadlines missed (cumulative) */
+  uint64_t samples_lost;    /* samples known to be lost (best effort gaps), cumulative */
 } pel_endpoint_status_t;
 
 /* Receives one sample inside take(). `data` is valid only during the call. */
