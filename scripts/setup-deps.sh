@@ -10,6 +10,8 @@ PKGS=(
   clang libc++-dev libc++abi-dev libclang-rt-14-dev
   python3 python3-nmea2 gpsd gpsd-clients
   valgrind
+  libfastrtps-dev libfastcdr-dev iproute2
+  librsvg2-dev libcairo2-dev
 )
 missing=()
 for p in "${PKGS[@]}"; do
