@@ -20,6 +20,7 @@ params:
   sample_time_s: {type: double, default: 5.0, unit: s, range: [0.1, 60]}
   horizon_s: {type: double, default: 300.0, unit: s, range: [1, 3600]}
   own_dt_s: {type: double, default: 2.5, unit: s, range: [0.01, 60], description: "guidance step of the own-ship prediction (libs/marine splits RK4 to <= 0.5 s)"}
+  own_steady_state: {type: bool, default: true, description: "own-ship prediction: once the closed loop has converged, advance analytically along the straight line until the guidance changes (libs/marine steady-state path; bound in README)"}
   course_offsets_deg: {type: double_array, default: [-90, -75, -60, -45, -30, -15, 0, 15, 30, 45, 60, 75, 90], unit: deg}
   speed_factors: {type: double_array, default: [1, 0.5, 0]}
   d_init_m: {type: double, default: 1852.0, unit: m}

@@ -81,7 +81,45 @@ int substeps_for(const Autopilot& ap, double dt) {
   return std::max(1, static_cast<int>(std::ceil(dt * lam / 2.5 - 1e-9)));
 }
 
-// One loop for both guidance modes; `ref` gives (chi_d, u_d) for the state.
+// What the guidance gives for one state: the desired course/speed, and the course
+// over ground the closed loop settles at under them (for the steady-state path).
+struct RefSample {
+  double course = 0.0;  // chi_d
+  double speed = 0.0;   // u_d
+  double steady_course = 0.0;
+  bool at_equilibrium = false;  // the guidance itself is settled (LOS cross-track)
+};
+
+// The frozen equilibrium of the steady-state path.
+struct Frozen {
+  bool on = false;
+  double chi_c = 0.0, u_c = 0.0;  // command it belongs to
+  double course = 0.0, u = 0.0;   // steady course over ground = heading, surge
+  double c = 1.0, sn = 0.0;       // cos/sin(course)
+};
+
+inline void write_frozen(PredictionSample& o, double t, const VesselState& s, const Frozen& f) {
+  o.t = t;
+  o.north = s.north;
+  o.east = s.east;
+  o.heading = f.course;
+  o.v_north = f.u * f.c;
+  o.v_east = f.u * f.sn;
+  o.speed = std::abs(f.u);
+  o.course = f.u < 0.0 ? wrap_to_pi(f.course + kPi) : f.course;
+}
+
+// True if the closed loop is within the tolerances of the equilibrium of the present
+// command: then the rest of the transient moves the ship by less than the documented
+// bound, and the state can be put at the equilibrium itself.
+inline bool near_equilibrium(const SteadyStateConfig& ss, const Autopilot& ap, const VesselState& s,
+                             const RefSample& r, double u_eq) {
+  return r.at_equilibrium && std::abs(s.u - u_eq) <= ss.surge_mps && std::abs(s.v) <= ss.sway_mps &&
+         std::abs(s.r) <= ss.yaw_rate_radps && std::abs(s.u * ap.crab()) <= ss.crab_mps &&
+         std::abs(angle_diff(s.heading, r.steady_course)) <= ss.heading_rad;
+}
+
+// One loop for both guidance modes; `ref` fills a RefSample for the state.
 template <class Ref>
 std::size_t run(const VesselModel& model, Autopilot ap, const VesselState& initial, double chi_m,
                 double u_m, const PredictionConfig& cfg, std::span<PredictionSample> out,
@@ -96,11 +134,53 @@ std::size_t run(const VesselModel& model, Autopilot ap, const VesselState& initi
   write(out[k++], 0.0, s, c, sn);
   const int sub = cfg.zero_order_hold ? 1 : substeps_for(ap, cfg.dt);
   const double h = cfg.dt / sub;
+  // The equilibrium used below (sway 0, heading = course over ground, crab 0) holds
+  // without current and without integral action only.
+  const AutopilotGains& g = ap.gains();
+  const bool steady_ok = cfg.steady.enabled && !cfg.zero_order_hold &&
+                         cfg.current.north_mps == 0.0 && cfg.current.east_mps == 0.0 &&
+                         g.ki_u == 0.0 && g.ki_psi == 0.0;
+  Frozen fz;
   for (long i = 1; i <= st.total && k < cap; ++i) {
-    double chi_d = 0.0, u_d = 0.0;
-    ref(s, chi_d, u_d);
-    const double chi_c = chi_d + chi_m, u_c = u_d * u_m;
-    if (cfg.zero_order_hold) {
+    RefSample r;
+    ref(s, r);
+    const double chi_c = r.course + chi_m, u_c = r.speed * u_m;
+    if (steady_ok) {
+      const double u_eq = std::clamp(u_c, model.min_surge_speed(), model.max_surge_speed());
+      if (u_eq == 0.0) {
+        // At rest the guidance input (the position) no longer changes: the equilibrium
+        // heading is the commanded course whatever the cross-track error.
+        r.steady_course = chi_c;
+        r.at_equilibrium = true;
+      }
+      if (fz.on && !(r.at_equilibrium && std::abs(angle_diff(chi_c, fz.chi_c)) <= 1e-9 &&
+                     std::abs(u_c - fz.u_c) <= 1e-9 &&
+                     std::abs(angle_diff(r.steady_course, fz.course)) <= 1e-9)) {
+        // The reference changed (next leg, end of path): integrate again, starting
+        // from the equilibrium state.
+        fz.on = false;
+      }
+      if (!fz.on && near_equilibrium(cfg.steady, ap, s, r, u_eq)) {
+        fz.on = true;
+        fz.chi_c = chi_c;
+        fz.u_c = u_c;
+        fz.course = wrap_to_pi(r.steady_course);
+        fz.u = u_eq;
+        fz.c = std::cos(fz.course);
+        fz.sn = std::sin(fz.course);
+        s.heading = fz.course;
+        s.u = u_eq;
+        s.v = 0.0;
+        s.r = 0.0;
+        c = fz.c;
+        sn = fz.sn;
+        ap.set_crab(0.0);
+      }
+    }
+    if (fz.on) {
+      s.north += fz.u * fz.c * cfg.dt;
+      s.east += fz.u * fz.sn * cfg.dt;
+    } else if (cfg.zero_order_hold) {
       const Tau tau = ap.compute(s, chi_c, u_c, cfg.dt);
       model.step(s, tau, cfg.dt, cfg.current);
       c = std::cos(s.heading);
@@ -116,10 +196,15 @@ std::size_t run(const VesselModel& model, Autopilot ap, const VesselState& initi
       }
     }
     if (i % st.per_out == 0) {
-      // Re-synchronise the propagated rotation exactly at every output sample.
-      c = std::cos(s.heading);
-      sn = std::sin(s.heading);
-      write(out[k++], static_cast<double>(i) * cfg.dt, s, c, sn);
+      const double t = static_cast<double>(i) * cfg.dt;
+      if (fz.on) {
+        write_frozen(out[k++], t, s, fz);
+      } else {
+        // Re-synchronise the propagated rotation exactly at every output sample.
+        c = std::cos(s.heading);
+        sn = std::sin(s.heading);
+        write(out[k++], t, s, c, sn);
+      }
     }
   }
   return k;
@@ -138,11 +223,24 @@ std::size_t predict_own_ship(const VesselModel& model, const Autopilot& autopilo
                              double course_offset_rad, double speed_factor,
                              const PredictionConfig& cfg, std::span<PredictionSample> out) {
   LosState ls = guidance.state();
+  // LOS equilibrium on a leg: course over ground = path course, which needs
+  // atan(-e / lookahead) = -chi_m, i.e. e* = lookahead tan(chi_m); none for |chi_m| >= 90 deg.
+  const bool has_eq = std::abs(course_offset_rad) < 0.5 * kPi - 1e-3;
+  const double e_star = has_eq ? guidance.params().lookahead_m * std::tan(course_offset_rad) : 0.0;
+  const double e_tol = cfg.steady.cross_track_m;
   return run(model, autopilot, initial, course_offset_rad, speed_factor, cfg, out,
-             [&](const VesselState& s, double& chi, double& u) {
+             [&](const VesselState& s, RefSample& o) {
                const Reference r = guidance.evaluate(ls, s.north, s.east);
-               chi = r.course;
-               u = r.speed;
+               o.course = r.course;
+               o.speed = r.speed;
+               if (r.finished) {
+                 // Course hold on the last leg's direction.
+                 o.steady_course = r.course + course_offset_rad;
+                 o.at_equilibrium = true;
+               } else {
+                 o.steady_course = r.path_course;
+                 o.at_equilibrium = has_eq && std::abs(r.cross_track - e_star) <= e_tol;
+               }
              });
 }
 
@@ -152,9 +250,11 @@ std::size_t predict_own_ship_course_hold(const VesselModel& model, const Autopil
                                          double speed_factor, const PredictionConfig& cfg,
                                          std::span<PredictionSample> out) {
   return run(model, autopilot, initial, course_offset_rad, speed_factor, cfg, out,
-             [&](const VesselState&, double& chi, double& u) {
-               chi = course_d;
-               u = speed_d;
+             [&](const VesselState&, RefSample& o) {
+               o.course = course_d;
+               o.speed = speed_d;
+               o.steady_course = course_d + course_offset_rad;
+               o.at_equilibrium = true;
              });
 }
 

@@ -71,6 +71,10 @@ VesselModel::VesselModel(const VesselParams& p) {
   }
   length_ = p.length_m;
   width_ = p.width_m;
+  // The predictor's steady-state test needs these on every call; bisection is too
+  // slow to repeat there.
+  max_surge_ = steady_surge_speed(surge_force_max_);
+  min_surge_ = steady_surge_speed(surge_force_min_);
 }
 
 Tau VesselModel::saturate(const Tau& tau) const {

@@ -90,6 +90,100 @@ TEST(marine_Predictor, FastClosedLoopTracksFineReferenceForAll39Behaviours) {
   }
 }
 
+// The steady-state fast path against the full integration: all 39 behaviours,
+// three vessels, course hold and LOS over a path with two turns (leg switches while
+// frozen resume the integration), four speeds. Bound documented in README.md.
+TEST(marine_Predictor, SteadyStatePathWithinBoundOfFullIntegration) {
+  for (const char* name : {"telemetron", "munkholmen2", "osd1"}) {
+    const VesselParams p = load_vessel_params(test::vessel_file(name));
+    const VesselModel m(p);
+    const Autopilot ap(p);
+    PredictionConfig full;
+    full.dt = 2.5;  // SB-MPC's guidance step (RK4 sub-steps of 0.5 s)
+    PredictionConfig fast = full;
+    fast.steady.enabled = true;
+    std::vector<PredictionSample> a(prediction_sample_count(full)), b(a.size());
+    double worst = 0.0, worst_course = 0.0, worst_speed = 0.0;
+    int frozen_runs = 0;
+    for (int los = 0; los < 2; ++los)
+      for (double frac : {0.3, 0.5, 0.7, 1.0}) {
+        const double u = frac * m.max_surge_speed();
+        const LosGuidance g({{0, 0, u}, {1500, 0, u}, {1500, 1500, u}, {3000, 1500, u}},
+                            LosParams{});
+        VesselState s0;
+        s0.u = u;
+        s0.east = los ? 10.0 : 0.0;
+        for (int k = -6; k <= 6; ++k)
+          for (double um : {1.0, 0.5, 0.0}) {
+            const double chi_m = deg2rad(15.0 * k);
+            if (los) {
+              predict_own_ship(m, ap, s0, g, chi_m, um, full, a);
+              predict_own_ship(m, ap, s0, g, chi_m, um, fast, b);
+            } else {
+              predict_own_ship_course_hold(m, ap, s0, 0.0, u, chi_m, um, full, a);
+              predict_own_ship_course_hold(m, ap, s0, 0.0, u, chi_m, um, fast, b);
+            }
+            for (std::size_t i = 0; i < a.size(); ++i) {
+              ASSERT_EQ(a[i].t, b[i].t);
+              worst = std::max(worst, std::hypot(a[i].north - b[i].north, a[i].east - b[i].east));
+              worst_speed = std::max(
+                  worst_speed, std::hypot(a[i].v_north - b[i].v_north, a[i].v_east - b[i].v_east));
+              if (a[i].speed > 1.0)
+                worst_course =
+                    std::max(worst_course, std::abs(angle_diff(a[i].course, b[i].course)));
+            }
+            // The fast path must actually engage: the last sample is exactly on the
+            // equilibrium (sway 0 => course over ground == heading).
+            frozen_runs += b.back().course == b.back().heading;
+          }
+      }
+    std::printf(
+        "%s: steady-state path vs full: worst position %.3f m, course (> 1 m/s) "
+        "%.4f rad, velocity %.4f m/s; settled in %d of 312 runs\n",
+        name, worst, worst_course, worst_speed, frozen_runs);
+    EXPECT_LT(worst, 1.0) << name;
+    EXPECT_LT(worst_course, deg2rad(2.0)) << name;
+    EXPECT_LT(worst_speed, 0.08) << name;
+    EXPECT_GT(frozen_runs, 200) << name;
+  }
+}
+
+TEST(marine_Predictor, SteadyStatePathIsExactOnTheEquilibrium) {
+  // Already on the equilibrium of the command: the fast path gives the straight line
+  // at constant speed, as the full integration does (up to rounding).
+  const VesselParams p = telemetron_params();
+  const VesselModel m(p);
+  const Autopilot ap(p);
+  PredictionConfig fast;
+  fast.dt = 2.5;
+  fast.steady.enabled = true;
+  std::vector<PredictionSample> out(prediction_sample_count(fast));
+  VesselState s;
+  s.u = 6.0;
+  s.heading = deg2rad(30.0);
+  predict_own_ship_course_hold(m, ap, s, deg2rad(30.0), 6.0, 0.0, 1.0, fast, out);
+  for (const PredictionSample& o : out) {
+    EXPECT_NEAR(o.north, 6.0 * o.t * std::cos(deg2rad(30.0)), 1e-9);
+    EXPECT_NEAR(o.east, 6.0 * o.t * std::sin(deg2rad(30.0)), 1e-9);
+    EXPECT_DOUBLE_EQ(o.speed, 6.0);
+  }
+  // Stop: comes to rest and stays there.
+  predict_own_ship_course_hold(m, ap, s, deg2rad(30.0), 6.0, 0.0, 0.0, fast, out);
+  EXPECT_EQ(out.back().speed, 0.0);
+  EXPECT_EQ(out.back().north, out[out.size() - 2].north);
+  // Unreachable speed (above full thrust): settles at the top speed.
+  predict_own_ship_course_hold(m, ap, s, deg2rad(30.0), 20.0, 0.0, 1.0, fast, out);
+  EXPECT_DOUBLE_EQ(out.back().speed, m.max_surge_speed());
+  // With a current the fast path is not used (its equilibrium assumes none).
+  fast.current = {0.3, 0.0};
+  PredictionConfig full = fast;
+  full.steady.enabled = false;
+  std::vector<PredictionSample> ref(out.size());
+  predict_own_ship_course_hold(m, ap, s, deg2rad(30.0), 6.0, deg2rad(30.0), 1.0, fast, out);
+  predict_own_ship_course_hold(m, ap, s, deg2rad(30.0), 6.0, deg2rad(30.0), 1.0, full, ref);
+  for (std::size_t i = 0; i < out.size(); ++i) EXPECT_EQ(out[i].north, ref[i].north);
+}
+
 TEST(marine_Predictor, BehavioursDoWhatTheySay) {
   const VesselParams p = telemetron_params();
   const VesselModel m(p);

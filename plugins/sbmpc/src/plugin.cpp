@@ -52,6 +52,8 @@ class SbmpcNode : public Node {
         .param_double("sample_time_s", d.sample_time_s, 0.1, 60, "s", "T_s")
         .param_double("horizon_s", d.horizon_s, 1, 3600, "s", "T")
         .param_double("own_dt_s", d.own_dt_s, 0.01, 60, "s", "own-ship integration step")
+        .param_bool("own_steady_state", d.own_steady_state,
+                    "own-ship prediction: advance analytically once converged (README bound)")
         .param_array("course_offsets_deg", to_deg(d.course_offsets_rad), -180, 180, "deg",
                      "chi_m grid, positive = starboard")
         .param_array("speed_factors", d.speed_factors, 0, 2, "", "u_m grid")
@@ -119,6 +121,7 @@ class SbmpcNode : public Node {
     p.sample_time_s = param_double("sample_time_s");
     p.horizon_s = param_double("horizon_s");
     p.own_dt_s = param_double("own_dt_s");
+    p.own_steady_state = param_bool("own_steady_state");
     p.course_offsets_rad.clear();
     for (double v : param_array("course_offsets_deg")) p.course_offsets_rad.push_back(v * kDeg);
     p.speed_factors = param_array("speed_factors");

@@ -100,10 +100,8 @@ Sbmpc::Sbmpc(const Params& params, const marine::VesselParams& vessel)
   pcfg_.dt = p_.own_dt_s;
   pcfg_.horizon = p_.horizon_s;
   pcfg_.output_interval = p_.sample_time_s;
+  pcfg_.steady.enabled = p_.own_steady_state;
   n_ = marine::prediction_sample_count(pcfg_);
-  stop_cfg_ = pcfg_;
-  stop_cfg_.horizon = std::min(p_.horizon_s, kStopSettleS);
-  stop_n_ = marine::prediction_sample_count(stop_cfg_);
   // The grid order is the tie-break order's fallback only; see choose below.
   for (double u : p_.speed_factors)
     for (double c : p_.course_offsets_rad) {
@@ -132,38 +130,16 @@ void Sbmpc::reset() {
 
 void Sbmpc::predict(size_t k, const DecisionInput& in) {
   std::span<marine::PredictionSample> out(scratch_.data() + k * n_, n_);
-  auto run = [&](const marine::PredictionConfig& cfg, std::span<marine::PredictionSample> o) {
-    if (in.los && !in.los->empty())
-      return marine::predict_own_ship(model_, autopilot_, in.own, *in.los, beh_[k].chi, beh_[k].u,
-                                      cfg, o);
-    return marine::predict_own_ship_course_hold(model_, autopilot_, in.own, in.hold.course_rad,
-                                                in.hold.speed_mps, beh_[k].chi, beh_[k].u, cfg, o);
-  };
+  // Stop behaviours and every behaviour once settled take libs/marine's steady-state
+  // path (pcfg_.steady), so no special case here.
   size_t got = 0;
-  if (beh_[k].u == 0.0 && stop_n_ >= 2 && stop_n_ < n_) {
-    // 'Stop' behaviours: once the vessel has come to rest its position, and with it the
-    // LOS reference, no longer change, so the closed loop sits at a fixed point. Predict
-    // only until then and hold the final state (exact up to the rest tolerance); fall
-    // back to the full horizon if it has not settled.
-    got = run(stop_cfg_, out.first(stop_n_));
-    bool rest = false;
-    if (got == stop_n_) {
-      const auto& a = out[got - 2];
-      const auto& b = out[got - 1];
-      rest = b.speed < 0.01 && std::hypot(b.north - a.north, b.east - a.east) < 0.05 &&
-             std::abs(marine::angle_diff(b.heading, a.heading)) < 1e-3;
-    }
-    if (rest) {
-      for (size_t j = got; j < n_; ++j) {
-        out[j] = out[got - 1];
-        out[j].t = double(j) * p_.sample_time_s;
-      }
-      got = n_;
-    } else {
-      got = 0;
-    }
-  }
-  if (got == 0) got = run(pcfg_, out);
+  if (in.los && !in.los->empty())
+    got = marine::predict_own_ship(model_, autopilot_, in.own, *in.los, beh_[k].chi, beh_[k].u,
+                                   pcfg_, out);
+  else
+    got =
+        marine::predict_own_ship_course_hold(model_, autopilot_, in.own, in.hold.course_rad,
+                                             in.hold.speed_mps, beh_[k].chi, beh_[k].u, pcfg_, out);
   const size_t base = k * n_;
   for (size_t j = 0; j < n_; ++j) {
     const marine::PredictionSample& s = out[std::min(j, got ? got - 1 : 0)];

@@ -56,6 +56,12 @@ class Autopilot {
   double update_crab(const VesselState& s, double dt);
   /// Current low-passed crab angle beta_f [rad].
   double crab() const { return gains_.crab_compensation ? beta_f_ : 0.0; }
+  /// Sets the crab filter state (the predictor's steady-state path puts it at its
+  /// equilibrium before resuming the integration).
+  void set_crab(double beta_f) {
+    beta_f_ = beta_f;
+    have_beta_ = true;
+  }
   /// The control law itself for a heading command, using the present integrator
   /// values; changes nothing. Output saturated. `diag` (optional) gets the signals.
   Tau force(const VesselState& s, double heading_cmd, double speed_cmd,

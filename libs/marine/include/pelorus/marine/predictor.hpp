@@ -30,6 +30,27 @@ struct PredictionSample {
   double v_east = 0.0;   ///< [m/s]
 };
 
+/// Steady-state fast path of the predictor (off by default). Once the closed loop
+/// has converged to the equilibrium of a constant command — straight line at the
+/// commanded course (course hold) or parallel to the LOS leg at the cross-track
+/// offset the course offset settles at — the state is put exactly at that equilibrium
+/// (yaw rate 0, sway 0, surge = commanded speed or the steady speed at full thrust,
+/// heading = steady course, crab filter 0) and advanced analytically along the line,
+/// one guidance step at a time, until the guidance reference changes (next LOS leg,
+/// end of the path) or the horizon ends; then the integration resumes from there.
+/// The neglected remainder of the transient is bounded by the tolerances below
+/// (README: position error bound and the test that checks it). Used only without
+/// ocean current and with zero_order_hold off; otherwise ignored.
+struct SteadyStateConfig {
+  bool enabled = false;
+  double surge_mps = 0.01;       ///< |u - u_eq|
+  double sway_mps = 0.05;        ///< |v| (equilibrium sway is 0 without current)
+  double crab_mps = 0.05;        ///< |u beta_f|: crab-filter residual as a lateral speed
+  double yaw_rate_radps = 2e-3;  ///< |r|
+  double heading_rad = 5e-3;     ///< |psi - steady course|
+  double cross_track_m = 0.5;    ///< LOS: |e - lookahead tan(chi_m)|
+};
+
 struct PredictionConfig {
   double dt = 0.5;               ///< [s] integration step (and guidance update interval)
   double horizon = 300.0;        ///< [s] T
@@ -44,6 +65,7 @@ struct PredictionConfig {
   /// true: the force is computed once per dt and held, exactly like autopilot_pd +
   /// sim at that rate (use dt <= 0.2 s).
   bool zero_order_hold = false;
+  SteadyStateConfig steady{};  ///< steady-state fast path (off by default)
 };
 
 /// Number of samples a prediction with this config writes (t = 0 .. horizon).

@@ -89,8 +89,10 @@ class VesselModel {
   /// (solves X_u u + X_uu |u| u + X_uuu u^3 + fx = 0). fx is not saturated.
   double steady_surge_speed(double fx) const;
 
-  /// Steady surge speed at full forward thrust.
-  double max_surge_speed() const { return steady_surge_speed(surge_force_max_); }
+  /// Steady surge speed at full forward thrust (computed once at construction).
+  double max_surge_speed() const { return max_surge_; }
+  /// Steady surge speed at full reverse thrust (<= 0; computed once at construction).
+  double min_surge_speed() const { return min_surge_; }
 
   /// Largest command the autopilot can usefully ask for.
   double surge_force_max() const { return surge_force_max_; }
@@ -127,6 +129,7 @@ class VesselModel {
   double sway_force_min_ = 0, sway_force_max_ = 0;
   double yaw_moment_min_ = 0, yaw_moment_max_ = 0;
   double rudder_lever_ = 0;
+  double max_surge_ = 0, min_surge_ = 0;  // steady speeds at full thrust (cached)
   YawActuation yaw_actuation_ = YawActuation::kRudderLever;
   double length_ = 0, width_ = 0;
 };

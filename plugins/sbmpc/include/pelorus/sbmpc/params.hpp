@@ -19,6 +19,10 @@ struct Params {
   double sample_time_s = 5.0;  ///< T_s: decision period and cost-sample spacing
   double horizon_s = 300.0;    ///< T
   double own_dt_s = 2.5;  ///< own-ship guidance step in the prediction (RK4 sub-steps <= 0.5 s)
+  /// libs/marine steady-state fast path in the own-ship prediction (tolerances of
+  /// marine::SteadyStateConfig; position error bound in the README). false: full
+  /// integration of every behaviour over the whole horizon.
+  bool own_steady_state = true;
   /// chi_m^k, radians, positive = starboard (NED)
   std::vector<double> course_offsets_rad = {
       -90 * kDeg, -75 * kDeg, -60 * kDeg, -45 * kDeg, -30 * kDeg, -15 * kDeg, 0.0,

@@ -151,9 +151,6 @@ class Sbmpc {
   marine::VesselModel model_;
   marine::Autopilot autopilot_;
   marine::PredictionConfig pcfg_;
-  static constexpr double kStopSettleS = 60.0;  // stop behaviours: predict this long first
-  marine::PredictionConfig stop_cfg_;
-  size_t stop_n_ = 0;
   GroundingMap ground_;
   std::vector<Beh> beh_;
   int nominal_ = -1;
