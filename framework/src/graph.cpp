@@ -89,10 +89,11 @@ struct Loader {
     }
     stack.push_back(path);
     std::string dir = fs::path(path).parent_path().string();
-    check_keys(root, path,
-               {"schema", "name", "description", "include", "vars", "plugin_path", "clock",
-                "record", "record_exclude", "nodes", "connections", "processes", "transport"},
-               "the graph", errors);
+    check_keys(
+        root, path,
+        {"schema", "name", "description", "include", "vars", "plugin_path", "clock", "record",
+         "record_exclude", "nodes", "connections", "processes", "transport", "play"},
+        "the graph", errors);
     if (auto s = root["schema"]) {
       if (s.as<std::string>("") != "pelorus.graph/1")
         errors.push_back(loc_of(path, s).str() + ": unsupported schema '" + s.as<std::string>("") +
@@ -186,6 +187,7 @@ struct Loader {
         if (!dup) g.processes.push_back({name, loc_of(path, k)});
       }
     }
+    if (auto pl = root["play"]) g.play = Sourced{pl, loc_of(path, pl), dir};
     if (auto tr = root["transport"]) {
       if (!tr.IsMap()) {
         errors.push_back(loc_of(path, tr).str() +
@@ -930,6 +932,49 @@ Graph resolve_graph(const RawGraph& raw, const PluginRegistry& registry,
         break;
       }
   }
+  // ---- play: recorded topics into inputs (the recording is read when the run starts)
+  if (raw.play) {
+    const Sourced& ps = *raw.play;
+    YAML::Node pl = expand_node(ps.value, g.vars, ps.loc, errors);
+    if (!pl.IsMap() || !pl["file"] || !pl["topics"] || !pl["topics"].IsSequence()) {
+      errors.push_back(ps.loc.str() +
+                       ": 'play' must be {file: RECORDING.mcap, topics: [{topic: /node/port, to: "
+                       "node.input}, ...]}");
+    } else {
+      check_keys(ps.value, ps.loc.file, {"file", "topics"}, "'play'", errors);
+      fs::path f = pl["file"].as<std::string>("");
+      if (f.is_relative()) f = fs::path(ps.base_dir) / f;
+      g.play_file = f.lexically_normal().string();
+      g.play_loc = ps.loc;
+      size_t k = 0;
+      for (auto t : pl["topics"]) {
+        const YAML::Node raw_t = ps.value["topics"][k++];
+        Location tl = loc_of(ps.loc.file, raw_t);
+        if (!t.IsMap() || !t["topic"] || !t["to"]) {
+          errors.push_back(tl.str() + ": a played topic is {topic: /node/port, to: node.input}");
+          continue;
+        }
+        check_keys(raw_t, ps.loc.file, {"topic", "to"}, "a played topic", errors);
+        PlayRoute r;
+        r.topic = t["topic"].as<std::string>("");
+        r.loc = tl;
+        size_t node = 0, port = 0;
+        if (parse_end(Sourced{t["to"], tl, ps.base_dir}, false, node, port) <= 0) continue;
+        r.to_node = node;
+        r.to_port = uint32_t(port);
+        const auto& in = tmp[node].plugin->desc->inputs[port];
+        auto key = std::make_pair(node, port);
+        if (wired.count(key) && !(in.flags & PEL_PORT_MULTIPLE)) {
+          errors.push_back(tl.str() + ": input " + tmp[node].name + "." + in.name +
+                           " is already wired at " + wired[key].str() +
+                           " (an input takes one connection)");
+          continue;
+        }
+        wired[key] = tl;
+        g.play.push_back(r);
+      }
+    }
+  }
   for (size_t i = 0; i < tmp.size(); ++i) {
     const auto* d = tmp[i].plugin->desc;
     for (uint32_t p = 0; p < d->input_count; ++p)
@@ -998,6 +1043,7 @@ Graph resolve_graph(const RawGraph& raw, const PluginRegistry& registry,
     c.from_node = remap[c.from_node];
     c.to_node = remap[c.to_node];
   }
+  for (auto& r : g.play) r.to_node = remap[r.to_node];
 
   // The resolved config, as recorded: deterministic text independent of includes.
   YAML::Emitter e;

@@ -90,6 +90,14 @@ struct ResolvedConnection {
   std::string topic;  // transport topic name (default: pelorus/<graph>/<from>/<port>/<to>/<port>)
 };
 
+/// A recorded topic played into an input (open-loop replay, `play:`).
+struct PlayRoute {
+  std::string topic;  // e.g. /obstacles/obstacles
+  size_t to_node = 0;
+  uint32_t to_port = 0;
+  Location loc;
+};
+
 struct Graph {
   std::string file;
   std::string name;
@@ -104,7 +112,10 @@ struct Graph {
   // simulated clock); empty when the graph runs in one process only.
   std::vector<std::string> processes;
   std::optional<ResolvedNode> transport;  // the plugin carrying cross-process connections
-  std::string resolved_yaml;              // the merged config, for the recording
+  std::string play_file;                  // recording played into inputs (absolute; empty = none)
+  Location play_loc;
+  std::vector<PlayRoute> play;
+  std::string resolved_yaml;  // the merged config, for the recording
 };
 
 struct RawGraph {
@@ -119,6 +130,7 @@ struct RawGraph {
   std::vector<RawConnection> connections;
   std::vector<std::pair<std::string, Location>> processes;
   std::optional<RawNode> transport;
+  std::optional<Sourced> play;
 };
 
 /// Parses CONFIG and its includes; applies `overrides` ("a.b=value"). Errors appended.

@@ -94,6 +94,13 @@ struct RemoteReader {
   uint64_t lost_events = 0, deadline_missed = 0, samples_lost = 0;
 };
 
+// A recorded message to be delivered again (open-loop replay).
+struct Played {
+  int64_t time_ns;  // recorded log time = graph time of the original publish
+  size_t route;     // index into Graph::play
+  std::shared_ptr<const MessageBuffer> msg;
+};
+
 struct Runtime {
   Graph& g;
   std::deque<NodeRt> nodes;
@@ -113,7 +120,9 @@ struct Runtime {
   const pel_transport_t* tp = nullptr;
   std::vector<RemoteWriter> writers;
   std::vector<RemoteReader> readers;
-  bool wrote_remote = false;  // during the current tick
+  bool wrote_remote = false;   // during the current tick
+  std::vector<Played> played;  // in delivery order
+  size_t play_next = 0;
   uint16_t link_channel = 0;
   uint32_t link_sequence = 0;
   explicit Runtime(Graph& gr) : g(gr) {}
@@ -545,6 +554,78 @@ int run_graph(Graph& g, const RunOptions& opt) {
     if (to_here) rt.nodes[c.to_node].input_connected[c.to_port] = 1;
     crosses |= distributed && g.nodes[c.from_node].process != g.nodes[c.to_node].process;
   }
+  // Open-loop replay: every message of the played topics, in recorded order.
+  if (!g.play_file.empty()) {
+    McapReader reader;
+    std::string err;
+    if (!reader.open(g.play_file, &err)) {
+      spdlog::error("{}: play: {}", g.play_loc.str(), err);
+      return kExitRuntime;
+    }
+    // Channels are known only once the records have been read: one pass for them first.
+    if (!reader.for_each([](const McapMessage&) {}, &err)) {
+      spdlog::error("{}: play: {} is damaged: {}", g.play_loc.str(), g.play_file, err);
+      return kExitRuntime;
+    }
+    std::map<uint16_t, std::vector<size_t>> routes;  // channel -> play routes
+    for (size_t i = 0; i < g.play.size(); ++i) {
+      const auto& r = g.play[i];
+      const auto& in = rt.nodes[r.to_node].spec->plugin->desc->inputs[r.to_port];
+      const std::string want = std::string(in.schema) + "/" + std::to_string(in.schema_version);
+      bool found = false;
+      for (const auto& [id, ch] : reader.channels()) {
+        if (ch.topic != r.topic) continue;
+        found = true;
+        const std::string have = reader.schemas().count(ch.schema_id)
+                                     ? reader.schemas().at(ch.schema_id).name
+                                     : std::string("?");
+        if (have != want) {
+          spdlog::error("{}: play: topic {} in {} is {}, but {}.{} expects {}", r.loc.str(),
+                        r.topic, g.play_file, have, rt.nodes[r.to_node].spec->name, in.name, want);
+          return kExitConfig;
+        }
+        routes[id].push_back(i);
+      }
+      if (!found) {
+        std::string topics;
+        for (const auto& [id, ch] : reader.channels()) topics += " " + ch.topic;
+        spdlog::error("{}: play: no topic {} in {} (it has:{})", r.loc.str(), r.topic, g.play_file,
+                      topics);
+        return kExitConfig;
+      }
+    }
+    size_t bad = 0;
+    bool ok = reader.for_each(
+        [&](const McapMessage& m) {
+          auto it = routes.find(m.channel);
+          if (it == routes.end()) return;
+          for (size_t ri : it->second) {
+            const auto& r = g.play[ri];
+            const auto& in = rt.nodes[r.to_node].spec->plugin->desc->inputs[r.to_port];
+            const Schema* schema = find_schema(in.schema);
+            auto buf = std::make_shared<MessageBuffer>();
+            std::string e;
+            if (!schema || !deserialise(*schema, m.data, m.size, *buf, &e)) {
+              if (bad++ < 5)
+                spdlog::warn("play: {} message {} at {} ns skipped: {}", r.topic, m.sequence,
+                             m.log_time, schema ? e : "schema unknown to this host");
+              continue;
+            }
+            rt.played.push_back({int64_t(m.log_time), ri, std::move(buf)});
+          }
+        },
+        &err);
+    if (!ok) {
+      spdlog::error("{}: play: {} is damaged: {}", g.play_loc.str(), g.play_file, err);
+      return kExitRuntime;
+    }
+    if (bad) spdlog::warn("play: {} malformed messages skipped", bad);
+    std::stable_sort(rt.played.begin(), rt.played.end(),
+                     [](const Played& a, const Played& b) { return a.time_ns < b.time_ns; });
+    for (const auto& r : g.play) rt.nodes[r.to_node].input_connected[r.to_port] = 1;
+    spdlog::info("play: {} messages from {}", rt.played.size(), g.play_file);
+  }
+
   // Processes that share this run: the lockstep waits for all of them.
   std::vector<size_t> peers;
   if (distributed)
@@ -948,6 +1029,12 @@ int run_graph(Graph& g, const RunOptions& opt) {
       for (auto& n : rt.nodes)
         if (n.active && n.period_ns > 0) next = std::min(next, n.next_due);
       if (!rt.delayed.empty()) next = std::min(next, rt.now + 1);
+      if (rt.play_next < rt.played.size()) {
+        next = std::min(next, std::max(rt.now, rt.played[rt.play_next].time_ns));
+      } else if (!rt.played.empty() && duration_ns < 0) {
+        rt.stop_reason = "end of the played recording";
+        break;
+      }
       if (lockstep) {
         // What we wrote this tick reaches the peers at the next tick, like a
         // delayed connection; then every process agrees on time and stop.
@@ -1001,6 +1088,13 @@ int run_graph(Graph& g, const RunOptions& opt) {
           deliver_pending(rt, rt.readers[i], lockstep ? deliver_limit[i] : UINT64_MAX);
         rt.drain();
       }
+      // Played messages of this instant, as they were delivered in the recorded run:
+      // before the periodic steps that followed their publication.
+      while (rt.play_next < rt.played.size() && rt.played[rt.play_next].time_ns <= rt.now) {
+        const Played& p = rt.played[rt.play_next++];
+        rt.queue.push_back({g.play[p.route].to_node, g.play[p.route].to_port, p.msg});
+      }
+      rt.drain();
       for (auto& n : rt.nodes) {
         if (rt.failure) break;
         if (!n.active || n.period_ns <= 0 || n.next_due != rt.now) continue;

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -250,4 +251,30 @@ TEST(E2eEval, SmallSuiteNoCollisionAndRuleCompliantFirstManoeuvre_NED) {
   const std::string& js = rows;
   EXPECT_EQ(seen.size(), 7u) << js.substr(0, 2000);
   for (const auto& [s, n] : seen) EXPECT_EQ(n, 2) << s;
+}
+
+// ---- open-loop replay of the decision part (configs/replay-decision.yaml)
+
+TEST(E2eReplay, OpenLoopReplayReproducesTheRecordedDecisionsAndAnswersWhatIf) {
+  auto o =
+      run("plots.yaml", "paper/fig4_noncooperating_headon_crossing_port.yaml", "--duration 500");
+  ASSERT_EQ(o.code, 0) << describe(o);
+  std::string src = PELORUS_SOURCE_DIR;
+  fs::path dir = e2e_tmp() / "fig4_noncooperating_headon_crossing_port_plots";
+  auto replay = [&](const std::string& name, const std::string& extra) {
+    int code = -1;
+    std::string log =
+        sh(bin() + " run " + src + "/configs/replay-decision.yaml --set vars.recording=" +
+               (dir / "run.mcap").string() + " --record " + (dir / name).string() + " " + extra,
+           &code);
+    EXPECT_EQ(code, 0) << log;
+    return sh(bin() + " export " + (dir / name).string() + " --topic /colav/colav --format csv");
+  };
+  std::string recorded =
+      sh(bin() + " export " + (dir / "run.mcap").string() + " --topic /colav/colav --format csv");
+  ASSERT_GT(std::count(recorded.begin(), recorded.end(), '\n'), 90);
+  // Same parameters: the same commands at the same times, bit for bit.
+  EXPECT_EQ(replay("same.mcap", ""), recorded);
+  // Another safety distance: a different decision on the same recorded situation.
+  EXPECT_NE(replay("dsafe.mcap", "--set colav.d_safe_m=400"), recorded);
 }

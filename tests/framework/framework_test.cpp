@@ -564,3 +564,52 @@ TEST(FrameworkDistributed, LostPublisherOnWallClockIsReportedAndRecorded) {
   auto links = pelorus("export " + d + "/b.mcap --list");
   EXPECT_NE(links.out.find("/_pelorus/links"), std::string::npos) << links.out;
 }
+
+// ---- open-loop replay (`play:`)
+
+TEST(FrameworkPlay, RecordedTopicIsPlayedAtItsRecordedTimes) {
+  auto d = tmpdir("play");
+  auto r = pelorus("run " + kConfigs + "/pipeline.yaml --set vars.out=" + d +
+                   "/sink.txt --record " + d + "/orig.mcap");
+  ASSERT_EQ(r.code, 0) << r.out;
+  std::string cfg = write(d, "play.yaml",
+                          "play:\n  file: orig.mcap\n  topics:\n"
+                          "    - {topic: /relay/out, to: sink.in}\n"
+                          "    - {topic: /source/tracks, to: sink.tracks}\n"
+                          "nodes:\n  sink: {plugin: org.pelorus.test.sink, params: {out_file: "
+                          "played.txt}}\n");
+  r = pelorus("run " + cfg + " --no-record");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("end of the played recording"), std::string::npos) << r.out;
+  // The sink saw exactly what it saw in the recorded run.
+  EXPECT_EQ(slurp(d + "/played.txt"), slurp(d + "/sink.txt"));
+}
+
+TEST(FrameworkPlay, MissingTopicWrongTypeAndBadFileAreNamed) {
+  auto d = tmpdir("play_bad");
+  auto r = pelorus("run " + kConfigs + "/pipeline.yaml --set vars.out=" + d +
+                   "/sink.txt --record " + d + "/orig.mcap --duration 1");
+  ASSERT_EQ(r.code, 0) << r.out;
+  auto cfg = [&](const std::string& file, const std::string& topic, const std::string& to) {
+    return write(d, "p.yaml",
+                 "play:\n  file: " + file + "\n  topics:\n    - {topic: " + topic + ", to: " + to +
+                     "}\nnodes:\n  sink: {plugin: org.pelorus.test.sink}\n");
+  };
+  r = pelorus("run " + cfg("orig.mcap", "/nope/out", "sink.in") + " --no-record");
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("play: no topic /nope/out in " + d + "/orig.mcap (it has: /source/out"),
+            std::string::npos)
+      << r.out;
+  r = pelorus("run " + cfg("orig.mcap", "/source/tracks", "sink.in") + " --no-record");
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("is pelorus.msg.Tracks/1, but sink.in expects pelorus.msg.NavState/1"),
+            std::string::npos)
+      << r.out;
+  write(d, "junk.mcap", "this is not an mcap file");
+  r = pelorus("run " + cfg("junk.mcap", "/source/out", "sink.in") + " --no-record");
+  EXPECT_EQ(r.code, 4) << r.out;
+  EXPECT_NE(r.out.find("junk.mcap"), std::string::npos) << r.out;
+  r = pelorus("validate " + cfg("orig.mcap", "/source/out", "sink.nope"));
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("'nope' is not an input of node 'sink'"), std::string::npos) << r.out;
+}
