@@ -749,6 +749,9 @@ int run_graph(Graph& g, const RunOptions& opt) {
         const Schema* sc = rt.nodes[c.from_node].outputs[c.from_port].schema;
         std::string type = sc ? sc->name + "/" + std::to_string(sc->version) : "";
         pel_qos_t q = qos_of(c.qos);
+        // The lockstep waits for every sample it was told about: a keep-last
+        // history could drop one before it is acknowledged, so keep all.
+        if (lockstep && c.qos.reliable) q.history_depth = 0;
         if (!sc || rt.tp->open_writer(rt.tp, c.topic.c_str(), type.c_str(), &q, &w.id) != PEL_OK) {
           fail_transport("cannot open a writer for " + c.text + " on topic " + c.topic + ": " +
                          (sc ? rt.tp->last_error(rt.tp) : "schema unknown to this host"));
@@ -762,6 +765,9 @@ int run_graph(Graph& g, const RunOptions& opt) {
         const auto& c = g.connections[r.conn];
         std::string type = r.schema ? r.schema->name + "/" + std::to_string(r.schema->version) : "";
         pel_qos_t q = qos_of(c.qos);
+        // The lockstep waits for every sample it was told about: a keep-last
+        // history could drop one before it is acknowledged, so keep all.
+        if (lockstep && c.qos.reliable) q.history_depth = 0;
         if (!r.schema ||
             rt.tp->open_reader(rt.tp, c.topic.c_str(), type.c_str(), &q, &r.id) != PEL_OK) {
           fail_transport("cannot open a reader for " + c.text + " on topic " + c.topic + ": " +
