@@ -1,0 +1,163 @@
+// Test harness: loads a built plugin module (.so) with dlopen and drives one
+// instance through the C ABI with an in-process host table, so the DDS tests
+// and benchmark exercise exactly the artefact the real host loads (descriptor,
+// parameter defaults, the transport extension) without the pelorus binary.
+// Adapted from plugins/los_guidance/test/fake_host.hpp, plus get_extension.
+#pragma once
+
+#include <dlfcn.h>
+#include <pelorus/abi/pelorus.h>
+
+#include <cstdlib>
+#include <cstring>
+#include <deque>
+#include <functional>
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace pelorus::dds_testing {
+
+class FakeHost {
+ public:
+  using PublishFn = std::function<void(uint32_t port, const void* msg)>;
+
+  FakeHost(const std::string& so_path, const std::string& plugin_id, std::string node_name = "node")
+      : node_name_(std::move(node_name)) {
+    lib_ = dlopen(so_path.c_str(), RTLD_NOW | RTLD_LOCAL);
+    if (!lib_) throw std::runtime_error(std::string("dlopen: ") + dlerror());
+    auto* entry = static_cast<const pel_plugin_entry_t*>(dlsym(lib_, PEL_ENTRY_SYMBOL));
+    if (!entry) throw std::runtime_error("no pel_plugin_entry in " + so_path);
+    if (entry->init() != PEL_OK) throw std::runtime_error("plugin init failed");
+    factory_ = entry->get_factory();
+    for (uint32_t i = 0; i < factory_->plugin_count(); ++i) {
+      const pel_plugin_descriptor_t* d = factory_->plugin_descriptor(i);
+      if (std::strcmp(d->id, plugin_id.c_str()) == 0) desc_ = d;
+    }
+    if (!desc_) throw std::runtime_error("no plugin " + plugin_id + " in " + so_path);
+    host_.struct_size = sizeof(host_);
+    host_.abi_version = PEL_ABI_VERSION_INIT;
+    host_.host_data = this;
+    host_.node_name = node_name_.c_str();
+    host_.log = [](const pel_host_t* h, pel_log_level_t lvl, const char* m) {
+      self(h)->logs.push_back({lvl, m});
+    };
+    host_.now_ns = [](const pel_host_t* h) { return self(h)->now; };
+    host_.publish = [](const pel_host_t* h, uint32_t port, const void* msg) {
+      if (self(h)->on_publish) self(h)->on_publish(port, msg);
+      return PEL_OK;
+    };
+    host_.get_param = [](const pel_host_t* h, const char* name, pel_param_value_t* out) {
+      return self(h)->get_param(name, out);
+    };
+    host_.seed = [](const pel_host_t* h) { return self(h)->seed_value; };
+    host_.request_stop = [](const pel_host_t* h, const char* reason) {
+      self(h)->stop_reason = reason ? reason : "";
+      self(h)->stop_requested = true;
+    };
+    host_.input_connected = [](const pel_host_t* h, uint32_t) {
+      return self(h)->inputs_connected ? 1 : 0;
+    };
+  }
+  ~FakeHost() {
+    if (inst_) inst_->destroy(inst_);
+    // Not dlclose'd: registrations live in static storage of the module.
+  }
+  FakeHost(const FakeHost&) = delete;
+  FakeHost& operator=(const FakeHost&) = delete;
+
+  /// Graph value of a parameter, as YAML scalar text (or YAML text for yaml params).
+  void set(const std::string& name, const std::string& value) { params_[name] = value; }
+
+  /// create + configure; returns the configure status (error text in last_error()).
+  pel_status_t create_and_configure() {
+    char err[512] = {0};
+    inst_ = factory_->create(desc_->id, &host_, err, sizeof err);
+    if (!inst_) throw std::runtime_error(std::string("create failed: ") + err);
+    return inst_->configure(inst_);
+  }
+  pel_status_t activate() { return inst_->activate(inst_); }
+  pel_status_t input(uint32_t port, const void* msg) { return inst_->on_input(inst_, port, msg); }
+  pel_status_t step(int64_t t_ns) {
+    now = t_ns;
+    return inst_->step(inst_, t_ns);
+  }
+  pel_status_t deactivate() { return inst_->deactivate(inst_); }
+  const void* extension(const char* id) const { return inst_->get_extension(inst_, id); }
+  /// destroy() now instead of in the destructor.
+  void destroy() {
+    if (inst_) inst_->destroy(inst_);
+    inst_ = nullptr;
+  }
+  std::string last_error() const { return inst_ ? inst_->last_error(inst_) : ""; }
+  const pel_plugin_descriptor_t* descriptor() const { return desc_; }
+
+  struct LogLine {
+    pel_log_level_t level;
+    std::string text;
+  };
+  std::vector<LogLine> logs;
+  PublishFn on_publish;
+  int64_t now = 0;
+  uint64_t seed_value = 42;
+  bool stop_requested = false;
+  std::string stop_reason;
+  bool inputs_connected = true;
+
+ private:
+  static FakeHost* self(const pel_host_t* h) { return static_cast<FakeHost*>(h->host_data); }
+
+  static std::string unquote(const std::string& s) {
+    if (s.size() >= 2 && s.front() == '"' && s.back() == '"') return s.substr(1, s.size() - 2);
+    return s;
+  }
+
+  pel_status_t get_param(const char* name, pel_param_value_t* out) {
+    const pel_param_descriptor_t* pd = nullptr;
+    for (uint32_t i = 0; i < desc_->param_count; ++i)
+      if (std::strcmp(desc_->params[i].name, name) == 0) pd = &desc_->params[i];
+    if (!pd) return PEL_ERR_NOT_FOUND;
+    *out = pel_param_value_t{};
+    out->type = pd->type;
+    std::string text;
+    auto it = params_.find(name);
+    if (it != params_.end()) {
+      text = it->second;
+    } else if (pd->default_yaml) {
+      text = pd->default_yaml;
+    } else {
+      out->is_set = 0;
+      return PEL_OK;
+    }
+    out->is_set = 1;
+    strings_.push_back(pd->type == PEL_PARAM_YAML ? text : unquote(text));
+    const std::string& s = strings_.back();
+    switch (pd->type) {
+      case PEL_PARAM_BOOL:
+        out->i = (s == "true") ? 1 : 0;
+        break;
+      case PEL_PARAM_INT:
+        out->i = std::strtoll(s.c_str(), nullptr, 10);
+        break;
+      case PEL_PARAM_DOUBLE:
+        out->d = std::strtod(s.c_str(), nullptr);
+        break;
+      default:
+        out->s = s.c_str();
+        break;
+    }
+    return PEL_OK;
+  }
+
+  void* lib_ = nullptr;
+  const pel_plugin_factory_t* factory_ = nullptr;
+  const pel_plugin_descriptor_t* desc_ = nullptr;
+  const pel_plugin_t* inst_ = nullptr;
+  pel_host_t host_{};
+  std::string node_name_;
+  std::map<std::string, std::string> params_;
+  std::deque<std::string> strings_;
+};
+
+}  // namespace pelorus::dds_testing
