@@ -15,7 +15,6 @@ if(PELORUS_BUILD_TESTS)
   pel_add_gtest(sim_world_tests
     SOURCES test/world_test.cpp test/node_test.cpp
     LIBS pelorus_sim_world_core pelorus::sdk)
-  target_include_directories(sim_world_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../los_guidance/test)
 endif()
 
 add_executable(sim_world_run tools/sim_world_run.cpp)

@@ -7,9 +7,9 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <pelorus/sdk/testing.hpp>
 #include <sstream>
 
-#include "fake_host.hpp"
 #include "pelorus/marine/autopilot.hpp"
 #include "pelorus/marine/vessel_params.hpp"
 

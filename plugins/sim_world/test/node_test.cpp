@@ -5,9 +5,9 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <pelorus/sdk/testing.hpp>
 #include <sstream>
 
-#include "fake_host.hpp"
 #include "pelorus/abi/pelorus.h"
 
 namespace fs = std::filesystem;

@@ -1,7 +1,20 @@
-// Test harness: loads a built plugin module (.so) with dlopen and drives one
-// instance through the C ABI with an in-process host table, so plugin tests
-// exercise exactly the artefact the real host loads (descriptor, parameter
-// defaults, exception trampolines) without needing the pelorus binary.
+// Pelorus C++ SDK: a host for unit tests of a plugin, without the pelorus binary.
+//
+// FakeHost loads the built plugin module (.so) with dlopen and drives one
+// instance through the C ABI with an in-process host table, so a test
+// exercises exactly the artefact the real host loads (descriptor, parameter
+// defaults, exception trampolines). Parameters are given as YAML scalar text
+// (lists as "[1, 2, 3]"), published messages reach `on_publish` during the
+// call (copy what you keep: spans are valid only then), log lines are kept.
+//
+//   pelorus::testing::FakeHost h(PLUGIN_SO, "org.example.echo");
+//   h.set("gain", "2.0");
+//   ASSERT_EQ(h.create_and_configure(), PEL_OK) << h.last_error();
+//   h.on_publish = [&](uint32_t port, const void* msg) { ... };
+//   h.activate();
+//   h.input(0, &msg);
+//
+// Test-only: it throws std::runtime_error when the module cannot be loaded.
 #pragma once
 
 #include <dlfcn.h>
@@ -136,6 +149,22 @@ class FakeHost {
       case PEL_PARAM_DOUBLE:
         out->d = std::strtod(s.c_str(), nullptr);
         break;
+      case PEL_PARAM_DOUBLE_ARRAY: {
+        // "[1, 2.5, 3]": numbers separated by commas or blanks.
+        auto& a = arrays_.emplace_back();
+        std::string t = s;
+        for (char& c : t)
+          if (c == '[' || c == ']' || c == ',') c = ' ';
+        const char* p = t.c_str();
+        char* end = nullptr;
+        for (double v = std::strtod(p, &end); end != p; v = std::strtod(p, &end)) {
+          a.push_back(v);
+          p = end;
+        }
+        out->array = a.data();
+        out->array_count = uint32_t(a.size());
+        break;
+      }
       default:
         out->s = s.c_str();
         break;
@@ -151,6 +180,7 @@ class FakeHost {
   std::string node_name_;
   std::map<std::string, std::string> params_;
   std::deque<std::string> strings_;
+  std::deque<std::vector<double>> arrays_;
 };
 
 }  // namespace pelorus::testing
