@@ -152,6 +152,11 @@ SpokeSimulator::SpokeSimulator(SpokeSimConfig cfg)
   for (int k = 0; k < 16; ++k) {
     const double lin = std::pow(10.0, (cfg_.level_offset_db + k * cfg_.db_per_level) / 10.0);
     noise_cdf_[k] = k == 15 ? 1.0 : 1.0 - std::exp(-lin);
+    // uniform() >= cdf  <=>  (next() >> 11) >= ceil(cdf * 2^53): the same draw, no double math.
+    noise_u53_[k] = uint64_t(std::ceil(noise_cdf_[k] * 0x1.0p53));
+    // level >= k  <=>  10 log10(P) >= offset + (k - 1) step: thresholds instead of a log10.
+    level_min_p_[k] =
+        k == 0 ? 0.0 : std::pow(10.0, (cfg_.level_offset_db + (k - 1) * cfg_.db_per_level) / 10.0);
   }
 }
 
@@ -302,33 +307,54 @@ void SpokeSimulator::render_spoke(uint32_t idx, int64_t t_ns, uint8_t* out) {
     clutter_end = std::min<int>(int(n), int(r_end / cell) + 1);
     nu = cfg_.k_distributed ? std::max(0.2, 10.0 / std::pow(cfg_.sea_state, 1.5)) : 0.0;
   }
-  const double inv_step = 1.0 / cfg_.db_per_level;
+  // The loops below are the simulator's hot spot (~1000 cells per spoke, ~730 spokes per
+  // simulated second). They work on local copies: `out` is a byte pointer and may alias any
+  // member, so through `this` the compiler would store and reload the generator state at every
+  // cell; in the noise-only stretch the state lives in locals (registers) and is handed back to
+  // rng_ around the rare calls that need the full generator. The sequence of draws is the same.
+  const float* pw = power_.data();
+  const std::array<uint64_t, 16> u53 = noise_u53_;
+  const std::array<double, 16> pmin = level_min_p_;
   auto level_of = [&](double p) -> uint8_t {
-    const double db = 10.0 * std::log10(std::max(p, 1e-30));
-    if (db < cfg_.level_offset_db) return 0;
-    return uint8_t(std::min(15.0, 1.0 + std::floor((db - cfg_.level_offset_db) * inv_step)));
+    uint8_t lv = 0;
+    while (lv < 15 && p >= pmin[lv + 1]) ++lv;
+    return lv;
+  };
+  // Noise only: the quantised level drawn directly from its distribution. Levels >= 2 have
+  // probability ~3 %, so the first two comparisons are branch-free and the rest is rare.
+  auto noise_level = [&](uint64_t raw) -> uint8_t {
+    const uint64_t u = raw >> 11;
+    uint8_t lv = uint8_t(u >= u53[0]) + uint8_t(u >= u53[1]);
+    if (lv == 2)
+      while (lv < 15 && u >= u53[lv]) ++lv;
+    return lv;
   };
   double texture = 1.0;
-  for (uint32_t k = 0; k < n; ++k) {
+  const uint32_t kc = uint32_t(std::clamp<int>(clutter_end, 0, int(n)));
+  for (uint32_t k = 0; k < kc; ++k) {
     const double r = (k + 0.5) * cell;
-    double clutter = 0.0, gain = 1.0;
-    if (int(k) < clutter_end) {
-      if (k % 8 == 0) texture = nu > 0 ? rng_.gamma(nu) / nu : 1.0;
-      const double x = std::max(r, 200.0) / 500.0;
-      const double mean = cnr_ref / (x * x * x);
-      clutter = mean * texture;
-      if (cfg_.auto_sea && mean > residual) gain = (1.0 + residual) / (1.0 + mean);
-    }
-    if (clutter == 0.0 && power_[k] == 0.0f) {
-      // Noise only: sample the quantised level directly from its distribution.
-      const double u = rng_.uniform();
-      uint8_t lv = 0;
-      while (lv < 15 && u >= noise_cdf_[lv]) ++lv;
-      out[k] = lv;
+    if (k % 8 == 0) texture = nu > 0 ? rng_.gamma(nu) / nu : 1.0;
+    const double x = std::max(r, 200.0) / 500.0;
+    const double mean = cnr_ref / (x * x * x);
+    const double clutter = mean * texture;
+    const double gain = (cfg_.auto_sea && mean > residual) ? (1.0 + residual) / (1.0 + mean) : 1.0;
+    if (clutter == 0.0 && pw[k] == 0.0f) {
+      out[k] = noise_level(rng_.next());
       continue;
     }
-    out[k] = level_of(gain * ((1.0 + clutter) * rng_.exponential() + power_[k]));
+    out[k] = level_of(gain * ((1.0 + clutter) * rng_.exponential() + pw[k]));
   }
+  std::array<uint64_t, 4> st = rng_.state();
+  for (uint32_t k = kc; k < n; ++k) {
+    if (pw[k] == 0.0f) {
+      out[k] = noise_level(Rng::next(st));
+      continue;
+    }
+    rng_.set_state(st);
+    out[k] = level_of(rng_.exponential() + pw[k]);
+    st = rng_.state();
+  }
+  rng_.set_state(st);
   // Main bang: the transmitter leaks into the first metres of every spoke.
   for (uint32_t k = 0; k < n && (k + 0.5) * cell < 12.0; ++k) out[k] = 15;
   (void)any_signal;

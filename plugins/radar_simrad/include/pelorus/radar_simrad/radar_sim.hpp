@@ -44,20 +44,24 @@ class Rng {
  public:
   explicit Rng(uint64_t seed = 1);
   // Inline: the spoke simulator draws ~1000 numbers per spoke.
-  uint64_t next() {
-    const uint64_t r = rotl(s_[1] * 5, 7) * 9;
-    const uint64_t t = s_[1] << 17;
-    s_[2] ^= s_[0], s_[3] ^= s_[1], s_[1] ^= s_[2], s_[0] ^= s_[3];
-    s_[2] ^= t;
-    s_[3] = rotl(s_[3], 45);
-    return r;
-  }
+  uint64_t next() { return next(s_); }
   double uniform() { return double(next() >> 11) * 0x1.0p-53; }              // [0,1)
   double uniform_pos() { return (double(next() >> 11) + 0.5) * 0x1.0p-53; }  // (0,1)
   double normal();
   double exponential() { return -std::log(uniform_pos()); }
   double gamma(double shape);  // mean = shape (scale 1)
   uint32_t poisson(double mean);
+  // Raw state, for hot loops that keep the generator in registers (same sequence as next()).
+  const std::array<uint64_t, 4>& state() const { return s_; }
+  void set_state(const std::array<uint64_t, 4>& s) { s_ = s; }
+  static uint64_t next(std::array<uint64_t, 4>& s) {
+    const uint64_t r = rotl(s[1] * 5, 7) * 9;
+    const uint64_t t = s[1] << 17;
+    s[2] ^= s[0], s[3] ^= s[1], s[1] ^= s[2], s[0] ^= s[3];
+    s[2] ^= t;
+    s[3] = rotl(s[3], 45);
+    return r;
+  }
 
  private:
   static uint64_t rotl(uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
@@ -197,6 +201,8 @@ class SpokeSimulator {
   std::vector<uint8_t> lines_;
   std::vector<double> crossings_;
   std::array<double, 16> noise_cdf_{};  // P(noise level <= k)
+  std::array<uint64_t, 16> noise_u53_{};
+  std::array<double, 16> level_min_p_{};  // smallest power (/noise) of each video level
   FalseEchoes false_;
 };
 
