@@ -431,6 +431,11 @@ void Transport::start() {
     stop();
     throw Error("Fast DDS could not create a publisher/subscriber");
   }
+  {
+    std::lock_guard<std::mutex> lk(assert_mu_);
+    stop_asserting_ = false;
+  }
+  asserter_ = std::thread([this] { assert_loop(); });
   const char* kinds[] = {"udp", "shm", "default"};
   std::string peers;
   for (const auto& p : cfg_.peers) peers += (peers.empty() ? "" : ",") + p;
@@ -442,6 +447,15 @@ void Transport::start() {
 }
 
 void Transport::stop() {
+  if (asserter_.joinable()) {
+    {
+      std::lock_guard<std::mutex> lk(assert_mu_);
+      stop_asserting_ = true;
+      leased_writers_.clear();
+    }
+    assert_cv_.notify_all();
+    asserter_.join();
+  }
   if (participant_) {
     // Deleting the entities first guarantees no listener runs once the
     // endpoints (which are the listeners) are freed below.
@@ -459,6 +473,26 @@ void Transport::stop() {
     data_signalled_ = true;
   }
   wait_cv_.notify_all();
+}
+
+// Reliable writers with a lease use MANUAL_BY_TOPIC liveliness, asserted here
+// at a quarter of the lease. AUTOMATIC liveliness would need no thread, but
+// Fast DDS 2.9 keeps it per participant on the reader's side: any remote
+// participant's automatic assertion revives every automatic writer, including
+// those of a process that was killed (seen in dds_Transport.LivelinessLost...:
+// a dead writer came back to life when a second writer appeared). Per-writer
+// assertions do not have that problem; they ride on reliable heartbeats, so
+// best-effort writers keep AUTOMATIC liveliness (README: known limitation).
+void Transport::assert_loop() {
+  std::unique_lock<std::mutex> lk(assert_mu_);
+  while (!stop_asserting_) {
+    int64_t period = int64_t(1000000000);
+    for (auto& [ep, p] : leased_writers_) {
+      ep->dw->assert_liveliness();
+      period = std::min(period, p);
+    }
+    assert_cv_.wait_for(lk, std::chrono::nanoseconds(period), [&] { return stop_asserting_; });
+  }
 }
 
 void Transport::notify_data() {
@@ -542,6 +576,9 @@ pel_status_t Transport::open(bool writer, const char* topic, const char* type_na
     const bool reliable = q.reliability == PEL_QOS_RELIABLE;
     const bool keep_all = q.history_depth == 0;
     const int32_t limit = keep_all ? kKeepAllLimit : int32_t(q.history_depth);
+    // See assert_loop(): per-writer assertions travel in reliable heartbeats,
+    // which best-effort writers do not send, so those stay AUTOMATIC.
+    const bool manual_liveliness = reliable && q.liveliness_lease_ns > 0;
     auto fill_common = [&](auto& qos) {
       qos.reliability().kind =
           reliable ? fdds::RELIABLE_RELIABILITY_QOS : fdds::BEST_EFFORT_RELIABILITY_QOS;
@@ -553,7 +590,8 @@ pel_status_t Transport::open(bool writer, const char* topic, const char* type_na
       qos.resource_limits().max_samples = limit;
       qos.resource_limits().allocated_samples = std::min(limit, 16);
       qos.deadline().period = duration_ns(q.deadline_ns);
-      qos.liveliness().kind = fdds::AUTOMATIC_LIVELINESS_QOS;
+      qos.liveliness().kind =
+          manual_liveliness ? fdds::MANUAL_BY_TOPIC_LIVELINESS_QOS : fdds::AUTOMATIC_LIVELINESS_QOS;
       qos.liveliness().lease_duration = duration_ns(q.liveliness_lease_ns);
       qos.endpoint().history_memory_policy = frtps::rtps::DYNAMIC_RESERVE_MEMORY_MODE;
       qos.data_sharing().off();
@@ -579,6 +617,11 @@ pel_status_t Transport::open(bool writer, const char* topic, const char* type_na
       ep->dr = subscriber_->create_datareader(t, rq, ep.get(), fdds::StatusMask::all());
       if (!ep->dr) return fail(PEL_ERR_RUNTIME, where + "Fast DDS could not create the DataReader");
     }
+    if (writer && manual_liveliness) {
+      std::lock_guard<std::mutex> lk(assert_mu_);
+      leased_writers_.push_back({ep.get(), q.liveliness_lease_ns / 4});
+    }
+    assert_cv_.notify_all();
     endpoints_.push_back(std::move(ep));
     *id = static_cast<uint32_t>(endpoints_.size());
     log_(PEL_LOG_DEBUG, std::string(writer ? "writer " : "reader ") + std::to_string(*id) +

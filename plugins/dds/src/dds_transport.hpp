@@ -16,6 +16,7 @@
 #include <memory>
 #include <mutex>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace eprosima::fastdds::dds {
@@ -102,6 +103,14 @@ class Transport {
   std::map<std::string, bool> types_;         // DDS type names registered on the participant
   // Index = endpoint id - 1 (ids start at 1 so that 0 is never valid).
   std::vector<std::unique_ptr<Endpoint>> endpoints_;
+
+  // Asserts the liveliness of writers with a lease (see start()).
+  void assert_loop();
+  std::thread asserter_;
+  std::mutex assert_mu_;  // guards the writer list below and stop_asserting_
+  std::condition_variable assert_cv_;
+  bool stop_asserting_ = false;
+  std::vector<std::pair<Endpoint*, int64_t>> leased_writers_;  // writer, assertion period ns
 
   std::mutex wait_mu_;
   std::condition_variable wait_cv_;

@@ -517,6 +517,29 @@ TEST(dds_Transport, LivelinessLostOnShutdownAndOnKillThenRegained) {
   EXPECT_EQ(reader_status(rd.t, r).lost_events, 2u);
 }
 
+// A writer that publishes nothing keeps its reader's lease alive (the
+// transport asserts for it), reliable or not.
+TEST(dds_Transport, LeaseHeldWithoutData) {
+  const int64_t lease = 300000000;  // 0.3 s
+  Peer a = make_peer("a"), b = make_peer("b");
+  uint32_t w[2] = {0, 0}, r[2] = {0, 0};
+  for (int rel = 0; rel < 2; ++rel) {
+    pel_qos_t q = qos(rel == 1, 4, lease);
+    std::string topic = "pelorus/t/lease" + std::to_string(rel);
+    ASSERT_EQ(a.t->open_writer(a.t, topic.c_str(), "pelorus.test.Bytes/1", &q, &w[rel]), PEL_OK);
+    ASSERT_EQ(b.t->open_reader(b.t, topic.c_str(), "pelorus.test.Bytes/1", &q, &r[rel]), PEL_OK);
+  }
+  for (int rel = 0; rel < 2; ++rel)
+    ASSERT_TRUE(eventually([&] { return reader_status(b.t, r[rel]).alive == 1; })) << rel;
+  // Five leases without a sample.
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  for (int rel = 0; rel < 2; ++rel) {
+    auto st = reader_status(b.t, r[rel]);
+    EXPECT_EQ(st.alive, 1u) << (rel ? "reliable" : "best effort");
+    EXPECT_EQ(st.lost_events, 0u) << (rel ? "reliable" : "best effort");
+  }
+}
+
 TEST(dds_Transport, SharedMemoryTransportDelivers) {
   Peer a = make_peer("a", "shm"), b = make_peer("b", "shm");
   pel_qos_t q = qos(true, 0);
