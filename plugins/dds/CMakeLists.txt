@@ -29,7 +29,7 @@ if(PELORUS_BUILD_TESTS)
   add_dependencies(dds_tests pelorus_dds)
 endif()
 
-if(PELORUS_BUILD_BENCHMARKS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_dds.cpp)
+if(PELORUS_BUILD_BENCHMARKS)
   add_executable(bench_dds bench/bench_dds.cpp)
   target_link_libraries(bench_dds PRIVATE pelorus::sdk benchmark::benchmark Threads::Threads
     ${CMAKE_DL_LIBS})
