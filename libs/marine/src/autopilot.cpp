@@ -45,13 +45,16 @@ double Autopilot::update_crab(const VesselState& s, double dt) {
 
 Tau Autopilot::force(const VesselState& s, double heading_cmd, double speed_cmd,
                      AutopilotDiagnostics* diag) const {
+  // Feedback linearisation: cancel the modelled Coriolis + damping so the speed
+  // error obeys u_dot = -kp_u e_u (first order, no steady-state error).
+  return force_cd(s, heading_cmd, speed_cmd, model_.coriolis_damping(s.u, s.v, s.r), diag);
+}
+
+Tau Autopilot::force_cd(const VesselState& s, double heading_cmd, double speed_cmd, const Tau& cd,
+                        AutopilotDiagnostics* diag) const {
   const AutopilotGains& g = gains_;
   const double e_u = speed_cmd - s.u;
   const double e_psi = angle_diff(heading_cmd, s.heading);
-
-  // Feedback linearisation: cancel the modelled Coriolis + damping so the speed
-  // error obeys u_dot = -kp_u e_u (first order, no steady-state error).
-  const Tau cd = model_.coriolis_damping(s.u, s.v, s.r);
   const double fx = cd.surge_n + model_.m11() * (g.kp_u * e_u + g.ki_u * int_u_);
   // Clamping the error (not the output) bounds the commanded turn rate to
   // yaw_rate_max while leaving the small-error linear PD law untouched.

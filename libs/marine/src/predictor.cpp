@@ -41,24 +41,39 @@ inline VesselState stage_state(const VesselState& s, const StateDerivative& d, d
                      s.u + h * d.u,         s.v + h * d.v,       s.r + h * d.r};
 }
 
+// Law + model at one RK4 stage. Fused (no current, autopilot built for this model):
+// the Coriolis + damping term the speed controller cancels is the model's own, so it
+// is evaluated once for both (bit-identical to the separate calls).
+template <bool kFused>
+inline StateDerivative stage(const VesselModel& model, const Autopilot& ap, const VesselState& x,
+                             double c, double sn, double psi_c, double u_c, const Current& cur,
+                             AutopilotDiagnostics* d) {
+  if constexpr (kFused) {
+    const Tau cd = model.coriolis_damping(x.u, x.v, x.r);
+    return model.derivative_cd(x, ap.force_cd(x, psi_c, u_c, cd, d), cd, c, sn);
+  } else {
+    return model.derivative(x, ap.force(x, psi_c, u_c, d), cur, c, sn);
+  }
+}
+
 // One RK4 step of the closed loop (law evaluated at each stage). c/sn hold
 // cos/sin of s.heading on entry and are propagated to the new heading.
+template <bool kFused>
 [[gnu::flatten]] inline void closed_loop_rk4(const VesselModel& model, const Autopilot& ap,
                                              VesselState& s, double& c, double& sn, double psi_c,
                                              double u_c, double h, const Current& cur,
                                              AutopilotDiagnostics* d0) {
-  const Tau t1 = ap.force(s, psi_c, u_c, d0);
-  const StateDerivative k1 = model.derivative(s, t1, cur, c, sn);
+  const StateDerivative k1 = stage<kFused>(model, ap, s, c, sn, psi_c, u_c, cur, d0);
   double c2, s2, c3, s3, c4, s4;
   const VesselState x2 = stage_state(s, k1, 0.5 * h);
   rotate(c, sn, 0.5 * h * k1.heading, c2, s2);
-  const StateDerivative k2 = model.derivative(x2, ap.force(x2, psi_c, u_c), cur, c2, s2);
+  const StateDerivative k2 = stage<kFused>(model, ap, x2, c2, s2, psi_c, u_c, cur, nullptr);
   const VesselState x3 = stage_state(s, k2, 0.5 * h);
   rotate(c, sn, 0.5 * h * k2.heading, c3, s3);
-  const StateDerivative k3 = model.derivative(x3, ap.force(x3, psi_c, u_c), cur, c3, s3);
+  const StateDerivative k3 = stage<kFused>(model, ap, x3, c3, s3, psi_c, u_c, cur, nullptr);
   const VesselState x4 = stage_state(s, k3, h);
   rotate(c, sn, h * k3.heading, c4, s4);
-  const StateDerivative k4 = model.derivative(x4, ap.force(x4, psi_c, u_c), cur, c4, s4);
+  const StateDerivative k4 = stage<kFused>(model, ap, x4, c4, s4, psi_c, u_c, cur, nullptr);
   const double h6 = h / 6.0;
   const double dpsi = h6 * (k1.heading + 2.0 * (k2.heading + k3.heading) + k4.heading);
   s.north += h6 * (k1.north + 2.0 * (k2.north + k3.north) + k4.north);
@@ -120,7 +135,9 @@ inline bool near_equilibrium(const SteadyStateConfig& ss, const Autopilot& ap, c
 }
 
 // One loop for both guidance modes; `ref` fills a RefSample for the state.
-template <class Ref>
+// kConstantRef: the reference does not depend on the state (course hold), so once
+// settled the rest of the horizon is the straight line.
+template <bool kConstantRef, class Ref>
 std::size_t run(const VesselModel& model, Autopilot ap, const VesselState& initial, double chi_m,
                 double u_m, const PredictionConfig& cfg, std::span<PredictionSample> out,
                 Ref&& ref) {
@@ -137,9 +154,10 @@ std::size_t run(const VesselModel& model, Autopilot ap, const VesselState& initi
   // The equilibrium used below (sway 0, heading = course over ground, crab 0) holds
   // without current and without integral action only.
   const AutopilotGains& g = ap.gains();
-  const bool steady_ok = cfg.steady.enabled && !cfg.zero_order_hold &&
-                         cfg.current.north_mps == 0.0 && cfg.current.east_mps == 0.0 &&
-                         g.ki_u == 0.0 && g.ki_psi == 0.0;
+  const bool integrators = g.ki_u > 0.0 || g.ki_psi > 0.0;  // else nothing to advance
+  const bool no_current = cfg.current.north_mps == 0.0 && cfg.current.east_mps == 0.0;
+  const bool fused = no_current && ap.model() == model;
+  const bool steady_ok = cfg.steady.enabled && !cfg.zero_order_hold && no_current && !integrators;
   Frozen fz;
   for (long i = 1; i <= st.total && k < cap; ++i) {
     RefSample r;
@@ -175,6 +193,17 @@ std::size_t run(const VesselModel& model, Autopilot ap, const VesselState& initi
         c = fz.c;
         sn = fz.sn;
         ap.set_crab(0.0);
+        if constexpr (kConstantRef) {
+          const double t0 = static_cast<double>(i - 1) * cfg.dt;
+          const double n0 = s.north, e0 = s.east;
+          for (; k < cap; ++k) {
+            const double t = static_cast<double>(static_cast<long>(k) * st.per_out) * cfg.dt;
+            s.north = n0 + fz.u * fz.c * (t - t0);
+            s.east = e0 + fz.u * fz.sn * (t - t0);
+            write_frozen(out[k], t, s, fz);
+          }
+          return k;
+        }
       }
     }
     if (fz.on) {
@@ -190,9 +219,15 @@ std::size_t run(const VesselModel& model, Autopilot ap, const VesselState& initi
       // the fast PD law is re-evaluated inside the integrator.
       const double psi_c = wrap_to_pi(chi_c - ap.update_crab(s, cfg.dt));
       for (int j = 0; j < sub; ++j) {
-        AutopilotDiagnostics d;
-        closed_loop_rk4(model, ap, s, c, sn, psi_c, u_c, h, cfg.current, &d);
-        ap.update_integrators(d, h);
+        if (integrators) {
+          AutopilotDiagnostics d;
+          closed_loop_rk4<false>(model, ap, s, c, sn, psi_c, u_c, h, cfg.current, &d);
+          ap.update_integrators(d, h);
+        } else if (fused) {
+          closed_loop_rk4<true>(model, ap, s, c, sn, psi_c, u_c, h, cfg.current, nullptr);
+        } else {
+          closed_loop_rk4<false>(model, ap, s, c, sn, psi_c, u_c, h, cfg.current, nullptr);
+        }
       }
     }
     if (i % st.per_out == 0) {
@@ -228,20 +263,20 @@ std::size_t predict_own_ship(const VesselModel& model, const Autopilot& autopilo
   const bool has_eq = std::abs(course_offset_rad) < 0.5 * kPi - 1e-3;
   const double e_star = has_eq ? guidance.params().lookahead_m * std::tan(course_offset_rad) : 0.0;
   const double e_tol = cfg.steady.cross_track_m;
-  return run(model, autopilot, initial, course_offset_rad, speed_factor, cfg, out,
-             [&](const VesselState& s, RefSample& o) {
-               const Reference r = guidance.evaluate(ls, s.north, s.east);
-               o.course = r.course;
-               o.speed = r.speed;
-               if (r.finished) {
-                 // Course hold on the last leg's direction.
-                 o.steady_course = r.course + course_offset_rad;
-                 o.at_equilibrium = true;
-               } else {
-                 o.steady_course = r.path_course;
-                 o.at_equilibrium = has_eq && std::abs(r.cross_track - e_star) <= e_tol;
-               }
-             });
+  return run<false>(model, autopilot, initial, course_offset_rad, speed_factor, cfg, out,
+                    [&](const VesselState& s, RefSample& o) {
+                      const Reference r = guidance.evaluate(ls, s.north, s.east);
+                      o.course = r.course;
+                      o.speed = r.speed;
+                      if (r.finished) {
+                        // Course hold on the last leg's direction.
+                        o.steady_course = r.course + course_offset_rad;
+                        o.at_equilibrium = true;
+                      } else {
+                        o.steady_course = r.path_course;
+                        o.at_equilibrium = has_eq && std::abs(r.cross_track - e_star) <= e_tol;
+                      }
+                    });
 }
 
 std::size_t predict_own_ship_course_hold(const VesselModel& model, const Autopilot& autopilot,
@@ -249,13 +284,13 @@ std::size_t predict_own_ship_course_hold(const VesselModel& model, const Autopil
                                          double speed_d, double course_offset_rad,
                                          double speed_factor, const PredictionConfig& cfg,
                                          std::span<PredictionSample> out) {
-  return run(model, autopilot, initial, course_offset_rad, speed_factor, cfg, out,
-             [&](const VesselState&, RefSample& o) {
-               o.course = course_d;
-               o.speed = speed_d;
-               o.steady_course = course_d + course_offset_rad;
-               o.at_equilibrium = true;
-             });
+  return run<true>(model, autopilot, initial, course_offset_rad, speed_factor, cfg, out,
+                   [&](const VesselState&, RefSample& o) {
+                     o.course = course_d;
+                     o.speed = speed_d;
+                     o.steady_course = course_d + course_offset_rad;
+                     o.at_equilibrium = true;
+                   });
 }
 
 }  // namespace pelorus::marine

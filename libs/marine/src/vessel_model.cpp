@@ -44,6 +44,15 @@ VesselModel::VesselModel(const VesselParams& p) {
   yvvv_ = p.Y_vvv;
   nrrr_ = p.N_rrr;
 
+  // Coriolis (rigid body + added mass) collected per product of velocities, for the
+  // no-current form of derivative() and for coriolis_damping():
+  //   X += cx_vr v r + cx_rr r^2,  Y += cy_ur u r,  N += cn_ur u r + cn_uv u v.
+  cx_vr_ = m_ - yvd_;
+  cx_rr_ = m_ * xg_ - yrd_;
+  cy_ur_ = -(m_ - xud_);
+  cn_ur_ = -(m_ * xg_ - yrd_);
+  cn_uv_ = -(xud_ - yvd_);
+
   m11_ = m_ - xud_;
   m22_ = m_ - yvd_;
   m23_ = m_ * xg_ - yrd_;
@@ -94,20 +103,14 @@ Tau VesselModel::saturate(const Tau& tau) const {
 }
 
 Tau VesselModel::coriolis_damping(double u, double v, double r) const {
-  // C_RB(nu) nu + C_A(nu) nu + D(nu) nu, all with the same (water-relative) nu.
+  // C_RB(nu) nu + C_A(nu) nu + D(nu) nu, all with the same (water-relative) nu, in
+  // the collected form of derivative() (coefficients combined once in the constructor).
   Tau t;
-  const double crb_x = -m_ * (xg_ * r + v) * r;
-  const double crb_y = m_ * u * r;
-  const double crb_n = m_ * xg_ * u * r;
-  const double ca_x = (yvd_ * v + yrd_ * r) * r;
-  const double ca_y = -xud_ * u * r;
-  const double ca_n = (xud_ - yvd_) * u * v - yrd_ * u * r;
-  const double d_x = -(xu_ * u + xuu_ * std::abs(u) * u + xuuu_ * u * u * u);
-  const double d_y = -(yv_ * v + yr_ * r + yvv_ * std::abs(v) * v + yvvv_ * v * v * v);
-  const double d_n = -(nv_ * v + nr_ * r + nrr_ * std::abs(r) * r + nrrr_ * r * r * r);
-  t.surge_n = crb_x + ca_x + d_x;
-  t.sway_n = crb_y + ca_y + d_y;
-  t.yaw_nm = crb_n + ca_n + d_n;
+  t.surge_n =
+      -(cx_vr_ * v * r + cx_rr_ * r * r + xu_ * u + xuu_ * std::abs(u) * u + xuuu_ * u * u * u);
+  t.sway_n = -(cy_ur_ * u * r + yv_ * v + yr_ * r + yvv_ * std::abs(v) * v + yvvv_ * v * v * v);
+  t.yaw_nm = -(cn_ur_ * u * r + cn_uv_ * u * v + nv_ * v + nr_ * r + nrr_ * std::abs(r) * r +
+               nrrr_ * r * r * r);
   return t;
 }
 
@@ -122,6 +125,13 @@ StateDerivative VesselModel::derivative(const VesselState& s, const Tau& tau, co
   d.north = s.u * cp - s.v * sp;
   d.east = s.u * sp + s.v * cp;
   d.heading = s.r;
+
+  const double r = s.r;
+  // No current: nu_r = nu, so the whole hydrodynamic + Coriolis term is the one the
+  // speed controller cancels; one expression for both keeps them bit-consistent and
+  // lets the predictor evaluate it once per RK4 stage (derivative_cd).
+  if (c.north_mps == 0.0 && c.east_mps == 0.0)
+    return derivative_cd(s, tau, coriolis_damping(s.u, s.v, r), cp, sp);
 
   double fx = tau.surge_n, fy = tau.sway_n, fn = tau.yaw_nm;
   // Rigid-body Coriolis acts on the ground velocity nu ...
@@ -143,7 +153,6 @@ StateDerivative VesselModel::derivative(const VesselState& s, const Tau& tau, co
     fy += -yvd_ * vcd;
     fn += -yrd_ * vcd;
   }
-  const double r = s.r;
   fx -= (yvd_ * vr + yrd_ * r) * r;
   fy -= -xud_ * ur * r;
   fn -= (xud_ - yvd_) * ur * vr - yrd_ * ur * r;
@@ -151,6 +160,21 @@ StateDerivative VesselModel::derivative(const VesselState& s, const Tau& tau, co
   fy += yv_ * vr + yr_ * r + yvv_ * std::abs(vr) * vr + yvvv_ * vr * vr * vr;
   fn += nv_ * vr + nr_ * r + nrr_ * std::abs(r) * r + nrrr_ * r * r * r;
 
+  d.u = inv_m11_ * fx;
+  d.v = inv22_ * fy + inv23_ * fn;
+  d.r = inv23_ * fy + inv33_ * fn;
+  return d;
+}
+
+StateDerivative VesselModel::derivative_cd(const VesselState& s, const Tau& tau, const Tau& cd,
+                                           double cp, double sp) const {
+  StateDerivative d;
+  d.north = s.u * cp - s.v * sp;
+  d.east = s.u * sp + s.v * cp;
+  d.heading = s.r;
+  const double fx = tau.surge_n - cd.surge_n;
+  const double fy = tau.sway_n - cd.sway_n;
+  const double fn = tau.yaw_nm - cd.yaw_nm;
   d.u = inv_m11_ * fx;
   d.v = inv22_ * fy + inv23_ * fn;
   d.r = inv23_ * fy + inv33_ * fn;

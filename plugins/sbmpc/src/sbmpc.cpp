@@ -141,6 +141,7 @@ void Sbmpc::predict(size_t k, const DecisionInput& in) {
         marine::predict_own_ship_course_hold(model_, autopilot_, in.own, in.hold.course_rad,
                                              in.hold.speed_mps, beh_[k].chi, beh_[k].u, pcfg_, out);
   const size_t base = k * n_;
+  double last_heading = std::numeric_limits<double>::quiet_NaN(), ch = 1, sh = 0;
   for (size_t j = 0; j < n_; ++j) {
     const marine::PredictionSample& s = out[std::min(j, got ? got - 1 : 0)];
     on_[base + j] = s.north;
@@ -148,11 +149,21 @@ void Sbmpc::predict(size_t k, const DecisionInput& in) {
     ovn_[base + j] = s.v_north;
     ove_[base + j] = s.v_east;
     osp_[base + j] = s.speed;
-    // Direction of motion for the COLREGs geometry: course over ground, or the
-    // heading when nearly stopped (the course of a drifting hull is noise).
-    const double a = s.speed > 0.25 ? s.course : s.heading;
-    odn_[base + j] = std::cos(a);
-    ode_[base + j] = std::sin(a);
+    // Direction of motion for the COLREGs geometry: course over ground (the unit
+    // velocity), or the heading when nearly stopped (the course of a drifting hull is
+    // noise); a settled prediction repeats the heading, so its sin/cos are reused.
+    if (s.speed > 0.25) {
+      odn_[base + j] = s.v_north / s.speed;
+      ode_[base + j] = s.v_east / s.speed;
+    } else {
+      if (s.heading != last_heading) {
+        last_heading = s.heading;
+        ch = std::cos(s.heading);
+        sh = std::sin(s.heading);
+      }
+      odn_[base + j] = ch;
+      ode_[base + j] = sh;
+    }
   }
   // Effort and grounding depend only on the behaviour.
   fcost_[k] = effort_cost(p_, beh_[k].chi, beh_[k].u, chi_last_, u_last_);

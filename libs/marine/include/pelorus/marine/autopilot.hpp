@@ -66,6 +66,9 @@ class Autopilot {
   /// values; changes nothing. Output saturated. `diag` (optional) gets the signals.
   Tau force(const VesselState& s, double heading_cmd, double speed_cmd,
             AutopilotDiagnostics* diag = nullptr) const;
+  /// force() with cd = model().coriolis_damping(s.u, s.v, s.r) supplied (same result).
+  Tau force_cd(const VesselState& s, double heading_cmd, double speed_cmd, const Tau& cd,
+               AutopilotDiagnostics* diag = nullptr) const;
   /// Advances the integrators (with anti-windup) from the signals of force().
   void update_integrators(const AutopilotDiagnostics& d, double dt);
 

@@ -60,6 +60,9 @@ class VesselModel {
   /// Validates the parameters (throws ParamError) and precomputes M^-1.
   explicit VesselModel(const VesselParams& p);
 
+  /// Same parameters (and so the same dynamics) as `o`.
+  bool operator==(const VesselModel& o) const = default;
+
   /// Clamps tau to the actuator limits. In YawActuation::kRudderLever mode the
   /// yaw moment is rebuilt as rudder_lever * saturated Fy (the commanded N is
   /// ignored); in kIndependent mode each component is clamped separately.
@@ -80,6 +83,12 @@ class VesselModel {
   /// Integrates `duration` seconds with RK4 steps of at most max_dt (tau held).
   void advance(VesselState& s, const Tau& tau, double duration, double max_dt,
                const Current& c = {}) const;
+
+  /// Without current only: derivative() with cd = coriolis_damping(s.u, s.v, s.r)
+  /// supplied (bit-identical to derivative(s, tau, {}, cp, sp)), so a closed loop
+  /// whose controller needs the same term computes it once.
+  StateDerivative derivative_cd(const VesselState& s, const Tau& tau, const Tau& cd, double cos_psi,
+                                double sin_psi) const;
 
   /// C(nu) nu + D(nu) nu with nu relative to water (no current): the term the
   /// feedback-linearising speed controller cancels.
@@ -121,6 +130,8 @@ class VesselModel {
   // Damping derivatives (Fossen signs)
   double xu_ = 0, yv_ = 0, yr_ = 0, nv_ = 0, nr_ = 0;
   double xuu_ = 0, yvv_ = 0, nrr_ = 0, xuuu_ = 0, yvvv_ = 0, nrrr_ = 0;
+  // Coriolis terms collected per velocity product (see the constructor)
+  double cx_vr_ = 0, cx_rr_ = 0, cy_ur_ = 0, cn_ur_ = 0, cn_uv_ = 0;
   // Mass matrix and its inverse (row-major 3x3; only the sway/yaw block couples)
   double m11_ = 1, m22_ = 1, m23_ = 0, m33_ = 1;
   double inv_m11_ = 1, inv22_ = 1, inv23_ = 0, inv33_ = 1;
