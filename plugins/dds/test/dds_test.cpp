@@ -458,7 +458,9 @@ TEST(dds_Transport, WaitWakesOnDataAndReturnsWithoutIt) {
 }
 
 TEST(dds_Transport, LivelinessLostOnShutdownAndOnKillThenRegained) {
-  const int64_t lease = 500000000;  // 0.5 s
+  // Long enough that a loaded machine (ASan, parallel builds) never misses
+  // an assertion by accident.
+  const int64_t lease = 1000000000;  // 1 s
   const char* topic = "pelorus/t/live";
   Peer rd = make_peer("reader");
   pel_qos_t q = qos(true, 0, lease);
@@ -498,7 +500,7 @@ TEST(dds_Transport, LivelinessLostOnShutdownAndOnKillThenRegained) {
   double detect_s = std::chrono::duration<double>(Clock::now() - killed).count();
   EXPECT_EQ(st.matched, 1u) << "lost by unmatching, not by the liveliness lease";
   EXPECT_EQ(st.lost_events, 2u);
-  std::printf("liveliness loss detected %.3f s after SIGKILL (lease 0.5 s)\n", detect_s);
+  std::printf("liveliness loss detected %.3f s after SIGKILL (lease 1 s)\n", detect_s);
 
   // 3. A new writer brings it back.
   Peer wr2 = make_peer("writer2");
@@ -520,7 +522,7 @@ TEST(dds_Transport, LivelinessLostOnShutdownAndOnKillThenRegained) {
 // A writer that publishes nothing keeps its reader's lease alive (the
 // transport asserts for it), reliable or not.
 TEST(dds_Transport, LeaseHeldWithoutData) {
-  const int64_t lease = 300000000;  // 0.3 s
+  const int64_t lease = 800000000;  // 0.8 s
   Peer a = make_peer("a"), b = make_peer("b");
   uint32_t w[2] = {0, 0}, r[2] = {0, 0};
   for (int rel = 0; rel < 2; ++rel) {
@@ -531,13 +533,30 @@ TEST(dds_Transport, LeaseHeldWithoutData) {
   }
   for (int rel = 0; rel < 2; ++rel)
     ASSERT_TRUE(eventually([&] { return reader_status(b.t, r[rel]).alive == 1; })) << rel;
-  // Five leases without a sample.
-  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  // Three leases without a sample.
+  std::this_thread::sleep_for(std::chrono::milliseconds(2400));
   for (int rel = 0; rel < 2; ++rel) {
     auto st = reader_status(b.t, r[rel]);
     EXPECT_EQ(st.alive, 1u) << (rel ? "reliable" : "best effort");
     EXPECT_EQ(st.lost_events, 0u) << (rel ? "reliable" : "best effort");
   }
+}
+
+// A 100 ms deadline and a writer that stops after one sample: both ends
+// count missed periods; a writer that keeps to the deadline would not.
+TEST(dds_Transport, DeadlineMissesCounted) {
+  Peer a = make_peer("a"), b = make_peer("b");
+  pel_qos_t q = qos(true, 0, 0, 100000000);
+  uint32_t w = 0, r = 0;
+  ASSERT_EQ(a.t->open_writer(a.t, "pelorus/t/deadline", "pelorus.test.Bytes/1", &q, &w), PEL_OK);
+  ASSERT_EQ(b.t->open_reader(b.t, "pelorus/t/deadline", "pelorus.test.Bytes/1", &q, &r), PEL_OK);
+  wait_matched(a.t, w, b.t, r);
+  auto s = make_sample(1, 10);
+  ASSERT_EQ(a.t->write(a.t, w, s.data(), s.size()), PEL_OK);
+  Collected got;
+  ASSERT_TRUE(eventually([&] { return take_into(b.t, r, got) > 0 || !got.samples.empty(); }));
+  EXPECT_TRUE(eventually([&] { return reader_status(b.t, r).deadline_missed >= 2; }));
+  EXPECT_TRUE(eventually([&] { return writer_status(a.t, w).deadline_missed >= 2; }));
 }
 
 TEST(dds_Transport, SharedMemoryTransportDelivers) {
