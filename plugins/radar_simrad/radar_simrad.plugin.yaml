@@ -79,6 +79,7 @@ plugins:
       udp_interface: {type: string, default: "127.0.0.1", description: "interface for send_udp"}
       udp_data_group: {type: string, default: "236.6.7.8:6678", description: "spoke group for send_udp"}
       udp_report_group: {type: string, default: "236.6.7.9:6679", description: "report group for send_udp"}
+      noise_table_size: {type: int, default: 1048576, range: [0, 67108864], description: "receiver noise of signal-free cells copied from a table of this many i.i.d. levels at a random offset per spoke (fast); 0 = one draw per cell"}
       false_plot_rcs_m2: {type: double, default: 20, unit: "m^2", range: [0.1, 100000], description: "radar cross-section of each spurious echo (a point scatterer)"}
       track_loss: {type: string, default: "", description: "track loss: no returns of target ID (GroundTruth id, 0 = all) for DURATION_S from START_S (sim time): 'ID:START_S:DURATION_S[,...]'"}
       false_plots_per_scan: {type: double, default: 0, range: [0, 1000], description: "mean new spurious earth-fixed echoes per scan (Poisson); 0 = off"}

@@ -140,10 +140,12 @@ void BM_DecodeExtract_Threshold(benchmark::State& st) {
 }
 
 // The simulator itself (rendering + encoding), for sizing simulated runs.
+// Args: range setting (m), noise table size (0 = one draw per cell, the exact-stream baseline).
 void BM_SimulateRevolution(benchmark::State& st) {
   SpokeSimConfig c;
-  c.range_m = 5655;
+  c.range_m = double(st.range(0));
   c.sea_state = 2;
+  c.noise_table_size = uint32_t(st.range(1));
   SpokeSimulator sim(c);
   sim.set_targets(0, {{1, 2000, 1000, 0, 0, 0, 20, 6}});
   sim.start(0);
@@ -168,5 +170,12 @@ BENCHMARK(BM_DecodeExtract_CaCfar);
 BENCHMARK(BM_DecodeExtract_CaCfar_LandMask);
 BENCHMARK(BM_DecodeExtract_OsCfar);
 BENCHMARK(BM_DecodeExtract_Threshold);
-BENCHMARK(BM_SimulateRevolution)->Unit(benchmark::kMillisecond);
+// 5655 m: the roundtrip tests' setting (clutter over ~40 % of the cells); 22224 m = 12 NM, the
+// default graph's (clutter over ~10 %).
+BENCHMARK(BM_SimulateRevolution)
+    ->Args({5655, 0})
+    ->Args({5655, 1 << 20})
+    ->Args({22224, 0})
+    ->Args({22224, 1 << 20})
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();

@@ -158,6 +158,36 @@ SpokeSimulator::SpokeSimulator(SpokeSimConfig cfg)
     level_min_p_[k] =
         k == 0 ? 0.0 : std::pow(10.0, (cfg_.level_offset_db + (k - 1) * cfg_.db_per_level) / 10.0);
   }
+  // Per-cell mean clutter-to-noise and auto-sea gain (functions of the configuration only).
+  clutter_mean_.assign(cfg_.samples, 0.0);
+  clutter_gain_.assign(cfg_.samples, 1.0);
+  if (cfg_.sea_state > 0) {
+    const double cell = range_m_ / cfg_.samples;
+    const double cnr_db = cfg_.clutter_ref_db + cfg_.clutter_db_per_state * cfg_.sea_state;
+    const double cnr_ref = std::pow(10.0, cnr_db / 10.0);
+    const double residual = std::pow(10.0, cfg_.auto_sea_residual_db * cfg_.sea_state / 10.0);
+    for (uint32_t k = 0; k < cfg_.samples; ++k) {
+      const double x = std::max((k + 0.5) * cell, 200.0) / 500.0;
+      const double mean = cnr_ref / (x * x * x);
+      clutter_mean_[k] = mean;
+      if (cfg_.auto_sea && mean > residual) clutter_gain_[k] = (1.0 + residual) / (1.0 + mean);
+    }
+  }
+  if (cfg_.noise_table_size > 0) {
+    // Own stream: the table is a function of the seed only. Each entry is one speckle draw
+    // (exponential power / noise); the level table is its video level without signal.
+    Rng tr(cfg_.seed ^ 0x401531AB1Eull);
+    const size_t size = size_t(cfg_.noise_table_size) + cfg_.samples;
+    speckle_table_.resize(size);
+    noise_table_.resize(size);
+    for (size_t i = 0; i < size; ++i) {
+      const double e = tr.exponential();
+      speckle_table_[i] = float(e);
+      uint8_t lv = 0;
+      while (lv < 15 && double(speckle_table_[i]) >= level_min_p_[lv + 1]) ++lv;
+      noise_table_[i] = lv;
+    }
+  }
 }
 
 void SpokeSimulator::set_targets(int64_t stamp_ns, std::vector<SimTarget> targets) {
@@ -331,30 +361,52 @@ void SpokeSimulator::render_spoke(uint32_t idx, int64_t t_ns, uint8_t* out) {
   };
   double texture = 1.0;
   const uint32_t kc = uint32_t(std::clamp<int>(clutter_end, 0, int(n)));
-  for (uint32_t k = 0; k < kc; ++k) {
-    const double r = (k + 0.5) * cell;
-    if (k % 8 == 0) texture = nu > 0 ? rng_.gamma(nu) / nu : 1.0;
-    const double x = std::max(r, 200.0) / 500.0;
-    const double mean = cnr_ref / (x * x * x);
-    const double clutter = mean * texture;
-    const double gain = (cfg_.auto_sea && mean > residual) ? (1.0 + residual) / (1.0 + mean) : 1.0;
-    if (clutter == 0.0 && pw[k] == 0.0f) {
-      out[k] = noise_level(rng_.next());
-      continue;
+  if (!noise_table_.empty()) {
+    // Table path: one draw per spoke for the offset, the clutter texture per 8-cell patch from
+    // the main generator; every cell's speckle is the table entry at its index, so cells do not
+    // depend on each other (a false echo changes only its own cells).
+    const size_t off = size_t(rng_.next() % cfg_.noise_table_size);
+    const uint8_t* nt = noise_table_.data() + off;
+    const float* et = speckle_table_.data() + off;
+    for (uint32_t k = 0; k < kc; ++k) {
+      if (k % 8 == 0) texture = nu > 0 ? rng_.gamma(nu) / nu : 1.0;
+      const double clutter = clutter_mean_[k] * texture;
+      if (clutter == 0.0 && pw[k] == 0.0f) {
+        out[k] = nt[k];
+        continue;
+      }
+      out[k] = level_of(clutter_gain_[k] * ((1.0 + clutter) * double(et[k]) + pw[k]));
     }
-    out[k] = level_of(gain * ((1.0 + clutter) * rng_.exponential() + pw[k]));
-  }
-  std::array<uint64_t, 4> st = rng_.state();
-  for (uint32_t k = kc; k < n; ++k) {
-    if (pw[k] == 0.0f) {
-      out[k] = noise_level(Rng::next(st));
-      continue;
+    std::copy(nt + kc, nt + n, out + kc);
+    for (uint32_t k = kc; k < n; ++k)
+      if (pw[k] != 0.0f) out[k] = level_of(double(et[k]) + pw[k]);
+  } else {
+    for (uint32_t k = 0; k < kc; ++k) {
+      const double r = (k + 0.5) * cell;
+      if (k % 8 == 0) texture = nu > 0 ? rng_.gamma(nu) / nu : 1.0;
+      const double x = std::max(r, 200.0) / 500.0;
+      const double mean = cnr_ref / (x * x * x);
+      const double clutter = mean * texture;
+      const double gain =
+          (cfg_.auto_sea && mean > residual) ? (1.0 + residual) / (1.0 + mean) : 1.0;
+      if (clutter == 0.0 && pw[k] == 0.0f) {
+        out[k] = noise_level(rng_.next());
+        continue;
+      }
+      out[k] = level_of(gain * ((1.0 + clutter) * rng_.exponential() + pw[k]));
+    }
+    std::array<uint64_t, 4> st = rng_.state();
+    for (uint32_t k = kc; k < n; ++k) {
+      if (pw[k] == 0.0f) {
+        out[k] = noise_level(Rng::next(st));
+        continue;
+      }
+      rng_.set_state(st);
+      out[k] = level_of(rng_.exponential() + pw[k]);
+      st = rng_.state();
     }
     rng_.set_state(st);
-    out[k] = level_of(rng_.exponential() + pw[k]);
-    st = rng_.state();
   }
-  rng_.set_state(st);
   // Main bang: the transmitter leaks into the first metres of every spoke.
   for (uint32_t k = 0; k < n && (k + 0.5) * cell < 12.0; ++k) out[k] = 15;
   (void)any_signal;

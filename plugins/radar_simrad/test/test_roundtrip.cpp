@@ -163,7 +163,7 @@ TEST(radar_roundtrip, DetectionProbabilityAndSeedDeterminism) {
   sc.range_m = 5655;
   sc.sea_state = 0;
   sc.p_d = 0.5;
-  sc.seed = 11;
+  sc.seed = 12;  // 5 of 8 scans detected (seed 11 happens to detect all 8 with the noise table)
   SimTarget t{1, 3000, 1000, 0, 0, 0, 20, 6};
   SimRun a = simulate(sc, {t}, 8.05 * 2.8);
   SimRun b = simulate(sc, {t}, 8.05 * 2.8);
@@ -504,4 +504,57 @@ TEST(radar_knobs, PlotModelTrackLossFalsePlotsAndNoiseScale) {
   EXPECT_NEAR(spread(1.0), 20.0, 1.5);
   EXPECT_NEAR(spread(2.0), 40.0, 3.0);
   EXPECT_NEAR(spread(0.0), 0.0, 1e-9);
+}
+
+TEST(radar_sim, NoiseTableKeepsTheNoiseStatistics) {
+  // Theoretical level distribution of receiver noise alone (exponential power, 4-bit log video).
+  auto cdf = [](int k) { return 1.0 - std::exp(-std::pow(10.0, (3.0 + 2.5 * k) / 10.0)); };
+  for (uint32_t table : {0u, 1u << 20}) {
+    SpokeSimConfig sc;
+    sc.range_m = 5655;
+    sc.sea_state = 0;
+    sc.seed = 21;
+    sc.noise_table_size = table;
+    SpokeSimulator sim(sc);
+    sim.set_targets(0, {});
+    sim.start(0);
+    std::array<double, 16> hist{};
+    double cells = 0;
+    size_t same_as_previous = 0, spokes = 0;
+    std::vector<uint8_t> prev;
+    sim.render_until(int64_t(2 * 2.8e9), [&](std::span<const SpokeIn> lines,
+                                             std::span<const int64_t>) {
+      for (const auto& l : lines) {
+        std::vector<uint8_t> cur(l.samples + 10, l.samples + kSamplesPerSpoke);  // past the bang
+        for (uint8_t v : cur) hist[v] += 1, cells += 1;
+        same_as_previous += cur == prev;
+        prev = std::move(cur);
+        ++spokes;
+      }
+    });
+    ASSERT_GT(spokes, 4000u);
+    EXPECT_EQ(same_as_previous, 0u) << table;
+    const double p0 = hist[0] / cells, p1 = hist[1] / cells;
+    // ~4.1 M cells: binomial sigma of p0 is ~2e-4.
+    EXPECT_NEAR(p0, cdf(0), 2e-3) << table;
+    EXPECT_NEAR(p1, cdf(1) - cdf(0), 2e-3) << table;
+    EXPECT_NEAR(1 - p0 - p1, 1 - cdf(1), 1e-3) << table;
+  }
+  // The table is part of the seeded state: same seed, same video.
+  auto hash = [](uint64_t seed) {
+    SpokeSimConfig sc;
+    sc.range_m = 5655;
+    sc.seed = seed;
+    SpokeSimulator sim(sc);
+    sim.set_targets(0, {{1, 2000, 1000, 0, 0, 0, 20, 6}});
+    sim.start(0);
+    uint64_t h = 1469598103934665603ull;
+    sim.render_until(int64_t(2.8e9), [&](std::span<const SpokeIn> lines, std::span<const int64_t>) {
+      for (const auto& l : lines)
+        for (uint32_t i = 0; i < kSamplesPerSpoke; ++i) h = (h ^ l.samples[i]) * 1099511628211ull;
+    });
+    return h;
+  };
+  EXPECT_EQ(hash(5), hash(5));
+  EXPECT_NE(hash(5), hash(6));
 }

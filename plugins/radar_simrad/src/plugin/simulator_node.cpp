@@ -48,6 +48,10 @@ class SimulatorNode : public Node {
             .param_string("udp_interface", "127.0.0.1", "interface for send_udp")
             .param_string("udp_data_group", "236.6.7.8:6678", "spoke group for send_udp")
             .param_string("udp_report_group", "236.6.7.9:6679", "report group for send_udp")
+            .param_int(
+                "noise_table_size", 1 << 20, 0, 1 << 26,
+                "receiver noise of signal-free cells copied from a table of this many i.i.d. "
+                "levels at a random offset per spoke (fast); 0 = one draw per cell")
             .param_double("false_plot_rcs_m2", 20.0, 0.1, 1e5, "m^2",
                           "radar cross-section of each spurious echo (a point scatterer)");
     return add_robustness_params(s);
@@ -72,6 +76,11 @@ class SimulatorNode : public Node {
     c.track_loss = track_loss_param(*this);
     c.false_echoes = false_plots_param(*this);
     c.false_echo_rcs_m2 = param_double("false_plot_rcs_m2");
+    c.noise_table_size = uint32_t(param_int("noise_table_size"));
+    if (c.noise_table_size > 0 && c.noise_table_size < 65536)
+      throw ConfigError(
+          "parameter 'noise_table_size' must be 0 or >= 65536 (a short table would "
+          "repeat noise patterns between spokes)");
     c.seed = seed();
     sim_ = std::make_unique<SpokeSimulator>(c);
     publish_ = param_bool("publish");

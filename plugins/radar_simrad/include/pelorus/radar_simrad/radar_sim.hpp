@@ -159,6 +159,15 @@ struct SpokeSimConfig {
   double level_offset_db = 3.0;
   bool send_heading = true;  // fill the spoke heading field (true heading)
   std::vector<Polygon> land;
+  // Receiver noise of the cells without any signal or clutter (most of a spoke beyond the
+  // clutter range) is copied from a table of this many i.i.d. noise levels, drawn once from the
+  // exact level distribution, at a random offset per spoke: the same marginal distribution and
+  // cell-to-cell independence within a spoke at the cost of a memcpy. Two spokes share noise
+  // only if they draw the same offset (probability 1/size per pair). Cells with clutter or a
+  // target echo use the table's speckle draw of that cell for their exponential speckle too
+  // (the clutter texture is still drawn per 8-cell patch and spoke).
+  // 0 = one draw per cell from the main generator.
+  uint32_t noise_table_size = 1u << 20;
   std::vector<TrackLoss> track_loss;
   FalseEchoConfig false_echoes;  // rendered as point echoes of false_echo_rcs_m2
   double false_echo_rcs_m2 = 20;
@@ -202,7 +211,10 @@ class SpokeSimulator {
   std::vector<double> crossings_;
   std::array<double, 16> noise_cdf_{};  // P(noise level <= k)
   std::array<uint64_t, 16> noise_u53_{};
-  std::array<double, 16> level_min_p_{};  // smallest power (/noise) of each video level
+  std::array<double, 16> level_min_p_{};             // smallest power (/noise) of each video level
+  std::vector<uint8_t> noise_table_;                 // noise_table_size + samples levels, or empty
+  std::vector<float> speckle_table_;                 // the speckle draw behind each of those levels
+  std::vector<double> clutter_mean_, clutter_gain_;  // per cell
   FalseEchoes false_;
 };
 
