@@ -28,6 +28,17 @@
 
 extern char** environ;
 
+#if defined(__SANITIZE_ADDRESS__)
+// Fast DDS 2.9 itself deletes an object through a pointer of the wrong
+// (smaller) type in RTPSReader::~RTPSReader (inside libfastrtps.so, reached
+// from DataReader deletion). ASan's suppression files cannot silence this
+// class of report, so only this one check is turned off, for this binary;
+// every other ASan/UBSan check stays on. See README "Sanitizers".
+extern "C" const char* __asan_default_options() {
+  return "new_delete_type_mismatch=0";
+}
+#endif
+
 namespace {
 
 using pelorus::dds_testing::FakeHost;
