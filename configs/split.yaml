@@ -28,7 +28,8 @@ nodes:
   plot_sim: {process: radar}
   tracker: {process: radar}
 connections:
-  # Tracks: reliable, and a tracker silent for 2 s counts as lost (the obstacle
+  # Tracks (one scan per 2.8 s revolution): reliable, a deadline of two scans, and a
+  # tracker whose liveliness lapses for 2 s counts as lost (the obstacle
   # manager then predicts its obstacles open loop; SB-MPC keeps commanding).
   - {from: tracker.tracks, to: obstacles.tracks,
-     qos: {reliability: reliable, history_depth: 0, deadline_s: 2.0, liveliness_s: 2.0}}
+     qos: {reliability: reliable, history_depth: 0, deadline_s: 6.0, liveliness_s: 2.0}}

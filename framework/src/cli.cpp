@@ -466,6 +466,10 @@ int cmd_export(int argc, char** argv) {
         const auto& ch = r.channels().at(m.channel);
         if (ch.topic != topic) return;
         found = true;
+        if (ch.encoding == "json") {  // host events such as /_pelorus/links: already JSON
+          out << std::string(reinterpret_cast<const char*>(m.data), m.size) << "\n";
+          return;
+        }
         std::string sname = r.schemas().at(ch.schema_id).name;
         sname = sname.substr(0, sname.rfind('/'));
         const Schema* s = find_schema(sname);

@@ -164,6 +164,8 @@ TEST(E2eDistributed, DefaultGraphInTwoProcessesDecidesLikeOne_NED) {
   for (size_t i = 0; i < a.size(); ++i)
     same += a[i].t_s == b[i].t_s && std::abs(a[i].chi_rad - b[i].chi_rad) < 1e-9 &&
             std::abs(a[i].u_m - b[i].u_m) < 1e-9;
+  std::printf("identical commands: %zu of %zu; closest approach and first manoeuvre below\n", same,
+              a.size());
   EXPECT_GE(double(same) / double(a.size()), 0.9) << same << " of " << a.size();
   auto fa = first_manoeuvre(a), fb = first_manoeuvre(b);
   EXPECT_EQ(fa.second, "starboard");
@@ -172,6 +174,8 @@ TEST(E2eDistributed, DefaultGraphInTwoProcessesDecidesLikeOne_NED) {
   double da = closest(one / "summary.json"), db = closest(two / "summary.json");
   EXPECT_GE(da, kDsafe);
   EXPECT_GE(db, kDsafe);
+  std::printf("single: %.1f m, first %s at %.0f s; two processes: %.1f m, first %s at %.0f s\n", da,
+              fa.second.c_str(), fa.first, db, fb.second.c_str(), fb.first);
   EXPECT_NEAR(db, da, 10.0);
 }
 
@@ -260,8 +264,14 @@ TEST(E2eDistributed, NetworkCutBetweenTwoHostsIsReportedAndSurvived_NED) {
   EXPECT_NE(clog.find("tracker link lost: treating its tracks as lost"), std::string::npos) << clog;
   EXPECT_NE(clog.find("link tracker.tracks -> obstacles.tracks is back"), std::string::npos)
       << clog;
-  auto links = sh(bin() + " export " + (dir / "control.mcap").string() + " --list");
-  EXPECT_NE(links.find("/_pelorus/links"), std::string::npos) << links;
+  auto links = sh(bin() + " export " + (dir / "control.mcap").string() +
+                  " --topic /_pelorus/links --format jsonl");
+  EXPECT_NE(links.find("\"connection\": \"tracker.tracks -> obstacles.tracks\", \"topic\": "
+                       "\"pelorus/default_split/tracker/tracks/obstacles/tracks\", \"status\": "
+                       "\"lost\""),
+            std::string::npos)
+      << links;
+  EXPECT_NE(links.find("\"status\": \"alive\""), std::string::npos) << links;
   // Decisions continue through the cut: one command every 5 s, no gap.
   auto colav = times(dir / "control.mcap", "/colav/colav");
   EXPECT_GE(colav.size(), 11u);
@@ -270,7 +280,8 @@ TEST(E2eDistributed, NetworkCutBetweenTwoHostsIsReportedAndSurvived_NED) {
   auto nav = times(dir / "control.mcap", "/sim/nav");
   EXPECT_GE(nav.size(), 590u);
   EXPECT_LT(max_gap(nav), 0.5);
-  // Tracks flowed before and after the cut.
+  // The radar side kept tracking through the cut (one scan per 2.8 s revolution).
   auto tracks = times(dir / "radar.mcap", "/tracker/tracks");
-  EXPECT_GT(tracks.size(), 100u);
+  EXPECT_GE(tracks.size(), 15u);
+  EXPECT_LT(max_gap(tracks), 6.0);
 }

@@ -95,8 +95,11 @@ class SimWorldNode : public Node {
   }
 
   void step(int64_t now_ns) override {
+    // Scenario time starts at the first step: on the wall clock now_ns counts
+    // from the Unix epoch, on the simulated clock from 0 (no change there).
+    if (t0_ns_ < 0) t0_ns_ = now_ns;
     const double duration = world_->scenario().duration_s;
-    world_->advance_to(std::min(double(now_ns) * 1e-9, duration));
+    world_->advance_to(std::min(double(now_ns - t0_ns_) * 1e-9, duration));
     publish_nav(now_ns);
     publish_truth(now_ns);
     if (world_->finished() && stop_at_end_ && !stop_requested_) {
@@ -117,6 +120,7 @@ class SimWorldNode : public Node {
   }
 
  private:
+  int64_t t0_ns_ = -1;
   void publish_nav(int64_t now_ns) {
     const NavSolution n = world_->nav();
     auto m = make_message<pel_nav_state_t>(now_ns);
