@@ -13,6 +13,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdlib>
@@ -568,6 +569,37 @@ TEST(dds_Transport, DeadlineMissesCounted) {
   ASSERT_TRUE(eventually([&] { return take_into(b.t, r, got) > 0 || !got.samples.empty(); }));
   EXPECT_TRUE(eventually([&] { return reader_status(b.t, r).deadline_missed >= 2; }));
   EXPECT_TRUE(eventually([&] { return writer_status(a.t, w).deadline_missed >= 2; }));
+}
+
+// The host's control topics (e.g. the shared clock) have a writer and a
+// reader in every process: each reader gets every process' samples,
+// including its own instance's.
+TEST(dds_Transport, WriterAndReaderOfOneTopicInEachInstance) {
+  Peer a = make_peer("a"), b = make_peer("b");
+  pel_qos_t q = qos(true, 0);
+  const char* topic = "pelorus/g/_clock";
+  uint32_t aw = 0, ar = 0, bw = 0, br = 0;
+  ASSERT_EQ(a.t->open_writer(a.t, topic, "pelorus.Clock/1", &q, &aw), PEL_OK);
+  ASSERT_EQ(a.t->open_reader(a.t, topic, "pelorus.Clock/1", &q, &ar), PEL_OK);
+  ASSERT_EQ(b.t->open_writer(b.t, topic, "pelorus.Clock/1", &q, &bw), PEL_OK);
+  ASSERT_EQ(b.t->open_reader(b.t, topic, "pelorus.Clock/1", &q, &br), PEL_OK);
+  ASSERT_TRUE(eventually(
+      [&] { return writer_status(a.t, aw).matched == 2 && writer_status(b.t, bw).matched == 2; }));
+  auto sa = make_sample(1, 40), sb = make_sample(2, 40);
+  ASSERT_EQ(a.t->write(a.t, aw, sa.data(), sa.size()), PEL_OK);
+  ASSERT_EQ(b.t->write(b.t, bw, sb.data(), sb.size()), PEL_OK);
+  Collected at_a, at_b;
+  ASSERT_TRUE(eventually([&] {
+    take_into(a.t, ar, at_a);
+    take_into(b.t, br, at_b);
+    return at_a.samples.size() >= 2 && at_b.samples.size() >= 2;
+  }));
+  for (auto* c : {&at_a, &at_b}) {
+    ASSERT_EQ(c->samples.size(), 2u);
+    std::vector<uint32_t> ids = {index_of(c->samples[0]), index_of(c->samples[1])};
+    std::sort(ids.begin(), ids.end());
+    EXPECT_EQ(ids, (std::vector<uint32_t>{1, 2}));
+  }
 }
 
 TEST(dds_Transport, SharedMemoryTransportDelivers) {
