@@ -50,6 +50,10 @@ using Clock = std::chrono::steady_clock;
 int test_domain() {
   return 1 + int(getpid() % 200);
 }
+// Topics carry the pid as well, in case two runs still share a domain.
+std::string tp(const std::string& base) {
+  return base + "/p" + std::to_string(getpid());
+}
 
 struct Peer {
   std::unique_ptr<FakeHost> host;
@@ -331,7 +335,8 @@ TEST(dds_Transport, InvalidTopicsTypesQosAndIds) {
 TEST(dds_Transport, ReliableInOrderAndIntactIncludingLargeSamples) {
   Peer a = make_peer("a"), b = make_peer("b");
   // '-' in a level, as in graph names like "vessel-network".
-  const char* topic = "pelorus/vessel-network/test/reliable";
+  const std::string topic_s = tp("pelorus/vessel-network/test/reliable");
+  const char* topic = topic_s.c_str();
   pel_qos_t q = qos(true, 0, 2000000000);
   uint32_t w = 0, r = 0;
   ASSERT_EQ(a.t->open_writer(a.t, topic, "pelorus.test.Bytes/1", &q, &w), PEL_OK)
@@ -375,12 +380,18 @@ TEST(dds_Transport, DifferentTypeNameOnSameTopicDoesNotDeliver) {
   Peer a = make_peer("a"), b = make_peer("b");
   pel_qos_t q = qos(true, 0);
   uint32_t w1 = 0, w_probe = 0, r2 = 0, r_probe = 0;
-  ASSERT_EQ(a.t->open_writer(a.t, "pelorus/t/tracks", "pelorus.msg.Tracks/1", &q, &w1), PEL_OK);
-  ASSERT_EQ(b.t->open_reader(b.t, "pelorus/t/tracks", "pelorus.msg.Tracks/2", &q, &r2), PEL_OK);
+  ASSERT_EQ(a.t->open_writer(a.t, tp("pelorus/t/tracks").c_str(), "pelorus.msg.Tracks/1", &q, &w1),
+            PEL_OK);
+  ASSERT_EQ(b.t->open_reader(b.t, tp("pelorus/t/tracks").c_str(), "pelorus.msg.Tracks/2", &q, &r2),
+            PEL_OK);
   // A matching pair opened after the mismatched one proves discovery has
   // happened by the time its sample arrives.
-  ASSERT_EQ(a.t->open_writer(a.t, "pelorus/t/probe", "pelorus.msg.Tracks/1", &q, &w_probe), PEL_OK);
-  ASSERT_EQ(b.t->open_reader(b.t, "pelorus/t/probe", "pelorus.msg.Tracks/1", &q, &r_probe), PEL_OK);
+  ASSERT_EQ(
+      a.t->open_writer(a.t, tp("pelorus/t/probe").c_str(), "pelorus.msg.Tracks/1", &q, &w_probe),
+      PEL_OK);
+  ASSERT_EQ(
+      b.t->open_reader(b.t, tp("pelorus/t/probe").c_str(), "pelorus.msg.Tracks/1", &q, &r_probe),
+      PEL_OK);
   wait_matched(a.t, w_probe, b.t, r_probe);
   auto s = make_sample(1, 100);
   for (int i = 0; i < 5; ++i) ASSERT_EQ(a.t->write(a.t, w1, s.data(), s.size()), PEL_OK);
@@ -397,8 +408,10 @@ TEST(dds_Transport, BestEffortDeliversInOrder) {
   Peer a = make_peer("a"), b = make_peer("b");
   pel_qos_t q = qos(false, 16);
   uint32_t w = 0, r = 0;
-  ASSERT_EQ(a.t->open_writer(a.t, "pelorus/t/be", "pelorus.test.Bytes/1", &q, &w), PEL_OK);
-  ASSERT_EQ(b.t->open_reader(b.t, "pelorus/t/be", "pelorus.test.Bytes/1", &q, &r), PEL_OK);
+  ASSERT_EQ(a.t->open_writer(a.t, tp("pelorus/t/be").c_str(), "pelorus.test.Bytes/1", &q, &w),
+            PEL_OK);
+  ASSERT_EQ(b.t->open_reader(b.t, tp("pelorus/t/be").c_str(), "pelorus.test.Bytes/1", &q, &r),
+            PEL_OK);
   wait_matched(a.t, w, b.t, r);
   Collected got;
   for (uint32_t i = 0; i < 200; ++i) {
@@ -430,8 +443,10 @@ TEST(dds_Transport, WaitWakesOnDataAndReturnsWithoutIt) {
   Peer a = make_peer("a"), b = make_peer("b");
   pel_qos_t q = qos(true, 0);
   uint32_t w = 0, r = 0;
-  ASSERT_EQ(a.t->open_writer(a.t, "pelorus/t/wait", "pelorus.test.Bytes/1", &q, &w), PEL_OK);
-  ASSERT_EQ(b.t->open_reader(b.t, "pelorus/t/wait", "pelorus.test.Bytes/1", &q, &r), PEL_OK);
+  ASSERT_EQ(a.t->open_writer(a.t, tp("pelorus/t/wait").c_str(), "pelorus.test.Bytes/1", &q, &w),
+            PEL_OK);
+  ASSERT_EQ(b.t->open_reader(b.t, tp("pelorus/t/wait").c_str(), "pelorus.test.Bytes/1", &q, &r),
+            PEL_OK);
   wait_matched(a.t, w, b.t, r);
   Collected got;
   take_into(b.t, r, got);
@@ -473,7 +488,8 @@ TEST(dds_Transport, LivelinessLostOnShutdownAndOnKillThenRegained) {
   // Long enough that a loaded machine (ASan, parallel builds) never misses
   // an assertion by accident.
   const int64_t lease = 1000000000;  // 1 s
-  const char* topic = "pelorus/t/live";
+  const std::string topic_s = tp("pelorus/t/live");
+  const char* topic = topic_s.c_str();
   Peer rd = make_peer("reader");
   pel_qos_t q = qos(true, 0, lease);
   uint32_t r = 0;
@@ -539,7 +555,7 @@ TEST(dds_Transport, LeaseHeldWithoutData) {
   uint32_t w[2] = {0, 0}, r[2] = {0, 0};
   for (int rel = 0; rel < 2; ++rel) {
     pel_qos_t q = qos(rel == 1, 4, lease);
-    std::string topic = "pelorus/t/lease" + std::to_string(rel);
+    std::string topic = tp("pelorus/t/lease" + std::to_string(rel));
     ASSERT_EQ(a.t->open_writer(a.t, topic.c_str(), "pelorus.test.Bytes/1", &q, &w[rel]), PEL_OK);
     ASSERT_EQ(b.t->open_reader(b.t, topic.c_str(), "pelorus.test.Bytes/1", &q, &r[rel]), PEL_OK);
   }
@@ -560,8 +576,10 @@ TEST(dds_Transport, DeadlineMissesCounted) {
   Peer a = make_peer("a"), b = make_peer("b");
   pel_qos_t q = qos(true, 0, 0, 100000000);
   uint32_t w = 0, r = 0;
-  ASSERT_EQ(a.t->open_writer(a.t, "pelorus/t/deadline", "pelorus.test.Bytes/1", &q, &w), PEL_OK);
-  ASSERT_EQ(b.t->open_reader(b.t, "pelorus/t/deadline", "pelorus.test.Bytes/1", &q, &r), PEL_OK);
+  ASSERT_EQ(a.t->open_writer(a.t, tp("pelorus/t/deadline").c_str(), "pelorus.test.Bytes/1", &q, &w),
+            PEL_OK);
+  ASSERT_EQ(b.t->open_reader(b.t, tp("pelorus/t/deadline").c_str(), "pelorus.test.Bytes/1", &q, &r),
+            PEL_OK);
   wait_matched(a.t, w, b.t, r);
   auto s = make_sample(1, 10);
   ASSERT_EQ(a.t->write(a.t, w, s.data(), s.size()), PEL_OK);
@@ -577,7 +595,8 @@ TEST(dds_Transport, DeadlineMissesCounted) {
 TEST(dds_Transport, WriterAndReaderOfOneTopicInEachInstance) {
   Peer a = make_peer("a"), b = make_peer("b");
   pel_qos_t q = qos(true, 0);
-  const char* topic = "pelorus/g/_clock";
+  const std::string topic_s = tp("pelorus/g/_clock");
+  const char* topic = topic_s.c_str();
   uint32_t aw = 0, ar = 0, bw = 0, br = 0;
   ASSERT_EQ(a.t->open_writer(a.t, topic, "pelorus.Clock/1", &q, &aw), PEL_OK);
   ASSERT_EQ(a.t->open_reader(a.t, topic, "pelorus.Clock/1", &q, &ar), PEL_OK);
@@ -606,8 +625,10 @@ TEST(dds_Transport, SharedMemoryTransportDelivers) {
   Peer a = make_peer("a", "shm"), b = make_peer("b", "shm");
   pel_qos_t q = qos(true, 0);
   uint32_t w = 0, r = 0;
-  ASSERT_EQ(a.t->open_writer(a.t, "pelorus/t/shm", "pelorus.test.Bytes/1", &q, &w), PEL_OK);
-  ASSERT_EQ(b.t->open_reader(b.t, "pelorus/t/shm", "pelorus.test.Bytes/1", &q, &r), PEL_OK);
+  ASSERT_EQ(a.t->open_writer(a.t, tp("pelorus/t/shm").c_str(), "pelorus.test.Bytes/1", &q, &w),
+            PEL_OK);
+  ASSERT_EQ(b.t->open_reader(b.t, tp("pelorus/t/shm").c_str(), "pelorus.test.Bytes/1", &q, &r),
+            PEL_OK);
   wait_matched(a.t, w, b.t, r);
   for (uint32_t i = 0; i < 20; ++i) {
     auto s = make_sample(i, i % 4 == 0 ? 100000 : 500);
