@@ -49,7 +49,9 @@ BENCHMARK(BM_OwnShipLoop)->Unit(benchmark::kMillisecond);
 
 // One SB-MPC decision: 13 course offsets x 3 speed factors, 300 s horizon,
 // 5 s output. Arg 0: continuous closed loop at dt 0.5 (default config);
-// Arg 1: baseline, zero-order hold at dt 0.1 (the plugin's own discretisation).
+// Arg 1: baseline, zero-order hold at dt 0.1 (the plugin's own discretisation);
+// Arg 2: SB-MPC's config (guidance step 2.5 s, RK4 sub-steps 0.5 s) with the
+// steady-state path; Arg 3: the same without it.
 void BM_Predict39(benchmark::State& state) {
   const VesselParams p = telemetron_params();
   const VesselModel model(p);
@@ -60,6 +62,8 @@ void BM_Predict39(benchmark::State& state) {
     cfg.zero_order_hold = true;
     cfg.dt = 0.1;
   }
+  if (state.range(0) >= 2) cfg.dt = 2.5;
+  cfg.steady.enabled = state.range(0) == 2;
   std::vector<PredictionSample> buf(prediction_sample_count(cfg));
   VesselState s0;
   s0.u = 8.0;
@@ -79,7 +83,7 @@ void BM_Predict39(benchmark::State& state) {
   state.counters["x_realtime"] = benchmark::Counter(
       static_cast<double>(state.iterations()) * 39.0 * cfg.horizon, benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_Predict39)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Predict39)->Arg(0)->Arg(1)->Arg(2)->Arg(3)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

@@ -1,7 +1,7 @@
 // bench_sbmpc: SB-MPC decision time vs number of obstacles (9 branches each) and
 // the cost per unit of work, with the own-ship prediction alone as the in-run
-// baseline. `bench_sbmpc --decisions N OBST BRANCHES` instead runs N plain
-// decisions for instruction counting under callgrind (see README).
+// baseline. `bench_sbmpc --decisions N OBST BRANCHES [hold|los] [steady|full]` instead
+// runs N plain decisions for instruction counting under callgrind (bench/callgrind.sh).
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
@@ -41,13 +41,22 @@ std::vector<sbmpc::ObstacleInput> make_obstacles(int n) {
   return v;
 }
 
-sbmpc::DecisionInput make_input(int n) {
+// Own ship at 5 m/s heading north: course hold (the SB-MPC plugin without scenario
+// waypoints) or LOS along a straight north-going path it starts on (with waypoints,
+// as in the scenario runs).
+const marine::LosGuidance& north_path() {
+  static const marine::LosGuidance g({{0, 0, 5.0}, {20000, 0, 5.0}}, marine::LosParams{});
+  return g;
+}
+
+sbmpc::DecisionInput make_input(int n, bool los = false) {
   sbmpc::DecisionInput in;
   in.own.north = 0;
   in.own.east = 0;
   in.own.heading = 0;
   in.own.u = 5;
   in.hold = {0.0, 5.0};
+  if (los) in.los = &north_path();
   in.obstacles = make_obstacles(n);
   return in;
 }
@@ -58,8 +67,9 @@ void BM_Decision(benchmark::State& st) {
   sbmpc::Params p;
   p.branches = branches;
   p.threads = int(st.range(2));
+  p.own_steady_state = st.range(4) != 0;
   sbmpc::Sbmpc mpc(p, marine::telemetron_params());
-  const auto in = make_input(n);
+  const auto in = make_input(n, st.range(3) != 0);
   for (auto _ : st) {
     mpc.reset();
     benchmark::DoNotOptimize(mpc.decide(in).chosen);
@@ -69,25 +79,36 @@ void BM_Decision(benchmark::State& st) {
       units, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
   st.counters["units"] = units;
 }
+// los 0: course hold (the targets), 1: LOS waypoint guidance; steady 0: baseline in
+// the same run with the full own-ship integration (no steady-state path).
 BENCHMARK(BM_Decision)
-    ->ArgNames({"obstacles", "branches", "threads"})
-    ->Args({1, 9, 1})
-    ->Args({5, 9, 1})
-    ->Args({10, 9, 1})
-    ->Args({20, 9, 1})
-    ->Args({50, 9, 1})
-    ->Args({5, 1, 1})
-    ->Args({10, 9, 2})
+    ->ArgNames({"obstacles", "branches", "threads", "los", "steady"})
+    ->Args({1, 9, 1, 0, 1})
+    ->Args({5, 9, 1, 0, 1})
+    ->Args({10, 9, 1, 0, 1})
+    ->Args({20, 9, 1, 0, 1})
+    ->Args({50, 9, 1, 0, 1})
+    ->Args({5, 1, 1, 0, 1})
+    ->Args({10, 9, 2, 0, 1})
+    ->Args({10, 9, 1, 0, 0})
+    ->Args({10, 9, 1, 1, 1})
+    ->Args({10, 9, 1, 1, 0})
     ->Unit(benchmark::kMicrosecond)
     ->Repetitions(5)
     ->ReportAggregatesOnly(true);
 
-// Baseline in the same run: the 39 own-ship predictions alone (no obstacles).
+// The 39 own-ship predictions alone (no obstacles), course hold, with SB-MPC's
+// prediction config; arg 0 = full integration (baseline), 1 = steady-state path.
 void BM_OwnShipPredictionOnly(benchmark::State& st) {
   const auto vp = marine::telemetron_params();
   marine::VesselModel model(vp);
   marine::Autopilot ap(vp);
+  const sbmpc::Params defaults;
   marine::PredictionConfig cfg;
+  cfg.dt = defaults.own_dt_s;
+  cfg.horizon = defaults.horizon_s;
+  cfg.output_interval = defaults.sample_time_s;
+  cfg.steady.enabled = st.range(0) != 0;
   std::vector<marine::PredictionSample> buf(marine::prediction_sample_count(cfg));
   marine::VesselState s;
   s.u = 5;
@@ -100,6 +121,9 @@ void BM_OwnShipPredictionOnly(benchmark::State& st) {
   }
 }
 BENCHMARK(BM_OwnShipPredictionOnly)
+    ->ArgName("steady")
+    ->Arg(0)
+    ->Arg(1)
     ->Unit(benchmark::kMicrosecond)
     ->Repetitions(5)
     ->ReportAggregatesOnly(true);
@@ -107,12 +131,15 @@ BENCHMARK(BM_OwnShipPredictionOnly)
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc == 5 && std::strcmp(argv[1], "--decisions") == 0) {
+  // --decisions N OBSTACLES BRANCHES [hold|los] [steady|full]
+  if (argc >= 5 && std::strcmp(argv[1], "--decisions") == 0) {
     const int reps = std::atoi(argv[2]);
     sbmpc::Params p;
     p.branches = std::atoi(argv[4]);
+    const bool los = argc > 5 && std::strcmp(argv[5], "los") == 0;
+    p.own_steady_state = !(argc > 6 && std::strcmp(argv[6], "full") == 0);
     sbmpc::Sbmpc mpc(p, marine::telemetron_params());
-    const auto in = make_input(std::atoi(argv[3]));
+    const auto in = make_input(std::atoi(argv[3]), los);
     int sum = 0;
     for (int i = 0; i < reps; ++i) {
       mpc.reset();
