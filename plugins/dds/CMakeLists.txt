@@ -33,7 +33,6 @@ if(PELORUS_BUILD_BENCHMARKS)
   add_executable(bench_dds bench/bench_dds.cpp)
   target_link_libraries(bench_dds PRIVATE pelorus::sdk benchmark::benchmark Threads::Threads
     ${CMAKE_DL_LIBS})
-  target_include_directories(bench_dds PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/test)
   target_compile_options(bench_dds PRIVATE ${PELORUS_WARNINGS})
   target_compile_definitions(bench_dds PRIVATE DDS_PLUGIN="$<TARGET_FILE:pelorus_dds>")
   add_dependencies(bench_dds pelorus_dds)

@@ -31,16 +31,15 @@
 #include <deque>
 #include <map>
 #include <memory>
+#include <pelorus/sdk/testing.hpp>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
-#include "fake_host.hpp"
-
 namespace {
 
 using Clock = std::chrono::steady_clock;
-using pelorus::dds_testing::FakeHost;
+using pelorus::testing::FakeHost;
 
 constexpr size_t pad8(size_t n) {
   return (n + 7) / 8 * 8;

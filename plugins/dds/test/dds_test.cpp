@@ -20,11 +20,11 @@
 #include <cstring>
 #include <functional>
 #include <memory>
+#include <pelorus/sdk/testing.hpp>
 #include <string>
 #include <thread>
 #include <vector>
 
-#include "fake_host.hpp"
 #include "names.hpp"
 
 extern char** environ;
@@ -42,7 +42,7 @@ extern "C" const char* __asan_default_options() {
 
 namespace {
 
-using pelorus::dds_testing::FakeHost;
+using pelorus::testing::FakeHost;
 using Clock = std::chrono::steady_clock;
 
 // One domain per test process so that concurrent test runs (ctest -j, other

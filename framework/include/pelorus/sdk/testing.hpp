@@ -97,6 +97,15 @@ class FakeHost {
   }
   pel_status_t deactivate() { return inst_->deactivate(inst_); }
   std::string last_error() const { return inst_ ? inst_->last_error(inst_) : ""; }
+  /// The instance's optional interface `id` (e.g. PEL_EXT_TRANSPORT), or nullptr.
+  const void* extension(const char* id) const {
+    return inst_ ? inst_->get_extension(inst_, id) : nullptr;
+  }
+  /// destroy() now instead of in the destructor (e.g. to test what peers see).
+  void destroy() {
+    if (inst_) inst_->destroy(inst_);
+    inst_ = nullptr;
+  }
   const pel_plugin_descriptor_t* descriptor() const { return desc_; }
 
   struct LogLine {
