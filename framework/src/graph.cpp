@@ -184,7 +184,10 @@ struct Loader {
                            "' must be a mapping {description: ...}");
         bool dup = false;
         for (auto& p : g.processes) dup |= p.first == name;
-        if (!dup) g.processes.push_back({name, loc_of(path, k)});
+        if (!dup && g.processes.size() >= 64)
+          errors.push_back(loc_of(path, k).str() + ": at most 64 processes");
+        else if (!dup)
+          g.processes.push_back({name, loc_of(path, k)});
       }
     }
     if (auto pl = root["play"]) g.play = Sourced{pl, loc_of(path, pl), dir};
@@ -909,6 +912,19 @@ Graph resolve_graph(const RawGraph& raw, const PluginRegistry& registry,
                 tmp[c.to_node].name + "/" + in.name;
     }
     g.connections.push_back(c);
+  }
+  // Each crossing connection needs a topic of its own: the lockstep counts samples per topic.
+  {
+    std::map<std::string, const ResolvedConnection*> topics;
+    for (const auto& c : g.connections) {
+      if (c.topic.find("/_") != std::string::npos)
+        errors.push_back(c.loc.str() + ": topic '" + c.topic +
+                         "': levels starting with '_' are reserved for the host");
+      auto [it, fresh] = topics.emplace(c.topic, &c);
+      if (!fresh)
+        errors.push_back(c.loc.str() + ": topic '" + c.topic + "' is already used by " +
+                         it->second->text + " (" + it->second->loc.str() + ")");
+    }
   }
   // ---- placement: a connection between processes needs a transport
   if (raw.transport) {

@@ -4,12 +4,14 @@
 #include <pelorus/abi/transport.h>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <cmath>
 #include <cstring>
 #include <deque>
 #include <filesystem>
+#include <random>
 #include <set>
 #include <thread>
 
@@ -120,7 +122,8 @@ struct Runtime {
   const pel_transport_t* tp = nullptr;
   std::vector<RemoteWriter> writers;
   std::vector<RemoteReader> readers;
-  bool wrote_remote = false;   // during the current tick
+  bool wrote_remote = false;  // during the current tick
+  bool lockstep = false;
   std::vector<Played> played;  // in delivery order
   size_t play_next = 0;
   uint16_t link_channel = 0;
@@ -269,6 +272,13 @@ pel_status_t h_publish(const pel_host_t* h, uint32_t port, const void* msg) {
     if (rt.tp->write(rt.tp, rw.id, buf->bytes(), buf->size) == PEL_OK) {
       rw.written++;
       rt.wrote_remote = true;
+    } else if (rt.lockstep) {
+      // The peer would wait for this sample: a lockstep run cannot go on without it.
+      n.log->error("transport write on {} failed: {}", rt.g.connections[rw.conn].topic,
+                   rt.tp->last_error(rt.tp));
+      rt.failure = kExitRuntime;
+      rt.stop = true;
+      rt.stop_reason = "a write on " + rt.g.connections[rw.conn].text + " failed";
     } else {
       n.log->warn("transport write on {} failed: {}", rt.g.connections[rw.conn].topic,
                   rt.tp->last_error(rt.tp));
@@ -303,6 +313,7 @@ struct ClockMsg {
   uint32_t stop = 0;
   uint32_t exit_code = 0;
   uint64_t seen_mask = 0;
+  uint64_t instance = 0;  // random per process run: two runs claiming one process are refused
   std::vector<std::pair<uint32_t, uint64_t>> counts;  // (connection index, written)
   std::string reason;
 };
@@ -332,6 +343,7 @@ std::vector<uint8_t> encode(const ClockMsg& m) {
   put(b, m.stop);
   put(b, m.exit_code);
   put(b, m.seen_mask);
+  put(b, m.instance);
   for (auto [c, n] : m.counts) {
     put(b, c);
     put(b, n);
@@ -347,15 +359,24 @@ bool decode(const uint8_t* p, size_t size, ClockMsg& m) {
   if (!get(p, end, magic) || magic != kClockMagic) return false;
   if (!get(p, end, m.kind) || !get(p, end, m.process) || !get(p, end, n) ||
       !get(p, end, m.graph_hash) || !get(p, end, m.tick) || !get(p, end, m.next) ||
-      !get(p, end, m.stop) || !get(p, end, m.exit_code) || !get(p, end, m.seen_mask))
+      !get(p, end, m.stop) || !get(p, end, m.exit_code) || !get(p, end, m.seen_mask) ||
+      !get(p, end, m.instance))
     return false;
-  if (n > 1u << 20) return false;
+  if (m.kind < kHello || m.kind > kBye) return false;
+  if (size_t(end - p) / (sizeof(uint32_t) + sizeof(uint64_t)) < n) return false;
   m.counts.resize(n);
   for (auto& [c, k] : m.counts)
     if (!get(p, end, c) || !get(p, end, k)) return false;
   if (!get(p, end, rl) || size_t(end - p) < rl) return false;
   m.reason.assign(reinterpret_cast<const char*>(p), rl);
   return true;
+}
+
+bool fs_same(const std::string& a, const std::string& b) {
+  std::error_code ec;
+  if (std::filesystem::exists(a, ec) && std::filesystem::exists(b, ec))
+    return std::filesystem::equivalent(a, b, ec);
+  return std::filesystem::weakly_canonical(a, ec) == std::filesystem::weakly_canonical(b, ec);
 }
 
 int64_t ns_of(double s) {
@@ -493,6 +514,13 @@ int run_graph(Graph& g, const RunOptions& opt) {
       return kExitConfig;
     }
     local_proc = size_t(it - g.processes.begin());
+    bool any = std::any_of(g.nodes.begin(), g.nodes.end(),
+                           [&](const ResolvedNode& n) { return n.process == local_proc; });
+    if (!any) {
+      spdlog::error("{}: process '{}' has no nodes in this graph (all disabled?): nothing to run",
+                    g.file, opt.process);
+      return kExitConfig;
+    }
   }
   auto is_local = [&](size_t node) { return !distributed || g.nodes[node].process == local_proc; };
   rt.wall_epoch = std::chrono::duration_cast<std::chrono::nanoseconds>(
@@ -502,6 +530,15 @@ int run_graph(Graph& g, const RunOptions& opt) {
   std::string record =
       opt.no_record ? ""
                     : (!opt.record_path.empty() ? opt.record_path : g.record_path.value_or(""));
+  if (!record.empty() && !g.play_file.empty()) {
+    std::error_code ec;
+    if (fs_same(record, g.play_file)) {
+      spdlog::error(
+          "{}: the recording to write is the played recording {}: choose another --record",
+          g.play_loc.str(), g.play_file);
+      return kExitConfig;
+    }
+  }
   if (!record.empty()) {
     std::error_code ec;
     auto parent = std::filesystem::path(record).parent_path();
@@ -563,13 +600,26 @@ int run_graph(Graph& g, const RunOptions& opt) {
       return kExitRuntime;
     }
     // Channels are known only once the records have been read: one pass for them first.
-    if (!reader.for_each([](const McapMessage&) {}, &err)) {
+    uint64_t first_log = UINT64_MAX;
+    if (!reader.for_each([&](const McapMessage& m) { first_log = std::min(first_log, m.log_time); },
+                         &err)) {
       spdlog::error("{}: play: {} is damaged: {}", g.play_loc.str(), g.play_file, err);
       return kExitRuntime;
     }
     std::map<uint16_t, std::vector<size_t>> routes;  // channel -> play routes
+    // A wall-clock recording counts from the Unix epoch: play it from its first message.
+    int64_t base = 0;
+    if (auto md = reader.metadata().find("pelorus.run"); md != reader.metadata().end()) {
+      auto ck = md->second.find("clock");
+      if (ck != md->second.end() && ck->second == "wall" && first_log != UINT64_MAX) {
+        base = int64_t(first_log);
+        spdlog::info("play: {} was recorded on the wall clock; played from its first message",
+                     g.play_file);
+      }
+    }
     for (size_t i = 0; i < g.play.size(); ++i) {
       const auto& r = g.play[i];
+      if (!is_local(r.to_node)) continue;  // played by the process that runs the node
       const auto& in = rt.nodes[r.to_node].spec->plugin->desc->inputs[r.to_port];
       const std::string want = std::string(in.schema) + "/" + std::to_string(in.schema_version);
       bool found = false;
@@ -611,7 +661,7 @@ int run_graph(Graph& g, const RunOptions& opt) {
                              m.log_time, schema ? e : "schema unknown to this host");
               continue;
             }
-            rt.played.push_back({int64_t(m.log_time), ri, std::move(buf)});
+            rt.played.push_back({int64_t(m.log_time) - base, ri, std::move(buf)});
           }
         },
         &err);
@@ -622,7 +672,8 @@ int run_graph(Graph& g, const RunOptions& opt) {
     if (bad) spdlog::warn("play: {} malformed messages skipped", bad);
     std::stable_sort(rt.played.begin(), rt.played.end(),
                      [](const Played& a, const Played& b) { return a.time_ns < b.time_ns; });
-    for (const auto& r : g.play) rt.nodes[r.to_node].input_connected[r.to_port] = 1;
+    for (const auto& r : g.play)
+      if (is_local(r.to_node)) rt.nodes[r.to_node].input_connected[r.to_port] = 1;
     spdlog::info("play: {} messages from {}", rt.played.size(), g.play_file);
   }
 
@@ -714,7 +765,21 @@ int run_graph(Graph& g, const RunOptions& opt) {
   NodeRt tnode;
   bool transport_active = false;
   const bool lockstep = distributed && !rt.wall && !peers.empty();
-  const uint64_t graph_hash = fnv1a(g.resolved_yaml);
+  rt.lockstep = lockstep;
+  // What the parts must agree on: the graph, its effective clock, and how the
+  // crossing connections are carried (not the transport's own parameters).
+  const uint64_t graph_hash = [&] {
+    std::string id = g.resolved_yaml + "\nclock " + clock.mode + " " + std::to_string(clock.seed) +
+                     " " + std::to_string(clock.duration_s) + " " +
+                     std::to_string(clock.realtime_factor) + "\nplay " + g.play_file;
+    for (const auto& c : g.connections)
+      id += "\n" + c.text + " " + c.topic + " " + std::to_string(c.qos.reliable) + " " +
+            std::to_string(c.qos.history_depth) + " " + std::to_string(c.qos.deadline_s) + " " +
+            std::to_string(c.qos.liveliness_s);
+    for (const auto& n : g.nodes)
+      id += "\n" + n.name + " " + n.plugin_id + " " + n.plugin->desc->version + " " + n.on_error;
+    return fnv1a(id);
+  }();
   uint32_t clock_writer = 0, clock_reader = 0;
   auto fail_transport = [&](const std::string& what) {
     spdlog::error("transport ({}): {}", g.transport ? g.transport->plugin_id : "-", what);
@@ -738,8 +803,10 @@ int run_graph(Graph& g, const RunOptions& opt) {
       fail_transport(std::string("activate failed: ") + tnode.inst->last_error(tnode.inst));
     } else {
       transport_active = true;
-      rt.tp = static_cast<const pel_transport_t*>(
-          tnode.inst->get_extension(tnode.inst, PEL_EXT_TRANSPORT));
+      rt.tp = tnode.inst->get_extension
+                  ? static_cast<const pel_transport_t*>(
+                        tnode.inst->get_extension(tnode.inst, PEL_EXT_TRANSPORT))
+                  : nullptr;
       if (!rt.tp || rt.tp->struct_size < sizeof(pel_transport_t))
         fail_transport("the plugin does not provide " PEL_EXT_TRANSPORT);
     }
@@ -792,9 +859,17 @@ int run_graph(Graph& g, const RunOptions& opt) {
 
   // ---- shared clock: control messages and the waits of the lockstep
   std::deque<ClockMsg> inbox;
+  uint64_t peer_mask = 0;
+  for (size_t p : peers) peer_mask |= 1ull << p;
+  const uint64_t instance_id =
+      std::random_device{}() ^ (uint64_t(std::random_device{}()) << 32) ^ uint64_t(getpid());
+  bool duplicate = false;
+  bool handshake_done = false;
   std::vector<uint64_t> deliver_limit(rt.readers.size(), 0);
   auto send = [&](const ClockMsg& m) {
-    auto b = encode(m);
+    ClockMsg c = m;
+    c.instance = instance_id;
+    auto b = encode(c);
     if (rt.tp->write(rt.tp, clock_writer, b.data(), b.size()) != PEL_OK)
       spdlog::warn("transport: clock message not sent: {}", rt.tp->last_error(rt.tp));
   };
@@ -808,9 +883,18 @@ int run_graph(Graph& g, const RunOptions& opt) {
             static_cast<std::deque<ClockMsg>*>(user)->push_back(std::move(m));
         },
         &inbox, &count);
-    // A transport may hand our own control messages back (same topic): ignore them.
-    for (auto it = inbox.begin(); it != inbox.end();)
-      it = it->process == local_proc ? inbox.erase(it) : std::next(it);
+    // Our own messages may come back (same topic); another run of our process
+    // on the same domain is an error; anything from a process that takes no
+    // part in this run is foreign and ignored.
+    for (auto it = inbox.begin(); it != inbox.end();) {
+      if (it->process == local_proc && it->instance != instance_id && !duplicate) {
+        duplicate = true;
+        spdlog::error("another run of process '{}' is on this transport (same DDS domain?)",
+                      opt.process);
+      }
+      bool peer = it->process < 64 && ((peer_mask >> it->process) & 1);
+      it = peer ? std::next(it) : inbox.erase(it);
+    }
   };
   const int64_t peer_timeout_ns = ns_of(std::max(0.1, opt.peer_timeout_s));
   auto peer_names = [&](const std::vector<size_t>& ps) {
@@ -841,7 +925,13 @@ int run_graph(Graph& g, const RunOptions& opt) {
         last_hello = nowc;
       }
       poll_clock();
+      if (duplicate) return false;
       for (auto it = inbox.begin(); it != inbox.end();) {
+        if (it->kind == kBye) {
+          spdlog::error("process '{}' ended before the run started{}", g.processes[it->process],
+                        it->reason.empty() ? "" : ": " + it->reason);
+          return false;
+        }
         if (it->kind != kHello) {
           ++it;
           continue;
@@ -868,7 +958,7 @@ int run_graph(Graph& g, const RunOptions& opt) {
         st.struct_size = sizeof st;
         matched &= rt.tp->reader_status(rt.tp, r.id, &st) == PEL_OK && st.matched > 0;
       }
-      if ((confirmed | (1ull << local_proc)) == all && (seen & all) == all && matched) {
+      if (((confirmed | (1ull << local_proc)) & all) == all && (seen & all) == all && matched) {
         ClockMsg h;  // a last one, so that every peer sees our complete set
         h.kind = kHello;
         h.process = uint32_t(local_proc);
@@ -922,6 +1012,8 @@ int run_graph(Graph& g, const RunOptions& opt) {
           // end-of-run wait instead.
           if (!got.count(it->process)) got[it->process] = *it;
           ++it;
+        } else if (it->kind == kDone && it->tick < tick_k) {
+          it = inbox.erase(it);  // stale (cannot happen with an in-order transport)
         } else {
           ++it;  // a later tick of a faster peer
         }
@@ -935,7 +1027,7 @@ int run_graph(Graph& g, const RunOptions& opt) {
         for (size_t i = 0; i < rt.readers.size(); ++i) {
           auto& r = rt.readers[i];
           uint64_t need = 0;
-          for (auto [c, n] : got[r.from_process].counts)
+          for (auto [c, n] : got.at(r.from_process).counts)
             if (c == r.conn) need = n;
           deliver_limit[i] = need;
           uint64_t have = r.taken;
@@ -976,7 +1068,12 @@ int run_graph(Graph& g, const RunOptions& opt) {
     tick_k++;
     return true;
   };
-  if (result == kExitOk && lockstep && !handshake()) result = kExitRuntime;
+  if (result == kExitOk && lockstep) {
+    if (handshake())
+      handshake_done = true;
+    else
+      result = g_stop_requested.load() ? kExitInterrupted : kExitRuntime;
+  }
 
   for (auto& n : rt.nodes) {
     if (!n.local || result != kExitOk) continue;
@@ -1037,9 +1134,10 @@ int run_graph(Graph& g, const RunOptions& opt) {
       if (!rt.delayed.empty()) next = std::min(next, rt.now + 1);
       if (rt.play_next < rt.played.size()) {
         next = std::min(next, std::max(rt.now, rt.played[rt.play_next].time_ns));
-      } else if (!rt.played.empty() && duration_ns < 0) {
+      } else if (!rt.played.empty() && duration_ns < 0 && !rt.stop) {
+        rt.stop = true;
         rt.stop_reason = "end of the played recording";
-        break;
+        if (!lockstep) break;  // in lockstep the barrier ends every part at this tick
       }
       if (lockstep) {
         // What we wrote this tick reaches the peers at the next tick, like a
@@ -1083,8 +1181,10 @@ int run_graph(Graph& g, const RunOptions& opt) {
       }
       rt.now = next;
       ticks++;
-      if (rt.tp) {
-        if (!lockstep) take_all(rt);
+      // In lockstep a peer's loss shows as a missing DONE (or its BYE), never
+      // as a wall-clock lease event that would make the run timing-dependent.
+      if (rt.tp && !lockstep) {
+        take_all(rt);
         update_links(rt);
       }
       if (!rt.delayed.empty() || !rt.readers.empty()) {
@@ -1128,7 +1228,7 @@ int run_graph(Graph& g, const RunOptions& opt) {
   rt.drain();  // messages published during deactivate go to the recording only
   for (auto it = created.rbegin(); it != created.rend(); ++it) (*it)->inst->destroy((*it)->inst);
   if (tnode.inst) {
-    if (lockstep && rt.tp && result != kExitConfig) {
+    if (lockstep && rt.tp) {
       // Peers still in the lockstep learn that we left instead of timing out;
       // after a normal end, waiting for their BYE (briefly) makes sure they
       // read our last DONE before this process takes its endpoints down.
@@ -1137,12 +1237,15 @@ int run_graph(Graph& g, const RunOptions& opt) {
       bye.process = uint32_t(local_proc);
       bye.graph_hash = graph_hash;
       bye.exit_code = uint32_t(result);
-      bye.reason = rt.stop_reason;
+      bye.reason = !rt.stop_reason.empty()
+                       ? rt.stop_reason
+                       : (result == kExitConfig ? std::string("its nodes failed to configure")
+                                                : "exit code " + std::to_string(result));
       send(bye);
       std::set<uint32_t> byes;
       for (auto& m : inbox)
         if (m.kind == kBye) byes.insert(m.process);
-      auto until = std::chrono::steady_clock::now() + std::chrono::seconds(2);
+      auto until = std::chrono::steady_clock::now() + std::chrono::seconds(handshake_done ? 2 : 0);
       while (byes.size() < peers.size() && std::chrono::steady_clock::now() < until &&
              !g_stop_requested.load()) {
         rt.tp->wait(rt.tp, 10'000'000);

@@ -9,6 +9,7 @@
 #include <array>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -498,7 +499,9 @@ TEST(FrameworkDistributed, PartsRunningDifferentGraphsAreRefused) {
   int rb = wait_exit(b);
   EXPECT_EQ(a.code, 4) << a.out;
   EXPECT_EQ(rb, 4) << slurp(d + "/b.log");
-  EXPECT_NE(a.out.find("process 'b' runs a different graph"), std::string::npos) << a.out;
+  // Whichever part hears the other first refuses; the other may only see it vanish.
+  std::string both = a.out + slurp(d + "/b.log");
+  EXPECT_NE(both.find("runs a different graph"), std::string::npos) << both;
 }
 
 TEST(FrameworkDistributed, MissingPeerIsReportedByName) {
@@ -612,4 +615,87 @@ TEST(FrameworkPlay, MissingTopicWrongTypeAndBadFileAreNamed) {
   r = pelorus("validate " + cfg("orig.mcap", "/source/out", "sink.nope"));
   EXPECT_EQ(r.code, 2) << r.out;
   EXPECT_NE(r.out.find("'nope' is not an input of node 'sink'"), std::string::npos) << r.out;
+}
+
+TEST(FrameworkDistributed, FailingPartEndsItsPeersPromptlyWithTheReason) {
+  auto d = tmpdir("split_fail");
+  // Both parts validate the same graph, so the failure comes from a node's configure().
+  std::string f = write(d, "fail.yaml",
+                        "name: fw-fail\nclock: {mode: sim, duration_s: 5}\nprocesses: [a, b]\n"
+                        "transport: {plugin: org.pelorus.test.spool_transport, params: {dir: " +
+                            d +
+                            "/spool}}\nnodes:\n"
+                            "  s: {plugin: org.pelorus.test.counter, rate_hz: 10, process: a}\n"
+                            "  k: {plugin: org.pelorus.test.sink, process: b}\n"
+                            "  f: {plugin: org.pelorus.test.faulty, process: b, rate_hz: 1, "
+                            "params: {mode: configure}}\n"
+                            "connections:\n  - {from: s.out, to: k.in}\n");
+  pid_t b = spawn("run " + f + " --process b --no-record --peer-timeout 30", d + "/b.log");
+  auto a = pelorus("run " + f + " --process a --no-record --peer-timeout 30");
+  int rb = wait_exit(b);
+  EXPECT_EQ(rb, 2) << slurp(d + "/b.log");
+  EXPECT_EQ(a.code, 4) << a.out;
+  // Depending on timing a hears it during the start-up handshake or at the first tick.
+  EXPECT_NE(a.out.find("process 'b' ended"), std::string::npos) << a.out;
+  EXPECT_NE(a.out.find("its nodes failed to configure"), std::string::npos) << a.out;
+}
+
+TEST(FrameworkDistributed, PartsWithAnotherSeedOrAnEmptyProcessAreRefused) {
+  auto d = tmpdir("split_seed");
+  pid_t b = spawn("run " + split_args(d) + " --process b --no-record --peer-timeout 5 --seed 9",
+                  d + "/b.log");
+  auto a = pelorus("run " + split_args(d) + " --process a --no-record --peer-timeout 5");
+  wait_exit(b);
+  EXPECT_EQ(a.code, 4) << a.out;
+  std::string both = a.out + slurp(d + "/b.log");
+  EXPECT_NE(both.find("runs a different graph"), std::string::npos) << both;
+  std::string f = write(d, "empty.yaml",
+                        "processes: [a, b]\ntransport: {plugin: org.pelorus.test.spool_transport, "
+                        "params: {dir: x}}\nnodes:\n"
+                        "  s: {plugin: org.pelorus.test.counter, rate_hz: 1, process: a}\n"
+                        "  k: {plugin: org.pelorus.test.sink, process: b, enabled: false}\n");
+  auto r = pelorus("run " + f + " --process b --no-record");
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("process 'b' has no nodes in this graph"), std::string::npos) << r.out;
+}
+
+TEST(FrameworkDistributed, GarbageOnTheClockTopicIsIgnored) {
+  auto d = tmpdir("split_garbage");
+  fs::create_directories(d + "/spool");
+  // The spool transport names files after the hex of "topic|type"; add a writer of junk.
+  std::string key = "pelorus/framework_test_split/_clock|pelorus.Clock/1", hex;
+  for (unsigned char c : key) {
+    const char* digits = "0123456789abcdef";
+    hex += digits[c >> 4];
+    hex += digits[c & 15];
+  }
+  {
+    std::ofstream junk(d + "/spool/" + hex + ".w1_0", std::ios::binary);
+    const uint32_t sizes[] = {3, 60};
+    junk.write(reinterpret_cast<const char*>(&sizes[0]), 4);
+    junk.write("abc", 3);
+    std::string big(60, '\xff');
+    std::memcpy(big.data(), "PELC", 4);  // wrong magic byte order, then garbage
+    junk.write(reinterpret_cast<const char*>(&sizes[1]), 4);
+    junk.write(big.data(), 60);
+  }
+  pid_t b = spawn("run " + split_args(d) + " --process b --no-record", d + "/b.log");
+  auto a = pelorus("run " + split_args(d) + " --process a --no-record");
+  EXPECT_EQ(wait_exit(b), 0) << slurp(d + "/b.log");
+  EXPECT_EQ(a.code, 0) << a.out;
+}
+
+TEST(FrameworkPlay, RecordingOverThePlayedFileIsRefused) {
+  auto d = tmpdir("play_self");
+  auto r = pelorus("run " + kConfigs + "/pipeline.yaml --set vars.out=" + d +
+                   "/sink.txt --record " + d + "/orig.mcap --duration 1");
+  ASSERT_EQ(r.code, 0) << r.out;
+  auto size = fs::file_size(d + "/orig.mcap");
+  std::string cfg = write(d, "play.yaml",
+                          "play:\n  file: orig.mcap\n  topics:\n    - {topic: /relay/out, to: "
+                          "sink.in}\nnodes:\n  sink: {plugin: org.pelorus.test.sink}\n");
+  r = pelorus("run " + cfg + " --record " + d + "/orig.mcap");
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("is the played recording"), std::string::npos) << r.out;
+  EXPECT_EQ(fs::file_size(d + "/orig.mcap"), size);
 }
