@@ -3,6 +3,9 @@
 library: pelorus_eval.so
 nodes: []
 commands:
+  - name: eval-png
+    summary: "render eval plot SVGs to PNG (SVG PNG pairs; used by `pelorus eval`)"
+    usage: "pelorus eval-png SVG PNG [SVG PNG]..."
   - name: eval
     summary: "run scenario suites x seeds in parallel, score safety and COLREGs, write summary.json and an HTML report"
     usage: "pelorus eval SCENARIO... --out DIR [--graph CONFIG] [--seeds N] [--jobs J] [--duration S] [--set node.param=value]... [--force] [--no-report] [--d-safe M] [--r-detect M] [--truth-topic T] [--colav-topic T] [--guidance-topic T] [--diagnostics-topic T] [--tracks-topic T]"

@@ -2,6 +2,9 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
 #include <stdexcept>
 
 #ifdef PELORUS_EVAL_HAVE_PNG
@@ -86,5 +89,26 @@ void svg_to_png(const std::string&, const std::string& png_path, double) {
 }
 
 #endif
+
+int eval_png_main(const std::vector<std::string>& args) {
+  if (args.empty() || args.size() % 2 != 0) {
+    std::cerr << "usage: pelorus eval-png SVG PNG [SVG PNG]...\n";
+    return 1;
+  }
+  int rc = 0;
+  for (size_t i = 0; i + 1 < args.size(); i += 2) {
+    try {
+      std::ifstream f(args[i], std::ios::binary);
+      if (!f) throw std::runtime_error("cannot read " + args[i]);
+      std::stringstream ss;
+      ss << f.rdbuf();
+      svg_to_png(ss.str(), args[i + 1]);
+    } catch (const std::exception& e) {
+      std::cerr << "eval-png: " << e.what() << "\n";
+      rc = 2;
+    }
+  }
+  return rc;
+}
 
 }  // namespace pelorus::eval

@@ -284,7 +284,17 @@ Json analyse_run(const std::string& exe, const std::string& out_dir, const RunId
     RunMetrics m =
         compute_metrics(trs, rec.colav, rec.guidance, path_of_scenario(id.scenario), params);
     m.tracking = tracking_metrics(trs, rec.tracks, params);
-    write_run_plots(out_dir, id.name, rec, m, png);
+    auto files = write_run_plots(out_dir, id.name, rec, m, /*png=*/false);
+    if (png && png_available()) {
+      // In a child process (see eval_png_main); a failed PNG is logged, not a failed run.
+      std::vector<std::string> argv = {exe, "eval-png"};
+      for (const auto& f : files) {
+        argv.push_back((dir / f).string());
+        argv.push_back((dir / fs::path(f).replace_extension(".png")).string());
+      }
+      if (argv.size() > 2 && run_process(argv, log) != 0)
+        std::cerr << "eval: " << id.name << ": some PNGs were not written (see " << log << ")\n";
+    }
     Json j = run_json(id, &m);
     Json missing = Json::array();
     for (const auto& t : rec.missing_topics) missing.push(t);

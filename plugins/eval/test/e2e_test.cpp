@@ -13,6 +13,7 @@
 
 #include "pelorus/eval/json.hpp"
 #include "pelorus/eval/metrics.hpp"
+#include "pelorus/eval/png.hpp"
 #include "pelorus/eval/process.hpp"
 
 namespace pelorus::eval {
@@ -69,6 +70,10 @@ TEST(eval_end_to_end, TwoBasicEncountersWithGroundTruth) {
     EXPECT_EQ(r.find("first_manoeuvre_side")->str(), "starboard") << name;
     EXPECT_TRUE(fs::exists(out / "runs" / (name + ".json")));
     EXPECT_TRUE(fs::exists(out / "plots" / (name + "_trajectory.svg")));
+    // PNGs come from the `pelorus eval-png` child process.
+    if (png_available()) {
+      EXPECT_GT(fs::file_size(out / "plots" / (name + "_trajectory.png")), 1000u) << name;
+    }
   }
   std::string html = slurp(out / "report.html");
   EXPECT_NE(html.find("href=\"#run-head_on_s1\""), std::string::npos);

@@ -17,6 +17,14 @@
 #include "pelorus/eval/report.hpp"
 #include "pelorus/eval/suite.hpp"
 
+// This test renders PNGs in-process: librsvg's pango/fontconfig keep process-lifetime caches
+// that LeakSanitizer reports at exit. They are not ours (pelorus eval renders in a child
+// process, see eval_png_main), so they are suppressed for this binary only.
+extern "C" const char* __lsan_default_suppressions() {
+  return "leak:libfontconfig.so\nleak:libpango\nleak:librsvg\nleak:libglib\nleak:libgobject\n"
+         "leak:libcairo.so\nleak:libharfbuzz\nleak:libgio\n";
+}
+
 namespace pelorus::eval {
 namespace {
 

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 namespace pelorus::eval {
 
@@ -16,5 +17,12 @@ bool png_available();
 /// or viewBox, in CSS pixels) on a white background. Throws std::runtime_error naming the file
 /// when the SVG does not parse, has no size, or the file cannot be written.
 void svg_to_png(const std::string& svg, const std::string& png_path, double scale = 2.0);
+
+/// `pelorus eval-png SVG PNG [SVG PNG]...`: renders each SVG file to the PNG after it (2x).
+/// `pelorus eval` runs it as a child process per run, so that librsvg, pango and fontconfig
+/// (whose process-lifetime caches LeakSanitizer reports as leaks, and which are not ours to
+/// free) stay out of the suite process. Returns 0, 1 on usage errors, 2 if a file failed
+/// (message on stderr naming it).
+int eval_png_main(const std::vector<std::string>& args);
 
 }  // namespace pelorus::eval
