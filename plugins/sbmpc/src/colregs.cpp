@@ -64,9 +64,37 @@ Situation classify(const Params& p, const OwnKinematics& own, const Relative& re
   }
   const bool ahead = along > std::cos(p.phi_ah_rad) * r;
   if (ahead && vdot < -std::cos(p.phi_ho_rad) * rel.speed) return Situation::kHeadOn;
-  if (vdot < std::cos(p.phi_cr_rad) * rel.speed && along > cos_abaft * r)
-    return side > 0 ? Situation::kCrossingFromStarboard : Situation::kCrossingFromPort;
-  return Situation::kNone;
+  const Situation crossing =
+      side > 0 ? Situation::kCrossingFromStarboard : Situation::kCrossingFromPort;
+  if (along <= cos_abaft * r) return Situation::kNone;
+  // Crossing as published: courses differ by more than phi_cr.
+  if (vdot < std::cos(p.phi_cr_rad) * rel.speed) return crossing;
+  // Fine-angle vessel forward of our abaft-beam line (courses within phi_cr). Rule 15 has
+  // no minimum crossing angle, so it is a crossing too, but only with risk of collision
+  // (Rule 15 "so as to involve risk"): without that gate every roughly parallel vessel
+  // would get a role, and one from port the Rule 17 surcharge on all our manoeuvres (with
+  // d_close as the gate, Imazu 11 and 16 lost their COLREGs score that way).
+  if (!fine_angle_risk(p, own, rel)) return Situation::kNone;
+  // Rule 13(c): in doubt whether a same-way vessel is overtaking, assume it is. Between
+  // the beam and the abaft-beam line the overtaking vessel cannot be sure, so the faster
+  // of the two overtakes (without this, a vessel at 112.4 deg on our course and faster
+  // would make us give way to it as crossing from starboard).
+  if (rel.speed > own.speed && along < 0) return Situation::kOvertaken;
+  if (own.speed > rel.speed) {
+    const double o_along = -(rel.v_n * rel.r_n + rel.v_e * rel.r_e) / rel.speed;
+    if (o_along < 0) return Situation::kOvertaking;
+  }
+  return crossing;
+}
+
+bool fine_angle_risk(const Params& p, const OwnKinematics& own, const Relative& rel) {
+  const double wn = rel.v_n - own.dir_n * own.speed, we = rel.v_e - own.dir_e * own.speed;
+  const double w2 = wn * wn + we * we;
+  if (!(w2 > 0)) return false;
+  const double t_cpa = -(rel.r_n * wn + rel.r_e * we) / w2;
+  if (!(t_cpa > 0)) return false;
+  const double d_cpa = std::hypot(rel.r_n + wn * t_cpa, rel.r_e + we * t_cpa);
+  return d_cpa < p.d_safe_m;
 }
 
 bool transition(Situation s0, bool starboard0, const EncounterFlags& now, double chi_m,

@@ -2,7 +2,9 @@
 // angle threshold. Own ship heads north (NED) at 5 m/s; bearings are relative to
 // the bow, positive = starboard. The thresholds are the documented defaults:
 // ahead 68.5, head-on 22.5 (from reciprocal), crossing 68.5, overtaking 68.5,
-// abaft the beam 112.5 degrees, minimum obstacle speed 0.25 m/s.
+// abaft the beam 112.5 degrees, minimum obstacle speed 0.25 m/s; for fine-angle
+// vessels (courses within 68.5 deg) the risk gate (straight-line CPA ahead and < d_safe
+// 185.2 m) and the Rule 13(c) doubt band between the beam (90) and 112.5 degrees.
 #include "pelorus/sbmpc/colregs.hpp"
 
 #include <gtest/gtest.h>
@@ -101,15 +103,127 @@ TEST(sbmpc_colregs_classify, CrossingSidesNED) {
   EXPECT_EQ(classify(p, kOwnNorth, rel(-45, 90, 5)), Situation::kCrossingFromPort);
   // crossing angle threshold: 68.5 deg between courses
   EXPECT_EQ(classify(p, kOwnNorth, rel(+45, 360 - 68.5 - e, 5)), Situation::kCrossingFromStarboard);
-  EXPECT_EQ(classify(p, kOwnNorth, rel(+10, 360 - 68.5 + e, 1)), Situation::kNone);
+  // Below it a converging vessel on a collision course (r = -200 s (v_i - v_s), CPA 0) is
+  // a crossing too (Rule 15 has no minimum angle); it was "none" before.
+  {
+    const double c = (360 - 68.5 + e) * kDeg;
+    const double vn = 5 * std::cos(c), ve = 5 * std::sin(c);
+    const Relative sb{-200 * (vn - 5), -200 * ve, vn, ve, 5};
+    const Relative port{-200 * (vn - 5), 200 * ve, vn, -ve, 5};
+    EXPECT_EQ(classify(p, kOwnNorth, sb), Situation::kCrossingFromStarboard);
+    EXPECT_EQ(classify(p, kOwnNorth, port), Situation::kCrossingFromPort);
+    // the same courses passing 435 m clear: no risk, no role (as before)
+    EXPECT_EQ(classify(p, kOwnNorth, rel(+30, 360 - 68.5 + e, 5)), Situation::kNone);
+    EXPECT_EQ(classify(p, kOwnNorth, rel(-30, 68.5 - e, 5)), Situation::kNone);
+  }
+  // A slow one nearly ahead sees us 101.6 deg from its bow: Rule 13(c) doubt, we overtake.
+  EXPECT_EQ(classify(p, kOwnNorth, rel(+10, 360 - 68.5 + e, 1)), Situation::kOvertaking);
+}
+
+// Both sides of phi_cr without risk of collision (range 3000 m, straight-line CPA ~1660 m):
+// as published, a vessel crossing at more than 68.5 deg is a crossing whatever its CPA;
+// at a finer angle it needs the risk gate.
+TEST(sbmpc_colregs_classify, CrossingAngleWithoutRiskBothSidesStarboardAndPortNED) {
+  const Params p;
+  ASSERT_FALSE(fine_angle_risk(p, kOwnNorth, rel(+45, 360 - 68.5 + e, 1, 3000)));
+  EXPECT_EQ(classify(p, kOwnNorth, rel(+45, 360 - 68.5 - e, 1, 3000)),
+            Situation::kCrossingFromStarboard);
+  EXPECT_EQ(classify(p, kOwnNorth, rel(+45, 360 - 68.5 + e, 1, 3000)), Situation::kNone);
+  EXPECT_EQ(classify(p, kOwnNorth, rel(-45, 68.5 + e, 1, 3000)), Situation::kCrossingFromPort);
+  EXPECT_EQ(classify(p, kOwnNorth, rel(-45, 68.5 - e, 1, 3000)), Situation::kNone);
+}
+
+// Obstacle at (n, e) from the own ship with velocity (vn, ve).
+Relative rel_xy(double n, double e, double vn, double ve) {
+  return Relative{n, e, vn, ve, std::hypot(vn, ve)};
+}
+
+// The risk gate on both sides of d_safe: relative velocity (0, -+3) m/s, i.e. obstacle
+// velocity (5, -+3) (course -+31 deg, converging), so the straight-line CPA is exactly
+// the lateral offset n. The own ship is forward of the obstacle's beam and vice versa.
+TEST(sbmpc_colregs_classify, FineAngleRiskGateDsafeBothSidesStarboardAndPortNED) {
+  const Params p;
+  const double d = p.d_safe_m;
+  EXPECT_EQ(classify(p, kOwnNorth, rel_xy(d - 1, 2000, 5, -3)), Situation::kCrossingFromStarboard);
+  EXPECT_EQ(classify(p, kOwnNorth, rel_xy(d + 1, 2000, 5, -3)), Situation::kNone);
+  EXPECT_EQ(classify(p, kOwnNorth, rel_xy(d - 1, -2000, 5, 3)), Situation::kCrossingFromPort);
+  EXPECT_EQ(classify(p, kOwnNorth, rel_xy(d + 1, -2000, 5, 3)), Situation::kNone);
+  // CPA behind us (diverging at a fine angle, still inside d_safe so not "passed"): none.
+  EXPECT_FALSE(fine_angle_risk(p, kOwnNorth, rel_xy(100, 100, 5, 3)));
+  EXPECT_EQ(classify(p, kOwnNorth, rel_xy(100, 100, 5, 3)), Situation::kNone);
+  // A larger d_safe widens the gate: the gate is the parameter, not a constant.
+  Params wide = p;
+  wide.d_safe_m = d + 10;
+  EXPECT_EQ(classify(wide, kOwnNorth, rel_xy(d + 1, 2000, 5, -3)),
+            Situation::kCrossingFromStarboard);
+}
+
+// Rule 13(c) doubt band, obstacle side: a faster fine-angle vessel (8 m/s, converging
+// 20 deg) between our beam (90) and the abaft-beam line (112.5) is overtaking us; just
+// forward of the beam it is crossing.
+TEST(sbmpc_colregs_classify, DoubtBandFasterVesselAbaftBeamIsOvertakingStarboardAndPortNED) {
+  const Params p;
+  const double r = 200;  // straight-line CPA 86-136 m < d_safe
+  EXPECT_EQ(classify(p, kOwnNorth, rel(90 - e, -20, 8, r)), Situation::kCrossingFromStarboard);
+  EXPECT_EQ(classify(p, kOwnNorth, rel(90 + e, -20, 8, r)), Situation::kOvertaken);
+  EXPECT_EQ(classify(p, kOwnNorth, rel(112.5 - e, -20, 8, r)), Situation::kOvertaken);
+  EXPECT_EQ(classify(p, kOwnNorth, rel(112.5 + e, -20, 8, r)), Situation::kOvertaken);
+  EXPECT_EQ(classify(p, kOwnNorth, rel(-90 + e, 20, 8, r)), Situation::kCrossingFromPort);
+  EXPECT_EQ(classify(p, kOwnNorth, rel(-90 - e, 20, 8, r)), Situation::kOvertaken);
+  EXPECT_EQ(classify(p, kOwnNorth, rel(-112.5 + e, 20, 8, r)), Situation::kOvertaken);
+  EXPECT_EQ(classify(p, kOwnNorth, rel(-112.5 - e, 20, 8, r)), Situation::kOvertaken);
+}
+
+// Rule 13(c) doubt band, own side: we are faster and between the slower vessel's beam and
+// its abaft-beam line -> we overtake. Obstacle at bearing b on course c sees us at
+// 180 + b - c from its bow; course +-20 deg (converging), 2 m/s.
+TEST(sbmpc_colregs_classify, DoubtBandOwnShipAbaftItsBeamIsOvertakingPortAndStarboardNED) {
+  const Params p;
+  const double r = 200;  // straight-line CPA ~169 m < d_safe
+  // obstacle on our port bow, we on its starboard side: 90 deg at b = -70
+  EXPECT_EQ(classify(p, kOwnNorth, rel(-70 - e, 20, 2, r)), Situation::kCrossingFromPort);
+  EXPECT_EQ(classify(p, kOwnNorth, rel(-70 + e, 20, 2, r)), Situation::kOvertaking);
+  // obstacle on our starboard bow, we on its port side
+  EXPECT_EQ(classify(p, kOwnNorth, rel(70 + e, -20, 2, r)), Situation::kCrossingFromStarboard);
+  EXPECT_EQ(classify(p, kOwnNorth, rel(70 - e, -20, 2, r)), Situation::kOvertaking);
+}
+
+// Imazu 4 at its first manoeuvre (t = 500 s in the eval): give-way vessel on the port bow
+// (bearing -62 deg, 1834 m) steering 51 deg off our course on a collision course.
+TEST(sbmpc_colregs_classify, Imazu4FineAngleGiveWayFromPortIsCrossingFromPortNED) {
+  const Params p;
+  const OwnKinematics own{1.0, 0.0, 9.7};
+  // Constant bearing: (0.629 u - U) / -0.469 = 0.777 u / 0.883  ->  u = U / 1.042.
+  const Relative r = rel(-62, 51, 9.7 / 1.042, 1834);
+  EXPECT_EQ(classify(p, own, r), Situation::kCrossingFromPort);
+}
+
+// Imazu 9: ship 2 on the starboard bow, 10 m/s on a course 25 deg to port of ours (we are
+// ~87 deg on its port bow). On a collision course it is crossing from starboard.
+TEST(sbmpc_colregs_classify, Imazu9FineAngleConvergingFromStarboardIsCrossingFromStarboardNED) {
+  const Params p;
+  const OwnKinematics own{1.0, 0.0, 9.7};
+  const double vn = 10 * std::cos(-25 * kDeg), ve = 10 * std::sin(-25 * kDeg);
+  const Relative collision{-360 * (vn - 9.7), -360 * ve, vn, ve, 10};  // bearing ~82 deg, 1.5 km
+  EXPECT_EQ(classify(p, own, collision), Situation::kCrossingFromStarboard);
+  // The geometry recorded at the first manoeuvre (t = 340 s: bearing 68 deg, 1.6 km) passes
+  // ~370 m clear on straight lines (the eval's nominal CPA 467 m): no risk of collision by
+  // the gate, so no role; the port alteration there comes from the branch spread, not from
+  // a missing crossing role (README, Imazu 9).
+  EXPECT_FALSE(fine_angle_risk(p, own, rel(68, -25, 10, 1600)));
+  EXPECT_EQ(classify(p, own, rel(68, -25, 10, 1600)), Situation::kNone);
 }
 
 TEST(sbmpc_colregs_classify, OvertakenFromAbaftTheBeam) {
   const Params p;
   // Faster obstacle coming up from 112.5 + e (abaft the beam): overtaken.
   EXPECT_EQ(classify(p, kOwnNorth, rel(112.5 + e, 0, 8)), Situation::kOvertaken);
-  // From 112.5 - e it is not overtaking (Rule 13); same course so not crossing either.
+  // From 112.5 - e, passing 924 m abeam: no risk, no role.
   EXPECT_EQ(classify(p, kOwnNorth, rel(112.5 - e, 0, 8)), Situation::kNone);
+  // At 150 m (CPA 139 m) it is in the Rule 13(c) doubt band: overtaking us, not crossing
+  // from starboard (which would make us give way to it).
+  EXPECT_EQ(classify(p, kOwnNorth, rel(112.5 - e, 0, 8, 150)), Situation::kOvertaken);
+  EXPECT_EQ(classify(p, kOwnNorth, rel(-112.5 + e, 0, 8, 150)), Situation::kOvertaken);
   // 15 m/s so that the range still closes at a 68.4 deg course difference
   EXPECT_EQ(classify(p, kOwnNorth, rel(180, 68.5 - e, 15)), Situation::kOvertaken);
   EXPECT_NE(classify(p, kOwnNorth, rel(180, 68.5 + e, 15)), Situation::kOvertaken);
@@ -122,7 +236,10 @@ TEST(sbmpc_colregs_classify, OvertakingWhenAbaftItsBeam) {
   // Own ship 112.5 +- e from the obstacle's bow: obstacle at bearing b from us on a
   // course c sees us at 180 + b - c. Course 0, own bearing from it = 180 + b.
   EXPECT_EQ(classify(p, kOwnNorth, rel(67.5 - e, 0, 2)), Situation::kOvertaking);
-  EXPECT_NE(classify(p, kOwnNorth, rel(67.5 + e, 0, 2)), Situation::kOvertaking);
+  EXPECT_NE(classify(p, kOwnNorth, rel(67.5 + e, 0, 2)), Situation::kOvertaking);  // 924 m abeam
+  // 112.5 - e from its bow with risk (150 m, CPA 139 m): the Rule 13(c) doubt band, we
+  // overtake (was "none").
+  EXPECT_EQ(classify(p, kOwnNorth, rel(67.5 + e, 0, 2, 150)), Situation::kOvertaking);
 }
 
 TEST(sbmpc_colregs_classify, OpeningEncounterIsPassed) {

@@ -68,6 +68,29 @@ TEST(sbmpc_scenario, CrossingFromPortStandsOnNED) {
   EXPECT_GE(r.min_dist, Params{}.d_safe_m * 0.5);
 }
 
+// Imazu 4 geometry (own ship stands on): the give-way vessel on the port bow (bearing
+// -62 deg, 1834 m) steers only 51 deg off our course, on a collision course. It used to be
+// classified "none" (crossing needed > 68.5 deg) and the own ship slowed down at 1.8 km.
+// Now it is crossing from port: stand on while it is beyond stand_on_range_m (1000 m),
+// act when it fails to (Rule 17).
+TEST(sbmpc_scenario, Imazu4FineAngleCrossingFromPortStandsOnNED) {
+  Sbmpc mpc(Params{}, vessel());
+  const double u = 5.0 / 1.042;  // constant bearing with own 5 m/s (see colregs_test)
+  const double b = -62 * kDeg, range = 1834;
+  const Target tg = at(range * std::cos(b), range * std::sin(b), u, 51);
+  // Closing speed |v_i - v_own| = 4.22 m/s: the range falls below 1000 m after ~198 s.
+  const double t_far = (range - Params{}.stand_on_range_m) / 4.3;
+  const RunResult r = test::run_closed_loop(mpc, {tg}, 700);
+  print("imazu 4 fine-angle crossing from port", r);
+  for (size_t k = 0; k * Params{}.sample_time_s < t_far; ++k) {
+    EXPECT_EQ(r.offsets[k], 0.0) << "decision " << k;
+    EXPECT_EQ(r.speed_factors[k], 1.0) << "decision " << k;
+  }
+  EXPECT_GT(r.t_first_manoeuvre, t_far);
+  EXPECT_FALSE(r.side_flip);
+  EXPECT_GE(r.min_dist, Params{}.d_safe_m);
+}
+
 TEST(sbmpc_scenario, OvertakingPassesClear) {
   Sbmpc mpc(Params{}, vessel());
   const RunResult r = test::run_closed_loop(mpc, {at(1200, 0, 2, 0)}, 700);

@@ -83,8 +83,16 @@ bool passed(const Params& p, const OwnKinematics& own, const Relative& rel);
 
 /// Situation at the decision time. Order of tests: stationary -> none; moving
 /// apart and outside d_safe -> none (passed); overtaken; overtaking; head-on;
-/// crossing (side by the sign of the relative bearing); otherwise none.
+/// obstacle abaft abaft_beam -> none; courses differ > phi_cr -> crossing (side by
+/// the sign of the relative bearing); fine angle (courses within phi_cr): without
+/// fine_angle_risk() none, else Rule 13(c) doubt (the faster vessel abaft the other's
+/// beam overtakes), else crossing. See README "Situation at t0".
 Situation classify(const Params& p, const OwnKinematics& own, const Relative& rel);
+
+/// Risk of collision for a fine-angle vessel: straight-line CPA (both ships at their
+/// present velocities) is in the future and closer than d_safe, the radius inside which
+/// the collision cost acts (L_i/2 is not added: the classifier does not know L_i).
+bool fine_angle_risk(const Params& p, const OwnKinematics& own, const Relative& rel);
 
 /// Transitional indicator at a predicted time (Hagen 2018 adapted to NED):
 ///   overtaking / overtaken : the obstacle's side flips w.r.t. t0
