@@ -236,7 +236,7 @@ TEST(eval_png, EveryPlotHasAValidNonBlankPng) {
   RunRecording r = synthetic();
   auto trs = trajectories(r.frames, r.vessels);
   RunMetrics m = compute_metrics(trs, r.colav, r.guidance, {}, MetricParams{});
-  auto files = write_run_plots(dir.string(), "a_s1", r, m);
+  auto files = write_run_plots(dir.string(), "a_s1", r, m, /*png=*/true);
   int pngs = 0;
   for (const auto& svg_name : plot_files("a_s1")) {
     fs::path svg = dir / svg_name, png = fs::path(svg).replace_extension(".png");

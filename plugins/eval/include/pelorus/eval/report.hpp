@@ -30,10 +30,11 @@ std::string cost_heatmap_svg(const RunRecording& rec, const std::string& title);
 std::vector<std::string> plot_files(const std::string& run_name);
 
 /// Writes DIR/plots/<run>_*.svg and, with `png` in a build with librsvg (png_available()), a
-/// PNG of each (2x the SVG size). Returns the files written (relative to DIR).
+/// PNG of each (2x the SVG size) rendered in this process (`pelorus eval` renders in a child
+/// process instead, see eval_png_main). Returns the files written (relative to DIR).
 std::vector<std::string> write_run_plots(const std::string& out_dir, const std::string& run_name,
                                          const RunRecording& rec, const RunMetrics& m,
-                                         bool png = true);
+                                         bool png = false);
 
 /// Writes DIR/report.html from the summary (array of per-run JSON objects).
 /// Plot files are looked up relative to out_dir.
