@@ -497,6 +497,9 @@ Graph resolve_graph(const RawGraph& raw, const PluginRegistry& registry,
   Graph g;
   g.file = raw.file;
   g.name = raw.name;
+  for (char ch : raw.name.empty() ? std::string("graph") : raw.name)
+    g.topic_name += std::isalnum(static_cast<unsigned char>(ch)) ? ch : '_';
+  if (!std::isalpha(static_cast<unsigned char>(g.topic_name[0]))) g.topic_name = "g" + g.topic_name;
   g.plugin_paths = raw.plugin_paths;
   g.record_exclude = raw.record_exclude;
   // Variables first: they may refer to each other only by plain value.
@@ -904,11 +907,7 @@ Graph resolve_graph(const RawGraph& raw, const PluginRegistry& registry,
         errors.push_back(rc.topic->loc.str() + ": topic '" + c.topic +
                          "' must be '/'-separated identifiers, e.g. pelorus/fig4/tracks");
     } else {
-      std::string gname;
-      for (char ch : raw.name.empty() ? std::string("graph") : raw.name)
-        gname += std::isalnum(static_cast<unsigned char>(ch)) ? ch : '_';
-      if (!std::isalpha(static_cast<unsigned char>(gname[0]))) gname = "g" + gname;
-      c.topic = "pelorus/" + gname + "/" + tmp[c.from_node].name + "/" + out.name + "/" +
+      c.topic = "pelorus/" + g.topic_name + "/" + tmp[c.from_node].name + "/" + out.name + "/" +
                 tmp[c.to_node].name + "/" + in.name;
     }
     g.connections.push_back(c);

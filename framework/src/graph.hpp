@@ -101,6 +101,8 @@ struct PlayRoute {
 struct Graph {
   std::string file;
   std::string name;
+  std::string
+      topic_name;  // the name as a transport topic level ([A-Za-z0-9_], starts with a letter)
   ClockSettings clock;
   std::optional<std::string> record_path;   // from the config (absolute)
   std::vector<std::string> record_exclude;  // topic globs left out of the recording

@@ -87,7 +87,13 @@ struct RemoteReader {
   uint32_t to_port = 0;
   size_t from_process = 0;
   const Schema* schema = nullptr;
-  std::deque<std::vector<uint8_t>> pending;  // taken from the transport, not yet delivered
+  // Taken from the transport, deserialised, not yet delivered (null = malformed).
+  struct Pending {
+    std::shared_ptr<const MessageBuffer> msg;
+    size_t size = 0;
+    std::string error;
+  };
+  std::deque<Pending> pending;
   uint64_t taken = 0, delivered = 0, malformed = 0;
   // Until a publisher is first seen the link is "unknown" (a peer may start
   // later) and the input still counts as connected; only a loss after that is
@@ -400,9 +406,14 @@ void take_all(Runtime& rt) {
     rt.tp->take(
         rt.tp, r.id,
         [](void* user, const void* data, size_t size) {
+          // Deserialised straight from the transport's buffer: one copy per sample.
           auto* rr = static_cast<RemoteReader*>(user);
-          const auto* b = static_cast<const uint8_t*>(data);
-          rr->pending.emplace_back(b, b + size);
+          auto buf = std::make_shared<MessageBuffer>();
+          RemoteReader::Pending p;
+          p.size = size;
+          if (deserialise(*rr->schema, static_cast<const uint8_t*>(data), size, *buf, &p.error))
+            p.msg = std::move(buf);
+          rr->pending.push_back(std::move(p));
           rr->taken++;
         },
         &r, &count);
@@ -412,18 +423,16 @@ void take_all(Runtime& rt) {
 // Queues up to `limit` pending samples of reader `r` for delivery.
 void deliver_pending(Runtime& rt, RemoteReader& r, uint64_t limit) {
   while (!r.pending.empty() && r.delivered < limit) {
-    std::vector<uint8_t> bytes = std::move(r.pending.front());
+    RemoteReader::Pending p = std::move(r.pending.front());
     r.pending.pop_front();
     r.delivered++;
-    auto buf = std::make_shared<MessageBuffer>();
-    std::string err;
-    if (!deserialise(*r.schema, bytes.data(), bytes.size(), *buf, &err)) {
+    if (!p.msg) {
       r.malformed++;
       rt.nodes[r.to_node].log->error("dropped a malformed sample from {} ({} bytes): {}",
-                                     rt.g.connections[r.conn].topic, bytes.size(), err);
+                                     rt.g.connections[r.conn].topic, p.size, p.error);
       continue;
     }
-    rt.queue.push_back({r.to_node, r.to_port, std::move(buf)});
+    rt.queue.push_back({r.to_node, r.to_port, std::move(p.msg)});
   }
 }
 
@@ -810,44 +819,30 @@ int run_graph(Graph& g, const RunOptions& opt) {
       if (!rt.tp || rt.tp->struct_size < sizeof(pel_transport_t))
         fail_transport("the plugin does not provide " PEL_EXT_TRANSPORT);
     }
-    if (result == kExitOk) {
-      for (auto& w : rt.writers) {
-        const auto& c = g.connections[w.conn];
-        const Schema* sc = rt.nodes[c.from_node].outputs[c.from_port].schema;
-        std::string type = sc ? sc->name + "/" + std::to_string(sc->version) : "";
-        pel_qos_t q = qos_of(c.qos);
-        // The lockstep waits for every sample it was told about: a keep-last
-        // history could drop one before it is acknowledged, so keep all.
-        if (lockstep && c.qos.reliable) q.history_depth = 0;
-        if (!sc || rt.tp->open_writer(rt.tp, c.topic.c_str(), type.c_str(), &q, &w.id) != PEL_OK) {
-          fail_transport("cannot open a writer for " + c.text + " on topic " + c.topic + ": " +
-                         (sc ? rt.tp->last_error(rt.tp) : "schema unknown to this host"));
-          break;
-        }
-        spdlog::debug("{} -> transport topic {}", c.text, c.topic);
-      }
+    // One endpoint per crossing connection, typed by its schema.
+    auto open = [&](auto open_fn, const char* what, size_t conn, const Schema* sc, uint32_t* id) {
+      const auto& c = g.connections[conn];
+      const std::string type = sc ? sc->name + "/" + std::to_string(sc->version) : "";
+      pel_qos_t q = qos_of(c.qos);
+      // The lockstep waits for every sample it was told about: a keep-last
+      // history could drop one before it is acknowledged, so keep all.
+      if (lockstep && c.qos.reliable) q.history_depth = 0;
+      if (sc && open_fn(rt.tp, c.topic.c_str(), type.c_str(), &q, id) == PEL_OK) return true;
+      fail_transport(std::string("cannot open a ") + what + " for " + c.text + " on topic " +
+                     c.topic + ": " +
+                     (sc ? rt.tp->last_error(rt.tp) : "schema unknown to this host"));
+      return false;
+    };
+    for (auto& w : rt.writers) {
+      const auto& c = g.connections[w.conn];
+      if (result != kExitOk || !open(rt.tp->open_writer, "writer", w.conn,
+                                     rt.nodes[c.from_node].outputs[c.from_port].schema, &w.id))
+        break;
     }
-    if (result == kExitOk) {
-      for (auto& r : rt.readers) {
-        const auto& c = g.connections[r.conn];
-        std::string type = r.schema ? r.schema->name + "/" + std::to_string(r.schema->version) : "";
-        pel_qos_t q = qos_of(c.qos);
-        // The lockstep waits for every sample it was told about: a keep-last
-        // history could drop one before it is acknowledged, so keep all.
-        if (lockstep && c.qos.reliable) q.history_depth = 0;
-        if (!r.schema ||
-            rt.tp->open_reader(rt.tp, c.topic.c_str(), type.c_str(), &q, &r.id) != PEL_OK) {
-          fail_transport("cannot open a reader for " + c.text + " on topic " + c.topic + ": " +
-                         (r.schema ? rt.tp->last_error(rt.tp) : "schema unknown to this host"));
-          break;
-        }
-      }
-    }
+    for (auto& r : rt.readers)
+      if (result != kExitOk || !open(rt.tp->open_reader, "reader", r.conn, r.schema, &r.id)) break;
     if (result == kExitOk && lockstep) {
-      std::string gname;
-      for (char ch : g.name.empty() ? std::string("graph") : g.name)
-        gname += std::isalnum(static_cast<unsigned char>(ch)) ? ch : '_';
-      std::string topic = "pelorus/" + gname + "/_clock";
+      std::string topic = "pelorus/" + g.topic_name + "/_clock";
       ConnectionQos cq;  // reliable, keep all
       pel_qos_t q = qos_of(cq);
       if (rt.tp->open_writer(rt.tp, topic.c_str(), "pelorus.Clock/1", &q, &clock_writer) !=
@@ -910,18 +905,21 @@ int run_graph(Graph& g, const RunOptions& opt) {
       return m;
     }();
     uint64_t seen = 1ull << local_proc, confirmed = 0;
+    auto send_hello = [&] {
+      ClockMsg h;
+      h.kind = kHello;
+      h.process = uint32_t(local_proc);
+      h.graph_hash = graph_hash;
+      h.seen_mask = seen;
+      send(h);
+    };
     auto start = std::chrono::steady_clock::now();
     auto last_hello = start - std::chrono::seconds(1);
     spdlog::info("process '{}': waiting for {}", opt.process, peer_names(peers));
     for (;;) {
       auto nowc = std::chrono::steady_clock::now();
       if (nowc - last_hello > std::chrono::milliseconds(100)) {
-        ClockMsg h;
-        h.kind = kHello;
-        h.process = uint32_t(local_proc);
-        h.graph_hash = graph_hash;
-        h.seen_mask = seen;
-        send(h);
+        send_hello();
         last_hello = nowc;
       }
       poll_clock();
@@ -947,24 +945,16 @@ int run_graph(Graph& g, const RunOptions& opt) {
         if ((it->seen_mask & all) == all) confirmed |= 1ull << it->process;
         it = inbox.erase(it);
       }
+      auto has_peer = [&](auto status_fn, uint32_t id) {
+        pel_endpoint_status_t st{};
+        st.struct_size = sizeof st;
+        return status_fn(rt.tp, id, &st) == PEL_OK && st.matched > 0;
+      };
       bool matched = true;
-      for (auto& w : rt.writers) {
-        pel_endpoint_status_t st{};
-        st.struct_size = sizeof st;
-        matched &= rt.tp->writer_status(rt.tp, w.id, &st) == PEL_OK && st.matched > 0;
-      }
-      for (auto& r : rt.readers) {
-        pel_endpoint_status_t st{};
-        st.struct_size = sizeof st;
-        matched &= rt.tp->reader_status(rt.tp, r.id, &st) == PEL_OK && st.matched > 0;
-      }
+      for (auto& w : rt.writers) matched &= has_peer(rt.tp->writer_status, w.id);
+      for (auto& r : rt.readers) matched &= has_peer(rt.tp->reader_status, r.id);
       if (((confirmed | (1ull << local_proc)) & all) == all && (seen & all) == all && matched) {
-        ClockMsg h;  // a last one, so that every peer sees our complete set
-        h.kind = kHello;
-        h.process = uint32_t(local_proc);
-        h.graph_hash = graph_hash;
-        h.seen_mask = seen;
-        send(h);
+        send_hello();  // a last one, so that every peer sees our complete set
         spdlog::info("process '{}': all processes connected", opt.process);
         return true;
       }

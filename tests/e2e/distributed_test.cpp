@@ -19,18 +19,20 @@
 #include <thread>
 #include <vector>
 
+#include "process.hpp"
+
 namespace fs = std::filesystem;
+using pelorus_test::bin;
+using pelorus_test::sh;
+using pelorus_test::slurp;
+using pelorus_test::spawn;
+using pelorus_test::wait_exit;
 
 namespace {
 
 constexpr double kDsafe = 185.2;
 const double kPi = std::acos(-1.0);
 const std::string kSrc = PELORUS_SOURCE_DIR;
-
-std::string bin() {
-  const char* b = std::getenv("PELORUS_BIN");
-  return b ? b : std::string(PELORUS_BINARY_DIR) + "/bin/pelorus";
-}
 
 bool have_dds() {
   return fs::exists(std::string(PELORUS_PLUGIN_DIR) + "/pelorus_dds.so");
@@ -41,39 +43,6 @@ fs::path tmp(const std::string& name) {
   fs::remove_all(d);
   fs::create_directories(d);
   return d;
-}
-
-std::string sh(const std::string& cmd, int* code = nullptr) {
-  std::string out;
-  FILE* p = popen((cmd + " 2>&1").c_str(), "r");
-  std::array<char, 4096> buf;
-  size_t n;
-  while (p && (n = fread(buf.data(), 1, buf.size(), p)) > 0) out.append(buf.data(), n);
-  int st = p ? pclose(p) : -1;
-  if (code) *code = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  return out;
-}
-
-pid_t spawn(const std::string& cmd) {
-  pid_t pid = fork();
-  if (pid == 0) {
-    execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
-    _exit(127);
-  }
-  return pid;
-}
-
-int wait_exit(pid_t pid) {
-  int st = 0;
-  waitpid(pid, &st, 0);
-  return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream f(p, std::ios::binary);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
 }
 
 // A DDS domain per test process so that concurrent runs never talk to each other.

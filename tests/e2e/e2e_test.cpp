@@ -19,7 +19,11 @@
 #include <string>
 #include <vector>
 
+#include "process.hpp"
+
 namespace fs = std::filesystem;
+using pelorus_test::bin;
+using pelorus_test::sh;
 
 namespace {
 
@@ -30,22 +34,6 @@ fs::path e2e_tmp() {
 
 constexpr double kDsafe = 185.2;
 const double kPi = std::acos(-1.0);
-
-std::string bin() {
-  const char* b = std::getenv("PELORUS_BIN");
-  return b ? b : std::string(PELORUS_BINARY_DIR) + "/bin/pelorus";
-}
-
-std::string sh(const std::string& cmd, int* code = nullptr) {
-  std::string out;
-  FILE* p = popen((cmd + " 2>&1").c_str(), "r");
-  std::array<char, 4096> buf;
-  size_t n;
-  while (p && (n = fread(buf.data(), 1, buf.size(), p)) > 0) out.append(buf.data(), n);
-  int st = p ? pclose(p) : -1;
-  if (code) *code = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  return out;
-}
 
 struct Outcome {
   int code = -1;

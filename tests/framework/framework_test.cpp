@@ -15,7 +15,12 @@
 #include <sstream>
 #include <string>
 
+#include "process.hpp"
+
 namespace fs = std::filesystem;
+using pelorus_test::bin;
+using pelorus_test::slurp;
+using pelorus_test::wait_exit;
 
 namespace {
 
@@ -27,20 +32,9 @@ struct Result {
 const std::string kTestPlugins = std::string(PELORUS_BINARY_DIR) + "/test-plugins";
 const std::string kConfigs = std::string(PELORUS_SOURCE_DIR) + "/tests/framework/configs";
 
-std::string bin() {
-  const char* b = std::getenv("PELORUS_BIN");
-  return b ? b : std::string(PELORUS_BINARY_DIR) + "/bin/pelorus";
-}
-
 Result sh(const std::string& cmd) {
   Result r{0, {}};
-  FILE* p = popen((cmd + " 2>&1").c_str(), "r");
-  if (!p) return {-1, "popen failed"};
-  std::array<char, 4096> buf;
-  size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
-  int st = pclose(p);
-  r.code = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  r.out = pelorus_test::sh(cmd, &r.code);
   return r;
 }
 
@@ -60,13 +54,6 @@ std::string write(const std::string& dir, const std::string& name, const std::st
   std::string p = dir + "/" + name;
   std::ofstream(p) << text;
   return p;
-}
-
-std::string slurp(const std::string& p) {
-  std::ifstream f(p, std::ios::binary);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
 }
 
 const char* kGood = R"(nodes:
@@ -425,21 +412,9 @@ std::string split_args(const std::string& d) {
 
 // Starts `args` in the background; returns the pid.
 pid_t spawn(const std::string& args, const std::string& log) {
-  pid_t pid = fork();
-  if (pid == 0) {
-    std::string cmd = "cd " + fs::temp_directory_path().string() +
-                      " && PELORUS_PLUGIN_PATH=" + kTestPlugins + " exec " + bin() + " " + args +
-                      " > " + log + " 2>&1";
-    execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
-    _exit(127);
-  }
-  return pid;
-}
-
-int wait_exit(pid_t pid) {
-  int st = 0;
-  waitpid(pid, &st, 0);
-  return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  return pelorus_test::spawn("cd " + fs::temp_directory_path().string() +
+                             " && PELORUS_PLUGIN_PATH=" + kTestPlugins + " exec " + bin() + " " +
+                             args + " > " + log + " 2>&1");
 }
 
 }  // namespace
