@@ -6,7 +6,9 @@
 set -euo pipefail
 secs=${1:?usage: run.sh SECONDS [BUILD_DIR]}
 root=$(cd "$(dirname "$0")/../../.." && pwd)
-build=${2:-${PELORUS_FUZZ_BUILD:-$root/../build-radar-fuzz}}
+# Inside the checkout (build*/ is ignored by git): a folder next to it would be shared by every
+# clone on the machine and refuse a cache configured from another source tree.
+build=${2:-${PELORUS_FUZZ_BUILD:-$root/build-fuzz}}
 cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
   -DPELORUS_FUZZ=ON -DPELORUS_BUILD_TESTS=OFF -DPELORUS_BUILD_BENCHMARKS=OFF >/dev/null
