@@ -26,9 +26,19 @@ if(CCACHE_PROGRAM)
   set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
 endif()
 
-# Real data recorded by others lives beside the checkout, never inside it.
-get_filename_component(PELORUS_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" ABSOLUTE)
-set(PELORUS_DATA_DIR "${PELORUS_DATA_DIR}" CACHE PATH "Folder with the shared real recordings")
+# Real data recorded by others is bundled in data/ (each set with its licence and origin,
+# data/README.md) so that a plain clone tests itself; $PELORUS_DATA_DIR at configure time or
+# -DPELORUS_DATA_DIR=... points elsewhere (a newer copy of the same sets).
+if(DEFINED ENV{PELORUS_DATA_DIR})
+  set(_pel_data_default "$ENV{PELORUS_DATA_DIR}")
+else()
+  set(_pel_data_default "${CMAKE_SOURCE_DIR}/data")
+endif()
+set(PELORUS_DATA_DIR "${_pel_data_default}" CACHE PATH "Folder with the real recordings used by tests and tools")
+if(NOT EXISTS "${PELORUS_DATA_DIR}/README.md")
+  message(FATAL_ERROR "PELORUS_DATA_DIR=${PELORUS_DATA_DIR} holds no data sets (no README.md); "
+                      "the bundled sets are in ${CMAKE_SOURCE_DIR}/data")
+endif()
 set(PELORUS_PLUGIN_OUTPUT_DIR "${CMAKE_BINARY_DIR}/plugins")
 
 if(PELORUS_SANITIZE)

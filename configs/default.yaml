@@ -23,7 +23,7 @@ nodes:
   sim:
     plugin: org.pelorus.sim_world
     rate_hz: 10
-    params: {scenario: "${scenario}", dt: 0.05}
+    params: {scenario: "${scenario}", dt: 0.05, default_own_vessel: "${vessel}"}
   guidance:
     plugin: org.pelorus.los_guidance
     trigger: nav

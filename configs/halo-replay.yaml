@@ -1,6 +1,5 @@
-# DRAFT (plugins/nmea/configs; the lead moves it to configs/halo-replay.yaml and wires it).
 # Replays the NMEA 0183 / AIS traffic of the HALO capture (UDP broadcast to port
-# 10110 in ../shared/data/navico-halo-pcap/halo_and_0183.pcap): own ship from
+# 10110 in data/navico-halo-pcap/halo_and_0183.pcap): own ship from
 # GLL/HDT/VTG, AIS targets, AIS-only tracks through the fusion node, and our
 # TTM/TLL/OSD written to a file. Sim clock; the input node stops the run at the
 # end of the capture (6.4 s).
@@ -9,7 +8,7 @@ schema: pelorus.graph/1
 name: halo-replay
 vars:
   # Relative to this file once it lives in configs/ (from the draft folder: --set vars.capture=...).
-  capture: ../../shared/data/navico-halo-pcap/halo_and_0183.pcap
+  capture: ../data/navico-halo-pcap/halo_and_0183.pcap
   origin_lat: 53.179           # near the capture's GLL positions (Harlingen, NL)
   origin_lon: 5.268
   arpa_file: halo-replay-arpa.nmea

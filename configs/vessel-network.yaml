@@ -1,4 +1,3 @@
-# DRAFT (plugins/nmea/configs; the lead moves it to configs/vessel-network.yaml and wires it).
 # A real bridge network: Navico radar on multicast, GNSS / compass / AIS as NMEA 0183
 # over UDP (the usual 10110), Pelorus tracks back to the chart plotter as ARPA
 # TTM/TLL + OSD over UDP broadcast. Wall clock. Adapt the vars to the vessel.

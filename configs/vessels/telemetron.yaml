@@ -1,5 +1,5 @@
 # Telemetron-class ASV (Maritime Robotics; the paper's own ship). 3-DOF model values
-# from ../shared/reference/telemetron-params.yaml (two independent NTNU code bases
+# from NTNU psbmpc (ship_model.cpp) and colav-simulator (models.py TelemetronParams) (the two code bases
 # agree); length/width from the paper's Table I (8 m x 3 m, max speed 34 kn).
 # Format: libs/marine/README.md. Units SI, Fossen sign convention (damping < 0).
 # Full thrust gives u = 9.67 m/s (50 u + 135 u^2 = 13100), below the 34 kn of the

@@ -84,7 +84,13 @@ struct Loader {
       return;
     }
     if (!root.IsMap()) {
-      errors.push_back(path + ": a graph file must be a YAML mapping");
+      // An empty file has no node marks; its only sensible location is 1:1.
+      const bool empty = !root.IsDefined() || root.IsNull();
+      const std::string where =
+          empty || root.Mark().line < 0 ? path + ":1:1" : loc_of(path, root).str();
+      errors.push_back(where + (empty ? ": the graph file is empty (expected a YAML mapping with "
+                                        "'schema: pelorus.graph/1')"
+                                      : ": a graph file must be a YAML mapping"));
       return;
     }
     stack.push_back(path);

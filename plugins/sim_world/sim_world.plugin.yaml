@@ -14,6 +14,7 @@ params:
   dt: {type: double, default: 0.05, unit: s, range: [0.001, 1.0], description: "integration substep, independent of rate_hz"}
   nav_noise: {type: bool, default: true, description: "add the scenario's environment.nav_noise (seeded by the host's node seed)"}
   own_vessel: {type: path, default: "", description: "vessel parameter file for the own ship; overrides the scenario's"}
+  default_own_vessel: {type: path, default: "", description: "vessel parameter file for the own ship of scenarios that name none (colav-simulator files); the scenario's own choice wins"}
   vessel_dir: {type: path, default: "", description: "folder of vessel files used for colav-simulator model names (e.g. configs/vessels)"}
   summary_out: {type: path, default: "", description: "write the end-of-run summary as JSON to this file"}
   stop_at_end: {type: bool, default: true, description: "request_stop once the scenario duration is reached"}

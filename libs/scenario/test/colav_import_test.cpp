@@ -1,4 +1,4 @@
-// Import of the NTNU colav-simulator suites in ../shared/data/imazu: every file
+// Import of the NTNU colav-simulator suites in data/imazu: every file
 // loads, frames are converted (UTM [north, east] -> local NED), and the
 // relative geometry matches the published Imazu table (reference/sbmpc.md 3.1).
 #include <gtest/gtest.h>
@@ -170,7 +170,7 @@ TEST(scenario_Geometry, UtmInverseKnownPoints) {
   EXPECT_NEAR(lat0, 0.0, 1e-12);
   EXPECT_NEAR(lon0 / kDegToRad, 15.0, 1e-12);
   // Trondheim, Piren: 63.4389 N, 10.3991 E is "about E 570000, N 7034800" in
-  // zone 32 (../shared/data/trondheim-land/README.md, a rounded value: ~0.5 km).
+  // zone 32 (data/trondheim-land/README.md, a rounded value: ~0.5 km).
   auto [lat, lon] = utm_to_latlon(32, 7034800.0, 570000.0);
   EXPECT_NEAR(lat / kDegToRad, 63.4389, 0.01);
   EXPECT_NEAR(lon / kDegToRad, 10.3991, 0.02);

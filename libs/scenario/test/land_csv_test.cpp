@@ -1,4 +1,4 @@
-// PSB-MPC land polygons of Trondheim (../shared/data/trondheim-land) through
+// PSB-MPC land polygons of Trondheim (data/trondheim-land) through
 // load_psbmpc_land_csv and the scenario key land_files.
 #include <gtest/gtest.h>
 
@@ -17,7 +17,7 @@ const std::string kCsv =
     std::string(PELORUS_DATA_DIR) + "/trondheim-land/piren_frame_psbmpc_polygons_trd.csv";
 
 Origin piren() {
-  // Piren, Trondheim harbour (the autoferry NED origin, ../shared/data/trondheim-land/README.md).
+  // Piren, Trondheim harbour (the autoferry NED origin, data/trondheim-land/README.md).
   Origin o;
   o.has_latlon = true;
   o.lat_rad = 63.4389 * kDegToRad;

@@ -1,6 +1,6 @@
 // Every scenario shipped in scenarios/ loads without error, and the converted
 // Imazu / basic-encounter files describe the same situations as the
-// colav-simulator originals in ../shared/data/imazu (relative geometry,
+// colav-simulator originals in data/imazu (relative geometry,
 // speeds, courses, durations).
 #include <gtest/gtest.h>
 

@@ -51,5 +51,5 @@ print(f"runs {len(runs)}, analysed {len(ok)}, collisions {sum(1 for r in ok if r
       f"mean COLREGs score {sum(scores) / max(1, len(scores)):.2f}")
 PY
 fi
-echo "wall time: ${wall} s ($(awk -v w="$wall" 'BEGIN { printf "%dm%02ds", w / 60, w % 60 }')), CPU time (user+sys) ${cpu} s, load average at the end: $(cut -d' ' -f1-3 /proc/loadavg), exit code ${rc}"
+echo "wall time: ${wall} s ($(awk -v w="$wall" 'BEGIN { printf "%dm%02ds", w / 60, w % 60 }')), CPU time (user+sys) ${cpu} s, exit code ${rc}"
 exit "$rc"

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cctype>
 #include <cmath>
 #include <condition_variable>
 #include <cstdio>
@@ -138,6 +139,27 @@ std::string num(const Json* v, int digits) {
   char b[32];
   std::snprintf(b, sizeof b, "%.*f", digits, v->number());
   return b;
+}
+
+// Why a run failed, in its own words: the first line of its log that reports an
+// error (the host's "[error]" lines and "error:" refusals name the node or the
+// file:line:column), else the last non-empty line. A failed run's recording is
+// usually empty, so anything read from it would only describe a consequence.
+std::string first_error_line(const fs::path& log) {
+  std::ifstream f(log);
+  if (!f) return "no log at " + log.string();
+  std::string line, last;
+  while (std::getline(f, line)) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.find_first_not_of(" \t") == std::string::npos) continue;
+    std::string lower = line;
+    for (char& c : lower) c = char(std::tolower(static_cast<unsigned char>(c)));
+    if (lower.find("[error]") != std::string::npos || lower.find("error:") != std::string::npos ||
+        lower.find("[critical]") != std::string::npos)
+      return line;
+    last = line;
+  }
+  return last.empty() ? "the log " + log.string() + " is empty" : last;
 }
 
 }  // namespace
@@ -278,6 +300,12 @@ Json analyse_run(const std::string& exe, const std::string& out_dir, const RunId
   RunIdentity id = id_in;
   fs::path dir(out_dir);
   std::string log = (dir / "runs" / (id.name + ".log")).string();
+  if (id.exit_code != 0 && id.exit_code != 130) {
+    id.error = "run failed (exit " + std::to_string(id.exit_code) + "): " + first_error_line(log);
+    Json j = run_json(id, nullptr);
+    if (robustness) j.set("robustness", *robustness);
+    return j;
+  }
   try {
     RunRecording rec = load_recording(exe, (dir / id.recording).string(), topics, log);
     auto trs = trajectories(rec.frames, rec.vessels);

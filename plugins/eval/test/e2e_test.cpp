@@ -31,7 +31,7 @@ std::string slurp(const fs::path& p) {
 TEST(eval_end_to_end, TwoBasicEncountersWithGroundTruth) {
   fs::path src = PELORUS_SOURCE_DIR;
   fs::path graph = src / "configs" / "ground-truth.yaml";
-  if (!fs::exists(graph)) GTEST_SKIP() << graph << " does not exist yet";
+  if (!fs::exists(graph)) FAIL() << graph << " does not exist";
   const char* bin = std::getenv("PELORUS_BIN");
   if (!bin || !*bin) bin = EVAL_PELORUS_BIN;
   ASSERT_TRUE(fs::exists(bin)) << bin;
@@ -113,7 +113,7 @@ TEST(eval_end_to_end, TwoBasicEncountersWithGroundTruth) {
 TEST(eval_end_to_end, TrackLossDuringTheHeadOnAvoidance) {
   fs::path src = PELORUS_SOURCE_DIR;
   fs::path graph = src / "configs" / "plots.yaml";
-  if (!fs::exists(graph)) GTEST_SKIP() << graph << " does not exist yet";
+  if (!fs::exists(graph)) FAIL() << graph << " does not exist";
   const char* bin = std::getenv("PELORUS_BIN");
   if (!bin || !*bin) bin = EVAL_PELORUS_BIN;
   fs::path out = fs::temp_directory_path() / ("eval_e2e_trackloss_" + std::to_string(::getpid()));

@@ -47,7 +47,7 @@ const std::string kScenario = std::string(PELORUS_DATA_DIR) + "/autoferry-sensor
 
 TEST(ipda_plugin, TrackEvalThroughTheHostMatchesTheDirectReplay) {
   if (bin().empty()) GTEST_SKIP() << "PELORUS_BIN not set";
-  if (!std::filesystem::exists(kScenario)) GTEST_SKIP() << "no dataset";
+  if (!std::filesystem::exists(kScenario)) FAIL() << "no dataset at " << kScenario;
   const auto tracks_file = std::filesystem::temp_directory_path() / "ipda_plugin_test_tracks.jsonl";
   std::string out;
   ASSERT_EQ(run("track-eval " + kScenario + " --params " IPDA_CONFIG " --tracks-out " +
@@ -102,7 +102,7 @@ TEST(ipda_plugin, TrackEvalThroughTheHostMatchesTheDirectReplay) {
 
 TEST(ipda_plugin, SetOverridesReachTheTracker) {
   if (bin().empty()) GTEST_SKIP() << "PELORUS_BIN not set";
-  if (!std::filesystem::exists(kScenario)) GTEST_SKIP() << "no dataset";
+  if (!std::filesystem::exists(kScenario)) FAIL() << "no dataset at " << kScenario;
   std::string a, b;
   ASSERT_EQ(run("track-eval " + kScenario + " --params " IPDA_CONFIG, &a), 0);
   // A confirmation threshold close to 1 confirms nothing in this short scenario.

@@ -32,7 +32,7 @@ std::map<std::string, double> committed() {
 
 TEST(ipda_realdata, GospaDoesNotRegress) {
   const std::string root = std::string(PELORUS_DATA_DIR) + "/autoferry-sensor-fusion";
-  if (!std::filesystem::exists(root)) GTEST_SKIP() << "no dataset at " << root;
+  if (!std::filesystem::exists(root)) FAIL() << "no dataset at " << root;
   EvalConfig cfg;
   std::string err;
   ASSERT_TRUE(load_eval_config(IPDA_CONFIG, true, &cfg, &err)) << err;
@@ -51,7 +51,7 @@ TEST(ipda_realdata, GospaDoesNotRegress) {
 
 TEST(ipda_realdata, ReplayIsDeterministic) {
   const std::string dir = std::string(PELORUS_DATA_DIR) + "/autoferry-sensor-fusion/scenario2";
-  if (!std::filesystem::exists(dir)) GTEST_SKIP() << "no dataset at " << dir;
+  if (!std::filesystem::exists(dir)) FAIL() << "no dataset at " << dir;
   EvalConfig cfg;
   std::string err;
   ASSERT_TRUE(load_eval_config(IPDA_CONFIG, true, &cfg, &err)) << err;

@@ -85,7 +85,7 @@ TEST(los_guidance_Node, ConfigErrors) {
 }
 
 TEST(los_guidance_Node, ScenarioMissionAndSpeedClamp) {
-  if (!fs::exists(kTelemetron)) GTEST_SKIP();
+  if (!fs::exists(kTelemetron)) FAIL() << "no " << kTelemetron;
   FakeHost h(LOS_GUIDANCE_PLUGIN, "org.pelorus.los_guidance");
   h.set("scenario", std::string(PELORUS_DATA_DIR) + "/imazu/imazu_cases/imazu01.yaml");
   h.set("max_speed_mps", "9.5");
@@ -109,7 +109,7 @@ TEST(los_guidance_Node, ScenarioMissionAndSpeedClamp) {
 // (the overshoot of the 90 deg turns at 5 m/s) and below 2 m once 90 s have
 // passed since the last waypoint switch.
 TEST(los_guidance_EndToEnd, WaypointMissionCrossTrackBound) {
-  if (!fs::exists(kTelemetron)) GTEST_SKIP();
+  if (!fs::exists(kTelemetron)) FAIL() << "no " << kTelemetron;
   const fs::path scen = fs::temp_directory_path() / "pelorus_los_e2e.yaml";
   std::ofstream(scen) << "schema: pelorus.scenario/1\nname: e2e\nduration_s: 1000\n"
                          "own_ship:\n  vessel: "
@@ -195,7 +195,7 @@ const std::string kGraph = kSrc + "/plugins/los_guidance/test/data/mission_graph
 std::string pelorus_bin() {
   // PELORUS_BIN is meant to come from the test environment; fall back to the
   // build tree's binary (gtest_discover_tests currently drops the second
-  // ENVIRONMENT entry, see the report to the lead).
+  // ENVIRONMENT entry).
   const char* b = std::getenv("PELORUS_BIN");
   if (b && *b) return b;
   return std::string(PELORUS_BINARY_DIR) + "/bin/pelorus";

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Builds the radar_simrad fuzz targets with clang/libFuzzer and runs each for a bounded time.
 #   plugins/radar_simrad/fuzz/run.sh SECONDS [BUILD_DIR]
-# The corpora are seeded from the real captures (../shared/data) at build time. Exit status is
+# The corpora are seeded from the real captures (data) at build time. Exit status is
 # non-zero if a target crashes (the reproducer is left in BUILD_DIR/radar_fuzz/artifacts).
 set -euo pipefail
 secs=${1:?usage: run.sh SECONDS [BUILD_DIR]}

@@ -1,4 +1,4 @@
-// Golden tests on the real captures: the numbers come from shared/data/radar_pi/README.md
+// Golden tests on the real captures: the numbers come from data/radar_pi/README.md
 // (decoded there by an independent reader) and the radar_pi report logs.
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 // sbmpc_imazu: the Imazu encounter set (cases 1-21; case 22 of the public colav-simulator
 // files is a duplicate of 15 and is skipped) through the SB-MPC core in closed loop with
-// the libs/marine own ship. Geometry from ../shared/reference/sbmpc.md Sec. 3.1 with all
+// the libs/marine own ship. Geometry from the colav-simulator Imazu files (data/imazu) with all
 // distances and speeds halved (own ship 5 m/s instead of 10 m/s, which the Telemetron
 // model cannot reach); halving both keeps every bearing and time of the encounters.
 // Obstacles keep course and speed (non-cooperating). Prints a Markdown table.

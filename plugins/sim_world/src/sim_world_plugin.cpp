@@ -38,6 +38,9 @@ class SimWorldNode : public Node {
         .param_bool("nav_noise", true, "add the scenario's environment.nav_noise to nav")
         .param_path("own_vessel", false,
                     "vessel parameter file for the own ship; overrides the scenario's")
+        .param_path("default_own_vessel", false,
+                    "vessel parameter file for the own ship of scenarios that name none "
+                    "(colav-simulator files); the scenario's own choice wins")
         .param_path("vessel_dir", false,
                     "folder of vessel files for colav-simulator model names (configs/vessels)")
         .param_path("summary_out", false, "write the end-of-run summary as JSON here")
@@ -61,6 +64,7 @@ class SimWorldNode : public Node {
     cfg.nav_noise = param_bool("nav_noise");
     cfg.seed = seed();
     cfg.own_vessel_file = param_string("own_vessel");
+    cfg.default_own_vessel_file = param_string("default_own_vessel");
     try {
       world_ = std::make_unique<World>(std::move(s), cfg);
     } catch (const std::exception& e) {

@@ -89,12 +89,13 @@ World::World(sc::Scenario s, const WorldConfig& cfg)
   current_ = {scenario_.environment.current_north_mps, scenario_.environment.current_east_mps};
 
   // Own ship: always dynamic.
-  const std::string own_file =
-      cfg_.own_vessel_file.empty() ? scenario_.own_ship.params_file : cfg_.own_vessel_file;
+  std::string own_file = cfg_.own_vessel_file;
+  if (own_file.empty()) own_file = scenario_.own_ship.params_file;
+  if (own_file.empty()) own_file = cfg_.default_own_vessel_file;
   if (own_file.empty())
     throw std::runtime_error("scenario " + scenario_.source_file +
                              " gives no vessel parameter file for the own ship; set the "
-                             "simulator's 'own_vessel' parameter");
+                             "simulator's 'own_vessel' or 'default_own_vessel' parameter");
   const marine::VesselParams own_params = load_params(own_file, "the own ship");
   own_.spec = &scenario_.own_ship;
   own_.dynamic = true;

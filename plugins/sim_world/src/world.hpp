@@ -31,6 +31,9 @@ struct WorldConfig {
   // Replaces the own ship's vessel parameter file of the scenario if non-empty
   // (needed for colav-simulator files without a vessel_dir mapping).
   std::string own_vessel_file;
+  // Used only when neither own_vessel_file nor the scenario names a file, so
+  // that colav-simulator files run unchanged on the graph's own ship.
+  std::string default_own_vessel_file;
   // false: colregs / non_cooperating vessels never react (route and schedule
   // only), to check what happens "if nobody manoeuvres".
   bool obstacle_reactions = true;

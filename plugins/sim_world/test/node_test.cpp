@@ -23,7 +23,7 @@ class sim_world_Node : public ::testing::Test {
  protected:
   void SetUp() override {
     if (!fs::exists(kSrc + "/configs/vessels/telemetron.yaml"))
-      GTEST_SKIP() << "no vessel configs yet";
+      FAIL() << "no configs/vessels/telemetron.yaml in " << kSrc;
   }
 };
 

@@ -81,7 +81,7 @@ struct Loop {
 class sim_world_World : public ::testing::Test {
  protected:
   void SetUp() override {
-    if (!fs::exists(kTelemetron)) GTEST_SKIP() << "no " << kTelemetron << " (libs/marine owner)";
+    if (!fs::exists(kTelemetron)) FAIL() << "no " << kTelemetron;
   }
 };
 

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: Apache-2.0 */
 /* Pelorus C ABI: all message types in one include. */
 #ifndef PELORUS_ABI_MESSAGES_H
 #define PELORUS_ABI_MESSAGES_H

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: Apache-2.0 */
 /* Pelorus C ABI: one include for plugin authors writing plain C. */
 #ifndef PELORUS_ABI_PELORUS_H
 #define PELORUS_ABI_PELORUS_H

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: Apache-2.0 */
 /* Pelorus C ABI: plugin libraries, descriptors, instances and host services.
  *
  * This is the hourglass waist between the host and every plugin. A plugin

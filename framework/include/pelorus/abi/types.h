@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: Apache-2.0 */
 /* Pelorus C ABI: the small vocabulary every other ABI header uses.
  *
  * Status codes, log levels, the message header every message struct starts

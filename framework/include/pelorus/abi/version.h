@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: Apache-2.0 */
 /* Pelorus C ABI: version numbers and the compatibility rule.
  *
  * The ABI version is independent of the product version. A host loads a plugin

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Pelorus C++ SDK: Eigen views on ABI message fields.
 //
 // The ABI stores matrices as row-major double arrays; these helpers map them

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Pelorus C++ SDK: base classes per plugin kind with the standard ports.
 //
 // Swapping one algorithm for another in a vessel's graph only changes the

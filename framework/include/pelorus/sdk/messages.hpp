@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Pelorus C++ SDK: compile-time facts about the ABI message structs.
 //
 // MessageTraits<T> ties each C struct to its schema name and version, so that

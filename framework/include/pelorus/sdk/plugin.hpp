@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Pelorus C++ SDK: write a plugin in C++ without touching the C ABI.
 //
 // Derive a class from pelorus::Node, give it a static `spec()` describing its

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Pelorus C++ SDK: a host for unit tests of a plugin, without the pelorus binary.
 //
 // FakeHost loads the built plugin module (.so) with dlopen and drives one

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: Apache-2.0 */
 /* pelorus.msg.AisTargets/1 — vessels reported over AIS.
  *
  * Produced by an AIS/NMEA input node; consumed by the obstacle manager as a

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: Apache-2.0 */
 /* pelorus.msg.GuidanceReference/1, ColavCommand/1, ColavDiagnostics/1,
  * ActuatorCommand/1 — the guidance and control chain.
  *

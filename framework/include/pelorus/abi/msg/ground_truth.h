@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: Apache-2.0 */
 /* pelorus.msg.GroundTruth/1 — the true state of every vessel in a simulation.
  *
  * Produced only by simulators; consumed by sensor simulators, evaluation and

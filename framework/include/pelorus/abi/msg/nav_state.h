@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: Apache-2.0 */
 /* pelorus.msg.NavState/1 — the own ship's navigation solution.
  *
  * Produced by a navigation source (GNSS/compass driver, NMEA input, simulator)

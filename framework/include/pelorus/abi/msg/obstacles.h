@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: Apache-2.0 */
 /* pelorus.msg.Obstacles/1 — the obstacle manager's list for collision avoidance.
  *
  * Kept separately from the tracker's list (paper Section III-E): each obstacle

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: Apache-2.0 */
 /* pelorus.msg.RadarSpokes/1, RadarPlots/1, RadarStatus/1 — radar data.
  *
  * RadarSpokes carries raw video as the radar sends it (a batch of spokes, e.g.

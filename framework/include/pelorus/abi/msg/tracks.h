@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: Apache-2.0 */
 /* pelorus.msg.Tracks/1 — a tracker's output after one scan.
  *
  * State and covariance in the NED frame of the graph origin, ordered

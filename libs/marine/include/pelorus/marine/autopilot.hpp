@@ -1,7 +1,7 @@
 // The ONE course/speed autopilot of Pelorus: PD heading control with yaw-rate
 // damping and crab-angle compensation, plus feedback-linearising speed control
 // (paper Section III-A; law as in the reference implementation, see
-// ../shared/reference/telemetron-params.yaml):
+// NTNU psbmpc, asv_ctrl_sb_mpc ship_model.cpp):
 //
 //   psi_c = chi_c - beta_f, beta = atan2(v, u), beta_f low-passed beta (course -> heading)
 //   Fx    = [C(nu)nu + D(nu)nu]_x + kp_u m11 (u_c - u)     (+ ki_u m11 int(u_c - u))

@@ -105,7 +105,7 @@ VesselParams parse_vessel_params(const std::string& yaml_text, const std::string
 /// loaders). Throws ParamError prefixed with `origin`.
 void validate_vessel_params(const VesselParams& p, const std::string& origin = "VesselParams");
 
-/// The Telemetron reference values (../shared/reference/telemetron-params.yaml,
+/// The Telemetron reference values (NTNU psbmpc ship_model.cpp and colav-simulator models.py agree,
 /// length/width from the paper's Table I), for tests and tools that need a vessel
 /// without a file. configs/vessels/telemetron.yaml holds the same numbers.
 VesselParams telemetron_params();

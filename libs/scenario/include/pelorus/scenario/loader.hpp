@@ -68,7 +68,7 @@ struct LandFileResult {
   std::vector<std::string> warnings;  // one per skipped or self-touching polygon
 };
 
-/// Reads PSB-MPC's grounding-hazard CSV (../shared/data/trondheim-land): line 1
+/// Reads PSB-MPC's grounding-hazard CSV (data/trondheim-land): line 1
 /// "2,<N>", line 2 N UTM eastings, line 3 N UTM northings (zone `utm_zone`),
 /// polygons separated by -1 in both rows, first vertex repeated at the end.
 /// Vertices are converted to the local NED frame of `origin` (which needs

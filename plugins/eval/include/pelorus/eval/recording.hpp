@@ -16,7 +16,7 @@
 
 namespace pelorus::eval {
 
-/// Topic names: "/<node>/<port>" of the lead's default graph.
+/// Topic names: "/<node>/<port>" of the default graph (configs/default.yaml).
 struct Topics {
   std::string truth = "/sim/truth";
   std::string colav = "/colav/colav";

@@ -1,6 +1,6 @@
 // Loader and direct replay of the Autoferry sensor-fusion dataset
 // (github.com/Autoferry/sensor_fusion_dataset; layout in
-// shared/data/autoferry-sensor-fusion/README.md).
+// data/autoferry-sensor-fusion/README.md).
 //
 // Only the radar (sensorID 2) is used. Plots are given there relative to the
 // own ship in NED; they are converted to the dataset's "Piren" NED frame,

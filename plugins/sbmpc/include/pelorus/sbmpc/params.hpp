@@ -1,7 +1,7 @@
 // Tuning of the SB-MPC decision (paper Section III, Table III) in one struct.
 //
 // Defaults: Table III for T_s, T, d_init, d_close, d_safe; the authors' own code
-// (lineage B of ../shared/reference/sbmpc.md) for the weights, which the paper
+// (NTNU psbmpc, the sb_mpc library of the paper's field runs) for the weights, which the paper
 // does not list. Everything is SI / radians internally; the plugin converts the
 // degree-valued parameters at the edge.
 #pragma once
