@@ -156,5 +156,95 @@ TEST(eval_end_to_end, TrackLossDuringTheHeadOnAvoidance) {
   fs::remove_all(out);
 }
 
+// The colav-simulator suites (bundled in data/imazu) are a format the README says
+// loads unchanged: every file must run through both shipped graphs with no
+// per-file setting. Short runs: what is checked is that each scenario configures,
+// runs and is analysed, not its outcome (the full-length figures are in the README).
+class eval_colav_simulator : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(eval_colav_simulator, EveryBundledFileRunsUnchanged) {
+  fs::path src = PELORUS_SOURCE_DIR;
+  fs::path data = PELORUS_DATA_DIR;
+  fs::path graph = src / "configs" / GetParam();
+  const char* bin = std::getenv("PELORUS_BIN");
+  if (!bin || !*bin) bin = EVAL_PELORUS_BIN;
+  ASSERT_TRUE(fs::exists(bin)) << bin;
+  size_t files = 0;
+  for (const char* set : {"imazu/imazu_cases", "imazu/basic_encounters"})
+    for (const auto& e : fs::directory_iterator(data / set))
+      files += e.path().extension() == ".yaml";
+  ASSERT_GE(files, 28u) << "the bundled colav-simulator sets are incomplete";
+  fs::path out = fs::temp_directory_path() / ("eval_colav_" + fs::path(GetParam()).stem().string() +
+                                              "_" + std::to_string(::getpid()));
+  fs::remove_all(out);
+  std::vector<std::string> argv = {bin,
+                                   "eval",
+                                   (data / "imazu/imazu_cases").string(),
+                                   (data / "imazu/basic_encounters").string(),
+                                   "--graph",
+                                   graph.string(),
+                                   "--duration",
+                                   "40",
+                                   "--jobs",
+                                   "2",
+                                   "--no-png",
+                                   "--no-report",
+                                   "--discard-recordings",
+                                   "--out",
+                                   out.string()};
+  fs::path log = fs::temp_directory_path() / (out.filename().string() + ".log");
+  int rc = run_process(argv, log.string());
+  ASSERT_EQ(rc, 0) << slurp(log);
+  Json summary = Json::parse(slurp(out / "summary.json"));
+  ASSERT_EQ(summary.items().size(), files);
+  for (const auto& r : summary.items()) {
+    const std::string name = r.find("name")->str();
+    EXPECT_EQ(r.find("exit_code")->number(), 0) << name;
+    EXPECT_TRUE(r.find("error")->is_null()) << name << ": " << r.find("error")->dump();
+  }
+  fs::remove_all(out);
+  fs::remove(log);
+}
+
+INSTANTIATE_TEST_SUITE_P(ShippedGraphs, eval_colav_simulator,
+                         ::testing::Values("default.yaml", "ground-truth.yaml"),
+                         [](const auto& info) {
+                           return std::string(info.param).find("ground") == 0 ? "GroundTruth"
+                                                                              : "Default";
+                         });
+
+// A run that fails to configure is reported with its own first error line (the
+// node and the reason), not with a consequence such as a missing topic.
+TEST(eval_end_to_end, FailedRunReportsItsFirstErrorLine) {
+  fs::path src = PELORUS_SOURCE_DIR;
+  const char* bin = std::getenv("PELORUS_BIN");
+  if (!bin || !*bin) bin = EVAL_PELORUS_BIN;
+  fs::path out = fs::temp_directory_path() / ("eval_failed_run_" + std::to_string(::getpid()));
+  fs::remove_all(out);
+  std::vector<std::string> argv = {bin,
+                                   "eval",
+                                   (src / "scenarios/basic/head_on.yaml").string(),
+                                   "--graph",
+                                   (src / "configs/ground-truth.yaml").string(),
+                                   "--set",
+                                   "sim.dt=5",
+                                   "--no-png",
+                                   "--no-report",
+                                   "--out",
+                                   out.string()};
+  fs::path log = fs::temp_directory_path() / (out.filename().string() + ".log");
+  int rc = run_process(argv, log.string());
+  EXPECT_EQ(rc, 4) << slurp(log);
+  Json summary = Json::parse(slurp(out / "summary.json"));
+  ASSERT_EQ(summary.items().size(), 1u);
+  const Json* err = summary.items()[0].find("error");
+  ASSERT_TRUE(err && err->is_string()) << slurp(log);
+  EXPECT_NE(err->str().find("run failed (exit"), std::string::npos) << err->str();
+  EXPECT_NE(err->str().find("dt"), std::string::npos) << err->str();
+  EXPECT_EQ(err->str().find("cannot export"), std::string::npos) << err->str();
+  fs::remove_all(out);
+  fs::remove(log);
+}
+
 }  // namespace
 }  // namespace pelorus::eval
