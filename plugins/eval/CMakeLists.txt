@@ -10,6 +10,7 @@ add_library(pelorus_eval_core STATIC
   src/png.cpp
   src/report.cpp
   src/robustness.cpp
+  src/slurm.cpp
   src/suite.cpp)
 target_include_directories(pelorus_eval_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(pelorus_eval_core PUBLIC pelorus::scenario Threads::Threads)

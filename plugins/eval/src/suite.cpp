@@ -4,8 +4,8 @@
 
 #include <algorithm>
 #include <atomic>
-#include <chrono>
 #include <cctype>
+#include <chrono>
 #include <cmath>
 #include <condition_variable>
 #include <cstdio>
@@ -57,6 +57,12 @@ const char* kEvalUsage =
     "  --radar-noise SCALE  true measurement noise = SCALE x the paper's 20 m / 2.3 deg\n"
     "  --non-cooperating   run a copy of each scenario whose colregs vessels never give way\n"
     "  --no-png   skip the PNG copies of the plots (written when built with librsvg)\n"
+    "campaigns on several machines (plugins/eval/README.md, \"Campaigns on a cluster\"):\n"
+    "  --shard K/N  run only slice K of N of the runs (the same slices on every machine); no\n"
+    "             summary: `pelorus eval merge DIR... --out DIR` makes it from the shards\n"
+    "  --slurm [--partition P] [--array-size N] [--time HH:MM:SS] [--wait] [--resume]\n"
+    "             submit N shards as a Slurm job array (sbatch) and a merge job after them;\n"
+    "             --wait follows them, --resume submits only the shards that did not complete\n"
     "writes DIR/runs/<scenario>_s<seed>.{mcap,json,log}, DIR/plots/*.{svg,png}, "
     "DIR/summary.json,\n"
     "DIR/report.html; exit 0 if every run ran and was analysed, 4 otherwise, 1 on usage errors\n";
@@ -104,31 +110,6 @@ std::string fmt_duration(double s) {
   return b;
 }
 
-Json read_json_file(const fs::path& p) {
-  std::ifstream f(p);
-  if (!f) throw std::runtime_error("cannot read " + p.string());
-  std::stringstream ss;
-  ss << f.rdbuf();
-  try {
-    return Json::parse(ss.str());
-  } catch (const JsonError& e) {
-    throw std::runtime_error(p.string() + ": " + e.what());
-  }
-}
-
-void write_json_file(const fs::path& p, const Json& j) {
-  // Write then rename, so an interrupted suite never leaves a truncated JSON
-  // that would mark a run as done.
-  fs::path tmp = p;
-  tmp += ".tmp";
-  {
-    std::ofstream f(tmp);
-    f << j.dump(2) << "\n";
-    if (!f) throw std::runtime_error("cannot write " + tmp.string());
-  }
-  fs::rename(tmp, p);
-}
-
 std::string yes_no(const Json* v) {
   if (!v || !v->is_bool()) return "-";
   return v->boolean() ? "YES" : "no";
@@ -163,6 +144,69 @@ std::string first_error_line(const fs::path& log) {
 }
 
 }  // namespace
+
+Json read_json_file(const std::string& path) {
+  std::ifstream f(path);
+  if (!f) throw std::runtime_error("cannot read " + path);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  try {
+    return Json::parse(ss.str());
+  } catch (const JsonError& e) {
+    throw std::runtime_error(path + ": " + e.what());
+  }
+}
+
+void write_json_file(const std::string& path, const Json& j) {
+  // Write then rename, so an interrupted suite never leaves a truncated JSON
+  // that would mark a run as done. The temporary name is per process: shards on
+  // several machines may write the same plan.json into one shared folder.
+  std::string tmp = path + ".tmp." + std::to_string(getpid());
+  {
+    std::ofstream f(tmp);
+    f << j.dump(2) << "\n";
+    if (!f) throw std::runtime_error("cannot write " + tmp);
+  }
+  fs::rename(tmp, path);
+}
+
+void parse_shard_option(const std::string& v, int& k, int& n) {
+  auto slash = v.find('/');
+  auto bad = [&] {
+    return std::invalid_argument("--shard expects K/N with 1 <= K <= N (e.g. 3/8), got '" + v +
+                                 "'");
+  };
+  if (slash == std::string::npos) throw bad();
+  try {
+    k = int(parse_num("--shard", v.substr(0, slash), 1, 1e6));
+    n = int(parse_num("--shard", v.substr(slash + 1), 1, 1e6));
+  } catch (const std::invalid_argument&) {
+    throw bad();
+  }
+  if (k > n || v.substr(0, slash) != std::to_string(k) || v.substr(slash + 1) != std::to_string(n))
+    throw bad();
+}
+
+std::vector<size_t> shard_indices(const std::vector<std::string>& names, int k, int n) {
+  if (n < 1 || k < 1 || k > n) throw std::invalid_argument("shard_indices: need 1 <= k <= n");
+  auto fnv1a = [](const std::string& s) {
+    uint64_t h = 1469598103934665603ull;
+    for (unsigned char c : s) {
+      h ^= c;
+      h *= 1099511628211ull;
+    }
+    return h;
+  };
+  std::vector<std::pair<uint64_t, size_t>> key;
+  for (size_t i = 0; i < names.size(); ++i) key.push_back({fnv1a(names[i]), i});
+  std::sort(key.begin(), key.end(), [&](const auto& a, const auto& b) {
+    return a.first != b.first ? a.first < b.first : names[a.second] < names[b.second];
+  });
+  std::vector<size_t> out;
+  for (size_t p = size_t(k - 1); p < key.size(); p += size_t(n)) out.push_back(key[p].second);
+  std::sort(out.begin(), out.end());
+  return out;
+}
 
 EvalOptions parse_eval_args(const std::vector<std::string>& args, bool& help) {
   EvalOptions o;
@@ -228,12 +272,37 @@ EvalOptions parse_eval_args(const std::vector<std::string>& args, bool& help) {
       if (n.empty() || n.find_first_of(".= ") != std::string::npos)
         throw std::invalid_argument("--radar-node expects a node name, got '" + n + "'");
       o.robust.radar_nodes.push_back(n);
-    } else if (!a.empty() && a[0] == '-')
+    } else if (a == "--shard")
+      parse_shard_option(value(), o.shard_k, o.shard_n);
+    else if (a == "--slurm")
+      o.slurm = true;
+    else if (a == "--partition")
+      o.partition = value();
+    else if (a == "--array-size")
+      o.array_size = int(parse_num(a, value(), 1, 1e6));
+    else if (a == "--time") {
+      o.time_limit = value();
+      if (o.time_limit.empty() ||
+          o.time_limit.find_first_not_of("0123456789:-") != std::string::npos)
+        throw std::invalid_argument(
+            "--time expects a Slurm time limit like HH:MM:SS or D-HH:MM, got '" + o.time_limit +
+            "'");
+    } else if (a == "--wait")
+      o.wait = true;
+    else if (a == "--resume")
+      o.resume = true;
+    else if (!a.empty() && a[0] == '-')
       throw std::invalid_argument("unknown option '" + a + "'");
     else
       o.inputs.push_back(a);
   }
   if (help) return o;
+  if (o.slurm && o.shard_n)
+    throw std::invalid_argument("--shard and --slurm exclude each other (--slurm sets the shards)");
+  if (!o.slurm &&
+      (!o.partition.empty() || o.array_size || !o.time_limit.empty() || o.wait || o.resume))
+    throw std::invalid_argument(
+        "--partition, --array-size, --time, --wait and --resume need --slurm");
   if (o.inputs.empty()) throw std::invalid_argument("no SCENARIO given");
   if (o.out_dir.empty()) throw std::invalid_argument("--out DIR is required");
   return o;
@@ -420,7 +489,43 @@ Json with_run_args(Json j, const std::optional<double>& duration,
 
 }  // namespace
 
+Json plan_json(const std::vector<RunIdentity>& runs) {
+  Json p = Json::object();
+  p.set("format", "pelorus.eval-plan/1");
+  Json a = Json::array();
+  for (const auto& r : runs) {
+    Json x = Json::object();
+    x.set("name", r.name);
+    x.set("scenario", r.scenario);
+    x.set("graph", r.graph);
+    x.set("seed", double(r.seed));
+    x.set("recording", r.recording);
+    a.push(std::move(x));
+  }
+  p.set("runs", a);
+  return p;
+}
+
+int write_suite_outputs(const std::string& out_dir, const Json& summary, bool report, bool print) {
+  fs::path out(out_dir);
+  try {
+    write_json_file(out / "summary.json", summary);
+    if (report)
+      write_report(out.string(), summary, "Pelorus evaluation: " + out.filename().string());
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 4;
+  }
+  if (!print) return 0;
+  std::cout << summary_table(summary);
+  std::cout << "summary: " << (out / "summary.json").string() << "\n";
+  if (report) std::cout << "report:  " << (out / "report.html").string() << "\n";
+  return 0;
+}
+
 int eval_main(const std::string& exe, const std::vector<std::string>& args) {
+  if (!args.empty() && args[0] == "merge")
+    return merge_main(exe, std::vector<std::string>(args.begin() + 1, args.end()));
   EvalOptions o;
   bool help = false;
   try {
@@ -493,15 +598,36 @@ int eval_main(const std::string& exe, const std::vector<std::string>& args) {
       }
       jobs.push_back(std::move(j));
     }
-  size_t todo = 0;
-  for (const auto& j : jobs) todo += !j.done_before;
+  std::vector<RunIdentity> ids;
+  std::vector<std::string> run_names;
+  for (const auto& j : jobs) ids.push_back(j.id), run_names.push_back(j.id.name);
+  try {
+    write_json_file(out / "plan.json", plan_json(ids));
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 1;
+  }
+  if (o.slurm) return slurm_main(exe, o, args, run_names);
+  std::vector<char> in_shard(jobs.size(), 1);
+  if (o.shard_n) {
+    std::fill(in_shard.begin(), in_shard.end(), 0);
+    for (size_t i : shard_indices(run_names, o.shard_k, o.shard_n)) in_shard[i] = 1;
+  }
+  size_t todo = 0, selected = 0;
+  for (size_t i = 0; i < jobs.size(); ++i) {
+    if (!in_shard[i]) continue;
+    ++selected;
+    todo += !jobs[i].done_before;
+  }
   const bool tty = isatty(STDERR_FILENO) != 0;
   if (o.png && !png_available())
     std::cerr << "eval: PNG export unavailable: this build has no librsvg-2.0/cairo (install "
                  "librsvg2-dev libcairo2-dev and reconfigure); plots are written as SVG only\n";
   std::cerr << "eval: " << jobs.size() << " runs (" << scenarios.size() << " scenarios x "
-            << o.seeds << " seeds), " << (jobs.size() - todo) << " already done, " << o.jobs
-            << " parallel; output " << out.string() << "\n";
+            << o.seeds << " seeds)";
+  if (o.shard_n) std::cerr << ", shard " << o.shard_k << "/" << o.shard_n << " has " << selected;
+  std::cerr << ", " << (selected - todo) << " already done, " << o.jobs << " parallel; output "
+            << out.string() << "\n";
 
   std::mutex mu;
   std::condition_variable cv;
@@ -513,7 +639,7 @@ int eval_main(const std::string& exe, const std::vector<std::string>& args) {
   std::atomic<bool> interrupted{false};
   std::vector<size_t> order;
   for (size_t i = 0; i < jobs.size(); ++i)
-    if (!jobs[i].done_before) order.push_back(i);
+    if (in_shard[i] && !jobs[i].done_before) order.push_back(i);
   auto t_start = std::chrono::steady_clock::now();
 
   auto worker = [&] {
@@ -643,16 +769,221 @@ int eval_main(const std::string& exe, const std::vector<std::string>& args) {
   // The summary comes from the per-run files, so resumed and new runs are treated alike.
   Json summary = Json::array();
   bool all_ok = true;
-  for (const auto& job : jobs) {
+  Json done = Json::array(), failed = Json::array(), shard_runs = Json::array();
+  for (size_t i = 0; i < jobs.size(); ++i) {
+    if (!in_shard[i]) continue;
+    const Job& job = jobs[i];
     fs::path p = out / "runs" / (job.id.name + ".json");
     Json j;
+    shard_runs.push(job.id.name);
     try {
       if (!fs::exists(p))
         throw std::runtime_error(
             "not run: the suite was interrupted (run the command again to resume)");
       j = read_json_file(p);
+      done.push(job.id.name);
     } catch (const std::exception& e) {
       RunIdentity id = job.id;
+      id.error = e.what();
+      j = run_json(id, nullptr);
+    }
+    const Json* err = j.find("error");
+    if ((err && err->is_string()) || j.num_or("exit_code", 1) != 0) {
+      all_ok = false;
+      failed.push(job.id.name);
+    }
+    summary.push(std::move(j));
+  }
+  if (o.shard_n) {
+    // A shard writes no suite-level outputs (`pelorus eval merge` does), only
+    // its status, which --slurm --wait/--resume and merge read.
+    Json st = Json::object();
+    st.set("shard", double(o.shard_k));
+    st.set("shards", double(o.shard_n));
+    st.set("runs", shard_runs);
+    st.set("done", done);
+    st.set("failed", failed);
+    st.set("complete", done.items().size() == shard_runs.items().size());
+    try {
+      fs::create_directories(out / "shards");
+      write_json_file(
+          out / "shards" /
+              (std::to_string(o.shard_k) + "-of-" + std::to_string(o.shard_n) + ".json"),
+          st);
+    } catch (const std::exception& e) {
+      std::cerr << "error: " << e.what() << "\n";
+      return 4;
+    }
+    if (interrupted) {
+      std::cerr << "eval: interrupted; finished runs are kept, run the same command to resume\n";
+      return 130;
+    }
+    std::cout << summary_table(summary);
+    std::cout << "shard " << o.shard_k << "/" << o.shard_n << " done; merge the shards with `"
+              << "pelorus eval merge " << out.string() << " --out DIR`\n";
+    return all_ok ? 0 : 4;
+  }
+  if (int rc = write_suite_outputs(out.string(), summary, o.report, !interrupted)) return rc;
+  if (interrupted) {
+    std::cerr << "eval: interrupted; finished runs are kept, run the same command to resume\n";
+    return 130;
+  }
+  return all_ok ? 0 : 4;
+}
+
+const char* kMergeUsage =
+    "usage: pelorus eval merge DIR... --out DIR [--no-report]\n"
+    "Makes summary.json, the report and every other suite-level output of a campaign from the\n"
+    "per-run JSON of its shards (`pelorus eval ... --shard K/N --out DIR`; the shards may share\n"
+    "one DIR or have one each). The runs and their order come from DIR/plan.json; a run found in\n"
+    "no DIR is reported as not run (exit 4) with the shard that holds it. The files of runs found\n"
+    "in a DIR other than --out (JSON, log, recording, plots) are hard-linked or copied into it.\n";
+
+namespace {
+
+// Hard link (recordings are large; shards on one file system share them) or copy.
+void link_or_copy(const fs::path& from, const fs::path& to) {
+  std::error_code ec;
+  if (!fs::exists(from, ec)) return;
+  if (fs::exists(to, ec) && fs::equivalent(from, to, ec)) return;
+  fs::remove(to, ec);
+  fs::create_hard_link(from, to, ec);
+  if (ec) fs::copy_file(from, to, fs::copy_options::overwrite_existing);
+}
+
+bool same_dir(const fs::path& a, const fs::path& b) {
+  std::error_code ec;
+  if (fs::exists(a, ec) && fs::exists(b, ec)) return fs::equivalent(a, b, ec);
+  return a == b;
+}
+
+}  // namespace
+
+int merge_main(const std::string& exe, const std::vector<std::string>& args) {
+  (void)exe;
+  std::vector<fs::path> dirs;
+  std::string out_arg;
+  bool report = true;
+  try {
+    for (size_t i = 0; i < args.size(); ++i) {
+      const std::string& a = args[i];
+      if (a == "--help" || a == "-h") {
+        std::cout << kMergeUsage;
+        return 0;
+      } else if (a == "--out") {
+        if (i + 1 >= args.size()) throw std::invalid_argument("--out needs a value");
+        out_arg = args[++i];
+      } else if (a == "--no-report")
+        report = false;
+      else if (!a.empty() && a[0] == '-')
+        throw std::invalid_argument("unknown option '" + a + "'");
+      else
+        dirs.push_back(fs::absolute(a).lexically_normal());
+    }
+    if (dirs.empty()) throw std::invalid_argument("no shard DIR given");
+    if (out_arg.empty()) throw std::invalid_argument("--out DIR is required");
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "error: " << e.what() << "\n" << kMergeUsage;
+    return 1;
+  }
+  fs::path out = fs::absolute(out_arg).lexically_normal();
+  // Every shard writes the plan of the whole campaign; they must agree on the runs.
+  std::vector<Json> plans;
+  std::vector<std::string> names;
+  for (const auto& d : dirs) {
+    Json p;
+    try {
+      p = read_json_file((d / "plan.json").string());
+      const Json* runs = p.find("runs");
+      if (!runs || !runs->is_array())
+        throw std::runtime_error((d / "plan.json").string() + ": no 'runs' array");
+      std::vector<std::string> n;
+      for (const auto& r : runs->items()) {
+        const Json* nm = r.find("name");
+        if (!nm || !nm->is_string())
+          throw std::runtime_error((d / "plan.json").string() + ": a run without 'name'");
+        n.push_back(nm->str());
+      }
+      if (plans.empty())
+        names = n;
+      else if (n != names)
+        throw std::runtime_error((d / "plan.json").string() + " lists other runs than " +
+                                 (dirs[0] / "plan.json").string() +
+                                 ": the shards were not started with the same scenarios and "
+                                 "--seeds, so they are not one campaign");
+    } catch (const std::exception& e) {
+      std::cerr << "error: " << e.what()
+                << (fs::exists(d / "plan.json") ? "" : " (is it a `pelorus eval` output folder?)")
+                << "\n";
+      return 1;
+    }
+    plans.push_back(std::move(p));
+  }
+  // Which shard holds a run, for the message about runs that are missing.
+  std::map<std::string, std::string> shard_of;
+  for (const auto& d : dirs) {
+    std::error_code ec;
+    if (!fs::is_directory(d / "shards", ec)) continue;
+    for (const auto& e : fs::directory_iterator(d / "shards", ec)) {
+      if (e.path().extension() != ".json") continue;
+      try {
+        Json st = read_json_file(e.path().string());
+        std::string k = std::to_string(int(st.num_or("shard", 0))) + "/" +
+                        std::to_string(int(st.num_or("shards", 0)));
+        if (const Json* r = st.find("runs"); r && r->is_array())
+          for (const auto& n : r->items())
+            if (n.is_string()) shard_of[n.str()] = k;
+      } catch (const std::exception&) {
+        // A status file is only a hint for the message; the run JSON decide.
+      }
+    }
+  }
+  std::error_code ec;
+  fs::create_directories(out / "runs", ec);
+  fs::create_directories(out / "plots", ec);
+  if (ec) {
+    std::cerr << "error: cannot create " << (out / "runs").string() << ": " << ec.message() << "\n";
+    return 1;
+  }
+  Json summary = Json::array();
+  bool all_ok = true;
+  size_t missing = 0;
+  const Json& plan_runs = *plans[0].find("runs");
+  for (const auto& r : plan_runs.items()) {
+    const std::string name = r.find("name")->str();
+    const fs::path* src = nullptr;
+    for (const auto& d : dirs)
+      if (fs::exists(d / "runs" / (name + ".json"))) {
+        src = &d;
+        break;
+      }
+    Json j;
+    try {
+      if (!src) {
+        auto k = shard_of.find(name);
+        throw std::runtime_error("not run: no runs/" + name + ".json in the merged folders" +
+                                 (k != shard_of.end() ? " (it belongs to shard " + k->second +
+                                                            "; run that shard again, it resumes)"
+                                                      : std::string()));
+      }
+      if (!same_dir(*src, out)) {
+        for (const char* ext : {".json", ".log", ".mcap"})
+          link_or_copy(*src / "runs" / (name + ext), out / "runs" / (name + ext));
+        for (const auto& f : plot_files(name)) {
+          link_or_copy(*src / f, out / f);
+          link_or_copy(*src / fs::path(f).replace_extension(".png"),
+                       out / fs::path(f).replace_extension(".png"));
+        }
+      }
+      j = read_json_file((out / "runs" / (name + ".json")).string());
+    } catch (const std::exception& e) {
+      if (!src) ++missing;
+      RunIdentity id;
+      id.name = name;
+      if (const Json* x = r.find("scenario"); x && x->is_string()) id.scenario = x->str();
+      if (const Json* x = r.find("graph"); x && x->is_string()) id.graph = x->str();
+      id.seed = int64_t(r.num_or("seed", 0));
+      if (const Json* x = r.find("recording"); x && x->is_string()) id.recording = x->str();
       id.error = e.what();
       j = run_json(id, nullptr);
     }
@@ -661,20 +992,14 @@ int eval_main(const std::string& exe, const std::vector<std::string>& args) {
     summary.push(std::move(j));
   }
   try {
-    write_json_file(out / "summary.json", summary);
-    if (o.report)
-      write_report(out.string(), summary, "Pelorus evaluation: " + out.filename().string());
+    write_json_file((out / "plan.json").string(), plans[0]);
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 4;
   }
-  if (interrupted) {
-    std::cerr << "eval: interrupted; finished runs are kept, run the same command to resume\n";
-    return 130;
-  }
-  std::cout << summary_table(summary);
-  std::cout << "summary: " << (out / "summary.json").string() << "\n";
-  if (o.report) std::cout << "report:  " << (out / "report.html").string() << "\n";
+  std::cerr << "merge: " << names.size() << " runs from " << dirs.size() << " folder(s), "
+            << missing << " not run\n";
+  if (int rc = write_suite_outputs(out.string(), summary, report)) return rc;
   return all_ok ? 0 : 4;
 }
 

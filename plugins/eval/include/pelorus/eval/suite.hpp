@@ -7,6 +7,12 @@
 // per-run JSON is the resume marker: a run whose JSON exists is not run again.
 // Finally DIR/summary.json (a JSON array of the run objects), the stdout table
 // and DIR/report.html are produced from all per-run JSON files.
+//
+// A campaign too large for one machine is split with --shard K/N into N
+// deterministic slices of the run list (the same slices on every machine), run
+// anywhere (a Slurm job array: --slurm, GNU parallel, Kubernetes indexed jobs),
+// and `pelorus eval merge` makes the suite-level outputs from the shards'
+// per-run JSON with the same function the single-machine eval ends with.
 #pragma once
 
 #include <optional>
@@ -36,6 +42,15 @@ struct EvalOptions {
   Topics topics;
   MetricParams params;
   RobustnessOptions robust;  // --track-loss, --false-plots, --radar-noise, --non-cooperating
+  int shard_k = 0;           // --shard K/N: run only slice K (1..N) of N; 0 = every run
+  int shard_n = 0;
+  // --slurm: submit the campaign as a job array of `array_size` shards plus a merge job.
+  bool slurm = false;
+  std::string partition;   // --partition (empty: the cluster's default)
+  int array_size = 0;      // --array-size (0: one shard per run, at most 100)
+  std::string time_limit;  // --time per array task, Slurm syntax (empty: partition default)
+  bool wait = false;       // --wait: follow the jobs until the merge has run
+  bool resume = false;     // --resume: submit only the shards that did not complete
 };
 
 /// Parses the command line of `pelorus eval`. Throws std::invalid_argument
@@ -67,6 +82,42 @@ Json analyse_run(const std::string& exe, const std::string& out_dir, const RunId
 
 /// The stdout table of a summary (array of run objects).
 std::string summary_table(const Json& summary);
+
+/// Indices into `names` (the run names of a suite) of shard k of n (1 <= k <= n).
+/// The slices depend only on the names: they are ordered by a 64-bit FNV-1a hash
+/// of the name (ties by name) and dealt round-robin, so shards differ in size by
+/// at most one run and neighbouring scenarios (often similar in cost) are spread.
+std::vector<size_t> shard_indices(const std::vector<std::string>& names, int k, int n);
+
+/// Parses "K/N" (1 <= K <= N); throws std::invalid_argument naming --shard.
+void parse_shard_option(const std::string& v, int& k, int& n);
+
+/// Writes every suite-level output of a campaign from its per-run JSON objects
+/// (`summary`, in plan order) into out_dir: summary.json and, with `report`,
+/// report.html; with `print`, the table and the paths on stdout. Both the end of
+/// `pelorus eval` and `pelorus eval merge` call this, so a merged campaign has
+/// exactly the outputs of a single-machine one. Returns 0, or 4 if a file could
+/// not be written (the message is on stderr).
+int write_suite_outputs(const std::string& out_dir, const Json& summary, bool report,
+                        bool print = true);
+
+/// DIR/plan.json: every run of the campaign in summary order ({name, scenario,
+/// graph, seed, recording} each), written by every eval and every shard.
+Json plan_json(const std::vector<RunIdentity>& runs);
+
+/// `pelorus eval merge DIR... --out DIR [--no-report]`.
+int merge_main(const std::string& exe, const std::vector<std::string>& args);
+
+/// `pelorus eval --slurm ...`: `args` is eval's command line (the Slurm options
+/// are removed before it is forwarded to the array tasks), `run_names` the
+/// suite's runs in plan order. Implemented in slurm.cpp.
+int slurm_main(const std::string& exe, const EvalOptions& o, const std::vector<std::string>& args,
+               const std::vector<std::string>& run_names);
+
+Json read_json_file(const std::string& path);
+/// Writes `j` to a unique temporary name beside `path` and renames it, so a
+/// reader (or a resuming suite) never sees a half-written file.
+void write_json_file(const std::string& path, const Json& j);
 
 int eval_main(const std::string& exe, const std::vector<std::string>& args);
 int replay_main(const std::string& exe, const std::vector<std::string>& args);
