@@ -45,5 +45,9 @@ if(PELORUS_BUILD_TESTS)
   # pel_add_gtest's two-variable ENVIRONMENT list loses PELORUS_BIN when passed
   # through gtest_discover_tests, so the binary's path is also compiled in.
   target_compile_definitions(eval_e2e_test PRIVATE EVAL_PELORUS_BIN="$<TARGET_FILE:pelorus>")
+  # --shard, merge and (as root, with slurm-wlm + munge) a single-node Slurm cluster.
+  pel_add_gtest(eval_shard_test SOURCES test/shard_test.cpp LIBS pelorus_eval_core)
+  add_dependencies(eval_shard_test pelorus_eval)
+  target_compile_definitions(eval_shard_test PRIVATE EVAL_PELORUS_BIN="$<TARGET_FILE:pelorus>")
   pel_add_gtest(eval_report_browser_test SOURCES test/browser_test.cpp LIBS pelorus_eval_core)
 endif()

@@ -126,12 +126,15 @@ int slurm_main(const std::string& exe, const EvalOptions& o, const std::vector<s
     fs::create_directories(sdir);
     std::string shard_cmd = sh_quote(exe) + " eval";
     for (const auto& a : fwd) shard_cmd += " " + sh_quote(a);
+    const std::string status = sh_quote((out / "shards").string()) + "/\"$SLURM_ARRAY_TASK_ID-of-" +
+                               std::to_string(n) + ".json\"";
     write_script(sdir / "shard.sh",
                  shard_cmd + " --shard \"$SLURM_ARRAY_TASK_ID/" + std::to_string(n) +
                      "\"\nrc=$?\n"
-                     "# 4: every run of the shard was attempted and some failed; the failures\n"
-                     "# are results (in their run JSON), the shard itself completed.\n"
-                     "[ \"$rc\" -eq 4 ] && rc=0\nexit \"$rc\"\n");
+                     "# 4 with a complete shard: every run was done and some failed; those\n"
+                     "# failures are results (in their run JSON), the task succeeded.\n"
+                     "if [ \"$rc\" -eq 4 ] && grep -q '\"complete\": true' " +
+                     status + "; then rc=0; fi\nexit \"$rc\"\n");
     write_script(sdir / "merge.sh", sh_quote(exe) + " eval merge " + sh_quote(out.string()) +
                                         " --out " + sh_quote(out.string()) +
                                         (o.report ? "" : " --no-report") + "\n");
@@ -201,19 +204,21 @@ int slurm_main(const std::string& exe, const EvalOptions& o, const std::vector<s
     for (;;) {
       std::vector<std::string> q;
       try {
-        q = run_client({squeue, "-h", "-j", ids, "-o", "%i %T"}, sdir / "squeue.err");
+        q = run_client({squeue, "-h", "-j", ids, "-o", "%i %T %r"}, sdir / "squeue.err");
       } catch (const std::exception&) {
         q.clear();  // squeue refuses ids that have left the queue: nothing is queued
       }
       std::map<std::string, int> states;
-      bool merge_queued = false;
+      bool merge_queued = false, merge_orphaned = false;
       for (const auto& l : q) {
-        auto sp = l.find(' ');
-        if (sp == std::string::npos) continue;
-        if (l.substr(0, sp) == merge_id)
+        std::istringstream ls(l);
+        std::string id, state, reason;
+        ls >> id >> state >> reason;
+        if (id == merge_id) {
           merge_queued = true;
-        else
-          ++states[l.substr(sp + 1)];
+          merge_orphaned = reason.find("DependencyNeverSatisfied") != std::string::npos;
+        } else if (!id.empty())
+          ++states[state];
       }
       size_t done = 0;
       for (const auto& nm : run_names) done += fs::exists(out / "runs" / (nm + ".json"));
@@ -224,6 +229,11 @@ int slurm_main(const std::string& exe, const EvalOptions& o, const std::vector<s
       line << "; merge " << (merge_queued ? "queued" : "not queued");
       if (line.str() != last) std::cerr << line.str() << "\n", last = line.str();
       if (q.empty()) break;
+      if (states.empty() && merge_orphaned) {
+        // A task failed; clusters without kill-on-invalid-dep keep the merge pending forever.
+        run_process({which("scancel"), merge_id}, (sdir / "scancel.log").string());
+        break;
+      }
       std::this_thread::sleep_for(std::chrono::seconds(3));
     }
     std::vector<int> failed;

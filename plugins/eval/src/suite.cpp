@@ -890,53 +890,68 @@ int merge_main(const std::string& exe, const std::vector<std::string>& args) {
   // Every shard writes the plan of the whole campaign; they must agree on the runs.
   std::vector<Json> plans;
   std::vector<std::string> names;
+  fs::path first_plan;
   for (const auto& d : dirs) {
     Json p;
+    const fs::path pf = d / "plan.json";
+    if (!fs::exists(pf)) {
+      // A shard that never started (its own folder, empty or absent): its runs
+      // are reported as not run below.
+      std::cerr << "merge: " << d.string()
+                << " has no plan.json (a shard that has not started?); its runs are missing\n";
+      continue;
+    }
     try {
-      p = read_json_file((d / "plan.json").string());
+      p = read_json_file(pf.string());
       const Json* runs = p.find("runs");
-      if (!runs || !runs->is_array())
-        throw std::runtime_error((d / "plan.json").string() + ": no 'runs' array");
+      if (!runs || !runs->is_array()) throw std::runtime_error(pf.string() + ": no 'runs' array");
       std::vector<std::string> n;
       for (const auto& r : runs->items()) {
         const Json* nm = r.find("name");
         if (!nm || !nm->is_string())
-          throw std::runtime_error((d / "plan.json").string() + ": a run without 'name'");
+          throw std::runtime_error(pf.string() + ": a run without 'name'");
         n.push_back(nm->str());
       }
-      if (plans.empty())
+      if (plans.empty()) {
         names = n;
-      else if (n != names)
-        throw std::runtime_error((d / "plan.json").string() + " lists other runs than " +
-                                 (dirs[0] / "plan.json").string() +
+        first_plan = pf;
+      } else if (n != names) {
+        throw std::runtime_error(pf.string() + " lists other runs than " + first_plan.string() +
                                  ": the shards were not started with the same scenarios and "
                                  "--seeds, so they are not one campaign");
+      }
     } catch (const std::exception& e) {
-      std::cerr << "error: " << e.what()
-                << (fs::exists(d / "plan.json") ? "" : " (is it a `pelorus eval` output folder?)")
-                << "\n";
+      std::cerr << "error: " << e.what() << "\n";
       return 1;
     }
     plans.push_back(std::move(p));
   }
-  // Which shard holds a run, for the message about runs that are missing.
-  std::map<std::string, std::string> shard_of;
+  if (plans.empty()) {
+    std::cerr << "error: no plan.json in any of the folders given (are they `pelorus eval` "
+                 "output folders?)\n";
+    return 1;
+  }
+  // Which shard holds a run, for the message about missing runs: the slices
+  // follow from the names and the shard count of any shard's status file.
+  std::set<int> shard_counts;
   for (const auto& d : dirs) {
     std::error_code ec;
     if (!fs::is_directory(d / "shards", ec)) continue;
     for (const auto& e : fs::directory_iterator(d / "shards", ec)) {
       if (e.path().extension() != ".json") continue;
       try {
-        Json st = read_json_file(e.path().string());
-        std::string k = std::to_string(int(st.num_or("shard", 0))) + "/" +
-                        std::to_string(int(st.num_or("shards", 0)));
-        if (const Json* r = st.find("runs"); r && r->is_array())
-          for (const auto& n : r->items())
-            if (n.is_string()) shard_of[n.str()] = k;
+        shard_counts.insert(int(read_json_file(e.path().string()).num_or("shards", 0)));
       } catch (const std::exception&) {
         // A status file is only a hint for the message; the run JSON decide.
       }
     }
+  }
+  std::map<std::string, std::string> shard_of;
+  if (shard_counts.size() == 1 && *shard_counts.begin() >= 1) {
+    const int n = *shard_counts.begin();
+    for (int k = 1; k <= n; ++k)
+      for (size_t i : shard_indices(names, k, n))
+        shard_of[names[i]] = std::to_string(k) + "/" + std::to_string(n);
   }
   std::error_code ec;
   fs::create_directories(out / "runs", ec);
