@@ -201,24 +201,39 @@ int slurm_main(const std::string& exe, const EvalOptions& o, const std::vector<s
     const std::string squeue = which("squeue");
     std::string last;
     const std::string ids = (array_id.empty() ? "" : array_id + ",") + merge_id;
+    // States in which a job may still do something (squeue -j also lists finished jobs
+    // until the controller forgets them, and refuses ids it has forgotten).
+    const std::set<std::string> active = {"PENDING",    "RUNNING",      "CONFIGURING",
+                                          "COMPLETING", "SUSPENDED",    "REQUEUED",
+                                          "RESIZING",   "REQUEUE_HOLD", "STAGE_OUT"};
+    int squeue_errors = 0;
     for (;;) {
       std::vector<std::string> q;
       try {
         q = run_client({squeue, "-h", "-j", ids, "-o", "%i %T %r"}, sdir / "squeue.err");
-      } catch (const std::exception&) {
-        q.clear();  // squeue refuses ids that have left the queue: nothing is queued
+        squeue_errors = 0;
+      } catch (const std::exception& e) {
+        // "Invalid job id" once every job is forgotten; a busy controller times out
+        // now and then, so only several failures in a row end the wait.
+        if (++squeue_errors < 5) {
+          std::this_thread::sleep_for(std::chrono::seconds(3));
+          continue;
+        }
+        q.clear();
       }
       std::map<std::string, int> states;
-      bool merge_queued = false, merge_orphaned = false;
+      bool merge_active = false, merge_orphaned = false;
       for (const auto& l : q) {
         std::istringstream ls(l);
         std::string id, state, reason;
         ls >> id >> state >> reason;
+        if (!active.count(state)) continue;
         if (id == merge_id) {
-          merge_queued = true;
+          merge_active = true;
           merge_orphaned = reason.find("DependencyNeverSatisfied") != std::string::npos;
-        } else if (!id.empty())
+        } else if (!id.empty()) {
           ++states[state];
+        }
       }
       size_t done = 0;
       for (const auto& nm : run_names) done += fs::exists(out / "runs" / (nm + ".json"));
@@ -226,9 +241,9 @@ int slurm_main(const std::string& exe, const EvalOptions& o, const std::vector<s
       line << "eval: runs " << done << "/" << run_names.size() << "; array tasks";
       if (states.empty()) line << " none queued";
       for (const auto& [st, c] : states) line << " " << c << " " << st;
-      line << "; merge " << (merge_queued ? "queued" : "not queued");
+      line << "; merge " << (merge_active ? "queued" : "not queued");
       if (line.str() != last) std::cerr << line.str() << "\n", last = line.str();
-      if (q.empty()) break;
+      if (states.empty() && !merge_active) break;
       if (states.empty() && merge_orphaned) {
         // A task failed; clusters without kill-on-invalid-dep keep the merge pending forever.
         run_process({which("scancel"), merge_id}, (sdir / "scancel.log").string());
