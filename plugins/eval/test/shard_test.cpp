@@ -51,10 +51,17 @@ std::set<std::string> files_in(const fs::path& d) {
 // `got` equal those of `want` (runs/*.log hold timing-free worker output too,
 // but only their presence is part of the contract).
 void expect_same_campaign(const fs::path& want, const fs::path& got) {
-  for (const char* f : {"summary.json", "plan.json", "report.html"}) {
-    ASSERT_TRUE(fs::exists(got / f)) << (got / f);
+  // Every suite-level file of the local campaign (summary.json, plan.json,
+  // report.html and whatever else eval's end writes), none forgotten by merge.
+  size_t suite_files = 0;
+  for (const auto& f : files_in(want)) {
+    if (!fs::is_regular_file(want / f)) continue;
+    ++suite_files;
+    ASSERT_TRUE(fs::exists(got / f)) << (got / f) << " missing";
     EXPECT_EQ(without_wall_times(want / f), without_wall_times(got / f)) << f;
   }
+  EXPECT_GE(suite_files, 3u);
+  EXPECT_TRUE(fs::exists(got / "summary.json"));
   EXPECT_EQ(files_in(want / "runs"), files_in(got / "runs"));
   EXPECT_EQ(files_in(want / "plots"), files_in(got / "plots"));
   for (const auto& f : files_in(want / "runs")) {
