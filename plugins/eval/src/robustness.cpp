@@ -1,5 +1,7 @@
 #include "pelorus/eval/robustness.hpp"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -203,8 +205,11 @@ std::string write_non_cooperating(const std::string& scenario, const std::string
   fs::create_directories(dir);
   fs::path out = fs::path(dir) / (name + ".yaml");
   std::string text = sc::write_scenario(s, dir);
+  // Per host and process: the shards of a campaign write the same copies into one folder.
+  char host[256] = "";
+  gethostname(host, sizeof host - 1);
   fs::path tmp = out;
-  tmp += ".tmp";
+  tmp += ".tmp." + std::string(host) + "." + std::to_string(getpid());
   {
     std::ofstream f(tmp);
     f << "# " << scenario << " with every colregs vessel non_cooperating (pelorus eval "

@@ -159,9 +159,11 @@ Json read_json_file(const std::string& path) {
 
 void write_json_file(const std::string& path, const Json& j) {
   // Write then rename, so an interrupted suite never leaves a truncated JSON
-  // that would mark a run as done. The temporary name is per process: shards on
-  // several machines may write the same plan.json into one shared folder.
-  std::string tmp = path + ".tmp." + std::to_string(getpid());
+  // that would mark a run as done. The temporary name is per host and process:
+  // shards on several machines write the same plan.json into one shared folder.
+  char host[256] = "";
+  gethostname(host, sizeof host - 1);
+  std::string tmp = path + ".tmp." + sanitise(host) + "." + std::to_string(getpid());
   {
     std::ofstream f(tmp);
     f << j.dump(2) << "\n";
