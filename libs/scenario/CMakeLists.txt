@@ -6,7 +6,8 @@ add_library(pelorus_scenario STATIC
   src/loader.cpp
   src/colav_simulator.cpp
   src/writer.cpp
-  src/land_csv.cpp)
+  src/land_csv.cpp
+  src/generator.cpp)
 add_library(pelorus::scenario ALIAS pelorus_scenario)
 target_include_directories(pelorus_scenario PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(pelorus_scenario PRIVATE yaml-cpp fmt::fmt)
@@ -21,5 +22,6 @@ target_compile_options(pelorus_scenario_convert PRIVATE ${PELORUS_WARNINGS})
 if(PELORUS_BUILD_TESTS)
   pel_add_gtest(scenario_tests
     SOURCES test/loader_test.cpp test/colav_import_test.cpp test/scenario_files_test.cpp test/land_csv_test.cpp
-    LIBS pelorus_scenario)
+            test/generator_test.cpp
+    LIBS pelorus_scenario pelorus::marine)
 endif()

@@ -3,6 +3,7 @@
 # the report writer live in a static library so that tests use them without
 # the host.
 add_library(pelorus_eval_core STATIC
+  src/campaign.cpp
   src/json.cpp
   src/metrics.cpp
   src/process.cpp
@@ -37,7 +38,7 @@ pel_add_plugin(eval
 if(PELORUS_BUILD_TESTS)
   pel_add_gtest(eval_metrics_test
     SOURCES test/metrics_test.cpp test/json_test.cpp test/recording_test.cpp
-            test/robustness_test.cpp
+            test/robustness_test.cpp test/campaign_test.cpp
     LIBS pelorus_eval_core)
   # Needs the host and the simulation plugins (the pel_add_gtest dependencies).
   pel_add_gtest(eval_e2e_test SOURCES test/e2e_test.cpp LIBS pelorus_eval_core)

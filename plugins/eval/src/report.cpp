@@ -10,6 +10,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "pelorus/eval/campaign.hpp"
 #include "pelorus/eval/png.hpp"
 
 namespace pelorus::eval {
@@ -571,7 +572,7 @@ std::string slurp(const fs::path& p) {
 }  // namespace
 
 void write_report(const std::string& out_dir, const Json& summary, const std::string& title,
-                  const std::string& file_name) {
+                  const std::string& file_name, const Json* campaign) {
   std::ostringstream h;
   h << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n<title>"
     << xml_escape(title) << "</title>\n<style>\n"
@@ -598,6 +599,7 @@ void write_report(const std::string& out_dir, const Json& summary, const std::st
     << " failed; mean COLREGs score " << cell(&mean_score, 3)
     << ". Distances in metres, times in seconds, angles in degrees. Formulas: "
        "plugins/eval/README.md.</p>\n";
+  if (campaign) h << campaign_html(*campaign);
   h << "<table><tr><th>run</th><th>collision</th><th>min d</th><th>d/d_safe</th><th>1st man. t</th>"
        "<th>side</th><th>range at man.</th><th>clear</th><th>COLREGs</th><th>R13</th><th>R14</th>"
        "<th>R15</th><th>R16</th><th>R17</th><th>path dev.</th><th>time lost</th><th>switches</th>"

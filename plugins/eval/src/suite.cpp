@@ -19,6 +19,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "pelorus/eval/campaign.hpp"
 #include "pelorus/eval/png.hpp"
 #include "pelorus/eval/process.hpp"
 #include "pelorus/eval/report.hpp"
@@ -365,15 +366,47 @@ PathInfo path_of_scenario(const std::string& scenario) {
   return p;
 }
 
+namespace {
+
+// Situation type, label and the label-dependent judgements of a run (README,
+// "Campaign statistics"). Without metrics only the type is known.
+void set_label_fields(Json& j, const std::optional<ScenarioLabel>& label) {
+  j.set("situation_type", label ? label->type : std::string("unlabelled"));
+  if (!label) {
+    j.set("label", Json());
+    return;
+  }
+  Json l = Json::object();
+  l.set("type", label->type);
+  Json roles = Json::array();
+  for (const auto& r : label->roles) roles.push(r);
+  l.set("roles", roles);
+  l.set("expected_first_side",
+        label->expected_first_side ? Json(*label->expected_first_side) : Json());
+  j.set("label", l);
+}
+
+}  // namespace
+
 Json analyse_run(const std::string& exe, const std::string& out_dir, const RunIdentity& id_in,
-                 const Topics& topics, const MetricParams& params, const Json* robustness,
-                 bool png) {
+                 const Topics& topics, const MetricParams& params, const Json* robustness, bool png,
+                 const std::string& scenario_source) {
   RunIdentity id = id_in;
+  std::optional<ScenarioLabel> label;
+  try {
+    label = label_for_scenario(scenario_source.empty() ? id.scenario : scenario_source);
+  } catch (const std::exception& e) {
+    id.error = e.what();
+    Json j = run_json(id, nullptr);
+    set_label_fields(j, std::nullopt);
+    return j;
+  }
   fs::path dir(out_dir);
   std::string log = (dir / "runs" / (id.name + ".log")).string();
   if (id.exit_code != 0 && id.exit_code != 130) {
     id.error = "run failed (exit " + std::to_string(id.exit_code) + "): " + first_error_line(log);
     Json j = run_json(id, nullptr);
+    set_label_fields(j, label);
     if (robustness) j.set("robustness", *robustness);
     return j;
   }
@@ -395,6 +428,21 @@ Json analyse_run(const std::string& exe, const std::string& out_dir, const RunId
         std::cerr << "eval: " << id.name << ": some PNGs were not written (see " << log << ")\n";
     }
     Json j = run_json(id, &m);
+    set_label_fields(j, label);
+    const auto ws =
+        wrong_first_side(label ? label->expected_first_side : std::nullopt, m.manoeuvre.side);
+    j.set("wrong_side", ws ? Json(*ws) : Json());
+    const StandOnResult so = stand_on_broken(trs, rec.colav, m, own_roles(m, label), params);
+    j.set("stand_on_broken", so.applicable ? Json(so.broken) : Json());
+    if (so.broken) {
+      Json d = Json::object();
+      d.set("obstacle", *so.obstacle);
+      d.set("t_s", so.t_s);
+      d.set("range_m", so.range_m);
+      j.set("stand_on_broken_at", d);
+    } else {
+      j.set("stand_on_broken_at", Json());
+    }
     Json missing = Json::array();
     for (const auto& t : rec.missing_topics) missing.push(t);
     j.set("missing_topics", missing);
@@ -403,6 +451,7 @@ Json analyse_run(const std::string& exe, const std::string& out_dir, const RunId
   } catch (const std::exception& e) {
     id.error = e.what();
     Json j = run_json(id, nullptr);
+    set_label_fields(j, label);
     if (robustness) j.set("robustness", *robustness);
     return j;
   }
@@ -510,17 +559,22 @@ Json plan_json(const std::vector<RunIdentity>& runs) {
 
 int write_suite_outputs(const std::string& out_dir, const Json& summary, bool report, bool print) {
   fs::path out(out_dir);
+  const Json campaign = campaign_json(summary);
   try {
     write_json_file(out / "summary.json", summary);
+    write_json_file(out / "campaign.json", campaign);
     if (report)
-      write_report(out.string(), summary, "Pelorus evaluation: " + out.filename().string());
+      write_report(out.string(), summary, "Pelorus evaluation: " + out.filename().string(),
+                   "report.html", &campaign);
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 4;
   }
   if (!print) return 0;
   std::cout << summary_table(summary);
+  std::cout << campaign_table(campaign);
   std::cout << "summary: " << (out / "summary.json").string() << "\n";
+  std::cout << "campaign: " << (out / "campaign.json").string() << "\n";
   if (report) std::cout << "report:  " << (out / "report.html").string() << "\n";
   return 0;
 }
@@ -547,6 +601,8 @@ int eval_main(const std::string& exe, const std::vector<std::string>& args) {
   std::vector<std::string> scenarios;
   try {
     scenarios = discover_scenarios(o.inputs);
+    // A malformed labels.json is refused before anything runs, not found per run.
+    for (const auto& s : scenarios) label_for_scenario(s);
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 1;
@@ -684,7 +740,8 @@ int eval_main(const std::string& exe, const std::vector<std::string>& args) {
                                       (out / job.id.recording).string(), o.duration_s, sets),
                           log.string());
         }
-        j = analyse_run(exe, out.string(), job.id, o.topics, o.params, &rob, o.png);
+        j = analyse_run(exe, out.string(), job.id, o.topics, o.params, &rob, o.png,
+                        job.scenario_source);
         // Radar-chain recordings hold every spoke (~1 GB per run); the JSON
         // and plots are all the report and replay need.
         if (o.discard_recordings && j.find("error") && j.find("error")->is_null()) {

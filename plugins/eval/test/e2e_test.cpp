@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
@@ -244,6 +245,81 @@ TEST(eval_end_to_end, FailedRunReportsItsFirstErrorLine) {
   EXPECT_EQ(err->str().find("cannot export"), std::string::npos) << err->str();
   fs::remove_all(out);
   fs::remove(log);
+}
+
+// Three generated encounters (head-on, crossing stand-on, multi-ship) through
+// the ground-truth graph: campaign.json has the contract layout, its counts
+// and percentiles agree with the per-run JSON, every run carries its label.
+TEST(eval_end_to_end, CampaignOverGeneratedEncounters) {
+  fs::path src = PELORUS_SOURCE_DIR;
+  fs::path graph = src / "configs" / "ground-truth.yaml";
+  if (!fs::exists(graph)) FAIL() << graph << " does not exist";
+  const char* bin = std::getenv("PELORUS_BIN");
+  if (!bin || !*bin) bin = EVAL_PELORUS_BIN;
+  fs::path out = fs::temp_directory_path() / "eval_e2e_campaign";
+  fs::remove_all(out);
+  fs::create_directories(out);
+  fs::path gen = out / "generated";
+  ASSERT_EQ(run_process({bin, "scenarios", "generate", "--types", "HO,CR_SO,MS", "--count", "3",
+                         "--seed", "2026", "--vessel",
+                         (src / "configs/vessels/telemetron.yaml").string(), "--out", gen.string()},
+                        (out / "gen.log").string()),
+            0)
+      << slurp(out / "gen.log");
+  fs::path log = out / "eval.log";
+  int rc = run_process({bin, "eval", gen.string(), "--graph", graph.string(), "--jobs", "2",
+                        "--no-png", "--discard-recordings", "--out", (out / "eval").string()},
+                       log.string());
+  ASSERT_EQ(rc, 0) << slurp(log);
+  EXPECT_NE(slurp(log).find("campaign (count/n"), std::string::npos);
+  Json summary = Json::parse(slurp(out / "eval" / "summary.json"));
+  Json c = Json::parse(slurp(out / "eval" / "campaign.json"));
+  ASSERT_EQ(summary.items().size(), 3u);
+  EXPECT_EQ(c.num_or("runs", 0), 3);
+  std::vector<std::string> keys;
+  for (const auto& [k, v] : c.members()) keys.push_back(k);
+  ASSERT_GE(keys.size(), 2u);
+  EXPECT_EQ(keys[0], "runs");
+  EXPECT_EQ(keys[1], "by_type");
+  for (const char* k : {"collision", "grounding", "below_half_dsafe", "below_dsafe", "wrong_side",
+                        "stand_on_broken"}) {
+    const Json* r = c.find(k);
+    ASSERT_TRUE(r && r->is_object()) << k;
+    EXPECT_TRUE(r->find("count") && r->find("rate") && r->find("ci95")) << k;
+  }
+  for (const char* k : {"p1", "p5", "p50"}) EXPECT_TRUE(c.find("min_distance_ratio")->find(k)) << k;
+  for (const char* k : {"p50", "p95", "max"}) EXPECT_TRUE(c.find("switches")->find(k)) << k;
+  EXPECT_TRUE(c.find("colregs_score")->find("mean") && c.find("colregs_score")->find("ci95"));
+  const Json* bt = c.find("by_type");
+  for (const char* t : {"HO", "CR_SO", "MS"}) {
+    ASSERT_TRUE(bt->find(t)) << t;
+    EXPECT_EQ(bt->find(t)->num_or("runs", 0), 1) << t;
+  }
+  int coll = 0, below = 0;
+  std::vector<double> ratios;
+  for (const auto& r : summary.items()) {
+    const std::string name = r.find("name")->str();
+    EXPECT_TRUE(r.find("error")->is_null()) << name << ": " << r.find("error")->dump();
+    const std::string type = r.find("situation_type")->str();
+    EXPECT_EQ(r.find("label")->find("type")->str(), type) << name;
+    if (type == "HO") {
+      EXPECT_EQ(r.find("label")->find("expected_first_side")->str(), "starboard");
+      EXPECT_TRUE(r.find("wrong_side")->is_bool()) << name;
+    }
+    if (type == "CR_SO") {
+      EXPECT_TRUE(r.find("stand_on_broken")->is_bool()) << name;
+      EXPECT_TRUE(r.find("wrong_side")->is_bool()) << name;
+    }
+    coll += r.find("collision")->boolean();
+    below += r.find("min_distance_ratio")->number() < 1.0;
+    ratios.push_back(r.find("min_distance_ratio")->number());
+  }
+  std::sort(ratios.begin(), ratios.end());
+  EXPECT_EQ(c.find("collision")->num_or("count", -1), coll);
+  EXPECT_EQ(c.find("below_dsafe")->num_or("count", -1), below);
+  EXPECT_NEAR(c.find("min_distance_ratio")->num_or("p50", -1), ratios[1], 1e-9);
+  EXPECT_NE(slurp(out / "eval" / "report.html").find("id=\"campaign\""), std::string::npos);
+  fs::remove_all(out);
 }
 
 }  // namespace

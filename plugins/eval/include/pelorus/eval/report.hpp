@@ -37,9 +37,10 @@ std::vector<std::string> write_run_plots(const std::string& out_dir, const std::
                                          bool png = false);
 
 /// Writes DIR/report.html from the summary (array of per-run JSON objects).
-/// Plot files are looked up relative to out_dir.
+/// Plot files are looked up relative to out_dir. With `campaign` (campaign_json()),
+/// its table comes right after the summary line.
 void write_report(const std::string& out_dir, const Json& summary, const std::string& title,
-                  const std::string& file_name = "report.html");
+                  const std::string& file_name = "report.html", const Json* campaign = nullptr);
 
 /// Escapes text for XML/HTML content and attributes.
 std::string xml_escape(const std::string& s);

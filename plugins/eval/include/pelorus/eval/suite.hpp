@@ -75,10 +75,13 @@ PathInfo path_of_scenario(const std::string& scenario);
 /// Decodes a finished run's recording and writes its JSON and plots into
 /// out_dir; returns the run JSON (with `error` set if the analysis failed). With `robustness`
 /// (the knobs, robustness_json()), the JSON gets it as `robustness`, with the own ship's
-/// behaviour in each track-loss window added.
+/// behaviour in each track-loss window added. The run's label is looked up in the
+/// labels.json beside `scenario_source` (the input file, when the run used a
+/// derived copy) or else beside the scenario: `situation_type`, `label`,
+/// `wrong_side`, `stand_on_broken` and `stand_on_broken_at` (campaign.hpp).
 Json analyse_run(const std::string& exe, const std::string& out_dir, const RunIdentity& id,
                  const Topics& topics, const MetricParams& params, const Json* robustness = nullptr,
-                 bool png = true);
+                 bool png = true, const std::string& scenario_source = {});
 
 /// The stdout table of a summary (array of run objects).
 std::string summary_table(const Json& summary);
