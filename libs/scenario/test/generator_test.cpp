@@ -14,6 +14,7 @@
 #include <pelorus/marine/vessel_model.hpp>
 #include <pelorus/marine/vessel_params.hpp>
 #include <sstream>
+#include <tuple>
 
 #include "pelorus/scenario/geometry.hpp"
 #include "pelorus/scenario/loader.hpp"
@@ -233,4 +234,27 @@ TEST(Generator, RejectsBadParameters) {
   p = params(3, 1);
   p.multi_min_vessels = 1;
   EXPECT_THROW(generate_encounters(p), std::invalid_argument);
+}
+
+// scenarios/generated/{dev,test} are exactly what the documented commands
+// (scenarios/generated/README.md) produce.
+TEST(Generator, CommittedSuitesAreTheDocumentedCommandsOutput) {
+  for (auto [suite, count, seed] : {std::tuple{"dev", 120, 1001}, std::tuple{"test", 300, 2002}}) {
+    SCOPED_TRACE(suite);
+    const fs::path dir = fs::path(PELORUS_SOURCE_DIR) / "scenarios" / "generated" / suite;
+    const auto gen = generate_encounters(params(count, uint64_t(seed)));
+    size_t files = 0;
+    for (const auto& e : fs::directory_iterator(dir)) files += e.path().extension() == ".yaml";
+    EXPECT_EQ(files, size_t(count));
+    for (const auto& g : gen) {
+      std::ifstream f(dir / (g.scenario.name + ".yaml"), std::ios::binary);
+      std::stringstream ss;
+      ss << f.rdbuf();
+      ASSERT_EQ(ss.str(), write_scenario(g.scenario, dir.string())) << g.scenario.name;
+    }
+    std::ifstream f(dir / "labels.json", std::ios::binary);
+    std::stringstream ss;
+    ss << f.rdbuf();
+    EXPECT_EQ(ss.str(), labels_json(gen));
+  }
 }

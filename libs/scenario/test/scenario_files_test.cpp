@@ -84,7 +84,8 @@ TEST(scenario_Files, EveryShippedScenarioLoads) {
     EXPECT_TRUE(s.warnings.empty());
     ++n;
   }
-  EXPECT_EQ(n, 21u + 6u + 3u);  // Imazu 1-21, basic encounters, paper Fig. 3-5
+  // Imazu 1-21, basic encounters, paper Fig. 3-5, generated dev and test suites.
+  EXPECT_EQ(n, 21u + 6u + 3u + 120u + 300u);
 }
 
 TEST(scenario_Files, ImazuConversionsMatchTheOriginals) {

@@ -279,7 +279,8 @@ Json stats(const Acc& a) {
   o.set("wrong_side", rate(a.wrong, a.wrong_n));
   o.set("stand_on_broken", rate(a.so, a.so_n));
   Json mr = Json::object();
-  for (auto [key, p] : {std::pair{"p1", 1.0}, {"p5", 5.0}, {"p50", 50.0}})
+  const std::pair<const char*, double> pcts[] = {{"p1", 1.0}, {"p5", 5.0}, {"p50", 50.0}};
+  for (const auto& [key, p] : pcts)
     mr.set(key, a.ratio.empty() ? Json() : Json(percentile(a.ratio, p)));
   o.set("min_distance_ratio", mr);
   Json sw = Json::object();
