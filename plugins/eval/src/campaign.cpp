@@ -165,7 +165,8 @@ Interval wilson_interval(int k, int n, double z) {
   const double ph = double(k) / n, z2 = z * z;
   const double centre = (ph + z2 / (2.0 * n)) / (1 + z2 / n);
   const double half = z / (1 + z2 / n) * std::sqrt(ph * (1 - ph) / n + z2 / (4.0 * n * n));
-  return {std::max(0.0, centre - half), std::min(1.0, centre + half)};
+  // At k = 0 and k = n the bounds are 0 and 1 exactly (not 1e-19 from rounding).
+  return {k == 0 ? 0.0 : std::max(0.0, centre - half), k == n ? 1.0 : std::min(1.0, centre + half)};
 }
 
 double percentile(std::vector<double> v, double p) {
@@ -316,15 +317,22 @@ std::string run_type(const Json& r) {
 Json campaign_json(const Json& summary) {
   Acc all;
   std::map<std::string, Acc> by;
-  std::vector<std::string> order;  // types in first-seen order, "unlabelled" last
+  std::vector<std::string> order;
   for (const auto& r : summary.items()) {
     add(all, r);
     const std::string t = run_type(r);
     if (!by.count(t)) order.push_back(t);
     add(by[t], r);
   }
-  std::stable_partition(order.begin(), order.end(),
-                        [](const std::string& t) { return t != "unlabelled"; });
+  // The generator's types in their usual order, other labels as first seen, then "unlabelled".
+  auto rank = [](const std::string& t) {
+    static const char* known[] = {"HO", "CR_GW", "CR_SO", "OT_ing", "OT_en", "MS"};
+    for (int i = 0; i < 6; ++i)
+      if (t == known[i]) return i;
+    return t == "unlabelled" ? 7 : 6;
+  };
+  std::stable_sort(order.begin(), order.end(),
+                   [&](const std::string& a, const std::string& b) { return rank(a) < rank(b); });
   Json out = stats(all);
   Json bt = Json::object();
   for (const auto& t : order) bt.set(t, stats(by[t]));

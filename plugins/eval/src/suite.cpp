@@ -66,6 +66,7 @@ const char* kEvalUsage =
     "             --wait follows them, --resume submits only the shards that did not complete\n"
     "writes DIR/runs/<scenario>_s<seed>.{mcap,json,log}, DIR/plots/*.{svg,png}, "
     "DIR/summary.json,\n"
+    "DIR/campaign.json (rates with 95% intervals per situation type from labels.json), "
     "DIR/report.html; exit 0 if every run ran and was analysed, 4 otherwise, 1 on usage errors\n";
 
 const char* kReplayUsage =

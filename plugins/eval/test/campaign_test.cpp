@@ -16,14 +16,14 @@ namespace {
 TEST(CampaignStats, WilsonIntervalMatchesKnownValues) {
   // Reference values: Wilson (1927) score interval, z = 1.96 (e.g. Newcombe 1998, Table I).
   auto w = wilson_interval(0, 10);
-  EXPECT_NEAR(w.lo, 0.0, 1e-12);
+  EXPECT_EQ(w.lo, 0.0);
   EXPECT_NEAR(w.hi, 0.2775, 1e-4);
   w = wilson_interval(5, 10);
   EXPECT_NEAR(w.lo, 0.2366, 1e-4);
   EXPECT_NEAR(w.hi, 0.7634, 1e-4);
   w = wilson_interval(10, 10);
   EXPECT_NEAR(w.lo, 0.7225, 1e-4);
-  EXPECT_NEAR(w.hi, 1.0, 1e-12);
+  EXPECT_EQ(w.hi, 1.0);
   w = wilson_interval(0, 300);  // "0 of 300" still allows ~1.3 %
   EXPECT_NEAR(w.hi, 0.01264, 1e-5);
   w = wilson_interval(3, 300);
@@ -92,10 +92,10 @@ Json run(const std::string& type, bool coll, double ratio, int switches, double 
 
 TEST(CampaignStats, AggregatesOverallAndByType) {
   Json s = Json::array();
+  s.push(run("unlabelled", false, 3.0, 0, 0.5, std::nullopt, false));
+  s.push(run("CR_SO", false, 0.7, 2, 0.6, false, true, false));
   s.push(run("HO", false, 1.2, 4, 0.8, false, std::nullopt, false));
   s.push(run("HO", true, 0.05, 10, 0.0, true, std::nullopt, true));
-  s.push(run("CR_SO", false, 0.7, 2, 0.6, false, true, false));
-  s.push(run("unlabelled", false, 3.0, 0, 0.5, std::nullopt, false));
   Json failed = Json::object();
   failed.set("error", "run failed (exit 2): bad graph");
   failed.set("situation_type", "CR_SO");
@@ -130,6 +130,8 @@ TEST(CampaignStats, AggregatesOverallAndByType) {
   const Json* bt = c.find("by_type");
   ASSERT_TRUE(bt && bt->is_object());
   ASSERT_EQ(bt->members().size(), 3u);
+  EXPECT_EQ(bt->members()[0].first, "HO");  // the generator's order, whatever the run order
+  EXPECT_EQ(bt->members()[1].first, "CR_SO");
   EXPECT_EQ(bt->members().back().first, "unlabelled");
   const Json* ho = bt->find("HO");
   EXPECT_EQ(ho->num_or("runs", 0), 2);
