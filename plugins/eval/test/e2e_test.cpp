@@ -209,9 +209,9 @@ TEST_P(eval_colav_simulator, EveryBundledFileRunsUnchanged) {
 
 INSTANTIATE_TEST_SUITE_P(ShippedGraphs, eval_colav_simulator,
                          ::testing::Values("default.yaml", "ground-truth.yaml"),
-                         [](const auto& info) {
-                           return std::string(info.param).find("ground") == 0 ? "GroundTruth"
-                                                                              : "Default";
+                         [](const auto& param_info) {
+                           return std::string(param_info.param).find("ground") == 0 ? "GroundTruth"
+                                                                                    : "Default";
                          });
 
 // A run that fails to configure is reported with its own first error line (the
