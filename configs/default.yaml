@@ -43,6 +43,8 @@ nodes:
     plugin: org.pelorus.radar_simrad.plot_extractor
     enabled: "${perception} == radar"
     trigger: spokes
+    # The scenario's land polygons (the chart) mask land echoes; none in open-water scenarios.
+    params: {scenario: "${scenario}"}
   plot_sim:
     plugin: org.pelorus.radar_simrad.plot_simulator
     enabled: "${perception} == plots"

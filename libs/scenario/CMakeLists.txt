@@ -20,6 +20,6 @@ target_compile_options(pelorus_scenario_convert PRIVATE ${PELORUS_WARNINGS})
 
 if(PELORUS_BUILD_TESTS)
   pel_add_gtest(scenario_tests
-    SOURCES test/loader_test.cpp test/colav_import_test.cpp test/scenario_files_test.cpp test/land_csv_test.cpp
+    SOURCES test/loader_test.cpp test/colav_import_test.cpp test/scenario_files_test.cpp test/land_csv_test.cpp test/trondheim_test.cpp
     LIBS pelorus_scenario)
 endif()

@@ -49,5 +49,10 @@ if(PELORUS_BUILD_TESTS)
   pel_add_gtest(eval_shard_test SOURCES test/shard_test.cpp LIBS pelorus_eval_core)
   add_dependencies(eval_shard_test pelorus_eval)
   target_compile_definitions(eval_shard_test PRIVATE EVAL_PELORUS_BIN="$<TARGET_FILE:pelorus>")
+  # One Trondheimsfjord scenario (real coastline) through the host and configs/ground-truth.yaml.
+  pel_add_gtest(eval_trondheim_e2e_test SOURCES test/trondheim_e2e_test.cpp LIBS pelorus_eval_core)
+  add_dependencies(eval_trondheim_e2e_test pelorus_eval)
+  target_compile_definitions(eval_trondheim_e2e_test PRIVATE
+    EVAL_PELORUS_BIN="$<TARGET_FILE:pelorus>")
   pel_add_gtest(eval_report_browser_test SOURCES test/browser_test.cpp LIBS pelorus_eval_core)
 endif()

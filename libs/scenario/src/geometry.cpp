@@ -177,4 +177,84 @@ std::pair<double, double> utm_to_latlon(int zone, double north_m, double east_m)
   return {lat, lon};
 }
 
+std::vector<PointNE> simplify_polygon(const std::vector<PointNE>& poly, double tolerance_m) {
+  const size_t n = poly.size();
+  if (n < 3 || !(tolerance_m > 0)) return poly;
+  // Split the ring at vertex 0 and the vertex farthest from it, then simplify both
+  // chains (iterative, so 20k-vertex coastlines need no deep recursion).
+  size_t far = 0;
+  double best = -1;
+  for (size_t i = 1; i < n; ++i) {
+    const double d = std::hypot(poly[i].north_m - poly[0].north_m, poly[i].east_m - poly[0].east_m);
+    if (d > best) best = d, far = i;
+  }
+  std::vector<char> keep(n, 0);
+  keep[0] = keep[far] = 1;
+  std::vector<std::pair<size_t, size_t>> stack{{0, far}, {far, n}};  // n = vertex 0 again
+  auto at = [&](size_t i) { return poly[i % n]; };
+  while (!stack.empty()) {
+    const auto [i, j] = stack.back();
+    stack.pop_back();
+    double dmax = -1;
+    size_t k = i;
+    for (size_t m = i + 1; m < j; ++m) {
+      const double d = distance_to_segment(at(m), at(i), at(j));
+      if (d > dmax) dmax = d, k = m;
+    }
+    if (k != i && dmax > tolerance_m) {
+      keep[k % n] = 1;
+      stack.push_back({i, k});
+      stack.push_back({k, j});
+    }
+  }
+  std::vector<PointNE> out;
+  for (size_t i = 0; i < n; ++i)
+    if (keep[i]) out.push_back(poly[i]);
+  if (out.size() < 3 || std::abs(signed_area(out)) < 1e-6) return {};
+  return out;
+}
+
+std::vector<PointNE> clip_polygon_to_box(const std::vector<PointNE>& poly, const BoxNE& box) {
+  std::vector<PointNE> cur = poly, next;
+  // Each of the four half-planes: inside(p) >= 0, and the intersection of an edge with its line.
+  for (int side = 0; side < 4; ++side) {
+    auto value = [&](PointNE p) {
+      switch (side) {
+        case 0:
+          return p.north_m - box.min_north_m;
+        case 1:
+          return box.max_north_m - p.north_m;
+        case 2:
+          return p.east_m - box.min_east_m;
+        default:
+          return box.max_east_m - p.east_m;
+      }
+    };
+    next.clear();
+    const size_t n = cur.size();
+    for (size_t i = 0; i < n; ++i) {
+      const PointNE a = cur[i], b = cur[(i + 1) % n];
+      const double va = value(a), vb = value(b);
+      if (va >= 0) next.push_back(a);
+      if ((va >= 0) != (vb >= 0)) {
+        const double t = va / (va - vb);
+        next.push_back(
+            {a.north_m + t * (b.north_m - a.north_m), a.east_m + t * (b.east_m - a.east_m)});
+      }
+    }
+    cur.swap(next);
+    if (cur.empty()) return {};
+  }
+  // Drop repeated vertices the clip creates at corners.
+  std::vector<PointNE> out;
+  for (const PointNE& p : cur)
+    if (out.empty() || out.back().north_m != p.north_m || out.back().east_m != p.east_m)
+      out.push_back(p);
+  while (out.size() > 1 && out.front().north_m == out.back().north_m &&
+         out.front().east_m == out.back().east_m)
+    out.pop_back();
+  if (out.size() < 3 || std::abs(signed_area(out)) < 1e-6) return {};
+  return out;
+}
+
 }  // namespace pelorus::scenario

@@ -470,7 +470,7 @@ struct Parser {
     detail::require_sequence(c, n, "land_files");
     for (size_t i = 0; i < n.size(); ++i) {
       const std::string what = "land_files[" + std::to_string(i) + "]";
-      Map m(c, n[i], what, {"path", "format", "utm_zone", "type"});
+      Map m(c, n[i], what, {"path", "format", "utm_zone", "type", "clip", "simplify_m"});
       const std::string fmt = m.string("format");
       if (fmt != "psbmpc_csv")
         fail(c, m.get("format"), "unknown land file format '" + fmt + "' (expected psbmpc_csv)");
@@ -489,8 +489,31 @@ struct Parser {
       if (!std::filesystem::is_regular_file(path))
         fail(c, m.get("path"),
              "land file '" + m.get("path").Scalar() + "' not found (looked at " + path + ")");
+      std::optional<BoxNE> clip;
+      if (m.has("clip")) {
+        Map b(c, m.get("clip"), what + ".clip", {"north_m", "east_m"});
+        auto range = [&](const char* key) {
+          const std::vector<double> v = detail::as_numbers(c, b.get(key), what + ".clip." + key);
+          if (v.size() != 2 || !(v[0] < v[1]))
+            fail(c, b.get(key), what + ".clip." + key + " must be [min, max] with min < max");
+          return std::make_pair(v[0], v[1]);
+        };
+        const auto [n0, n1] = range("north_m");
+        const auto [e0, e1] = range("east_m");
+        clip = BoxNE{n0, n1, e0, e1};
+      }
+      double simplify = 0;
+      if (auto t = m.opt_number("simplify_m")) {
+        if (*t < 0) fail(c, m.get("simplify_m"), what + ".simplify_m must be >= 0");
+        simplify = *t;
+      }
       LandFileResult r = load_psbmpc_land_csv(path, static_cast<int>(zone), s.origin, type);
-      for (Area& a : r.areas) s.areas.push_back(std::move(a));
+      for (Area& a : r.areas) {
+        if (clip) a.vertices = clip_polygon_to_box(a.vertices, *clip);
+        if (simplify > 0 && !a.vertices.empty())
+          a.vertices = simplify_polygon(a.vertices, simplify);
+        if (!a.vertices.empty()) s.areas.push_back(std::move(a));
+      }
       if (!r.warnings.empty())
         s.warnings.push_back(path + ": " + std::to_string(r.warnings.size()) +
                              " polygon warning(s), first: " + r.warnings.front());

@@ -84,7 +84,7 @@ TEST(scenario_Files, EveryShippedScenarioLoads) {
     EXPECT_TRUE(s.warnings.empty());
     ++n;
   }
-  EXPECT_EQ(n, 21u + 6u + 3u);  // Imazu 1-21, basic encounters, paper Fig. 3-5
+  EXPECT_EQ(n, 21u + 6u + 3u + 12u);  // Imazu 1-21, basic encounters, paper Fig. 3-5, Trondheim
 }
 
 TEST(scenario_Files, ImazuConversionsMatchTheOriginals) {

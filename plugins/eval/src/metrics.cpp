@@ -82,6 +82,126 @@ bool hulls_overlap(const VesselState& a, double la, double wa, const VesselState
   return true;
 }
 
+namespace {
+
+double seg_dist(double pn, double pe, const std::array<double, 2>& a,
+                const std::array<double, 2>& b) {
+  const double dn = b[0] - a[0], de = b[1] - a[1];
+  const double l2 = dn * dn + de * de;
+  double t = 0;
+  if (l2 > 0) t = std::clamp(((pn - a[0]) * dn + (pe - a[1]) * de) / l2, 0.0, 1.0);
+  return std::hypot(pn - (a[0] + t * dn), pe - (a[1] + t * de));
+}
+
+double orient(const std::array<double, 2>& a, const std::array<double, 2>& b,
+              const std::array<double, 2>& c) {
+  return (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
+}
+
+bool segments_cross(const std::array<double, 2>& a, const std::array<double, 2>& b,
+                    const std::array<double, 2>& c, const std::array<double, 2>& d) {
+  const double o1 = orient(a, b, c), o2 = orient(a, b, d), o3 = orient(c, d, a),
+               o4 = orient(c, d, b);
+  return ((o1 > 0) != (o2 > 0)) && ((o3 > 0) != (o4 > 0));
+}
+
+bool inside(const std::vector<std::array<double, 2>>& poly, double n, double e) {
+  bool in = false;
+  for (size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
+    const auto& a = poly[i];
+    const auto& b = poly[j];
+    if ((a[1] > e) != (b[1] > e) && n < (b[0] - a[0]) * (e - a[1]) / (b[1] - a[1]) + a[0]) in = !in;
+  }
+  return in;
+}
+
+}  // namespace
+
+double hull_to_polygon_distance(const VesselState& s, double length_m, double width_m,
+                                const std::vector<std::array<double, 2>>& poly) {
+  if (poly.size() < 3) return std::numeric_limits<double>::infinity();
+  const double c = std::cos(s.heading_rad), sn = std::sin(s.heading_rad);
+  const double hl = std::max(0.0, length_m) / 2, hw = std::max(0.0, width_m) / 2;
+  // Corners bow-starboard, bow-port, stern-port, stern-starboard (u along the bow, v to starboard).
+  std::array<std::array<double, 2>, 4> hull;
+  const double us[4] = {hl, hl, -hl, -hl}, vs[4] = {hw, -hw, -hw, hw};
+  for (int k = 0; k < 4; ++k)
+    hull[k] = {s.north_m + us[k] * c - vs[k] * sn, s.east_m + us[k] * sn + vs[k] * c};
+  // Two polygons, one convex, are apart iff no corner is inside the other, no land vertex is
+  // inside the hull and no edges cross; then the distance is a vertex-to-edge distance.
+  for (const auto& h : hull)
+    if (inside(poly, h[0], h[1])) return 0.0;
+  auto in_hull = [&](const std::array<double, 2>& p) {
+    const double dn = p[0] - s.north_m, de = p[1] - s.east_m;
+    return std::fabs(dn * c + de * sn) <= hl && std::fabs(-dn * sn + de * c) <= hw;
+  };
+  double best = std::numeric_limits<double>::infinity();
+  const size_t m = poly.size();
+  for (size_t i = 0, j = m - 1; i < m; j = i++) {
+    const auto& a = poly[j];
+    const auto& b = poly[i];
+    if (in_hull(b)) return 0.0;
+    for (int k = 0; k < 4; ++k) {
+      const auto& h0 = hull[k];
+      const auto& h1 = hull[(k + 1) % 4];
+      if (segments_cross(a, b, h0, h1)) return 0.0;
+      best = std::min(best, seg_dist(h0[0], h0[1], a, b));
+      best = std::min(best, seg_dist(b[0], b[1], h0, h1));
+    }
+  }
+  return best;
+}
+
+LandMetrics land_metrics(const Trajectory& own, const std::vector<LandPolygon>& land) {
+  LandMetrics r;
+  r.present = false;
+  for (const auto& p : land) r.present = r.present || p.vertices.size() >= 3;
+  if (!r.present) return r;
+  struct Bounds {
+    double n0, n1, e0, e1;
+  };
+  std::vector<Bounds> bounds;
+  for (const auto& p : land) {
+    Bounds b{1e300, -1e300, 1e300, -1e300};
+    for (const auto& v : p.vertices) {
+      b.n0 = std::min(b.n0, v[0]);
+      b.n1 = std::max(b.n1, v[0]);
+      b.e0 = std::min(b.e0, v[1]);
+      b.e1 = std::max(b.e1, v[1]);
+    }
+    bounds.push_back(b);
+  }
+  const double half_diag = 0.5 * std::hypot(own.info.length_m, own.info.width_m);
+  r.min_distance_m = std::numeric_limits<double>::infinity();
+  for (size_t k = 0; k < own.states.size(); ++k) {
+    const VesselState& s = own.states[k];
+    // A polygon whose bounding box is farther than the best distance so far cannot be closer.
+    double d = std::numeric_limits<double>::infinity();
+    size_t which = 0;
+    for (size_t i = 0; i < land.size(); ++i) {
+      const Bounds& b = bounds[i];
+      const double gap_n = std::max({b.n0 - s.north_m, s.north_m - b.n1, 0.0});
+      const double gap_e = std::max({b.e0 - s.east_m, s.east_m - b.e1, 0.0});
+      if (std::hypot(gap_n, gap_e) - half_diag >= d) continue;
+      const double di =
+          hull_to_polygon_distance(s, own.info.length_m, own.info.width_m, land[i].vertices);
+      if (di < d) d = di, which = i;
+      if (d == 0) break;
+    }
+    if (d < r.min_distance_m) {
+      r.min_distance_m = d;
+      r.min_distance_time_s = own.t_s[k];
+    }
+    if (d == 0 && !r.grounding) {
+      r.grounding = true;
+      r.grounding_time_s = own.t_s[k];
+      r.grounding_area = land[which].name;
+    }
+  }
+  if (!std::isfinite(r.min_distance_m)) r.min_distance_m = 0;
+  return r;
+}
+
 double range_score(double r, double r_min, double r_nm, double r_col, const MetricParams& p) {
   if (r >= r_min) return 1.0;
   if (r >= r_nm) return 1.0 - p.gamma_nm * (r_min - r) / std::max(1e-9, r_min - r_nm);
@@ -580,6 +700,11 @@ Json metrics_json(const RunMetrics& m) {
   j.set("min_distance_ratio", m.min_distance_ratio);
   j.set("min_distance_obstacle", m.min_distance_obstacle ? Json(*m.min_distance_obstacle) : Json());
   j.set("min_distance_time_s", m.min_distance_time_s);
+  j.set("grounding", m.land.grounding);
+  j.set("min_distance_to_land_m", m.land.present ? Json(m.land.min_distance_m) : Json());
+  j.set("min_distance_to_land_time_s", m.land.present ? Json(m.land.min_distance_time_s) : Json());
+  j.set("grounding_time_s", opt(m.land.grounding_time_s));
+  j.set("grounding_area", m.land.grounding ? Json(m.land.grounding_area) : Json());
   j.set("first_manoeuvre_time_s", m.manoeuvre.found ? Json(m.manoeuvre.t_s) : Json());
   j.set("first_manoeuvre_side", m.manoeuvre.side);
   j.set("first_manoeuvre_course_offset_deg",
@@ -673,6 +798,8 @@ const std::vector<std::string>& run_json_required_keys() {
   static const std::vector<std::string> k = {"scenario",
                                              "seed",
                                              "collision",
+                                             "grounding",
+                                             "min_distance_to_land_m",
                                              "min_distance_m",
                                              "d_safe_m",
                                              "first_manoeuvre_time_s",

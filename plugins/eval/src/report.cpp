@@ -584,21 +584,23 @@ void write_report(const std::string& out_dir, const Json& summary, const std::st
        ".small{font-size:11px;color:#666}\n"
     << "</style></head><body>\n<h1 id=\"top\">" << xml_escape(title) << "</h1>\n";
   const auto& runs = summary.items();
-  int collisions = 0, failed = 0;
+  int collisions = 0, failed = 0, groundings = 0;
   double score_sum = 0;
   int score_n = 0;
   for (const auto& r : runs) {
     if (const Json* c = r.find("collision"); c && c->is_bool() && c->boolean()) ++collisions;
+    if (const Json* g = r.find("grounding"); g && g->is_bool() && g->boolean()) ++groundings;
     if (r.num_or("exit_code", 0) != 0 || (r.find("error") && !r.find("error")->is_null())) ++failed;
     if (const Json* s = r.find("colregs_score"); s && s->is_number())
       score_sum += s->number(), ++score_n;
   }
   Json mean_score = score_n ? Json(score_sum / score_n) : Json();
-  h << "<p>" << runs.size() << " runs, " << collisions << " with hull contact, " << failed
-    << " failed; mean COLREGs score " << cell(&mean_score, 3)
+  h << "<p>" << runs.size() << " runs, " << collisions << " with hull contact, " << groundings
+    << " grounded, " << failed << " failed; mean COLREGs score " << cell(&mean_score, 3)
     << ". Distances in metres, times in seconds, angles in degrees. Formulas: "
        "plugins/eval/README.md.</p>\n";
-  h << "<table><tr><th>run</th><th>collision</th><th>min d</th><th>d/d_safe</th><th>1st man. t</th>"
+  h << "<table><tr><th>run</th><th>collision</th><th>grounding</th><th>min d to land</th><th>min "
+       "d</th><th>d/d_safe</th><th>1st man. t</th>"
        "<th>side</th><th>range at man.</th><th>clear</th><th>COLREGs</th><th>R13</th><th>R14</th>"
        "<th>R15</th><th>R16</th><th>R17</th><th>path dev.</th><th>time lost</th><th>switches</th>"
        "<th>reversals</th><th>exit</th></tr>\n";
@@ -606,13 +608,15 @@ void write_report(const std::string& out_dir, const Json& summary, const std::st
     std::string name = r.find("name") ? r.find("name")->str() : "?";
     bool bad =
         (r.find("collision") && r.find("collision")->is_bool() && r.find("collision")->boolean()) ||
+        (r.find("grounding") && r.find("grounding")->is_bool() && r.find("grounding")->boolean()) ||
         r.num_or("exit_code", 0) != 0;
     const Json* rs = r.find("rule_scores");
     auto rule = [&](const char* k) { return cell(rs ? rs->find(k) : nullptr, 2); };
     h << "<tr" << (bad ? " class=\"bad\"" : "") << "><td class=\"l\"><a href=\"#run-"
       << xml_escape(name) << "\">" << xml_escape(name) << "</a></td><td>"
-      << cell(r.find("collision")) << "</td><td>" << cell(r.find("min_distance_m")) << "</td><td>"
-      << cell(r.find("min_distance_ratio"), 2) << "</td><td>"
+      << cell(r.find("collision")) << "</td><td>" << cell(r.find("grounding")) << "</td><td>"
+      << cell(r.find("min_distance_to_land_m")) << "</td><td>" << cell(r.find("min_distance_m"))
+      << "</td><td>" << cell(r.find("min_distance_ratio"), 2) << "</td><td>"
       << cell(r.find("first_manoeuvre_time_s")) << "</td><td>"
       << cell(r.find("first_manoeuvre_side")) << "</td><td>"
       << cell(r.find("range_at_first_manoeuvre_m"), 0) << "</td><td>"

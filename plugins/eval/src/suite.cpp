@@ -365,6 +365,23 @@ PathInfo path_of_scenario(const std::string& scenario) {
   return p;
 }
 
+// Land polygons of the scenario (type land; no-go areas are not groundings). Empty if the
+// scenario has none or cannot be read (the run's log says why).
+std::vector<LandPolygon> land_of_scenario(const std::string& scenario) {
+  std::vector<LandPolygon> out;
+  try {
+    auto s = pelorus::scenario::load_scenario(scenario);
+    for (const auto& a : s.areas) {
+      if (a.type != pelorus::scenario::AreaType::kLand) continue;
+      LandPolygon p{a.name, {}};
+      for (const auto& v : a.vertices) p.vertices.push_back({v.north_m, v.east_m});
+      out.push_back(std::move(p));
+    }
+  } catch (const std::exception&) {
+  }
+  return out;
+}
+
 Json analyse_run(const std::string& exe, const std::string& out_dir, const RunIdentity& id_in,
                  const Topics& topics, const MetricParams& params, const Json* robustness,
                  bool png) {
@@ -383,6 +400,10 @@ Json analyse_run(const std::string& exe, const std::string& out_dir, const RunId
     RunMetrics m =
         compute_metrics(trs, rec.colav, rec.guidance, path_of_scenario(id.scenario), params);
     m.tracking = tracking_metrics(trs, rec.tracks, params);
+    const Trajectory* own = nullptr;
+    for (const auto& t : trs)
+      if (t.info.own_ship || (!own && t.info.id == 0)) own = &t;
+    if (own) m.land = land_metrics(*own, land_of_scenario(id.scenario));
     auto files = write_run_plots(out_dir, id.name, rec, m, /*png=*/false);
     if (png && png_available()) {
       // In a child process (see eval_png_main); a failed PNG is logged, not a failed run.
@@ -415,19 +436,21 @@ std::string summary_table(const Json& summary) {
   for (const auto& r : summary.items())
     if (const Json* n = r.find("name"); n && n->is_string())
       w = std::max(w, int(std::min<size_t>(n->str().size(), 200)));
-  std::snprintf(b, sizeof b, "%-*s %4s %5s %8s %6s %8s %-9s %7s %5s %7s %7s %7s %5s %4s\n", w,
-                "run", "rc", "coll", "min_d", "d/ds", "man_t", "side", "range", "clear", "colregs",
-                "dev_m", "lost_s", "sw", "rev");
+  std::snprintf(b, sizeof b, "%-*s %4s %5s %5s %7s %8s %6s %8s %-9s %7s %5s %7s %7s %7s %5s %4s\n",
+                w, "run", "rc", "coll", "grnd", "land_d", "min_d", "d/ds", "man_t", "side", "range",
+                "clear", "colregs", "dev_m", "lost_s", "sw", "rev");
   o << b;
-  int coll = 0, failed = 0;
+  int coll = 0, failed = 0, grounded = 0;
   for (const auto& r : summary.items()) {
     const Json* e = r.find("error");
     if (e && e->is_string()) ++failed;
     if (const Json* c = r.find("collision"); c && c->is_bool() && c->boolean()) ++coll;
+    if (const Json* g = r.find("grounding"); g && g->is_bool() && g->boolean()) ++grounded;
     std::string name = r.find("name") ? r.find("name")->str() : "?";
     std::snprintf(
-        b, sizeof b, "%-*s %4s %5s %8s %6s %8s %-9s %7s %5s %7s %7s %7s %5s %4s\n", w, name.c_str(),
-        num(r.find("exit_code"), 0).c_str(), yes_no(r.find("collision")).c_str(),
+        b, sizeof b, "%-*s %4s %5s %5s %7s %8s %6s %8s %-9s %7s %5s %7s %7s %7s %5s %4s\n", w,
+        name.c_str(), num(r.find("exit_code"), 0).c_str(), yes_no(r.find("collision")).c_str(),
+        yes_no(r.find("grounding")).c_str(), num(r.find("min_distance_to_land_m"), 1).c_str(),
         num(r.find("min_distance_m"), 1).c_str(), num(r.find("min_distance_ratio"), 2).c_str(),
         num(r.find("first_manoeuvre_time_s"), 1).c_str(),
         r.find("first_manoeuvre_side") && r.find("first_manoeuvre_side")->is_string()
@@ -440,8 +463,8 @@ std::string summary_table(const Json& summary) {
     o << b;
     if (e && e->is_string()) o << "    error: " << e->str() << "\n";
   }
-  o << summary.items().size() << " runs, " << coll << " with hull contact, " << failed
-    << " not analysed\n";
+  o << summary.items().size() << " runs, " << coll << " with hull contact, " << grounded
+    << " grounded, " << failed << " not analysed\n";
   return o.str();
 }
 
@@ -722,9 +745,9 @@ int eval_main(const std::string& exe, const std::vector<std::string>& args) {
       if (err && err->is_string()) {
         l << ", not analysed: " << err->str();
       } else {
-        l << ", collision " << yes_no(j.find("collision")) << ", min distance "
-          << num(j.find("min_distance_m"), 1) << " m, first manoeuvre "
-          << j.find("first_manoeuvre_side")->str() << ", COLREGs "
+        l << ", collision " << yes_no(j.find("collision")) << ", grounding "
+          << yes_no(j.find("grounding")) << ", min distance " << num(j.find("min_distance_m"), 1)
+          << " m, first manoeuvre " << j.find("first_manoeuvre_side")->str() << ", COLREGs "
           << num(j.find("colregs_score"), 2);
       }
       l << " (" << fmt_duration(wall) << ")";

@@ -361,5 +361,64 @@ TEST(eval_metrics, StandOnCourseChangeExcusedWhileGivingWay) {
   EXPECT_GT(*b_both->s17, 0.9);   // the same turn, required by rule 14
 }
 
+// Groundings: a square island 100 m x 100 m centred at (500, 0); own ship 20 m x 6 m.
+TEST(eval_Land, HullToPolygonDistanceAndContact) {
+  const std::vector<std::array<double, 2>> island = {{450, -50}, {450, 50}, {550, 50}, {550, -50}};
+  // Heading north, bow 10 m ahead of the centre: 30 m of water between bow and shore.
+  EXPECT_NEAR(hull_to_polygon_distance(at(410, 0, 0, 5), 20, 6, island), 30.0, 1e-9);
+  // Broadside (heading east), the hull's side is 3 m from its centre.
+  EXPECT_NEAR(hull_to_polygon_distance(at(440, 0, kPi / 2, 5), 20, 6, island), 7.0, 1e-9);
+  // Bow just inside the shore: contact although the centre is in the water.
+  EXPECT_EQ(hull_to_polygon_distance(at(441, 0, 0, 5), 20, 6, island), 0.0);
+  // A pier tip poking into the side of a long hull (no hull corner on land): contact.
+  const std::vector<std::array<double, 2>> pier = {{500, 40}, {520, 100}, {480, 100}};
+  EXPECT_EQ(hull_to_polygon_distance(at(500, 42, 0, 5), 60, 6, pier), 0.0);
+  EXPECT_NEAR(hull_to_polygon_distance(at(500, 36, 0, 5), 60, 6, pier), 1.0, 1e-9);
+  // Bow-starboard corner (450, -53) to the island corner (450, -50).
+  EXPECT_NEAR(hull_to_polygon_distance(at(440, -56, 0, 5), 20, 6, island), 3.0, 1e-9);
+}
+
+TEST(eval_Land, GroundingIsDetectedAtTheFirstContact) {
+  std::vector<LandPolygon> land = {{"island", {{450, -50}, {450, 50}, {550, 50}, {550, -50}}}};
+  // Straight at the island at 5 m/s: the bow (10 m ahead) touches the shore at n = 440, t = 88 s.
+  const Trajectory into = straight(0, true, 0, 0, 0, 5, 120, 0.5);
+  const LandMetrics g = land_metrics(into, land);
+  EXPECT_TRUE(g.present);
+  EXPECT_TRUE(g.grounding);
+  ASSERT_TRUE(g.grounding_time_s.has_value());
+  EXPECT_NEAR(*g.grounding_time_s, 88.0, 0.5 + 1e-9);
+  EXPECT_EQ(g.grounding_area, "island");
+  EXPECT_EQ(g.min_distance_m, 0.0);
+  // Passing 80 m east of the island's east shore: no grounding, closest approach = 80 - 3 m.
+  const Trajectory past = straight(0, true, 0, 130, 0, 5, 200, 0.5);
+  const LandMetrics p = land_metrics(past, land);
+  EXPECT_FALSE(p.grounding);
+  EXPECT_FALSE(p.grounding_time_s.has_value());
+  EXPECT_NEAR(p.min_distance_m, 77.0, 1e-9);
+  EXPECT_GE(p.min_distance_time_s, 88.0);
+  EXPECT_LE(p.min_distance_time_s, 112.0);
+  // No land: the metric is absent, never a grounding.
+  EXPECT_FALSE(land_metrics(into, {}).present);
+  EXPECT_FALSE(land_metrics(into, {}).grounding);
+}
+
+TEST(eval_Land, RunJsonCarriesGroundingFields) {
+  RunMetrics m;
+  m.land.present = true;
+  m.land.grounding = true;
+  m.land.min_distance_m = 0;
+  m.land.grounding_time_s = 12.5;
+  m.land.grounding_area = "Munkholmen";
+  Json j = metrics_json(m);
+  ASSERT_NE(j.find("grounding"), nullptr);
+  EXPECT_TRUE(j.find("grounding")->boolean());
+  EXPECT_EQ(j.find("min_distance_to_land_m")->number(), 0.0);
+  EXPECT_EQ(j.find("grounding_area")->str(), "Munkholmen");
+  RunMetrics none;
+  Json k = metrics_json(none);
+  EXPECT_FALSE(k.find("grounding")->boolean());
+  EXPECT_TRUE(k.find("min_distance_to_land_m")->is_null());
+}
+
 }  // namespace
 }  // namespace pelorus::eval

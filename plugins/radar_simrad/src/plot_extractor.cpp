@@ -7,7 +7,10 @@ namespace pelorus::radar_simrad {
 
 PlotExtractor::PlotExtractor(ExtractorConfig cfg, uint32_t spokes_per_rev)
     : cfg_(std::move(cfg)), n_spokes_(std::max<uint32_t>(1, spokes_per_rev)) {
-  for (auto& p : cfg_.land) p.update_bounds();
+  size_t vertices = 0;
+  for (auto& p : cfg_.land) p.update_bounds(), vertices += p.pts.size();
+  if (vertices > cfg_.land_raster_min_vertices)
+    raster_.build(cfg_.land, cfg_.land_margin_m, cfg_.land_raster_cell_m);
   cfg_.cfar_train = std::max(1, cfg_.cfar_train);
   cfg_.cfar_guard = std::max(0, cfg_.cfar_guard);
   cfg_.cfar_train_m = std::max(0.0, cfg_.cfar_train_m);
@@ -93,6 +96,16 @@ void PlotExtractor::detect(const SpokeData& s) {
 bool PlotExtractor::on_land(const Pose& pose, double r, double b, double c, double sn) const {
   const double pn = pose.north_m + r * c, pe = pose.east_m + r * sn;
   const double m = cfg_.land_margin_m, a = cfg_.land_margin_rad;
+  if (!raster_.empty()) {
+    if (raster_.near(pn, pe)) return true;
+    if (a > 0)
+      for (double f : {-1.0, -0.5, 0.5, 1.0}) {
+        const double bb = b + f * a;
+        if (raster_.inside(pose.north_m + r * std::cos(bb), pose.east_m + r * std::sin(bb)))
+          return true;
+      }
+    return false;
+  }
   for (const auto& poly : cfg_.land) {
     // Cheap reject: outside the polygon's box grown by both margins.
     const double grow = m + r * a;

@@ -233,6 +233,55 @@ TEST(radar_roundtrip, LandIsPaintedAndMasked) {
   EXPECT_GT(near_coast, 0u);  // without margins the smear outside the chart shows up
 }
 
+// A charted coastline has thousands of vertices; the extractor then masks through a raster.
+// Its answers match the exact polygon tests except within a cell of the boundaries, and the
+// plots of a vessel next to the coast survive while the coast's echoes are masked.
+TEST(radar_roundtrip, LandRasterMatchesTheExactMask) {
+  Polygon coast;  // a wavy island of 3000 vertices, radius 250 +- 10 m around (1750, 0)
+  for (int k = 0; k < 3000; ++k) {
+    const double a = 2 * std::numbers::pi * k / 3000, rr = 250 + 10 * std::sin(40 * a);
+    coast.pts.push_back({1750 + rr * std::cos(a), rr * std::sin(a)});
+  }
+  coast.update_bounds();
+  LandRaster raster;
+  ASSERT_TRUE(raster.build({coast}, 30.0, 5.0));
+  const double slack = raster.cell_m() * 0.75;
+  int checked = 0;
+  for (double n = 1400; n <= 2100; n += 7.7)
+    for (double e = -350; e <= 350; e += 9.1) {
+      const double d = coast.distance_to_edge(n, e);
+      const bool in = coast.contains(n, e);
+      if (d > slack) {
+        EXPECT_EQ(raster.inside(n, e), in) << n << ", " << e;
+        ++checked;
+      }
+      if (std::abs(d - 30.0) > slack && !in)
+        EXPECT_EQ(raster.near(n, e), d <= 30.0) << n << ", " << e;
+    }
+  EXPECT_GT(checked, 5000);
+  EXPECT_FALSE(raster.near(0, 0));  // far outside the raster: water
+  EXPECT_FALSE(raster.inside(1e9, 0));
+
+  SpokeSimConfig sc;
+  sc.range_m = 2693;
+  sc.sea_state = 0;
+  sc.land = {coast};
+  SimTarget boat{1, 1750, 400, 0, 0, 0, 14, 6};  // 140 m east of the shore
+  ExtractorConfig via_raster;
+  via_raster.land = {coast};
+  ExtractorConfig exact = via_raster;
+  exact.land_raster_min_vertices = 1u << 30;  // polygon by polygon
+  SimRun a = simulate(sc, {boat}, 1.05 * 2.8, via_raster, 0.0, 0.0);
+  SimRun b = simulate(sc, {boat}, 1.05 * 2.8, exact, 0.0, 0.0);
+  ASSERT_FALSE(a.scans.empty());
+  ASSERT_EQ(a.scans.back().size(), b.scans.back().size());
+  for (const auto& pl : a.scans.back())
+    EXPECT_GT(coast.distance_to_edge(pl.north_m, pl.east_m), 60.0);
+  const Plot* p = nearest(a.scans.back(), boat.north_m, boat.east_m);
+  ASSERT_NE(p, nullptr);
+  EXPECT_LT(std::hypot(p->north_m - boat.north_m, p->east_m - boat.east_m), 30.0);
+}
+
 // ---- extractor alone -----------------------------------------------------------------------
 
 namespace {

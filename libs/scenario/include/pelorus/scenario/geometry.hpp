@@ -38,6 +38,23 @@ bool point_in_polygon(const std::vector<PointNE>& poly, PointNE p);
 /// Distance from p to segment ab.
 double distance_to_segment(PointNE p, PointNE a, PointNE b);
 
+/// Douglas-Peucker simplification of a closed polygon: every removed vertex lies
+/// within `tolerance_m` of the simplified boundary. Real charts digitise coastlines
+/// at ~1 m spacing; the radar, SB-MPC and eval cost grows with the vertex count,
+/// not with the shape. Fewer than 3 remaining vertices: returns an empty vector.
+std::vector<PointNE> simplify_polygon(const std::vector<PointNE>& poly, double tolerance_m);
+
+/// Axis-aligned box in the local NED frame.
+struct BoxNE {
+  double min_north_m = 0, max_north_m = 0, min_east_m = 0, max_east_m = 0;
+};
+
+/// Sutherland-Hodgman clip of a polygon to a box: the part of the polygon inside
+/// the box (empty if none). A concave polygon that leaves and re-enters the box
+/// gets edges along the box boundary (possibly overlapping back and forth); the
+/// even-odd inside test stays exact for points inside the box.
+std::vector<PointNE> clip_polygon_to_box(const std::vector<PointNE>& poly, const BoxNE& box);
+
 /// Geodetic (radians) to local NED around (lat0, lon0) and back.
 PointNE latlon_to_ne(double lat0_rad, double lon0_rad, double lat_rad, double lon_rad);
 std::pair<double, double> ne_to_latlon(double lat0_rad, double lon0_rad, PointNE p);

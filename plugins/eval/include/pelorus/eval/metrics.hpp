@@ -11,6 +11,7 @@
 // scaled to our safety distance where the originals used small-craft ranges.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -191,6 +192,30 @@ struct ObstacleResult {
   std::optional<double> score;  // score of the situation's primary rule
 };
 
+/// A land polygon (NED, metres, not closed) for the grounding check.
+struct LandPolygon {
+  std::string name;
+  std::vector<std::array<double, 2>> vertices;  // {north_m, east_m}
+};
+
+/// Groundings: the own-ship hull (length x width rectangle centred on the truth
+/// position, along the heading) touching or inside a land polygon at any sample.
+struct LandMetrics {
+  bool present = false;            // the scenario has land polygons
+  bool grounding = false;          // hull inside / touching land at some sample
+  double min_distance_m = 0;       // min over time of the hull-to-land distance (0 = contact)
+  double min_distance_time_s = 0;  // when
+  std::optional<double> grounding_time_s;  // first sample with contact
+  std::string grounding_area;              // polygon name of that contact
+};
+
+/// Distance between the own-ship hull at `s` and polygon `poly` (0 if they overlap).
+double hull_to_polygon_distance(const VesselState& s, double length_m, double width_m,
+                                const std::vector<std::array<double, 2>>& poly);
+
+/// Grounding and closest approach to land of the own ship over its trajectory.
+LandMetrics land_metrics(const Trajectory& own, const std::vector<LandPolygon>& land);
+
 struct RunMetrics {
   bool collision = false;
   bool collision_circle = false;
@@ -212,6 +237,7 @@ struct RunMetrics {
   std::optional<double> time_lost_s;
   Switching switching;
   TrackingMetrics tracking;
+  LandMetrics land;
   std::vector<ObstacleResult> obstacles;
   double duration_s = 0;
 };

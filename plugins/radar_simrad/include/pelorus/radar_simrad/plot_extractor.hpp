@@ -49,6 +49,11 @@ struct ExtractorConfig {
   // and chart error (metric). Cells within either margin of land are masked too.
   double land_margin_m = 30.0;
   double land_margin_rad = 3.0 * std::numbers::pi / 180.0;
+  // Charts with more vertices than this are masked through a LandRaster of land_raster_cell_m
+  // cells (a real coastline: per-cell lookups instead of per-edge loops for every detection);
+  // smaller ones exactly, polygon by polygon.
+  size_t land_raster_min_vertices = 1000;
+  double land_raster_cell_m = 5.0;
 };
 
 struct SpokeData {
@@ -103,6 +108,7 @@ class PlotExtractor {
   bool on_land(const Pose& pose, double r, double b, double c, double sn) const;
 
   ExtractorConfig cfg_;
+  LandRaster raster_;
   uint32_t n_spokes_;
   std::vector<Blob> blobs_;
   std::vector<Run> prev_runs_, cur_runs_, first_runs_;
