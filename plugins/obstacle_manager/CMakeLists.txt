@@ -7,11 +7,11 @@ target_compile_options(pelorus_obstacle_manager_core PRIVATE ${PELORUS_WARNINGS}
 pel_add_plugin(obstacle_manager
   SOURCES src/plugin.cpp
   MANIFEST obstacle_manager.plugin.yaml
-  LIBS pelorus_obstacle_manager_core)
+  LIBS pelorus_obstacle_manager_core pelorus::scenario)
 
 pel_add_gtest(obstacle_manager_test
   SOURCES test/obstacle_manager_test.cpp
-  LIBS pelorus_obstacle_manager_core)
+  LIBS pelorus_obstacle_manager_core pelorus::scenario)
 
 # The plugin library through the C ABI with a fake host.
 pel_add_gtest(obstacle_manager_plugin_test

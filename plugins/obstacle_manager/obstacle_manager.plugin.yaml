@@ -28,3 +28,5 @@ params:
   jump_gate_m: {type: double, default: 200.0, unit: m, range: [1, 1e5], description: "jump larger than this restarts the obstacle (id reuse)"}
   jump_gate_sigmas: {type: double, default: 6.0, range: [0.1, 100]}
   max_range_m: {type: double, default: 0.0, unit: m, range: [0, 1e6], description: "0 = off"}
+  scenario: {type: path, default: "", description: "scenario file: tracks on its land polygons (graph frame) are ignored"}
+  land_margin_m: {type: double, default: 0.0, unit: m, range: [0, 1e4], description: "ignore tracks this close to land too (with scenario)"}

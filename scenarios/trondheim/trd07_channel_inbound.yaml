@@ -1,7 +1,7 @@
 schema: pelorus.scenario/1
 name: trd07_channel_inbound
 description: "Channel passage: own ship from the fjord through the 190 m entrance behind the breakwater into the 130 m wide channel between Brattøra and Nyhavna; Ocean Space Drone I crosses the approach from starboard, north-east bound out of the basin (non-cooperating)."
-duration_s: 700
+duration_s: 1100
 origin: {lat_deg: 63.4511, lon_deg: 10.3828}   # Munkholmen (the paper's field area)
 
 own_ship:

@@ -2,9 +2,17 @@
 //
 // Converts Tracks / GroundTruth messages into measurements, keeps the own
 // position from NavState for optional range gating, and publishes the managed
-// list on every step (periodic or triggered by the tracks input).
+// list on every step (periodic or triggered by the tracks input). Optionally
+// (`scenario`), tracks on the scenario's charted land are not obstacles: a
+// track there is a land echo or static clutter the chart explains, not a vessel.
+#include <algorithm>
+#include <cmath>
+#include <limits>
 #include <memory>
+#include <pelorus/scenario/geometry.hpp>
+#include <pelorus/scenario/loader.hpp>
 #include <pelorus/sdk/plugin.hpp>
+#include <set>
 #include <stdexcept>
 #include <vector>
 
@@ -59,7 +67,11 @@ class ObstacleManagerNode : public Node {
         .param_double("jump_gate_sigmas", d.jump_gate_sigmas, 0.1, 100, "",
                       "... or this many innovation sigmas, whichever is larger")
         .param_double("max_range_m", d.max_range_m, 0, 1e6, "m",
-                      "ignore measurements farther from the own ship (0 = off)");
+                      "ignore measurements farther from the own ship (0 = off)")
+        .param_path("scenario", false,
+                    "scenario file: tracks on its land polygons (graph frame) are ignored")
+        .param_double("land_margin_m", 0.0, 0, 1e4, "m",
+                      "ignore tracks this close to land too (with `scenario`)");
   }
 
   using Node::Node;
@@ -83,6 +95,16 @@ class ObstacleManagerNode : public Node {
     c.jump_gate_m = param_double("jump_gate_m");
     c.jump_gate_sigmas = param_double("jump_gate_sigmas");
     c.max_range_m = param_double("max_range_m");
+    land_margin_m_ = param_double("land_margin_m");
+    land_.clear();
+    if (const std::string scen = param_string("scenario"); !scen.empty()) {
+      try {
+        for (auto& a : scenario::load_scenario(scen).areas)
+          if (a.type == scenario::AreaType::kLand) land_.push_back(std::move(a.vertices));
+      } catch (const std::exception& e) {
+        throw ConfigError("parameter 'scenario': " + std::string(e.what()));
+      }
+    }
     try {
       mgr_ = std::make_unique<ObstacleManager>(c, [this](Severity s, const std::string& m) {
         if (s == Severity::kWarn)
@@ -93,6 +115,19 @@ class ObstacleManagerNode : public Node {
     } catch (const std::invalid_argument& e) {
       throw ConfigError(e.what());
     }
+  }
+
+  bool on_land(double n, double e) const {
+    const scenario::PointNE p{n, e};
+    for (const auto& poly : land_) {
+      if (scenario::point_in_polygon(poly, p)) return true;
+      if (land_margin_m_ > 0)
+        for (size_t i = 0; i < poly.size(); ++i)
+          if (scenario::distance_to_segment(p, poly[i], poly[(i + 1) % poly.size()]) <=
+              land_margin_m_)
+            return true;
+    }
+    return false;
   }
 
   void activate() override { tracks_were_up_ = input_connected(kTracks); }
@@ -109,6 +144,11 @@ class ObstacleManagerNode : public Node {
         if (tr.status != PEL_TRACK_CONFIRMED && tr.status != PEL_TRACK_TERMINATED) {
           log_warn("track " + std::to_string(tr.id) + " has unknown status " +
                    std::to_string(tr.status) + ": ignored");
+          continue;
+        }
+        if (on_land(tr.state[0], tr.state[1])) {
+          if (masked_ids_.insert(tr.id).second)
+            log_debug("track " + std::to_string(tr.id) + " is on charted land: ignored");
           continue;
         }
         Measurement m;
@@ -189,6 +229,9 @@ class ObstacleManagerNode : public Node {
   }
 
  private:
+  std::vector<std::vector<scenario::PointNE>> land_;
+  double land_margin_m_ = 0;
+  std::set<uint64_t> masked_ids_;
   std::unique_ptr<ObstacleManager> mgr_;
   bool tracks_were_up_ = false;
   std::vector<Measurement> scan_;

@@ -19,6 +19,7 @@ struct FakeHost {
   std::vector<std::vector<pel_obstacle_t>> outputs;
   std::vector<std::string> warnings;
   int64_t now = 0;
+  std::map<std::string, std::string> strings;  // string/path parameters set by a test
 };
 FakeHost* self(const pel_host_t* h) {
   return static_cast<FakeHost*>(h->host_data);
@@ -46,7 +47,9 @@ pel_status_t h_param(const pel_host_t* h, const char* name, pel_param_value_t* o
     out->type = p.type;
     out->is_set = 1;
     const std::string y = p.default_yaml ? p.default_yaml : "0";
-    if (p.type == PEL_PARAM_BOOL)
+    if (auto it = f->strings.find(name); it != f->strings.end())
+      out->s = it->second.c_str();
+    else if (p.type == PEL_PARAM_BOOL)
       out->i = y == "true";
     else
       out->d = std::strtod(y.c_str(), nullptr);
@@ -130,6 +133,61 @@ TEST(obstacle_manager_plugin, GroundTruthModeThroughTheAbi) {
   ASSERT_FALSE(f.warnings.empty());
   EXPECT_NE(f.warnings.back().find("backwards"), std::string::npos);
   p->destroy(p);
+}
+
+// Tracks on the scenario's charted land (here Munkholmen, an island polygon at the origin of
+// scenarios/trondheim) are not obstacles; a track in the water next to it is.
+TEST(obstacle_manager_plugin, TracksOnChartedLandAreIgnored) {
+  const std::string path = std::string(PELORUS_PLUGIN_DIR) + "/pelorus_obstacle_manager.so";
+  void* lib = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+  ASSERT_NE(lib, nullptr) << dlerror();
+  auto* entry = static_cast<const pel_plugin_entry_t*>(dlsym(lib, PEL_ENTRY_SYMBOL));
+  const pel_plugin_factory_t* fac = entry->get_factory();
+  for (bool masked : {false, true}) {
+    FakeHost f;
+    f.desc = fac->plugin_descriptor(0);
+    if (masked)
+      f.strings["scenario"] =
+          std::string(PELORUS_SOURCE_DIR) + "/scenarios/trondheim/trd04_headon_munkholmen.yaml";
+    f.host.struct_size = sizeof f.host;
+    f.host.host_data = &f;
+    f.host.node_name = "om";
+    f.host.log = h_log;
+    f.host.now_ns = h_now;
+    f.host.publish = h_publish;
+    f.host.get_param = h_param;
+    f.host.seed = h_seed;
+    f.host.request_stop = h_stop;
+    f.host.input_connected = h_connected;
+    char err[256] = {0};
+    const pel_plugin_t* p = fac->create("org.pelorus.obstacle_manager", &f.host, err, sizeof err);
+    ASSERT_NE(p, nullptr) << err;
+    ASSERT_EQ(p->configure(p), PEL_OK) << p->last_error(p);
+    ASSERT_EQ(p->activate(p), PEL_OK);
+    for (int t = 0; t <= 5; ++t) {
+      pel_track_t on_island{}, afloat{};
+      on_island.id = 1;
+      on_island.status = PEL_TRACK_CONFIRMED;
+      on_island.state[0] = 10;  // Munkholmen: about 120 m x 200 m around (0, 0)
+      on_island.state[1] = -20;
+      afloat.id = 2;
+      afloat.status = PEL_TRACK_CONFIRMED;
+      afloat.state[0] = 1000 - 3.0 * t;
+      afloat.state[1] = 300;
+      afloat.state[2] = -3;
+      std::vector<pel_track_t> ts = {on_island, afloat};
+      pel_tracks_t m{};
+      m.header.struct_size = sizeof m;
+      m.header.stamp_ns = int64_t(t) * 1000000000LL;
+      m.tracks = {ts.data(), uint32_t(ts.size()), sizeof(pel_track_t)};
+      ASSERT_EQ(p->on_input(p, 0, &m), PEL_OK);
+      f.now = m.header.stamp_ns;
+      ASSERT_EQ(p->step(p, f.now), PEL_OK);
+    }
+    ASSERT_EQ(f.outputs.back().size(), masked ? 1u : 2u) << masked;
+    EXPECT_EQ(f.outputs.back().back().id, 2u);
+    p->destroy(p);
+  }
 }
 
 }  // namespace

@@ -234,8 +234,9 @@ TEST(radar_roundtrip, LandIsPaintedAndMasked) {
 }
 
 // A charted coastline has thousands of vertices; the extractor then masks through a raster.
-// Its answers match the exact polygon tests except within a cell of the boundaries, and the
-// plots of a vessel next to the coast survive while the coast's echoes are masked.
+// Its answers match the exact polygon tests except within a cell of the boundaries, the
+// coast's echoes are masked, and a vessel next to the coast is still detected, where the
+// exact mask puts it.
 TEST(radar_roundtrip, LandRasterMatchesTheExactMask) {
   Polygon coast;  // a wavy island of 3000 vertices, radius 250 +- 10 m around (1750, 0)
   for (int k = 0; k < 3000; ++k) {
@@ -255,8 +256,9 @@ TEST(radar_roundtrip, LandRasterMatchesTheExactMask) {
         EXPECT_EQ(raster.inside(n, e), in) << n << ", " << e;
         ++checked;
       }
-      if (std::abs(d - 30.0) > slack && !in)
+      if (std::abs(d - 30.0) > slack && !in) {
         EXPECT_EQ(raster.near(n, e), d <= 30.0) << n << ", " << e;
+      }
     }
   EXPECT_GT(checked, 5000);
   EXPECT_FALSE(raster.near(0, 0));  // far outside the raster: water
@@ -277,9 +279,14 @@ TEST(radar_roundtrip, LandRasterMatchesTheExactMask) {
   ASSERT_EQ(a.scans.back().size(), b.scans.back().size());
   for (const auto& pl : a.scans.back())
     EXPECT_GT(coast.distance_to_edge(pl.north_m, pl.east_m), 60.0);
+  // The vessel is still seen (the bearing margin trims the coast side of its beam smear, which
+  // pulls the plot's centroid seaward) and where the exact mask puts it.
   const Plot* p = nearest(a.scans.back(), boat.north_m, boat.east_m);
+  const Plot* q = nearest(b.scans.back(), boat.north_m, boat.east_m);
   ASSERT_NE(p, nullptr);
-  EXPECT_LT(std::hypot(p->north_m - boat.north_m, p->east_m - boat.east_m), 30.0);
+  ASSERT_NE(q, nullptr);
+  EXPECT_LT(std::hypot(p->north_m - boat.north_m, p->east_m - boat.east_m), 100.0);
+  EXPECT_LT(std::hypot(p->north_m - q->north_m, p->east_m - q->east_m), 5.0);
 }
 
 // ---- extractor alone -----------------------------------------------------------------------
