@@ -233,6 +233,26 @@ std::string trajectory_svg(const RunRecording& rec, const RunMetrics& m, const s
   f.equalise();
   std::ostringstream o;
   o << open_svg(f.W, f.H, title) << axes(f, "east [m]", "north [m]");
+  // Land (grey, clipped to the plot area) under everything else.
+  bool clip_open = false;
+  for (const auto& poly : rec.land) {
+    double a0 = 1e300, a1 = -1e300, b0 = 1e300, b1 = -1e300;
+    for (const auto& v : poly.vertices)
+      a0 = std::min(a0, v[1]), a1 = std::max(a1, v[1]), b0 = std::min(b0, v[0]),
+      b1 = std::max(b1, v[0]);
+    if (a1 < f.x0 || a0 > f.x1 || b1 < f.y0 || b0 > f.y1) continue;
+    if (!clip_open) {
+      o << "<clipPath id=\"land-clip\"><rect x=\"" << f1(f.ml) << "\" y=\"" << f1(f.mt)
+        << "\" width=\"" << f1(f.pw()) << "\" height=\"" << f1(f.ph())
+        << "\"/></clipPath>\n<g clip-path=\"url(#land-clip)\" fill=\"#d9d9d9\" stroke=\"#999\" "
+           "stroke-width=\"0.5\" fill-rule=\"evenodd\">\n";
+      clip_open = true;
+    }
+    o << "<polygon points=\"";
+    for (const auto& v : poly.vertices) o << f1(f.X(v[1])) << "," << f1(f.Y(v[0])) << " ";
+    o << "\"/>\n";
+  }
+  if (clip_open) o << "</g>\n";
   // Tracker tracks under the true paths, dashed grey with their ids.
   std::map<uint64_t, std::pair<std::vector<double>, std::vector<double>>> tracks;
   // Only confirmed scans: preliminary tracks are the tracker's hypotheses,

@@ -403,7 +403,8 @@ Json analyse_run(const std::string& exe, const std::string& out_dir, const RunId
     const Trajectory* own = nullptr;
     for (const auto& t : trs)
       if (t.info.own_ship || (!own && t.info.id == 0)) own = &t;
-    if (own) m.land = land_metrics(*own, land_of_scenario(id.scenario));
+    rec.land = land_of_scenario(id.scenario);
+    if (own) m.land = land_metrics(*own, rec.land);
     auto files = write_run_plots(out_dir, id.name, rec, m, /*png=*/false);
     if (png && png_available()) {
       // In a child process (see eval_png_main); a failed PNG is logged, not a failed run.

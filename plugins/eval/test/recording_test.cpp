@@ -131,6 +131,17 @@ TEST(eval_report, PlotsContainTheData) {
   EXPECT_NE(heat.find("-29 deg, x0.50"), std::string::npos);
   RunRecording empty;
   EXPECT_TRUE(cost_heatmap_svg(empty, "h").empty());
+  // Land inside the plotted area is drawn (clipped to it); land far away is not.
+  EXPECT_EQ(traj.find("land-clip"), std::string::npos);
+  r.land = {{"near", {{0, 100}, {0, 200}, {50, 150}}},
+            {"far", {{1e6, 0}, {1e6, 10}, {1e6 + 10, 0}}}};
+  std::string with_land = trajectory_svg(r, m, "t");
+  EXPECT_NE(with_land.find("land-clip"), std::string::npos);
+  size_t polygons = 0;
+  for (size_t at = with_land.find("<polygon"); at != std::string::npos;
+       at = with_land.find("<polygon", at + 1))
+    ++polygons;
+  EXPECT_EQ(polygons, 1u);
 }
 
 TEST(eval_report, HtmlLinksEveryRun) {

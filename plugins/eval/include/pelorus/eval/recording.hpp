@@ -40,6 +40,9 @@ struct RunRecording {
   std::vector<DiagFrame> diagnostics;
   std::vector<TrackPoint> tracks;
   std::vector<std::string> missing_topics;  // optional topics not in the recording
+  // The scenario's land polygons (not from the recording: the suite adds them from the
+  // scenario file), drawn under the trajectories.
+  std::vector<LandPolygon> land;
 };
 
 /// Per-line parsers (one `export --format jsonl` line each). They throw
