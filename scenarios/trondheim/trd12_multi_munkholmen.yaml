@@ -1,6 +1,6 @@
 schema: pelorus.scenario/1
 name: trd12_multi_munkholmen
-description: "Three vessels at Munkholmen: own ship south past the island (to starboard); Munkholmen II head-on, a ferry crossing from port, Ocean Space Drone I crossing from starboard (non-cooperating; the ferry follows colregs)."
+description: "Three vessels at Munkholmen: own ship south past the island (to starboard); Munkholmen II head-on, a ferry crossing from port, Ocean Space Drone I crossing from starboard (all non-cooperating)."
 duration_s: 700
 origin: {lat_deg: 63.4511, lon_deg: 10.3828}   # Munkholmen (the paper's field area)
 
@@ -37,7 +37,7 @@ vessels:
     width_m: 8
     start: {north_m: 700, east_m: 2500, course_deg: 249.3, speed_mps: 6}
     behaviour:
-      type: colregs
+      type: non_cooperating
       waypoints:
         - {north_m: -131, east_m: 300, speed_mps: 6}
         - {north_m: -400, east_m: -1200, speed_mps: 6}
