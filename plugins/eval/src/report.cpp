@@ -234,6 +234,26 @@ std::string trajectory_svg(const RunRecording& rec, const RunMetrics& m, const s
   f.equalise();
   std::ostringstream o;
   o << open_svg(f.W, f.H, title) << axes(f, "east [m]", "north [m]");
+  // Land (grey, clipped to the plot area) under everything else.
+  bool clip_open = false;
+  for (const auto& poly : rec.land) {
+    double a0 = 1e300, a1 = -1e300, b0 = 1e300, b1 = -1e300;
+    for (const auto& v : poly.vertices)
+      a0 = std::min(a0, v[1]), a1 = std::max(a1, v[1]), b0 = std::min(b0, v[0]),
+      b1 = std::max(b1, v[0]);
+    if (a1 < f.x0 || a0 > f.x1 || b1 < f.y0 || b0 > f.y1) continue;
+    if (!clip_open) {
+      o << "<clipPath id=\"land-clip\"><rect x=\"" << f1(f.ml) << "\" y=\"" << f1(f.mt)
+        << "\" width=\"" << f1(f.pw()) << "\" height=\"" << f1(f.ph())
+        << "\"/></clipPath>\n<g clip-path=\"url(#land-clip)\" fill=\"#d9d9d9\" stroke=\"#999\" "
+           "stroke-width=\"0.5\" fill-rule=\"evenodd\">\n";
+      clip_open = true;
+    }
+    o << "<polygon points=\"";
+    for (const auto& v : poly.vertices) o << f1(f.X(v[1])) << "," << f1(f.Y(v[0])) << " ";
+    o << "\"/>\n";
+  }
+  if (clip_open) o << "</g>\n";
   // Tracker tracks under the true paths, dashed grey with their ids.
   std::map<uint64_t, std::pair<std::vector<double>, std::vector<double>>> tracks;
   // Only confirmed scans: preliminary tracks are the tracker's hypotheses,
@@ -585,22 +605,24 @@ void write_report(const std::string& out_dir, const Json& summary, const std::st
        ".small{font-size:11px;color:#666}\n"
     << "</style></head><body>\n<h1 id=\"top\">" << xml_escape(title) << "</h1>\n";
   const auto& runs = summary.items();
-  int collisions = 0, failed = 0;
+  int collisions = 0, failed = 0, groundings = 0;
   double score_sum = 0;
   int score_n = 0;
   for (const auto& r : runs) {
     if (const Json* c = r.find("collision"); c && c->is_bool() && c->boolean()) ++collisions;
+    if (const Json* g = r.find("grounding"); g && g->is_bool() && g->boolean()) ++groundings;
     if (r.num_or("exit_code", 0) != 0 || (r.find("error") && !r.find("error")->is_null())) ++failed;
     if (const Json* s = r.find("colregs_score"); s && s->is_number())
       score_sum += s->number(), ++score_n;
   }
   Json mean_score = score_n ? Json(score_sum / score_n) : Json();
-  h << "<p>" << runs.size() << " runs, " << collisions << " with hull contact, " << failed
-    << " failed; mean COLREGs score " << cell(&mean_score, 3)
+  h << "<p>" << runs.size() << " runs, " << collisions << " with hull contact, " << groundings
+    << " grounded, " << failed << " failed; mean COLREGs score " << cell(&mean_score, 3)
     << ". Distances in metres, times in seconds, angles in degrees. Formulas: "
        "plugins/eval/README.md.</p>\n";
   if (campaign) h << campaign_html(*campaign);
-  h << "<table><tr><th>run</th><th>collision</th><th>min d</th><th>d/d_safe</th><th>1st man. t</th>"
+  h << "<table><tr><th>run</th><th>collision</th><th>grounding</th><th>min d to land</th><th>min "
+       "d</th><th>d/d_safe</th><th>1st man. t</th>"
        "<th>side</th><th>range at man.</th><th>clear</th><th>COLREGs</th><th>R13</th><th>R14</th>"
        "<th>R15</th><th>R16</th><th>R17</th><th>path dev.</th><th>time lost</th><th>switches</th>"
        "<th>reversals</th><th>exit</th></tr>\n";
@@ -608,13 +630,15 @@ void write_report(const std::string& out_dir, const Json& summary, const std::st
     std::string name = r.find("name") ? r.find("name")->str() : "?";
     bool bad =
         (r.find("collision") && r.find("collision")->is_bool() && r.find("collision")->boolean()) ||
+        (r.find("grounding") && r.find("grounding")->is_bool() && r.find("grounding")->boolean()) ||
         r.num_or("exit_code", 0) != 0;
     const Json* rs = r.find("rule_scores");
     auto rule = [&](const char* k) { return cell(rs ? rs->find(k) : nullptr, 2); };
     h << "<tr" << (bad ? " class=\"bad\"" : "") << "><td class=\"l\"><a href=\"#run-"
       << xml_escape(name) << "\">" << xml_escape(name) << "</a></td><td>"
-      << cell(r.find("collision")) << "</td><td>" << cell(r.find("min_distance_m")) << "</td><td>"
-      << cell(r.find("min_distance_ratio"), 2) << "</td><td>"
+      << cell(r.find("collision")) << "</td><td>" << cell(r.find("grounding")) << "</td><td>"
+      << cell(r.find("min_distance_to_land_m")) << "</td><td>" << cell(r.find("min_distance_m"))
+      << "</td><td>" << cell(r.find("min_distance_ratio"), 2) << "</td><td>"
       << cell(r.find("first_manoeuvre_time_s")) << "</td><td>"
       << cell(r.find("first_manoeuvre_side")) << "</td><td>"
       << cell(r.find("range_at_first_manoeuvre_m"), 0) << "</td><td>"
