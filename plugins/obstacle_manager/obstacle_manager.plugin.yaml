@@ -12,7 +12,7 @@ outputs:
   - {name: obstacles, schema: pelorus.msg.Obstacles/1, description: "published on every step, sorted by (source, id)"}
 params:
   t_min_track_s: {type: double, default: 15.0, unit: s, range: [0, 3600], description: "terminated tracks younger than this are dropped at once"}
-  t_lost_max_s: {type: double, default: 15.0, unit: s, range: [0, 3600], description: "lost obstacles dropped after this"}
+  t_lost_max_s: {type: double, default: 60.0, unit: s, range: [0, 3600], description: "lost obstacles dropped after this"}
   sample_time_s: {type: double, default: 5.0, unit: s, range: [0.01, 600], description: "T_s of eq. (4)"}
   q_l: {type: double, default: 1.0, range: [1, 10], description: "exponent of eq. (4)"}
   max_position_sigma_m: {type: double, default: 100.0, unit: m, range: [0.1, 1e5], description: "lost obstacle dropped when position sigma exceeds this"}

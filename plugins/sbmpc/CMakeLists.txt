@@ -10,7 +10,7 @@ pel_add_plugin(sbmpc
   LIBS pelorus_sbmpc_core pelorus::scenario)
 
 pel_add_gtest(sbmpc_test
-  SOURCES test/cost_test.cpp test/colregs_test.cpp test/decision_test.cpp
+  SOURCES test/cost_test.cpp test/colregs_test.cpp test/decision_test.cpp test/rules_test.cpp
   LIBS pelorus_sbmpc_core)
 
 # Obstacle manager core -> SB-MPC core (both in this project's plugins/ folders).

@@ -41,6 +41,13 @@ params:
   stand_on_range_m: {type: double, default: 1000.0, unit: m, description: "0 disables the Rule 17 extension"}
   stand_on_collision_weight: {type: double, default: 0.0, range: [0, 1]}
   kappa_so: {type: double, default: 3.0}
+  stand_on_tcpa_s: {type: double, default: 90.0, unit: s, description: "Rule 17(a)(ii) point: CPA < d_safe, range <= stand_on_range_m, time to CPA <= this"}
+  stand_on_no_port: {type: bool, default: true, description: "Rule 17(c)"}
+  course_change_first: {type: bool, default: true, description: "give-way by an available readily apparent course change"}
+  switch_margin: {type: double, default: 0.5, description: "hysteresis between manoeuvres"}
+  commit: {type: bool, default: true, description: "hold a chosen manoeuvre until the situation changes"}
+  emergency: {type: bool, default: true, description: "Rule 17(b)/8(e) escalation inside d_safe"}
+  gate_obstacles_at_d_init: {type: bool, default: true, description: "consider an obstacle only once inside d_init"}
   k_p: {type: double, default: 10.5}
   k_dp: {type: double, default: 0.5}
   k_chi_sb: {type: double, default: 1.5}

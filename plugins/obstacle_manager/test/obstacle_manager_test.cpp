@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -124,7 +125,25 @@ TEST(obstacle_manager_lifecycle, LongTerminatedTrackKeptWithLossFactorThenDroppe
   // Covariance grows while lost.
   auto o2 = om.obstacles(55 * kS);
   EXPECT_GT(o2[0].cov[0], o[0].cov[0]);
-  EXPECT_TRUE(om.obstacles(57 * kS).empty());  // t_lost 16 s > t_lost_max 15 s
+  ASSERT_EQ(om.obstacles(57 * kS).size(), 1u);  // t_lost 16 s: kept (default t_lost_max 60 s)
+  // Kept through 60 s of loss (long enough to finish an avoidance), with the position
+  // sigma still below max_position_sigma_m, then dropped.
+  o = om.obstacles(100 * kS);
+  ASSERT_EQ(o.size(), 1u);
+  EXPECT_TRUE(o[0].lost);
+  EXPECT_NEAR(o[0].loss_factor, 5.0 / 59.0, 1e-9);
+  EXPECT_LT(std::sqrt(std::max(o[0].cov[0], o[0].cov[5])), Config{}.max_position_sigma_m);
+  EXPECT_TRUE(om.obstacles(102 * kS).empty());  // t_lost 61 s > t_lost_max 60 s
+}
+
+TEST(obstacle_manager_lifecycle, ShorterLossLimitStillHonoured) {
+  Config c;
+  c.t_lost_max_s = 15;
+  ObstacleManager om(c);
+  feed_straight(om, 4, 0, 40);
+  om.update(Source::kTrack, 41 * kS, {meas(4, 41, 1123, 500, 3, 0, 0, true)}, true);
+  EXPECT_EQ(om.obstacles(56 * kS).size(), 1u);  // t_lost 15 s: kept
+  EXPECT_TRUE(om.obstacles(57 * kS).empty());   // 16 s: dropped
 }
 
 TEST(obstacle_manager_lifecycle, CovarianceThresholdDropsLostObstacleEarly) {

@@ -79,6 +79,21 @@ class SbmpcNode : public Node {
         .param_double("stand_on_collision_weight", d.stand_on_collision_weight, 0, 1, "",
                       "collision-cost weight of a give-way obstacle while standing on")
         .param_double("kappa_so", d.kappa_so, 0, 1e6, "", "cost of manoeuvring while standing on")
+        .param_double("stand_on_tcpa_s", d.stand_on_tcpa_s, 0, 3600, "s",
+                      "Rule 17(a)(ii): stand-on ends when CPA < d_safe, range <= "
+                      "stand_on_range_m and time to CPA <= this")
+        .param_bool("stand_on_no_port", d.stand_on_no_port,
+                    "Rule 17(c): no port alteration for a stand-on-role vessel on the port side")
+        .param_bool("course_change_first", d.course_change_first,
+                    "give-way: replace speed-only / small / port actions by an available "
+                    "readily apparent course change")
+        .param_double("switch_margin", d.switch_margin, 0, 1e6, "",
+                      "hysteresis: keep the previous manoeuvre unless another is cheaper by more")
+        .param_bool("commit", d.commit, "hold a chosen manoeuvre until the situation changes")
+        .param_bool("emergency", d.emergency,
+                    "inside d_safe with the range closing: hard starboard and/or stop")
+        .param_bool("gate_obstacles_at_d_init", d.gate_obstacles_at_d_init,
+                    "consider an obstacle only once it has been inside d_init")
         .param_double("k_p", d.k_p, 0, 1e6, "", "K_P")
         .param_double("k_dp", d.k_dp, 0, 1e6, "", "K_DP")
         .param_double("k_chi_sb", d.k_chi_sb, 0, 1e6, "", "K_CHI starboard")
@@ -143,6 +158,13 @@ class SbmpcNode : public Node {
     p.stand_on_range_m = param_double("stand_on_range_m");
     p.stand_on_collision_weight = param_double("stand_on_collision_weight");
     p.kappa_so = param_double("kappa_so");
+    p.stand_on_tcpa_s = param_double("stand_on_tcpa_s");
+    p.stand_on_no_port = param_bool("stand_on_no_port");
+    p.course_change_first = param_bool("course_change_first");
+    p.switch_margin = param_double("switch_margin");
+    p.commit = param_bool("commit");
+    p.emergency = param_bool("emergency");
+    p.gate_obstacles_at_d_init = param_bool("gate_obstacles_at_d_init");
     p.k_p = param_double("k_p");
     p.k_dp = param_double("k_dp");
     p.k_chi_sb = param_double("k_chi_sb");

@@ -92,6 +92,8 @@ void validate(const Params& p) {
   require(fin(p.sigma_chi_max_rad) && p.sigma_chi_max_rad >= 0 && p.sigma_chi_max_rad < kPi / 2,
           "sigma_chi_max", "must be in [0, 90) deg");
   require(fin(p.min_age_s) && p.min_age_s >= 0, "min_age_s", "must be >= 0");
+  require(fin(p.stand_on_tcpa_s) && p.stand_on_tcpa_s >= 0, "stand_on_tcpa_s", "must be >= 0");
+  require(fin(p.switch_margin) && p.switch_margin >= 0, "switch_margin", "must be >= 0");
   require(p.threads >= 1 && p.threads <= 64, "threads", "must be in [1, 64]");
 }
 
@@ -120,9 +122,39 @@ void Sbmpc::sort_diag() {
                    [](const ObstacleDiag& a, const ObstacleDiag& b) { return a.id < b.id; });
 }
 
+const char* to_string(DecisionMode m) {
+  switch (m) {
+    case DecisionMode::kInactive:
+      return "inactive";
+    case DecisionMode::kCost:
+      return "cost";
+    case DecisionMode::kHeld:
+      return "held";
+    case DecisionMode::kCommitted:
+      return "committed";
+    case DecisionMode::kCourseChange:
+      return "course-change";
+    case DecisionMode::kEmergency:
+      return "emergency";
+  }
+  return "?";
+}
+
+int Sbmpc::find_behaviour(double chi, double u) const {
+  for (size_t k = 0; k < beh_.size(); ++k)
+    if (beh_[k].chi == chi && beh_[k].u == u) return static_cast<int>(k);
+  return -1;
+}
+
 void Sbmpc::reset() {
   latched_.clear();
   so_ended_.clear();
+  inside_.clear();
+  committed_ = false;
+  commit_k_ = -1;
+  commit_ids_.clear();
+  commit_watch_.clear();
+  side_ = 0;
   chi_last_ = 0;
   u_last_ = 1;
   active_ = false;
@@ -194,7 +226,12 @@ void Sbmpc::evaluate(size_t k) {
   const size_t no = pre_.size();
   for (size_t i = 0; i < no; ++i) {
     const Pre& o = pre_[i];
-    Acc a{0, 0, 0, 0};
+    const double inf = std::numeric_limits<double>::infinity();
+    Acc a{0, 0, 0, 0, inf, inf, 0};
+    const int nom_b = o.nb == 9 ? 4 : 0;
+    // Rule 17(a)(i): while standing on, the obstacle's give-way is expected, so it adds
+    // nothing to keeping course and speed (and kappa_so to everything else, below).
+    const double w_rule = o.stand_on ? 0.0 : 1.0;
     for (int b = 0; b < o.nb; ++b) {
       const double vn = o.vn[b], ve = o.ve[b];
       double r0n = o.n0 - on[0], r0e = o.e0 - oe[0];
@@ -220,9 +257,15 @@ void Sbmpc::evaluate(size_t k) {
         if (l2 > 0) s = std::clamp(-(r0n * dn + r0e * de) / l2, 0.0, 1.0);
         const double mn = r0n + s * dn, me = r0e + s * de;
         const double dmin_sq = mn * mn + me * me;
+        const double dmin = std::sqrt(dmin_sq);
+        if (dmin < a.cpa_all) a.cpa_all = dmin;
+        if (b == nom_b && dmin < a.cpa_nom) {
+          a.cpa_nom = dmin;
+          a.tcpa_nom = (double(j - 1) + s) * ts;
+        }
         if (dmin_sq <= o.d_safe_sq) {
           const double risk =
-              collision_risk(p_, std::sqrt(dmin_sq), (double(j - 1) + s) * ts, o.d_safe);
+              collision_risk(p_, dmin, (double(j - 1) + s) * ts, o.d_safe);
           // Mean relative velocity over the interval = chord / T_s.
           c = o.l * o.w_coll * collision_cost(p_, l2 * inv_ts2) * risk;
         }
@@ -231,8 +274,8 @@ void Sbmpc::evaluate(size_t k) {
           const OwnKinematics own{odn[j], ode[j], osp[j]};
           const Relative rel{r1n, r1e, vn, ve, o.sp[b]};
           const EncounterFlags f = encounter_flags_fast(th_, own, rel, std::sqrt(d1sq));
-          if (colregs_violation(f)) mu = p_.kappa;
-          if (transition(o.s0, o.sb0, f, chi, chi_last_)) tau = p_.kappa_tc;
+          if (colregs_violation(f)) mu = w_rule * p_.kappa;
+          if (transition(o.s0, o.sb0, f, chi, chi_last_)) tau = w_rule * p_.kappa_tc;
         }
         const double h = c + mu + tau;
         if (h > a.total) a.total = h;
@@ -316,6 +359,29 @@ const Decision& Sbmpc::decide(const DecisionInput& in) {
     return a.east_m < b.east_m;
   });
 
+  // ---- d_init gate per obstacle: considered once inside d_init, until beyond d_init +
+  // hysteresis again (a track first seen far away, e.g. a false one at 5 km, has no say
+  // until it is as close as a vessel that activates the planner) --------------------
+  std::vector<ObstacleInput> far;
+  if (p_.gate_obstacles_at_d_init) {
+    std::set<uint64_t> present;
+    std::vector<ObstacleInput> near;
+    near.reserve(obs.size());
+    for (const auto& o : obs) {
+      present.insert(o.id);
+      const double rng = std::hypot(o.north_m - s.north, o.east_m - s.east);
+      if (o.age_s >= p_.min_age_s && rng < p_.d_init_m) inside_.insert(o.id);
+      if (!(rng <= p_.d_init_m + p_.d_init_hysteresis_m)) inside_.erase(o.id);
+      if (o.age_s >= p_.min_age_s && !inside_.count(o.id))
+        far.push_back(o);
+      else
+        near.push_back(o);
+    }
+    for (auto it = inside_.begin(); it != inside_.end();)
+      it = present.count(*it) ? std::next(it) : inside_.erase(it);
+    obs.swap(near);
+  }
+
   // ---- activation: the closest of ALL obstacles, with hysteresis -------------------
   double r_min = std::numeric_limits<double>::infinity();
   for (const auto& o : obs)
@@ -356,12 +422,17 @@ const Decision& Sbmpc::decide(const DecisionInput& in) {
     }
     pr.sb0 = encounter_flags(p_, own0, rel0).starboard;
     const double range0 = std::hypot(rel0.r_n, rel0.r_e);
+    pr.range_rate0 =
+        range0 > 0 ? (rel0.r_n * (vn - own0.dir_n * own0.speed) +
+                      rel0.r_e * (ve - own0.dir_e * own0.speed)) /
+                         range0
+                   : -1.0;
     // Rule 17 candidates; decided below once the nominal own trajectory is known.
     pr.range0 = range0;
     pr.so_candidate = p_.stand_on_range_m > 0 &&
                       (pr.s0 == Situation::kCrossingFromPort || pr.s0 == Situation::kOvertaken) &&
                       !so_ended_.count(o.id);
-    pr.stand_on = pr.so_candidate && range0 > p_.stand_on_range_m;
+    pr.stand_on = pr.so_candidate;
     pr.w_coll = 1.0;
     pr.mu_so = p_.kappa_so;
     Branch br[9];
@@ -375,6 +446,16 @@ const Decision& Sbmpc::decide(const DecisionInput& in) {
     pre_.push_back(pr);
   }
 
+  for (const auto& o : far) {
+    ObstacleDiag d;
+    d.id = o.id;
+    d.range_m = std::hypot(o.north_m - s.north, o.east_m - s.east);
+    d.bearing_rad = std::atan2(o.east_m - s.east, o.north_m - s.north);
+    d.loss_factor = o.loss_factor;
+    d.far = true;
+    d.cpa_m = std::numeric_limits<double>::infinity();
+    out_.obstacles.push_back(d);
+  }
   for (const auto& o : young_) {
     ObstacleDiag d;
     d.id = o.id;
@@ -402,6 +483,10 @@ const Decision& Sbmpc::decide(const DecisionInput& in) {
   if (!active_) {
     so_ended_.clear();
     latched_.clear();
+    committed_ = false;
+    commit_k_ = -1;
+    side_ = 0;
+    out_.mode = DecisionMode::kInactive;
     chi_last_ = 0;
     u_last_ = 1;
     out_.active = false;
@@ -432,34 +517,58 @@ const Decision& Sbmpc::decide(const DecisionInput& in) {
       pr.cull_ok[b] = chord * chord <= 4.0 * (p_.d_close_m * p_.d_close_m - pr.d_safe_sq);
     }
 
-  // Rule 17 (stand-on): the give-way vessel is expected to act. Keep course and speed
-  // while it is far, or while its present motion (nominal branch) already passes clear of
-  // our nominal trajectory (behaviour (0, 1), predicted first). Judging by our nominal
-  // plan, not our current manoeuvre, matters: a manoeuvre that clears would otherwise
-  // switch the role back on and the plan would chatter. Once a stand-on ends for an
-  // obstacle it stays ended for the encounter.
+  // Every obstacle's closest approach when both keep their present motion: obstacle on
+  // its nominal branch, own ship on behaviour (0, 1), predicted first.
   nominal_done_ = false;
   if (nominal_ >= 0) {
     predict(size_t(nominal_), in);
     nominal_done_ = true;
   }
+  bool give_way_risk = false;
   for (auto& pr : pre_) {
-    if (pr.so_candidate && !pr.stand_on && nominal_done_) {
-      const size_t base = size_t(nominal_) * n_;
-      const int nom = pr.nb == 9 ? 4 : 0;
-      double cpa = std::numeric_limits<double>::infinity();
-      double r0n = pr.n0 - on_[base], r0e = pr.e0 - oe_[base];
-      for (size_t j = 1; j < n_; ++j) {
-        const double t = double(j) * p_.sample_time_s;
-        const double r1n = pr.n0 + pr.vn[nom] * t - on_[base + j];
-        const double r1e = pr.e0 + pr.ve[nom] * t - oe_[base + j];
-        cpa = std::min(cpa, interval_cpa(r0n, r0e, r1n, r1e).d);
-        r0n = r1n;
-        r0e = r1e;
+    pr.cpa_nom0 = std::numeric_limits<double>::infinity();
+    pr.tcpa_nom0 = 0;
+    if (!nominal_done_) continue;
+    const size_t base = size_t(nominal_) * n_;
+    const int nom = pr.nb == 9 ? 4 : 0;
+    double r0n = pr.n0 - on_[base], r0e = pr.e0 - oe_[base];
+    for (size_t j = 1; j < n_; ++j) {
+      const double t = double(j) * p_.sample_time_s;
+      const double r1n = pr.n0 + pr.vn[nom] * t - on_[base + j];
+      const double r1e = pr.e0 + pr.ve[nom] * t - oe_[base + j];
+      const IntervalCpa c = interval_cpa(r0n, r0e, r1n, r1e);
+      if (c.d < pr.cpa_nom0) {
+        pr.cpa_nom0 = c.d;
+        pr.tcpa_nom0 = (double(j - 1) + c.s) * p_.sample_time_s;
       }
-      pr.stand_on = cpa > pr.d_safe;
+      r0n = r1n;
+      r0e = r1e;
     }
-    if (pr.so_candidate && !pr.stand_on) so_ended_.insert(pr.id);
+    const bool give_way_role = pr.s0 == Situation::kHeadOn ||
+                               pr.s0 == Situation::kCrossingFromStarboard ||
+                               pr.s0 == Situation::kOvertaking;
+    if (give_way_role && pr.cpa_nom0 < pr.d_safe) give_way_risk = true;
+  }
+
+  // Rule 17 (stand-on): keep course and speed until the give-way vessel's action is
+  // evidently insufficient (17(a)(ii)): present motions give a CPA inside d_safe_i, the
+  // range is at most stand_on_range_m and the time to that CPA at most stand_on_tcpa_s.
+  // Judged against our nominal plan, not our current manoeuvre (else the role switches on
+  // and off and the plan chatters). Once ended, ended for the encounter. A give-way
+  // obligation with risk towards another vessel suspends every stand-on for this decision
+  // (Rule 17 does not forbid what another rule requires).
+  for (auto& pr : pre_) {
+    if (pr.so_candidate) {
+      const bool insufficient = nominal_done_ ? (pr.range0 <= p_.stand_on_range_m &&
+                                                 pr.cpa_nom0 < pr.d_safe &&
+                                                 pr.tcpa_nom0 <= p_.stand_on_tcpa_s)
+                                              : pr.range0 <= p_.stand_on_range_m;
+      if (insufficient) {
+        pr.stand_on = false;
+        so_ended_.insert(pr.id);
+      }
+    }
+    if (give_way_risk) pr.stand_on = false;
     pr.w_coll = pr.stand_on ? p_.stand_on_collision_weight : 1.0;
   }
 
@@ -491,20 +600,7 @@ const Decision& Sbmpc::decide(const DecisionInput& in) {
     bc.grounding = gcost_[k];
     bc.total = worst + bc.effort + bc.grounding;
   }
-  auto better = [&](size_t a, size_t b) {
-    const BehaviourCost& x = out_.behaviours[a];
-    const BehaviourCost& y = out_.behaviours[b];
-    if (x.total != y.total) return x.total < y.total;
-    const double ax = std::abs(x.course_offset_rad), ay = std::abs(y.course_offset_rad);
-    if (ax != ay) return ax < ay;
-    if ((x.course_offset_rad >= 0) != (y.course_offset_rad >= 0)) return x.course_offset_rad >= 0;
-    return x.speed_factor > y.speed_factor;
-  };
-  size_t best = 0;
-  for (size_t k = 1; k < beh_.size(); ++k) {
-    if (!std::isfinite(out_.behaviours[k].total)) continue;
-    if (!std::isfinite(out_.behaviours[best].total) || better(k, best)) best = k;
-  }
+  const size_t best = choose(own0);
   if (!std::isfinite(out_.behaviours[best].total)) {
     // Cannot happen with sanitised inputs; documented fallback: keep the last one.
     out_.warnings.push_back("all behaviour costs non-finite: keeping the last command");
@@ -555,7 +651,169 @@ const Decision& Sbmpc::decide(const DecisionInput& in) {
   sort_diag();
   chi_last_ = out_.course_offset_rad;
   u_last_ = out_.speed_factor;
+  if (side_ == 0 && chi_last_ != 0.0) side_ = chi_last_ > 0 ? 1 : -1;
   return out_;
+}
+
+size_t Sbmpc::choose(const OwnKinematics& own0) {
+  (void)own0;
+  const size_t nb = beh_.size(), no = pre_.size();
+  const auto& bc = out_.behaviours;
+  auto better = [&](size_t a, size_t b) {
+    const BehaviourCost& x = bc[a];
+    const BehaviourCost& y = bc[b];
+    if (x.total != y.total) return x.total < y.total;
+    const double ax = std::abs(x.course_offset_rad), ay = std::abs(y.course_offset_rad);
+    if (ax != ay) return ax < ay;
+    if ((x.course_offset_rad >= 0) != (y.course_offset_rad >= 0)) return x.course_offset_rad >= 0;
+    return x.speed_factor > y.speed_factor;
+  };
+  auto argmin = [&](auto allowed) -> int {
+    int best = -1;
+    for (size_t k = 0; k < nb; ++k) {
+      if (!std::isfinite(bc[k].total) || !allowed(k)) continue;
+      if (best < 0 || better(k, size_t(best))) best = static_cast<int>(k);
+    }
+    return best;
+  };
+  auto min_cpa_nom = [&](size_t k) {
+    double d = std::numeric_limits<double>::infinity();
+    for (size_t i = 0; i < no; ++i) d = std::min(d, acc_[k * no + i].cpa_nom - pre_[i].d_safe);
+    return d;
+  };
+  // Available = clear of every branch of every obstacle by d_safe_i and of land.
+  auto clear = [&](size_t k) {
+    if (bc[k].grounding > 0) return false;
+    for (size_t i = 0; i < no; ++i)
+      if (acc_[k * no + i].cpa_all < pre_[i].d_safe) return false;
+    return true;
+  };
+
+  // ---- Rule 17(b) / 8(e): inside d_safe_i with the range closing -------------------
+  if (p_.emergency) {
+    bool emergency = false;
+    for (const auto& pr : pre_) emergency |= pr.range0 < pr.d_safe && pr.range_rate0 < 0;
+    if (emergency) {
+      double chi_max = -kPi;
+      for (const auto& b : beh_) chi_max = std::max(chi_max, b.chi);
+      int best = -1;
+      double best_d = -std::numeric_limits<double>::infinity();
+      for (size_t k = 0; k < nb; ++k) {
+        if (!std::isfinite(bc[k].total) || !(beh_[k].chi == chi_max || beh_[k].u == 0.0))
+          continue;
+        const double d = min_cpa_nom(k);
+        if (best < 0 || d > best_d || (d == best_d && better(k, size_t(best)))) {
+          best = static_cast<int>(k);
+          best_d = d;
+        }
+      }
+      if (best >= 0) {
+        committed_ = false;
+        out_.mode = DecisionMode::kEmergency;
+        return size_t(best);
+      }
+    }
+  }
+
+  // ---- filters: no side reversal against a single vessel; Rule 17(c) -----------------
+  const bool single = no == 1;
+  bool port_ban = false;
+  if (p_.stand_on_no_port)
+    for (const auto& pr : pre_)
+      port_ban |= (pr.s0 == Situation::kCrossingFromPort || pr.s0 == Situation::kOvertaken) &&
+                  !pr.sb0 && pr.range0 < p_.d_close_m;
+  auto allowed = [&](size_t k) {
+    const double c = beh_[k].chi;
+    if (single && side_ != 0 && c != 0.0 && (c > 0) != (side_ > 0)) return false;
+    if (port_ban && c < 0) return false;
+    return true;
+  };
+
+  // ---- commitment --------------------------------------------------------------------
+  bool passed_release = false;
+  if (p_.commit && committed_ && commit_k_ >= 0) {
+    const size_t ck = size_t(commit_k_);
+    bool release = !std::isfinite(bc[ck].total) || bc[ck].grounding > 0;
+    for (const auto& pr : pre_) release |= !commit_ids_.count(pr.id);  // new vessel
+    for (size_t i = 0; i < no; ++i)
+      release |= acc_[ck * no + i].cpa_nom < pre_[i].d_safe;  // the plan no longer clears
+    bool all_passed = true;
+    for (uint64_t id : commit_watch_)
+      for (const auto& pr : pre_)
+        if (pr.id == id && !(pr.range_rate0 > 0 && pr.range0 > p_.d_safe_m)) all_passed = false;
+    if (all_passed) {
+      release = true;
+      passed_release = true;
+    }
+    if (!release) {
+      out_.mode = DecisionMode::kCommitted;
+      return ck;
+    }
+    committed_ = false;
+  }
+
+  int best = argmin(allowed);
+  if (best < 0) best = argmin([](size_t) { return true; });
+  if (best < 0) return nominal_ >= 0 ? size_t(nominal_) : 0;
+  out_.mode = DecisionMode::kCost;
+
+  // ---- hysteresis against the previous manoeuvre --------------------------------------
+  const int last = find_behaviour(chi_last_, u_last_);
+  if (!passed_release && last >= 0 && last != best && is_manoeuvre(size_t(last)) &&
+      allowed(size_t(last)) && std::isfinite(bc[size_t(last)].total) &&
+      bc[size_t(last)].total - bc[size_t(best)].total <= p_.switch_margin) {
+    best = last;
+    out_.mode = DecisionMode::kHeld;
+  }
+
+  // ---- give-way by a readily apparent course change (Rules 8, 14, 15, 16) -------------
+  if (p_.course_change_first && is_manoeuvre(size_t(best))) {
+    bool give_way = false, starboard_only = false;
+    for (const auto& pr : pre_) {
+      if (pr.s0 == Situation::kHeadOn || pr.s0 == Situation::kCrossingFromStarboard)
+        give_way = starboard_only = true;
+      if (pr.s0 == Situation::kOvertaking) give_way = true;
+    }
+    const double c = beh_[size_t(best)].chi, u = beh_[size_t(best)].u;
+    const bool first = chi_last_ == 0.0 && u_last_ == 1.0;
+    const bool not_course = u < 1.0 || (first && std::abs(c) < p_.min_apparent_offset_rad) ||
+                            (starboard_only && c < 0);
+    if (give_way && not_course) {
+      const int alt = argmin([&](size_t k) {
+        const double ck = beh_[k].chi;
+        return allowed(k) && beh_[k].u == 1.0 &&
+               std::abs(ck) >= p_.min_apparent_offset_rad - 1e-9 &&
+               (!starboard_only || ck > 0) && clear(k);
+      });
+      if (alt >= 0) {
+        best = alt;
+        out_.mode = DecisionMode::kCourseChange;
+      } else if (c == 0.0 && u > 0.5) {
+        // No course change available: a speed-only action, but a large one (>= 50 %).
+        const int slow = argmin([&](size_t k) { return beh_[k].chi == 0.0 && beh_[k].u <= 0.5; });
+        if (slow >= 0) best = slow;
+      }
+    }
+  }
+
+  // ---- commit to a manoeuvre ------------------------------------------------------------
+  if (p_.commit && is_manoeuvre(size_t(best))) {
+    committed_ = true;
+    commit_k_ = best;
+    commit_ids_.clear();
+    commit_watch_.clear();
+    for (size_t i = 0; i < no; ++i) {
+      commit_ids_.insert(pre_[i].id);
+      const bool costly = nominal_ >= 0 && acc_[size_t(nominal_) * no + i].total > 0;
+      if (costly || pre_[i].cpa_nom0 < pre_[i].d_safe) commit_watch_.insert(pre_[i].id);
+    }
+    if (commit_watch_.empty() && bc[size_t(best)].worst_valid)
+      commit_watch_.insert(bc[size_t(best)].worst_obstacle);
+    if (commit_watch_.empty()) commit_watch_ = commit_ids_;
+  } else {
+    committed_ = false;
+  }
+  return size_t(best);
 }
 
 }  // namespace pelorus::sbmpc

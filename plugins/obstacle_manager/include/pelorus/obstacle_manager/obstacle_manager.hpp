@@ -30,7 +30,10 @@ enum class Source : uint32_t { kTrack = 1, kTruth = 2 };
 struct Config {
   double t_min_track_s =
       15.0;  ///< t_min^track: a terminated track younger than this is dropped at once
-  double t_lost_max_s = 15.0;  ///< \bar t_lost: a lost obstacle is dropped after this long
+  /// \bar t_lost: a lost obstacle is dropped after this long. 60 s, not the paper's 15 s:
+  /// a track lost mid-avoidance must be kept long enough to finish the avoidance (with
+  /// 15 s a 40 s radar loss of a head-on vessel ended in a 25 m near miss).
+  double t_lost_max_s = 60.0;
   double sample_time_s = 5.0;  ///< T_s of eq. (4) (the SB-MPC period)
   double q_l = 1.0;            ///< exponent of eq. (4), >= 1
   double max_position_sigma_m =

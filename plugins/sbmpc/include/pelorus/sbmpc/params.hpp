@@ -66,6 +66,40 @@ struct Params {
   double stand_on_range_m = 1000.0;
   double stand_on_collision_weight = 0.0;
   double kappa_so = 3.0;
+  /// Rule 17(a)(ii) point: the give-way vessel's action is evidently insufficient (and the
+  /// stand-on role ends) when, with both vessels keeping their present motion (obstacle:
+  /// nominal branch, own ship: behaviour (0, 1)), the predicted CPA is inside d_safe_i,
+  /// the range is at most stand_on_range_m AND the time to that CPA is at most this.
+  double stand_on_tcpa_s = 90.0;
+  /// Rule 17(c): while an obstacle on our port side has a stand-on role (crossing from
+  /// port, overtaking us) and is inside d_close, port course offsets are not chosen.
+  bool stand_on_no_port = true;
+
+  // --- decision layer on top of argmin H (Pelorus extension, see README) ----------------
+  /// Rules 8/14/15/16: with a give-way role present (head-on, crossing from starboard,
+  /// overtaking), a cost-best behaviour that slows down, or that starts a manoeuvre with
+  /// an alteration smaller than min_apparent_offset, or that turns to port against a
+  /// head-on / crossing-from-starboard vessel, is replaced by the cheapest full-speed
+  /// course change of at least min_apparent_offset (starboard only unless the role is
+  /// overtaking) that is *available*: no grounding cost and the predicted CPA on every
+  /// branch of every considered obstacle >= d_safe_i. If none is available, a speed-only
+  /// action is at least a halving of speed.
+  bool course_change_first = true;
+  /// Hysteresis: the previous manoeuvre is kept unless another behaviour is cheaper by more
+  /// than this (about the effort of a first 30 deg starboard alteration, 0.55).
+  double switch_margin = 0.5;
+  /// A chosen manoeuvre is committed and held until a new obstacle is considered, the
+  /// obstacles it was chosen for are passed, or its predicted CPA (any branch) to an
+  /// obstacle falls below d_safe_i (or it would ground).
+  bool commit = true;
+  /// Rule 17(b)/8(e): an obstacle inside d_safe_i with the range closing forces the
+  /// behaviour among {hard starboard (largest offset), stop} with the largest predicted
+  /// nominal-branch CPA.
+  bool emergency = true;
+  /// Rule 17/obstacle gating: an obstacle is considered only after it has been inside
+  /// d_init (until it is beyond d_init + d_init_hysteresis again), so a track first seen far
+  /// away never triggers a manoeuvre there.
+  bool gate_obstacles_at_d_init = true;
 
   // --- effort f (lineage B form) -----------------------------------------------------
   double k_p = 10.5;       ///< K_P (1 - u_m)^2

@@ -92,10 +92,23 @@ struct ObstacleDiag {
   double loss_factor = 1;
   bool stand_on = false;
   bool young = false;  ///< age < min_age_s: not considered
+  bool far = false;    ///< not (yet) inside d_init: not considered
 };
+
+/// How the command was chosen (see README "Decision layer").
+enum class DecisionMode : uint32_t {
+  kInactive = 0,
+  kCost = 1,          ///< argmin H (with the side / Rule 17(c) filters)
+  kHeld = 2,          ///< hysteresis: previous manoeuvre within switch_margin of the best
+  kCommitted = 3,     ///< committed manoeuvre held
+  kCourseChange = 4,  ///< give-way: replaced by an available readily apparent course change
+  kEmergency = 5      ///< Rule 17(b)/8(e) escalation
+};
+const char* to_string(DecisionMode m);
 
 struct Decision {
   bool active = false;
+  DecisionMode mode = DecisionMode::kInactive;
   int chosen = -1;  ///< index into behaviours (always valid once decided)
   double course_offset_rad = 0;
   double speed_factor = 1;
@@ -131,7 +144,8 @@ class Sbmpc {
   };
   struct Pre {  // one obstacle, pre-processed once per decision
     uint64_t id;
-    double l, w_coll, d_safe, d_safe_sq, n0, e0, mu_so, range0;
+    double l, w_coll, d_safe, d_safe_sq, n0, e0, mu_so, range0, range_rate0;
+    double cpa_nom0, tcpa_nom0;  // nominal branch vs behaviour (0, 1)
     Situation s0;
     bool sb0, stand_on, so_candidate, cull_ok[9];
     int nb;
@@ -139,12 +153,18 @@ class Sbmpc {
   };
   struct Acc {  // per (behaviour, obstacle) result
     double total, coll, colregs, trans;
+    // Closest approach over the horizon: any branch / nominal branch (exact below d_close;
+    // +inf when no interval came inside d_close), and the time of the nominal one.
+    double cpa_all, cpa_nom, tcpa_nom;
   };
 
   void predict(size_t k, const DecisionInput& in);
   void evaluate(size_t k);
   void run_all(const DecisionInput& in);
   void sort_diag();
+  size_t choose(const OwnKinematics& own0);
+  bool is_manoeuvre(size_t k) const { return beh_[k].chi != 0.0 || beh_[k].u != 1.0; }
+  int find_behaviour(double chi, double u) const;
 
   Params p_;
   FlagThresholds th_;
@@ -171,6 +191,16 @@ class Sbmpc {
   std::map<uint64_t, Situation> latched_;
   std::set<uint64_t> so_ended_;  // obstacles whose give-way failed: no stand-on again
   bool nominal_done_ = false;
+  // Obstacles that have been inside d_init (gate_obstacles_at_d_init).
+  std::set<uint64_t> inside_;
+  // Commitment (Params::commit): behaviour held, the obstacles considered when it was
+  // chosen (a new one releases it) and those it was chosen for (all passed releases it).
+  bool committed_ = false;
+  int commit_k_ = -1;
+  std::set<uint64_t> commit_ids_, commit_watch_;
+  // Side of the first course offset of the encounter (+1 starboard, -1 port, 0 none);
+  // reset when the planner becomes inactive.
+  int side_ = 0;
   double chi_last_ = 0, u_last_ = 1;
   bool active_ = false;
   Decision out_;

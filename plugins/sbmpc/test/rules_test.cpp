@@ -1,0 +1,417 @@
+// Tests of the decision layer on top of argmin H (README "Decision layer"): Rule 17 stand-on
+// point and 17(c), give-way by a readily apparent course change, overtaking that passes,
+// hysteresis and commitment, the d_init gate, multi-vessel priority, emergency escalation.
+// Each new threshold is tested on both sides. Own ship at the origin heading north (NED)
+// at 5 m/s, course-hold prediction; positive offset = starboard.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "closed_loop.hpp"
+#include "pelorus/marine/vessel_params.hpp"
+#include "pelorus/sbmpc/sbmpc.hpp"
+
+namespace pelorus::sbmpc {
+namespace {
+
+marine::VesselParams vessel() {
+  return marine::telemetron_params();
+}
+
+DecisionInput own_north(double speed = 5) {
+  DecisionInput in;
+  in.own.u = speed;
+  in.hold = {0.0, speed};
+  return in;
+}
+
+ObstacleInput obst(uint64_t id, double n, double e, double speed, double course_deg) {
+  ObstacleInput o;
+  o.id = id;
+  o.north_m = n;
+  o.east_m = e;
+  o.speed_mps = speed;
+  o.course_rad = course_deg * kDeg;
+  o.length_m = 10;
+  o.sigma_speed_mps = 0.1;
+  o.sigma_course_rad = 0.02;
+  return o;
+}
+
+const ObstacleDiag& diag(const Decision& d, uint64_t id) {
+  for (const auto& o : d.obstacles)
+    if (o.id == id) return o;
+  static ObstacleDiag none;
+  ADD_FAILURE() << "no diagnostics for obstacle " << id;
+  return none;
+}
+
+// A vessel crossing from port (heading east) that meets the own ship (north, 5 m/s) at
+// (x, 0) after x / 5 s, at speed u: it starts at (x, -u x / 5).
+ObstacleInput port_crosser(double x, double u, uint64_t id = 1) {
+  return obst(id, x, -u * x / 5.0, u, 90);
+}
+
+// ---- Rule 17(a)(ii) point: CPA < d_safe_i, range <= 1000 m, time to CPA <= 90 s ----------
+TEST(sbmpc_rule17, StandOnEndsOnlyWhenTimeToCpaIsShortNED) {
+  const Params p;
+  for (double x : {460.0, 440.0}) {  // t_cpa 92 s / 88 s, range 650 / 622 m
+    Sbmpc mpc(p, vessel());
+    DecisionInput in = own_north();
+    in.obstacles = {port_crosser(x, 5)};
+    const Decision& d = mpc.decide(in);
+    ASSERT_TRUE(d.active);
+    EXPECT_EQ(diag(d, 1).situation, Situation::kCrossingFromPort);
+    const bool standing = x > 450;
+    EXPECT_EQ(diag(d, 1).stand_on, standing) << x;
+    if (standing) {
+      EXPECT_EQ(d.course_offset_rad, 0.0);
+      EXPECT_EQ(d.speed_factor, 1.0);
+    } else {
+      // Acts (17(a)(ii)), and not to port for a vessel on the port side (17(c)).
+      EXPECT_TRUE(d.course_offset_rad != 0.0 || d.speed_factor != 1.0);
+      EXPECT_GE(d.course_offset_rad, 0.0);
+    }
+  }
+}
+
+TEST(sbmpc_rule17, StandOnEndsOnlyInsideStandOnRangeNED) {
+  const Params p;
+  // A fast give-way vessel (15 m/s): t_cpa 66 / 60 s (both < 90), range 1043 / 949 m.
+  for (double x : {330.0, 300.0}) {
+    Sbmpc mpc(p, vessel());
+    DecisionInput in = own_north();
+    in.obstacles = {port_crosser(x, 15)};
+    const Decision& d = mpc.decide(in);
+    const double range = std::hypot(x, 3 * x);
+    EXPECT_EQ(diag(d, 1).stand_on, range > p.stand_on_range_m) << x;
+  }
+}
+
+TEST(sbmpc_rule17, StandOnKeptWhenGiveWayVesselPassesClearNED) {
+  const Params p;
+  // Same 88 s geometry, but the vessel passes 300 m ahead (CPA ~ 212 m > d_safe_i) or
+  // 150 m ahead (CPA ~ 106 m): only the second ends the stand-on.
+  for (double ahead : {300.0, 150.0}) {
+    Sbmpc mpc(p, vessel());
+    DecisionInput in = own_north();
+    ObstacleInput o = port_crosser(440, 5);
+    o.north_m += ahead;
+    in.obstacles = {o};
+    const Decision& d = mpc.decide(in);
+    EXPECT_EQ(diag(d, 1).stand_on, ahead > 200) << ahead;
+  }
+}
+
+TEST(sbmpc_rule17, OvertakenStandsOnUntilTheRule17PointNED) {
+  const Params p;
+  // Overtaking vessel dead astern, 8 m/s vs our 5: closing 3 m/s. At 1300 m (t_cpa 433 s)
+  // we keep course and speed; at 250 m (t_cpa 83 s) the stand-on ends.
+  for (double r : {1300.0, 250.0}) {
+    Sbmpc mpc(p, vessel());
+    DecisionInput in = own_north();
+    in.obstacles = {obst(1, -r, -20, 8, 0)};
+    const Decision& d = mpc.decide(in);
+    ASSERT_TRUE(d.active);
+    EXPECT_EQ(diag(d, 1).situation, Situation::kOvertaken);
+    EXPECT_EQ(diag(d, 1).stand_on, r > 300) << r;
+    if (r > 300) {
+      EXPECT_EQ(d.course_offset_rad, 0.0);
+      EXPECT_EQ(d.speed_factor, 1.0);
+    }
+  }
+}
+
+TEST(sbmpc_rule17, OvertakenClosedLoopKeepsCourseAndSpeedWhileFar) {
+  Sbmpc mpc(Params{}, vessel());
+  // Overtaking vessel 1400 m astern, slightly to port, on a collision course with our
+  // stern (the 1.3-1.4 km case): no manoeuvre before the Rule 17(a)(ii) point.
+  test::Target t;
+  t.n = -1400;
+  t.e = -10;
+  t.speed = 8;
+  t.course = 0;
+  const test::RunResult r = test::run_closed_loop(mpc, {t}, 600);
+  ASSERT_GT(r.t_first_manoeuvre, 0.0);
+  // Range at first manoeuvre = 1400 - 3 t; the stand-on point is t_cpa <= 90 s (270 m).
+  EXPECT_LE(1400 - 3 * r.t_first_manoeuvre, 300.0);
+  EXPECT_GE(r.min_dist, Params{}.d_safe_m / 2);
+}
+
+TEST(sbmpc_rule17, NoPortAlterationForVesselOnPortSideNED) {
+  // Make port alterations cheap, so that argmin H would take one; Rule 17(c) forbids it
+  // while the stand-on-role vessel on our port side is inside d_close (and allows it when
+  // the rule is switched off).
+  for (bool rule : {true, false}) {
+    Params p;
+    p.k_chi_p = 0;
+    p.k_dchi_p = 0;
+    p.k_chi_sb = 50;
+    p.stand_on_no_port = rule;
+    Sbmpc mpc(p, vessel());
+    DecisionInput in = own_north();
+    in.obstacles = {port_crosser(400, 5)};  // t_cpa 80 s: stand-on ended
+    const Decision& d = mpc.decide(in);
+    ASSERT_FALSE(diag(d, 1).stand_on);
+    if (rule)
+      EXPECT_GE(d.course_offset_rad, 0.0);
+    else
+      EXPECT_LT(d.course_offset_rad, 0.0);
+  }
+}
+
+// ---- give-way by a readily apparent course change -----------------------------------------
+TEST(sbmpc_giveway, SpeedOnlyReplacedByStarboardCourseChangeNED) {
+  // Speed changes free of effort: argmin H slows down for a head-on vessel; the rule
+  // takes the cheapest available starboard course change >= 30 deg instead.
+  for (bool rule : {true, false}) {
+    Params p;
+    p.k_p = 0;
+    p.k_dp = 0;
+    p.course_change_first = rule;
+    Sbmpc mpc(p, vessel());
+    DecisionInput in = own_north();
+    in.obstacles = {obst(1, 1500, 30, 5, 180)};
+    const Decision& d = mpc.decide(in);
+    ASSERT_TRUE(d.active);
+    if (rule) {
+      EXPECT_EQ(d.mode, DecisionMode::kCourseChange);
+      EXPECT_GE(d.course_offset_rad, p.min_apparent_offset_rad - 1e-9);
+      EXPECT_EQ(d.speed_factor, 1.0);
+    } else {
+      EXPECT_EQ(d.course_offset_rad, 0.0);
+      EXPECT_LT(d.speed_factor, 1.0);
+    }
+  }
+}
+
+TEST(sbmpc_giveway, SpeedOnlyOnlyWhenNoCourseChangeIsAvailableAndThenLargeNED) {
+  // Land on both sides (a channel 2 x 150 m wide): every course change grounds, so none is
+  // available; the speed-only action must halve the speed at least, even where a grid
+  // with 0.75 would make a smaller reduction cheapest.
+  for (bool channel : {true, false}) {
+    Params p;
+    p.k_p = 0;
+    p.k_dp = 0;
+    p.speed_factors = {1.0, 0.75, 0.5, 0.0};
+    Sbmpc mpc(p, vessel());
+    if (channel)
+      mpc.set_grounding(GroundingMap({{{-500, 150}, {-500, 3000}, {5000, 3000}, {5000, 150}},
+                                      {{-500, -3000}, {-500, -150}, {5000, -150}, {5000, -3000}}}));
+    DecisionInput in = own_north();
+    in.obstacles = {obst(1, 1500, 30, 5, 180)};
+    const Decision& d = mpc.decide(in);
+    if (channel) {
+      EXPECT_EQ(d.course_offset_rad, 0.0);
+      EXPECT_LE(d.speed_factor, 0.5);
+    } else {
+      EXPECT_GE(d.course_offset_rad, p.min_apparent_offset_rad - 1e-9);
+      EXPECT_EQ(d.speed_factor, 1.0);
+    }
+  }
+}
+
+TEST(sbmpc_giveway, OvertakingPassesInsteadOfTrailingNED) {
+  // A slow vessel dead ahead; slowing down is free, so argmin H would trail behind it.
+  for (bool rule : {true, false}) {
+    Params p;
+    p.k_p = 0;
+    p.k_dp = 0;
+    p.course_change_first = rule;
+    Sbmpc mpc(p, vessel());
+    test::Target t;
+    t.n = 1000;
+    t.speed = 2;
+    const test::RunResult r = test::run_closed_loop(mpc, {t}, 900);
+    std::printf("overtaking rule %d: min %.0f m, min u %.1f\n", int(rule), r.min_dist,
+                r.min_speed_factor);
+    if (rule) {
+      EXPECT_EQ(r.min_speed_factor, 1.0);      // never slowed down
+      EXPECT_FALSE(std::isnan(r.cross_along));  // crossed the target's track line ...
+      EXPECT_GE(r.min_dist, p.d_safe_m);        // ... clear
+    } else {
+      EXPECT_LT(r.min_speed_factor, 1.0);
+    }
+  }
+}
+
+// ---- hysteresis and commitment ------------------------------------------------------------
+TEST(sbmpc_stability, HysteresisKeepsPreviousManoeuvreWithinMargin) {
+  // Commitment off, so every decision is free; over a family of head-on geometries the
+  // planner either takes argmin H or keeps the previous manoeuvre when that costs at most
+  // switch_margin more (mode held). With margin 0 it never holds.
+  for (double margin : {0.5, 0.0}) {
+    Params p;
+    p.commit = false;
+    p.switch_margin = margin;
+    int held = 0;
+    for (int i = 0; i < 12; ++i) {
+      Sbmpc mpc(p, vessel());
+      DecisionInput in = own_north();
+      in.obstacles = {obst(1, 1400, 20, 5, 180)};
+      const Decision& d0 = mpc.decide(in);
+      const double chi0 = d0.course_offset_rad, u0 = d0.speed_factor;
+      ASSERT_TRUE(chi0 != 0 || u0 != 1);
+      in.obstacles = {obst(1, 1400 - 20 * i, 20 + 15 * i, 5, 180 + 2 * i)};
+      const Decision& d = mpc.decide(in);
+      double min_total = 1e300;
+      int last = -1;
+      for (size_t k = 0; k < d.behaviours.size(); ++k) {
+        min_total = std::min(min_total, d.behaviours[k].total);
+        if (d.behaviours[k].course_offset_rad == chi0 && d.behaviours[k].speed_factor == u0)
+          last = int(k);
+      }
+      ASSERT_GE(last, 0);
+      if (d.mode == DecisionMode::kHeld) {
+        ++held;
+        EXPECT_EQ(d.chosen, last);
+        EXPECT_LE(d.behaviours[last].total - min_total, margin + 1e-12);
+        EXPECT_GT(d.behaviours[last].total, min_total);
+      } else if (d.mode == DecisionMode::kCost) {
+        EXPECT_EQ(d.behaviours[d.chosen].total, min_total);
+        EXPECT_GT(d.behaviours[last].total - min_total, margin);
+      }
+    }
+    if (margin > 0)
+      EXPECT_GT(held, 0);
+    else
+      EXPECT_EQ(held, 0);
+  }
+}
+
+TEST(sbmpc_stability, CommittedManoeuvreHeldUntilSituationChanges) {
+  const Params p;
+  Sbmpc mpc(p, vessel());
+  DecisionInput in = own_north();
+  in.obstacles = {obst(1, 1500, 30, 5, 180)};
+  const Decision& d0 = mpc.decide(in);
+  ASSERT_TRUE(d0.course_offset_rad > 0);
+  const double chi0 = d0.course_offset_rad;
+  // Same situation a little later, the obstacle drifted: held.
+  in.obstacles = {obst(1, 1450, 60, 5, 182)};
+  const Decision& d1 = mpc.decide(in);
+  EXPECT_EQ(d1.mode, DecisionMode::kCommitted);
+  EXPECT_EQ(d1.course_offset_rad, chi0);
+  // A new vessel: released (a free decision).
+  in.obstacles.push_back(obst(2, 1200, -900, 5, 90));
+  const Decision& d2 = mpc.decide(in);
+  EXPECT_NE(d2.mode, DecisionMode::kCommitted);
+}
+
+TEST(sbmpc_stability, CommitmentReleasedWhenPlanNoLongerClears) {
+  const Params p;
+  Sbmpc mpc(p, vessel());
+  DecisionInput in = own_north();
+  in.obstacles = {obst(1, 1500, 30, 5, 180)};
+  const double chi0 = mpc.decide(in).course_offset_rad;
+  ASSERT_GT(chi0, 0);
+  // The head-on vessel turns onto a collision course with our committed track (to its
+  // port, towards our new course): the committed behaviour's CPA falls below d_safe.
+  const double a = chi0;  // own ship's new course
+  in.obstacles = {obst(1, 1500 * std::cos(a), 1500 * std::sin(a), 5, 180 + a / kDeg)};
+  const Decision& d = mpc.decide(in);
+  EXPECT_NE(d.mode, DecisionMode::kCommitted);
+  // ... and the same vessel staying clear keeps it committed.
+  Sbmpc mpc2(p, vessel());
+  in.obstacles = {obst(1, 1500, 30, 5, 180)};
+  mpc2.decide(in);
+  in.obstacles = {obst(1, 1450, 30, 5, 180)};
+  EXPECT_EQ(mpc2.decide(in).mode, DecisionMode::kCommitted);
+}
+
+TEST(sbmpc_stability, HeadOnClosedLoopFewSwitchesNoSideReversal) {
+  Sbmpc mpc(Params{}, vessel());
+  test::Target t;
+  t.n = 3000;
+  t.e = 20;
+  t.speed = 5;
+  t.course = kPi;
+  const test::RunResult r = test::run_closed_loop(mpc, {t}, 700);
+  int switches = 0;
+  for (size_t k = 1; k < r.offsets.size(); ++k)
+    switches += r.offsets[k] != r.offsets[k - 1] || r.speed_factors[k] != r.speed_factors[k - 1];
+  std::printf("head-on: %d switches, min %.0f m\n", switches, r.min_dist);
+  EXPECT_LE(switches, 3);
+  EXPECT_FALSE(r.side_flip);
+  EXPECT_GT(r.first_offset, 0.0);
+  EXPECT_GE(r.min_dist, Params{}.d_safe_m);
+  EXPECT_EQ(r.offsets.back(), 0.0);  // back on course after the CPA
+}
+
+// ---- perception: the d_init gate ----------------------------------------------------------
+TEST(sbmpc_perception, TrackBeyondDinitNotConsideredUntilInside) {
+  const Params p;
+  // A harmless vessel at 1500 m keeps the planner active; a second one on a collision
+  // course is at 1900 m (beyond d_init = 1852 m, never inside): not considered.
+  Sbmpc mpc(p, vessel());
+  DecisionInput in = own_north();
+  in.obstacles = {obst(1, 0, 1500, 5, 90), obst(2, 1900, 0, 10, 180)};
+  const Decision& d = mpc.decide(in);
+  ASSERT_TRUE(d.active);
+  EXPECT_TRUE(diag(d, 2).far);
+  EXPECT_EQ(d.course_offset_rad, 0.0);
+  EXPECT_EQ(d.speed_factor, 1.0);
+  // At 1800 m it is inside: considered.
+  in.obstacles[1].north_m = 1800;
+  const Decision& d1 = mpc.decide(in);
+  EXPECT_FALSE(diag(d1, 2).far);
+  // Once inside, it stays considered out to d_init + hysteresis (e.g. 1950 m) ...
+  in.obstacles[1].north_m = 1950;
+  EXPECT_FALSE(diag(mpc.decide(in), 2).far);
+  // ... and not beyond it.
+  in.obstacles[1].north_m = 2100;
+  EXPECT_TRUE(diag(mpc.decide(in), 2).far);
+  // Gate off: considered at 1900 m.
+  Params q = p;
+  q.gate_obstacles_at_d_init = false;
+  Sbmpc mpc2(q, vessel());
+  in.obstacles[1].north_m = 1900;
+  EXPECT_FALSE(diag(mpc2.decide(in), 2).far);
+}
+
+// ---- multi-vessel priority ----------------------------------------------------------------
+TEST(sbmpc_priority, GiveWayObligationSuspendsStandOnForAnotherVesselNED) {
+  const Params p;
+  // Vessel 1 crossing from port, far (stand-on); vessel 2 crossing from starboard on a
+  // collision course (give-way with risk). With 2 present the stand-on for 1 is
+  // suspended; without it, 1 keeps its stand-on.
+  for (bool with_gw : {true, false}) {
+    Sbmpc mpc(p, vessel());
+    DecisionInput in = own_north();
+    in.obstacles = {port_crosser(1300, 5, 1)};
+    if (with_gw) in.obstacles.push_back(obst(2, 1200, 1200, 5, 270));
+    const Decision& d = mpc.decide(in);
+    EXPECT_EQ(diag(d, 1).situation, Situation::kCrossingFromPort);
+    EXPECT_EQ(diag(d, 1).stand_on, !with_gw);
+    if (with_gw) {
+      EXPECT_EQ(diag(d, 2).situation, Situation::kCrossingFromStarboard);
+    }
+  }
+}
+
+// ---- emergency ----------------------------------------------------------------------------
+TEST(sbmpc_emergency, InsideDsafeClosingEscalatesNED) {
+  const Params p;
+  struct Case {
+    double n, course_deg;
+    bool expect;
+  };
+  // 150 m ahead closing / 150 m ahead opening (same way, faster) / 260 m ahead closing.
+  for (const Case& c : {Case{150, 180, true}, Case{150, 0, false}, Case{260, 180, false}}) {
+    Sbmpc mpc(p, vessel());
+    DecisionInput in = own_north();
+    in.obstacles = {obst(1, c.n, 40, c.course_deg == 0 ? 8 : 5, c.course_deg)};
+    in.obstacles[0].age_s = 1e6;
+    const Decision& d = mpc.decide(in);
+    EXPECT_EQ(d.mode == DecisionMode::kEmergency, c.expect) << c.n << " " << c.course_deg;
+    if (c.expect) {
+      double chi_max = 0;
+      for (double o : p.course_offsets_rad) chi_max = std::max(chi_max, o);
+      EXPECT_TRUE(d.course_offset_rad == chi_max || d.speed_factor == 0.0);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace pelorus::sbmpc
