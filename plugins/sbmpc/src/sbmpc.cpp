@@ -264,8 +264,7 @@ void Sbmpc::evaluate(size_t k) {
           a.tcpa_nom = (double(j - 1) + s) * ts;
         }
         if (dmin_sq <= o.d_safe_sq) {
-          const double risk =
-              collision_risk(p_, dmin, (double(j - 1) + s) * ts, o.d_safe);
+          const double risk = collision_risk(p_, dmin, (double(j - 1) + s) * ts, o.d_safe);
           // Mean relative velocity over the interval = chord / T_s.
           c = o.l * o.w_coll * collision_cost(p_, l2 * inv_ts2) * risk;
         }
@@ -422,11 +421,10 @@ const Decision& Sbmpc::decide(const DecisionInput& in) {
     }
     pr.sb0 = encounter_flags(p_, own0, rel0).starboard;
     const double range0 = std::hypot(rel0.r_n, rel0.r_e);
-    pr.range_rate0 =
-        range0 > 0 ? (rel0.r_n * (vn - own0.dir_n * own0.speed) +
-                      rel0.r_e * (ve - own0.dir_e * own0.speed)) /
-                         range0
-                   : -1.0;
+    pr.range_rate0 = range0 > 0 ? (rel0.r_n * (vn - own0.dir_n * own0.speed) +
+                                   rel0.r_e * (ve - own0.dir_e * own0.speed)) /
+                                      range0
+                                : -1.0;
     // Rule 17 candidates; decided below once the nominal own trajectory is known.
     pr.range0 = range0;
     pr.so_candidate = p_.stand_on_range_m > 0 &&
@@ -559,10 +557,10 @@ const Decision& Sbmpc::decide(const DecisionInput& in) {
   // (Rule 17 does not forbid what another rule requires).
   for (auto& pr : pre_) {
     if (pr.so_candidate) {
-      const bool insufficient = nominal_done_ ? (pr.range0 <= p_.stand_on_range_m &&
-                                                 pr.cpa_nom0 < pr.d_safe &&
-                                                 pr.tcpa_nom0 <= p_.stand_on_tcpa_s)
-                                              : pr.range0 <= p_.stand_on_range_m;
+      const bool insufficient =
+          nominal_done_ ? (pr.range0 <= p_.stand_on_range_m && pr.cpa_nom0 < pr.d_safe &&
+                           pr.tcpa_nom0 <= p_.stand_on_tcpa_s)
+                        : pr.range0 <= p_.stand_on_range_m;
       if (insufficient) {
         pr.stand_on = false;
         so_ended_.insert(pr.id);
@@ -699,8 +697,7 @@ size_t Sbmpc::choose(const OwnKinematics& own0) {
       int best = -1;
       double best_d = -std::numeric_limits<double>::infinity();
       for (size_t k = 0; k < nb; ++k) {
-        if (!std::isfinite(bc[k].total) || !(beh_[k].chi == chi_max || beh_[k].u == 0.0))
-          continue;
+        if (!std::isfinite(bc[k].total) || !(beh_[k].chi == chi_max || beh_[k].u == 0.0)) continue;
         const double d = min_cpa_nom(k);
         if (best < 0 || d > best_d || (d == best_d && better(k, size_t(best)))) {
           best = static_cast<int>(k);
@@ -776,14 +773,14 @@ size_t Sbmpc::choose(const OwnKinematics& own0) {
     }
     const double c = beh_[size_t(best)].chi, u = beh_[size_t(best)].u;
     const bool first = chi_last_ == 0.0 && u_last_ == 1.0;
-    const bool not_course = u < 1.0 || (first && std::abs(c) < p_.min_apparent_offset_rad) ||
-                            (starboard_only && c < 0);
+    const bool not_course =
+        u < 1.0 || (first && std::abs(c) < p_.min_apparent_offset_rad) || (starboard_only && c < 0);
     if (give_way && not_course) {
       const int alt = argmin([&](size_t k) {
         const double ck = beh_[k].chi;
         return allowed(k) && beh_[k].u == 1.0 &&
-               std::abs(ck) >= p_.min_apparent_offset_rad - 1e-9 &&
-               (!starboard_only || ck > 0) && clear(k);
+               std::abs(ck) >= p_.min_apparent_offset_rad - 1e-9 && (!starboard_only || ck > 0) &&
+               clear(k);
       });
       if (alt >= 0) {
         best = alt;

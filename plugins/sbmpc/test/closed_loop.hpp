@@ -34,6 +34,8 @@ struct RunResult {
   // Own position when crossing each target's track line, and the target's along-track
   // position then (>0: own passed ahead of the target, <0: astern).
   double cross_along = std::numeric_limits<double>::quiet_NaN();
+  double final_n = 0, final_e = 0;  // own position at the end
+  std::vector<Target> final_targets;
 };
 
 inline RunResult run_closed_loop(
@@ -107,6 +109,9 @@ inline RunResult run_closed_loop(
     }
   }
   r.side_flip = used_sb && used_port;
+  r.final_n = s.north;
+  r.final_e = s.east;
+  r.final_targets = targets;
   return r;
 }
 

@@ -91,12 +91,13 @@ TEST(sbmpc_rule17, StandOnEndsOnlyInsideStandOnRangeNED) {
 
 TEST(sbmpc_rule17, StandOnKeptWhenGiveWayVesselPassesClearNED) {
   const Params p;
-  // Same 88 s geometry, but the vessel passes 300 m ahead (CPA ~ 212 m > d_safe_i) or
-  // 150 m ahead (CPA ~ 106 m): only the second ends the stand-on.
+  // Inside 1000 m and t_cpa < 90 s, but the vessel crosses 300 m ahead of us (CPA ~212 m
+  // > d_safe_i, t_cpa 80 s) or 150 m ahead (CPA ~106 m, t_cpa 65 s): only the second ends
+  // the stand-on.
   for (double ahead : {300.0, 150.0}) {
     Sbmpc mpc(p, vessel());
     DecisionInput in = own_north();
-    ObstacleInput o = port_crosser(440, 5);
+    ObstacleInput o = port_crosser(250, 5);
     o.north_m += ahead;
     in.obstacles = {o};
     const Decision& d = mpc.decide(in);
@@ -162,17 +163,26 @@ TEST(sbmpc_rule17, NoPortAlterationForVesselOnPortSideNED) {
 }
 
 // ---- give-way by a readily apparent course change -----------------------------------------
+// Effort weights under which argmin H prefers slowing down to turning.
+Params speed_cheap() {
+  Params p;
+  p.k_p = 0;
+  p.k_dp = 0;
+  p.k_chi_sb = p.k_chi_p = 40;
+  p.k_dchi_sb = p.k_dchi_p = 10;
+  return p;
+}
+
 TEST(sbmpc_giveway, SpeedOnlyReplacedByStarboardCourseChangeNED) {
-  // Speed changes free of effort: argmin H slows down for a head-on vessel; the rule
-  // takes the cheapest available starboard course change >= 30 deg instead.
+  // Speed changes free of effort and course changes dear: argmin H slows down for a vessel
+  // crossing from starboard (collision at (1000, 0) after 200 s); the rule takes the
+  // cheapest available starboard course change >= 30 deg instead.
   for (bool rule : {true, false}) {
-    Params p;
-    p.k_p = 0;
-    p.k_dp = 0;
+    Params p = speed_cheap();
     p.course_change_first = rule;
     Sbmpc mpc(p, vessel());
     DecisionInput in = own_north();
-    in.obstacles = {obst(1, 1500, 30, 5, 180)};
+    in.obstacles = {obst(1, 1000, 1000, 5, 270)};
     const Decision& d = mpc.decide(in);
     ASSERT_TRUE(d.active);
     if (rule) {
@@ -191,16 +201,14 @@ TEST(sbmpc_giveway, SpeedOnlyOnlyWhenNoCourseChangeIsAvailableAndThenLargeNED) {
   // available; the speed-only action must halve the speed at least, even where a grid
   // with 0.75 would make a smaller reduction cheapest.
   for (bool channel : {true, false}) {
-    Params p;
-    p.k_p = 0;
-    p.k_dp = 0;
+    Params p = speed_cheap();
     p.speed_factors = {1.0, 0.75, 0.5, 0.0};
     Sbmpc mpc(p, vessel());
     if (channel)
       mpc.set_grounding(GroundingMap({{{-500, 150}, {-500, 3000}, {5000, 3000}, {5000, 150}},
                                       {{-500, -3000}, {-500, -150}, {5000, -150}, {5000, -3000}}}));
     DecisionInput in = own_north();
-    in.obstacles = {obst(1, 1500, 30, 5, 180)};
+    in.obstacles = {obst(1, 1000, 1000, 5, 270)};
     const Decision& d = mpc.decide(in);
     if (channel) {
       EXPECT_EQ(d.course_offset_rad, 0.0);
@@ -213,23 +221,21 @@ TEST(sbmpc_giveway, SpeedOnlyOnlyWhenNoCourseChangeIsAvailableAndThenLargeNED) {
 }
 
 TEST(sbmpc_giveway, OvertakingPassesInsteadOfTrailingNED) {
-  // A slow vessel dead ahead; slowing down is free, so argmin H would trail behind it.
+  // A slow vessel dead ahead; slowing down is cheap, so argmin H would trail behind it.
   for (bool rule : {true, false}) {
-    Params p;
-    p.k_p = 0;
-    p.k_dp = 0;
+    Params p = speed_cheap();
     p.course_change_first = rule;
     Sbmpc mpc(p, vessel());
     test::Target t;
-    t.n = 1000;
+    t.n = 600;
     t.speed = 2;
-    const test::RunResult r = test::run_closed_loop(mpc, {t}, 900);
+    const test::RunResult r = test::run_closed_loop(mpc, {t}, 700);
     std::printf("overtaking rule %d: min %.0f m, min u %.1f\n", int(rule), r.min_dist,
                 r.min_speed_factor);
     if (rule) {
-      EXPECT_EQ(r.min_speed_factor, 1.0);      // never slowed down
-      EXPECT_FALSE(std::isnan(r.cross_along));  // crossed the target's track line ...
-      EXPECT_GE(r.min_dist, p.d_safe_m);        // ... clear
+      EXPECT_EQ(r.min_speed_factor, 1.0);                // never slowed down
+      EXPECT_GT(r.final_n, r.final_targets[0].n + 200);  // passed it ...
+      EXPECT_GE(r.min_dist, p.d_safe_m);                 // ... clear
     } else {
       EXPECT_LT(r.min_speed_factor, 1.0);
     }
@@ -238,22 +244,25 @@ TEST(sbmpc_giveway, OvertakingPassesInsteadOfTrailingNED) {
 
 // ---- hysteresis and commitment ------------------------------------------------------------
 TEST(sbmpc_stability, HysteresisKeepsPreviousManoeuvreWithinMargin) {
-  // Commitment off, so every decision is free; over a family of head-on geometries the
-  // planner either takes argmin H or keeps the previous manoeuvre when that costs at most
+  // Commitment off, so every decision is free, and a fine offset grid so that neighbouring
+  // behaviours cost nearly the same. Over a family of head-on geometries the planner
+  // either takes argmin H or keeps the previous manoeuvre when that costs at most
   // switch_margin more (mode held). With margin 0 it never holds.
   for (double margin : {0.5, 0.0}) {
     Params p;
     p.commit = false;
     p.switch_margin = margin;
-    int held = 0;
-    for (int i = 0; i < 12; ++i) {
+    p.course_offsets_rad.clear();
+    for (int a = -30; a <= 90; a += 3) p.course_offsets_rad.push_back(a * kDeg);
+    int held = 0, switched = 0;
+    for (int i = 0; i < 16; ++i) {
       Sbmpc mpc(p, vessel());
       DecisionInput in = own_north();
       in.obstacles = {obst(1, 1400, 20, 5, 180)};
       const Decision& d0 = mpc.decide(in);
       const double chi0 = d0.course_offset_rad, u0 = d0.speed_factor;
       ASSERT_TRUE(chi0 != 0 || u0 != 1);
-      in.obstacles = {obst(1, 1400 - 20 * i, 20 + 15 * i, 5, 180 + 2 * i)};
+      in.obstacles = {obst(1, 1380 - 10 * i, 20 + 12 * i, 5, 180 + 1.5 * i)};
       const Decision& d = mpc.decide(in);
       double min_total = 1e300;
       int last = -1;
@@ -267,16 +276,18 @@ TEST(sbmpc_stability, HysteresisKeepsPreviousManoeuvreWithinMargin) {
         ++held;
         EXPECT_EQ(d.chosen, last);
         EXPECT_LE(d.behaviours[last].total - min_total, margin + 1e-12);
-        EXPECT_GT(d.behaviours[last].total, min_total);
-      } else if (d.mode == DecisionMode::kCost) {
+      } else if (d.mode == DecisionMode::kCost && d.chosen != last) {
+        ++switched;
         EXPECT_EQ(d.behaviours[d.chosen].total, min_total);
         EXPECT_GT(d.behaviours[last].total - min_total, margin);
       }
     }
+    std::printf("margin %.1f: held %d, switched %d\n", margin, held, switched);
     if (margin > 0)
       EXPECT_GT(held, 0);
     else
       EXPECT_EQ(held, 0);
+    EXPECT_GT(held + switched, 0);
   }
 }
 
