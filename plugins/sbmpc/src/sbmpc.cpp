@@ -231,7 +231,10 @@ void Sbmpc::evaluate(size_t k) {
     const int nom_b = o.nb == 9 ? 4 : 0;
     // Rule 17(a)(i): while standing on, the obstacle's give-way is expected, so it adds
     // nothing to keeping course and speed (and kappa_so to everything else, below).
-    const double w_rule = o.stand_on ? 0.0 : 1.0;
+    // A passed obstacle (range opening, outside d_safe) has no COLREGs obligation left:
+    // without this, a vessel that crossed ahead from port and is now on our starboard bow
+    // satisfied Johansen's "SB and CR" predicate and a port turn was bought to shed kappa.
+    const double w_rule = o.stand_on || o.passed0 ? 0.0 : 1.0;
     for (int b = 0; b < o.nb; ++b) {
       const double vn = o.vn[b], ve = o.ve[b];
       double r0n = o.n0 - on[0], r0e = o.e0 - oe[0];
@@ -410,7 +413,8 @@ const Decision& Sbmpc::decide(const DecisionInput& in) {
     const double vn = o.speed_mps * std::cos(o.course_rad),
                  ve = o.speed_mps * std::sin(o.course_rad);
     const Relative rel0{o.north_m - s.north, o.east_m - s.east, vn, ve, o.speed_mps};
-    if (passed(p_, own0, rel0)) {
+    pr.passed0 = passed(p_, own0, rel0);
+    if (pr.passed0) {
       pr.s0 = Situation::kNone;
       latched_.erase(o.id);
     } else if (auto it = latched_.find(o.id); it != latched_.end()) {

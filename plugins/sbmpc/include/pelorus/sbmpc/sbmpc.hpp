@@ -147,7 +147,7 @@ class Sbmpc {
     double l, w_coll, d_safe, d_safe_sq, n0, e0, mu_so, range0, range_rate0;
     double cpa_nom0, tcpa_nom0;  // nominal branch vs behaviour (0, 1)
     Situation s0;
-    bool sb0, stand_on, so_candidate, cull_ok[9];
+    bool sb0, stand_on, so_candidate, passed0, cull_ok[9];
     int nb;
     double vn[9], ve[9], sp[9];
   };
