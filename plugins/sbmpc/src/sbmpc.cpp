@@ -136,6 +136,8 @@ const char* to_string(DecisionMode m) {
       return "course-change";
     case DecisionMode::kEmergency:
       return "emergency";
+    case DecisionMode::kStandOn:
+      return "stand-on";
   }
   return "?";
 }
@@ -224,6 +226,7 @@ void Sbmpc::evaluate(size_t k) {
   const double dclose2 = p_.d_close_m * p_.d_close_m;
   const double chi = beh_[k].chi;
   const size_t no = pre_.size();
+  const bool keep = int(k) == nominal_;
   for (size_t i = 0; i < no; ++i) {
     const Pre& o = pre_[i];
     const double inf = std::numeric_limits<double>::infinity();
@@ -269,7 +272,10 @@ void Sbmpc::evaluate(size_t k) {
         if (dmin_sq <= o.d_safe_sq) {
           const double risk = collision_risk(p_, dmin, (double(j - 1) + s) * ts, o.d_safe);
           // Mean relative velocity over the interval = chord / T_s.
-          c = o.l * o.w_coll * collision_cost(p_, l2 * inv_ts2) * risk;
+          // A stand-on vessel's collision cost is waived only for keeping course and speed
+          // (its give-way is expected against that); a manoeuvre made for another reason
+          // must not steer into it.
+          c = o.l * (keep ? o.w_coll : 1.0) * collision_cost(p_, l2 * inv_ts2) * risk;
         }
         double mu = 0, tau = 0;
         if (d1sq < dclose2) {
@@ -729,6 +735,23 @@ size_t Sbmpc::choose(const OwnKinematics& own0) {
     if (port_ban && c < 0) return false;
     return true;
   };
+
+  // ---- Rule 17(a)(i): keep the present course and speed for an approaching give-way
+  // vessel (also the offset of a manoeuvre made for another vessel: returning to the path
+  // is a course change too), as long as it stays clear of every obstacle ----------------
+  const int last_k = find_behaviour(chi_last_, u_last_);
+  bool standing_on = false;
+  for (const auto& pr : pre_) standing_on |= pr.stand_on && pr.range_rate0 < 0;
+  if (standing_on && last_k >= 0 && std::isfinite(bc[size_t(last_k)].total) &&
+      bc[size_t(last_k)].grounding == 0) {
+    bool clear_last = true;
+    for (size_t i = 0; i < no; ++i)
+      clear_last &= !(acc_[size_t(last_k) * no + i].cpa_nom < pre_[i].d_safe);
+    if (clear_last) {
+      out_.mode = DecisionMode::kStandOn;
+      return size_t(last_k);
+    }
+  }
 
   // ---- commitment --------------------------------------------------------------------
   bool passed_release = false;

@@ -140,6 +140,30 @@ TEST(sbmpc_rule17, OvertakenClosedLoopKeepsCourseAndSpeedWhileFar) {
   EXPECT_GE(r.min_dist, Params{}.d_safe_m / 2);
 }
 
+TEST(sbmpc_rule17, KeepsPresentCourseForApproachingGiveWayVesselNED) {
+  // A manoeuvre made for a head-on vessel that has now passed: with a give-way vessel
+  // approaching from port (stand-on role) the present offset is kept instead of returning
+  // to the path (a course change, 17(a)(i)); without it the planner returns.
+  for (bool with_port : {true, false}) {
+    Sbmpc mpc(Params{}, vessel());
+    DecisionInput in = own_north();
+    in.obstacles = {obst(1, 1500, 30, 5, 180)};
+    const double chi0 = mpc.decide(in).course_offset_rad;
+    ASSERT_GT(chi0, 0.0);
+    in.obstacles = {obst(1, -400, 300, 5, 180)};
+    if (with_port) in.obstacles.push_back(port_crosser(1300, 5, 2));
+    const Decision& d = mpc.decide(in);
+    if (with_port) {
+      EXPECT_TRUE(diag(d, 2).stand_on);
+      EXPECT_EQ(d.mode, DecisionMode::kStandOn);
+      EXPECT_EQ(d.course_offset_rad, chi0);
+    } else {
+      EXPECT_NE(d.mode, DecisionMode::kStandOn);
+      EXPECT_LT(d.course_offset_rad, chi0);  // returning towards the path
+    }
+  }
+}
+
 TEST(sbmpc_rule17, NoPortAlterationForVesselOnPortSideNED) {
   // Make port alterations cheap, so that argmin H would take one; Rule 17(c) forbids it
   // while the stand-on-role vessel on our port side is inside d_close (and allows it when

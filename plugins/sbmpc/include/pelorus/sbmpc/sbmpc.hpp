@@ -102,7 +102,8 @@ enum class DecisionMode : uint32_t {
   kHeld = 2,          ///< hysteresis: previous manoeuvre within switch_margin of the best
   kCommitted = 3,     ///< committed manoeuvre held
   kCourseChange = 4,  ///< give-way: replaced by an available readily apparent course change
-  kEmergency = 5      ///< Rule 17(b)/8(e) escalation
+  kEmergency = 5,     ///< Rule 17(b)/8(e) escalation
+  kStandOn = 6        ///< Rule 17(a)(i): current course and speed kept for a stand-on role
 };
 const char* to_string(DecisionMode m);
 
