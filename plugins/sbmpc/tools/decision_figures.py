@@ -9,7 +9,9 @@ Reads OUT_DIR/runs/*.json (one per run) and prints one Markdown row per OUT_DIR:
   first manoeuvre is a starboard course change (eval `first_manoeuvre_side` starboard,
   i.e. offset >= +15 deg) / port / speed only / none;
 * stand-on kept: obstacles eval classifies crossing-stand-on or overtaken; kept = the Rule 17
-  score has no early-change or port penalty (s17 == s_safety);
+  score loses less than 0.1 to early changes and port turns (s17 > s_safety - 0.1, i.e.
+  less than ~3 deg of course or ~5 % of speed changed while the vessel was beyond
+  r_stand_on = 1100 m; the own ship settling on its own speed after the start costs ~0.06);
 * overtaking: obstacles classified overtaking; passed = the own ship was abeam or ahead of
   the overtaken vessel at the CPA (|alpha_cpa| < 135 deg); time lost = median `time_lost_s`
   of those runs;
@@ -53,7 +55,7 @@ def figures(out_dir):
         for o in d["obstacles"]:
             if o["situation"] in ("crossing_stand_on", "overtaken") and o["s17"] is not None:
                 so_total += 1
-                so_kept += abs(o["s17"] - o["s_safety"]) < 1e-9
+                so_kept += o["s17"] > o["s_safety"] - 0.1
             if o["situation"] == "overtaking" and o["alpha_cpa_deg"] is not None:
                 ot_total += 1
                 ot_passed += abs(o["alpha_cpa_deg"]) < 135
