@@ -156,6 +156,52 @@ TEST(eval_end_to_end, TrackLossDuringTheHeadOnAvoidance) {
   fs::remove_all(out);
 }
 
+// A 40 s loss of the head-on vessel in the middle of the avoidance (issue: with lost
+// obstacles dropped after 15 s the vessels passed at 24.8 m). The obstacle manager keeps the
+// lost vessel open loop for up to 60 s and SB-MPC holds its committed manoeuvre, so the
+// closest approach stays >= d_safe / 2.
+TEST(eval_end_to_end, FortySecondTrackLossMidAvoidanceKeepsHalfDsafe) {
+  fs::path src = PELORUS_SOURCE_DIR;
+  fs::path graph = src / "configs" / "plots.yaml";
+  if (!fs::exists(graph)) FAIL() << graph << " does not exist";
+  const char* bin = std::getenv("PELORUS_BIN");
+  if (!bin || !*bin) bin = EVAL_PELORUS_BIN;
+  fs::path out = fs::temp_directory_path() / ("eval_e2e_trackloss40_" + std::to_string(::getpid()));
+  fs::remove_all(out);
+  fs::create_directories(out);
+  std::vector<std::string> argv = {bin,
+                                   "eval",
+                                   (src / "scenarios/imazu/imazu01.yaml").string(),
+                                   "--graph",
+                                   graph.string(),
+                                   "--seeds",
+                                   "2",
+                                   "--jobs",
+                                   "2",
+                                   "--duration",
+                                   "720",
+                                   "--no-report",
+                                   "--no-png",
+                                   "--discard-recordings",
+                                   "--track-loss",
+                                   "1:600:40",
+                                   "--out",
+                                   out.string()};
+  fs::path log = out / "eval.log";
+  int rc = run_process(argv, log.string());
+  ASSERT_EQ(rc, 0) << slurp(log);
+  Json summary = Json::parse(slurp(out / "summary.json"));
+  ASSERT_EQ(summary.items().size(), 2u);
+  for (const auto& r : summary.items()) {
+    const std::string name = r.find("name")->str();
+    ASSERT_TRUE(r.find("error")->is_null()) << name << ": " << r.find("error")->dump();
+    EXPECT_FALSE(r.find("collision")->boolean()) << name;
+    EXPECT_GE(r.find("min_distance_m")->number(), 0.5 * r.find("d_safe_m")->number()) << name;
+    EXPECT_LT(r.find("first_manoeuvre_time_s")->number(), 600) << name;
+  }
+  fs::remove_all(out);
+}
+
 // The colav-simulator suites (bundled in data/imazu) are a format the README says
 // loads unchanged: every file must run through both shipped graphs with no
 // per-file setting. Short runs: what is checked is that each scenario configures,
