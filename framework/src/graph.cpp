@@ -9,9 +9,28 @@
 #include <set>
 #include <sstream>
 
+#include "yaml_guard.hpp"
+
 namespace pelorus::host {
 
 namespace fs = std::filesystem;
+
+namespace {
+constexpr size_t kMaxIncludeLoads = 256;
+constexpr size_t kMaxIncludeDepth = 32;
+}  // namespace
+
+const char* on_error_name(OnError e) {
+  switch (e) {
+    case OnError::kStop:
+      return "stop";
+    case OnError::kContinue:
+      return "continue";
+    case OnError::kDeactivate:
+      return "deactivate";
+  }
+  return "stop";
+}
 
 std::string Location::str() const {
   if (line <= 0) return file;
@@ -66,23 +85,36 @@ struct Loader {
     return g.nodes.back();
   }
 
+  size_t loads = 0;  // files read, counting repeated includes
+
   void file(const std::string& path_in) {
-    std::string path = fs::weakly_canonical(fs::absolute(path_in)).string();
+    std::error_code ec;
+    fs::path abs = fs::absolute(path_in, ec);
+    std::string path = ec ? path_in : fs::weakly_canonical(abs, ec).string();
+    if (ec) {
+      errors.push_back(path_in + ": cannot resolve the path: " + ec.message());
+      return;
+    }
     if (std::find(stack.begin(), stack.end(), path) != stack.end()) {
       errors.push_back(path + ": include cycle (" + join(stack, " -> ") + " -> " + path + ")");
       return;
     }
-    YAML::Node root;
-    try {
-      root = YAML::LoadFile(path);
-    } catch (const YAML::BadFile&) {
-      errors.push_back(path + ": cannot read file");
-      return;
-    } catch (const YAML::ParserException& e) {
-      errors.push_back(path + ":" + std::to_string(e.mark.line + 1) + ":" +
-                       std::to_string(e.mark.column + 1) + ": YAML syntax error: " + e.msg);
+    // Includes without a cycle can still fan out exponentially (each file
+    // including the next twice): bound the total number of files read.
+    if (++loads > kMaxIncludeLoads) {
+      if (loads == kMaxIncludeLoads + 1)
+        errors.push_back(path + ": more than " + std::to_string(kMaxIncludeLoads) +
+                         " files read through 'include' (is a file included many times over?)");
       return;
     }
+    if (stack.size() >= kMaxIncludeDepth) {
+      errors.push_back(path + ": includes nested deeper than " + std::to_string(kMaxIncludeDepth) +
+                       " levels");
+      return;
+    }
+    std::string text;
+    YAML::Node root;
+    if (!read_text_file(path, text, errors) || !load_yaml_checked(text, path, root, errors)) return;
     if (!root.IsMap()) {
       // An empty file has no node marks; its only sensible location is 1:1.
       const bool empty = !root.IsDefined() || root.IsNull();
@@ -114,11 +146,16 @@ struct Loader {
       else
         errors.push_back(loc_of(path, inc).str() + ": 'include' must be a path or a list of paths");
       for (auto& x : items) {
+        if (!x.IsScalar()) {
+          errors.push_back(loc_of(path, x).str() + ": an include must be a path");
+          continue;
+        }
         fs::path p = x.as<std::string>("");
         if (p.is_relative()) p = fs::path(dir) / p;
-        if (!fs::exists(p)) {
+        std::error_code iec;
+        if (!fs::exists(p, iec)) {
           errors.push_back(loc_of(path, x).str() + ": included file '" + p.string() +
-                           "' not found");
+                           "' not found" + (iec ? " (" + iec.message() + ")" : ""));
           continue;
         }
         file(p.string());
@@ -356,11 +393,15 @@ YAML::Node expand_node(const YAML::Node& n, const std::map<std::string, std::str
       errors.push_back(loc.str() + ": " + err);
       return n;
     }
-    try {
-      return YAML::Load(out);
-    } catch (...) {
-      return YAML::Node(out);
+    // The expanded text is YAML again: bounded like a file (aliases in a variable's value).
+    YAML::Node v;
+    std::vector<std::string> refused;
+    if (load_yaml_checked(out, loc.str(), v, refused)) return v;
+    if (!refused.empty() && refused.front().find("YAML syntax error") == std::string::npos) {
+      errors.push_back(loc.str() + ": value of '" + s + "': " + refused.front());
+      return n;
     }
+    return YAML::Node(out);
   }
   if (n.IsSequence()) {
     YAML::Node r(YAML::NodeType::Sequence);
@@ -370,7 +411,7 @@ YAML::Node expand_node(const YAML::Node& n, const std::map<std::string, std::str
   if (n.IsMap()) {
     YAML::Node r(YAML::NodeType::Map);
     for (auto it = n.begin(); it != n.end(); ++it)
-      r[it->first.as<std::string>()] = expand_node(it->second, vars, loc, errors);
+      r[it->first.as<std::string>("")] = expand_node(it->second, vars, loc, errors);
     return r;
   }
   return n;
@@ -441,13 +482,16 @@ RawGraph load_raw_graph(const std::string& path, const std::vector<std::string>&
   RawGraph g;
   g.file = path;
   Loader l{errors, g, {}};
-  if (!fs::exists(path)) {
-    errors.push_back(path + ": config file not found");
+  std::error_code ec;
+  if (!fs::exists(path, ec)) {
+    errors.push_back(path + ": config file not found" + (ec ? " (" + ec.message() + ")" : ""));
     return g;
   }
-  g.file = fs::weakly_canonical(fs::absolute(path)).string();
+  g.file = fs::weakly_canonical(fs::absolute(path, ec), ec).string();
+  if (ec) g.file = path;
   l.file(path);
-  std::string cwd = fs::current_path().string();
+  std::error_code cwd_ec;
+  std::string cwd = fs::current_path(cwd_ec).string();
   for (const auto& o : overrides) {
     Location loc{"--set " + o, 0, 0};
     auto eq = o.find('=');
@@ -460,10 +504,13 @@ RawGraph load_raw_graph(const std::string& path, const std::vector<std::string>&
     std::string head = o.substr(0, dot), key = o.substr(dot + 1, eq - dot - 1),
                 val = o.substr(eq + 1);
     YAML::Node v;
-    try {
-      v = YAML::Load(val);
-    } catch (...) {
-      v = YAML::Node(val);
+    std::vector<std::string> refused;
+    if (!load_yaml_checked(val, loc.str(), v, refused)) {
+      if (refused.front().find("YAML syntax error") == std::string::npos) {
+        errors.push_back(refused.front());
+        continue;
+      }
+      v = YAML::Node(val);  // not YAML: the text itself
     }
     if (val.empty()) v = YAML::Node("");
     Sourced s{v, loc, cwd};
@@ -516,11 +563,12 @@ Graph resolve_graph(const RawGraph& raw, const PluginRegistry& registry,
       errors.push_back(v.loc.str() + ": variable '" + k + "' must be a scalar");
   }
   // Paths in vars are relative to the file that defines them; resolve those that look like files.
+  std::error_code path_ec;  // a name the OS refuses (too long, ...) is simply not a file
   for (const auto& [k, v] : raw.vars) {
     if (!v.value.IsScalar()) continue;
     const std::string& s = v.value.Scalar();
     if ((s.find('/') != std::string::npos || s.size() > 5) && fs::path(s).is_relative() &&
-        s.find("${") == std::string::npos && fs::exists(fs::path(v.base_dir) / s))
+        s.find("${") == std::string::npos && fs::exists(fs::path(v.base_dir) / s, path_ec))
       g.vars[k] = (fs::path(v.base_dir) / s).lexically_normal().string();
   }
   for (const auto& [k, v] : raw.clock) {
@@ -532,21 +580,41 @@ Graph resolve_graph(const RawGraph& raw, const PluginRegistry& registry,
         errors.push_back(v.loc.str() + ": clock.mode must be 'sim' or 'wall', not '" + m + "'");
       else
         g.clock.mode = m;
+    } else if (k != "realtime_factor" && k != "duration_s" && k != "seed") {
+      // Reached only through --set (the file's keys are checked when it is read).
+      errors.push_back(v.loc.str() + ": unknown clock key '" + k +
+                       "' (expected one of: duration_s, mode, realtime_factor, seed)");
     } else if (!as_double(val, d) || !std::isfinite(d) || d < 0) {
       errors.push_back(v.loc.str() + ": clock." + k + " must be a finite number >= 0");
-    } else if (k == "realtime_factor")
-      g.clock.realtime_factor = d;
-    else if (k == "duration_s")
-      g.clock.duration_s = d;
-    else if (k == "seed")
-      g.clock.seed = uint64_t(d);
+    } else if (k == "realtime_factor") {
+      if (d != 0 && (d < kMinRealtimeFactor || d > kMaxRealtimeFactor))
+        errors.push_back(v.loc.str() + ": clock.realtime_factor = " + fmt_num(d) +
+                         " is out of range (0 = as fast as possible, or [" +
+                         fmt_num(kMinRealtimeFactor) + ", " + fmt_num(kMaxRealtimeFactor) + "])");
+      else
+        g.clock.realtime_factor = d;
+    } else if (k == "duration_s") {
+      if (d > kMaxDurationS)
+        errors.push_back(v.loc.str() + ": clock.duration_s = " + fmt_num(d) +
+                         " s is out of range [0, " + fmt_num(kMaxDurationS) +
+                         "] (0 = until a node requests stop)");
+      else
+        g.clock.duration_s = d;
+    } else if (k == "seed") {
+      if (std::floor(d) != d || d > kMaxSeed)
+        errors.push_back(v.loc.str() + ": clock.seed must be an integer in [0, 2^53], got " +
+                         v.value.as<std::string>(""));
+      else
+        g.clock.seed = uint64_t(d);
+    }
   }
   if (raw.record) {
     YAML::Node r = expand_node(raw.record->value, g.vars, raw.record->loc, errors);
     bool b;
     if (r.IsScalar() && !(as_bool(r, b) && !b) && !r.Scalar().empty()) {
       fs::path p = r.Scalar();
-      if (p.is_relative()) p = fs::current_path() / p;  // recordings land where the user runs
+      if (p.is_relative())
+        p = fs::current_path(path_ec) / p;  // recordings land where the user runs
       g.record_path = p.lexically_normal().string();
     }
   }
@@ -588,14 +656,17 @@ Graph resolve_graph(const RawGraph& raw, const PluginRegistry& registry,
                            : " (known: " + join(known) + ")";
       for (const auto& e : registry.errors()) msg += "\n  note: " + e.path + ": " + e.reason;
       errors.push_back(msg);
+      g.unknown_plugin = true;
       return -1;
     }
     const auto* d = n.plugin->desc;
     if (f.count("rate_hz")) {
       double r = 0;
-      if (!as_double(f["rate_hz"], r) || !std::isfinite(r) || r <= 0 || r > 1e6)
-        errors.push_back(rn.fields.at("rate_hz").loc.str() +
-                         ": rate_hz must be a number in (0, 1e6]");
+      // Bounded below so that the period in ns (and its multiples over a run) fit int64.
+      if (!as_double(f["rate_hz"], r) || !std::isfinite(r) || r < kMinRateHz || r > kMaxRateHz)
+        errors.push_back(rn.fields.at("rate_hz").loc.str() + ": rate_hz must be a number in [" +
+                         fmt_num(kMinRateHz) + ", " + fmt_num(kMaxRateHz) + "] Hz, got " +
+                         f["rate_hz"].as<std::string>("?"));
       else
         n.rate_hz = r;
     }
@@ -612,11 +683,15 @@ Graph resolve_graph(const RawGraph& raw, const PluginRegistry& registry,
     }
     if (f.count("on_error")) {
       std::string p = f["on_error"].as<std::string>("");
-      if (p != "stop" && p != "continue" && p != "deactivate")
-        errors.push_back(rn.fields.at("on_error").loc.str() +
-                         ": on_error must be stop, continue or deactivate");
+      if (p == "stop")
+        n.on_error = OnError::kStop;
+      else if (p == "continue")
+        n.on_error = OnError::kContinue;
+      else if (p == "deactivate")
+        n.on_error = OnError::kDeactivate;
       else
-        n.on_error = p;
+        errors.push_back(rn.fields.at("on_error").loc.str() +
+                         ": on_error must be stop, continue or deactivate, not '" + p + "'");
     }
     // ---- parameters against the plugin's schema
     for (const auto& [k, v] : rn.params) {
@@ -723,6 +798,16 @@ Graph resolve_graph(const RawGraph& raw, const PluginRegistry& registry,
             fs::path p = s;
             if (p.is_relative()) p = fs::path(base) / p;
             s = p.lexically_normal().string();
+            // A required path of a node is an input it reads (a scenario, a vessel file):
+            // "valid" must not be said of a graph that cannot start. (A transport's
+            // required folder may be created by it, so transports are not checked.)
+            std::error_code pec;
+            const bool is_transport = raw.transport && &rn == &*raw.transport;
+            if ((pd.flags & PEL_PARAM_REQUIRED) && !is_transport && !fs::exists(p, pec)) {
+              errors.push_back(where + ": '" + s + "' not found" +
+                               (pec ? " (" + pec.message() + ")" : ""));
+              ok = false;
+            }
           }
           n.strings.push_back(std::make_shared<const std::string>(s));
           out.s = n.strings.back()->c_str();

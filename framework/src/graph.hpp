@@ -49,12 +49,25 @@ struct RawConnection {
   Location loc;
 };
 
+// Ranges that keep every period and deadline in int64 nanoseconds: a period is
+// at most 1e6 s, a run at most 1e9 s (~31 years), so k periods never overflow.
+inline constexpr double kMinRateHz = 1e-6;
+inline constexpr double kMaxRateHz = 1e6;
+inline constexpr double kMaxDurationS = 1e9;
+inline constexpr double kMinRealtimeFactor = 1e-3;
+inline constexpr double kMaxRealtimeFactor = 1e6;
+inline constexpr double kMaxSeed = 9007199254740992.0;  // 2^53: every integer exact in YAML/JSON
+
 struct ClockSettings {
   std::string mode = "sim";    // sim | wall
   double realtime_factor = 0;  // sim only; 0 = as fast as possible
   double duration_s = 0;       // 0 = until a node requests stop (or SIGINT)
   uint64_t seed = 1;
 };
+
+/// What the host does when a node's call fails (the node's `on_error`).
+enum class OnError { kStop, kContinue, kDeactivate };
+const char* on_error_name(OnError e);
 
 struct ResolvedNode {
   std::string name;
@@ -64,7 +77,7 @@ struct ResolvedNode {
   const PluginInfo* plugin = nullptr;
   double rate_hz = 0;
   int trigger_port = -1;
-  std::string on_error = "stop";          // stop | continue | deactivate
+  OnError on_error = OnError::kStop;
   std::vector<pel_param_value_t> params;  // by descriptor index
   // Heap storage for the strings and arrays the param values point into, so
   // that copies and moves of the node never invalidate those pointers.
@@ -117,7 +130,8 @@ struct Graph {
   std::string play_file;                  // recording played into inputs (absolute; empty = none)
   Location play_loc;
   std::vector<PlayRoute> play;
-  std::string resolved_yaml;  // the merged config, for the recording
+  std::string resolved_yaml;    // the merged config, for the recording
+  bool unknown_plugin = false;  // validation failed (also) on a plugin id no library provides
 };
 
 struct RawGraph {
