@@ -1,8 +1,17 @@
 #include "loader.hpp"
 
+#include <dlfcn.h>
+#include <elf.h>
+#include <fcntl.h>
 #include <pelorus/abi/version.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
+#include <cerrno>
+#include <csignal>
+#include <cstring>
 #include <filesystem>
 
 namespace pelorus::host {
@@ -36,13 +45,111 @@ std::string kind_name(uint32_t kind) {
   }
 }
 
+namespace {
+
+// The library being mapped or initialised, for the fault handler.
+std::atomic<const char*> g_loading{nullptr};
+
+void say(const char* s) {
+  ssize_t r = ::write(STDERR_FILENO, s, std::strlen(s));
+  (void)r;
+}
+
+void on_fault(int sig) {
+  if (const char* lib = g_loading.load()) {
+    say("error: plugin library ");
+    say(lib);
+    say(": crashed while loading (");
+    say(sig == SIGBUS ? "SIGBUS" : sig == SIGILL ? "SIGILL" : sig == SIGFPE ? "SIGFPE" : "SIGSEGV");
+    say("); the file is damaged or not built for this host\n");
+    _exit(3);  // kExitPluginLoad
+  }
+  signal(sig, SIG_DFL);
+  raise(sig);
+}
+
+// Catches faults only while a library is being loaded; the previous handlers come back after.
+struct LoadGuard {
+  struct sigaction old[4];
+  static constexpr int kSigs[4] = {SIGSEGV, SIGBUS, SIGILL, SIGFPE};
+  explicit LoadGuard(const std::string& path) {
+    g_loading.store(path.c_str());
+    struct sigaction sa {};
+    sa.sa_handler = on_fault;
+    sigemptyset(&sa.sa_mask);
+    for (int i = 0; i < 4; ++i) sigaction(kSigs[i], &sa, &old[i]);
+  }
+  ~LoadGuard() {
+    for (int i = 0; i < 4; ++i) sigaction(kSigs[i], &old[i], nullptr);
+    g_loading.store(nullptr);
+  }
+};
+
+#if defined(__x86_64__)
+constexpr uint16_t kMachine = EM_X86_64;
+#elif defined(__aarch64__)
+constexpr uint16_t kMachine = EM_AARCH64;
+#else
+constexpr uint16_t kMachine = EM_NONE;  // not checked
+#endif
+
+}  // namespace
+
+std::string check_elf_file(const std::string& path) {
+  int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return std::string("cannot open: ") + std::strerror(errno);
+  struct stat st {};
+  std::string why;
+  Elf64_Ehdr eh{};
+  auto read_at = [&](void* buf, size_t n, uint64_t off) {
+    return ::pread(fd, buf, n, off_t(off)) == ssize_t(n);
+  };
+  auto fmt = [](uint64_t v) { return std::to_string(v); };
+  if (::fstat(fd, &st) != 0) {
+    why = std::string("cannot stat: ") + std::strerror(errno);
+  } else if (!read_at(&eh, sizeof eh, 0) || std::memcmp(eh.e_ident, ELFMAG, SELFMAG) != 0) {
+    why = "not an ELF file (bad magic)";
+  } else if (eh.e_ident[EI_CLASS] != ELFCLASS64 || eh.e_ident[EI_DATA] != ELFDATA2LSB) {
+    why = "not a 64-bit little-endian ELF file";
+  } else if (eh.e_type != ET_DYN) {
+    why = "not a shared object (ELF type " + fmt(eh.e_type) + ")";
+  } else if (kMachine != EM_NONE && eh.e_machine != kMachine) {
+    why = "built for another machine (ELF machine " + fmt(eh.e_machine) + ")";
+  } else if (eh.e_phentsize != sizeof(Elf64_Phdr) || eh.e_phnum == 0 ||
+             eh.e_phoff + uint64_t(eh.e_phnum) * sizeof(Elf64_Phdr) > uint64_t(st.st_size)) {
+    why = "program headers outside the file (truncated?)";
+  } else if (eh.e_shoff != 0 &&
+             eh.e_shoff + uint64_t(eh.e_shnum) * eh.e_shentsize > uint64_t(st.st_size)) {
+    why = "section headers end at byte " + fmt(eh.e_shoff + uint64_t(eh.e_shnum) * eh.e_shentsize) +
+          " but the file has " + fmt(uint64_t(st.st_size)) + " bytes (truncated)";
+  } else {
+    for (uint16_t i = 0; i < eh.e_phnum && why.empty(); ++i) {
+      Elf64_Phdr ph{};
+      if (!read_at(&ph, sizeof ph, eh.e_phoff + uint64_t(i) * sizeof ph)) {
+        why = "cannot read program header " + fmt(i);
+      } else if ((ph.p_type == PT_LOAD || ph.p_type == PT_DYNAMIC) &&
+                 (ph.p_offset > uint64_t(st.st_size) ||
+                  ph.p_filesz > uint64_t(st.st_size) - ph.p_offset)) {
+        why = "segment " + fmt(i) + " ends at byte " + fmt(ph.p_offset + ph.p_filesz) +
+              " but the file has " + fmt(uint64_t(st.st_size)) + " bytes (truncated)";
+      } else if (ph.p_type == PT_LOAD && ph.p_filesz > ph.p_memsz) {
+        why = "segment " + fmt(i) + " is larger in the file than in memory (damaged header)";
+      }
+    }
+  }
+  ::close(fd);
+  return why;
+}
+
 PluginRegistry::~PluginRegistry() {
   for (auto it = libs_.rbegin(); it != libs_.rend(); ++it) {
     if ((*it)->initialised && (*it)->entry->deinit) (*it)->entry->deinit();
   }
 }
 
-void PluginRegistry::scan(const std::vector<std::string>& dirs) {
+void PluginRegistry::scan(const std::vector<std::string>& dirs,
+                          const std::function<bool(const PluginRegistry&)>& enough) {
+  if (enough && enough(*this)) return;
   for (const auto& d : dirs) {
     std::error_code ec;
     if (d.empty() || !fs::is_directory(d, ec)) continue;
@@ -51,7 +158,10 @@ void PluginRegistry::scan(const std::vector<std::string>& dirs) {
       if (e.is_regular_file() && e.path().extension() == ".so") files.push_back(e.path());
     }
     std::sort(files.begin(), files.end());  // deterministic order
-    for (const auto& f : files) load_file(fs::absolute(f).lexically_normal().string());
+    for (const auto& f : files) {
+      load_file(fs::absolute(f, ec).lexically_normal().string());
+      if (enough && enough(*this)) return;
+    }
   }
 }
 
@@ -60,17 +170,24 @@ bool PluginRegistry::load_file(const std::string& path) {
     if (l->path == path) return true;
   auto lib = std::make_unique<LoadedLibrary>();
   lib->path = path;
-  std::error_code ec;
-  lib->lib.load(path, boost::dll::load_mode::rtld_local | boost::dll::load_mode::rtld_now, ec);
-  if (ec) {
-    errors_.push_back({path, "cannot load library: " + ec.message()});
+  if (std::string why = check_elf_file(path); !why.empty()) {
+    errors_.push_back({path, "refused before loading: " + why});
     return false;
   }
-  if (!lib->lib.has(PEL_ENTRY_SYMBOL)) {
+  LoadGuard guard(lib->path);  // until init() and the factory have run
+  dlerror();
+  lib->handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+  if (!lib->handle) {
+    const char* why = dlerror();
+    errors_.push_back({path, std::string("cannot load library: ") + (why ? why : "unknown")});
+    return false;
+  }
+  void* sym = dlsym(lib->handle, PEL_ENTRY_SYMBOL);
+  if (!sym) {
     errors_.push_back({path, "not a Pelorus plugin (no '" PEL_ENTRY_SYMBOL "' symbol)"});
     return false;
   }
-  lib->entry = &lib->lib.get<const pel_plugin_entry_t>(PEL_ENTRY_SYMBOL);
+  lib->entry = static_cast<const pel_plugin_entry_t*>(sym);
   const auto* e = lib->entry;
   // Every field of the 0.x entry is used; a smaller struct cannot be one.
   if (e->struct_size < sizeof(pel_plugin_entry_t)) {

@@ -1,5 +1,13 @@
-// Finds plugin libraries on the plugin path, loads them with Boost.DLL, checks
+// Finds plugin libraries on the plugin path, loads them with dlopen, checks
 // their ABI version and indexes the plugins and commands they provide.
+//
+// A damaged library must not take the host down: before dlopen each file's
+// ELF header and program headers are checked against the file (class, byte
+// order, machine, type, every segment inside the file), so a truncated or
+// overwritten .so is refused naming the file and what is wrong; dlopen's own
+// reason (dlerror) is kept; and a fault while a library's constructors or
+// init() run ends the process with exit 3 naming the library, not a core dump.
+// Commands load only as many libraries (in path order) as they need.
 //
 // Libraries are never unloaded while the registry lives: instances, descriptor
 // strings and function pointers all point into them (see Boost.DLL#68 and
@@ -8,7 +16,7 @@
 
 #include <pelorus/abi/plugin.h>
 
-#include <boost/dll/shared_library.hpp>
+#include <functional>
 #include <map>
 #include <memory>
 #include <string>
@@ -18,7 +26,7 @@ namespace pelorus::host {
 
 struct LoadedLibrary {
   std::string path;
-  boost::dll::shared_library lib;
+  void* handle = nullptr;  // dlopen handle, never closed (see above)
   const pel_plugin_entry_t* entry = nullptr;
   const pel_plugin_factory_t* factory = nullptr;
   bool initialised = false;
@@ -43,8 +51,11 @@ class PluginRegistry {
  public:
   ~PluginRegistry();
   /// Scans each directory (non-recursive) for *.so files, in order; the first
-  /// library to provide an id wins, later duplicates are reported.
-  void scan(const std::vector<std::string>& dirs);
+  /// library to provide an id wins, later duplicates are reported. With
+  /// `enough`, scanning stops as soon as it returns true (checked after each
+  /// library): a command then loads only the libraries it needs.
+  void scan(const std::vector<std::string>& dirs,
+            const std::function<bool(const PluginRegistry&)>& enough = {});
   /// Loads one library file explicitly.
   bool load_file(const std::string& path);
 
@@ -64,5 +75,9 @@ class PluginRegistry {
 };
 
 std::string kind_name(uint32_t kind);
+
+/// Checks that `path` is a whole ELF shared object for this machine before it
+/// is mapped. Returns an empty string if it is, else the reason.
+std::string check_elf_file(const std::string& path);
 
 }  // namespace pelorus::host
