@@ -3,13 +3,19 @@
 #include <pelorus/abi/version.h>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
+#include <unistd.h>
 
+#include <atomic>
+#include <cerrno>
+#include <cmath>
 #include <csignal>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -39,7 +45,8 @@ commands:
   validate CONFIG   check a graph strictly without running it [--set ...] [--plugin-path DIR]
   plugins           list plugins and commands on the plugin path [--path DIR]... [--json]
   export RECORDING  export a recorded topic: --topic NAME [--format csv|jsonl] [--out FILE]
-                    (--list shows the topics)
+                    (--list shows the topics and what is missing; --recover reads an
+                    unfinished or damaged recording up to the damage)
   --version         host and ABI versions
 %s
 exit codes: 0 ok, 1 usage, 2 config error, 3 plugin load/ABI error, 4 runtime failure,
@@ -81,6 +88,14 @@ std::string join_path(const std::vector<std::string>& v) {
   return s;
 }
 
+bool valid_log_level(const std::string& level) {
+  // spdlog maps every unknown name to "off", which would silence errors too.
+  for (const char* l :
+       {"trace", "debug", "info", "warn", "warning", "error", "err", "critical", "off"})
+    if (level == l) return true;
+  return false;
+}
+
 void setup_logging(const std::string& level) {
   static bool done = false;
   if (!done) {
@@ -92,8 +107,46 @@ void setup_logging(const std::string& level) {
   spdlog::set_level(spdlog::level::from_str(level));
 }
 
+void say(const char* s) {
+  ssize_t r = ::write(STDERR_FILENO, s, std::strlen(s));
+  (void)r;
+}
+
+// Async-signal-safe. Before a run there is nothing to flush: exit at once
+// (this also interrupts a long validation). During a run the first signal
+// stops it after the current tick; a second one means a node does not return:
+// exit now, naming it (the recording then lacks its footer; `export --recover`).
 void on_signal(int) {
-  g_stop_requested.store(true);
+  static std::atomic<int> count{0};
+  const int k = ++count;
+  if (!g_running.load()) {
+    say("pelorus: interrupted\n");
+    _exit(kExitInterrupted);
+  }
+  if (k == 1) {
+    g_stop_requested.store(true);
+    return;
+  }
+  const char* node = g_current_node.load();
+  const char* call = g_current_call.load();
+  say("pelorus: interrupted again");
+  if (node) {
+    say(" while node '");
+    say(node);
+    say("' was in ");
+    say(call ? call : "a call");
+    say("()");
+  }
+  say("; exiting now without closing the recording\n");
+  _exit(kExitInterrupted);
+}
+
+void install_signals() {
+  struct sigaction sa {};
+  sa.sa_handler = on_signal;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
 }
 
 void print_load_problems(const PluginRegistry& reg) {
@@ -102,26 +155,51 @@ void print_load_problems(const PluginRegistry& reg) {
 }
 
 // Loads and validates; returns an exit code (0 = graph ready).
-int prepare(const std::string& config, const Common& c, PluginRegistry& reg, Graph& graph) {
+int prepare_unguarded(const std::string& config, const Common& c, PluginRegistry& reg,
+                      Graph& graph) {
   std::vector<std::string> errors;
   RawGraph raw = load_raw_graph(config, c.sets, errors);
   if (!errors.empty()) {
     for (const auto& e : errors) std::cerr << "error: " << e << "\n";
     return kExitConfig;
   }
-  reg.scan(search_path(c.plugin_paths, raw.plugin_paths));
+  // Only the libraries this graph needs: stop scanning once every plugin id it
+  // names is provided (all are scanned when an id is computed from a variable).
+  std::set<std::string> ids;
+  bool computed = false;
+  auto want = [&](const RawNode& n) {
+    auto it = n.fields.find("plugin");
+    if (it == n.fields.end() || !it->second.value.IsScalar()) return;
+    const std::string& id = it->second.value.Scalar();
+    computed |= id.find("${") != std::string::npos;
+    ids.insert(id);
+  };
+  for (const auto& n : raw.nodes) want(n);
+  if (raw.transport) want(*raw.transport);
+  reg.scan(search_path(c.plugin_paths, raw.plugin_paths), [&](const PluginRegistry& r) {
+    if (computed || g_stop_requested.load()) return g_stop_requested.load();
+    for (const auto& id : ids)
+      if (!r.find(id)) return false;
+    return true;
+  });
   graph = resolve_graph(raw, reg, errors);
   if (!errors.empty()) {
-    bool load_problem = false;
-    for (const auto& e : errors) {
-      std::cerr << "error: " << e << "\n";
-      load_problem |= e.find("unknown plugin id") != std::string::npos && !reg.errors().empty();
-    }
+    for (const auto& e : errors) std::cerr << "error: " << e << "\n";
     // An unknown id caused by a library that failed to load (e.g. ABI mismatch) is a load error.
-    return load_problem ? kExitPluginLoad : kExitConfig;
+    return graph.unknown_plugin && !reg.errors().empty() ? kExitPluginLoad : kExitConfig;
   }
   print_load_problems(reg);
   return kExitOk;
+}
+
+int prepare(const std::string& config, const Common& c, PluginRegistry& reg, Graph& graph) {
+  try {
+    return prepare_unguarded(config, c, reg, graph);
+  } catch (const std::exception& e) {
+    // A refusal without a location is still better than an abort.
+    std::cerr << "error: " << config << ": " << e.what() << "\n";
+    return kExitConfig;
+  }
 }
 
 bool take(int& i, int argc, char** argv, std::string& out) {
@@ -156,12 +234,13 @@ int cmd_run(int argc, char** argv, bool validate_only) {
                           "parts\n");
       return 0;
     }
-    auto num = [&](double& d) {
+    auto num = [&](double& d, double max = 1e300) {
       if (!take(i, argc, argv, v)) return false;
       char* end = nullptr;
       d = std::strtod(v.c_str(), &end);
-      if (!end || *end || !std::isfinite(d) || d < 0) {
-        std::cerr << "error: " << a << " expects a number >= 0, got '" << v << "'\n";
+      if (v.empty() || !end || *end || !std::isfinite(d) || d < 0 || d > max) {
+        std::cerr << "error: " << a << " expects a number in [0, " << max << "], got '" << v
+                  << "'\n";
         return false;
       }
       return true;
@@ -174,13 +253,27 @@ int cmd_run(int argc, char** argv, bool validate_only) {
       c.plugin_paths.push_back(v);
     } else if (a == "--log-level") {
       if (!take(i, argc, argv, c.log_level)) return kExitUsage;
+      if (!valid_log_level(c.log_level)) {
+        std::cerr << "error: --log-level must be trace, debug, info, warn, error or off, not '"
+                  << c.log_level << "'\n";
+        return kExitUsage;
+      }
     } else if (!validate_only && a == "--duration") {
-      if (!num(opt.duration_s)) return kExitUsage;
+      if (!num(opt.duration_s, kMaxDurationS)) return kExitUsage;
     } else if (!validate_only && a == "--realtime-factor") {
-      if (!num(opt.realtime_factor)) return kExitUsage;
+      if (!num(opt.realtime_factor, kMaxRealtimeFactor)) return kExitUsage;
+      if (opt.realtime_factor > 0 && opt.realtime_factor < kMinRealtimeFactor) {
+        std::cerr << "error: --realtime-factor must be 0 (as fast as possible) or in ["
+                  << kMinRealtimeFactor << ", " << kMaxRealtimeFactor << "]\n";
+        return kExitUsage;
+      }
     } else if (!validate_only && a == "--seed") {
       double s;
-      if (!num(s)) return kExitUsage;
+      if (!num(s, kMaxSeed)) return kExitUsage;
+      if (std::floor(s) != s) {
+        std::cerr << "error: --seed expects an integer, got '" << v << "'\n";
+        return kExitUsage;
+      }
       opt.seed = int64_t(s);
     } else if (!validate_only && a == "--record") {
       if (!take(i, argc, argv, opt.record_path)) return kExitUsage;
@@ -192,7 +285,7 @@ int cmd_run(int argc, char** argv, bool validate_only) {
     } else if (!validate_only && a == "--process") {
       if (!take(i, argc, argv, opt.process)) return kExitUsage;
     } else if (!validate_only && a == "--peer-timeout") {
-      if (!num(opt.peer_timeout_s)) return kExitUsage;
+      if (!num(opt.peer_timeout_s, kMaxDurationS)) return kExitUsage;
     } else if (!validate_only && a == "--clock") {
       if (!take(i, argc, argv, opt.clock_mode)) return kExitUsage;
       if (opt.clock_mode != "sim" && opt.clock_mode != "wall") {
@@ -421,7 +514,7 @@ std::string field_value(const Field& f, const uint8_t* base, bool json) {
 
 int cmd_export(int argc, char** argv) {
   std::string file, topic, format = "csv", out_path;
-  bool list = false;
+  bool list = false, recover = false;
   for (int i = 0; i < argc; ++i) {
     std::string a = argv[i];
     if (a == "--topic") {
@@ -432,9 +525,16 @@ int cmd_export(int argc, char** argv) {
       if (!take(i, argc, argv, out_path)) return kExitUsage;
     } else if (a == "--list")
       list = true;
+    else if (a == "--recover")
+      recover = true;
     else if (a == "--help" || a == "-h") {
       std::cout << "usage: pelorus export RECORDING (--list | --topic /node/port [--format "
-                   "csv|jsonl] [--out FILE])\n";
+                   "csv|jsonl] [--out FILE]) [--recover]\n"
+                   "  --list     topics and message counts; on an unfinished or damaged "
+                   "recording\n"
+                   "             also what is missing\n"
+                   "  --recover  export what is readable from an unfinished or damaged "
+                   "recording\n";
       return 0;
     } else if (file.empty())
       file = a;
@@ -447,15 +547,36 @@ int cmd_export(int argc, char** argv) {
     std::cerr << "error: usage: pelorus export RECORDING --topic NAME [--format csv|jsonl]\n";
     return kExitUsage;
   }
+  // Warnings go to stderr: stdout carries the CSV/JSONL.
+  setup_logging("warn");
   McapReader r;
   std::string err;
   if (!r.open(file, &err)) {
     std::cerr << "error: " << err << "\n";
     return kExitRuntime;
   }
+  // Verify before writing anything: a CRC mismatch shows only at the end of the data.
+  r.set_recover(recover || list);
+  if (!r.verify(&err)) {
+    std::cerr << "error: " << file << ": " << err << "\n";
+    return kExitRuntime;
+  }
+  const McapIntegrity integrity = r.integrity();
+  if (!integrity.missing.empty() && !list)
+    std::cerr << "warning: " << file << ": " << integrity.missing << "; exporting the "
+              << "messages before byte " << integrity.end_of_data << "\n";
   std::ofstream fout;
-  if (!out_path.empty()) fout.open(out_path);
+  if (!out_path.empty()) {
+    errno = 0;
+    fout.open(out_path, std::ios::binary | std::ios::trunc);
+    if (!fout) {
+      std::cerr << "error: cannot open '" << out_path
+                << "' for writing: " << std::strerror(errno ? errno : ENOENT) << "\n";
+      return kExitRuntime;
+    }
+  }
   std::ostream& out = out_path.empty() ? std::cout : fout;
+  std::map<std::string, size_t> skipped;  // reason -> count (reported once, on stderr)
   bool header_done = false;
   bool found = false;
   std::map<uint16_t, size_t> counts;
@@ -463,21 +584,37 @@ int cmd_export(int argc, char** argv) {
       [&](const McapMessage& m) {
         counts[m.channel]++;
         if (list) return;
-        const auto& ch = r.channels().at(m.channel);
+        auto chit = r.channels().find(m.channel);
+        if (chit == r.channels().end()) {
+          skipped["message names channel " + std::to_string(m.channel) +
+                  ", which no Channel record defines"]++;
+          return;
+        }
+        const auto& ch = chit->second;
         if (ch.topic != topic) return;
         found = true;
         if (ch.encoding == "json") {  // host events such as /_pelorus/links: already JSON
           out << std::string(reinterpret_cast<const char*>(m.data), m.size) << "\n";
           return;
         }
-        std::string sname = r.schemas().at(ch.schema_id).name;
+        auto scit = r.schemas().find(ch.schema_id);
+        if (scit == r.schemas().end()) {
+          skipped["channel " + ch.topic + " names schema " + std::to_string(ch.schema_id) +
+                  ", which no Schema record defines"]++;
+          return;
+        }
+        std::string sname = scit->second.name;
         sname = sname.substr(0, sname.rfind('/'));
         const Schema* s = find_schema(sname);
-        if (!s) return;
+        if (!s) {
+          skipped["schema '" + scit->second.name + "' is unknown to this host"]++;
+          return;
+        }
         MessageBuffer buf;
         std::string e;
         if (!deserialise(*s, m.data, m.size, buf, &e)) {
-          spdlog::warn("message {}: {}", m.sequence, e);
+          if (skipped["malformed messages"]++ < 5)
+            spdlog::warn("message {} at {} ns skipped: {}", m.sequence, m.log_time, e);
           return;
         }
         const auto* base = static_cast<const uint8_t*>(buf.view());
@@ -541,12 +678,37 @@ int cmd_export(int argc, char** argv) {
     std::cerr << "error: " << file << ": " << err << "\n";
     return kExitRuntime;
   }
+  for (const auto& [why, k] : skipped) std::cerr << "warning: " << k << " skipped: " << why << "\n";
   if (list) {
     for (const auto& [id, ch] : r.channels()) {
       std::string sname = r.schemas().count(ch.schema_id) ? r.schemas().at(ch.schema_id).name : "?";
       std::cout << ch.topic << "  " << sname << "  " << counts[id] << " messages\n";
     }
+    if (integrity.orphan_messages)
+      std::cout << "(" << integrity.orphan_messages
+                << " messages name a channel that no Channel record defines)\n";
+    if (!integrity.missing.empty())
+      std::cout << "incomplete: " << integrity.missing << "; the counts above are the messages "
+                << "before byte " << integrity.end_of_data << "\n";
+    else if (!integrity.crc_checked)
+      std::cout << "complete (no data CRC recorded: written by an older host)\n";
+    else
+      std::cout << "complete, data CRC verified\n";
+    std::cout.flush();
+    if (!std::cout) {
+      std::cerr << "error: writing the list failed: " << std::strerror(errno ? errno : EIO) << "\n";
+      return kExitRuntime;
+    }
     return kExitOk;
+  }
+  // Nothing is lost silently: a full disk or a closed pipe fails the export.
+  errno = 0;
+  out.flush();
+  if (fout.is_open()) fout.close();
+  if (!out) {  // a failed close sets the file stream's failbit too
+    std::cerr << "error: writing " << (out_path.empty() ? std::string("stdout") : out_path)
+              << " failed: " << std::strerror(errno ? errno : EIO) << "\n";
+    return kExitRuntime;
   }
   if (!found) {
     std::cerr << "error: no topic '" << topic << "' in " << file << " (see --list)\n";
@@ -583,14 +745,11 @@ int t_run_graph(const pel_tool_host_t*, const char* config, int argc, const char
   return cmd_run(int(argv.size()), argv.data(), false);
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+int main_impl(int argc, char** argv) {
   std::error_code ec;
   g_exe_path = fs::canonical("/proc/self/exe", ec).string();
   if (g_exe_path.empty()) g_exe_path = argv[0];
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
+  install_signals();
   if (argc < 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h" ||
       std::string(argv[1]) == "help") {
     setup_logging("warn");
@@ -621,7 +780,7 @@ int main(int argc, char** argv) {
   setup_logging("info");
   PluginRegistry reg;
   auto dirs = search_path({}, {});
-  reg.scan(dirs);
+  reg.scan(dirs, [&](const PluginRegistry& r) { return r.find_command(cmd) != nullptr; });
   if (const auto* c = reg.find_command(cmd)) {
     g_plugin_path_str = join_path(dirs);
     pel_tool_host_t th{};
@@ -633,11 +792,29 @@ int main(int argc, char** argv) {
     th.plugin_path = g_plugin_path_str.c_str();
     std::vector<const char*> args;
     for (int i = 1; i < argc; ++i) args.push_back(argv[i]);
+    // A command owns its signals (eval stops its workers itself); by default
+    // SIGINT/SIGTERM end it as they end any program.
+    std::signal(SIGINT, SIG_DFL);
+    std::signal(SIGTERM, SIG_DFL);
     return c->desc->run(&th, int(args.size()), args.data());
   }
   std::cerr << "error: unknown command '" << cmd << "' (see pelorus --help)\n";
   print_load_problems(reg);
   return kExitUsage;
+}
+
+}  // namespace
+
+// The error boundary: whatever escapes a command is reported, never an abort.
+int main(int argc, char** argv) {
+  try {
+    return main_impl(argc, argv);
+  } catch (const std::exception& e) {
+    std::cerr << "error: internal error: " << e.what() << "\n";
+  } catch (...) {
+    std::cerr << "error: internal error (unknown exception)\n";
+  }
+  return kExitRuntime;
 }
 
 }  // namespace pelorus::host

@@ -1,6 +1,7 @@
 #include "runtime.hpp"
 
 #include <fnmatch.h>
+#include <pelorus/abi/messages.h>
 #include <pelorus/abi/transport.h>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
@@ -21,8 +22,24 @@
 namespace pelorus::host {
 
 std::atomic<bool> g_stop_requested{false};
+std::atomic<const char*> g_current_node{nullptr};
+std::atomic<const char*> g_current_call{nullptr};
+std::atomic<bool> g_running{false};
 
 namespace {
+
+// Names the node and call in progress, so that a second SIGINT while a plugin
+// hangs can say where (the handler reads the two pointers).
+struct CallScope {
+  CallScope(const std::string& node, const char* call) {
+    g_current_node.store(node.c_str());
+    g_current_call.store(call);
+  }
+  ~CallScope() {
+    g_current_node.store(nullptr);
+    g_current_call.store(nullptr);
+  }
+};
 
 uint64_t splitmix(uint64_t x) {
   x += 0x9E3779B97F4A7C15ull;
@@ -70,6 +87,7 @@ struct NodeRt {
   uint64_t ticks = 0;
   uint64_t periodic_steps = 0;
   uint64_t published = 0, received = 0, errors = 0;
+  std::string publish_error;  // a publish the host refused during the current call
 };
 
 // A connection whose source runs here and whose destination runs elsewhere.
@@ -122,7 +140,8 @@ struct Runtime {
   uint64_t seed = 1;
   bool stop = false;
   std::string stop_reason;
-  int failure = 0;  // exit code if a node failed
+  bool interrupted = false;  // stopped by SIGINT/SIGTERM
+  int failure = 0;           // exit code if a node failed
   uint64_t delivered = 0;
   // distributed runs
   const pel_transport_t* tp = nullptr;
@@ -138,21 +157,38 @@ struct Runtime {
 
   int64_t clock_now() const { return wall ? wall_epoch + now : now; }
 
+  // The first failed write ends the run: a recording with a hole is worse than none.
+  void recording_failed() {
+    if (failure == kExitRuntime && stop_reason.rfind("recording", 0) == 0) return;
+    spdlog::error("recording: {}", rec.error());
+    stop = true;
+    failure = kExitRuntime;
+    stop_reason = "recording failed: " + rec.error();
+  }
+
   // Applies a node's error policy after a failed call. Returns false if the node is now inactive.
   bool handle(NodeRt& n, pel_status_t st, const char* what) {
-    if (st == PEL_OK) return true;
+    std::string reason;
+    if (st == PEL_OK) {
+      if (n.publish_error.empty()) return true;
+      // The call "succeeded" but a publish was refused (a raw-ABI plugin ignoring the status).
+      st = PEL_ERR_INVALID_ARGUMENT;
+      reason = n.publish_error;
+    } else {
+      reason = n.inst->last_error ? n.inst->last_error(n.inst) : "";
+    }
+    n.publish_error.clear();
     n.errors++;
-    std::string reason = n.inst->last_error ? n.inst->last_error(n.inst) : "";
     n.log->error("{} failed (status {}): {}", what, int(st), reason);
-    const std::string& pol = n.spec->on_error;
-    if (pol == "stop") {
+    const OnError pol = n.spec->on_error;
+    if (pol == OnError::kStop) {
       stop = true;
+      if (!failure) stop_reason = "node '" + n.spec->name + "' " + what + " failed: " + reason;
       failure = kExitRuntime;
-      stop_reason = "node '" + n.spec->name + "' " + what + " failed: " + reason;
       return false;
     }
     // A fatal status ends the node even under `continue`: it said it is unusable.
-    if (st == PEL_ERR_FATAL || pol == "deactivate") {
+    if (st == PEL_ERR_FATAL || pol == OnError::kDeactivate) {
       if (st == PEL_ERR_FATAL)
         n.log->error("fatal error: node deactivated");
       else
@@ -178,14 +214,55 @@ struct Runtime {
       if (!n.active) continue;
       n.received++;
       delivered++;
-      if (!handle(n, n.inst->on_input(n.inst, d.port, d.msg->view()), "on_input")) continue;
+      pel_status_t st;
+      {
+        CallScope in(n.spec->name, "on_input");
+        st = n.inst->on_input(n.inst, d.port, d.msg->view());
+      }
+      if (!handle(n, st, "on_input")) continue;
       if (int(d.port) == n.spec->trigger_port) {
         n.ticks++;
-        handle(n, n.inst->step(n.inst, clock_now()), "step");
+        {
+          CallScope in(n.spec->name, "step");
+          st = n.inst->step(n.inst, clock_now());
+        }
+        handle(n, st, "step");
       }
     }
   }
 };
+
+// A vessel state that is not finite poisons everything downstream (and scores
+// as "no collision"): the host refuses it from any node, as a failed publish.
+std::string check_physical_state(const Schema& schema, const void* msg) {
+  auto finite = [](std::initializer_list<double> v) {
+    for (double x : v)
+      if (!std::isfinite(x)) return false;
+    return true;
+  };
+  if (schema.name == "pelorus.msg.NavState") {
+    pel_nav_state_t m;
+    std::memcpy(&m, msg, sizeof m);
+    if ((m.valid & PEL_NAV_VALID_POSITION) && !finite({m.north_m, m.east_m}))
+      return "non-finite position";
+    if ((m.valid & PEL_NAV_VALID_HEADING) && !finite({m.heading_rad})) return "non-finite heading";
+    if ((m.valid & PEL_NAV_VALID_VELOCITY) &&
+        !finite({m.surge_mps, m.sway_mps, m.yaw_rate_radps, m.course_rad, m.speed_mps}))
+      return "non-finite velocity";
+  } else if (schema.name == "pelorus.msg.GroundTruth") {
+    pel_ground_truth_t m;
+    std::memcpy(&m, msg, sizeof m);
+    for (uint32_t i = 0; i < m.vessels.count; ++i) {
+      pel_vessel_truth_t v;
+      std::memcpy(&v, static_cast<const uint8_t*>(m.vessels.data) + size_t(i) * m.vessels.stride,
+                  sizeof v);
+      if (!finite({v.north_m, v.east_m, v.heading_rad, v.course_rad, v.speed_mps, v.v_north_mps,
+                   v.v_east_mps, v.yaw_rate_radps}))
+        return "non-finite state of vessel " + std::to_string(v.id);
+    }
+  }
+  return {};
+}
 
 // ---- host services (C callbacks) --------------------------------------------
 NodeRt& self(const pel_host_t* h) {
@@ -254,9 +331,27 @@ pel_status_t h_publish(const pel_host_t* h, uint32_t port, const void* msg) {
   OutputRoute& out = n.outputs[port];
   if (!out.schema) return PEL_ERR_UNSUPPORTED;
   std::string err = validate_message(*out.schema, msg);
+  if (err.empty()) {
+    err = check_physical_state(*out.schema, msg);
+    if (!err.empty()) {
+      // Not a policy matter: a run whose physics broke down has no valid result.
+      err += " at t = " + fmt::format("{:.3f}", double(rt.now) * 1e-9) + " s";
+      n.log->error("output '{}' ({}): {}", n.spec->plugin->desc->outputs[port].name,
+                   out.schema->name, err);
+      if (!rt.failure) {
+        rt.stop = true;
+        rt.failure = kExitRuntime;
+        rt.stop_reason = "node '" + n.spec->name + "' published a " + err;
+      }
+      return PEL_ERR_INVALID_ARGUMENT;
+    }
+  }
   if (!err.empty()) {
     n.log->error("malformed message on output '{}' ({}): {}",
                  n.spec->plugin->desc->outputs[port].name, out.schema->name, err);
+    // The node's on_error policy applies even if the plugin ignores the status.
+    n.publish_error = "malformed message on output '" +
+                      std::string(n.spec->plugin->desc->outputs[port].name) + "': " + err;
     return PEL_ERR_INVALID_ARGUMENT;
   }
   n.published++;
@@ -269,8 +364,9 @@ pel_status_t h_publish(const pel_host_t* h, uint32_t port, const void* msg) {
   if (out.recorded) {
     pel_header_t hd;
     std::memcpy(&hd, msg, sizeof hd);
-    rt.rec.write_message(out.channel, out.sequence++, uint64_t(rt.clock_now()),
-                         uint64_t(hd.stamp_ns), buf->bytes(), buf->size);
+    if (!rt.rec.write_message(out.channel, out.sequence++, uint64_t(rt.clock_now()),
+                              uint64_t(hd.stamp_ns), buf->bytes(), buf->size))
+      rt.recording_failed();
   }
   for (size_t w : out.remote) {
     RemoteWriter& rw = rt.writers[w];
@@ -480,9 +576,10 @@ void update_links(Runtime& rt) {
       std::string j = "{\"time_ns\": " + std::to_string(rt.clock_now()) + ", \"connection\": \"" +
                       c.text + "\", \"topic\": \"" + c.topic + "\", \"status\": \"" + event +
                       "\", \"matched\": " + std::to_string(st.matched) + "}";
-      rt.rec.write_message(rt.link_channel, rt.link_sequence++, uint64_t(rt.clock_now()),
-                           uint64_t(rt.clock_now()), reinterpret_cast<const uint8_t*>(j.data()),
-                           j.size());
+      if (!rt.rec.write_message(rt.link_channel, rt.link_sequence++, uint64_t(rt.clock_now()),
+                                uint64_t(rt.clock_now()),
+                                reinterpret_cast<const uint8_t*>(j.data()), j.size()))
+        rt.recording_failed();
     }
   }
 }
@@ -499,6 +596,7 @@ std::shared_ptr<spdlog::logger> node_logger(const std::string& name) {
 }  // namespace
 
 int run_graph(Graph& g, const RunOptions& opt) {
+  g_running.store(true);  // a first SIGINT from now on ends the run cleanly
   Runtime rt(g);
   ClockSettings clock = g.clock;
   if (!opt.clock_mode.empty()) clock.mode = opt.clock_mode;
@@ -551,7 +649,11 @@ int run_graph(Graph& g, const RunOptions& opt) {
   if (!record.empty()) {
     std::error_code ec;
     auto parent = std::filesystem::path(record).parent_path();
-    if (!parent.empty()) std::filesystem::create_directories(parent, ec);
+    if (!parent.empty() && !std::filesystem::create_directories(parent, ec) && ec) {
+      // The folder's own errno (EROFS, EACCES, ...), not the ENOENT fopen would report.
+      spdlog::error("cannot create the folder of the recording '{}': {}", record, ec.message());
+      return kExitRuntime;
+    }
     std::string err;
     if (!rt.rec.open(record, &err)) {
       spdlog::error("{}", err);
@@ -743,6 +845,11 @@ int run_graph(Graph& g, const RunOptions& opt) {
       rt.link_channel = rt.rec.add_channel(ls, "/_pelorus/links", "json", {});
     }
   }
+  if (rt.recording && rt.rec.failed()) {
+    spdlog::error("recording: {}", rt.rec.error());
+    rt.rec.close();
+    return kExitRuntime;
+  }
   for (auto& n : rt.nodes) {
     if (!n.local) continue;
     for (uint32_t p = 0; p < n.spec->plugin->desc->output_count; ++p)
@@ -786,7 +893,8 @@ int run_graph(Graph& g, const RunOptions& opt) {
             std::to_string(c.qos.history_depth) + " " + std::to_string(c.qos.deadline_s) + " " +
             std::to_string(c.qos.liveliness_s);
     for (const auto& n : g.nodes)
-      id += "\n" + n.name + " " + n.plugin_id + " " + n.plugin->desc->version + " " + n.on_error;
+      id += "\n" + n.name + " " + n.plugin_id + " " + n.plugin->desc->version + " " +
+            on_error_name(n.on_error);
     return fnv1a(id);
   }();
   uint32_t clock_writer = 0, clock_reader = 0;
@@ -1029,6 +1137,7 @@ int run_graph(Graph& g, const RunOptions& opt) {
       if (got.size() != before) last_progress = nowc;
       if (g_stop_requested.load()) {
         rt.stop_reason = "interrupted";
+        rt.interrupted = true;
         return false;
       }
       if (nowc - last_progress > std::chrono::nanoseconds(peer_timeout_ns)) {
@@ -1081,6 +1190,7 @@ int run_graph(Graph& g, const RunOptions& opt) {
   auto lifecycle = [&](const char* what,
                        pel_status_t (*const pel_plugin_t::*fn)(const pel_plugin_t*)) {
     for (NodeRt* n : created) {
+      CallScope in(n->spec->name, what);
       pel_status_t st = (n->inst->*fn)(n->inst);
       if (st != PEL_OK) {
         spdlog::error("node '{}' ({}): {} failed: {}", n->spec->name, n->spec->plugin_id, what,
@@ -1095,6 +1205,7 @@ int run_graph(Graph& g, const RunOptions& opt) {
   }
   if (result == kExitOk) {
     for (NodeRt* n : created) {
+      CallScope in(n->spec->name, "activate");
       pel_status_t st = n->inst->activate(n->inst);
       if (st != PEL_OK) {
         spdlog::error("node '{}' ({}): activate failed: {}", n->spec->name, n->spec->plugin_id,
@@ -1115,6 +1226,7 @@ int run_graph(Graph& g, const RunOptions& opt) {
       if (g_stop_requested.load() && !rt.stop) {
         rt.stop = true;
         rt.stop_reason = "interrupted";
+        rt.interrupted = true;
         result = kExitInterrupted;
       }
       if (rt.stop && !lockstep) break;
@@ -1138,7 +1250,7 @@ int run_graph(Graph& g, const RunOptions& opt) {
         std::string reason;
         int peer_exit = 0;
         if (!barrier(next, stop, reason, peer_exit)) {
-          if (rt.stop_reason == "interrupted") result = kExitInterrupted;
+          if (rt.interrupted) result = kExitInterrupted;
           break;
         }
         if (stop) {
@@ -1196,7 +1308,12 @@ int run_graph(Graph& g, const RunOptions& opt) {
         if (!n.active || n.period_ns <= 0 || n.next_due != rt.now) continue;
         n.ticks++;
         n.periodic_steps++;
-        rt.handle(n, n.inst->step(n.inst, rt.clock_now()), "step");
+        pel_status_t st;
+        {
+          CallScope in(n.spec->name, "step");
+          st = n.inst->step(n.inst, rt.clock_now());
+        }
+        rt.handle(n, st, "step");
         // Integer schedule: phase 0 plus k periods, so that rates never drift.
         n.next_due = int64_t(n.periodic_steps * uint64_t(n.period_ns));
         rt.drain();
@@ -1210,6 +1327,7 @@ int run_graph(Graph& g, const RunOptions& opt) {
     NodeRt* n = *it;
     if (n->active) {
       n->active = false;
+      CallScope in(n->spec->name, "deactivate");
       if (n->inst->deactivate(n->inst) != PEL_OK)
         spdlog::warn("node '{}': deactivate failed: {}", n->spec->name,
                      n->inst->last_error(n->inst));
@@ -1253,10 +1371,14 @@ int run_graph(Graph& g, const RunOptions& opt) {
       spdlog::warn("transport: deactivate failed: {}", tnode.inst->last_error(tnode.inst));
     tnode.inst->destroy(tnode.inst);
   }
-  if (rt.recording) rt.rec.close();
+  if (rt.recording && !rt.rec.close()) {
+    spdlog::error("recording: {}", rt.rec.error());
+    if (result == kExitOk || result == kExitInterrupted) result = kExitRuntime;
+  }
   double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   spdlog::debug("{} ticks, {} messages delivered, {:.3f} s wall", ticks, rt.delivered, wall_s);
-  if (!record.empty() && result != kExitConfig) spdlog::info("recording: {}", record);
+  if (!record.empty() && result != kExitConfig && !rt.rec.failed())
+    spdlog::info("recording: {}", record);
   return result;
 }
 

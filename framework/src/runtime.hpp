@@ -58,6 +58,12 @@ enum ExitCode {
 
 /// Set from a signal handler; the scheduler stops after the current tick.
 extern std::atomic<bool> g_stop_requested;
+/// The node and plugin call in progress (null between calls), for the signal handler.
+extern std::atomic<const char*> g_current_node;
+extern std::atomic<const char*> g_current_call;
+/// True once the nodes are created: a first signal then stops the run cleanly
+/// (before that, nothing needs flushing and the process exits at once).
+extern std::atomic<bool> g_running;
 
 int run_graph(Graph& graph, const RunOptions& options);
 
