@@ -5,7 +5,9 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cerrno>
+#include <csignal>
 #include <cstring>
 #include <stdexcept>
 
@@ -14,6 +16,31 @@ extern char** environ;
 namespace pelorus::eval {
 
 namespace {
+
+// Children alive now, so that a signal to eval reaches them too (a kill of
+// eval's own pid, as timeout/CI/systemd send, does not reach its workers).
+constexpr int kSlots = 256;
+std::atomic<pid_t> g_children[kSlots];
+std::atomic<bool> g_stop{false};
+
+void remember(pid_t pid) {
+  for (auto& s : g_children) {
+    pid_t none = 0;
+    if (s.compare_exchange_strong(none, pid)) return;
+  }
+}
+void forget(pid_t pid) {
+  for (auto& s : g_children) {
+    pid_t p = pid;
+    if (s.compare_exchange_strong(p, 0)) return;
+  }
+}
+
+void on_stop(int) {
+  g_stop.store(true);
+  for (auto& s : g_children)
+    if (pid_t p = s.load(); p > 0) kill(p, SIGTERM);  // a run then flushes its recording
+}
 
 struct FileActions {
   posix_spawn_file_actions_t fa;
@@ -27,22 +54,43 @@ pid_t spawn(const std::vector<std::string>& argv, posix_spawn_file_actions_t* fa
   for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
   args.push_back(nullptr);
   pid_t pid = 0;
+  if (g_stop.load()) return -1;
   int rc = posix_spawn(&pid, argv[0].c_str(), fa, nullptr, args.data(), environ);
   if (rc != 0) throw std::runtime_error("cannot start " + argv[0] + ": " + std::strerror(rc));
+  remember(pid);
+  // A signal that came between the check above and remember() is forwarded here.
+  if (g_stop.load()) kill(pid, SIGTERM);
   return pid;
 }
 
 int wait_for(pid_t pid) {
+  if (pid < 0) return 130;  // not started: the suite is stopping
   int status = 0;
   while (waitpid(pid, &status, 0) < 0) {
-    if (errno != EINTR) return 127;
+    if (errno != EINTR) {
+      forget(pid);
+      return 127;
+    }
   }
+  forget(pid);
   if (WIFEXITED(status)) return WEXITSTATUS(status);
   if (WIFSIGNALED(status)) return 128 + WTERMSIG(status);
   return 127;
 }
 
 }  // namespace
+
+void install_stop_signals() {
+  struct sigaction sa {};
+  sa.sa_handler = on_stop;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+}
+
+bool stop_requested() {
+  return g_stop.load();
+}
 
 int run_process(const std::vector<std::string>& argv, const std::string& log_path) {
   FileActions f;

@@ -580,7 +580,26 @@ int write_suite_outputs(const std::string& out_dir, const Json& summary, bool re
   return 0;
 }
 
+namespace {
+struct Interrupted {};
+
+// A run counts as done on resume only if it finished and was analysed: a
+// killed or failed run (or a damaged result file) is run again.
+bool finished_ok(const fs::path& p) {
+  std::error_code ec;
+  if (!fs::exists(p, ec)) return false;
+  try {
+    Json j = read_json_file(p);
+    const Json* err = j.find("error");
+    return j.num_or("exit_code", 1) == 0 && !(err && err->is_string());
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+}  // namespace
+
 int eval_main(const std::string& exe, const std::vector<std::string>& args) {
+  install_stop_signals();
   if (!args.empty() && args[0] == "merge")
     return merge_main(exe, std::vector<std::string>(args.begin() + 1, args.end()));
   EvalOptions o;
@@ -650,7 +669,7 @@ int eval_main(const std::string& exe, const std::vector<std::string>& args) {
       j.id.graph = graph;
       j.id.seed = seed;
       j.id.recording = "runs/" + j.id.name + ".mcap";
-      j.done_before = !o.force && fs::exists(out / "runs" / (j.id.name + ".json"));
+      j.done_before = !o.force && finished_ok(out / "runs" / (j.id.name + ".json"));
       if (o.reanalyse && fs::exists(out / j.id.recording)) {
         j.reanalyse = true;
         j.done_before = false;
@@ -706,7 +725,8 @@ int eval_main(const std::string& exe, const std::vector<std::string>& args) {
       size_t k = next.fetch_add(1);
       if (k >= order.size()) return;
       Job& job = jobs[order[k]];
-      if (interrupted) {
+      if (interrupted || stop_requested()) {
+        interrupted = true;
         std::lock_guard<std::mutex> g(mu);
         ++finished;
         cv.notify_all();
@@ -741,6 +761,9 @@ int eval_main(const std::string& exe, const std::vector<std::string>& args) {
                                       (out / job.id.recording).string(), o.duration_s, sets),
                           log.string());
         }
+        // Stopped by a signal to the suite: not a result, re-run on resume.
+        if (stop_requested()) job.id.exit_code = 130;
+        if (job.id.exit_code == 130) throw Interrupted{};
         j = analyse_run(exe, out.string(), job.id, o.topics, o.params, &rob, o.png,
                         job.scenario_source);
         // Radar-chain recordings hold every spoke (~1 GB per run); the JSON
@@ -749,6 +772,8 @@ int eval_main(const std::string& exe, const std::vector<std::string>& args) {
           fs::remove(out / job.id.recording, wec);
           j.set("recording", Json());
         }
+      } catch (const Interrupted&) {
+        job.id.exit_code = 130;
       } catch (const std::exception& e) {
         RunIdentity id = job.id;
         id.exit_code = 127;
@@ -756,6 +781,7 @@ int eval_main(const std::string& exe, const std::vector<std::string>& args) {
         j = run_json(id, nullptr);
         j.set("robustness", rob);
       }
+      if (stop_requested()) job.id.exit_code = 130;  // the analysis itself was cut short
       if (!job.scenario_source.empty()) j.set("scenario_source", job.scenario_source);
       double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       j.set("wall_time_s", wall);

@@ -14,6 +14,12 @@
 
 namespace pelorus::eval {
 
+/// SIGINT/SIGTERM to this process: stop starting children and pass SIGTERM
+/// on to every running one (they flush their recordings and exit 130).
+void install_stop_signals();
+/// True once such a signal came.
+bool stop_requested();
+
 /// Runs argv[0] (a path) with stdout and stderr appended to `log_path`
 /// (empty: inherited). Returns the exit code, 128 + signal if it was killed,
 /// or throws std::runtime_error if it could not be started.
