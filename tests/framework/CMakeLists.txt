@@ -35,3 +35,8 @@ target_include_directories(framework_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/su
 
 # A file-based transport so that distributed runs are tested without a middleware.
 pel_add_plugin(test_spool_transport SOURCES plugins/spool_transport.cpp OUTPUT_DIR ${CMAKE_BINARY_DIR}/test-plugins)
+
+# Hostile input and faults: crashes, hangs, silent data loss (the host, the recorder, export).
+pel_add_gtest(framework_hardening_test SOURCES hardening_test.cpp LIBS pelorus::host)
+target_include_directories(framework_hardening_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/support
+  ${PROJECT_SOURCE_DIR}/framework/src)

@@ -1,9 +1,11 @@
 // Small plugins that exercise the host: a periodic source, a triggered relay,
 // a sink that reports what it saw, a node that fails on purpose, and a node
 // with one parameter of every type. Built only for the framework tests.
+#include <chrono>
 #include <cmath>
 #include <fstream>
 #include <pelorus/sdk/plugin.hpp>
+#include <thread>
 
 // The benchmark builds this same file with its own id prefix (bench/CMakeLists.txt).
 #ifndef PEL_TEST_ID_PREFIX
@@ -123,17 +125,30 @@ class Faulty : public pelorus::Node {
   static pelorus::PluginSpec spec() {
     return pelorus::PluginSpec(PEL_TEST_ID_PREFIX "faulty", PEL_KIND_OTHER)
         .output<pel_tracks_t>("out")
-        .param_string("mode", "throw", "throw | error | malformed | fatal | configure");
+        .output<pel_nav_state_t>("nav")
+        .param_string("mode", "throw", "throw | error | malformed | fatal | configure | hang | nan")
+        .param_string("marker", "", "hang: file created when the step starts to hang");
   }
   using Node::Node;
   void configure() override {
     mode_ = param_string("mode");
+    marker_ = param_string("marker");
     if (mode_ == "configure") throw pelorus::ConfigError("configure refused on purpose");
   }
   void step(int64_t now) override {
     if (mode_ == "throw") throw std::runtime_error("step threw on purpose");
     if (mode_ == "error") throw pelorus::Error("step failed on purpose");
     if (mode_ == "fatal") throw pelorus::Error("fatal on purpose", PEL_ERR_FATAL);
+    if (mode_ == "hang") {
+      if (!marker_.empty()) std::ofstream(marker_) << "hanging\n";
+      for (;;) std::this_thread::sleep_for(std::chrono::seconds(1));
+    }
+    if (mode_ == "nan") {  // a state that blew up, after one good step
+      auto m = pelorus::make_message<pel_nav_state_t>(now);
+      m.valid = PEL_NAV_VALID_POSITION;
+      m.north_m = steps_++ ? std::nan("") : 0.0;
+      publish(1, m);
+    }
     if (mode_ == "malformed") {
       auto t = pelorus::make_message<pel_tracks_t>(now);
       t.tracks.count = 5;  // but no data: the host must refuse it
@@ -143,7 +158,8 @@ class Faulty : public pelorus::Node {
   }
 
  private:
-  std::string mode_;
+  std::string mode_, marker_;
+  int steps_ = 0;
 };
 
 class Params : public pelorus::Node {
