@@ -1149,9 +1149,11 @@ int replay_main(const std::string& exe, const std::vector<std::string>& args) {
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what()
               << "\nreplay needs the run JSON that `pelorus eval` writes next to its recording "
-                 "(scenario, seed, graph); re-running the decision layer open-loop on a field "
-                 "recording needs a recording-player source node, which the framework does not "
-                 "provide yet\n";
+                 "(scenario, seed, graph); to re-run the decision layer open-loop on any "
+                 "recording (a field run too), play its topics into the nodes with a graph's "
+                 "'play:' section, e.g. pelorus run configs/replay-decision.yaml --set "
+                 "vars.recording="
+              << recording << "\n";
     return 1;
   }
   const Json* sc = orig.find("scenario");

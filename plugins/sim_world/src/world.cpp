@@ -22,7 +22,7 @@ namespace {
 // bows, the stern sector beyond 112.5 deg.
 constexpr double kHeadOnSector = 22.5 * sc::kDegToRad;
 constexpr double kSternSector = 112.5 * sc::kDegToRad;
-constexpr double kStartSpeedMargin = 1.1;  // x the model's top speed: a start beyond is refused
+constexpr double kStartSpeedMargin = 3.0;  // x the model's top speed: a start beyond is refused
 
 marine::VesselState initial_state(const sc::StartState& s) {
   marine::VesselState st;
@@ -109,12 +109,13 @@ World::World(sc::Scenario s, const WorldConfig& cfg)
   // autopilot saturates); say so once instead of silently falling short.
   const double vmax = own_.model.max_surge_speed();
   // A start speed far beyond the model's reach makes the integration diverge
-  // (NaN from the first step, scored as "no collision"): refuse it. The 10 %
-  // margin leaves room for a start at full speed with a rounded figure.
+  // (NaN from the first step, scored as "no collision"): refuse it. Starts
+  // somewhat above the top speed are legitimate (bundled encounters start at
+  // 15 m/s with a 9.7 m/s model and slow down), hence the wide margin.
   if (scenario_.own_ship.start.speed_mps > kStartSpeedMargin * vmax) {
     std::ostringstream os;
     os.precision(4);
-    os << scenario_.source_file << ": own ship start speed " << scenario_.own_ship.start.speed_mps
+    os << "own ship start speed " << scenario_.own_ship.start.speed_mps
        << " m/s is beyond what vessel model '" << own_params.name << "' reaches (" << vmax
        << " m/s at full thrust; at most " << kStartSpeedMargin * vmax << " m/s accepted)";
     throw std::runtime_error(os.str());
@@ -146,9 +147,9 @@ World::World(sc::Scenario s, const WorldConfig& cfg)
       if (v.start.speed_mps > kStartSpeedMargin * a.model.max_surge_speed()) {
         std::ostringstream os;
         os.precision(4);
-        os << scenario_.source_file << ": vessel '" << v.name << "' start speed "
-           << v.start.speed_mps << " m/s is beyond what its model reaches ("
-           << a.model.max_surge_speed() << " m/s at full thrust)";
+        os << "vessel '" << v.name << "' start speed " << v.start.speed_mps
+           << " m/s is beyond what its model reaches (" << a.model.max_surge_speed()
+           << " m/s at full thrust)";
         throw std::runtime_error(os.str());
       }
       double top = v.start.speed_mps;

@@ -290,3 +290,22 @@ TEST_F(sim_world_World, SummaryJson) {
   EXPECT_NE(j.find("\"closest_approach_m\""), std::string::npos);
   EXPECT_NE(j.find("a \\\"quoted\\\" name"), std::string::npos);
 }
+
+// A start speed far beyond the model made the state NaN from the first step,
+// which eval then scored as "no collision": it is refused naming the scenario.
+TEST_F(sim_world_World, StartSpeedFarBeyondTheModelIsRefused) {
+  sc::Scenario s = base_scenario();
+  s.own_ship.start.speed_mps = 3000.0;
+  try {
+    World w(s, WorldConfig{});
+    FAIL() << "a 3000 m/s start was accepted";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("own ship start speed 3000 m/s is beyond"),
+              std::string::npos)
+        << e.what();
+  }
+  s.own_ship.start.speed_mps = 15.0;  // above the top speed but reachable downwards: accepted
+  World ok(s, WorldConfig{});
+  ok.advance_to(10.0);
+  EXPECT_TRUE(std::isfinite(ok.nav().north));
+}
