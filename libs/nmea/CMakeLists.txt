@@ -29,7 +29,7 @@ endif()
 
 # libFuzzer target (clang only): cmake -DCMAKE_CXX_COMPILER=clang++ -DPELORUS_NMEA_FUZZ=ON
 option(PELORUS_NMEA_FUZZ "Build the libFuzzer target nmea_fuzz (needs clang)" OFF)
-if(PELORUS_NMEA_FUZZ)
+if(PELORUS_NMEA_FUZZ OR PELORUS_FUZZ)
   add_executable(nmea_fuzz fuzz/nmea_fuzz_target.cpp fuzz/libfuzzer_main.cpp)
   target_link_libraries(nmea_fuzz PRIVATE pelorus_nmea0183)
   target_compile_options(nmea_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)

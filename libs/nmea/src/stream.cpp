@@ -96,8 +96,14 @@ std::vector<DecodedEvent> StreamDecoder::finish() {
 
 void LineSplitter::feed(std::string_view bytes, std::vector<Line>& out) {
   for (char c : bytes) {
-    if (c == '\n') {
-      if (!buf_.empty() && buf_.back() == '\r') buf_.pop_back();
+    // LF, CRLF and CR-only (old Macs, some serial loggers) all end a line; the LF
+    // of a CRLF pair does not end a second, empty one.
+    if (c == '\n' && after_cr_) {
+      after_cr_ = false;
+      continue;
+    }
+    after_cr_ = c == '\r';
+    if (c == '\n' || c == '\r') {
       out.push_back(Line{std::move(buf_), overflowing_});
       buf_.clear();
       overflowing_ = false;

@@ -147,3 +147,16 @@ TEST(NmeaLineSplitter, SplitsAndBoundsLines) {
   ASSERT_TRUE(tail);
   EXPECT_EQ(tail->text, "rest");
 }
+
+TEST(NmeaLineSplitter, CarriageReturnOnlyEndsLinesToo) {
+  LineSplitter s;
+  std::vector<LineSplitter::Line> out;
+  s.feed("$A*00\r$B*00\r", out);
+  s.feed("\n$C*00\r", out);  // a CRLF split across two reads is one line end
+  s.feed("\n", out);
+  ASSERT_EQ(out.size(), 3u);
+  EXPECT_EQ(out[0].text, "$A*00");
+  EXPECT_EQ(out[1].text, "$B*00");
+  EXPECT_EQ(out[2].text, "$C*00");
+  EXPECT_FALSE(s.finish());
+}

@@ -81,6 +81,7 @@ class LineSplitter {
   size_t max_;
   std::string buf_;
   bool overflowing_ = false;
+  bool after_cr_ = false;  // the last byte was a CR (its LF, if any, is part of the same end)
 };
 
 }  // namespace pelorus::nmea
