@@ -51,7 +51,8 @@ bool gunzip(std::span<const uint8_t> in, std::vector<uint8_t>& out, size_t max_o
     const size_t got = chunk.size() - zs.avail_out;
     if (out.size() + got > max_out) {
       inflateEnd(&zs);
-      error = "decompressed capture exceeds " + std::to_string(max_out) + " bytes";
+      error = "decompressed capture exceeds " + std::to_string(max_out) +
+              " bytes (refused: a gzip bomb or not a capture)";
       return false;
     }
     out.insert(out.end(), chunk.begin(), chunk.begin() + long(got));
@@ -174,7 +175,11 @@ bool CaptureReader::open_file(const std::string& path) {
     return false;
   }
   std::vector<uint8_t> img((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
-  if (!open_memory(std::move(img))) {
+  // Real captures inflate about 10-20x; a gzip bomb about 1000x. Bounding by
+  // the compressed size refuses a bomb before it takes gigabytes of memory.
+  const size_t bound =
+      std::min(size_t(4) << 30, std::max(size_t(256) << 20, img.size() * size_t(100)));
+  if (!open_memory(std::move(img), bound)) {
     error_ = path + ": " + error_;
     return false;
   }
