@@ -53,3 +53,17 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/PelorusConfig.cmake
               ${CMAKE_CURRENT_BINARY_DIR}/PelorusConfigVersion.cmake
               cmake/PelorusPluginHelpers.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/Pelorus)
+
+# ---- fuzzing (clang + libFuzzer; off by default; see scripts/fuzz.sh) -------------------------
+if(PELORUS_FUZZ)
+  foreach(t graph mcap)
+    add_executable(host_fuzz_${t} fuzz/fuzz_${t}.cpp ${PELORUS_HOST_SOURCES})
+    target_include_directories(host_fuzz_${t} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include
+                                                      ${CMAKE_CURRENT_SOURCE_DIR}/src)
+    target_compile_definitions(host_fuzz_${t} PRIVATE PELORUS_VERSION="${PROJECT_VERSION}")
+    target_compile_options(host_fuzz_${t} PRIVATE -fsanitize=fuzzer,address,undefined -g)
+    target_link_options(host_fuzz_${t} PRIVATE -fsanitize=fuzzer,address,undefined)
+    target_link_libraries(host_fuzz_${t} PRIVATE pelorus_sdk yaml-cpp spdlog::spdlog fmt::fmt
+                                                 Boost::boost ${CMAKE_DL_LIBS} Threads::Threads)
+  endforeach()
+endif()

@@ -25,3 +25,13 @@ if(PELORUS_BUILD_TESTS)
             test/generator_test.cpp
     LIBS pelorus_scenario pelorus::marine)
 endif()
+
+# libFuzzer target (clang only, PELORUS_FUZZ; see scripts/fuzz.sh).
+if(PELORUS_FUZZ)
+  add_executable(scenario_fuzz fuzz/fuzz_scenario.cpp src/geometry.cpp src/yaml_reader.cpp
+                               src/loader.cpp src/colav_simulator.cpp src/writer.cpp src/land_csv.cpp)
+  target_include_directories(scenario_fuzz PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+  target_link_libraries(scenario_fuzz PRIVATE yaml-cpp fmt::fmt)
+  target_compile_options(scenario_fuzz PRIVATE -fsanitize=fuzzer,address,undefined -g)
+  target_link_options(scenario_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
+endif()
