@@ -175,19 +175,26 @@ bool PluginRegistry::load_file(const std::string& path) {
     return false;
   }
   LoadGuard guard(lib->path);  // until init() and the factory have run
-  dlerror();
-  lib->handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
-  if (!lib->handle) {
-    const char* why = dlerror();
-    errors_.push_back({path, std::string("cannot load library: ") + (why ? why : "unknown")});
+  std::error_code ec;
+  lib->lib.load(path, boost::dll::load_mode::rtld_local | boost::dll::load_mode::rtld_now, ec);
+  if (ec) {
+    // Boost.DLL turns every dlopen failure into one error code ("Bad file
+    // descriptor"); the loader's reason (missing dependency, undefined symbol,
+    // wrong class) is what a user needs, so ask the loader again: a failed
+    // dlopen maps nothing and has no side effect.
+    dlerror();
+    void* again = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+    const char* why = again ? nullptr : dlerror();
+    std::string reason = why ? std::string(why) : ec.message();
+    if (again) dlclose(again);
+    errors_.push_back({path, "cannot load library: " + reason});
     return false;
   }
-  void* sym = dlsym(lib->handle, PEL_ENTRY_SYMBOL);
-  if (!sym) {
+  if (!lib->lib.has(PEL_ENTRY_SYMBOL)) {
     errors_.push_back({path, "not a Pelorus plugin (no '" PEL_ENTRY_SYMBOL "' symbol)"});
     return false;
   }
-  lib->entry = static_cast<const pel_plugin_entry_t*>(sym);
+  lib->entry = &lib->lib.get<const pel_plugin_entry_t>(PEL_ENTRY_SYMBOL);
   const auto* e = lib->entry;
   // Every field of the 0.x entry is used; a smaller struct cannot be one.
   if (e->struct_size < sizeof(pel_plugin_entry_t)) {

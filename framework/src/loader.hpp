@@ -1,11 +1,11 @@
-// Finds plugin libraries on the plugin path, loads them with dlopen, checks
+// Finds plugin libraries on the plugin path, loads them with Boost.DLL, checks
 // their ABI version and indexes the plugins and commands they provide.
 //
 // A damaged library must not take the host down: before dlopen each file's
 // ELF header and program headers are checked against the file (class, byte
 // order, machine, type, every segment inside the file), so a truncated or
-// overwritten .so is refused naming the file and what is wrong; dlopen's own
-// reason (dlerror) is kept; and a fault while a library's constructors or
+// overwritten .so is refused naming the file and what is wrong; the dynamic
+// loader's own reason is kept (Boost.DLL reports only an error code); and a fault while a library's constructors or
 // init() run ends the process with exit 3 naming the library, not a core dump.
 // Commands load only as many libraries (in path order) as they need.
 //
@@ -15,6 +15,8 @@
 #pragma once
 
 #include <pelorus/abi/plugin.h>
+
+#include <boost/dll/shared_library.hpp>
 
 #include <functional>
 #include <map>
@@ -26,7 +28,7 @@ namespace pelorus::host {
 
 struct LoadedLibrary {
   std::string path;
-  void* handle = nullptr;  // dlopen handle, never closed (see above)
+  boost::dll::shared_library lib;  // never unloaded while the registry lives (see above)
   const pel_plugin_entry_t* entry = nullptr;
   const pel_plugin_factory_t* factory = nullptr;
   bool initialised = false;
