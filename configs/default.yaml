@@ -8,12 +8,29 @@
 # Swap perception with one line: `perception: truth` (configs/ground-truth.yaml) feeds
 # the simulator's ground truth straight to the obstacle manager; `perception: plots`
 # (configs/plots.yaml) replaces the spoke-level radar by the fast plot-level model.
+#
+# The world: `world: realistic` (default) or `world: ideal` switches the whole bundle
+# (scenarios/README.md, "Worlds"):
+#   realistic  radar plots with the paper's field error budget (Table II: sigma_r 20 m,
+#              sigma_theta 2.3 deg as the effective plot error: beam width, target extent,
+#              heading and GNSS errors), sea state 3 with residual sea-clutter plots at the
+#              density measured on the Autoferry radar (4.5 per km^2, 50-1000 m around the
+#              own ship, ~14 per scan), the tracker's clutter density set to that model;
+#              the simulated own hull differs from the vessel file SB-MPC and the autopilot use
+#              (+-15 % mass/inertia, damping, thrust per seed), a current up to 0.3 m/s in a
+#              random direction per seed, Seapath 330+ navigation noise where the scenario
+#              gives none.
+#   ideal      the radar renders the geometry almost exactly, sea state 2 gives no clutter
+#              plots, the hull is the vessel file, no current beyond the scenario's.
+# Seeds: seed k > 0 also varies the scenario (other vessels' timing, track, course, speed;
+# own start heading); seed 0 is the nominal scenario (sim.perturb_seed = ${seed}).
 schema: pelorus.graph/1
 name: default
 vars:
   scenario: ../scenarios/paper/fig4_noncooperating_headon_crossing_port.yaml
   vessel: vessels/telemetron.yaml
   perception: radar          # radar | plots | truth
+  world: realistic           # realistic | ideal
 clock: {mode: sim, seed: 1}
 # Raw radar video is ~0.8 GB per run; keep it out of the recording unless asked
 # for (`--set` cannot clear a list: record it with an overlay without this key).
@@ -23,7 +40,14 @@ nodes:
   sim:
     plugin: org.pelorus.sim_world
     rate_hz: 10
-    params: {scenario: "${scenario}", dt: 0.05, default_own_vessel: "${vessel}"}
+    params:
+      scenario: "${scenario}"
+      dt: 0.05
+      default_own_vessel: "${vessel}"
+      perturb_seed: "${seed}"
+      model_mismatch_frac: "${world} == realistic ? 0.15 : 0"
+      current_max_mps: "${world} == realistic ? 0.3 : 0"
+      default_nav_noise: "${world} == realistic"
   guidance:
     plugin: org.pelorus.los_guidance
     trigger: nav
@@ -38,21 +62,36 @@ nodes:
     plugin: org.pelorus.radar_simrad.simulator
     enabled: "${perception} == radar"
     rate_hz: 20
-    params: {scenario: "${scenario}"}
+    params:
+      scenario: "${scenario}"
+      sea_state: "${world} == realistic ? 3 : 2"
+      range_jitter_m: "${world} == realistic ? 20 : 0"
+      bearing_jitter_deg: "${world} == realistic ? 2.3 : 0"
+      false_plots_per_scan: "${world} == realistic ? 14.1 : 0"
+      false_plot_min_range_m: "${world} == realistic ? 50 : 200"
+      false_plot_max_range_m: "${world} == realistic ? 1000 : 0"
   plots:
     plugin: org.pelorus.radar_simrad.plot_extractor
     enabled: "${perception} == radar"
     trigger: spokes
+    params: {scenario: "${scenario}"}   # masks the scenario's land (none in open water)
   plot_sim:
     plugin: org.pelorus.radar_simrad.plot_simulator
     enabled: "${perception} == plots"
     rate_hz: 10
+    params:
+      false_plots_per_scan: "${world} == realistic ? 14.1 : 0"
+      false_plot_min_range_m: "${world} == realistic ? 50 : 200"
+      false_plot_max_range_m: "${world} == realistic ? 1000 : 0"
   tracker:
     plugin: org.pelorus.ipda
     enabled: "${perception} != truth"
     trigger: plots
-    # One set for the simulated Simrad 4G (spoke and plot models): configs/tracking/simrad4g-sim.yaml
-    params: {clutter_density: 1.0e-6, init_exclusion_probability: 0.999999}
+    # One set for the simulated Simrad 4G (spoke and plot models): configs/tracking/simrad4g-sim.yaml.
+    # Realistic world: the clutter density is the radar model's (4.5e-6 /m^2 = 4.5 per km^2).
+    params:
+      clutter_density: "${world} == realistic ? 4.5e-6 : 1.0e-6"
+      init_exclusion_probability: 0.999999
 
   # ---- decision
   obstacles:

@@ -182,6 +182,8 @@ int cmd_run(int argc, char** argv, bool validate_only) {
       double s;
       if (!num(s)) return kExitUsage;
       opt.seed = int64_t(s);
+      // Also the graph's clock.seed, so that ${seed} in the graph is this seed.
+      c.sets.push_back("clock.seed=" + std::to_string(opt.seed));
     } else if (!validate_only && a == "--record") {
       if (!take(i, argc, argv, opt.record_path)) return kExitUsage;
     } else if (!validate_only && a == "--no-record")

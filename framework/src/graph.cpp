@@ -331,18 +331,42 @@ bool expand(const std::string& in, const std::map<std::string, std::string>& var
       out += in[i++];
     }
   }
+  auto trim = [](std::string s) {
+    s.erase(0, s.find_first_not_of(' '));
+    s.erase(s.find_last_not_of(' ') + 1);
+    return s;
+  };
+  // "COND ? A : B" picks a value by a comparison, so that one variable can set a
+  // bundle of numbers (e.g. vars.world: ideal | realistic in configs/default.yaml).
+  std::string if_true, if_false;
+  bool ternary = false;
+  if (auto q = out.find(" ? "); q != std::string::npos) {
+    auto c = out.find(" : ", q + 3);
+    if (c == std::string::npos) {
+      err = "'COND ? A : B' without ' : ' in '" + out + "'";
+      return false;
+    }
+    if_true = trim(out.substr(q + 3, c - q - 3));
+    if_false = trim(out.substr(c + 3));
+    out = out.substr(0, q);
+    ternary = true;
+  }
+  bool compared = false;
   for (const char* op : {" == ", " != "}) {
     auto p = out.find(op);
     if (p != std::string::npos) {
-      auto trim = [](std::string s) {
-        s.erase(0, s.find_first_not_of(' '));
-        s.erase(s.find_last_not_of(' ') + 1);
-        return s;
-      };
       bool eq = trim(out.substr(0, p)) == trim(out.substr(p + 4));
       out = (eq == (op[1] == '=')) ? "true" : "false";
+      compared = true;
       break;
     }
+  }
+  if (ternary) {
+    if (!compared) {
+      err = "'COND ? A : B' needs 'a == b' or 'a != b' as COND, got '" + out + "'";
+      return false;
+    }
+    out = out == "true" ? if_true : if_false;
   }
   return true;
 }
@@ -541,6 +565,9 @@ Graph resolve_graph(const RawGraph& raw, const PluginRegistry& registry,
     else if (k == "seed")
       g.clock.seed = uint64_t(d);
   }
+  // ${seed} is the run seed (clock.seed, `--seed`), unless the graph defines its own, so that
+  // a node can tell seed k of a scenario from another (sim_world's perturb_seed).
+  if (!raw.vars.count("seed")) g.vars["seed"] = std::to_string(g.clock.seed);
   if (raw.record) {
     YAML::Node r = expand_node(raw.record->value, g.vars, raw.record->loc, errors);
     bool b;

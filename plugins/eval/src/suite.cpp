@@ -36,6 +36,7 @@ const char* kEvalUsage =
     "                    [--track-loss ID:START_S:DURATION_S]... [--false-plots "
     "RATE[:SCANS[:MAX_R]]]\n"
     "                    [--radar-noise SCALE] [--non-cooperating] [--radar-node NAME]...\n"
+    "                    [--world realistic|ideal] [--perturb seed|none] [--sim-node NAME]\n"
     "                    [--d-safe M] [--r-detect M] [--r-stand-on M] [--truth-topic T]\n"
     "                    [--colav-topic T] [--guidance-topic T] [--diagnostics-topic T] "
     "[--tracks-topic T]\n"
@@ -48,6 +49,11 @@ const char* kEvalUsage =
     "  --d-safe   safety distance d_safe in m (default 185.2)\n"
     "  --r-detect range at which an encounter starts for COLREGs scoring (default 2500 m)\n"
     "  --r-stand-on range inside which a stand-on vessel may act (rule 17, default 1100 m)\n"
+    "  --world    realistic (default: radar error budget, sea clutter, own-hull model mismatch,\n"
+    "             current; sets vars.world) or ideal (exact radar, nominal hull, no current)\n"
+    "  --perturb  seed (default: seed k varies the other vessels, own heading, hull and current\n"
+    "             within the bounds of scenarios/README.md) or none (every seed sails the nominal\n"
+    "             scenario: --set SIM.perturb_seed=0, SIM = --sim-node, default sim)\n"
     "  --discard-recordings  delete each run's MCAP once it is analysed (radar runs ~1 GB)\n"
     "  --reanalyse  analyse existing recordings again (new metric options) without running\n"
     "robustness knobs (radar nodes radar_sim and plot_sim unless --radar-node NAME is given):\n"
@@ -269,7 +275,20 @@ EvalOptions parse_eval_args(const std::vector<std::string>& args, bool& help) {
       o.robust.radar_noise_scale = parse_num(a, value(), 0, 100);
     else if (a == "--non-cooperating")
       o.robust.non_cooperating = true;
-    else if (a == "--radar-node") {
+    else if (a == "--world") {
+      o.world = value();
+      if (o.world != "realistic" && o.world != "ideal")
+        throw std::invalid_argument("--world expects realistic or ideal, got '" + o.world + "'");
+    } else if (a == "--perturb") {
+      const std::string v = value();
+      if (v != "seed" && v != "none")
+        throw std::invalid_argument("--perturb expects seed or none, got '" + v + "'");
+      o.perturb = v == "seed";
+    } else if (a == "--sim-node") {
+      o.sim_node = value();
+      if (o.sim_node.empty() || o.sim_node.find_first_of(".= ") != std::string::npos)
+        throw std::invalid_argument("--sim-node expects a node name, got '" + o.sim_node + "'");
+    } else if (a == "--radar-node") {
       if (!o.robust.radar_nodes_given) o.robust.radar_nodes.clear();
       o.robust.radar_nodes_given = true;
       std::string n = value();
@@ -310,6 +329,12 @@ EvalOptions parse_eval_args(const std::vector<std::string>& args, bool& help) {
   if (o.inputs.empty()) throw std::invalid_argument("no SCENARIO given");
   if (o.out_dir.empty()) throw std::invalid_argument("--out DIR is required");
   return o;
+}
+
+std::vector<std::string> world_sets(const EvalOptions& o) {
+  std::vector<std::string> r = {"vars.world=" + o.world};
+  if (!o.perturb) r.push_back(o.sim_node + ".perturb_seed=0");
+  return r;
 }
 
 std::vector<std::string> discover_scenarios(const std::vector<std::string>& inputs) {
@@ -622,7 +647,9 @@ int eval_main(const std::string& exe, const std::vector<std::string>& args) {
   }
   auto names = scenario_names(scenarios);
   // Knobs first, so that an explicit --set of the same parameter wins.
-  std::vector<std::string> run_sets = robustness_sets(o.robust);
+  std::vector<std::string> run_sets = world_sets(o);
+  const std::vector<std::string> knobs = robustness_sets(o.robust);
+  run_sets.insert(run_sets.end(), knobs.begin(), knobs.end());
   run_sets.insert(run_sets.end(), o.sets.begin(), o.sets.end());
   const Json robust = robustness_json(o.robust);
   std::vector<std::string> run_scenarios = scenarios;

@@ -44,7 +44,31 @@ class SimWorldNode : public Node {
         .param_path("vessel_dir", false,
                     "folder of vessel files for colav-simulator model names (configs/vessels)")
         .param_path("summary_out", false, "write the end-of-run summary as JSON here")
-        .param_bool("stop_at_end", true, "request_stop when the scenario duration is reached");
+        .param_bool("stop_at_end", true, "request_stop when the scenario duration is reached")
+        .param_int("perturb_seed", 0, 0, 2147483647,
+                   "seed k > 0 varies the world within the bounds below (configs/default.yaml: "
+                   "${seed}, the run seed); 0 = the nominal scenario")
+        .param_bool("perturb_geometry", true,
+                    "with perturb_seed > 0: vary the other vessels and the own start heading")
+        .param_double("perturb_cross_track_m", 40.0, 0.0, 10000.0, "m",
+                      "bound of each vessel's shift across its course")
+        .param_double("perturb_timing_s", 10.0, 0.0, 3600.0, "s",
+                      "bound of the change of the time each vessel reaches its nominal CPA point")
+        .param_double("perturb_course_deg", 5.0, 0.0, 90.0, "deg",
+                      "bound of the rotation of each vessel's plan about its nominal CPA point")
+        .param_double("perturb_speed_frac", 0.10, 0.0, 0.9, "",
+                      "bound of the relative change of each vessel's speeds")
+        .param_double("perturb_own_heading_deg", 5.0, 0.0, 180.0, "deg",
+                      "bound of the own ship's start heading (and course) offset")
+        .param_double("model_mismatch_frac", 0.0, 0.0, 0.9, "",
+                      "with perturb_seed > 0: bound of the relative change of the simulated "
+                      "own hull's mass/inertia, damping and thrust (realistic world: 0.15)")
+        .param_double("current_max_mps", 0.0, 0.0, 10.0, "m/s",
+                      "with perturb_seed > 0: an added current of random direction and a "
+                      "strength uniform up to this (realistic world: 0.3)")
+        .param_bool("default_nav_noise", false,
+                    "scenarios without environment.nav_noise get the paper's Seapath 330+ "
+                    "accuracy (0.1 m, 0.1 deg heading, 0.02 m/s, 0.05 deg/s, 0.2 deg course)");
   }
   using Node::Node;
 
@@ -65,6 +89,17 @@ class SimWorldNode : public Node {
     cfg.seed = seed();
     cfg.own_vessel_file = param_string("own_vessel");
     cfg.default_own_vessel_file = param_string("default_own_vessel");
+    constexpr double kDeg = 3.14159265358979323846 / 180.0;
+    cfg.perturb.seed = uint64_t(param_int("perturb_seed"));
+    cfg.perturb.geometry = param_bool("perturb_geometry");
+    cfg.perturb.bounds.cross_track_m = param_double("perturb_cross_track_m");
+    cfg.perturb.bounds.timing_s = param_double("perturb_timing_s");
+    cfg.perturb.bounds.course_rad = param_double("perturb_course_deg") * kDeg;
+    cfg.perturb.bounds.speed_frac = param_double("perturb_speed_frac");
+    cfg.perturb.bounds.own_heading_rad = param_double("perturb_own_heading_deg") * kDeg;
+    cfg.perturb.bounds.mismatch_frac = param_double("model_mismatch_frac");
+    cfg.perturb.bounds.current_max_mps = param_double("current_max_mps");
+    cfg.default_nav_noise = param_bool("default_nav_noise");
     try {
       world_ = std::make_unique<World>(std::move(s), cfg);
     } catch (const std::exception& e) {
@@ -80,6 +115,9 @@ class SimWorldNode : public Node {
              "): " + std::to_string(sc.vessels.size()) + " other vessel(s), " +
              std::to_string(sc.duration_s) + " s");
     for (const std::string& w : world_->warnings()) log_warn(w);
+    const PerturbDraw& d = world_->perturbation();
+    if (d.seed != 0)
+      log_info("perturbed world, seed " + std::to_string(d.seed) + ": " + d.to_json(""));
   }
 
   void on_input(uint32_t port, const void* message) override {

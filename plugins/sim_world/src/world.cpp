@@ -86,7 +86,6 @@ World::World(sc::Scenario s, const WorldConfig& cfg)
     : scenario_(std::move(s)), cfg_(cfg), rng_(cfg.seed) {
   if (!(cfg_.dt > 0.0) || !std::isfinite(cfg_.dt)) throw std::runtime_error("dt must be positive");
   warnings_ = scenario_.warnings;
-  current_ = {scenario_.environment.current_north_mps, scenario_.environment.current_east_mps};
 
   // Own ship: always dynamic.
   std::string own_file = cfg_.own_vessel_file;
@@ -96,7 +95,22 @@ World::World(sc::Scenario s, const WorldConfig& cfg)
     throw std::runtime_error("scenario " + scenario_.source_file +
                              " gives no vessel parameter file for the own ship; set the "
                              "simulator's 'own_vessel' or 'default_own_vessel' parameter");
-  const marine::VesselParams own_params = load_params(own_file, "the own ship");
+  marine::VesselParams own_params = load_params(own_file, "the own ship");
+  if (cfg_.default_nav_noise) {
+    sc::NavNoise& z = scenario_.environment.nav_noise;
+    if (z.position_m == 0.0 && z.heading_rad == 0.0 && z.speed_mps == 0.0 &&
+        z.yaw_rate_radps == 0.0 && z.course_rad == 0.0) {
+      // Kongsberg Seapath 330+ with CPOS corrections (paper Sec. IV-A): 0.1 m, 0.1 deg RMS.
+      z.position_m = 0.1;
+      z.heading_rad = 0.1 * sc::kDegToRad;
+      z.speed_mps = 0.02;
+      z.yaw_rate_radps = 0.05 * sc::kDegToRad;
+      z.course_rad = 0.2 * sc::kDegToRad;
+    }
+  }
+  perturbation_ = perturb(scenario_, own_params, cfg_.perturb);
+  thrust_gain_ = 1.0 + perturbation_.thrust_frac;
+  current_ = {scenario_.environment.current_north_mps, scenario_.environment.current_east_mps};
   own_.spec = &scenario_.own_ship;
   own_.dynamic = true;
   own_.model = marine::VesselModel(own_params);
@@ -271,7 +285,15 @@ void World::substep(double h) {
       a.state.r = dchi / h;
     }
   }
-  own_.model.step(own_.state, tau_, h, current_);
+  marine::Tau tau = tau_;
+  if (thrust_gain_ != 1.0) {
+    // The hull makes more or less force than the controller's model assumes; the limits
+    // were scaled by the same gain, so full command is still full thrust.
+    tau.surge_n *= thrust_gain_;
+    tau.sway_n *= thrust_gain_;
+    tau.yaw_nm *= thrust_gain_;
+  }
+  own_.model.step(own_.state, tau, h, current_);
   distance_ += std::hypot(own_.state.north - n0, own_.state.east - e0);
 }
 
@@ -382,6 +404,7 @@ Summary World::summary() const {
   for (const Actor& a : others_) s.encounters.push_back(a.encounter);
   s.area_entries = area_entries_;
   s.warnings = warnings_;
+  s.perturbation = perturbation_;
   return s;
 }
 
@@ -418,7 +441,7 @@ std::string Summary::to_json() const {
   os << "],\n  \"warnings\": [";
   for (size_t i = 0; i < warnings.size(); ++i)
     os << (i ? ", " : "") << "\"" << json_escape(warnings[i]) << "\"";
-  os << "]\n}\n";
+  os << "],\n  \"perturbation\": " << perturbation.to_json("  ") << "\n}\n";
   return os.str();
 }
 

@@ -21,6 +21,7 @@
 #include "pelorus/marine/los_guidance.hpp"
 #include "pelorus/marine/vessel_model.hpp"
 #include "pelorus/scenario/scenario.hpp"
+#include "perturb.hpp"
 
 namespace pelorus::sim_world {
 
@@ -37,6 +38,10 @@ struct WorldConfig {
   // false: colregs / non_cooperating vessels never react (route and schedule
   // only), to check what happens "if nobody manoeuvres".
   bool obstacle_reactions = true;
+  // Seed k > 0 of a suite varies the world (perturb.hpp); 0 = the nominal scenario.
+  PerturbConfig perturb;
+  // Scenarios without environment.nav_noise get the paper's Seapath 330+ accuracy.
+  bool default_nav_noise = false;
 };
 
 /// Navigation solution as published (frames as pelorus.msg.NavState/1).
@@ -79,6 +84,7 @@ struct Summary {
   std::vector<Encounter> encounters;
   std::vector<AreaEntry> area_entries;
   std::vector<std::string> warnings;
+  PerturbDraw perturbation;
   std::string to_json() const;
   std::string to_text() const;
 };
@@ -110,6 +116,7 @@ class World {
   const std::vector<std::string>& warnings() const { return warnings_; }
   const scenario::Scenario& scenario() const { return scenario_; }
   const marine::VesselModel& own_model() const { return own_.model; }
+  const PerturbDraw& perturbation() const { return perturbation_; }
 
  private:
   enum class Reaction { kNone, kGivingWay };
@@ -147,6 +154,8 @@ class World {
   std::vector<bool> in_area_;
   std::vector<std::string> warnings_;
   std::mt19937_64 rng_;
+  PerturbDraw perturbation_;
+  double thrust_gain_ = 1.0;  // model mismatch: the hull's thrust per commanded force
 };
 
 }  // namespace pelorus::sim_world

@@ -290,3 +290,121 @@ TEST_F(sim_world_World, SummaryJson) {
   EXPECT_NE(j.find("\"closest_approach_m\""), std::string::npos);
   EXPECT_NE(j.find("a \\\"quoted\\\" name"), std::string::npos);
 }
+
+namespace {
+
+// Sails a scenario file with LOS + autopilot and no avoidance; returns the truth at 1 Hz
+// (every field, so that two worlds compare bit for bit) and the summary.
+struct Sailed {
+  std::vector<std::vector<Truth>> truth;
+  Summary summary;
+};
+Sailed sail(const sc::Scenario& s, const WorldConfig& c) {
+  World w(s, c);
+  Loop loop(w, s);
+  Sailed r;
+  int k = 0;
+  while (!w.finished()) {
+    if (k++ % 10 == 0) r.truth.push_back(w.truth());
+    loop.tick();
+  }
+  r.summary = w.summary();
+  return r;
+}
+
+bool same(const Sailed& a, const Sailed& b) {
+  if (a.truth.size() != b.truth.size()) return false;
+  for (size_t i = 0; i < a.truth.size(); ++i)
+    for (size_t j = 0; j < a.truth[i].size(); ++j) {
+      const Truth &x = a.truth[i][j], &y = b.truth[i][j];
+      if (x.north != y.north || x.east != y.east || x.heading != y.heading || x.speed != y.speed)
+        return false;
+    }
+  return true;
+}
+
+WorldConfig realistic(uint64_t seed) {
+  WorldConfig c;
+  c.perturb.seed = seed;
+  c.perturb.bounds.mismatch_frac = 0.15;
+  c.perturb.bounds.current_max_mps = 0.3;
+  return c;
+}
+
+}  // namespace
+
+TEST_F(sim_world_World, PerturbSeedZeroIsTheNominalScenario) {
+  const sc::Scenario s = sc::load_scenario(kSrc + "/scenarios/imazu/imazu12.yaml");
+  WorldConfig plain;  // no perturbation configured at all
+  const Sailed nominal = sail(s, plain);
+  // Seed 0 with every bound on, or geometry switched off, is the same world bit for bit.
+  const Sailed zero = sail(s, realistic(0));
+  EXPECT_TRUE(same(nominal, zero));
+  WorldConfig zero_flat = realistic(0);
+  zero_flat.perturb.geometry = false;
+  EXPECT_TRUE(same(nominal, sail(s, zero_flat)));
+  EXPECT_EQ(zero.summary.perturbation.seed, 0u);
+}
+
+TEST_F(sim_world_World, PerturbSeedsGiveDistinctReproducibleWorldsWithinBounds) {
+  const sc::Scenario s = sc::load_scenario(kSrc + "/scenarios/imazu/imazu12.yaml");
+  const WorldConfig c0 = realistic(1);
+  const PerturbBounds& b = c0.perturb.bounds;
+  std::vector<Sailed> runs;
+  for (uint64_t k = 1; k <= 5; ++k) {
+    runs.push_back(sail(s, realistic(k)));
+    const PerturbDraw& d = runs.back().summary.perturbation;
+    EXPECT_EQ(d.seed, k);
+    ASSERT_EQ(d.vessels.size(), 3u);
+    for (const auto& v : d.vessels) {
+      EXPECT_LE(std::abs(v.course_rad), b.course_rad);
+      EXPECT_LE(std::abs(v.speed_frac), b.speed_frac);
+      EXPECT_LE(std::abs(v.cross_track_m), b.cross_track_m);
+      EXPECT_LE(std::abs(v.timing_s), b.timing_s);
+    }
+    EXPECT_LE(std::abs(d.own_heading_rad), b.own_heading_rad);
+    for (double f : {d.mass_frac, d.damping_frac, d.thrust_frac}) EXPECT_LE(std::abs(f), 0.15);
+    EXPECT_LE(std::hypot(d.current_north_mps, d.current_east_mps), 0.3 + 1e-12);
+  }
+  for (size_t i = 0; i < runs.size(); ++i)
+    for (size_t j = i + 1; j < runs.size(); ++j) EXPECT_FALSE(same(runs[i], runs[j])) << i << j;
+  EXPECT_TRUE(same(runs[2], sail(s, realistic(3))));  // seed 3 again: the same world
+  // Geometry off: the vessels sail their nominal plans; the own hull and current still vary.
+  WorldConfig flat = realistic(2);
+  flat.perturb.geometry = false;
+  World w(s, flat);
+  World w0(s, WorldConfig{});
+  for (size_t i = 1; i < w.truth().size(); ++i) {
+    EXPECT_EQ(w.truth()[i].north, w0.truth()[i].north);
+    EXPECT_EQ(w.truth()[i].course, w0.truth()[i].course);
+  }
+  EXPECT_NE(w.own_model().max_surge_speed(), w0.own_model().max_surge_speed());
+}
+
+TEST_F(sim_world_World, PerturbedImazuEncountersStayConflicts) {
+  // The perturbation moves each vessel's closest point of approach by a bounded amount (at
+  // most ~ cross-track + timing x relative speed): a vessel that nominally passes within
+  // d_safe / 2 of an own ship that does not avoid still comes within d_safe in every seed,
+  // and a perturbed CPA differs from the nominal one by less than that bound.
+  for (int i = 1; i <= 21; ++i) {
+    char f[64];
+    std::snprintf(f, sizeof f, "/scenarios/imazu/imazu%02d.yaml", i);
+    const sc::Scenario s = sc::load_scenario(kSrc + f);
+    WorldConfig c;
+    c.obstacle_reactions = false;
+    const Summary nominal = sail(s, c).summary;
+    for (uint64_t k = 1; k <= 3; ++k) {
+      c.perturb = realistic(k).perturb;
+      const Summary p = sail(s, c).summary;
+      for (size_t v = 0; v < nominal.encounters.size(); ++v) {
+        SCOPED_TRACE(std::string(f) + " seed " + std::to_string(k) + " vessel " +
+                     std::to_string(v + 1));
+        const double n = nominal.encounters[v].closest_m, q = p.encounters[v].closest_m;
+        if (n < 92.6) {
+          EXPECT_LT(q, 185.2);
+        }
+        EXPECT_LT(std::abs(q - n), 40.0 + 10.0 * 20.0 + 25.0);
+      }
+    }
+  }
+}

@@ -1,4 +1,5 @@
-// sim_world_run SCENARIO [--seed N] [--no-reactions] [--no-noise] [--vessel-dir DIR]
+// sim_world_run SCENARIO [--seed N] [--perturb-seed K [--realistic]] [--no-reactions]
+//               [--no-noise] [--vessel-dir DIR]
 //                        [--own-vessel FILE] [--csv FILE]
 // Sails a scenario headless with the own ship on LOS guidance + the marine
 // autopilot and no collision avoidance (what the graph does before SB-MPC is
@@ -22,7 +23,8 @@ int main(int argc, char** argv) {
   using namespace pelorus;
   if (argc < 2) {
     std::cerr << "usage: " << argv[0]
-              << " SCENARIO [--seed N] [--no-reactions] [--no-noise] [--vessel-dir DIR] "
+              << " SCENARIO [--seed N] [--perturb-seed K [--realistic]] [--no-reactions] "
+                 "[--no-noise] [--vessel-dir DIR] "
                  "[--own-vessel FILE] [--csv FILE]\n";
     return 2;
   }
@@ -44,7 +46,14 @@ int main(int argc, char** argv) {
       cfg.obstacle_reactions = false;
     else if (a == "--no-noise")
       cfg.nav_noise = false;
-    else if (a == "--vessel-dir")
+    else if (a == "--perturb-seed")
+      cfg.perturb.seed = std::strtoull(value().c_str(), nullptr, 10);
+    else if (a == "--realistic") {
+      // The realistic world's bounds of configs/default.yaml.
+      cfg.perturb.bounds.mismatch_frac = 0.15;
+      cfg.perturb.bounds.current_max_mps = 0.3;
+      cfg.default_nav_noise = true;
+    } else if (a == "--vessel-dir")
       opt.vessel_dir = value();
     else if (a == "--own-vessel")
       cfg.own_vessel_file = value();

@@ -51,7 +51,17 @@ struct EvalOptions {
   std::string time_limit;  // --time per array task, Slurm syntax (empty: partition default)
   bool wait = false;       // --wait: follow the jobs until the merge has run
   bool resume = false;     // --resume: submit only the shards that did not complete
+  // --world: the graph's vars.world (configs/default.yaml: radar error budget, clutter, model
+  // mismatch and current in `realistic`; today's idealised world in `ideal`).
+  std::string world = "realistic";
+  // --perturb none: every seed sails the nominal scenario (sim node's perturb_seed = 0).
+  bool perturb = true;
+  std::string sim_node = "sim";  // --sim-node
 };
+
+/// The --set options that --world and --perturb stand for (before the robustness knobs and
+/// the explicit --sets, which win).
+std::vector<std::string> world_sets(const EvalOptions& o);
 
 /// Parses the command line of `pelorus eval`. Throws std::invalid_argument
 /// with a message naming the bad option. Sets `help` instead for --help.
