@@ -88,9 +88,14 @@ nodes:
     enabled: "${perception} != truth"
     trigger: plots
     # One set for the simulated Simrad 4G (spoke and plot models): configs/tracking/simrad4g-sim.yaml.
-    # Realistic world: the clutter density is the radar model's (4.5e-6 /m^2 = 4.5 per km^2).
+    # Realistic world: the clutter density is the radar model's (4.5e-6 /m^2 = 4.5 per km^2),
+    # and a new track's prior existence comes from it (r0 = P_D b / (lambda + P_D b) = 1.8e-3
+    # with a birth density b = 1e-8 /m^2 per scan): with r0 = 0.2 two clutter plots in a row
+    # confirm a track. r0 < P_T, so a new track gets two scans before the termination test.
     params:
       clutter_density: "${world} == realistic ? 4.5e-6 : 1.0e-6"
+      birth_density: "${world} == realistic ? 1.0e-8 : 0"
+      termination_grace_scans: "${world} == realistic ? 2 : 0"
       init_exclusion_probability: 0.999999
 
   # ---- decision
