@@ -198,9 +198,39 @@ TEST(E2eDeterminism, SameSeedSameRecording) {
   EXPECT_TRUE(ra == rb) << "recordings of the full closed loop differ between identical runs";
 }
 
+TEST(E2eDeterminism, SeedsVaryTheWorldAndSeedZeroIsNominal) {
+  // configs/default.yaml passes the run seed to the simulator (sim.perturb_seed: ${seed}):
+  // N seeds of one case are N worlds, the same seed twice the same world bit for bit, and
+  // without perturbation (seed 0, or perturb_seed=0 as `pelorus eval --perturb none` sets)
+  // the ideal world is the same for every seed, as before seeds varied the world.
+  auto truth = [&](const std::string& extra) {
+    auto o = run("ground-truth.yaml", "basic/crossing_give_way.yaml", "--duration 60 " + extra);
+    EXPECT_EQ(o.code, 0) << describe(o);
+    fs::path rec = e2e_tmp() / "crossing_give_way_ground-truth" / "run.mcap";
+    return sh(bin() + " export " + rec.string() + " --topic /sim/truth --format csv");
+  };
+  std::vector<std::string> seeds;
+  for (int k = 1; k <= 3; ++k) seeds.push_back(truth("--seed " + std::to_string(k)));
+  ASSERT_GT(seeds[0].size(), 1000u);
+  EXPECT_NE(seeds[0], seeds[1]);
+  EXPECT_NE(seeds[0], seeds[2]);
+  EXPECT_NE(seeds[1], seeds[2]);
+  EXPECT_EQ(seeds[1], truth("--seed 2"));
+  const std::string nominal = truth("--seed 0 --set vars.world=ideal");
+  EXPECT_NE(nominal, seeds[0]);
+  for (int k = 1; k <= 2; ++k)
+    EXPECT_EQ(nominal, truth("--seed " + std::to_string(k) +
+                             " --set vars.world=ideal --set sim.perturb_seed=0"))
+        << "seed " << k;
+}
+
 // ---- `pelorus eval` on a small suite (issue acceptance: Imazu 1-4 + the paper's three, 2 seeds)
 
 TEST(E2eEval, SmallSuiteNoCollisionAndRuleCompliantFirstManoeuvre_NED) {
+  // Pinned to the nominal cases in the ideal world (--world ideal --perturb none): the
+  // assertions (starboard first, d_safe kept) are about these encounters as written. In
+  // perturbed worlds SB-MPC sometimes overtakes Imazu 3 by slowing down instead (see
+  // plugins/eval/README.md, "Realistic vs ideal world").
   std::string src = PELORUS_SOURCE_DIR;
   fs::path out = e2e_tmp() / "eval_suite";
   fs::remove_all(out);
@@ -209,7 +239,7 @@ TEST(E2eEval, SmallSuiteNoCollisionAndRuleCompliantFirstManoeuvre_NED) {
       sh(bin() + " eval " + src + "/scenarios/imazu/imazu01.yaml " + src +
              "/scenarios/imazu/imazu02.yaml " + src + "/scenarios/imazu/imazu03.yaml " + src +
              "/scenarios/imazu/imazu04.yaml " + src + "/scenarios/paper --graph " + src +
-             "/configs/ground-truth.yaml --seeds 2 --jobs 2 " +
+             "/configs/ground-truth.yaml --world ideal --perturb none --seeds 2 --jobs 2 " +
              "--discard-recordings --no-report --out " + out.string(),
          &code);
   ASSERT_EQ(code, 0) << log;

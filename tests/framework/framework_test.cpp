@@ -190,6 +190,38 @@ TEST(FrameworkRun, OverlayChangesOneValue) {
   EXPECT_DOUBLE_EQ(last, 11 + 1000);
 }
 
+TEST(FrameworkRun, SeedVariableAndConditionalValues) {
+  // ${seed} is the run seed (clock.seed, overridden by --seed); "A == B ? X : Y" picks a value.
+  auto d = tmpdir("ternary");
+  {
+    std::ofstream f(d + "/g.yaml");
+    f << "include: " << kConfigs << "/pipeline.yaml\n"
+      << "vars: {size: small}\n"
+      << "nodes:\n  relay: {params: {add: \"${size} == big ? 1000 : ${seed}\"}}\n";
+  }
+  auto last_of = [&](const std::string& extra) {
+    auto r =
+        pelorus("run " + d + "/g.yaml --set vars.out=" + d + "/sink.txt --duration 1 " + extra);
+    EXPECT_EQ(r.code, 0) << r.out;
+    std::istringstream s(slurp(d + "/sink.txt"));
+    long count = 0;
+    double last = 0;
+    s >> count >> last;
+    return last;
+  };
+  EXPECT_DOUBLE_EQ(last_of(""), 11 + 7);  // pipeline.yaml's clock.seed
+  EXPECT_DOUBLE_EQ(last_of("--seed 42"), 11 + 42);
+  EXPECT_DOUBLE_EQ(last_of("--set vars.size=big --seed 42"), 11 + 1000);
+  {
+    std::ofstream f(d + "/bad.yaml");
+    f << "include: " << kConfigs << "/pipeline.yaml\n"
+      << "nodes:\n  relay: {params: {add: \"${seed} ? 1 : 2\"}}\n";
+  }
+  auto r = pelorus("validate " + d + "/bad.yaml");
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("needs 'a == b' or 'a != b'"), std::string::npos) << r.out;
+}
+
 TEST(FrameworkRun, SetOverridesParamAndRequestStop) {
   auto d = tmpdir("stop");
   auto r = pelorus("run " + kConfigs + "/pipeline.yaml --set vars.out=" + d +
