@@ -111,6 +111,9 @@ TEST(eval_end_to_end, TwoBasicEncountersWithGroundTruth) {
 // right after the own ship has begun its starboard avoidance. The tracker coasts, the decision
 // holds: no contact, no reversal of the commanded offset, no abrupt course change in the window.
 // The knob is recorded in the run JSON and summary.json, and forwarded as radar node --set.
+// Pinned to the nominal scenario in the ideal world (--world ideal --perturb none): the loss
+// window is placed at a fixed time just after the nominal avoidance begins, which a perturbed
+// seed moves (its own avoidance may start after 590 s).
 TEST(eval_end_to_end, TrackLossDuringTheHeadOnAvoidance) {
   fs::path src = PELORUS_SOURCE_DIR;
   fs::path graph = src / "configs" / "plots.yaml";
@@ -126,7 +129,8 @@ TEST(eval_end_to_end, TrackLossDuringTheHeadOnAvoidance) {
       "2",          "--jobs",       "2",
       "--duration", "680",          "--no-report",
       "--no-png",   "--track-loss", "1:590:12",
-      "--out",      out.string()};
+      "--world",    "ideal",        "--perturb",
+      "none",       "--out",        out.string()};
   fs::path log = out / "eval.log";
   int rc = run_process(argv, log.string());
   ASSERT_EQ(rc, 0) << slurp(log);
