@@ -210,7 +210,11 @@ TEST(E2eDistributed, NetworkCutBetweenTwoHostsIsReportedAndSurvived_NED) {
   if (!hosts.ok) GTEST_SKIP() << hosts.why;
   auto dir = tmp("netns");
   // Wall clock: each host runs on its own clock, as on a vessel.
-  std::string common = " --clock wall --duration 60 --set transport.transport=udp";
+  // The ideal world: the check below needs confirmed tracks within this 60 s run, and the
+  // realistic world's tracker (clutter density 4.5e-6 /m^2, initial existence 1.8e-3) first
+  // confirms the Fig. 4 targets at ~2.5 km, after ~145 s.
+  std::string common =
+      " --clock wall --duration 60 --set transport.transport=udp --set vars.world=ideal";
   pid_t control =
       spawn("ip netns exec " + hosts.a + " " + bin() + " " +
             run_args(dir, "--process control --record " + (dir / "control.mcap").string() + common +
