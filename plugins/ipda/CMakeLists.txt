@@ -15,7 +15,8 @@ add_library(pelorus_ipda_eval STATIC
   src/eval/json.cpp
   src/eval/evaluation.cpp
   src/eval/autoferry.cpp
-  src/eval/eval_config.cpp)
+  src/eval/eval_config.cpp
+  src/eval/cross_validation.cpp)
 target_include_directories(pelorus_ipda_eval PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(pelorus_ipda_eval PUBLIC pelorus_ipda_core PRIVATE yaml-cpp)
 target_compile_options(pelorus_ipda_eval PRIVATE ${PELORUS_WARNINGS})
@@ -46,6 +47,7 @@ endif()
 if(PELORUS_BUILD_TESTS)
   pel_add_gtest(ipda_core_test
     SOURCES test/test_models.cpp test/test_tracker.cpp test/test_evaluation.cpp
+            test/test_online.cpp
     LIBS pelorus_ipda_eval)
   pel_add_gtest(ipda_realdata_test
     SOURCES test/test_realdata.cpp

@@ -22,7 +22,10 @@ plugins:
       sigma_bearing_deg: [double, 2.3, 0.001, 45, deg]              # Table II
       sigma_cartesian_m: [double, 0.0, 0, 1000, m]                  # isotropic floor (target extent)
       use_plot_sigmas: [bool, false]                                # take sigmas from the plots
-      detection_probability: [double, 0.8, 0.01, 0.999]             # P_D
+      detection_probability: [double, 0.8, 0.01, 0.999]             # P_D (prior when online)
+      detection_probability_online: [bool, false]                   # estimate P_D on line
+      detection_probability_time_constant_s: [double, 300, 1, 1e6, s]
+      detection_probability_prior_scans: [double, 20, 0, 1e6]
       gate_probability: [double, 0.99, 0.5, 0.999999]               # P_G
       init_exclusion_probability: [double, 0, 0, 0.999999]          # no births near confirmed tracks
       clutter_model: [string, parametric]                           # parametric | nonparametric
@@ -30,6 +33,9 @@ plugins:
       clutter_map: [bool, false]
       clutter_map_cell_m: [double, 10, 1, 1000, m]
       clutter_map_time_constant_s: [double, 60, 1, 1e6, s]
+      clutter_map_geometry: [string, ned]                           # ned | polar (around the antenna)
+      clutter_map_range_cell_m: [double, 50, 1, 1e5, m]
+      clutter_map_bearing_cell_deg: [double, 10, 0.1, 90, deg]
       survival_probability: [double, 0.99, 0.5, 1]                  # per markov_interval_s
       markov_interval_s: [double, 2.8, 0.01, 1000, s]
       visibility_model: [bool, false]                               # IPDA Markov chain two

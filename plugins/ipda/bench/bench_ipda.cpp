@@ -8,10 +8,19 @@
 // track count (the spawn cost is measured separately in BM_ScanWithInitiation). The counter
 // "ns_per_plot" and the complexity fit (BM_PlotsScaling_BigO) show the growth in plots; the
 // 100-plot case is the in-run baseline.
+//
+// BM_Capacity100x1000 is the issue-16 capacity check (< 5 ms per scan at 100 tracks x 1000
+// plots) for each parameter mode: "fixed" (constant P_D and clutter density, the baseline),
+// "online" (online P_D + polar clutter map, the committed simulated-radar mode) and
+// "nonparametric" (online P_D + per-gate clutter estimate, the Autoferry mode). The binary
+// prints each mode's CPU time per scan as a ratio to "fixed" measured in the same run.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <cstdio>
+#include <map>
 #include <random>
+#include <string>
 
 #include "pelorus/ipda/tracker.hpp"
 
@@ -70,11 +79,24 @@ TrackerParams bench_params(double clutter_density, int max_tracks) {
   return p;
 }
 
-void run_scans(benchmark::State& state, int targets, int plots, bool initiation) {
+enum class Mode { kFixed, kOnline, kNonparametric };
+
+void run_scans(benchmark::State& state, int targets, int plots, bool initiation,
+               Mode mode = Mode::kFixed) {
   const int clutter = std::max(plots - targets, 0);
   World w(targets, clutter);
   const double density = clutter / (w.side * w.side);
-  Tracker tr(bench_params(density, initiation ? 1000000 : targets));
+  TrackerParams params = bench_params(density, initiation ? 1000000 : targets);
+  if (mode != Mode::kFixed) {
+    params.detection_probability_online = true;
+    if (mode == Mode::kOnline) {
+      params.clutter_map = true;
+      params.clutter_map_geometry = "polar";
+    } else {
+      params.clutter_model = "nonparametric";
+    }
+  }
+  Tracker tr(params);
   double t = 0.0;
   for (int k = 0; k < 12; ++k, t += 2.5) tr.process(w.scan(t, 0));  // establish the tracks
   size_t confirmed = 0, live = 0;
@@ -125,6 +147,55 @@ BENCHMARK(BM_ScanWithInitiation)
     ->ArgsProduct({{100, 200}, {1000, 10000}})
     ->Unit(benchmark::kMillisecond);
 
+void BM_Capacity100x1000(benchmark::State& state) {
+  run_scans(state, 100, 1000, false, static_cast<Mode>(state.range(0)));
+}
+BENCHMARK(BM_Capacity100x1000)
+    ->ArgName("mode")
+    ->Arg(static_cast<int>(Mode::kFixed))
+    ->Arg(static_cast<int>(Mode::kOnline))
+    ->Arg(static_cast<int>(Mode::kNonparametric))
+    ->Unit(benchmark::kMillisecond);
+
+// Console output plus, at the end, the capacity modes' CPU time as a ratio to the fixed mode.
+class RatioReporter : public benchmark::ConsoleReporter {
+ public:
+  void ReportRuns(const std::vector<Run>& runs) override {
+    for (const Run& r : runs) {
+      const std::string name = r.benchmark_name();
+      if (name.rfind("BM_Capacity100x1000/", 0) == 0 && r.run_type == Run::RT_Iteration &&
+          r.iterations > 0) {
+        cpu_ms_[name] = r.GetAdjustedCPUTime();  // in the benchmark's unit (ms)
+      }
+    }
+    ConsoleReporter::ReportRuns(runs);
+  }
+  void Finalize() override {
+    ConsoleReporter::Finalize();
+    const char* names[] = {"fixed", "online", "nonparametric"};
+    auto key = [](int m) { return "BM_Capacity100x1000/mode:" + std::to_string(m); };
+    auto base = cpu_ms_.find(key(0));
+    if (base == cpu_ms_.end() || base->second <= 0.0) return;
+    std::printf("capacity 100 tracks x 1000 plots (CPU ms/scan, ratio to fixed in this run):\n");
+    for (int m = 0; m < 3; ++m) {
+      auto it = cpu_ms_.find(key(m));
+      if (it == cpu_ms_.end()) continue;
+      std::printf("  %-14s %8.3f ms  x%.2f  %s\n", names[m], it->second, it->second / base->second,
+                  it->second < 5.0 ? "< 5 ms: met" : ">= 5 ms: MISSED");
+    }
+  }
+
+ private:
+  std::map<std::string, double> cpu_ms_;
+};
+
 }  // namespace
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  RatioReporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  benchmark::Shutdown();
+  return 0;
+}

@@ -101,10 +101,27 @@ Tracker::Tracker(const TrackerParams& params) : params_(params) {
                     ? gate_threshold_2dof(params_.init_exclusion_probability)
                     : 0.0;
   H_ = position_matrix();
+  // The prior enters as prior_scans pseudo track-scans at the configured P_D,
+  // forgotten like the data, so it steers the start and not the long run.
+  pd_visible_ = params_.detection_probability_prior_scans;
+  pd_detected_ = pd_visible_ * params_.detection_probability * params_.gate_probability;
   if (params_.clutter_map) {
-    map_ = std::make_unique<ClutterMap>(params_.clutter_map_cell_m,
-                                        params_.clutter_map_time_constant_s);
+    if (params_.clutter_map_geometry == "polar") {
+      map_ = std::make_unique<ClutterMap>(params_.clutter_map_range_cell_m,
+                                          params_.clutter_map_bearing_cell_deg * kDegToRad,
+                                          params_.clutter_map_time_constant_s);
+    } else {
+      map_ = std::make_unique<ClutterMap>(params_.clutter_map_cell_m,
+                                          params_.clutter_map_time_constant_s);
+    }
   }
+}
+
+double Tracker::detection_probability() const {
+  if (!params_.detection_probability_online) return params_.detection_probability;
+  // Below a thousandth of a track-scan of evidence the ratio is noise: keep the prior.
+  if (pd_visible_ < 1e-3) return params_.detection_probability;
+  return std::clamp(pd_detected_ / pd_visible_ / params_.gate_probability, 0.05, 0.99);
 }
 
 Mat2 Tracker::measurement_cov(const Vec2& at, const Plot& plot) const {
@@ -123,7 +140,10 @@ Mat2 Tracker::polar_cov(const Vec2& at, const Plot& plot, double sr, double sb) 
 
 double Tracker::clutter_at(const Plot& plot, int64_t stamp_ns) const {
   double lambda = params_.clutter_density;
-  if (map_) lambda = std::max(lambda, map_->density(plot.north, plot.east, stamp_ns));
+  if (map_) {
+    lambda = std::max(lambda, map_->density(plot.north, plot.east, stamp_ns, plot.sensor_north,
+                                            plot.sensor_east));
+  }
   return lambda;
 }
 
@@ -215,8 +235,14 @@ ScanResult Tracker::process(const Scan& scan) {
   PlotGrid grid(plots, valid, params_.grid_cell_m);
   std::vector<uint8_t> in_gate(plots.size(), 0);
   std::vector<double> explained(plots.size(), 0.0);  // sum of beta over confirmed tracks
-  const double pd = params_.detection_probability;
+  const double pd = detection_probability();
+  out.detection_probability = pd;
   const double pg = params_.gate_probability;
+  if (params_.detection_probability_online && dt > 0.0) {
+    const double keep = std::exp(-dt / params_.detection_probability_time_constant_s);
+    pd_detected_ *= keep;
+    pd_visible_ *= keep;
+  }
   std::vector<Gated> gated;
   for (Track& t : tracks_) {
     gated.clear();
@@ -271,6 +297,12 @@ ScanResult Tracker::process(const Scan& scan) {
     const double wsum = w0 + pv * sum_ratio;
     t.p_visible = pv * L / Z;
     t.p_invisible = pi / Z;
+    if (t.confirmed) {
+      // Posterior expected detections and visible opportunities (EM statistic
+      // of P_D P_G): P(exists, detected) = pv sum_ratio / Z, P(exists, visible) = pv L / Z.
+      pd_detected_ += pv * sum_ratio / Z;
+      pd_visible_ += t.p_visible;
+    }
     if (!gated.empty() && wsum > 0.0) {
       const Mat4 P = t.P;
       const Vec4 x = t.x;
@@ -471,7 +503,8 @@ ScanResult Tracker::process(const Scan& scan) {
     std::vector<ClutterMap::Hit> hits;
     hits.reserve(valid.size());
     for (uint32_t i : valid) {
-      hits.push_back({plots[i].north, plots[i].east, std::clamp(1.0 - explained[i], 0.0, 1.0)});
+      hits.push_back({plots[i].north, plots[i].east, std::clamp(1.0 - explained[i], 0.0, 1.0),
+                      plots[i].sensor_north, plots[i].sensor_east});
     }
     map_->add_scan(now, dt > 0.0 ? dt : params_.markov_interval_s, hits);
   }

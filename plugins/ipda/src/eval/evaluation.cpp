@@ -159,9 +159,13 @@ EvalResult Evaluator::finish() const {
   EvalResult r;
   r.scans = gospa_.size();
   r.gospa = gospa_;
-  double g = 0.0;
-  for (double v : gospa_) g += v;
+  double g = 0.0, g2 = 0.0;
+  for (double v : gospa_) {
+    g += v;
+    g2 += v * v;
+  }
   r.gospa_mean = gospa_.empty() ? 0.0 : g / static_cast<double>(gospa_.size());
+  r.gospa_rms = gospa_.empty() ? 0.0 : std::sqrt(g2 / static_cast<double>(gospa_.size()));
   r.confirmed_tracks = ids_.size();
   for (const auto& [id, life] : ids_) {
     if (2 * life.near < life.life) ++r.false_tracks;
@@ -198,6 +202,7 @@ std::string eval_result_json(const EvalResult& r, double ms_per_scan) {
     if (comma) o += ", ";
   };
   num("gospa_mean", r.gospa_mean);
+  num("gospa_rms", r.gospa_rms);
   num("track_breaks", static_cast<double>(r.track_breaks));
   num("false_tracks", static_cast<double>(r.false_tracks));
   num("confirmed_tracks", static_cast<double>(r.confirmed_tracks));

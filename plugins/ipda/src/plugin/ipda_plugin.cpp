@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "pelorus/ipda/autoferry.hpp"
+#include "pelorus/ipda/cross_validation.hpp"
 #include "pelorus/ipda/eval_config.hpp"
 #include "pelorus/ipda/evaluation.hpp"
 #include "pelorus/ipda/json.hpp"
@@ -419,7 +420,7 @@ class TrackScorer : public Node {
 
 constexpr const char* kUsage =
     "usage: pelorus track-eval DIR [--set name=value]... [--tracker ID] [--tracks-out FILE]\n"
-    "                              [--params FILE] [--keep-graph]\n"
+    "                              [--params FILE] [--keep-graph] [--cv [--cv-free a,b] ...]\n"
     "  DIR: an Autoferry scenario folder (*_detections.json, *_groundTruth.json) or a folder\n"
     "       of such folders. Prints one JSON object on stdout.\n"
     "  --params FILE: tracking config (tracker/source/scoring sections); default\n"
@@ -427,7 +428,12 @@ constexpr const char* kUsage =
     "  --set name=value: override a tracker parameter\n"
     "  --tracker ID: tracker plugin to evaluate (default org.pelorus.ipda)\n"
     "  --tracks-out FILE: confirmed tracks per scan as JSON lines (with several scenarios,\n"
-    "       FILE gets the scenario name inserted before its extension)\n";
+    "       FILE gets the scenario name inserted before its extension)\n"
+    "  --cv: leave-one-scenario-out: the parameter search on all scenarios but one, scored\n"
+    "       on the one left out, every scenario once (org.pelorus.ipda, direct replay)\n"
+    "  --cv-free a,b,...: the search's free parameters (default: the documented space)\n"
+    "  --cv-samples N, --cv-local N, --cv-seed N: random samples, coordinate-search\n"
+    "       evaluations (default 300 each) and seed (default 1) of the search\n";
 
 std::string yaml_quote(const std::string& s) {
   std::string q = "\"";
@@ -455,8 +461,11 @@ std::string per_scenario_path(const std::string& file, const std::string& scenar
 
 int track_eval(const ToolHost& host, const std::vector<std::string>& args) {
   std::string dir, tracker = kTrackerId, tracks_out, params_path;
-  bool params_given = false, keep_graph = false;
+  bool params_given = false, keep_graph = false, cv = false;
   std::vector<std::string> sets;
+  std::string cv_free;
+  SearchOptions cv_opt;
+  int cv_seed = 1;
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     auto value = [&](std::string* out) {
@@ -479,6 +488,21 @@ int track_eval(const ToolHost& host, const std::vector<std::string>& args) {
       params_given = true;
     } else if (a == "--keep-graph") {
       keep_graph = true;
+    } else if (a == "--cv") {
+      cv = true;
+    } else if (a == "--cv-free" && value(&v)) {
+      cv_free = v;
+    } else if ((a == "--cv-samples" || a == "--cv-local" || a == "--cv-seed") && value(&v)) {
+      char* end = nullptr;
+      const long long n = std::strtoll(v.c_str(), &end, 10);
+      if (v.empty() || *end != '\0' || n < 0 || n > 1000000) {
+        std::fprintf(stderr, "track-eval: %s: '%s' is not an integer in [0, 1000000]\n", a.c_str(),
+                     v.c_str());
+        return 2;
+      }
+      (a == "--cv-samples" ? cv_opt.random_samples
+       : a == "--cv-local" ? cv_opt.local_evaluations
+                           : cv_seed) = static_cast<int>(n);
     } else if (!a.empty() && a[0] != '-' && dir.empty()) {
       dir = a;
     } else {
@@ -509,6 +533,34 @@ int track_eval(const ToolHost& host, const std::vector<std::string>& args) {
     std::fprintf(stderr, "track-eval: %s holds no *_detections.json (nor do its sub-folders)\n",
                  dir.c_str());
     return 2;
+  }
+  if (cv) {
+    if (!ours) {
+      std::fprintf(stderr, "track-eval: --cv searches the parameters of %s only\n", kTrackerId);
+      return 2;
+    }
+    if (dirs.size() < 2) {
+      std::fprintf(stderr, "track-eval: --cv needs a folder of at least two scenarios\n");
+      return 2;
+    }
+    std::vector<SearchDim> dims;
+    if (cv_free.empty()) {
+      dims = default_search_space(cfg.tracker);
+    } else if (!select_search_space(cv_free, cfg.tracker, &dims, &err)) {
+      std::fprintf(stderr, "track-eval: %s\n", err.c_str());
+      return 2;
+    }
+    std::vector<AutoferryScenario> scenarios(dirs.size());
+    for (size_t i = 0; i < dirs.size(); ++i) {
+      if (!load_autoferry_scenario(dirs[i], &scenarios[i], &err, cfg.sensor_id)) {
+        std::fprintf(stderr, "track-eval: %s\n", err.c_str());
+        return 1;
+      }
+    }
+    cv_opt.seed = static_cast<uint64_t>(cv_seed);
+    const Candidate start{cfg.tracker, cfg.noise};
+    std::printf("%s\n", autoferry_cv_json(scenarios, start, dims, cv_opt, cfg.scoring).c_str());
+    return 0;
   }
   std::error_code ec;
   const auto tmp_root = std::filesystem::temp_directory_path(ec);
@@ -605,7 +657,7 @@ int track_eval(const ToolHost& host, const std::vector<std::string>& args) {
     return 0;
   }
   // Several scenarios: summary over them plus each scenario's object.
-  double gospa = 0, coverage = 0, ttc = 0, rms = 0, ms = 0;
+  double gospa = 0, gospa_rms = 0, coverage = 0, ttc = 0, rms = 0, ms = 0;
   double breaks = 0, falses = 0, confirmed = 0, targets = 0, scans = 0;
   for (const auto& [name, text] : results) {
     json::Value v;
@@ -615,6 +667,7 @@ int track_eval(const ToolHost& host, const std::vector<std::string>& args) {
       return x && x->is_number() ? x->num : 0.0;
     };
     gospa += get("gospa_mean");
+    gospa_rms += get("gospa_rms");
     coverage += get("coverage");
     ttc += get("time_to_confirm_s");
     rms += get("rms_position_m");
@@ -634,6 +687,7 @@ int track_eval(const ToolHost& host, const std::vector<std::string>& args) {
     o += ", ";
   };
   put("gospa_mean", gospa / n);
+  put("gospa_rms", gospa_rms / n);
   put("track_breaks", breaks);
   put("false_tracks", falses);
   put("confirmed_tracks", confirmed);
@@ -645,7 +699,7 @@ int track_eval(const ToolHost& host, const std::vector<std::string>& args) {
   put("ms_per_scan", scans > 0 ? ms / scans : 0.0);
   o += "\"tracker\": " + yaml_quote(tracker) + ", \"aggregation\": ";
   json::append_string(o,
-                      "means over scenarios of gospa_mean, coverage, time_to_confirm_s, "
+                      "means over scenarios of gospa_mean, gospa_rms, coverage, time_to_confirm_s, "
                       "rms_position_m; sums of counts");
   o += ", \"scenarios\": {";
   for (size_t i = 0; i < results.size(); ++i) {

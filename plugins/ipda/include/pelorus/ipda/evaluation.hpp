@@ -3,7 +3,8 @@
 // Metrics (all with the definitions used for the vimmjipda comparison of
 // issue 5):
 // - GOSPA (Rahmathullah, Garcia-Fernandez, Svensson 2017) per scan with
-//   cut-off c, order p and alpha; mean over scans.
+//   cut-off c, order p and alpha; mean over scans (gospa_mean) and root mean
+//   square over scans (gospa_rms, the figure Helgesen et al. 2022 publish).
 // - Pairing: per scan an optimal (Hungarian) assignment of confirmed tracks to
 //   targets, pairs only closer than `pair_distance_m`.
 // - coverage: paired target-scans / all target-scans.
@@ -63,6 +64,7 @@ struct TargetSummary {
 struct EvalResult {
   size_t scans = 0;
   double gospa_mean = 0.0;
+  double gospa_rms = 0.0;     // sqrt(mean over scans of GOSPA^2)
   std::vector<double> gospa;  // per scan
   size_t track_breaks = 0;
   size_t false_tracks = 0;

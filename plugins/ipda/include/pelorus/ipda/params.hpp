@@ -24,7 +24,12 @@ struct TrackerParams {
   double sigma_cartesian_m = 0.0;  // isotropic floor for extended targets
   bool use_plot_sigmas = false;    // take sigma_range/bearing from each plot
   // Detection, gating, clutter.
-  double detection_probability = 0.8;
+  double detection_probability = 0.8;  // P_D; with the online estimate: its prior
+  // Online P_D (one value per sensor): exponentially forgotten ratio of the confirmed tracks'
+  // posterior detection probability to their visibility, started from detection_probability.
+  bool detection_probability_online = false;
+  double detection_probability_time_constant_s = 300.0;
+  double detection_probability_prior_scans = 20.0;  // prior's weight at start, track-scans
   double gate_probability = 0.99;
   // > 0: a plot inside this (wider) gate of a CONFIRMED track starts no new track, so a
   // target's own outlying plot cannot grow a duplicate track beside it. 0 = off.
@@ -34,6 +39,11 @@ struct TrackerParams {
   bool clutter_map = false;
   double clutter_map_cell_m = 10.0;
   double clutter_map_time_constant_s = 60.0;
+  // "ned": square cells of clutter_map_cell_m fixed in the graph frame (land, moored boats);
+  // "polar": range x bearing cells around each plot's antenna (sea clutter follows the sensor).
+  std::string clutter_map_geometry = "ned";
+  double clutter_map_range_cell_m = 50.0;
+  double clutter_map_bearing_cell_deg = 10.0;
   // Existence Markov chain.
   double survival_probability = 0.99;  // per markov_interval_s
   double markov_interval_s = 2.8;

@@ -64,6 +64,7 @@ struct ScanResult {
   size_t plots_used = 0;  // valid plots
   size_t tracks_started = 0;
   size_t tracks_merged = 0;
+  double detection_probability = 0.0;  // P_D used in this scan (the online estimate if on)
 };
 
 class Tracker {
@@ -79,6 +80,8 @@ class Tracker {
   const TrackerParams& params() const { return params_; }
   size_t track_count() const { return tracks_.size(); }
   uint64_t next_id() const { return next_id_; }
+  // P_D the next scan will use: the parameter, or the online estimate.
+  double detection_probability() const;
 
  private:
   struct Track {
@@ -117,6 +120,11 @@ class Tracker {
   bool have_time_ = false;
   int64_t last_ns_ = 0;
   std::unique_ptr<ClutterMap> map_;
+  // Online P_D: forgotten sums over confirmed tracks of P(exists, detected in gate | data)
+  // and P(exists, visible | data); their ratio is P_D P_G. Both start with the prior's
+  // pseudo-counts.
+  double pd_detected_ = 0.0;
+  double pd_visible_ = 0.0;
 };
 
 }  // namespace pelorus::ipda
