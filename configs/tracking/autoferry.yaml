@@ -2,41 +2,41 @@
 # harbour, radar = sensorID 2), used by `pelorus track-eval` (plugins/ipda). ONE parameter set
 # for scenarios 2-6; nothing here is per scenario.
 #
-# How it was chosen: a random + local search over the tracker parameters with ipda_replay,
-# minimising the 5-scenario mean GOSPA plus penalties for track breaks, false tracks and missing
-# coverage (the four figures of issue 5). The radar of this dataset is a short-range (500 m)
-# harbour radar whose plots are much tighter than Table II's 20 m / 2.3 deg; the residual
-# position error is dominated by the GNSS-antenna-vs-hull offset (metres, heading dependent),
-# which the large process noise absorbs. Occlusions (targets in each other's or the quay's
-# shadow for up to ~15 s) are carried by the visibility model (IPDA Markov chain two).
-# Clutter is sea clutter and wakes in bursts rather than fixed reflectors (the plots contain no
-# land echoes), so the non-parametric clutter density (m_k / V_k per gate) is used; the
-# clutter map does not change the result with it and is off.
+# How it was chosen (plugins/ipda/README.md, "Leave-one-scenario-out"): the procedure is the one
+# that wins leave-one-scenario-out (`pelorus track-eval data/autoferry-sensor-fusion --cv`
+# with detection_probability_online and use_plot_sigmas on); the values marked "search" are that
+# procedure's search on all five scenarios, so their score on scenarios 2-6 is IN-SAMPLE. The
+# held-out figure of the procedure is the one to quote.
+#
+# What follows the sensor instead of the scenario: P_D is estimated on line from the confirmed
+# tracks (detection_probability is only its prior); the clutter density is Musicki's
+# non-parametric m_k / V_k per gate (this radar's clutter is sea clutter and wakes in bursts,
+# no land echoes; a clutter map lost leave-one-out: it turned bursts into tracks); the
+# measurement noise is the radar's declared error model (source section), read from each plot.
 tracker:
-  process_noise: 0.1373           # (0.37 m/s^2)^2: manoeuvring leisure craft + antenna offset
-  sigma_range_m: 1.0
-  sigma_bearing_deg: 0.4889
+  process_noise: 0.164628          # search: (0.41 m/s^2)^2, manoeuvring leisure craft + antenna offset
+  use_plot_sigmas: true            # sigma_range/bearing of each plot (the source's error model)
   sigma_cartesian_m: 0.0
-  detection_probability: 0.8961
+  detection_probability: 0.9       # prior of the online estimate
+  detection_probability_online: true
   gate_probability: 0.99
   clutter_model: nonparametric
-  clutter_density: 2.993e-05      # only a floor with the non-parametric model
   clutter_map: false
-  survival_probability: 0.9804    # per markov_interval_s
+  survival_probability: 0.96372    # search; per markov_interval_s
   markov_interval_s: 2.8
-  visibility_model: true
-  visibility_loss_probability: 0.02506
-  visibility_recovery_probability: 0.3906
-  initial_existence: 0.07763
+  visibility_model: true           # occlusions behind boats and the quay (IPDA Markov chain two)
+  visibility_loss_probability: 0.108042       # search
+  visibility_recovery_probability: 0.477599   # search
+  initial_existence: 0.0638901     # search
   termination_grace_scans: 1
-  max_speed_mps: 4.381            # velocity prior sigma_v = v_max / sqrt(3) = 2.5 m/s
-  confirm_threshold: 0.95         # P_C, Table II
-  terminate_threshold: 0.1        # P_T, Table II
+  max_speed_mps: 7.01148           # search; sigma_v = v_max / sqrt(3) = 4.0 m/s
+  confirm_threshold: 0.95          # P_C, Table II
+  terminate_threshold: 0.1         # P_T, Table II
 source:
-  # Declared noise of the replayed plots (the dataset has none); used only by trackers
-  # that read the plots' covariance (org.pelorus.ipda uses its own sigmas above).
-  sigma_range_m: 4.0
-  sigma_bearing_deg: 1.0
+  # The radar's error model as declared on every plot (the dataset states none; search).
+  # Trackers that read the plots' covariance or sigmas use it.
+  sigma_range_m: 0.609878
+  sigma_bearing_deg: 0.374216
   sensor_id: 2
 scoring:
   gospa_c: 20

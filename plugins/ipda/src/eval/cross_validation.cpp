@@ -265,9 +265,22 @@ std::vector<CvFold> leave_one_out(size_t scenarios, const Candidate& start,
   return folds;
 }
 
+Candidate neutral_start(const Candidate& c, const std::vector<SearchDim>& dims) {
+  const Candidate defaults;
+  Candidate out = c;
+  for (const SearchDim& d : dims) {
+    const double v = std::clamp(get_dimension(defaults, d.name), d.lo, d.hi);
+    set_dimension(&out, d.name, v);
+  }
+  return out;
+}
+
 std::string autoferry_cv_json(const std::vector<AutoferryScenario>& scenarios,
-                              const Candidate& start, const std::vector<SearchDim>& dims,
+                              const Candidate& given, const std::vector<SearchDim>& dims,
                               const SearchOptions& opt, const EvalParams& scoring) {
+  // The given values of the free parameters were found on these scenarios; a
+  // fold must not start from them.
+  const Candidate start = neutral_start(given, dims);
   const ScenarioEval eval = [&](const Candidate& c, size_t s) -> EvalResult {
     if (!validate_tracker_params(c.tracker).empty()) {
       EvalResult bad;
@@ -285,11 +298,12 @@ std::string autoferry_cv_json(const std::vector<AutoferryScenario>& scenarios,
     for (size_t s : all) rs.push_back(eval(c, s));
     return tuning_objective(rs);
   });
-  std::vector<EvalResult> held, in_sample, start_rs;
+  std::vector<EvalResult> held, in_sample, start_rs, given_rs;
   for (const CvFold& f : folds) held.push_back(f.held_out_result);
   for (size_t s : all) {
     in_sample.push_back(eval(full.best, s));
     start_rs.push_back(eval(start, s));
+    given_rs.push_back(eval(given, s));
   }
 
   std::string o = "{\"cv\": \"leave-one-scenario-out\", \"search\": {\"free\": [";
@@ -307,6 +321,7 @@ std::string autoferry_cv_json(const std::vector<AutoferryScenario>& scenarios,
   o += ", \"in_sample\": " + summary_json(in_sample);
   o += ", \"in_sample_params\": " + params_json(full.best, dims);
   o += ", \"start\": " + summary_json(start_rs);
+  o += ", \"config\": " + summary_json(given_rs);
   o += ", \"folds\": [";
   for (size_t i = 0; i < folds.size(); ++i) {
     const CvFold& f = folds[i];

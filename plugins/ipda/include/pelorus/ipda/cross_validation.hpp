@@ -99,8 +99,15 @@ std::vector<CvFold> leave_one_out(size_t scenarios, const Candidate& start,
                                   const std::vector<SearchDim>& dims, const SearchOptions& opt,
                                   const ScenarioEval& eval);
 
-// The whole Autoferry procedure: folds, then the search on all scenarios.
-// Prints one JSON object (documented in the README).
+// `c` with every free dimension at its parameter default (TrackerParams{} /
+// PlotNoise{}, clamped to the dimension's range): where every search starts,
+// so that no fold starts from values tuned on its held-out scenario.
+Candidate neutral_start(const Candidate& c, const std::vector<SearchDim>& dims);
+
+// The whole Autoferry procedure: folds, then the search on all scenarios,
+// each from neutral_start(given). Prints one JSON object (README): held_out
+// (the folds' held-out scores), in_sample (the all-scenario search's set on
+// the same scenarios), in_sample_params, start, config (`given` as it is).
 std::string autoferry_cv_json(const std::vector<AutoferryScenario>& scenarios,
                               const Candidate& start, const std::vector<SearchDim>& dims,
                               const SearchOptions& opt, const EvalParams& scoring);
