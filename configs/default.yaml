@@ -52,7 +52,11 @@ nodes:
     enabled: "${perception} != truth"
     trigger: plots
     # One set for the simulated Simrad 4G (spoke and plot models): configs/tracking/simrad4g-sim.yaml
-    params: {clutter_density: 1.0e-6, init_exclusion_probability: 0.999999}
+    # Noise from each plot (the radar's error model), P_D estimated on line, a polar clutter map
+    # around the antenna (sea clutter) above the clutter_density floor.
+    params: {clutter_density: 1.0e-6, init_exclusion_probability: 0.999999, use_plot_sigmas: true,
+             detection_probability_online: true, visibility_model: true, clutter_map: true,
+             clutter_map_geometry: polar}
 
   # ---- decision
   obstacles:

@@ -22,3 +22,13 @@
 tracker:
   clutter_density: 1.0e-6
   init_exclusion_probability: 0.999999
+  # Parameters that follow the sensor (issue 16): the noise of each plot as the radar declares
+  # it (its error model; 20 m / 2.3 deg today), P_D estimated on line from the confirmed tracks
+  # (0.8 is the prior), with the visibility model so that a high estimated P_D does not make
+  # a few consecutive misses fatal (without it the online P_D broke a track in the Fig. 4
+  # run), and a polar clutter map around the antenna (sea clutter) above the 1e-6 floor.
+  use_plot_sigmas: true
+  detection_probability_online: true
+  visibility_model: true
+  clutter_map: true
+  clutter_map_geometry: polar

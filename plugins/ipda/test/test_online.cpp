@@ -93,25 +93,32 @@ TEST(ipda_online, NedClutterMapConvergesToUniformDensity) {
   EXPECT_NEAR(s / 200.0 / density, 1.0, 0.1);
 }
 
-TEST(ipda_online, ClutterMapEarlyEstimateIsNotBiasedLow) {
-  // After a few scans (history << tau) the history correction must already
-  // give the right level, not a fraction of it.
+TEST(ipda_online, ClutterMapStartsAtThePriorAndMovesToTheData) {
+  // Prior 4e-5, data 1e-5: after a few scans (history << tau) the estimate is
+  // mostly prior, after several tau it is the data.
   std::mt19937_64 rng(9);
-  int64_t now = 0;
-  double s = 0.0;
-  int n = 0;
-  for (int run = 0; run < 40; ++run) {
-    ClutterMap m(50.0, 10.0 * kPi / 180.0, 600.0);
-    for (int k = 0; k < 10; ++k) {
-      now = static_cast<int64_t>(k * 2.5 * kSec);
-      std::vector<ClutterMap::Hit> hits;
-      add_ring(rng, 0.0, 0.0, 0.0, 1000.0, 1e-5, &hits);
-      m.add_scan(now, 2.5, hits);
+  const double prior = 4e-5, truth = 1e-5, tau = 60.0, dt = 2.5;
+  auto run = [&](int scans) {
+    double s = 0.0;
+    for (int rep = 0; rep < 20; ++rep) {
+      ClutterMap m(50.0, 10.0 * kPi / 180.0, tau);
+      m.set_prior_density(prior);
+      int64_t now = 0;
+      for (int k = 0; k < scans; ++k) {
+        now = static_cast<int64_t>(k * dt * kSec);
+        std::vector<ClutterMap::Hit> hits;
+        add_ring(rng, 0.0, 0.0, 0.0, 1000.0, truth, &hits);
+        m.add_scan(now, dt, hits);
+      }
+      s += ring_mean(m, rng, now, 0.0, 0.0, 100.0, 900.0);
     }
-    s += ring_mean(m, rng, now, 0.0, 0.0, 100.0, 900.0);
-    ++n;
+    return s / 20.0;
+  };
+  // Expected: truth (1 - e) + prior e with e = exp(-history / tau).
+  for (int scans : {4, 120}) {
+    const double e = std::exp(-scans * dt / tau);
+    EXPECT_NEAR(run(scans), truth * (1.0 - e) + prior * e, 0.1 * truth) << scans;
   }
-  EXPECT_NEAR(s / n / 1e-5, 1.0, 0.1);
 }
 
 namespace {

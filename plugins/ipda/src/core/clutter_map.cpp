@@ -37,6 +37,10 @@ double ClutterMap::area(int64_t i) const {
   return bearing_rad_ * cell_m_ * cell_m_ * (static_cast<double>(i) + 0.5);
 }
 
+void ClutterMap::set_prior_density(double density) {
+  prior_ = density;
+}
+
 double ClutterMap::decayed(const Cell& c, int64_t stamp_ns) const {
   const double age_s = static_cast<double>(stamp_ns - c.stamp_ns) * 1e-9;
   return age_s <= 0.0 ? c.value : c.value * std::exp(-age_s / tau_s_);
@@ -81,8 +85,14 @@ double ClutterMap::density(double north, double east, int64_t stamp_ns, double s
       if (it != cells_.end()) sum += decayed(it->second, stamp_ns);
     }
   }
-  // An average that started at zero underestimates by 1 - exp(-history/tau).
   const double history_s = static_cast<double>(stamp_ns - first_ns_) * 1e-9 + first_dt_s_;
+  if (prior_ > 0.0) {
+    // The map started empty: the share exp(-history/tau) of its memory that
+    // the data has not filled yet is filled with the prior density.
+    return sum / a + prior_ * std::exp(-std::max(history_s, 0.0) / tau_s_);
+  }
+  // No prior: an average that started at zero underestimates by
+  // 1 - exp(-history/tau); divide it out (a fresh map learns at full weight).
   const double norm = -std::expm1(-std::max(history_s, 1e-3) / tau_s_);
   return sum / norm / a;
 }

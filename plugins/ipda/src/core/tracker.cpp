@@ -114,6 +114,7 @@ Tracker::Tracker(const TrackerParams& params) : params_(params) {
       map_ = std::make_unique<ClutterMap>(params_.clutter_map_cell_m,
                                           params_.clutter_map_time_constant_s);
     }
+    if (params_.clutter_map_geometry == "polar") map_->set_prior_density(params_.clutter_density);
   }
 }
 
@@ -234,7 +235,7 @@ ScanResult Tracker::process(const Scan& scan) {
   }
   PlotGrid grid(plots, valid, params_.grid_cell_m);
   std::vector<uint8_t> in_gate(plots.size(), 0);
-  std::vector<double> explained(plots.size(), 0.0);  // sum of beta over confirmed tracks
+  std::vector<double> explained(plots.size(), 0.0);  // sum of beta, see the clutter map
   const double pd = detection_probability();
   out.detection_probability = pd;
   const double pg = params_.gate_probability;
@@ -320,7 +321,10 @@ ScanResult Tracker::process(const Scan& scan) {
         xm += b * xi;
         Pm += b * (P - W * H_ * P);
         beta_meas += b;
-        if (t.confirmed) explained[g.plot] += b;
+        // A preliminary track explains a plot by as much as it is believed to
+        // exist: a young target track keeps its plots out of the clutter map,
+        // a clutter-born one (low existence) does not.
+        explained[g.plot] += t.confirmed ? b : b * (t.p_visible + t.p_invisible);
       }
       // Spread of the means.
       Pm += b0 * (x - xm) * (x - xm).transpose();

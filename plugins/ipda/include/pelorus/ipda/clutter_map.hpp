@@ -15,9 +15,18 @@
 // Adaptation: per cell, an exponentially forgotten average (time constant
 // tau) of the number of unexplained plots per scan, each plot weighted by how
 // little the tracks explain it (so a tracked boat does not teach the map that
-// it is clutter). The density is read as the 3x3-cell average (count / area)
-// and divided by 1 - exp(-history / tau), the share of a full memory the map
-// has had time to fill, so a fresh map is not biased low.
+// it is clutter; a preliminary track explains its plots by its existence
+// probability). The density is read as the 3x3-cell average (count / area),
+// completed for the share exp(-history / tau) of a full memory the map has not
+// had time to fill in one of two ways:
+// - without a prior (the NED map of the tracker): divided by 1 - exp(-h/tau),
+//   so a fresh map learns at full weight at once -- a quay present from the
+//   start is clutter after a scan or two, before its track can confirm;
+// - with a prior density (the polar map; the tracker gives clutter_density):
+//   plus prior * exp(-h/tau), so the map starts at the prior and moves to the
+//   data over tau -- diffuse sea clutter is learnt without a target's first
+//   plots in an empty map reading as dense clutter and slowing its
+//   confirmation (200 simulated targets: 190 vs 181 confirmed by scan 8).
 #pragma once
 
 #include <cstddef>
@@ -53,6 +62,9 @@ class ClutterMap {
   double density(double north, double east, int64_t stamp_ns, double sensor_north = 0.0,
                  double sensor_east = 0.0) const;
 
+  // Density assumed before any data (1/m^2 per scan); 0 (none) by default.
+  void set_prior_density(double density);
+
   size_t cell_count() const { return cells_.size(); }
   Geometry geometry() const { return geometry_; }
 
@@ -74,6 +86,7 @@ class ClutterMap {
   double bearing_rad_ = 0.0;
   int64_t bearing_cells_ = 0;
   double tau_s_;
+  double prior_ = 0.0;
   bool started_ = false;
   int64_t first_ns_ = 0;
   double first_dt_s_ = 0.0;
