@@ -175,9 +175,21 @@ void write_json_file(const std::string& path, const Json& j) {
   {
     std::ofstream f(tmp);
     f << j.dump(2) << "\n";
-    if (!f) throw std::runtime_error("cannot write " + tmp);
+    if (!f) {
+      std::error_code ignored;
+      fs::remove(tmp, ignored);
+      throw std::runtime_error("cannot write " + tmp);
+    }
   }
-  fs::rename(tmp, path);
+  // A failed rename (the target is a folder, or the folder went away) must not
+  // leave the temporary behind: a resumed or merged suite would count it.
+  std::error_code ec;
+  fs::rename(tmp, path, ec);
+  if (ec) {
+    std::error_code ignored;
+    fs::remove(tmp, ignored);
+    throw std::runtime_error("cannot write " + path + ": " + ec.message());
+  }
 }
 
 void parse_shard_option(const std::string& v, int& k, int& n) {
