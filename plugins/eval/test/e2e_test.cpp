@@ -190,6 +190,13 @@ TEST(eval_end_to_end, FortySecondTrackLossMidAvoidanceKeepsHalfDsafe) {
                                    "--discard-recordings",
                                    "--track-loss",
                                    "1:600:40",
+                                   // The loss window is timed on the nominal avoidance (it
+                                   // starts at ~570 s); in the realistic world the plot-level
+                                   // chain confirms the vessel later (plugins/eval/README.md).
+                                   "--world",
+                                   "ideal",
+                                   "--perturb",
+                                   "none",
                                    "--out",
                                    out.string()};
   fs::path log = out / "eval.log";
