@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <cstdlib>
@@ -34,7 +35,10 @@ std::string slurp(const fs::path& p) {
 // Runs the host from the source tree (the default vessel path is relative to
 // it); returns the exit code and the combined output.
 int run(const std::string& args, std::string* out) {
-  const fs::path log = fs::path(PELORUS_BINARY_DIR) / "test-tmp" / "scenarios_cmd.log";
+  // CTest runs the tests of this file in parallel processes: one log and one
+  // folder per process, or one test reads the other's output.
+  const fs::path log = fs::path(PELORUS_BINARY_DIR) / "test-tmp" /
+                       ("scenarios_cmd_" + std::to_string(::getpid()) + ".log");
   fs::create_directories(log.parent_path());
   const std::string cmd = "cd '" + std::string(PELORUS_SOURCE_DIR) + "' && '" + bin() +
                           "' scenarios " + args + " > '" + log.string() + "' 2>&1";
@@ -43,7 +47,8 @@ int run(const std::string& args, std::string* out) {
   return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
 }
 
-const fs::path kTmp = fs::path(PELORUS_BINARY_DIR) / "test-tmp" / "scenarios_cmd";
+const fs::path kTmp =
+    fs::path(PELORUS_BINARY_DIR) / "test-tmp" / ("scenarios_cmd_" + std::to_string(::getpid()));
 
 }  // namespace
 
