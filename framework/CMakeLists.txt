@@ -60,7 +60,8 @@ if(PELORUS_FUZZ)
     add_executable(host_fuzz_${t} fuzz/fuzz_${t}.cpp ${PELORUS_HOST_SOURCES})
     target_include_directories(host_fuzz_${t} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include
                                                       ${CMAKE_CURRENT_SOURCE_DIR}/src)
-    target_compile_definitions(host_fuzz_${t} PRIVATE PELORUS_VERSION="${PROJECT_VERSION}")
+    target_compile_definitions(host_fuzz_${t} PRIVATE PELORUS_VERSION="${PROJECT_VERSION}"
+                                                      BOOST_DLL_USE_STD_FS)
     target_compile_options(host_fuzz_${t} PRIVATE -fsanitize=fuzzer,address,undefined -g)
     target_link_options(host_fuzz_${t} PRIVATE -fsanitize=fuzzer,address,undefined)
     target_link_libraries(host_fuzz_${t} PRIVATE pelorus_sdk yaml-cpp spdlog::spdlog fmt::fmt

@@ -175,7 +175,7 @@ bool PluginRegistry::load_file(const std::string& path) {
     return false;
   }
   LoadGuard guard(lib->path);  // until init() and the factory have run
-  std::error_code ec;
+  boost::dll::fs::error_code ec;  // std::error_code where BOOST_DLL_USE_STD_FS is set
   lib->lib.load(path, boost::dll::load_mode::rtld_local | boost::dll::load_mode::rtld_now, ec);
   if (ec) {
     // Boost.DLL turns every dlopen failure into one error code ("Bad file
