@@ -454,24 +454,24 @@ const Decision& Sbmpc::decide(const DecisionInput& in) {
     pre_.push_back(pr);
   }
 
-  for (const auto& o : far) {
+  // Obstacles not in the optimisation (beyond d_init, or too young) are still reported.
+  auto unconsidered = [&](const auto& o) {
     ObstacleDiag d;
     d.id = o.id;
     d.range_m = std::hypot(o.north_m - s.north, o.east_m - s.east);
     d.bearing_rad = std::atan2(o.east_m - s.east, o.north_m - s.north);
     d.loss_factor = o.loss_factor;
-    d.far = true;
     d.cpa_m = std::numeric_limits<double>::infinity();
+    return d;
+  };
+  for (const auto& o : far) {
+    ObstacleDiag d = unconsidered(o);
+    d.far = true;
     out_.obstacles.push_back(d);
   }
   for (const auto& o : young_) {
-    ObstacleDiag d;
-    d.id = o.id;
-    d.range_m = std::hypot(o.north_m - s.north, o.east_m - s.east);
-    d.bearing_rad = std::atan2(o.east_m - s.east, o.north_m - s.north);
-    d.loss_factor = o.loss_factor;
+    ObstacleDiag d = unconsidered(o);
     d.young = true;
-    d.cpa_m = std::numeric_limits<double>::infinity();
     out_.obstacles.push_back(d);
   }
 
