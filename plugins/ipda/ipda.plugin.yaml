@@ -34,6 +34,7 @@ plugins:
       clutter_map_cell_m: [double, 10, 1, 1000, m]
       clutter_map_time_constant_s: [double, 60, 1, 1e6, s]
       clutter_map_geometry: [string, ned]                           # ned | polar (around the antenna)
+      clutter_map_prior_density: [double, 0, 0, 1, "1/m^2"]         # polar map start (0 = clutter_density)
       clutter_map_range_cell_m: [double, 50, 1, 1e5, m]
       clutter_map_bearing_cell_deg: [double, 10, 0.1, 90, deg]
       survival_probability: [double, 0.99, 0.5, 1]                  # per markov_interval_s

@@ -47,6 +47,7 @@ params:
   switch_margin: {type: double, default: 0.5, description: "hysteresis between manoeuvres"}
   commit: {type: bool, default: true, description: "hold a chosen manoeuvre until the situation changes"}
   emergency: {type: bool, default: true, description: "Rule 17(b)/8(e) escalation inside d_safe"}
+  action_required: {type: bool, default: true, description: "Rules 8(d)/17(a)(ii): at the action point of a vessel not stood on, a plan passing at d_safe"}
   gate_obstacles_at_d_init: {type: bool, default: true, description: "consider an obstacle only once inside d_init"}
   k_p: {type: double, default: 10.5}
   k_dp: {type: double, default: 0.5}

@@ -621,9 +621,10 @@ RunMetrics compute_metrics(const std::vector<Trajectory>& vessels,
 }
 
 TrackingMetrics tracking_metrics(const std::vector<Trajectory>& vessels,
-                                 const std::vector<TrackPoint>& tracks, const MetricParams& p) {
+                                 const std::vector<TrackPoint>& tracks, const MetricParams& p,
+                                 size_t track_messages) {
   TrackingMetrics t;
-  if (tracks.empty()) return t;
+  if (tracks.empty() && track_messages == 0) return t;
   t.present = true;
   const Trajectory* own = nullptr;
   for (const auto& v : vessels)
@@ -669,6 +670,8 @@ TrackingMetrics tracking_metrics(const std::vector<Trajectory>& vessels,
     }
     i = j;
   }
+  // Scans without any track (nothing confirmed or preliminary) are scans too.
+  t.scans = std::max(t.scans, int(track_messages));
   t.confirmed_tracks = int(confirmed.size());
   for (const auto& [id, assoc] : confirmed) t.false_tracks += assoc ? 0 : 1;
   if (n_assoc) t.position_rmse_m = std::sqrt(sq / n_assoc);
@@ -736,6 +739,8 @@ Json metrics_json(const RunMetrics& m) {
     t.set("position_rmse_m", m.tracking.position_rmse_m);
     t.set("confirmed_tracks", m.tracking.confirmed_tracks);
     t.set("false_tracks", m.tracking.false_tracks);
+    t.set("false_tracks_per_hour",
+          m.duration_s > 0 ? Json(m.tracking.false_tracks * 3600.0 / m.duration_s) : Json());
     t.set("coverage", m.tracking.coverage);
     t.set("id_switches", m.tracking.id_switches);
     j.set("tracking", t);

@@ -104,6 +104,7 @@ void add_diagnostics_line(const Json& j, RunRecording& r) {
 
 void add_tracks_line(const Json& j, RunRecording& r) {
   double t = stamp_s(j);
+  ++r.track_messages;
   for (const auto& tr : need_array(j, "tracks")) {
     TrackPoint p;
     p.t_s = t;

@@ -470,7 +470,7 @@ Json analyse_run(const std::string& exe, const std::string& out_dir, const RunId
     auto trs = trajectories(rec.frames, rec.vessels);
     RunMetrics m =
         compute_metrics(trs, rec.colav, rec.guidance, path_of_scenario(id.scenario), params);
-    m.tracking = tracking_metrics(trs, rec.tracks, params);
+    m.tracking = tracking_metrics(trs, rec.tracks, params, rec.track_messages);
     const Trajectory* own = nullptr;
     for (const auto& t : trs)
       if (t.info.own_ship || (!own && t.info.id == 0)) own = &t;

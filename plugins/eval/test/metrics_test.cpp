@@ -328,6 +328,12 @@ TEST(eval_tracking, AssociationCoverageFalseTracksAndSwitches) {
   EXPECT_NEAR(m.position_rmse_m, 30, 1e-9);
   EXPECT_NEAR(m.coverage, 45.0 / 51.0, 1e-12);
   EXPECT_FALSE(tracking_metrics(v, {}, p).present);
+  // A tracker that published 40 empty scans: figures present, nothing false.
+  auto quiet = tracking_metrics(v, {}, p, 40);
+  EXPECT_TRUE(quiet.present);
+  EXPECT_EQ(quiet.scans, 40);
+  EXPECT_EQ(quiet.false_tracks, 0);
+  EXPECT_EQ(quiet.confirmed_tracks, 0);
 }
 
 }  // namespace

@@ -92,6 +92,9 @@ class SbmpcNode : public Node {
         .param_bool("commit", d.commit, "hold a chosen manoeuvre until the situation changes")
         .param_bool("emergency", d.emergency,
                     "inside d_safe with the range closing: hard starboard and/or stop")
+        .param_bool("action_required", d.action_required,
+                    "inside the Rule 17 action point of a vessel not stood on: choose a plan "
+                    "that passes it at d_safe if one exists")
         .param_bool("gate_obstacles_at_d_init", d.gate_obstacles_at_d_init,
                     "consider an obstacle only once it has been inside d_init")
         .param_double("k_p", d.k_p, 0, 1e6, "", "K_P")
@@ -164,6 +167,7 @@ class SbmpcNode : public Node {
     p.switch_margin = param_double("switch_margin");
     p.commit = param_bool("commit");
     p.emergency = param_bool("emergency");
+    p.action_required = param_bool("action_required");
     p.gate_obstacles_at_d_init = param_bool("gate_obstacles_at_d_init");
     p.k_p = param_double("k_p");
     p.k_dp = param_double("k_dp");

@@ -138,6 +138,8 @@ const char* to_string(DecisionMode m) {
       return "emergency";
     case DecisionMode::kStandOn:
       return "stand-on";
+    case DecisionMode::kRequired:
+      return "action-required";
   }
   return "?";
 }
@@ -816,6 +818,48 @@ size_t Sbmpc::choose(const OwnKinematics& own0) {
         // No course change available: a speed-only action, but a large one (>= 50 %).
         const int slow = argmin([&](size_t k) { return beh_[k].chi == 0.0 && beh_[k].u <= 0.5; });
         if (slow >= 0) best = slow;
+      }
+    }
+  }
+
+  // ---- action required (Rules 8(d), 17(a)(ii)) ---------------------------------------------
+  // The collision cost grows with the squared relative speed and falls with the time to the
+  // event, so for a slowly closing vessel (being overtaken, overtaking) it can stay below the
+  // effort of a course change until the vessel is inside d_safe. At the action point the
+  // plan must pass at d_safe_i whenever one of the grid does.
+  if (p_.action_required) {
+    std::vector<size_t> req;
+    for (size_t i = 0; i < no; ++i) {
+      const Pre& pr = pre_[i];
+      if (!pr.stand_on && nominal_done_ && pr.range_rate0 < 0 && pr.range0 <= p_.stand_on_range_m &&
+          pr.cpa_nom0 < pr.d_safe && pr.tcpa_nom0 <= p_.stand_on_tcpa_s)
+        req.push_back(i);
+      // After the vessels a manoeuvre was held for are passed, the return to the path must
+      // not bring one back inside d_safe (else return and re-avoid alternate).
+      else if (passed_release && acc_[size_t(best) * no + i].cpa_nom < pr.d_safe)
+        req.push_back(i);
+    }
+    auto passes = [&](size_t k) {
+      if (bc[k].grounding > 0 || !std::isfinite(bc[k].total)) return false;
+      for (size_t i : req)
+        if (acc_[k * no + i].cpa_nom < pre_[i].d_safe) return false;
+      return true;
+    };
+    if (!req.empty() && !passes(size_t(best))) {
+      // Towards a head-on or crossing-from-starboard vessel the action is to starboard
+      // (Rules 14, 15) whenever a starboard (or speed) plan passes.
+      bool starboard_rule = false;
+      for (const auto& pr : pre_)
+        starboard_rule |= pr.s0 == Situation::kHeadOn || pr.s0 == Situation::kCrossingFromStarboard;
+      int alt = -1;
+      if (starboard_rule)
+        alt = argmin([&](size_t k) { return allowed(k) && passes(k) && beh_[k].chi >= 0.0; });
+      if (alt < 0) alt = argmin([&](size_t k) { return allowed(k) && passes(k); });
+      // Safety over the side filters (17(c), no reversal) when only the other side clears.
+      if (alt < 0) alt = argmin(passes);
+      if (alt >= 0) {
+        best = alt;
+        out_.mode = DecisionMode::kRequired;
       }
     }
   }

@@ -450,3 +450,37 @@ TEST(sbmpc_emergency, InsideDsafeClosingEscalatesNED) {
 
 }  // namespace
 }  // namespace pelorus::sbmpc
+
+namespace pelorus::sbmpc {
+namespace {
+
+// ---- action required (Rules 8(d), 17(a)(ii)) ------------------------------------------------
+// A vessel overtaking us from 1400 m astern, 250-350 m to port, 8.3 m/s on a course 6 deg
+// converging to starboard, which holds on (it does not give way). Its collision cost scales
+// with the squared relative speed (~3.4 m/s), so argmin H alone leaves the Rule 17 point
+// with too small a manoeuvre (closest approach 127-167 m); with the rule the own ship takes
+// a plan predicted to pass at d_safe (the realised distance is within the closed loop's
+// transient of it).
+TEST(sbmpc_action_required, SlowConvergingOvertakerIsPassedAtDsafeNED) {
+  for (double lateral : {250.0, 300.0, 350.0}) {
+    double min_on = 0, min_off = 0;
+    for (bool on : {true, false}) {
+      Params p;
+      p.action_required = on;
+      Sbmpc mpc(p, vessel());
+      test::Target t;
+      t.n = -1400;
+      t.e = -lateral;
+      t.speed = 8.3;
+      t.course = 6 * kDeg;
+      const test::RunResult r = test::run_closed_loop(mpc, {t}, 600);
+      (on ? min_on : min_off) = r.min_dist;
+    }
+    const double d_safe = Params{}.d_safe_m;
+    EXPECT_GE(min_on, 0.97 * d_safe) << lateral;
+    if (lateral == 250.0) EXPECT_LT(min_off, 0.8 * d_safe) << "the case no longer needs the rule";
+  }
+}
+
+}  // namespace
+}  // namespace pelorus::sbmpc

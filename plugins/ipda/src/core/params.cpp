@@ -83,6 +83,11 @@ const std::vector<Entry>& entries() {
         "plot's antenna (sea clutter)",
         "ned|polar"},
        {nullptr, nullptr, &P::clutter_map_geometry}},
+      {{"clutter_map_prior_density", ParamType::kDouble, "0", 0, 1.0, "1/m^2",
+        "polar map: density assumed where the map has no data yet, forgotten with tau "
+        "(0 = clutter_density)",
+        nullptr},
+       {&P::clutter_map_prior_density}},
       {{"clutter_map_range_cell_m", ParamType::kDouble, "50.0", 1.0, 1e5, "m",
         "range size of a polar clutter-map cell", nullptr},
        {&P::clutter_map_range_cell_m}},

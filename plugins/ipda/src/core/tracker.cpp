@@ -114,7 +114,11 @@ Tracker::Tracker(const TrackerParams& params) : params_(params) {
       map_ = std::make_unique<ClutterMap>(params_.clutter_map_cell_m,
                                           params_.clutter_map_time_constant_s);
     }
-    if (params_.clutter_map_geometry == "polar") map_->set_prior_density(params_.clutter_density);
+    if (params_.clutter_map_geometry == "polar") {
+      map_->set_prior_density(params_.clutter_map_prior_density > 0.0
+                                  ? params_.clutter_map_prior_density
+                                  : params_.clutter_density);
+    }
   }
 }
 

@@ -126,8 +126,11 @@ struct TrackingMetrics {
   double coverage = 0;         // mean over obstacles of the share of in-range scans tracked
   int id_switches = 0;         // sum over obstacles of (distinct associated ids - 1)
 };
+/// `track_messages`: how many track messages the recording holds (empty ones included); with
+/// none and no track points there are no tracking figures (present = false).
 TrackingMetrics tracking_metrics(const std::vector<Trajectory>& vessels,
-                                 const std::vector<TrackPoint>& tracks, const MetricParams& p);
+                                 const std::vector<TrackPoint>& tracks, const MetricParams& p,
+                                 size_t track_messages = 0);
 
 enum class Situation {
   kNone,

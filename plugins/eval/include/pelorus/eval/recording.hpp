@@ -39,6 +39,9 @@ struct RunRecording {
   std::vector<GuidanceSample> guidance;
   std::vector<DiagFrame> diagnostics;
   std::vector<TrackPoint> tracks;
+  // Track messages read, empty ones included: a run whose tracker never confirmed anything
+  // (a clutter-only run) has tracking figures (0 false tracks), not none.
+  size_t track_messages = 0;
   std::vector<std::string> missing_topics;  // optional topics not in the recording
   // The scenario's land polygons (not from the recording: the suite adds them from the
   // scenario file), drawn under the trajectories.

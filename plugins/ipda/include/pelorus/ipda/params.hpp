@@ -42,6 +42,11 @@ struct TrackerParams {
   // "ned": square cells of clutter_map_cell_m fixed in the graph frame (land, moored boats);
   // "polar": range x bearing cells around each plot's antenna (sea clutter follows the sensor).
   std::string clutter_map_geometry = "ned";
+  // Polar map only: what the map assumes before it has seen a scan, forgotten with
+  // clutter_map_time_constant_s. Separate from the floor clutter_density so that the floor can
+  // be the open-sea value far from the antenna while the start assumes sea clutter near it
+  // (0 = clutter_density, the earlier behaviour).
+  double clutter_map_prior_density = 0.0;
   double clutter_map_range_cell_m = 50.0;
   double clutter_map_bearing_cell_deg = 10.0;
   // Existence Markov chain.

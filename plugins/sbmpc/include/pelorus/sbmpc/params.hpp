@@ -96,6 +96,11 @@ struct Params {
   /// behaviour among {hard starboard (largest offset), stop} with the largest predicted
   /// nominal-branch CPA.
   bool emergency = true;
+  /// Rules 8(d)/17(a)(ii): inside the action point of a vessel that is not (or no longer)
+  /// stood on -- nominal CPA < d_safe_i, range <= stand_on_range_m, time to CPA <=
+  /// stand_on_tcpa_s, range closing -- the chosen plan must pass it at >= d_safe_i when any
+  /// plan does.
+  bool action_required = true;
   /// Rule 17/obstacle gating: an obstacle is considered only after it has been inside
   /// d_init (until it is beyond d_init + d_init_hysteresis again), so a track first seen far
   /// away never triggers a manoeuvre there.

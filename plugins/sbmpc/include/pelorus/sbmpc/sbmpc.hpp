@@ -103,7 +103,8 @@ enum class DecisionMode : uint32_t {
   kCommitted = 3,     ///< committed manoeuvre held
   kCourseChange = 4,  ///< give-way: replaced by an available readily apparent course change
   kEmergency = 5,     ///< Rule 17(b)/8(e) escalation
-  kStandOn = 6        ///< Rule 17(a)(i): current course and speed kept for a stand-on role
+  kStandOn = 6,       ///< Rule 17(a)(i): current course and speed kept for a stand-on role
+  kRequired = 7       ///< Rules 8(d)/17(a)(ii): replaced by a plan that passes at d_safe
 };
 const char* to_string(DecisionMode m);
 
