@@ -90,14 +90,18 @@ nodes:
     trigger: plots
     # One set for the simulated Simrad 4G (spoke and plot models): configs/tracking/simrad4g-sim.yaml.
     # Noise from each plot (the extractor's error model: the paper's 20 m / 2.3 deg), P_D
-    # estimated on line, a polar clutter map around the antenna (sea clutter) that starts at
-    # clutter_density. Realistic world: the clutter density is the radar model's
-    # (4.5e-6 /m^2 = 4.5 per km^2), and a new track's prior existence comes from it
-    # (r0 = P_D b / (lambda + P_D b) = 1.8e-3 with a birth density b = 1e-8 /m^2 per scan):
-    # with r0 = 0.2 two clutter plots in a row confirm a track. r0 < P_T, so a new track gets
-    # two scans before the termination test.
+    # estimated on line, a polar clutter map around the antenna (sea clutter) above the
+    # open-sea floor clutter_density = 1e-6 /m^2. Realistic world: the map starts from the
+    # radar model's sea-clutter density near the antenna (clutter_map_prior_density 4.5e-6 /m^2
+    # = 4.5 per km^2, forgotten as the map learns), so far targets are not judged against the
+    # near-range clutter (with 4.5e-6 everywhere the Fig. 4 targets confirmed 150-290 s into the
+    # run and a 40 s track loss in Imazu 1 ended at 19 m); a new track's prior existence comes
+    # from the local density (r0 = P_D b / (lambda + P_D b) with a birth density b = 1e-8 /m^2
+    # per scan): with r0 = 0.2 two clutter plots in a row confirm a track. r0 < P_T, so a new
+    # track gets two scans before the termination test.
     params:
-      clutter_density: "${world} == realistic ? 4.5e-6 : 1.0e-6"
+      clutter_density: 1.0e-6
+      clutter_map_prior_density: "${world} == realistic ? 4.5e-6 : 0"
       birth_density: "${world} == realistic ? 1.0e-8 : 0"
       termination_grace_scans: "${world} == realistic ? 2 : 0"
       init_exclusion_probability: 0.999999

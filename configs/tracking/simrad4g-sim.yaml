@@ -2,7 +2,8 @@
 # spoke simulator + plot extractor of configs/default.yaml, and the plot-level model of
 # configs/plots.yaml). ONE set for both radar models and every scenario; the same values are
 # the `tracker:` params of configs/default.yaml in its `world: ideal`. In `world: realistic`
-# (the default) configs/default.yaml sets the clutter density to the radar model's 4.5e-6 /m^2,
+# (the default) configs/default.yaml starts the polar clutter map at the radar model's sea-clutter
+# density (clutter_map_prior_density 4.5e-6 /m^2; the floor stays 1e-6), and sets
 # birth_density 1e-8 /m^2 (initial existence 1.8e-3) and termination_grace_scans 2. Anything not listed is the plugin default
 # (Table II: q = 0.0025, sigma_r 20 m, sigma_theta 2.3 deg, P_D 0.8, P_G 0.99, P_S 0.99,
 # r0 0.2, v_max 15 m/s, P_C 0.95, P_T 0.1).

@@ -164,7 +164,9 @@ TEST(eval_end_to_end, TrackLossDuringTheHeadOnAvoidance) {
 // A 40 s loss of the head-on vessel in the middle of the avoidance (issue: with lost
 // obstacles dropped after 15 s the vessels passed at 24.8 m). The obstacle manager keeps the
 // lost vessel open loop for up to 60 s and SB-MPC holds its committed manoeuvre, so the
-// closest approach stays >= d_safe / 2.
+// closest approach stays >= d_safe / 2. In the realistic world this needs distant targets
+// confirmed in time: with the near-range sea-clutter density assumed at every range the
+// avoidance started after 600 s and the vessels passed at 19-33 m.
 TEST(eval_end_to_end, FortySecondTrackLossMidAvoidanceKeepsHalfDsafe) {
   fs::path src = PELORUS_SOURCE_DIR;
   fs::path graph = src / "configs" / "plots.yaml";
@@ -190,13 +192,8 @@ TEST(eval_end_to_end, FortySecondTrackLossMidAvoidanceKeepsHalfDsafe) {
                                    "--discard-recordings",
                                    "--track-loss",
                                    "1:600:40",
-                                   // The loss window is timed on the nominal avoidance (it
-                                   // starts at ~570 s); in the realistic world the plot-level
-                                   // chain confirms the vessel later (plugins/eval/README.md).
-                                   "--world",
-                                   "ideal",
-                                   "--perturb",
-                                   "none",
+                                   // The realistic world (the default): the loss falls in
+                                   // the avoidance, which starts at 565-575 s in seeds 1-2.
                                    "--out",
                                    out.string()};
   fs::path log = out / "eval.log";
