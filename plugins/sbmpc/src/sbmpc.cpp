@@ -699,6 +699,13 @@ size_t Sbmpc::choose(const OwnKinematics& own0) {
     return true;
   };
 
+  auto clear_nominal = [&](size_t k) {
+    if (bc[k].grounding > 0) return false;
+    for (size_t i = 0; i < no; ++i)
+      if (acc_[k * no + i].cpa_nom < pre_[i].d_safe) return false;
+    return true;
+  };
+
   // ---- Rule 17(b) / 8(e): inside d_safe_i with the range closing -------------------
   if (p_.emergency) {
     bool emergency = false;
@@ -805,12 +812,16 @@ size_t Sbmpc::choose(const OwnKinematics& own0) {
     const bool not_course =
         u < 1.0 || (first && std::abs(c) < p_.min_apparent_offset_rad) || (starboard_only && c < 0);
     if (give_way && not_course) {
-      const int alt = argmin([&](size_t k) {
+      auto apparent = [&](size_t k) {
         const double ck = beh_[k].chi;
         return allowed(k) && beh_[k].u == 1.0 &&
-               std::abs(ck) >= p_.min_apparent_offset_rad - 1e-9 && (!starboard_only || ck > 0) &&
-               clear(k);
-      });
+               std::abs(ck) >= p_.min_apparent_offset_rad - 1e-9 && (!starboard_only || ck > 0);
+      };
+      int alt = argmin([&](size_t k) { return apparent(k) && clear(k); });
+      // A fast vessel from fine on the starboard bow: no course change clears every
+      // uncertainty branch, but one that clears its expected motion is still the readily
+      // apparent action the rules ask for (a halving of speed is not).
+      if (alt < 0) alt = argmin([&](size_t k) { return apparent(k) && clear_nominal(k); });
       if (alt >= 0) {
         best = alt;
         out_.mode = DecisionMode::kCourseChange;
