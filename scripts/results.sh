@@ -18,10 +18,12 @@ cd "$(dirname "$0")/.."
 bin=${PELORUS_BIN:-build/bin/pelorus}
 [ -x "$bin" ] || ./scripts/build.sh
 jobs=${PELORUS_JOBS:-$(nproc)}
-all=(test-radar test-gt imazu-gt imazu-radar paper-radar trondheim)
+all=(test-gt test-radar imazu-gt paper-radar trondheim imazu-radar)
 want=("$@")
 [ ${#want[@]} -eq 0 ] && want=("${all[@]}")
 common=(--jobs "$jobs" --no-png --discard-recordings --force)
+# The tree the binaries were built from (taken once: a campaign can outlast a commit).
+commit="$(git rev-parse --short HEAD)$(git diff --quiet HEAD -- . ':!docs' ':!out' || echo -dirty)"
 for c in "${want[@]}"; do
   out=out/results/$c
   case $c in
@@ -41,7 +43,7 @@ for c in "${want[@]}"; do
   end=$(date +%s)
   printf '{"campaign": "%s", "command": "pelorus eval %s", "jobs": %s, "wall_s": %s, "cores": %s, "commit": "%s"}\n' \
     "$c" "${args[*]}" "$jobs" "$((end - start))" "$(nproc)" \
-    "$(git rev-parse --short HEAD)$(git diff --quiet HEAD -- . ':!docs' ':!out' || echo -dirty)" > "$out/meta.json"
+    "$commit" > "$out/meta.json"
 done
 python3 scripts/results_table.py out/results docs/results.md
 echo "results.sh: wrote docs/results.md" >&2
