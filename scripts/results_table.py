@@ -147,7 +147,43 @@ def main():
         lines.append("")
     out.parent.mkdir(parents=True, exist_ok=True)
     out.write_text("\n".join(lines) + "\n")
+    readme = Path(__file__).resolve().parent.parent / "README.md"
+    if readme.exists():
+        update_readme(readme, root)
     return 0
+
+
+BEGIN, END = "<!-- results:begin (scripts/results_table.py) -->", "<!-- results:end -->"
+
+
+def update_readme(readme, root):
+    """Replaces the block between the markers with one line per measured campaign."""
+    text = readme.read_text()
+    if BEGIN not in text or END not in text:
+        return
+    rows = [
+        "| campaign (realistic world) | runs | hull contact | < d_safe/2 | < d_safe | wrong first side | stand-on broken | switches p50 / p95 / max | false tracks per hour | commit |",
+        "|---|---|---|---|---|---|---|---|---|---|",
+    ]
+    for c in ORDER:
+        d = root / c
+        if not (d / "campaign.json").exists():
+            continue
+        camp = json.loads((d / "campaign.json").read_text())
+        runs = json.loads((d / "summary.json").read_text())
+        meta = json.loads((d / "meta.json").read_text()) if (d / "meta.json").exists() else {}
+        tr = [r for r in runs if isinstance(r.get("tracking"), dict)]
+        hours = sum(r.get("duration_s") or 0 for r in tr) / 3600
+        fth = f"{sum(r['tracking'].get('false_tracks', 0) for r in tr) / hours:.2f}" if hours else "-"
+        sw = camp.get("switches", {})
+        rows.append(
+            f"| {TITLES[c]} | {camp.get('runs')} | {rate(camp.get('collision'))} | {rate(camp.get('below_half_dsafe'))} | "
+            f"{rate(camp.get('below_dsafe'))} | {rate(camp.get('wrong_side'))} | {rate(camp.get('stand_on_broken'))} | "
+            f"{num(sw.get('p50'), '{:.0f}')} / {num(sw.get('p95'), '{:.0f}')} / {num(sw.get('max'), '{:.0f}')} | {fth} | {meta.get('commit', '?')} |"
+        )
+    block = BEGIN + "\n" + "\n".join(rows) + "\n" + END
+    a, b = text.index(BEGIN), text.index(END) + len(END)
+    readme.write_text(text[:a] + block + text[b:])
 
 
 if __name__ == "__main__":
