@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Builds every libFuzzer target with clang and runs each for a share of a bounded total time:
 #   scripts/fuzz.sh [TOTAL_SECONDS=180] [BUILD_DIR]
-# Targets: the radar decoders (datagram, capture), the graph loader + resolver, the scenario
+# Targets: the radar decoders (datagram, capture, HALO), the graph loader + resolver, the scenario
 # loader, the MCAP reader and the NMEA/AIS decoder. Seeds come from the repository's own files
 # (configs, scenarios, a fresh recording, data/). Exit status is non-zero if a target crashes;
 # the reproducer is left in BUILD_DIR/fuzz/artifacts (turn it into a regression test).
@@ -12,7 +12,7 @@ build=${2:-${PELORUS_FUZZ_BUILD:-$root/build-fuzz}}
 cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
   -DPELORUS_FUZZ=ON -DPELORUS_BUILD_TESTS=OFF -DPELORUS_BUILD_BENCHMARKS=OFF >/dev/null
-ninja -C "$build" radar_fuzz_datagram radar_fuzz_capture radar_fuzz_corpus \
+ninja -C "$build" radar_fuzz_datagram radar_fuzz_capture radar_fuzz_halo radar_fuzz_corpus \
   host_fuzz_graph host_fuzz_mcap scenario_fuzz nmea_fuzz >/dev/null
 work="$build/fuzz"
 mkdir -p "$work/artifacts"
@@ -41,6 +41,7 @@ fi
 targets=(
   "plugins/radar_simrad/radar_fuzz_datagram $build/plugins/radar_simrad/fuzz_corpus/datagram 20000"
   "plugins/radar_simrad/radar_fuzz_capture $build/plugins/radar_simrad/fuzz_corpus/capture 70000"
+  "plugins/radar_simrad/radar_fuzz_halo $build/plugins/radar_simrad/fuzz_corpus/halo 34000"
   "framework/host_fuzz_graph $work/seed_graph 8192"
   "framework/host_fuzz_mcap $work/seed_mcap 65536"
   "libs/scenario/scenario_fuzz $work/seed_scenario 16384"

@@ -8,7 +8,7 @@
 #   pelorus_radar_sim      spoke-level simulator and plot-level radar model
 set(_rs ${CMAKE_CURRENT_SOURCE_DIR})
 
-add_library(pelorus_navico STATIC src/navico.cpp)
+add_library(pelorus_navico STATIC src/navico.cpp src/halo.cpp)
 target_include_directories(pelorus_navico PUBLIC ${_rs}/include)
 target_compile_options(pelorus_navico PRIVATE ${PELORUS_WARNINGS})
 
@@ -17,8 +17,8 @@ target_link_libraries(pelorus_navico_capture PUBLIC pelorus_navico ZLIB::ZLIB)
 target_compile_options(pelorus_navico_capture PRIVATE ${PELORUS_WARNINGS})
 
 if(EXISTS ${_rs}/src/plot_extractor.cpp)
-  add_library(pelorus_radar_plots STATIC src/plot_extractor.cpp src/geometry.cpp)
-  target_link_libraries(pelorus_radar_plots PUBLIC pelorus_navico)
+  add_library(pelorus_radar_plots STATIC src/plot_extractor.cpp src/geometry.cpp src/zones.cpp)
+  target_link_libraries(pelorus_radar_plots PUBLIC pelorus_navico PRIVATE yaml-cpp)
   target_compile_options(pelorus_radar_plots PRIVATE ${PELORUS_WARNINGS})
 endif()
 
@@ -33,6 +33,11 @@ pel_add_gtest(radar_protocol_test SOURCES test/test_protocol.cpp LIBS pelorus_na
 pel_add_gtest(radar_capture_test SOURCES test/test_capture.cpp LIBS pelorus_navico_capture)
 pel_add_gtest(radar_golden_test SOURCES test/test_golden.cpp LIBS pelorus_navico_capture)
 pel_add_gtest(radar_roundtrip_test SOURCES test/test_roundtrip.cpp LIBS pelorus_radar_sim pelorus_navico_capture)
+pel_add_gtest(radar_halo_test SOURCES test/test_halo.cpp LIBS pelorus_radar_sim pelorus_navico_capture)
+pel_add_gtest(radar_halo_e2e_test SOURCES test/test_halo_e2e.cpp)
+if(TARGET radar_halo_e2e_test)
+  target_include_directories(radar_halo_e2e_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+endif()
 
 # ---- the plugin module ------------------------------------------------------------------
 pel_add_plugin(radar_simrad
@@ -53,8 +58,8 @@ if(PELORUS_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     message(FATAL_ERROR "PELORUS_FUZZ needs clang (libFuzzer); use fuzz/run.sh")
   endif()
-  set(_fz_src src/navico.cpp src/capture.cpp src/stream.cpp)
-  foreach(t datagram capture)
+  set(_fz_src src/navico.cpp src/halo.cpp src/capture.cpp src/stream.cpp)
+  foreach(t datagram capture halo)
     add_executable(radar_fuzz_${t} fuzz/fuzz_${t}.cpp ${_fz_src})
     target_include_directories(radar_fuzz_${t} PRIVATE ${_rs}/include)
     target_compile_options(radar_fuzz_${t} PRIVATE -fsanitize=fuzzer,address,undefined -g)

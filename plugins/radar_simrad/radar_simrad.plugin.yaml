@@ -6,7 +6,7 @@ commands:
 plugins:
   - id: org.pelorus.radar_simrad.driver
     kind: hardware-driver
-    name: "Navico BR24/3G/4G radar driver"
+    name: "Navico BR24/3G/4G/HALO radar driver"
     version: 0.1.0
     description: "Joins the radar's multicast groups (per radar type and A/B channel, or from the 01B2 locator beacon), decodes spokes and reports, sends keep-alive and configured controls. Poll it with rate_hz >= 50."
     inputs: []
@@ -15,8 +15,8 @@ plugins:
       - {name: status, schema: pelorus.msg.RadarStatus/1, description: "power, range, gain, ... from the reports; 1 Hz"}
     params:
       interface: {type: string, default: "", description: "NIC to use: IPv4 address or name (e.g. eth0, lo); '' = any"}
-      radar_type: {type: string, default: "4G", description: "BR24, 3G or 4G (selects the default groups)"}
-      channel: {type: string, default: "A", description: "A or B (4G dual range)"}
+      radar_type: {type: string, default: "4G", description: "BR24, 3G, 4G or HALO (selects the default groups; a HALO needs discover or data_group/report_group/command_group)"}
+      channel: {type: string, default: "A", description: "A or B (4G / HALO dual range)"}
       discover: {type: bool, default: false, description: "query the locator (01 B1) and take groups from the 01B2 beacon"}
       header_variant: {type: string, default: "auto", description: "spoke header layout: auto, br24 or 4g"}
       data_group: {type: string, default: "", description: "override spoke group ip:port"}
@@ -30,21 +30,27 @@ plugins:
       sea: {type: int, default: -2, range: [-2, 100], description: "sea clutter % on activate; -1 = auto, -2 = leave"}
       rain: {type: int, default: -1, range: [-1, 100], description: "rain clutter % on activate; -1 = leave"}
       interference_rejection: {type: int, default: -1, range: [-1, 3], description: "0..3 on activate; -1 = leave"}
+      halo_mode: {type: string, default: "", description: "HALO mode on activate: custom, harbour, offshore, weather, bird; '' = leave"}
+      doppler: {type: string, default: "", description: "HALO Doppler on activate: off, both, approaching; '' = leave"}
+      doppler_speed_mps: {type: double, default: -1, unit: "m/s", range: [-1, 15.94], description: "HALO Doppler speed threshold on activate; -1 = leave"}
+      scan_speed: {type: int, default: -1, range: [-1, 1], description: "HALO scan speed on activate: 0 normal, 1 fast; -1 = leave"}
+      no_transmit_sectors: {type: string, default: "", description: "HALO no-transmit sectors on activate, 'start:end,...' in deg from the bow (up to 4); 'none' switches all off; '' = leave"}
       max_datagrams_per_step: {type: int, default: 4000, range: [1, 1000000], description: "receive budget per step"}
       wall_clock_stamps: {type: bool, default: false, description: "stamp spokes with the wall clock instead of the graph clock"}
   - id: org.pelorus.radar_simrad.pcap_replay
     kind: hardware-driver
     name: "Navico radar pcap replay"
     version: 0.1.0
-    description: "Reads a .pcap/.pcapng(.gz) of a BR24/3G/4G radar and publishes its spokes and status at the recorded pace times `speed` (graph time). Requests a stop at the end."
+    description: "Reads a .pcap/.pcapng(.gz) of a BR24/3G/4G/HALO radar and publishes its spokes and status at the recorded pace times `speed` (graph time). Requests a stop at the end."
     inputs: []
     outputs:
       - {name: spokes, schema: pelorus.msg.RadarSpokes/1, description: "one message per spoke frame"}
       - {name: status, schema: pelorus.msg.RadarStatus/1, description: "from the recorded reports, on change"}
+      - {name: spokes_b, schema: pelorus.msg.RadarSpokes/1, description: "channel B frames when channel is 'split'"}
     params:
       file: {type: path, required: true, description: "capture to play"}
       speed: {type: double, default: 1, range: [0.001, 1000000], description: "playback speed; 1 = as recorded"}
-      channel: {type: string, default: "any", description: "A, B or any: which channel's spokes to publish"}
+      channel: {type: string, default: "any", description: "A, B, any (both on `spokes`) or split (A on `spokes`, B on `spokes_b`: dual range as two streams)"}
       header_variant: {type: string, default: "auto", description: "spoke header layout: auto, br24 or 4g"}
       loop: {type: bool, default: false, description: "start over at the end instead of stopping"}
       stop_at_end: {type: bool, default: true, description: "request_stop when the capture is exhausted"}
@@ -81,6 +87,9 @@ plugins:
       udp_report_group: {type: string, default: "236.6.7.9:6679", description: "report group for send_udp"}
       noise_table_size: {type: int, default: 1048576, range: [0, 67108864], description: "receiver noise of signal-free cells copied from a table of this many i.i.d. levels at a random offset per spoke (fast); 0 = one draw per cell"}
       false_plot_rcs_m2: {type: double, default: 20, unit: "m^2", range: [0.1, 100000], description: "radar cross-section of each spurious echo (a point scatterer)"}
+      radar_type: {type: string, default: "4G", description: "4G, or HALO: HALO spoke frames (header, range form) with Doppler marks"}
+      doppler: {type: string, default: "both", description: "HALO only: off, both (approaching 15 / receding 14) or approaching"}
+      doppler_speed_mps: {type: double, default: 0.5, unit: "m/s", range: [0, 15.94], description: "HALO only: radial speed over ground above which echoes are marked"}
       track_loss: {type: string, default: "", description: "track loss: no returns of target ID (GroundTruth id, 0 = all) for DURATION_S from START_S (sim time): 'ID:START_S:DURATION_S[,...]'"}
       false_plots_per_scan: {type: double, default: 0, range: [0, 1000], description: "mean new spurious earth-fixed echoes per scan (Poisson); 0 = off"}
       false_plot_scans: {type: int, default: 1, range: [1, 10000], description: "scans each spurious echo persists at its position (> 1 can form false tracks)"}
@@ -96,6 +105,7 @@ plugins:
       - {name: nav, schema: pelorus.msg.NavState/1, required: false, description: "own-ship pose at each spoke's time (else origin)"}
     outputs:
       - {name: plots, schema: pelorus.msg.RadarPlots/1, description: "plots of the last complete revolution"}
+      - {name: guard, schema: pelorus.msg.RadarPlots/1, description: "guard-zone alarm: the plots inside guard zones, each scan while any is inside"}
     params:
       detector: {type: string, default: "ca_cfar", description: "ca_cfar, os_cfar or threshold"}
       threshold_level: {type: int, default: 8, range: [1, 15], description: "4-bit level a cell must reach (also CFAR floor)"}
@@ -115,6 +125,11 @@ plugins:
       land_margin_m: {type: double, default: 30, unit: "m", range: [0, 10000], description: "mask this close to land too"}
       land_margin_deg: {type: double, default: 3, unit: "deg", range: [0, 30], description: "mask this far in bearing from land too (beam smear)"}
       scan_period_s: {type: double, default: 2.7999999999999998, unit: "s", range: [0.1, 60], description: "nominal revolution time (for the message)"}
+      doppler_split: {type: bool, default: false, description: "HALO Doppler: never join Doppler-marked and unmarked cells into one plot"}
+      doppler_keep: {type: string, default: "all", description: "HALO Doppler: all, moving (drop static plots) or static (drop moving)"}
+      doppler_min_fraction: {type: double, default: 0.29999999999999999, range: [0, 1], description: "share of a plot's cells that must be Doppler-marked for a moving class"}
+      guard_zones: {type: yaml, description: "alarm sectors: [{name, range_m: [min, max], bearing_deg: [from, to], bearing: relative|true, acquire: bool}, ...]"}
+      exclusion_zones: {type: yaml, description: "plots dropped inside: sectors as guard_zones, or {rect_ned: [n0, n1, e0, e1]} / {rect_ship: [x0, x1, y0, y1]} (m)"}
   - id: org.pelorus.radar_simrad.plot_simulator
     kind: simulator
     name: "Plot-level radar model"

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Builds the radar_simrad fuzz targets with clang/libFuzzer and runs each for a bounded time.
+# Builds the radar_simrad fuzz targets (datagram, capture, HALO) with clang/libFuzzer and runs
+# each for a third of SECONDS.
 #   plugins/radar_simrad/fuzz/run.sh SECONDS [BUILD_DIR]
 # The corpora are seeded from the real captures (data) at build time. Exit status is
 # non-zero if a target crashes (the reproducer is left in BUILD_DIR/radar_fuzz/artifacts).
@@ -12,10 +13,10 @@ build=${2:-${PELORUS_FUZZ_BUILD:-$root/build-fuzz}}
 cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
   -DPELORUS_FUZZ=ON -DPELORUS_BUILD_TESTS=OFF -DPELORUS_BUILD_BENCHMARKS=OFF >/dev/null
-ninja -C "$build" radar_fuzz_datagram radar_fuzz_capture radar_fuzz_corpus
+ninja -C "$build" radar_fuzz_datagram radar_fuzz_capture radar_fuzz_halo radar_fuzz_corpus
 work="$build/radar_fuzz"
-mkdir -p "$work/artifacts" "$work/corpus_datagram" "$work/corpus_capture"
-half=$(( (secs + 1) / 2 ))
+mkdir -p "$work/artifacts" "$work/corpus_datagram" "$work/corpus_capture" "$work/corpus_halo"
+half=$(( (secs + 2) / 3 ))
 status=0
 run() {  # target seed_dir work_corpus max_len
   "$build/plugins/radar_simrad/$1" "$3" "$2" -max_total_time="$half" -max_len="$4" \
@@ -24,4 +25,5 @@ run() {  # target seed_dir work_corpus max_len
 }
 run radar_fuzz_datagram "$build/plugins/radar_simrad/fuzz_corpus/datagram" "$work/corpus_datagram" 20000
 run radar_fuzz_capture "$build/plugins/radar_simrad/fuzz_corpus/capture" "$work/corpus_capture" 70000
+run radar_fuzz_halo "$build/plugins/radar_simrad/fuzz_corpus/halo" "$work/corpus_halo" 34000
 exit $status

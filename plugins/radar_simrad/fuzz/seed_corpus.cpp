@@ -1,7 +1,9 @@
 // Builds the fuzz corpora from the real captures (run at build time; nothing is committed):
 //   datagram corpus: the first few distinct datagrams of every size/kind, prefixed with the
 //     selector byte fuzz_datagram.cpp expects;
-//   capture corpus: each capture's first 64 KiB, gunzipped, plus one small gzip of it.
+//   capture corpus: each capture's first 64 KiB, gunzipped, plus one small gzip of it;
+//   halo corpus (beside the datagram corpus, "halo/"): the same datagrams with the selector
+//     byte fuzz_halo.cpp expects (spoke 0, report 1, HALO nav 2, command 3, other 4).
 #include <zlib.h>
 
 #include <cstdio>
@@ -26,8 +28,10 @@ int main(int argc, char** argv) {
     return 1;
   }
   const fs::path ddir = argv[1], cdir = argv[2];
+  const fs::path hdir = ddir.parent_path() / "halo";
   fs::create_directories(ddir);
   fs::create_directories(cdir);
+  fs::create_directories(hdir);
   int n = 0;
   for (int a = 3; a < argc; ++a) {
     std::ifstream f(argv[a], std::ios::binary);
@@ -55,10 +59,23 @@ int main(int argc, char** argv) {
     CaptureReader r;
     if (!r.open_memory(raw)) continue;
     NavicoStream s;
-    std::map<std::pair<int, size_t>, int> seen;
+    std::map<std::pair<int, size_t>, int> seen, seen_halo;
     UdpDatagram d;
     while (r.next(d)) {
       const Role role = s.classify(d.dst_ip, d.dst_port);
+      s.feed(d);  // learns the groups a beacon announces (HALO)
+      {
+        const uint8_t hs = role == Role::kSpoke     ? 0
+                           : role == Role::kReport  ? 1
+                           : role == Role::kNav     ? 2
+                           : role == Role::kCommand ? 3
+                                                    : 4;
+        if (seen_halo[{int(hs), d.payload.size()}]++ < 2) {
+          std::vector<uint8_t> v{uint8_t(hs | 0x40)};  // 0x40: Doppler "both" for spokes
+          v.insert(v.end(), d.payload.begin(), d.payload.end());
+          write(hdir / (stem + "." + std::to_string(n++)), v);
+        }
+      }
       uint8_t sel;
       switch (role) {
         case Role::kSpoke:

@@ -110,6 +110,10 @@ const char* reject_name(Reject r) {
       return "beacon_marker";
     case Reject::kUnsupportedRadar:
       return "unsupported_radar";
+    case Reject::kNavMarker:
+      return "nav_marker";
+    case Reject::kNavLength:
+      return "nav_length";
     default:
       return "?";
   }
@@ -160,15 +164,23 @@ std::optional<Reject> decode_spoke_frame(std::span<const uint8_t> d, HeaderVaria
                                          SpokeFrame& frame, RejectCounters& counters) {
   frame.count = 0;
   frame.lines = 0;
+  frame.sample_bits = 4;
   if (d.size() < kFrameHeaderLen + kSpokeLineLen) return Reject::kShortDatagram;
   // Only byte 0 is known to be constant across all models we have seen; the remaining bytes
   // match kFrameHeader in every capture, but radar_pi does not check them, so neither do we
   // beyond the first byte.
   if (d[0] != kFrameHeader[0]) return Reject::kFrameHeader;
   const size_t body = d.size() - kFrameHeaderLen;
-  if (body % kSpokeLineLen != 0 || body / kSpokeLineLen > kMaxSpokesPerFrame)
+  size_t line_len = kSpokeLineLen;
+  if (body % kSpokeLineLen == 0 && body / kSpokeLineLen <= kMaxSpokesPerFrame) {
+    frame.sample_bits = 4;
+  } else if (body % kSpokeLineLen8 == 0 && body / kSpokeLineLen8 <= kMaxSpokesPerFrame) {
+    frame.sample_bits = 8;
+    line_len = kSpokeLineLen8;
+  } else {
     return Reject::kSpokeCountMismatch;
-  frame.lines = uint32_t(body / kSpokeLineLen);
+  }
+  frame.lines = uint32_t(body / line_len);
 
   // Resolve the layout once per frame from its first line (all lines of a frame come from one
   // radar, so mixing is itself a marker error caught per line below).
@@ -182,7 +194,7 @@ std::optional<Reject> decode_spoke_frame(std::span<const uint8_t> d, HeaderVaria
   frame.variant = v;
 
   for (uint32_t i = 0; i < frame.lines; ++i) {
-    const uint8_t* h = d.data() + kFrameHeaderLen + size_t(i) * kSpokeLineLen;
+    const uint8_t* h = d.data() + kFrameHeaderLen + size_t(i) * line_len;
     if (h[0] != kSpokeHeaderLen) {
       counters.add(Reject::kSpokeHeaderLength);
       continue;
@@ -193,6 +205,7 @@ std::optional<Reject> decode_spoke_frame(std::span<const uint8_t> d, HeaderVaria
     }
     Spoke s;
     s.status = h[1];
+    s.sample_bits = frame.sample_bits;
     s.scan_number = le16(h + 2);
     s.angle_raw = le16(h + 8);
     s.heading_raw = le16(h + 10);
@@ -233,6 +246,64 @@ void unpack_samples(const uint8_t* packed, uint8_t* out, uint8_t scale) {
   for (size_t i = 0; i < kSpokeDataLen; ++i) {
     out[2 * i] = uint8_t((packed[i] & 0x0F) * scale);
     out[2 * i + 1] = uint8_t((packed[i] >> 4) * scale);
+  }
+}
+
+void unpack_spoke(const Spoke& s, uint8_t* out, uint8_t scale) {
+  if (s.sample_bits == 8) {
+    for (size_t i = 0; i < kSamplesPerSpoke; ++i) out[i] = uint8_t((s.data[i] >> 4) * scale);
+    return;
+  }
+  unpack_samples(s.data, out, scale);
+}
+
+std::pair<uint16_t, uint16_t> encode_range_halo(double range_m) {
+  // The HALO capture sends largerange = metres with smallrange = 512 (x1). Ranges that are not
+  // whole metres, short ones and exactly 0x80 m (the short-form escape) use the quarter-metre
+  // form while it can hold them, so an encoded range decodes to the same value.
+  if (!(range_m > 0.0)) return {0x80, 0xFFFF};
+  const long m = std::lround(range_m);
+  const bool whole = std::abs(range_m - double(m)) < 1e-6;
+  if ((!whole || m <= 0x80) && range_m * 4.0 <= 65534.0)
+    return {0x80, uint16_t(std::lround(range_m * 4.0))};
+  return {uint16_t(std::clamp(m, 0x81L, 65535L)), 512};
+}
+
+void encode_halo_spoke_frame(std::span<const SpokeIn> spokes, uint8_t sample_bits, uint16_t time_ms,
+                             std::vector<uint8_t>& out) {
+  const bool wide = sample_bits == 8;
+  const size_t line = wide ? kSpokeLineLen8 : kSpokeLineLen;
+  const size_t n = std::min<size_t>(spokes.size(), kMaxSpokesPerFrame);
+  const size_t base = out.size();
+  out.resize(base + kFrameHeaderLen + n * line, 0);
+  uint8_t* p = out.data() + base;
+  std::memcpy(p, kFrameHeader, kFrameHeaderLen);
+  p[5] = uint8_t(n);
+  for (size_t i = 0; i < n; ++i) {
+    const SpokeIn& s = spokes[i];
+    uint8_t* h = p + kFrameHeaderLen + i * line;
+    h[0] = kSpokeHeaderLen;
+    h[1] = 0x02;
+    put16(h + 2, uint16_t(0x1000 | (s.scan_number & 0x0FFF)));  // as captured: 12-bit counter
+    h[4] = 0x00;
+    h[5] = 0x44;
+    auto [large, small] = encode_range_halo(s.range_m);
+    put16(h + 6, large);
+    put16(h + 8, uint16_t(s.angle_raw % kRawAnglesPerRev));
+    put16(h + 10, s.heading_raw);
+    put16(h + 12, small);
+    put16(h + 14, time_ms);
+    uint8_t* data = h + kSpokeHeaderLen;
+    if (!s.samples) continue;
+    if (wide) {
+      std::memcpy(data, s.samples, kSpokeDataLen8);
+    } else {
+      for (size_t k = 0; k < kSpokeDataLen; ++k) {
+        uint8_t lo = std::min<uint8_t>(s.samples[2 * k], 15);
+        uint8_t hi = std::min<uint8_t>(s.samples[2 * k + 1], 15);
+        data[k] = uint8_t(lo | (hi << 4));
+      }
+    }
   }
 }
 
@@ -320,7 +391,9 @@ std::optional<Reject> decode_report(std::span<const uint8_t> d, Report& r) {
   r.id = d[0];
   r.kind = d[1];
   r.length = uint32_t(d.size());
-  if (r.kind == 0xF5) return std::nullopt;  // BR24 F5 family: layout unknown, accepted, undecoded
+  // BR24 F5 family and the HALO's 3-byte C6 messages (11 C6 00): layout unknown, accepted,
+  // undecoded.
+  if (r.kind == 0xF5 || r.kind == 0xC6) return std::nullopt;
   if (r.kind != 0xC4) return Reject::kReportMarker;
   const uint8_t* p = d.data();
   const size_t n = d.size();
@@ -373,10 +446,20 @@ std::optional<Reject> decode_report(std::span<const uint8_t> d, Report& r) {
       r.antenna_height_mm = le16(p + 10);
       r.accent_light = p[19];
       break;
-    case 0x06:
+    case 0x06: {
       if (n != 68 && n != 74) return Reject::kReportLength;
       r.name = ascii_field(p + 6, std::min<size_t>(30, n - 6));
+      std::array<Report::Sector, 4> z{};
+      const size_t at = n == 68 ? 36 : 42;
+      for (size_t i = 0; i < 4; ++i) {
+        const uint8_t* q = p + at + 5 * i;
+        z[i].enabled = q[0] != 0;
+        z[i].start_ddeg = le16(q + 1);
+        z[i].end_ddeg = le16(q + 3);
+      }
+      r.no_transmit = z;
       break;
+    }
     case 0x08:
       if (n != 18 && n != 21 && n != 22 && n != 24) return Reject::kReportLength;
       r.sea_state = p[2];
@@ -386,6 +469,12 @@ std::optional<Reject> decode_report(std::span<const uint8_t> d, Report& r) {
       r.sidelobe = p[9];
       r.noise_rejection = p[12];
       r.target_separation = p[13];
+      r.halo_sea = p[14];
+      r.halo_sea_auto = int8_t(p[15]);
+      if (n >= 21) {
+        r.doppler_mode = p[18];
+        r.doppler_speed_cms = le16(p + 19);
+      }
       break;
     case 0x12:
       if (n != 66) return Reject::kReportLength;
@@ -586,6 +675,48 @@ Command decode_command(std::span<const uint8_t> d) {
       if (d.size() == 3) {
         c.kind = Command::Kind::kInterferenceRejection;
         c.value = d[2];
+      }
+      break;
+    case 0x11:  // HALO sea: mode (last byte 01), manual value (02), auto offset (04)
+      if (d.size() == 6) {
+        c.kind = Command::Kind::kHaloSea;
+        c.automatic = d[2] != 0;
+        c.on = d[5] == 0x01;  // true = the mode datagram
+        c.value = d[5] == 0x04 ? uint32_t(int32_t(int8_t(d[4]))) : d[3];
+      }
+      break;
+    case 0x12:
+    case 0x0F:
+    case 0x10:
+    case 0x23:
+      if (d.size() == 3) {
+        c.kind = d[0] == 0x12   ? Command::Kind::kTargetExpansionHalo
+                 : d[0] == 0x0F ? Command::Kind::kScanSpeed
+                 : d[0] == 0x10 ? Command::Kind::kMode
+                                : Command::Kind::kDoppler;
+        c.value = d[2];
+      }
+      break;
+    case 0x24:
+      if (d.size() == 4) {
+        c.kind = Command::Kind::kDopplerSpeed;
+        c.value = le16(d.data() + 2);
+      }
+      break;
+    case 0x0D:
+      if (d.size() == 7) {
+        c.kind = Command::Kind::kNoTransmitEnable;
+        c.sector = d[2];
+        c.on = d[6] != 0;
+      }
+      break;
+    case 0xC0:
+      if (d.size() == 11) {
+        c.kind = Command::Kind::kNoTransmitSector;
+        c.sector = d[2];
+        c.on = d[6] != 0;
+        c.start_ddeg = int16_t(le16(d.data() + 7));
+        c.end_ddeg = int16_t(le16(d.data() + 9));
       }
       break;
     default:

@@ -36,6 +36,9 @@ void PlotExtractor::unite(uint32_t a, uint32_t b) {
   A.dmin = std::min(A.dmin, B.dmin + d), A.dmax = std::max(A.dmax, B.dmax + d);
   A.cell_m = std::max(A.cell_m, B.cell_m);
   A.cells += B.cells;
+  A.approaching += B.approaching, A.receding += B.receding;
+  A.doppler = A.doppler || B.doppler;
+  A.speed_cms = std::max(A.speed_cms, B.speed_cms);
   B.parent = a;
 }
 
@@ -129,7 +132,9 @@ void PlotExtractor::connect(const std::vector<Run>& prev, std::vector<Run>& cur)
   size_t i = 0, j = 0;
   while (i < prev.size() && j < cur.size()) {
     // [b, e) ranges touching diagonally count as connected (8-connectivity).
-    if (cur[j].b <= prev[i].e && prev[i].b <= cur[j].e) unite(prev[i].blob, cur[j].blob);
+    if (cur[j].b <= prev[i].e && prev[i].b <= cur[j].e &&
+        (!cfg_.doppler_split || cur[j].moving == prev[i].moving))
+      unite(prev[i].blob, cur[j].blob);
     if (prev[i].e < cur[j].e)
       ++i;
     else
@@ -146,6 +151,10 @@ void PlotExtractor::add_spoke(const SpokeData& s) {
   cur_runs_.clear();
   const double sb = std::sin(s.bearing_rad), cb = std::cos(s.bearing_rad);
   const double dt = double(s.stamp_ns - t0_);
+  const bool dop = s.doppler != DopplerMode::kOff;
+  auto dclass = [&](uint32_t k) {
+    return dop ? doppler_class(uint8_t(s.samples[k] / 17), s.doppler) : DopplerClass::kNone;
+  };
   for (uint32_t i = 0; i < s.count;) {
     if (!mask_[i]) {
       ++i;
@@ -156,7 +165,15 @@ void PlotExtractor::add_spoke(const SpokeData& s) {
     b.parent = uint32_t(blobs_.size());
     b.ref = s.bearing_rad;
     b.cell_m = cell;
+    b.doppler = dop;
+    b.speed_cms = dop ? s.doppler_speed_cms : 0;
+    const bool split = dop && cfg_.doppler_split;
+    const uint8_t moving = dclass(i) != DopplerClass::kNone ? 1 : 0;
     while (e < s.count && mask_[e]) {
+      const DopplerClass k = dclass(e);
+      if (split && (k != DopplerClass::kNone ? 1 : 0) != moving) break;
+      b.approaching += k == DopplerClass::kApproaching;
+      b.receding += k == DopplerClass::kReceding;
       const double w = double(s.samples[e]);
       const double r = (e + 0.5) * cell;
       b.w += w, b.wr += w * r;
@@ -167,7 +184,7 @@ void PlotExtractor::add_spoke(const SpokeData& s) {
     b.ws = b.w * sb, b.wc = b.w * cb, b.wt = b.w * dt;
     b.wn = b.w * s.pose.north_m, b.we = b.w * s.pose.east_m;
     hits_ += b.cells;
-    cur_runs_.push_back({i, e, b.parent});
+    cur_runs_.push_back({i, e, b.parent, split ? moving : uint8_t(0)});
     blobs_.push_back(b);
     i = e;
   }
@@ -215,6 +232,15 @@ std::vector<Plot> PlotExtractor::finish_revolution() {
                     cfg_.cov_floor_m2, p.cov_ne);
     p.amplitude = b.w / (255.0 * b.cells);
     p.cells = b.cells;
+    if (b.doppler) {
+      p.flags |= kPlotFlagDopplerMeasured | speed_bits(b.speed_cms);
+      const uint32_t moving = b.approaching + b.receding;
+      if (moving > 0 && double(moving) >= cfg_.doppler_min_fraction * double(b.cells))
+        p.flags |= b.approaching >= b.receding ? kPlotFlagApproaching : kPlotFlagReceding;
+      const bool is_moving = p.doppler() != DopplerClass::kNone;
+      if (cfg_.doppler_keep == ExtractorConfig::DopplerKeep::kMoving && !is_moving) continue;
+      if (cfg_.doppler_keep == ExtractorConfig::DopplerKeep::kStatic && is_moving) continue;
+    }
     plots.push_back(p);
   }
   std::sort(plots.begin(), plots.end(),

@@ -1,5 +1,6 @@
 #include "pelorus/radar_simrad/radar_info.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <set>
@@ -72,6 +73,37 @@ void merge_report(Report& d, const Report& s) {
   merge(d.antenna_height_mm, s.antenna_height_mm), merge(d.accent_light, s.accent_light);
   merge(d.sea_state, s.sea_state), merge(d.local_ir, s.local_ir), merge(d.scan_speed, s.scan_speed);
   merge(d.noise_rejection, s.noise_rejection), merge(d.target_separation, s.target_separation);
+  merge(d.halo_sea, s.halo_sea), merge(d.halo_sea_auto, s.halo_sea_auto);
+  merge(d.doppler_mode, s.doppler_mode), merge(d.doppler_speed_cms, s.doppler_speed_cms);
+  merge(d.no_transmit, s.no_transmit);
+}
+
+void settings_json(Json& j, const Report& r) {
+  if (r.power) j.str("status", power_state_name(*r.power));
+  if (r.range_dm) j.num("range_m", *r.range_dm / 10.0, 8);
+  if (r.mode) j.integer("mode", *r.mode);
+  if (r.gain) j.integer("gain", *r.gain);
+  if (r.gain_auto) j.boolean("gain_auto", *r.gain_auto);
+  if (r.sea) j.integer("sea", *r.sea);
+  if (r.sea_auto) j.integer("sea_auto", *r.sea_auto);
+  if (r.rain) j.integer("rain", *r.rain);
+  if (r.halo_sea) j.integer("halo_sea", *r.halo_sea);
+  if (r.halo_sea_auto) j.num("halo_sea_auto", *r.halo_sea_auto);
+  if (r.scan_speed) j.integer("scan_speed", *r.scan_speed);
+  if (r.doppler_mode) j.str("doppler", doppler_mode_name(doppler_mode_from_code(*r.doppler_mode)));
+  if (r.doppler_speed_cms) j.num("doppler_speed_threshold_mps", *r.doppler_speed_cms / 100.0);
+}
+
+void sectors_json(Json& j, const char* k, const std::array<Report::Sector, 4>& z) {
+  j.open_array(k);
+  for (const auto& s : z) {
+    j.open(nullptr);
+    j.boolean("enabled", s.enabled);
+    j.num("start_deg", s.start_ddeg / 10.0);
+    j.num("end_deg", s.end_ddeg / 10.0);
+    j.close();
+  }
+  j.close_array();
 }
 
 void channel_json(Json& j, const char* k, const ChannelAddresses& a) {
@@ -104,6 +136,10 @@ RadarInfo analyse_capture(const std::string& path, HeaderVariant variant) {
   info.compressed = reader.compressed();
   NavicoStream stream(variant);
   RevolutionTracker revs[2];
+  std::vector<uint32_t> rev_spokes;
+  uint32_t spokes_this_rev[2] = {0, 0};
+  bool counting[2] = {false, false};
+  uint8_t samples[kSamplesPerSpoke];
   std::set<uint32_t> ranges;
   std::set<uint16_t> headings;
   double last_range = -1;
@@ -113,9 +149,28 @@ RadarInfo analyse_capture(const std::string& path, HeaderVariant variant) {
   NavicoStream::Handlers h;
   h.on_frame = [&](const UdpDatagram& d, const SpokeFrame& f, Channel ch) {
     (ch == Channel::kA ? info.spokes_a : info.spokes_b) += f.count;
+    if (f.count) info.sample_bits = f.sample_bits;
+    const int c = int(ch);
+    const DopplerMode dm = stream.doppler_mode(ch);
     for (uint32_t i = 0; i < f.count; ++i) {
       const Spoke& s = f.spokes[i];
-      revs[int(ch)].add(s.spoke_index(), d.stamp_ns);
+      const uint64_t complete_before = revs[c].complete();
+      if (revs[c].add(s.spoke_index(), d.stamp_ns)) {
+        if (revs[c].complete() > complete_before && counting[c])
+          rev_spokes.push_back(spokes_this_rev[c]);
+        counting[c] = true;
+        spokes_this_rev[c] = 0;
+      }
+      ++spokes_this_rev[c];
+      if (dm != DopplerMode::kOff && s.sample_bits == 4) {
+        ++info.spokes_with_doppler[c];
+        unpack_spoke(s, samples);
+        for (uint8_t v : samples) {
+          const DopplerClass k = doppler_class(v, dm);
+          if (k == DopplerClass::kApproaching) ++info.doppler_approaching[c];
+          if (k == DopplerClass::kReceding) ++info.doppler_receding[c];
+        }
+      }
       const uint32_t r = uint32_t(std::floor(s.range_m + 1e-6));
       ranges.insert(r);
       if (s.range_m != last_range) {
@@ -130,9 +185,16 @@ RadarInfo analyse_capture(const std::string& path, HeaderVariant variant) {
       headings.insert(s.heading_raw);
     }
   };
-  h.on_report = [&](const UdpDatagram&, const Report& r, Channel) {
+  h.on_report = [&](const UdpDatagram&, const Report& r, Channel ch) {
     ++info.report_types[r.label()];
     merge_report(info.last, r);
+    merge_report(info.last_by_channel[int(ch)], r);
+    ++info.reports_by_channel[int(ch)];
+  };
+  h.on_nav = [&](const UdpDatagram&, const HaloNavPacket& n) {
+    if (n.kind == HaloNavPacket::Kind::kHeading) info.last_heading_packet = n;
+    if (n.kind == HaloNavPacket::Kind::kNavigation) info.last_navigation_packet = n;
+    if (n.kind == HaloNavPacket::Kind::kSpeed) info.last_speed_packet = n;
   };
   h.on_beacon = [&](const UdpDatagram&, const Beacon& b) {
     ++info.beacons;
@@ -163,13 +225,19 @@ RadarInfo analyse_capture(const std::string& path, HeaderVariant variant) {
   info.revolution_starts = revs[main_ch].wraps();
   info.range_settings_m.assign(ranges.begin(), ranges.end());
   info.heading_distinct = uint32_t(headings.size());
+  for (int c = 0; c < 2; ++c) {
+    info.revolutions_by_channel[c] = revs[c].complete();
+    info.period_by_channel[c] = revs[c].period_s();
+  }
+  if (!rev_spokes.empty()) {
+    std::sort(rev_spokes.begin(), rev_spokes.end());
+    info.spokes_per_revolution_measured = rev_spokes[rev_spokes.size() / 2];
+  }
+  info.halo_evidence = stream.halo_evidence();
 
-  if (stream.unsupported()) {
+  if (info.stream.spokes == 0 && info.stream.reports_decoded == 0 && info.beacons == 0) {
     info.supported = false;
-    info.error = stream.unsupported_reason();
-  } else if (info.stream.spokes == 0 && info.stream.reports_decoded == 0 && info.beacons == 0) {
-    info.supported = false;
-    if (info.error.empty()) info.error = "no Navico BR24/3G/4G radar traffic in the capture";
+    if (info.error.empty()) info.error = "no Navico radar traffic in the capture";
   } else {
     info.supported = true;
   }
@@ -226,6 +294,8 @@ std::string radar_info_json(const RadarInfo& info) {
   j.integer("B", info.spokes_b);
   j.close();
   j.integer("spokes_per_revolution", kSpokesPerRev);
+  j.integer("spokes_per_revolution_measured", info.spokes_per_revolution_measured);
+  j.integer("sample_bits", info.sample_bits);
   j.integer("samples_per_spoke", kSamplesPerSpoke);
   j.integer("revolutions_complete", info.revolutions_complete);
   j.num("rotation_period_s", info.rotation_period_s, 4);
@@ -254,6 +324,54 @@ std::string radar_info_json(const RadarInfo& info) {
   }
   j.close();
 
+  j.open("channels");
+  for (int k = 0; k < 2; ++k) {
+    j.open(k == 0 ? "A" : "B");
+    j.integer("spokes", k == 0 ? info.spokes_a : info.spokes_b);
+    j.integer("revolutions_complete", info.revolutions_by_channel[k]);
+    j.num("rotation_period_s", info.period_by_channel[k], 4);
+    j.integer("reports", info.reports_by_channel[k]);
+    settings_json(j, info.last_by_channel[k]);
+    j.close();
+  }
+  j.close();
+
+  if (info.radar_type == RadarType::kHalo) {
+    j.open("halo");
+    j.str("evidence", info.halo_evidence);
+    j.open("doppler");
+    for (int k = 0; k < 2; ++k) {
+      j.open(k == 0 ? "A" : "B");
+      const Report& rc = info.last_by_channel[k];
+      j.str("mode", rc.doppler_mode ? doppler_mode_name(doppler_mode_from_code(*rc.doppler_mode))
+                                    : "unknown");
+      if (rc.doppler_speed_cms)
+        j.num("speed_threshold_mps", *rc.doppler_speed_cms / 100.0);
+      else
+        j.null("speed_threshold_mps");
+      j.integer("spokes_with_doppler", info.spokes_with_doppler[k]);
+      j.integer("approaching_samples", info.doppler_approaching[k]);
+      j.integer("receding_samples", info.doppler_receding[k]);
+      j.close();
+    }
+    j.close();
+    if (info.last.no_transmit) sectors_json(j, "no_transmit_sectors", *info.last.no_transmit);
+    j.open("nav_packets");
+    j.integer("heading", info.stream.halo_heading);
+    j.integer("navigation", info.stream.halo_navigation);
+    j.integer("speed", info.stream.halo_speed);
+    if (info.last_heading_packet) {
+      j.integer("last_heading_raw", uint16_t(info.last_heading_packet->heading_raw));
+      j.integer("last_epoch_ms", info.last_heading_packet->epoch_ms);
+    }
+    if (info.last_navigation_packet) {
+      j.num("last_cog_deg", info.last_navigation_packet->cog_deg(), 5);
+      j.num("last_sog_mps", info.last_navigation_packet->sog_mps(), 5);
+    }
+    j.close();
+    j.close();
+  }
+
   j.open("reports");
   j.open("types");
   for (auto& [k, v] : info.report_types) j.integer(k.c_str(), v);
@@ -278,6 +396,9 @@ std::string radar_info_json(const RadarInfo& info) {
   if (r.antenna_height_mm) j.num("antenna_height_m", *r.antenna_height_mm / 1000.0);
   if (r.sea_state) j.integer("sea_state", *r.sea_state);
   if (r.scan_speed) j.integer("scan_speed", *r.scan_speed);
+  if (r.halo_sea) j.integer("halo_sea", *r.halo_sea);
+  if (r.doppler_mode) j.str("doppler", doppler_mode_name(doppler_mode_from_code(*r.doppler_mode)));
+  if (r.doppler_speed_cms) j.num("doppler_speed_threshold_mps", *r.doppler_speed_cms / 100.0);
   if (r.name) j.str("name", *r.name);
   if (r.serial) j.str("serial", *r.serial);
   j.close();

@@ -213,6 +213,11 @@ void SpokeSimulator::render_spoke(uint32_t idx, int64_t t_ns, uint8_t* out) {
   const Pose pose = own_.at(t_ns);
   const double beam = wrap_2pi(pose.heading_rad + 2 * kPi * idx / cfg_.spokes_per_rev);
   std::fill(power_.begin(), power_.end(), 0.0f);
+  const bool dop = cfg_.doppler != DopplerMode::kOff;
+  if (dop) {
+    power_app_.assign(power_.size(), 0.0f);
+    power_rec_.assign(power_.size(), 0.0f);
+  }
   bool any_signal = false;
 
   // Visibility per target is drawn once per revolution, in target order, so it is a function
@@ -247,7 +252,7 @@ void SpokeSimulator::render_spoke(uint32_t idx, int64_t t_ns, uint8_t* out) {
   const double bw = std::max(cfg_.beamwidth_rad, 1e-4);
   const double dt_t = double(t_ns - targets_ns_) * 1e-9;
   // One point scatterer of relative strength `per` (1 = 20 m^2) at (pn, pe) from the antenna.
-  auto scatter = [&](double pn, double pe, double per) {
+  auto scatter = [&](double pn, double pe, double per, float* dpw = nullptr) {
     const double r = std::hypot(pn, pe);
     if (r >= range_m_ || r < 1.0) return;
     const double d = wrap_pi(beam - std::atan2(pe, pn)) / bw;
@@ -259,7 +264,9 @@ void SpokeSimulator::render_spoke(uint32_t idx, int64_t t_ns, uint8_t* out) {
     const int c1 = std::min(int(n) - 1, int((r + 3 * sig_p) / cell));
     for (int k = c0; k <= c1; ++k) {
       const double x = ((k + 0.5) * cell - r) / sig_p;
-      power_[k] += float(s * std::exp(-0.5 * x * x));
+      const float add = float(s * std::exp(-0.5 * x * x));
+      power_[k] += add;
+      if (dpw) dpw[k] += add;
     }
     any_signal = true;
   };
@@ -285,11 +292,19 @@ void SpokeSimulator::render_spoke(uint32_t idx, int64_t t_ns, uint8_t* out) {
     const double rcs = std::max(1.0, 0.5 * L * W);
     const double per = rcs / 20.0 / (nl * nw);
     const double ch = std::cos(tg.heading_rad), sh = std::sin(tg.heading_rad);
+    float* dpw = nullptr;
+    if (dop) {
+      // Radial speed over ground (the HALO removes own motion with the MFD's SOG/COG).
+      const double vr = (tg.v_north_mps * cn + tg.v_east_mps * ce) / R;
+      if (vr < -cfg_.doppler_speed_mps) dpw = power_app_.data();
+      if (vr > cfg_.doppler_speed_mps && cfg_.doppler == DopplerMode::kBoth)
+        dpw = power_rec_.data();
+    }
     for (int a = 0; a < nl; ++a) {
       const double u = nl == 1 ? 0.0 : L * (double(a) / (nl - 1) - 0.5);
       for (int b = 0; b < nw; ++b) {
         const double v = nw == 1 ? 0.0 : W * (double(b) / (nw - 1) - 0.5);
-        scatter(cn + u * ch - v * sh, ce + u * sh + v * ch, per);
+        scatter(cn + u * ch - v * sh, ce + u * sh + v * ch, per, dpw);
       }
     }
   }
@@ -407,8 +422,18 @@ void SpokeSimulator::render_spoke(uint32_t idx, int64_t t_ns, uint8_t* out) {
     }
     rng_.set_state(st);
   }
+  if (dop) {
+    for (uint32_t k = 0; k < n; ++k) {
+      if (out[k] > 13) out[k] = 13;
+      if (out[k] < cfg_.doppler_min_level || power_[k] <= 0.0f) continue;
+      if (power_app_[k] > 0.5f * power_[k])
+        out[k] = kDopplerApproachingLevel;
+      else if (power_rec_[k] > 0.5f * power_[k])
+        out[k] = kDopplerRecedingLevel;
+    }
+  }
   // Main bang: the transmitter leaks into the first metres of every spoke.
-  for (uint32_t k = 0; k < n && (k + 0.5) * cell < 12.0; ++k) out[k] = 15;
+  for (uint32_t k = 0; k < n && (k + 0.5) * cell < 12.0; ++k) out[k] = dop ? 13 : 15;
   (void)any_signal;
 }
 

@@ -54,6 +54,9 @@ NavicoStream::NavicoStream(HeaderVariant variant) : variant_(variant) {
   }
   groups_.push_back({kBeaconGen3, Role::kBeacon, Channel::kA});
   groups_.push_back({kBeaconBR24, Role::kBeacon, Channel::kA});
+  groups_.push_back({kHaloInfoGroup, Role::kNav, Channel::kA});
+  groups_.push_back({make_endpoint(236, 6, 7, 20, 6690), Role::kNav, Channel::kA});
+  groups_.push_back({make_endpoint(236, 6, 7, 15, 6005), Role::kNav, Channel::kB});
 }
 
 Role NavicoStream::classify(uint32_t ip, uint16_t port, Channel* ch) const {
@@ -79,9 +82,6 @@ void NavicoStream::learn(const Beacon& b) {
     Channel existing;
     if (classify(e.ip, e.port, &existing) == Role::kOther) groups_.push_back({e, r, ch});
   };
-  // Beacons of HALO radars announce their own groups; learning them would let HALO spokes
-  // into a decoder that cannot interpret them, so only non-HALO beacons extend the table.
-  if (b.serial_looks_halo()) return;
   add(b.a.data, Role::kSpoke, Channel::kA);
   add(b.a.report, Role::kReport, Channel::kA);
   add(b.a.send, Role::kCommand, Channel::kA);
@@ -93,9 +93,23 @@ void NavicoStream::learn(const Beacon& b) {
 }
 
 void NavicoStream::mark_halo(const std::string& why) {
-  if (halo_evidence_++ == 0)
-    unsupported_reason_ = "Navico HALO radar detected (" + why +
-                          "); HALO is not supported by this driver (BR24/3G/4G only)";
+  if (halo_evidence_++ == 0) halo_reason_ = why;
+}
+
+void NavicoStream::count_nav(const HaloNavPacket& nav) {
+  switch (nav.kind) {
+    case HaloNavPacket::Kind::kHeading:
+      ++c_.halo_heading;
+      break;
+    case HaloNavPacket::Kind::kNavigation:
+      ++c_.halo_navigation;
+      break;
+    case HaloNavPacket::Kind::kSpeed:
+      ++c_.halo_speed;
+      break;
+    default:
+      break;
+  }
 }
 
 RadarType NavicoStream::radar_type() const {
@@ -142,6 +156,8 @@ void NavicoStream::feed(const UdpDatagram& d) {
         if (*rep.radar_type_code == 0x00) mark_halo("report 03C4 radar type 0x00");
       }
       if (rep.name && rep.name->rfind("Halo", 0) == 0) mark_halo("report 06C4 name \"Halo\"");
+      if (rep.doppler_mode) doppler_[int(ch)] = doppler_mode_from_code(*rep.doppler_mode);
+      if (rep.doppler_speed_cms) doppler_speed_[int(ch)] = *rep.doppler_speed_cms;
       if (h_.on_report) h_.on_report(d, rep, ch);
       return;
     }
@@ -167,6 +183,21 @@ void NavicoStream::feed(const UdpDatagram& d) {
       if (h_.on_beacon) h_.on_beacon(d, b);
       return;
     }
+    case Role::kNav: {
+      ++c_.nav_datagrams;
+      HaloNavPacket nav;
+      const bool info = d.dst_ip == kHaloInfoGroup.ip && d.dst_port == kHaloInfoGroup.port;
+      if (auto r = info ? decode_halo_info(d.payload, nav) : decode_halo_speed(d.payload, nav)) {
+        // An MFD also sends 2-byte `02 D2` requests to the speed groups: not a packet we know,
+        // not malformed either.
+        if (!info && d.payload.size() == 2) return;
+        reject(*r, role);
+        return;
+      }
+      count_nav(nav);
+      if (h_.on_nav) h_.on_nav(d, nav);
+      return;
+    }
     case Role::kOther:
       break;
   }
@@ -182,6 +213,16 @@ void NavicoStream::feed(const UdpDatagram& d) {
       (p.size() - kFrameHeaderLen) % kSpokeLineLen == 0 && p[kFrameHeaderLen] == kSpokeHeaderLen) {
     ++c_.foreign_spoke_frames;
     reject(Reject::kUnsupportedRadar, Role::kSpoke);
+    return;
+  }
+  // HALO speed packets go to beacon-announced groups whose role is not known: by content.
+  if (p.size() == kHaloSpeedLen && p[0] == 0x01 && p[1] == 0xD3) {
+    HaloNavPacket nav;
+    if (!decode_halo_speed(p, nav)) {
+      ++c_.nav_datagrams;
+      count_nav(nav);
+      if (h_.on_nav) h_.on_nav(d, nav);
+    }
     return;
   }
   if (p.size() >= 2 && p[1] == 0xC4) {

@@ -125,18 +125,15 @@ TEST(radar_golden, BeaconOnlyCapture) {
   EXPECT_EQ(i.radar_type, RadarType::k4G);
 }
 
-TEST(radar_golden, HaloRejectedAsUnsupported) {
+TEST(radar_golden, HaloIsDecoded) {
+  // The full HALO golden values are in radar_halo_test (HaloCapture.*).
   RadarInfo i = analyse_capture(data("navico-halo-pcap/halo_and_0183.pcap"));
   EXPECT_TRUE(i.read_ok);
-  EXPECT_FALSE(i.supported);
+  EXPECT_TRUE(i.supported) << i.error;
   EXPECT_EQ(i.radar_type, RadarType::kHalo);
-  EXPECT_NE(i.error.find("HALO"), std::string::npos) << i.error;
-  EXPECT_EQ(i.stream.spokes, 0u);
-  EXPECT_GT(i.stream.rejected_datagrams[Reject::kUnsupportedRadar], 0u);
-  EXPECT_EQ(radar_info_exit_code(i), 3);
-  const std::string js = radar_info_json(i);
-  EXPECT_NE(js.find("\"supported\":false"), std::string::npos);
-  EXPECT_NE(js.find("\"unsupported_radar\":"), std::string::npos);
+  EXPECT_EQ(i.stream.spokes, 6528u);
+  EXPECT_EQ(i.stream.rejected_datagrams[Reject::kUnsupportedRadar], 0u);
+  EXPECT_EQ(radar_info_exit_code(i), 0);
 }
 
 TEST(radar_golden, UnreadableFileExitCode) {

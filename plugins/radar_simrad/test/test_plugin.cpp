@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "fake_host.hpp"
+#include "pelorus/radar_simrad/halo.hpp"
 #include "pelorus/radar_simrad/navico.hpp"
 
 using radar_test::FakeHost;
@@ -48,11 +49,58 @@ TEST(radar_plugin, ReplayPublishesEverySpokeAndStopsAtEnd) {
   EXPECT_GT(count_port(h, 1), 0u);  // status from the recorded reports
 }
 
-TEST(radar_plugin, ReplayRefusesHaloCapture) {
+TEST(radar_plugin, ReplayPlaysHaloCaptureWithDopplerFlags) {
   FakeHost h("org.pelorus.radar_simrad.pcap_replay");
   h.set("file", data("navico-halo-pcap/halo_and_0183.pcap"));
-  EXPECT_EQ(h.create_and_configure(), PEL_ERR_CONFIG);
-  EXPECT_NE(h.last_error.find("HALO"), std::string::npos) << h.last_error;
+  h.set("speed", 1000.0);
+  ASSERT_EQ(h.create_and_configure(), PEL_OK) << h.last_error;
+  ASSERT_EQ(h.activate(), PEL_OK) << h.last_error;
+  for (int64_t t = 0; t < 200 && !h.stop_requested; ++t) ASSERT_EQ(h.step(t * 1'000'000), PEL_OK);
+  EXPECT_TRUE(h.stop_requested);
+  size_t spokes = 0, doppler_spokes = 0, messages = 0;
+  for (auto& p : h.published) {
+    if (p.port != 0) continue;
+    auto* m = reinterpret_cast<const pel_radar_spokes_t*>(p.bytes.data());
+    EXPECT_EQ(m->radar_type, 4u);  // HALO (beacon serial, 03C4 type 0x00, 06C4 "Halo")
+    EXPECT_EQ(m->sample_bits, 4u);
+    ++messages;
+    spokes += m->spokes.count;
+    auto* s = static_cast<const pel_radar_spoke_t*>(m->spokes.data);
+    for (uint32_t i = 0; i < m->spokes.count; ++i) {
+      if (!(s[i].flags & rs::kSpokeFlagDoppler)) continue;
+      ++doppler_spokes;
+      EXPECT_EQ(rs::speed_from_flags(s[i].flags), 207u);  // 08C4/22: threshold 207 cm/s
+      EXPECT_FALSE(s[i].flags & rs::kSpokeFlagDopplerApproachingOnly);
+    }
+  }
+  EXPECT_EQ(messages, 204u);
+  EXPECT_EQ(spokes, 6528u);
+  // The capture's first 08C4 report (Doppler on) precedes its first spoke frame.
+  EXPECT_EQ(doppler_spokes, spokes);
+  EXPECT_GT(count_port(h, 1), 0u);
+}
+
+TEST(radar_plugin, ReplaySplitsDualRangeIntoTwoStreams) {
+  FakeHost h("org.pelorus.radar_simrad.pcap_replay");
+  h.set("file", data("radar_pi/4g-ranges-mixed.pcap.gz"));
+  h.set("speed", 1000.0);
+  h.set("channel", "split");
+  ASSERT_EQ(h.create_and_configure(), PEL_OK) << h.last_error;
+  ASSERT_EQ(h.activate(), PEL_OK) << h.last_error;
+  for (int64_t t = 0; t < 400 && !h.stop_requested; ++t) ASSERT_EQ(h.step(t * 1'000'000), PEL_OK);
+  size_t a = 0, b = 0;
+  for (auto& p : h.published) {
+    if (p.port != 0 && p.port != 2) continue;
+    auto* m = reinterpret_cast<const pel_radar_spokes_t*>(p.bytes.data());
+    (p.port == 0 ? a : b) += m->spokes.count;
+  }
+  // The same capture through radar-info: every spoke lands on its own channel's port.
+  EXPECT_EQ(a + b, 46144u);
+  FakeHost bad("org.pelorus.radar_simrad.pcap_replay");
+  bad.set("file", data("radar_pi/4g-ranges-mixed.pcap.gz"));
+  bad.set("channel", "C");
+  EXPECT_EQ(bad.create_and_configure(), PEL_ERR_CONFIG);
+  EXPECT_NE(bad.last_error.find("split"), std::string::npos) << bad.last_error;
 }
 
 TEST(radar_plugin, BadParametersAreConfigErrors) {

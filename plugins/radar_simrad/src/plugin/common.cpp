@@ -20,8 +20,14 @@
 
 namespace pelorus::radar_simrad {
 
-void SpokesBuilder::add(const Spoke& s, int64_t stamp_ns) {
+void SpokesBuilder::add(const Spoke& s, int64_t stamp_ns, DopplerMode doppler,
+                        uint16_t doppler_speed_cms) {
   pel_radar_spoke_t o{};
+  sample_bits = s.sample_bits;
+  if (doppler != DopplerMode::kOff && s.sample_bits == 4) {
+    o.flags |= kSpokeFlagDoppler | speed_bits(doppler_speed_cms);
+    if (doppler == DopplerMode::kApproaching) o.flags |= kSpokeFlagDopplerApproachingOnly;
+  }
   o.stamp_ns = stamp_ns;
   o.angle_index = s.spoke_index();
   o.angle_rad = o.angle_index * 2 * std::numbers::pi / kSpokesPerRev;
@@ -35,7 +41,7 @@ void SpokesBuilder::add(const Spoke& s, int64_t stamp_ns) {
   o.sample_offset = uint32_t(samples_.size());
   o.sample_count = kSamplesPerSpoke;
   samples_.resize(samples_.size() + kSamplesPerSpoke);
-  unpack_samples(s.data, samples_.data() + o.sample_offset, 17);
+  unpack_spoke(s, samples_.data() + o.sample_offset, 17);
   spokes_.push_back(o);
 }
 
@@ -44,7 +50,7 @@ pel_radar_spokes_t SpokesBuilder::message(int64_t stamp_ns, RadarType type,
   auto m = make_message<pel_radar_spokes_t>(stamp_ns);
   m.radar_type = uint32_t(type);
   m.spokes_per_revolution = kSpokesPerRev;
-  m.sample_bits = 4;
+  m.sample_bits = sample_bits;
   m.revolution = revolution;
   m.spokes = make_span(spokes_);
   m.samples = make_span(samples_);
@@ -71,6 +77,7 @@ pel_radar_plots_t plots_message(int64_t stamp_ns, uint32_t scan, double period_s
     o.extent_cross_m = p.extent_cross_m;
     o.amplitude = p.amplitude;
     o.cells = p.cells;
+    o.flags = p.flags;
     storage.push_back(o);
   }
   auto m = make_message<pel_radar_plots_t>(stamp_ns);

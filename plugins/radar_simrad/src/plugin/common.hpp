@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "pelorus/radar_simrad/geometry.hpp"
+#include "pelorus/radar_simrad/halo.hpp"
 #include "pelorus/radar_simrad/navico.hpp"
 #include "pelorus/radar_simrad/plot_extractor.hpp"
 #include "pelorus/radar_simrad/radar_sim.hpp"
@@ -23,10 +24,14 @@ class SpokesBuilder {
     spokes_.clear();
     samples_.clear();
   }
-  void add(const Spoke& s, int64_t stamp_ns);
+  // `doppler`: the channel's Doppler mode (HALO); marks the spoke kSpokeFlagDoppler (4-bit
+  // lines only) with the speed threshold in the flag word.
+  void add(const Spoke& s, int64_t stamp_ns, DopplerMode doppler = DopplerMode::kOff,
+           uint16_t doppler_speed_cms = 0);
   bool empty() const { return spokes_.empty(); }
   // Valid until the next add/clear.
   pel_radar_spokes_t message(int64_t stamp_ns, RadarType type, uint32_t revolution) const;
+  uint8_t sample_bits = 4;
 
  private:
   std::vector<pel_radar_spoke_t> spokes_;

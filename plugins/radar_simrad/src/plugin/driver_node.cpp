@@ -1,6 +1,7 @@
 // org.pelorus.radar_simrad.driver: the hardware driver for a Navico BR24/3G/4G on the network.
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 
 #include "common.hpp"
@@ -54,7 +55,7 @@ class DriverNode : public Node {
  public:
   static PluginSpec spec() {
     return PluginSpec("org.pelorus.radar_simrad.driver", PEL_KIND_HARDWARE_DRIVER)
-        .name("Navico BR24/3G/4G radar driver")
+        .name("Navico BR24/3G/4G/HALO radar driver")
         .vendor("Pelorus")
         .version("0.1.0")
         .description(
@@ -64,8 +65,10 @@ class DriverNode : public Node {
         .output<pel_radar_spokes_t>("spokes", "one message per received spoke frame (32 spokes)")
         .output<pel_radar_status_t>("status", "power, range, gain, ... from the reports; 1 Hz")
         .param_string("interface", "", "NIC to use: IPv4 address or name (e.g. eth0, lo); '' = any")
-        .param_string("radar_type", "4G", "BR24, 3G or 4G (selects the default groups)")
-        .param_string("channel", "A", "A or B (4G dual range)")
+        .param_string("radar_type", "4G",
+                      "BR24, 3G, 4G or HALO (selects the default groups; a HALO needs discover "
+                      "or data_group/report_group/command_group)")
+        .param_string("channel", "A", "A or B (4G / HALO dual range)")
         .param_bool("discover", false,
                     "query the locator (01 B1) and take groups from the 01B2 beacon")
         .param_string("header_variant", "auto", "spoke header layout: auto, br24 or 4g")
@@ -81,6 +84,16 @@ class DriverNode : public Node {
         .param_int("sea", -2, -2, 100, "sea clutter % on activate; -1 = auto, -2 = leave")
         .param_int("rain", -1, -1, 100, "rain clutter % on activate; -1 = leave")
         .param_int("interference_rejection", -1, -1, 3, "0..3 on activate; -1 = leave")
+        .param_string("halo_mode", "",
+                      "HALO mode on activate: custom, harbour, offshore, weather, bird; '' = leave")
+        .param_string("doppler", "", "HALO Doppler on activate: off, both, approaching; '' = leave")
+        .param_double("doppler_speed_mps", -1.0, -1.0, 15.94, "m/s",
+                      "HALO Doppler speed threshold on activate; -1 = leave")
+        .param_int("scan_speed", -1, -1, 1,
+                   "HALO scan speed on activate: 0 normal, 1 fast; -1 = leave")
+        .param_string("no_transmit_sectors", "",
+                      "HALO no-transmit sectors on activate, 'start:end,...' in deg from the bow "
+                      "(up to 4); 'none' switches all off; '' = leave")
         .param_int("max_datagrams_per_step", 4000, 1, 1000000, "receive budget per step")
         .param_bool("wall_clock_stamps", false,
                     "stamp spokes with the wall clock instead of the graph clock");
@@ -96,14 +109,16 @@ class DriverNode : public Node {
       type_ = RadarType::k3G;
     else if (t == "4G")
       type_ = RadarType::k4G;
+    else if (t == "HALO")
+      type_ = RadarType::kHalo;
     else
-      throw ConfigError("parameter 'radar_type': '" + t + "' is not BR24, 3G or 4G");
+      throw ConfigError("parameter 'radar_type': '" + t + "' is not BR24, 3G, 4G or HALO");
     const std::string ch = param_string("channel");
     if (ch != "A" && ch != "B")
       throw ConfigError("parameter 'channel': '" + ch + "' is not A or B");
     channel_ = ch == "A" ? Channel::kA : Channel::kB;
-    if (channel_ == Channel::kB && type_ != RadarType::k4G)
-      throw ConfigError("parameter 'channel': only the 4G has a B channel");
+    if (channel_ == Channel::kB && type_ != RadarType::k4G && type_ != RadarType::kHalo)
+      throw ConfigError("parameter 'channel': only the 4G and the HALO have a B channel");
     addr_ = default_addresses(type_, channel_);
     if (!param_string("data_group").empty())
       addr_.data = parse_endpoint(param_string("data_group"), "data_group");
@@ -112,6 +127,14 @@ class DriverNode : public Node {
     if (!param_string("command_group").empty())
       addr_.send = parse_endpoint(param_string("command_group"), "command_group");
     discover_ = param_bool("discover");
+    // A HALO's groups differ per unit (its beacon announces them): no defaults to fall back on.
+    if (type_ == RadarType::kHalo && !discover_ &&
+        (param_string("data_group").empty() || param_string("report_group").empty() ||
+         param_string("command_group").empty()))
+      throw ConfigError(
+          "parameter 'radar_type': HALO needs discover: true or data_group, report_group and "
+          "command_group");
+    parse_halo_controls();
     variant_ = parse_variant(param_string("header_variant"), "header_variant");
     transmit_ = param_bool("transmit");
     keep_alive_ = param_bool("keep_alive");
@@ -130,12 +153,13 @@ class DriverNode : public Node {
       join(addr_);
     }
     NavicoStream::Handlers h;
-    h.on_frame = [this](const UdpDatagram& d, const SpokeFrame& f, Channel) {
+    h.on_frame = [this](const UdpDatagram& d, const SpokeFrame& f, Channel ch) {
       ++ok_;
       builder_.clear();
       for (uint32_t i = 0; i < f.count; ++i) {
         if (revs_.add(f.spokes[i].spoke_index(), d.stamp_ns)) ++revolution_;
-        builder_.add(f.spokes[i], d.stamp_ns);
+        builder_.add(f.spokes[i], d.stamp_ns, stream_->doppler_mode(ch),
+                     stream_->doppler_speed_cms(ch));
       }
       if (!builder_.empty())
         publish(0, builder_.message(d.stamp_ns, stream_->radar_type(), revolution_));
@@ -183,9 +207,9 @@ class DriverNode : public Node {
       status_.changed = false;
       last_status_ns_ = t;
     }
-    if (stream_->unsupported() && !unsupported_logged_) {
-      unsupported_logged_ = true;
-      log_error(stream_->unsupported_reason());
+    if (stream_->is_halo() && !halo_logged_) {
+      halo_logged_ = true;
+      log_info("Navico HALO radar (" + stream_->halo_evidence() + ")");
     }
   }
 
@@ -208,11 +232,6 @@ class DriverNode : public Node {
   }
   void on_beacon(const Beacon& b) {
     if (joined_ || !discover_) return;
-    if (b.serial_looks_halo()) {
-      log_error("beacon from " + b.radar.str() + " serial " + b.serial +
-                " looks like a HALO, which this driver does not support");
-      return;
-    }
     if (channel_ == Channel::kB && !b.b) {
       log_error("beacon from " + b.serial + " has no B channel");
       return;
@@ -221,14 +240,81 @@ class DriverNode : public Node {
     join(channel_ == Channel::kA ? b.a : *b.b);
     send_controls();
   }
+  void parse_halo_controls() {
+    halo_cmds_.clear();
+    const bool halo = type_ == RadarType::kHalo;
+    auto need_halo = [&](const char* p) {
+      if (!halo) throw ConfigError(std::string("parameter '") + p + "': HALO only (radar_type)");
+    };
+    if (const std::string m = param_string("halo_mode"); !m.empty()) {
+      need_halo("halo_mode");
+      auto mode = parse_halo_mode(m);
+      if (!mode)
+        throw ConfigError("parameter 'halo_mode': '" + m +
+                          "' is not custom, harbour, offshore, weather or bird");
+      halo_cmds_.push_back(cmd_halo_mode(*mode));
+    }
+    if (const std::string d = param_string("doppler"); !d.empty()) {
+      need_halo("doppler");
+      if (d != "off" && d != "both" && d != "approaching")
+        throw ConfigError("parameter 'doppler': '" + d + "' is not off, both or approaching");
+      halo_cmds_.push_back(cmd_doppler(d == "both"          ? DopplerMode::kBoth
+                                       : d == "approaching" ? DopplerMode::kApproaching
+                                                            : DopplerMode::kOff));
+    }
+    if (const double v = param_double("doppler_speed_mps"); v >= 0) {
+      need_halo("doppler_speed_mps");
+      halo_cmds_.push_back(cmd_doppler_speed(v));
+    }
+    if (const int v = int(param_int("scan_speed")); v >= 0) {
+      need_halo("scan_speed");
+      halo_cmds_.push_back(cmd_scan_speed(uint8_t(v)));
+    }
+    if (const std::string z = param_string("no_transmit_sectors"); !z.empty()) {
+      need_halo("no_transmit_sectors");
+      std::vector<std::pair<double, double>> sectors;
+      if (z != "none") {
+        size_t pos = 0;
+        while (pos <= z.size()) {
+          const size_t end = std::min(z.find(',', pos), z.size());
+          const std::string item = z.substr(pos, end - pos);
+          const size_t colon = item.find(':');
+          char* e1 = nullptr;
+          char* e2 = nullptr;
+          const double a = colon == std::string::npos ? NAN : std::strtod(item.c_str(), &e1);
+          const double b =
+              colon == std::string::npos ? NAN : std::strtod(item.c_str() + colon + 1, &e2);
+          if (!std::isfinite(a) || !std::isfinite(b) || e1 != item.c_str() + colon || *e2 != 0)
+            throw ConfigError("parameter 'no_transmit_sectors': '" + item +
+                              "' is not START_DEG:END_DEG");
+          sectors.emplace_back(a, b);
+          pos = end + 1;
+        }
+        if (sectors.size() > 4)
+          throw ConfigError("parameter 'no_transmit_sectors': at most 4 sectors");
+      }
+      for (uint8_t i = 0; i < 4; ++i) {
+        const bool on = i < sectors.size();
+        for (auto& d :
+             cmd_no_transmit_sector(i, on, on ? sectors[i].first : 0, on ? sectors[i].second : 0))
+          halo_cmds_.push_back(d);
+      }
+    }
+  }
   void send_controls() {
     if (transmit_)
       for (auto& d : cmd_transmit(true)) send(d, addr_.send);
+    for (const auto& d : halo_cmds_) send(d, addr_.send);
     if (param_double("range_m") > 0) send(cmd_range(param_double("range_m")), addr_.send);
     const int g = int(param_int("gain")), s = int(param_int("sea")), r = int(param_int("rain"));
     const int ir = int(param_int("interference_rejection"));
     if (g >= -1) send(cmd_gain(g == -1, std::max(g, 0)), addr_.send);
-    if (s >= -1) send(cmd_sea(s == -1, std::max(s, 0)), addr_.send);
+    if (s >= -1) {
+      if (type_ == RadarType::kHalo)
+        for (auto& d : cmd_halo_sea(s == -1, s == -1 ? 0 : s)) send(d, addr_.send);
+      else
+        send(cmd_sea(s == -1, std::max(s, 0)), addr_.send);
+    }
     if (r >= 0) send(cmd_rain(r), addr_.send);
     if (ir >= 0) send(cmd_interference_rejection(uint8_t(ir)), addr_.send);
   }
@@ -263,7 +349,8 @@ class DriverNode : public Node {
   int budget_ = 4000;
   std::unique_ptr<NavicoStream> stream_;
   UdpSocket data_, reports_, beacon_, sender_;
-  bool joined_ = false, unsupported_logged_ = false;
+  bool joined_ = false, halo_logged_ = false;
+  std::vector<Datagram> halo_cmds_;
   int64_t last_ka_ns_ = INT64_MIN / 2, last_status_ns_ = INT64_MIN / 2,
           last_query_ns_ = INT64_MIN / 2;
   uint32_t ka_count_ = 0;

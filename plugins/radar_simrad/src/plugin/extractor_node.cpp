@@ -1,8 +1,10 @@
 // org.pelorus.radar_simrad.plot_extractor: RadarSpokes -> RadarPlots once per revolution.
 #include <cmath>
+#include <stdexcept>
 
 #include "common.hpp"
 #include "pelorus/radar_simrad/stream.hpp"
+#include "pelorus/radar_simrad/zones.hpp"
 
 namespace pelorus::radar_simrad {
 namespace {
@@ -23,6 +25,9 @@ class ExtractorNode : public Node {
         .input<pel_radar_spokes_t>("spokes", PEL_PORT_REQUIRED, "radar video")
         .input<pel_nav_state_t>("nav", 0, "own-ship pose at each spoke's time (else origin)")
         .output<pel_radar_plots_t>("plots", "plots of the last complete revolution")
+        .output<pel_radar_plots_t>("guard",
+                                   "guard-zone alarm: the plots inside guard zones, each scan "
+                                   "while any is inside")
         .param_string("detector", "ca_cfar", "ca_cfar, os_cfar or threshold")
         .param_int("threshold_level", 8, 1, 15, "4-bit level a cell must reach (also CFAR floor)")
         .param_double("cfar_guard_m", 60.0, 0.0, 5000.0, "m", "guard window each side")
@@ -45,7 +50,19 @@ class ExtractorNode : public Node {
         .param_double("land_margin_deg", 3.0, 0.0, 30.0, "deg",
                       "mask this far in bearing from land too (beam smear)")
         .param_double("scan_period_s", 2.8, 0.1, 60.0, "s",
-                      "nominal revolution time (for the message)");
+                      "nominal revolution time (for the message)")
+        .param_bool("doppler_split", false,
+                    "HALO Doppler: never join Doppler-marked and unmarked cells into one plot")
+        .param_string("doppler_keep", "all",
+                      "HALO Doppler: all, moving (drop static plots) or static (drop moving)")
+        .param_double("doppler_min_fraction", 0.3, 0.0, 1.0, "",
+                      "share of a plot's cells that must be Doppler-marked for a moving class")
+        .param_yaml("guard_zones", "", false,
+                    "alarm sectors: [{name, range_m: [min, max], bearing_deg: [from, to], "
+                    "bearing: relative|true, acquire: bool}, ...]")
+        .param_yaml("exclusion_zones", "", false,
+                    "plots dropped inside: sectors as guard_zones, or {rect_ned: [n0, n1, e0, "
+                    "e1]} / {rect_ship: [x0, x1, y0, y1]} (m)");
   }
   using Node::Node;
 
@@ -74,6 +91,28 @@ class ExtractorNode : public Node {
     c.land = load_land(param_string("scenario"), param_string("land"));
     c.land_margin_m = param_double("land_margin_m");
     c.land_margin_rad = param_double("land_margin_deg") * kDeg;
+    const std::string keep = param_string("doppler_keep");
+    if (keep == "all")
+      c.doppler_keep = ExtractorConfig::DopplerKeep::kAll;
+    else if (keep == "moving")
+      c.doppler_keep = ExtractorConfig::DopplerKeep::kMoving;
+    else if (keep == "static")
+      c.doppler_keep = ExtractorConfig::DopplerKeep::kStatic;
+    else
+      throw ConfigError("parameter 'doppler_keep': '" + keep + "' is not all, moving or static");
+    c.doppler_split = param_bool("doppler_split");
+    c.doppler_min_fraction = param_double("doppler_min_fraction");
+    try {
+      guard_ = parse_zones(param_string("guard_zones"), true);
+    } catch (const std::exception& e) {
+      throw ConfigError(std::string("parameter 'guard_zones': ") + e.what());
+    }
+    try {
+      exclusion_ = parse_zones(param_string("exclusion_zones"), false);
+    } catch (const std::exception& e) {
+      throw ConfigError(std::string("parameter 'exclusion_zones': ") + e.what());
+    }
+    alarm_.assign(guard_.size(), false);
     use_radar_heading_ = param_bool("use_radar_heading");
     period_ = param_double("scan_period_s");
     ex_ = std::make_unique<PlotExtractor>(c);
@@ -112,6 +151,11 @@ class ExtractorNode : public Node {
       d.range_m = s.range_m;
       d.samples = samples + s.sample_offset;
       d.count = s.sample_count;
+      if (s.flags & kSpokeFlagDoppler) {
+        d.doppler = (s.flags & kSpokeFlagDopplerApproachingOnly) ? DopplerMode::kApproaching
+                                                                 : DopplerMode::kBoth;
+        d.doppler_speed_cms = speed_from_flags(s.flags);
+      }
       Pose pose;
       const bool have_nav = nav_.pose_at(s.stamp_ns, pose);
       if (!have_nav && !warned_nav_) {
@@ -133,6 +177,10 @@ class ExtractorNode : public Node {
     for (auto& p : pending_) {
       auto m = plots_message(p.stamp, p.scan, period_, p.max_range, p.plots, storage_);
       publish(0, m);
+      if (!p.guard.empty()) {
+        auto g = plots_message(p.stamp, p.scan, period_, p.max_range, p.guard, storage_);
+        publish(1, g);
+      }
     }
     pending_.clear();
   }
@@ -141,17 +189,57 @@ class ExtractorNode : public Node {
   void flush() {
     Pending p;
     p.plots = ex_->finish_revolution();
+    if (!guard_.empty() || !exclusion_.empty()) apply_zones(p);
     p.stamp = last_stamp_;
     p.scan = scan_++;
     p.max_range = max_range_;
     pending_.push_back(std::move(p));
   }
   struct Pending {
-    std::vector<Plot> plots;
+    std::vector<Plot> plots, guard;
     int64_t stamp = 0;
     uint32_t scan = 0;
     double max_range = 0;
   };
+  double heading_at(int64_t t) const {
+    Pose pose;
+    return nav_.pose_at(t, pose) ? pose.heading_rad : 0.0;
+  }
+  void apply_zones(Pending& p) {
+    std::vector<Plot> kept;
+    std::vector<bool> inside(guard_.size(), false);
+    for (Plot& q : p.plots) {
+      const double h = heading_at(q.stamp_ns);
+      bool drop = false;
+      for (const Zone& z : exclusion_) drop = drop || zone_contains(z, q, h);
+      if (drop) {
+        ++excluded_;
+        continue;
+      }
+      bool in_guard = false;
+      for (size_t i = 0; i < guard_.size(); ++i) {
+        if (!zone_contains(guard_[i], q, h)) continue;
+        inside[i] = true;
+        in_guard = true;
+        if (guard_[i].acquire) q.flags |= kPlotFlagGuardZone;
+      }
+      if (in_guard) p.guard.push_back(q);
+      kept.push_back(q);
+    }
+    p.plots = std::move(kept);
+    for (size_t i = 0; i < guard_.size(); ++i) {
+      if (inside[i] && !alarm_[i])
+        log_warn("guard zone '" + guard_[i].name + "': alarm, target inside (scan " +
+                 std::to_string(p.scan) + ")");
+      if (!inside[i] && alarm_[i])
+        log_info("guard zone '" + guard_[i].name + "': clear (scan " + std::to_string(p.scan) +
+                 ")");
+      alarm_[i] = inside[i];
+    }
+  }
+  std::vector<Zone> guard_, exclusion_;
+  std::vector<bool> alarm_;
+  uint64_t excluded_ = 0;
   std::unique_ptr<PlotExtractor> ex_;
   std::unique_ptr<RevolutionTracker> revs_;
   uint32_t n_rev_ = 0;

@@ -15,13 +15,16 @@ class ReplayNode : public Node {
         .vendor("Pelorus")
         .version("0.1.0")
         .description(
-            "Reads a .pcap/.pcapng(.gz) of a BR24/3G/4G radar and publishes its spokes and status "
-            "at the recorded pace times `speed` (graph time). Requests a stop at the end.")
+            "Reads a .pcap/.pcapng(.gz) of a BR24/3G/4G/HALO radar and publishes its spokes and "
+            "status at the recorded pace times `speed` (graph time). Requests a stop at the end.")
         .output<pel_radar_spokes_t>("spokes", "one message per spoke frame")
         .output<pel_radar_status_t>("status", "from the recorded reports, on change")
+        .output<pel_radar_spokes_t>("spokes_b", "channel B frames when channel is 'split'")
         .param_path("file", true, "capture to play")
         .param_double("speed", 1.0, 0.001, 1e6, "", "playback speed; 1 = as recorded")
-        .param_string("channel", "any", "A, B or any: which channel's spokes to publish")
+        .param_string("channel", "any",
+                      "A, B, any (both on `spokes`) or split (A on `spokes`, B on `spokes_b`: "
+                      "dual range as two streams)")
         .param_string("header_variant", "auto", "spoke header layout: auto, br24 or 4g")
         .param_bool("loop", false, "start over at the end instead of stopping")
         .param_bool("stop_at_end", true, "request_stop when the capture is exhausted");
@@ -32,9 +35,10 @@ class ReplayNode : public Node {
     file_ = param_string("file");
     speed_ = param_double("speed");
     const std::string ch = param_string("channel");
-    if (ch != "A" && ch != "B" && ch != "any")
-      throw ConfigError("parameter 'channel': '" + ch + "' is not A, B or any");
+    if (ch != "A" && ch != "B" && ch != "any" && ch != "split")
+      throw ConfigError("parameter 'channel': '" + ch + "' is not A, B, any or split");
     channel_ = ch == "A" ? 0 : ch == "B" ? 1 : -1;
+    split_ = ch == "split";
     variant_ = parse_variant(param_string("header_variant"), "header_variant");
     loop_ = param_bool("loop");
     stop_at_end_ = param_bool("stop_at_end");
@@ -44,7 +48,8 @@ class ReplayNode : public Node {
     if (!info.supported) throw ConfigError("parameter 'file': " + file_ + ": " + info.error);
     if (info.stream.spokes == 0) log_warn(file_ + " holds no spokes (reports only)");
     log_info(file_ + ": " + radar_type_name(info.radar_type) + ", " +
-             std::to_string(info.stream.spokes) + " spokes, " + std::to_string(info.duration_s) +
+             std::to_string(info.stream.spokes) + " spokes (A " + std::to_string(info.spokes_a) +
+             ", B " + std::to_string(info.spokes_b) + "), " + std::to_string(info.duration_s) +
              " s");
   }
 
@@ -98,15 +103,21 @@ class ReplayNode : public Node {
     NavicoStream::Handlers h;
     h.on_frame = [this](const UdpDatagram& d, const SpokeFrame& f, Channel ch) {
       if (channel_ >= 0 && int(ch) != channel_) return;
+      // Each channel is its own antenna sweep at its own range: separate revolution counts.
+      const int c = int(ch);
       builder_.clear();
       for (uint32_t i = 0; i < f.count; ++i) {
-        if (revs_.add(f.spokes[i].spoke_index(), d.stamp_ns)) ++revolution_;
-        builder_.add(f.spokes[i], d.stamp_ns);
+        if (revs_[c].add(f.spokes[i].spoke_index(), d.stamp_ns)) ++revolution_[c];
+        builder_.add(f.spokes[i], d.stamp_ns, stream_->doppler_mode(ch),
+                     stream_->doppler_speed_cms(ch));
       }
       if (!builder_.empty())
-        publish(0, builder_.message(d.stamp_ns, stream_->radar_type(), revolution_));
+        publish(split_ && ch == Channel::kB ? 2 : 0,
+                builder_.message(d.stamp_ns, stream_->radar_type(), revolution_[c]));
     };
-    h.on_report = [this](const UdpDatagram& d, const Report& r, Channel) {
+    h.on_report = [this](const UdpDatagram& d, const Report& r, Channel ch) {
+      // With one channel selected (or split), status follows that channel (A for split).
+      if ((split_ || channel_ >= 0) && int(ch) != (channel_ == 1 ? 1 : 0)) return;
       bool changed = false;
       if (r.power) {
         const uint32_t ps = *r.power == PowerState::kOff         ? 1
@@ -149,8 +160,9 @@ class ReplayNode : public Node {
   UdpDatagram pending_;
   int64_t t0_graph_ = 0, t0_cap_ = 0, offset_ns_ = 0, last_cap_ns_ = 0;
   std::unique_ptr<NavicoStream> stream_;
-  RevolutionTracker revs_;
-  uint32_t revolution_ = 0;
+  RevolutionTracker revs_[2];
+  uint32_t revolution_[2] = {0, 0};
+  bool split_ = false;
   SpokesBuilder builder_;
   pel_radar_status_t status_{};
   uint64_t reject_logs_ = 0;

@@ -53,7 +53,13 @@ class SimulatorNode : public Node {
                 "receiver noise of signal-free cells copied from a table of this many i.i.d. "
                 "levels at a random offset per spoke (fast); 0 = one draw per cell")
             .param_double("false_plot_rcs_m2", 20.0, 0.1, 1e5, "m^2",
-                          "radar cross-section of each spurious echo (a point scatterer)");
+                          "radar cross-section of each spurious echo (a point scatterer)")
+            .param_string("radar_type", "4G",
+                          "4G, or HALO: HALO spoke frames (header, range form) with Doppler marks")
+            .param_string("doppler", "both",
+                          "HALO only: off, both (approaching 15 / receding 14) or approaching")
+            .param_double("doppler_speed_mps", 0.5, 0.0, 15.94, "m/s",
+                          "HALO only: radial speed over ground above which echoes are marked");
     return add_robustness_params(s);
   }
   using Node::Node;
@@ -81,6 +87,20 @@ class SimulatorNode : public Node {
       throw ConfigError(
           "parameter 'noise_table_size' must be 0 or >= 65536 (a short table would "
           "repeat noise patterns between spokes)");
+    const std::string rt = param_string("radar_type");
+    if (rt != "4G" && rt != "HALO")
+      throw ConfigError("parameter 'radar_type': '" + rt + "' is not 4G or HALO");
+    halo_ = rt == "HALO";
+    if (halo_) {
+      const std::string d = param_string("doppler");
+      if (d != "off" && d != "both" && d != "approaching")
+        throw ConfigError("parameter 'doppler': '" + d + "' is not off, both or approaching");
+      c.doppler = d == "both"          ? DopplerMode::kBoth
+                  : d == "approaching" ? DopplerMode::kApproaching
+                                       : DopplerMode::kOff;
+      c.doppler_speed_mps = param_double("doppler_speed_mps");
+      doppler_speed_cms_ = uint16_t(std::lround(c.doppler_speed_mps * 100.0));
+    }
     c.seed = seed();
     sim_ = std::make_unique<SpokeSimulator>(c);
     publish_ = param_bool("publish");
@@ -90,9 +110,9 @@ class SimulatorNode : public Node {
       data_group_ = parse_endpoint(param_string("udp_data_group"), "udp_data_group");
       report_group_ = parse_endpoint(param_string("udp_report_group"), "udp_report_group");
     }
-    log_info("4G simulator: range " + std::to_string(sim_->encoded_range_m()) + " m, " +
-             std::to_string(c.period_s) + " s/rev, " + std::to_string(c.land.size()) +
-             " land polygons");
+    log_info(std::string(halo_ ? "HALO" : "4G") + " simulator: range " +
+             std::to_string(sim_->encoded_range_m()) + " m, " + std::to_string(c.period_s) +
+             " s/rev, " + std::to_string(c.land.size()) + " land polygons");
   }
 
   void activate() override {
@@ -116,7 +136,10 @@ class SimulatorNode : public Node {
     sim_->set_own(nav_.empty() ? truth_own_ : nav_.motion_at(now));
     sim_->render_until(now, [&](std::span<const SpokeIn> lines, std::span<const int64_t> stamps) {
       bytes_.clear();
-      encode_spoke_frame(lines, HeaderVariant::kGen3Plus, bytes_);
+      if (halo_)
+        encode_halo_spoke_frame(lines, 4, uint16_t(stamps.back() / 1'000'000), bytes_);
+      else
+        encode_spoke_frame(lines, HeaderVariant::kGen3Plus, bytes_);
       if (udp_ && !sender_.send(data_group_, bytes_.data(), bytes_.size()) && send_errors_++ < 5)
         log_warn("sending a spoke frame to " + data_group_.str() + " failed");
       if (!publish_) return;
@@ -126,9 +149,10 @@ class SimulatorNode : public Node {
       builder_.clear();
       for (uint32_t i = 0; i < frame_.count; ++i) {
         if (revs_.add(frame_.spokes[i].spoke_index(), stamps[i])) ++revolution_;
-        builder_.add(frame_.spokes[i], stamps[i]);
+        builder_.add(frame_.spokes[i], stamps[i], sim_->config().doppler, doppler_speed_cms_);
       }
-      publish(0, builder_.message(stamps.back(), RadarType::k4G, revolution_));
+      publish(0, builder_.message(stamps.back(), halo_ ? RadarType::kHalo : RadarType::k4G,
+                                  revolution_));
     });
     if (udp_ && now - last_report_ns_ >= 1'000'000'000) {
       auto st = encode_status_report(PowerState::kTransmit);
@@ -136,6 +160,14 @@ class SimulatorNode : public Node {
                                        128, 1, 64, 0, 0);
       sender_.send(report_group_, st.data(), st.size());
       sender_.send(report_group_, se.data(), se.size());
+      if (halo_) {
+        // What makes a driver recognise a HALO and read its Doppler marks.
+        for (const Datagram& d :
+             {encode_model_report(0x00),
+              encode_halo_name_report("Halo", std::span<const Report::Sector>{}),
+              encode_halo_advanced_report(sim_->config().doppler, doppler_speed_cms_, 0)})
+          sender_.send(report_group_, d.data(), d.size());
+      }
       last_report_ns_ = now;
     }
   }
@@ -147,7 +179,8 @@ class SimulatorNode : public Node {
   NavHistory nav_;
   OwnMotion truth_own_;
   bool have_truth_own_ = false;
-  bool publish_ = true, udp_ = false;
+  bool publish_ = true, udp_ = false, halo_ = false;
+  uint16_t doppler_speed_cms_ = 0;
   Interface ifc_;
   Endpoint data_group_, report_group_;
   UdpSocket sender_;

@@ -1,4 +1,4 @@
-// Navico (Simrad BR24 / 3G / 4G) Ethernet radar protocol: pure byte-level codec.
+// Navico (Simrad BR24 / 3G / 4G / HALO) Ethernet radar protocol: pure byte-level codec.
 //
 // This is the part of the radar driver that knows the wire format and nothing else: no sockets,
 // no files, no framework. It decodes spoke frames (8-byte frame header + N x 536-byte spoke lines,
@@ -8,8 +8,10 @@
 // decoders only ever read inside the span they are given.
 //
 // Angles on the wire are on a 4096 scale per revolution; the radar delivers 2048 spokes per
-// revolution (the raw angle is always even). Range encodings differ between BR24 and Gen3+, see
-// range_br24_m() / range_gen3_m().
+// revolution (a 4G sends even raw angles, the HALO capture odd ones). Range encodings differ
+// between BR24 and Gen3+, see range_br24_m() / range_gen3_m(). HALO uses the Gen3+ spoke
+// header; its extras (Doppler sample codes, reports, heading/navigation packets, commands) are
+// in halo.hpp.
 #pragma once
 
 #include <array>
@@ -39,6 +41,11 @@ inline constexpr size_t kFrameHeaderLen = 8;
 inline constexpr size_t kSpokeHeaderLen = 24;
 inline constexpr size_t kSpokeDataLen = 512;  // 1024 samples x 4 bits
 inline constexpr size_t kSpokeLineLen = kSpokeHeaderLen + kSpokeDataLen;
+// One byte per sample. Every capture and public decoder we know of carries 4-bit lines; the
+// 8-bit line is accepted so that a radar sending full-depth video is decoded, not refused. The
+// datagram length decides (8 + n*536 or 8 + n*1048: no length is both for n <= 120).
+inline constexpr size_t kSpokeDataLen8 = 1024;
+inline constexpr size_t kSpokeLineLen8 = kSpokeHeaderLen + kSpokeDataLen8;
 inline constexpr uint32_t kMaxSpokesPerFrame = 120;  // radar_pi's radar_frame_pkt upper bound
 inline constexpr uint32_t kNominalSpokesPerFrame = 32;
 
@@ -47,7 +54,7 @@ inline constexpr uint32_t kNominalSpokesPerFrame = 32;
 enum class Reject : uint8_t {
   kShortDatagram = 0,   // shorter than the smallest valid message of its kind
   kFrameHeader,         // frame header bytes are not a Navico spoke frame header
-  kSpokeCountMismatch,  // length is not 8 + n*536 with 1 <= n <= 120
+  kSpokeCountMismatch,  // length is not 8 + n*536 (or 8 + n*1048) with 1 <= n <= 120
   kSpokeHeaderLength,   // spoke line header length byte != 0x18
   kSpokeStatus,         // spoke status not 0x02 / 0x12
   kSpokeMarker,         // BR24 mark 00 44 0d 0e or Gen3+ 00 44 missing
@@ -56,7 +63,9 @@ enum class Reject : uint8_t {
   kReportMarker,        // byte 1 is neither 0xC4 nor 0xF5
   kReportLength,        // a known report id with a length radar_pi does not accept
   kBeaconMarker,        // not 01 B2
-  kUnsupportedRadar,    // a valid datagram from a radar this driver does not serve (HALO)
+  kUnsupportedRadar,    // a spoke frame on a 236.6/16 group no beacon announced
+  kNavMarker,           // HALO heading/navigation/speed packet without its marker
+  kNavLength,           // HALO heading/navigation/speed packet of the wrong length
   kCount
 };
 inline constexpr size_t kRejectCount = static_cast<size_t>(Reject::kCount);
@@ -78,11 +87,12 @@ struct Spoke {
   bool heading_valid = false;
   bool heading_true = false;  // 0x4000 flag: true (not magnetic) heading
   uint8_t status = 0;
+  uint8_t sample_bits = 4;  // 4: `data` holds 512 packed bytes; 8: 1024 bytes, one per sample
   uint16_t scan_number = 0;
   uint16_t rotation = 0;          // Gen3+ only
   uint32_t range_raw = 0;         // BR24: low 24 bits; Gen3+: (largerange << 16) | smallrange
   double range_m = 0.0;           // range of the far edge of sample 1023
-  const uint8_t* data = nullptr;  // 512 packed bytes inside the decoded datagram
+  const uint8_t* data = nullptr;  // 512 packed (or 1024 8-bit) bytes inside the datagram
 
   uint32_t spoke_index() const { return angle_raw / 2u; }  // 0..2047
   // Bearing index on the 2048 scale, (angle + heading)/2 like radar_pi; only if heading_valid.
@@ -92,6 +102,7 @@ struct Spoke {
 
 struct SpokeFrame {
   HeaderVariant variant = HeaderVariant::kAuto;  // the layout actually used
+  uint8_t sample_bits = 4;                       // 4 or 8, from the datagram length
   uint32_t lines = 0;                            // spoke lines in the datagram
   uint32_t count = 0;                            // accepted spokes in `spokes`
   std::array<Spoke, kMaxSpokesPerFrame> spokes;
@@ -105,6 +116,8 @@ std::optional<Reject> decode_spoke_frame(std::span<const uint8_t> datagram, Head
 // Expands 512 packed bytes into 1024 samples (low nibble first), each nibble x `scale`
 // (1 keeps 0..15, 17 maps to 0..255).
 void unpack_samples(const uint8_t* packed, uint8_t* out, uint8_t scale = 1);
+// The spoke's 1024 samples on the 4-bit scale (8-bit lines: value >> 4), each x `scale`.
+void unpack_spoke(const Spoke& s, uint8_t* out, uint8_t scale = 1);
 
 double range_br24_m(uint32_t raw24);
 double range_gen3_m(uint16_t largerange, uint16_t smallrange);
@@ -128,6 +141,12 @@ struct SpokeIn {
 // Appends a complete frame datagram (frame header + lines) to `out`.
 void encode_spoke_frame(std::span<const SpokeIn> spokes, HeaderVariant variant,
                         std::vector<uint8_t>& out);
+// The same in the HALO form seen on the wire: Gen3+ header, range as largerange = metres with
+// smallrange 512 (encode_range_halo), a millisecond counter in the rotation field; samples are
+// 4-bit (values 14/15 are the Doppler codes when Doppler is on) or 8-bit (0..255).
+void encode_halo_spoke_frame(std::span<const SpokeIn> spokes, uint8_t sample_bits, uint16_t time_ms,
+                             std::vector<uint8_t>& out);
+std::pair<uint16_t, uint16_t> encode_range_halo(double range_m);
 
 // ---- reports ------------------------------------------------------------------------------
 
@@ -161,6 +180,18 @@ struct Report {
   std::optional<uint8_t> accent_light;
   std::optional<uint8_t> sea_state, local_ir, scan_speed, sidelobe_auto, sidelobe, noise_rejection,
       target_separation;
+  // HALO: 08C4 bytes 14/15 (sea, auto-sea offset) and, in the 21+ byte forms, 18 (Doppler
+  // mode: 0 off, 1 approaching+receding, 2 approaching) and 19-20 (speed threshold, cm/s).
+  std::optional<uint8_t> halo_sea;
+  std::optional<int8_t> halo_sea_auto;
+  std::optional<uint8_t> doppler_mode;
+  std::optional<uint16_t> doppler_speed_cms;
+  // 06C4: the four no-transmit sectors (angles in deci-degrees, relative to the bow).
+  struct Sector {
+    bool enabled = false;
+    uint16_t start_ddeg = 0, end_ddeg = 0;
+  };
+  std::optional<std::array<Sector, 4>> no_transmit;
   // "01C4/18" style label.
   std::string label() const;
 };
@@ -232,11 +263,22 @@ struct Command {
     kGain,
     kSea,
     kRain,
-    kInterferenceRejection
+    kInterferenceRejection,
+    // HALO set (halo.hpp)
+    kHaloSea,
+    kTargetExpansionHalo,
+    kScanSpeed,
+    kMode,
+    kDoppler,
+    kDopplerSpeed,
+    kNoTransmitEnable,
+    kNoTransmitSector
   } kind = Kind::kUnknown;
+  uint8_t sector = 0;                    // no-transmit sector 0..3
+  int16_t start_ddeg = 0, end_ddeg = 0;  // no-transmit sector angles
   bool automatic = false;
   bool on = false;
-  uint32_t value = 0;  // range dm, or raw 0..255 level, or IR level, or report request id
+  uint32_t value = 0;  // range dm, raw 0..255 level, IR/mode/Doppler level, threshold, request id
 };
 Command decode_command(std::span<const uint8_t> datagram);
 

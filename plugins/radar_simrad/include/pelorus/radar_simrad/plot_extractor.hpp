@@ -8,6 +8,12 @@
 // measurement noise of the paper (sigma_r 20 m, sigma_theta 2.3 deg) converted to a Cartesian
 // covariance (tracking-radar.md 1.3). Each spoke carries the own-ship pose at its own time, so
 // motion during the revolution is compensated per spoke.
+//
+// Doppler (HALO): spokes whose samples carry Doppler codes (SpokeData::doppler) give each plot a
+// Doppler class from its cells: approaching / receding when at least doppler_min_fraction of
+// its cells are so marked (majority wins), else static. With doppler_split, marked and unmarked
+// cells never join one blob, so a moving boat alongside a quay or inside clutter becomes a plot
+// of its own; doppler_keep can then drop the static (land, clutter, moored) or the moving plots.
 #pragma once
 
 #include <cstdint>
@@ -15,6 +21,7 @@
 #include <vector>
 
 #include "pelorus/radar_simrad/geometry.hpp"
+#include "pelorus/radar_simrad/halo.hpp"
 
 namespace pelorus::radar_simrad {
 
@@ -54,6 +61,11 @@ struct ExtractorConfig {
   // smaller ones exactly, polygon by polygon.
   size_t land_raster_min_vertices = 1000;
   double land_raster_cell_m = 5.0;
+  // Doppler (used only on spokes with SpokeData::doppler != kOff).
+  bool doppler_split = false;
+  enum class DopplerKeep { kAll, kMoving, kStatic };
+  DopplerKeep doppler_keep = DopplerKeep::kAll;
+  double doppler_min_fraction = 0.3;
 };
 
 struct SpokeData {
@@ -64,6 +76,9 @@ struct SpokeData {
   const uint8_t* samples = nullptr;
   uint32_t count = 0;
   Pose pose;  // antenna pose at stamp_ns
+  // The samples carry HALO Doppler codes (0..255 scale: 255 approaching, 238 receding in kBoth).
+  DopplerMode doppler = DopplerMode::kOff;
+  uint16_t doppler_speed_cms = 0;  // the radar's threshold: the radial speed bound of a class
 };
 
 struct Plot {
@@ -76,6 +91,12 @@ struct Plot {
   double extent_range_m = 0, extent_cross_m = 0;
   double amplitude = 0;  // mean intensity 0..1
   uint32_t cells = 0;
+  uint32_t flags = 0;  // kPlotFlag* (halo.hpp): Doppler class, guard zone, speed bound
+  DopplerClass doppler() const {
+    return (flags & kPlotFlagApproaching) ? DopplerClass::kApproaching
+           : (flags & kPlotFlagReceding)  ? DopplerClass::kReceding
+                                          : DopplerClass::kNone;
+  }
 };
 
 class PlotExtractor {
@@ -92,6 +113,7 @@ class PlotExtractor {
   struct Run {
     uint32_t b, e;  // cells [b, e)
     uint32_t blob;
+    uint8_t moving = 0;  // doppler_split: runs of marked and unmarked cells do not connect
   };
   struct Blob {
     uint32_t parent;
@@ -100,6 +122,9 @@ class PlotExtractor {
     double ref = 0, dmin = 0, dmax = 0;  // bearing span relative to ref
     double cell_m = 0;
     uint32_t cells = 0;
+    uint32_t approaching = 0, receding = 0;
+    bool doppler = false;  // some spoke of the blob carried Doppler codes
+    uint16_t speed_cms = 0;
   };
   uint32_t find(uint32_t i);
   void unite(uint32_t a, uint32_t b);

@@ -19,7 +19,7 @@ namespace pelorus::radar_simrad {
 
 struct RadarInfo {
   bool read_ok = false;
-  std::string error;  // read error, unsupported radar, or "no Navico radar traffic"
+  std::string error;  // read error, damaged tail, or "no Navico radar traffic"
   bool supported = false;
   std::string file, format;
   bool compressed = false;
@@ -41,14 +41,27 @@ struct RadarInfo {
   uint32_t heading_distinct = 0;
   std::map<std::string, uint64_t> report_types;  // "01C4/18" -> count
   Report last;                                   // merged last-seen decoded report fields
+  Report last_by_channel[2];                     // the same per channel (dual range A/B)
+  uint64_t reports_by_channel[2] = {0, 0};
+  uint64_t revolutions_by_channel[2] = {0, 0};
+  double period_by_channel[2] = {0, 0};
+  // Median number of accepted spokes in a complete revolution (0 if none was complete).
+  uint32_t spokes_per_revolution_measured = 0;
+  uint8_t sample_bits = 0;  // of the spoke lines seen (0 = none)
+  // HALO: what identified it, Doppler samples (4-bit codes 15/14 while the channel's 08C4
+  // reports Doppler on), and the MFD's heading/navigation/speed packets.
+  std::string halo_evidence;
+  uint64_t doppler_approaching[2] = {0, 0}, doppler_receding[2] = {0, 0};
+  uint64_t spokes_with_doppler[2] = {0, 0};
+  std::optional<HaloNavPacket> last_heading_packet, last_navigation_packet, last_speed_packet;
   uint64_t beacons = 0;
   std::optional<Beacon> beacon;
 };
 
 RadarInfo analyse_capture(const std::string& path, HeaderVariant variant = HeaderVariant::kAuto);
 std::string radar_info_json(const RadarInfo& info);
-// Process exit code for `pelorus radar-info`: 0 supported radar found, 2 unreadable file,
-// 3 unsupported radar or no radar traffic.
+// Process exit code for `pelorus radar-info`: 0 Navico radar traffic found, 2 unreadable file,
+// 3 no Navico radar traffic.
 int radar_info_exit_code(const RadarInfo& info);
 
 }  // namespace pelorus::radar_simrad

@@ -35,6 +35,7 @@
 #include <vector>
 
 #include "pelorus/radar_simrad/geometry.hpp"
+#include "pelorus/radar_simrad/halo.hpp"
 #include "pelorus/radar_simrad/navico.hpp"
 #include "pelorus/radar_simrad/plot_extractor.hpp"
 
@@ -171,6 +172,13 @@ struct SpokeSimConfig {
   std::vector<TrackLoss> track_loss;
   FalseEchoConfig false_echoes;  // rendered as point echoes of false_echo_rcs_m2
   double false_echo_rcs_m2 = 20;
+  // HALO Doppler marks (kOff: plain 4G video, unchanged). A target whose radial speed over
+  // ground exceeds doppler_speed_mps marks the cells where its echo is most of the power and
+  // the level reaches doppler_min_level: 15 closing, 14 opening (kBoth only). Other video is
+  // capped at 13, as on a HALO with Doppler on; the main bang is 13.
+  DopplerMode doppler = DopplerMode::kOff;
+  double doppler_speed_mps = 0.5;
+  uint8_t doppler_min_level = 4;
   uint64_t seed = 1;
 };
 
@@ -207,6 +215,7 @@ class SpokeSimulator {
   uint64_t next_spoke_ = 0;
   uint64_t rev_ = UINT64_MAX;
   std::vector<float> power_;
+  std::vector<float> power_app_, power_rec_;  // Doppler: power of closing / opening targets
   std::vector<uint8_t> lines_;
   std::vector<double> crossings_;
   std::array<double, 16> noise_cdf_{};  // P(noise level <= k)

@@ -3,9 +3,11 @@
 // A Navico radar talks on a handful of multicast groups (spokes, reports, commands, locator).
 // NavicoStream sorts datagrams by destination into those roles (the well-known groups of both
 // channels, plus any a locator beacon announces), runs the right decoder, keeps the reject
-// counters, and notices when the traffic comes from a radar this driver does not support
-// (HALO: spoke frames on groups outside the BR24/3G/4G set, 03C4 type 0x00, "Halo" 06C4 name).
-// The same class serves the live driver, the pcap replay and radar-info, so all three agree.
+// counters, and works out the radar model (03C4 type code, 06C4 name, beacon serial). A HALO
+// talks on the groups its beacon announces, adds Doppler marks to its samples (the mode comes
+// from its 08C4 report, per channel), and is fed heading/navigation/speed packets by the MFD;
+// those are decoded too (Role::kNav). The same class serves the live driver, the pcap replay and
+// radar-info, so all three agree.
 #pragma once
 
 #include <cstdint>
@@ -14,11 +16,12 @@
 #include <vector>
 
 #include "pelorus/radar_simrad/capture.hpp"
+#include "pelorus/radar_simrad/halo.hpp"
 #include "pelorus/radar_simrad/navico.hpp"
 
 namespace pelorus::radar_simrad {
 
-enum class Role : uint8_t { kSpoke, kReport, kCommand, kBeacon, kOther };
+enum class Role : uint8_t { kSpoke, kReport, kCommand, kBeacon, kNav, kOther };
 
 // Counts revolutions from the spoke index sequence. A revolution starts where the index jumps
 // back by more than half a turn; it is complete when it started at such a wrap and at least
@@ -58,7 +61,9 @@ class RevolutionTracker {
 struct StreamCounters {
   uint64_t spoke_datagrams = 0, spokes = 0, report_datagrams = 0, reports_decoded = 0,
            command_datagrams = 0, beacon_datagrams = 0, other_navico = 0, other = 0;
-  uint64_t foreign_spoke_frames = 0;  // spoke-shaped datagrams on non-BR24/3G/4G groups
+  uint64_t foreign_spoke_frames = 0;  // spoke-shaped datagrams on groups no beacon announced
+  uint64_t nav_datagrams = 0;         // HALO heading/navigation (239.238.55.73) and speed packets
+  uint64_t halo_heading = 0, halo_navigation = 0, halo_speed = 0;
   RejectCounters rejected_datagrams;  // whole datagrams refused
   RejectCounters rejected_spokes;     // single lines refused inside accepted frames
 };
@@ -70,6 +75,7 @@ class NavicoStream {
     std::function<void(const UdpDatagram&, const Report&, Channel)> on_report;
     std::function<void(const UdpDatagram&, const Beacon&)> on_beacon;
     std::function<void(const UdpDatagram&, const Command&)> on_command;
+    std::function<void(const UdpDatagram&, const HaloNavPacket&)> on_nav;
     // Called with a reason for every rejected datagram (for logging).
     std::function<void(const UdpDatagram&, Reject, Role)> on_reject;
   };
@@ -86,8 +92,14 @@ class NavicoStream {
   // Best knowledge of the radar model: 03C4 type code, beacon, or header variant.
   RadarType radar_type() const;
   HeaderVariant header_variant_seen() const { return variant_seen_; }
-  bool unsupported() const { return halo_evidence_ > 0; }
-  const std::string& unsupported_reason() const { return unsupported_reason_; }
+  bool is_halo() const { return halo_evidence_ > 0; }
+  // What identified the radar as a HALO ("beacon serial 1902501034", ...); empty otherwise.
+  const std::string& halo_evidence() const { return halo_reason_; }
+  // Doppler marks in the samples of a channel: HALO only, from its last 08C4 report.
+  DopplerMode doppler_mode(Channel ch) const {
+    return is_halo() ? doppler_[int(ch)] : DopplerMode::kOff;
+  }
+  uint16_t doppler_speed_cms(Channel ch) const { return doppler_speed_[int(ch)]; }
 
  private:
   struct Group {
@@ -96,6 +108,7 @@ class NavicoStream {
     Channel ch;
   };
   void mark_halo(const std::string& why);
+  void count_nav(const HaloNavPacket& nav);
   HeaderVariant variant_;
   HeaderVariant variant_seen_ = HeaderVariant::kAuto;
   std::vector<Group> groups_;
@@ -106,7 +119,9 @@ class NavicoStream {
   bool beacon_dual_ = false;
   bool beacon_seen_ = false;
   int halo_evidence_ = 0;
-  std::string unsupported_reason_;
+  std::string halo_reason_;
+  DopplerMode doppler_[2] = {DopplerMode::kOff, DopplerMode::kOff};
+  uint16_t doppler_speed_[2] = {0, 0};
 };
 
 }  // namespace pelorus::radar_simrad
