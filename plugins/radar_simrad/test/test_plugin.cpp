@@ -80,24 +80,106 @@ TEST(radar_plugin, ReplayPlaysHaloCaptureWithDopplerFlags) {
   EXPECT_GT(count_port(h, 1), 0u);
 }
 
+namespace {
+// A classic pcap (Ethernet) of UDP datagrams, one unfragmented IPv4 packet each, 10 ms apart.
+std::string write_pcap(const std::string& name,
+                       const std::vector<std::pair<rs::Endpoint, std::vector<uint8_t>>>& dgs) {
+  std::vector<uint8_t> f;
+  auto p32 = [&](uint32_t v) {
+    for (int i = 0; i < 4; ++i) f.push_back(uint8_t(v >> (8 * i)));
+  };
+  auto p16 = [&](uint16_t v) { f.push_back(uint8_t(v)), f.push_back(uint8_t(v >> 8)); };
+  p32(0xa1b2c3d4), p16(2), p16(4), p32(0), p32(0), p32(262144), p32(1);
+  uint32_t k = 0;
+  for (auto& [ep, pay] : dgs) {
+    std::vector<uint8_t> pkt(14, 0);
+    pkt[12] = 0x08;
+    const uint16_t tot = uint16_t(20 + 8 + pay.size());
+    const uint8_t ip[20] = {0x45,
+                            0,
+                            uint8_t(tot >> 8),
+                            uint8_t(tot),
+                            0,
+                            0,
+                            0x40,
+                            0,
+                            1,
+                            17,
+                            0,
+                            0,
+                            10,
+                            56,
+                            0,
+                            24,
+                            uint8_t(ep.ip >> 24),
+                            uint8_t(ep.ip >> 16),
+                            uint8_t(ep.ip >> 8),
+                            uint8_t(ep.ip)};
+    pkt.insert(pkt.end(), ip, ip + 20);
+    const uint16_t ul = uint16_t(8 + pay.size());
+    const uint8_t udp[8] = {
+        0x1A, 0x2B, uint8_t(ep.port >> 8), uint8_t(ep.port), uint8_t(ul >> 8), uint8_t(ul), 0, 0};
+    pkt.insert(pkt.end(), udp, udp + 8);
+    pkt.insert(pkt.end(), pay.begin(), pay.end());
+    p32(1000 + k / 100), p32((k % 100) * 10000), p32(uint32_t(pkt.size())),
+        p32(uint32_t(pkt.size()));
+    f.insert(f.end(), pkt.begin(), pkt.end());
+    ++k;
+  }
+  const std::string path = testing::TempDir() + "/" + name;
+  std::ofstream(path, std::ios::binary)
+      .write(reinterpret_cast<const char*>(f.data()), long(f.size()));
+  return path;
+}
+}  // namespace
+
 TEST(radar_plugin, ReplaySplitsDualRangeIntoTwoStreams) {
+  // A dual-range 4G: channel A at 1852 m, channel B at 11112 m, 1.5 revolutions each, frames
+  // interleaved as on the wire.
+  std::vector<uint8_t> samples(1024, 3);
+  std::vector<std::pair<rs::Endpoint, std::vector<uint8_t>>> dgs;
+  for (uint32_t f = 0; f < 96; ++f) {
+    for (int ch = 0; ch < 2; ++ch) {
+      std::vector<rs::SpokeIn> in(32);
+      for (uint32_t i = 0; i < 32; ++i) {
+        in[i].angle_raw = uint16_t((2 * (f * 32 + i)) % 4096);
+        in[i].range_m = ch == 0 ? 1852.0 : 11112.0;
+        in[i].samples = samples.data();
+      }
+      std::vector<uint8_t> d;
+      rs::encode_spoke_frame(in, rs::HeaderVariant::kGen3Plus, d);
+      dgs.emplace_back(
+          rs::default_addresses(rs::RadarType::k4G, ch == 0 ? rs::Channel::kA : rs::Channel::kB)
+              .data,
+          d);
+    }
+  }
+  const std::string file = write_pcap("dual_range.pcap", dgs);
   FakeHost h("org.pelorus.radar_simrad.pcap_replay");
-  h.set("file", data("radar_pi/4g-ranges-mixed.pcap.gz"));
+  h.set("file", file);
   h.set("speed", 1000.0);
   h.set("channel", "split");
   ASSERT_EQ(h.create_and_configure(), PEL_OK) << h.last_error;
   ASSERT_EQ(h.activate(), PEL_OK) << h.last_error;
   for (int64_t t = 0; t < 400 && !h.stop_requested; ++t) ASSERT_EQ(h.step(t * 1'000'000), PEL_OK);
-  size_t a = 0, b = 0;
+  size_t spokes[3] = {0, 0, 0};
+  uint32_t last_rev[3] = {0, 0, 0};
   for (auto& p : h.published) {
     if (p.port != 0 && p.port != 2) continue;
     auto* m = reinterpret_cast<const pel_radar_spokes_t*>(p.bytes.data());
-    (p.port == 0 ? a : b) += m->spokes.count;
+    auto* s = reinterpret_cast<const pel_radar_spoke_t*>(p.spans[0].data());
+    spokes[p.port] += m->spokes.count;
+    last_rev[p.port] = m->revolution;
+    for (uint32_t i = 0; i < m->spokes.count; ++i)
+      ASSERT_DOUBLE_EQ(s[i].range_m, p.port == 0 ? 1852.0 : 11112.0);
   }
-  // The same capture through radar-info: every spoke lands on its own channel's port.
-  EXPECT_EQ(a + b, 46144u);
+  EXPECT_EQ(spokes[0], 96u * 32u);
+  EXPECT_EQ(spokes[2], 96u * 32u);
+  // Each stream counts its own revolutions (one wrap each), not the interleaved sum.
+  EXPECT_EQ(last_rev[0], 1u);
+  EXPECT_EQ(last_rev[2], 1u);
   FakeHost bad("org.pelorus.radar_simrad.pcap_replay");
-  bad.set("file", data("radar_pi/4g-ranges-mixed.pcap.gz"));
+  bad.set("file", file);
   bad.set("channel", "C");
   EXPECT_EQ(bad.create_and_configure(), PEL_ERR_CONFIG);
   EXPECT_NE(bad.last_error.find("split"), std::string::npos) << bad.last_error;
@@ -302,6 +384,81 @@ TEST_F(radar_loopback, DriverReceivesSpokesReportsAndSendsCommands) {
   ASSERT_EQ(h.deactivate(), PEL_OK);
 }
 
+TEST_F(radar_loopback, HaloDriverSendsHaloControlsAndFlagsDopplerSpokes) {
+  Sock cmd_rx, tx;
+  ASSERT_TRUE(open_rx(cmd_rx, "236.6.9.52", 17060));
+  ASSERT_TRUE(open_tx(tx));
+  FakeHost h("org.pelorus.radar_simrad.driver");
+  h.set("interface", "lo");
+  h.set("radar_type", "HALO");
+  h.set("data_group", "236.6.9.51:17059");
+  h.set("report_group", "236.6.9.51:17061");
+  h.set("command_group", "236.6.9.52:17060");
+  h.set("sea", 40.0);
+  h.set("halo_mode", "offshore");
+  h.set("doppler", "approaching");
+  h.set("doppler_speed_mps", 2.5);
+  h.set("scan_speed", 1.0);
+  h.set("no_transmit_sectors", "120:150");
+  ASSERT_EQ(h.create_and_configure(), PEL_OK) << h.last_error;
+  ASSERT_EQ(h.activate(), PEL_OK) << h.last_error;
+  // The radar's side: it is a HALO with Doppler "approaching" at 2.5 m/s, then one frame.
+  ASSERT_TRUE(send_to(tx, "236.6.9.51", 17061, rs::encode_model_report(0x00)));
+  ASSERT_TRUE(send_to(tx, "236.6.9.51", 17061,
+                      rs::encode_halo_advanced_report(rs::DopplerMode::kApproaching, 250, 1)));
+  int64_t t = 0;
+  for (int i = 0; i < 20; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    ASSERT_EQ(h.step(t += 20'000'000), PEL_OK);
+  }
+  std::vector<uint8_t> samples(32 * 1024, 15);
+  std::vector<rs::SpokeIn> in(32);
+  for (uint32_t i = 0; i < 32; ++i) {
+    in[i].angle_raw = uint16_t(2 * i + 1);
+    in[i].heading_raw = 0x4D28;
+    in[i].range_m = 25465;
+    in[i].samples = samples.data() + i * 1024;
+  }
+  std::vector<uint8_t> frame;
+  rs::encode_halo_spoke_frame(in, 4, 100, frame);
+  ASSERT_TRUE(send_to(tx, "236.6.9.51", 17059, frame));
+  const pel_radar_spokes_t* m = nullptr;
+  const pel_radar_spoke_t* sp = nullptr;
+  for (int i = 0; i < 200 && !m; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    ASSERT_EQ(h.step(t += 20'000'000), PEL_OK);
+    for (auto& p : h.published)
+      if (p.port == 0) {
+        m = reinterpret_cast<const pel_radar_spokes_t*>(p.bytes.data());
+        sp = reinterpret_cast<const pel_radar_spoke_t*>(p.spans[0].data());
+      }
+  }
+  ASSERT_NE(m, nullptr);
+  EXPECT_EQ(m->radar_type, 4u);
+  EXPECT_DOUBLE_EQ(sp[0].range_m, 25465.0);
+  EXPECT_TRUE(sp[0].flags & rs::kSpokeFlagDoppler);
+  EXPECT_TRUE(sp[0].flags & rs::kSpokeFlagDopplerApproachingOnly);
+  EXPECT_EQ(rs::speed_from_flags(sp[0].flags), 250u);
+
+  std::vector<std::vector<uint8_t>> sent;
+  std::vector<uint8_t> buf(2048);
+  ssize_t n;
+  while ((n = recv(cmd_rx.fd, buf.data(), buf.size(), 0)) > 0)
+    sent.emplace_back(buf.begin(), buf.begin() + n);
+  auto has = [&](const std::vector<uint8_t>& d) {
+    return std::find(sent.begin(), sent.end(), d) != sent.end();
+  };
+  EXPECT_TRUE(has(rs::cmd_halo_mode(rs::HaloMode::kOffshore)));
+  EXPECT_TRUE(has(rs::cmd_doppler(rs::DopplerMode::kApproaching)));
+  EXPECT_TRUE(has(rs::cmd_doppler_speed(2.5)));
+  EXPECT_TRUE(has(rs::cmd_scan_speed(1)));
+  for (auto& d : rs::cmd_no_transmit_sector(0, true, 120, 150)) EXPECT_TRUE(has(d));
+  for (uint8_t s = 1; s < 4; ++s) EXPECT_TRUE(has(rs::cmd_no_transmit_sector(s, false, 0, 0)[0]));
+  for (auto& d : rs::cmd_halo_sea(false, 40)) EXPECT_TRUE(has(d));  // not the 4G's 06 C1 02
+  EXPECT_FALSE(has(rs::cmd_sea(false, 40)));
+  ASSERT_EQ(h.deactivate(), PEL_OK);
+}
+
 TEST_F(radar_loopback, SimulatorSendsToDriverOverTheWire) {
   FakeHost sim("org.pelorus.radar_simrad.simulator");
   sim.set("send_udp", "true");
@@ -434,6 +591,90 @@ TEST(radar_plugin, SimulatorToExtractorNodesFindTheTarget) {
     }
     EXPECT_TRUE(found);
   }
+}
+
+TEST(radar_plugin, HaloSimulatorGuardZoneAlarmAndExclusion) {
+  FakeHost sim("org.pelorus.radar_simrad.simulator");
+  sim.set("radar_type", "HALO");
+  sim.set("doppler", "both");
+  sim.set("range_m", 10752.0);
+  sim.set("sea_state", 1.0);
+  sim.set("p_d", 1.0);
+  // Guard: the sector around the target (5 km, 98 deg relative to the bow); exclusion: the same.
+  const std::string sector = "{name: g, range_m: [4000, 6000], bearing_deg: [80, 120]";
+  FakeHost guard("org.pelorus.radar_simrad.plot_extractor");
+  guard.set("guard_zones", "[" + sector + ", acquire: true}]");
+  FakeHost excl("org.pelorus.radar_simrad.plot_extractor");
+  excl.set("exclusion_zones", "[" + sector + "}]");
+  for (FakeHost* h : {&sim, &guard, &excl}) {
+    ASSERT_EQ(h->create_and_configure(), PEL_OK) << h->last_error;
+    ASSERT_EQ(h->activate(), PEL_OK);
+  }
+  World w(-3000, 4000);
+  w.v[1].v_north_mps = 3, w.v[1].v_east_mps = -4;  // 5 m/s straight at the own ship
+  size_t consumed = 0;
+  for (int64_t k = 0; k <= 60; ++k) {
+    const int64_t t = k * 100'000'000;
+    w.at(t);
+    ASSERT_EQ(sim.input(0, &w.nav), PEL_OK);
+    ASSERT_EQ(sim.input(1, &w.gt), PEL_OK);
+    ASSERT_EQ(guard.input(1, &w.nav), PEL_OK);
+    ASSERT_EQ(excl.input(1, &w.nav), PEL_OK);
+    ASSERT_EQ(sim.step(t), PEL_OK) << sim.last_error;
+    for (; consumed < sim.published.size(); ++consumed) {
+      auto& p = sim.published[consumed];
+      pel_radar_spokes_t m;
+      std::memcpy(&m, p.bytes.data(), sizeof m);
+      EXPECT_EQ(m.radar_type, 4u);
+      m.spokes.data = p.spans[0].data();
+      m.samples.data = p.spans[1].data();
+      for (FakeHost* h : {&guard, &excl}) {
+        ASSERT_EQ(h->input(0, &m), PEL_OK) << h->last_error;
+        ASSERT_EQ(h->step(t), PEL_OK) << h->last_error;
+      }
+    }
+  }
+  auto near_target = [](const pel_radar_plot_t& q) {
+    return std::hypot(q.north_m + 3000, q.east_m - 4000) < 250;
+  };
+  ASSERT_EQ(count_port(guard, 0), 2u);
+  EXPECT_EQ(count_port(guard, 1), 2u);  // the alarm: every scan while the target is inside
+  size_t flagged = 0;
+  for (auto& p : guard.published) {
+    auto* m = reinterpret_cast<const pel_radar_plots_t*>(p.bytes.data());
+    auto* q = reinterpret_cast<const pel_radar_plot_t*>(p.spans[0].data());
+    for (uint32_t i = 0; i < m->plots.count; ++i) {
+      if (!near_target(q[i])) continue;
+      EXPECT_TRUE(q[i].flags & rs::kPlotFlagApproaching) << q[i].flags;
+      EXPECT_TRUE(q[i].flags & rs::kPlotFlagGuardZone) << q[i].flags;
+      EXPECT_EQ(rs::speed_from_flags(q[i].flags), 50u);  // the simulator's 0.5 m/s default
+      flagged += p.port == 0;
+    }
+  }
+  EXPECT_EQ(flagged, 2u);
+  ASSERT_EQ(count_port(excl, 0), 2u);
+  EXPECT_EQ(count_port(excl, 1), 0u);
+  for (auto& p : excl.published) {
+    auto* m = reinterpret_cast<const pel_radar_plots_t*>(p.bytes.data());
+    auto* q = reinterpret_cast<const pel_radar_plot_t*>(p.spans[0].data());
+    for (uint32_t i = 0; i < m->plots.count; ++i) EXPECT_FALSE(near_target(q[i]));
+  }
+  FakeHost bad("org.pelorus.radar_simrad.plot_extractor");
+  bad.set("guard_zones", "[{name: g, range: [0, 1]}]");
+  EXPECT_EQ(bad.create_and_configure(), PEL_ERR_CONFIG);
+  EXPECT_NE(bad.last_error.find("guard_zones"), std::string::npos) << bad.last_error;
+  EXPECT_NE(bad.last_error.find("unknown key 'range'"), std::string::npos) << bad.last_error;
+  FakeHost bad2("org.pelorus.radar_simrad.plot_extractor");
+  bad2.set("doppler_keep", "fast");
+  EXPECT_EQ(bad2.create_and_configure(), PEL_ERR_CONFIG);
+  FakeHost bad3("org.pelorus.radar_simrad.driver");
+  bad3.set("doppler", "both");  // a 4G has no Doppler
+  EXPECT_EQ(bad3.create_and_configure(), PEL_ERR_CONFIG);
+  EXPECT_NE(bad3.last_error.find("HALO only"), std::string::npos) << bad3.last_error;
+  FakeHost bad4("org.pelorus.radar_simrad.driver");
+  bad4.set("radar_type", "HALO");  // no beacon discovery and no groups
+  EXPECT_EQ(bad4.create_and_configure(), PEL_ERR_CONFIG);
+  EXPECT_NE(bad4.last_error.find("discover"), std::string::npos) << bad4.last_error;
 }
 
 TEST(radar_plugin, PlotSimulatorScansEveryPeriod) {
