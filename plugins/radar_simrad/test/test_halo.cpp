@@ -100,15 +100,20 @@ TEST_F(HaloCapture, DopplerAndHaloReports) {
     ASSERT_TRUE(i.last_by_channel[c].doppler_speed_cms);
     EXPECT_EQ(*i.last_by_channel[c].doppler_speed_cms, 207u);
   }
-  // Doppler codes in the samples of channel A once its 08C4 said Doppler is on. Over all
-  // spokes the capture holds 2683 samples of 15 and 42390 of 14 (6 x 6528 of those 14s are the
-  // main bang at cells 0-5): the counts are bounded by those.
-  EXPECT_GT(i.spokes_with_doppler[0], 0u);
-  EXPECT_GT(i.doppler_approaching[0], 0u);
-  EXPECT_LE(i.doppler_approaching[0], 2683u);
-  EXPECT_GT(i.doppler_receding[0], 0u);
-  EXPECT_LE(i.doppler_receding[0], 42390u);
+  // Doppler codes in the samples of channel A: its first 08C4 (Doppler on) precedes the first
+  // frame, so every spoke is read with Doppler. The capture holds 2683 samples of 15 and 42390 of
+  // 14 (counted independently of this decoder); 6 x 6528 of those 14s are the main bang (cells
+  // 0-5 of every spoke), which the extractor blanks.
+  EXPECT_EQ(i.spokes_with_doppler[0], 6528u);
+  EXPECT_EQ(i.doppler_approaching[0], 2683u);
+  EXPECT_EQ(i.doppler_receding[0], 42390u);
+  EXPECT_EQ(i.spokes_with_doppler[1], 0u);
+  // 06C4/74: sector 1 (258-282 deg from the bow) is the only enabled no-transmit sector.
   ASSERT_TRUE(i.last.no_transmit);
+  EXPECT_FALSE((*i.last.no_transmit)[0].enabled);
+  EXPECT_TRUE((*i.last.no_transmit)[1].enabled);
+  EXPECT_EQ((*i.last.no_transmit)[1].start_ddeg, 2580);
+  EXPECT_EQ((*i.last.no_transmit)[1].end_ddeg, 2820);
   // MFD -> radar packets: 64 heading and 25 navigation on 239.238.55.73:7527, 26 speed packets.
   EXPECT_EQ(i.stream.halo_heading, 64u);
   EXPECT_EQ(i.stream.halo_navigation, 25u);
