@@ -459,6 +459,74 @@ TEST_F(radar_loopback, HaloDriverSendsHaloControlsAndFlagsDopplerSpokes) {
   ASSERT_EQ(h.deactivate(), PEL_OK);
 }
 
+TEST_F(radar_loopback, HaloSimulatorSendsToHaloDriverOverTheWire) {
+  FakeHost sim("org.pelorus.radar_simrad.simulator");
+  sim.set("radar_type", "HALO");
+  sim.set("send_udp", "true");
+  sim.set("publish", "false");
+  sim.set("udp_interface", "127.0.0.1");
+  sim.set("udp_data_group", "236.6.9.51:16859");
+  sim.set("udp_report_group", "236.6.9.51:16861");
+  sim.set("range_m", 5655.0);
+  FakeHost drv("org.pelorus.radar_simrad.driver");
+  drv.set("interface", "127.0.0.1");
+  drv.set("radar_type", "HALO");
+  drv.set("data_group", "236.6.9.51:16859");
+  drv.set("report_group", "236.6.9.51:16861");
+  drv.set("command_group", "236.6.9.52:16860");
+  ASSERT_EQ(sim.create_and_configure(), PEL_OK) << sim.last_error;
+  ASSERT_EQ(drv.create_and_configure(), PEL_OK) << drv.last_error;
+  ASSERT_EQ(sim.activate(), PEL_OK);
+  ASSERT_EQ(drv.activate(), PEL_OK) << drv.last_error;
+  pel_nav_state_t nav{};
+  nav.header.struct_size = sizeof nav;
+  nav.valid = PEL_NAV_VALID_POSITION | PEL_NAV_VALID_HEADING;
+  pel_vessel_truth_t v{};
+  v.id = 1;
+  v.north_m = 2000;
+  v.length_m = 20;
+  v.width_m = 6;
+  v.v_north_mps = -5;  // approaching
+  pel_ground_truth_t gt{};
+  gt.header.struct_size = sizeof gt;
+  gt.vessels = {&v, 1, sizeof v};
+  ASSERT_EQ(sim.input(0, &nav), PEL_OK);
+  ASSERT_EQ(sim.input(1, &gt), PEL_OK);
+  for (int64_t k = 1; k <= 300; ++k) {
+    ASSERT_EQ(sim.step(k * 10'000'000), PEL_OK) << sim.last_error;
+    ASSERT_EQ(drv.step(k * 10'000'000), PEL_OK) << drv.last_error;
+  }
+  for (int i = 0; i < 100; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    ASSERT_EQ(drv.step(3'000'000'000 + i), PEL_OK);
+  }
+  size_t spokes = 0, flagged = 0, marked = 0;
+  bool seen_flag = false, lost_flag = false;
+  for (auto& p : drv.published) {
+    if (p.port != 0) continue;
+    auto* m = reinterpret_cast<const pel_radar_spokes_t*>(p.bytes.data());
+    auto* sp = reinterpret_cast<const pel_radar_spoke_t*>(p.spans[0].data());
+    EXPECT_EQ(m->radar_type, 4u);  // from the simulator's 03C4 (type 0x00) / 06C4 "Halo"
+    for (uint32_t i = 0; i < m->spokes.count; ++i) {
+      ++spokes;
+      ASSERT_DOUBLE_EQ(sp[i].range_m, 5655.0);
+      if (sp[i].flags & rs::kSpokeFlagDoppler) {
+        ++flagged, seen_flag = true;
+        EXPECT_EQ(rs::speed_from_flags(sp[i].flags), 50u);
+        for (uint32_t k = 0; k < sp[i].sample_count; ++k)
+          marked += p.spans[1][sp[i].sample_offset + k] == 255;
+      } else if (seen_flag) {
+        lost_flag = true;
+      }
+    }
+  }
+  EXPECT_EQ(spokes, 2176u);
+  // Doppler is on from the simulator's first 08C4 report on, and stays on.
+  EXPECT_GT(flagged, 0u);
+  EXPECT_FALSE(lost_flag);
+  EXPECT_GT(marked, 0u);  // the approaching vessel's cells
+}
+
 TEST_F(radar_loopback, SimulatorSendsToDriverOverTheWire) {
   FakeHost sim("org.pelorus.radar_simrad.simulator");
   sim.set("send_udp", "true");

@@ -22,7 +22,7 @@ int radar_info_command(const pelorus::ToolHost&, const std::vector<std::string>&
       std::printf(
           "usage: pelorus radar-info FILE.pcap[.gz] [--header auto|br24|4g]\n"
           "Prints one JSON object describing the Navico radar traffic in the capture.\n"
-          "Exit code: 0 supported radar found, 2 unreadable file, 3 unsupported or no radar.\n");
+          "Exit code: 0 Navico radar (BR24/3G/4G/HALO) found, 2 unreadable file, 3 no radar.\n");
       return 0;
     } else if (file.empty()) {
       file = args[i];
