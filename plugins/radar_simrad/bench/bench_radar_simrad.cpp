@@ -1,12 +1,15 @@
 // Throughput of the receive path: 4G spoke datagrams -> decode -> plot extraction, in spokes/s
 // and as a multiple of a 4G radar's real-time rate (2048 spokes x 1024 samples per 2.8 s).
 // The input is one simulated revolution (sea state 2, five vessels, an island) encoded into the
-// 64 real datagrams a 4G sends.
+// 64 real datagrams a 4G sends. The HALO variant renders the same world with moving vessels into
+// HALO frames with Doppler marks and extracts with Doppler classes (doppler_split on).
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cstring>
 #include <numbers>
 
+#include "pelorus/radar_simrad/halo.hpp"
 #include "pelorus/radar_simrad/navico.hpp"
 #include "pelorus/radar_simrad/plot_extractor.hpp"
 #include "pelorus/radar_simrad/radar_sim.hpp"
@@ -22,30 +25,42 @@ struct Revolution {
   Polygon island;
 };
 
-const Revolution& revolution() {
-  static Revolution rev = [] {
-    Revolution r;
-    r.island.pts = {{2500, -1500}, {3000, -1500}, {3200, -800}, {2500, -900}};
-    SpokeSimConfig c;
-    c.range_m = 5655;
-    c.sea_state = 2;
-    c.land = {r.island};
-    c.seed = 42;
-    SpokeSimulator sim(c);
-    std::vector<SimTarget> t;
-    for (int i = 0; i < 5; ++i)
-      t.push_back(
-          {uint32_t(i + 1), 1000.0 + 700 * i, -2000.0 + 900 * i, 0.3 * i, 0, 0, 15.0 + 5 * i, 5});
-    sim.set_targets(0, t);
-    sim.start(0);
-    sim.render_until(int64_t(2.8e9) - 1,
-                     [&](std::span<const SpokeIn> lines, std::span<const int64_t>) {
-                       std::vector<uint8_t> d;
+Revolution render(bool halo) {
+  Revolution r;
+  r.island.pts = {{2500, -1500}, {3000, -1500}, {3200, -800}, {2500, -900}};
+  SpokeSimConfig c;
+  c.range_m = 5655;
+  c.sea_state = 2;
+  c.land = {r.island};
+  c.seed = 42;
+  if (halo) c.doppler = DopplerMode::kBoth;
+  SpokeSimulator sim(c);
+  std::vector<SimTarget> t;
+  for (int i = 0; i < 5; ++i) {
+    const double v = halo ? 4.0 * (i - 2) : 0.0;  // HALO: two closing, one still, two opening
+    t.push_back(
+        {uint32_t(i + 1), 1000.0 + 700 * i, -2000.0 + 900 * i, 0.3 * i, v, 0, 15.0 + 5 * i, 5});
+  }
+  sim.set_targets(0, t);
+  sim.start(0);
+  sim.render_until(int64_t(2.8e9) - 1,
+                   [&](std::span<const SpokeIn> lines, std::span<const int64_t>) {
+                     std::vector<uint8_t> d;
+                     if (halo)
+                       encode_halo_spoke_frame(lines, 4, 0, d);
+                     else
                        encode_spoke_frame(lines, HeaderVariant::kGen3Plus, d);
-                       r.datagrams.push_back(std::move(d));
-                     });
-    return r;
-  }();
+                     r.datagrams.push_back(std::move(d));
+                   });
+  return r;
+}
+
+const Revolution& revolution() {
+  static Revolution rev = render(false);
+  return rev;
+}
+const Revolution& halo_revolution() {
+  static Revolution rev = render(true);
   return rev;
 }
 
@@ -90,21 +105,22 @@ void BM_Decode(benchmark::State& st) {
   report(st, spokes);
 }
 
-void decode_extract(benchmark::State& st, ExtractorConfig cfg) {
-  const auto& rev = revolution();
+void decode_extract(benchmark::State& st, ExtractorConfig cfg, bool halo = false) {
+  const auto& rev = halo ? halo_revolution() : revolution();
   PlotExtractor ex(cfg);
   SpokeFrame f;
   RejectCounters c;
   uint8_t samples[kSamplesPerSpoke];
   int64_t spokes = 0;
-  size_t plots = 0;
+  size_t plots = 0, moving = 0;
   for (auto _ : st) {
     for (const auto& d : rev.datagrams) {
       decode_spoke_frame(d, HeaderVariant::kAuto, f, c);
       for (uint32_t i = 0; i < f.count; ++i) {
         const Spoke& s = f.spokes[i];
-        unpack_samples(s.data, samples, 17);
+        unpack_spoke(s, samples, 17);
         SpokeData sd;
+        if (halo) sd.doppler = DopplerMode::kBoth;
         sd.index = s.spoke_index();
         sd.bearing_rad = s.bearing_index() * 2 * std::numbers::pi / kSpokesPerRev;
         sd.range_m = s.range_m;
@@ -114,9 +130,13 @@ void decode_extract(benchmark::State& st, ExtractorConfig cfg) {
       }
       spokes += f.count;
     }
-    plots = ex.finish_revolution().size();
+    auto p = ex.finish_revolution();
+    plots = p.size();
+    moving = size_t(std::count_if(
+        p.begin(), p.end(), [](const Plot& q) { return q.doppler() != DopplerClass::kNone; }));
   }
   st.counters["plots_per_rev"] = double(plots);
+  if (halo) st.counters["moving_plots_per_rev"] = double(moving);
   report(st, spokes);
 }
 
@@ -132,6 +152,11 @@ void BM_DecodeExtract_OsCfar(benchmark::State& st) {
   ExtractorConfig c;
   c.detector = ExtractorConfig::Detector::kOsCfar;
   decode_extract(st, c);
+}
+void BM_DecodeExtract_HaloDoppler(benchmark::State& st) {
+  ExtractorConfig c;
+  c.doppler_split = true;
+  decode_extract(st, c, true);
 }
 void BM_DecodeExtract_Threshold(benchmark::State& st) {
   ExtractorConfig c;
@@ -170,6 +195,7 @@ BENCHMARK(BM_DecodeExtract_CaCfar);
 BENCHMARK(BM_DecodeExtract_CaCfar_LandMask);
 BENCHMARK(BM_DecodeExtract_OsCfar);
 BENCHMARK(BM_DecodeExtract_Threshold);
+BENCHMARK(BM_DecodeExtract_HaloDoppler);
 // 5655 m: the roundtrip tests' setting (clutter over ~40 % of the cells); 22224 m = 12 NM, the
 // default graph's (clutter over ~10 %).
 BENCHMARK(BM_SimulateRevolution)
