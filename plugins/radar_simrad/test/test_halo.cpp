@@ -501,3 +501,27 @@ TEST(radar_halo, SimulatorMarksApproachingAndRecedingTargets) {
   ASSERT_TRUE(moving);
   EXPECT_EQ(moving->doppler(), DopplerClass::kNone);
 }
+
+TEST(radar_halo, SimulatorHaloModeIsDeterministic) {
+  auto frames = [](uint64_t seed) {
+    SpokeSimConfig c;
+    c.range_m = 5556;
+    c.sea_state = 3;
+    c.doppler = DopplerMode::kBoth;
+    c.seed = seed;
+    SpokeSimulator sim(c);
+    SimTarget a;
+    a.id = 1, a.north_m = 1500, a.v_north_mps = -6, a.length_m = 20, a.width_m = 6;
+    sim.set_targets(0, {a});
+    sim.start(0);
+    std::vector<uint8_t> all;
+    sim.render_until(int64_t(1e9), [&](std::span<const SpokeIn> lines, std::span<const int64_t>) {
+      encode_halo_spoke_frame(lines, 4, 0, all);
+    });
+    return all;
+  };
+  const auto a = frames(5), b = frames(5), c = frames(6);
+  ASSERT_FALSE(a.empty());
+  EXPECT_EQ(a, b);
+  EXPECT_NE(a, c);
+}
