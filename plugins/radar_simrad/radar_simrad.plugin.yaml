@@ -9,7 +9,8 @@ plugins:
     name: "Navico BR24/3G/4G/HALO radar driver"
     version: 0.1.0
     description: "Joins the radar's multicast groups (per radar type and A/B channel, or from the 01B2 locator beacon), decodes spokes and reports, sends keep-alive and configured controls. Poll it with rate_hz >= 50."
-    inputs: []
+    inputs:
+      - {name: nav, schema: pelorus.msg.NavState/1, required: false, description: "own ship heading/COG/SOG for send_halo_nav"}
     outputs:
       - {name: spokes, schema: pelorus.msg.RadarSpokes/1, description: "one message per received spoke frame (32 spokes)"}
       - {name: status, schema: pelorus.msg.RadarStatus/1, description: "power, range, gain, ... from the reports; 1 Hz"}
@@ -35,6 +36,7 @@ plugins:
       doppler_speed_mps: {type: double, default: -1, unit: "m/s", range: [-1, 15.94], description: "HALO Doppler speed threshold on activate; -1 = leave"}
       scan_speed: {type: int, default: -1, range: [-1, 1], description: "HALO scan speed on activate: 0 normal, 1 fast; -1 = leave"}
       no_transmit_sectors: {type: string, default: "", description: "HALO no-transmit sectors on activate, 'start:end,...' in deg from the bow (up to 4); 'none' switches all off; '' = leave"}
+      send_halo_nav: {type: bool, default: false, description: "HALO without a Navico MFD: send the heading (every 100 ms) and navigation (every 250 ms) packets to 239.238.55.73:7527 from the `nav` input, which the radar needs for Doppler"}
       max_datagrams_per_step: {type: int, default: 4000, range: [1, 1000000], description: "receive budget per step"}
       wall_clock_stamps: {type: bool, default: false, description: "stamp spokes with the wall clock instead of the graph clock"}
   - id: org.pelorus.radar_simrad.pcap_replay

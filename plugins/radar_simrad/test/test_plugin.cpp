@@ -459,6 +459,51 @@ TEST_F(radar_loopback, HaloDriverSendsHaloControlsAndFlagsDopplerSpokes) {
   ASSERT_EQ(h.deactivate(), PEL_OK);
 }
 
+TEST_F(radar_loopback, HaloDriverFeedsTheRadarHeadingAndNavigation) {
+  Sock rx;
+  ASSERT_TRUE(open_rx(rx, "239.238.55.73", 7527));
+  FakeHost h("org.pelorus.radar_simrad.driver");
+  h.set("interface", "lo");
+  h.set("radar_type", "HALO");
+  h.set("data_group", "236.6.9.51:17159");
+  h.set("report_group", "236.6.9.51:17161");
+  h.set("command_group", "236.6.9.52:17160");
+  h.set("keep_alive", "false");
+  h.set("send_halo_nav", "true");
+  ASSERT_EQ(h.create_and_configure(), PEL_OK) << h.last_error;
+  ASSERT_EQ(h.activate(), PEL_OK) << h.last_error;
+  pel_nav_state_t nav{};
+  nav.header.struct_size = sizeof nav;
+  nav.valid = PEL_NAV_VALID_HEADING | PEL_NAV_VALID_VELOCITY;
+  nav.heading_rad = 296.0 * std::numbers::pi / 180;
+  nav.course_rad = 301.0 * std::numbers::pi / 180;
+  nav.speed_mps = 0.56;
+  ASSERT_EQ(h.input(0, &nav), PEL_OK);
+  for (int64_t k = 1; k <= 100; ++k) ASSERT_EQ(h.step(k * 10'000'000), PEL_OK);  // 1 s
+  size_t heading = 0, navigation = 0;
+  std::vector<uint8_t> buf(2048);
+  for (int i = 0; i < 50; ++i) {
+    ssize_t n;
+    while ((n = recv(rx.fd, buf.data(), buf.size(), 0)) > 0) {
+      rs::HaloNavPacket p;
+      if (rs::decode_halo_info(std::span(buf.data(), size_t(n)), p)) continue;
+      if (p.kind == rs::HaloNavPacket::Kind::kHeading && std::abs(p.heading_deg() - 296.0) < 0.05)
+        ++heading;
+      if (p.kind == rs::HaloNavPacket::Kind::kNavigation && std::abs(p.cog_deg() - 301.0) < 0.01 &&
+          std::abs(p.sog_mps() - 0.56) < 1e-9)
+        ++navigation;
+    }
+    if (heading >= 10 && navigation >= 4) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  EXPECT_GE(heading, 10u);    // every 100 ms of graph time
+  EXPECT_GE(navigation, 4u);  // every 250 ms
+  FakeHost bad("org.pelorus.radar_simrad.driver");
+  bad.set("send_halo_nav", "true");
+  EXPECT_EQ(bad.create_and_configure(), PEL_ERR_CONFIG);
+  EXPECT_NE(bad.last_error.find("HALO only"), std::string::npos) << bad.last_error;
+}
+
 TEST_F(radar_loopback, HaloSimulatorSendsToHaloDriverOverTheWire) {
   FakeHost sim("org.pelorus.radar_simrad.simulator");
   sim.set("radar_type", "HALO");

@@ -1,8 +1,10 @@
 // org.pelorus.radar_simrad.driver: the hardware driver for a Navico BR24/3G/4G on the network.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <numbers>
 
 #include "common.hpp"
 #include "pelorus/radar_simrad/stream.hpp"
@@ -62,6 +64,7 @@ class DriverNode : public Node {
             "Joins the radar's multicast groups (per radar type and A/B channel, or from the 01B2 "
             "locator beacon), decodes spokes and reports, sends keep-alive and configured "
             "controls. Poll it with rate_hz >= 50.")
+        .input<pel_nav_state_t>("nav", 0, "own ship heading/COG/SOG for send_halo_nav")
         .output<pel_radar_spokes_t>("spokes", "one message per received spoke frame (32 spokes)")
         .output<pel_radar_status_t>("status", "power, range, gain, ... from the reports; 1 Hz")
         .param_string("interface", "", "NIC to use: IPv4 address or name (e.g. eth0, lo); '' = any")
@@ -94,6 +97,10 @@ class DriverNode : public Node {
         .param_string("no_transmit_sectors", "",
                       "HALO no-transmit sectors on activate, 'start:end,...' in deg from the bow "
                       "(up to 4); 'none' switches all off; '' = leave")
+        .param_bool("send_halo_nav", false,
+                    "HALO without a Navico MFD: send the heading (every 100 ms) and navigation "
+                    "(every 250 ms) packets to 239.238.55.73:7527 from the `nav` input, which the "
+                    "radar needs for Doppler")
         .param_int("max_datagrams_per_step", 4000, 1, 1000000, "receive budget per step")
         .param_bool("wall_clock_stamps", false,
                     "stamp spokes with the wall clock instead of the graph clock");
@@ -135,6 +142,9 @@ class DriverNode : public Node {
           "parameter 'radar_type': HALO needs discover: true or data_group, report_group and "
           "command_group");
     parse_halo_controls();
+    send_nav_ = param_bool("send_halo_nav");
+    if (send_nav_ && type_ != RadarType::kHalo)
+      throw ConfigError("parameter 'send_halo_nav': HALO only (radar_type)");
     variant_ = parse_variant(param_string("header_variant"), "header_variant");
     transmit_ = param_bool("transmit");
     keep_alive_ = param_bool("keep_alive");
@@ -181,8 +191,14 @@ class DriverNode : public Node {
                         : ", spokes " + addr_.data.str() + ", reports " + addr_.report.str()));
   }
 
+  void on_input(uint32_t, const void* msg) override {
+    nav_ = *static_cast<const pel_nav_state_t*>(msg);
+    have_nav_ = true;
+  }
+
   void step(int64_t now) override {
     const int64_t t = wall_ ? wall_ns() : now;
+    if (send_nav_ && joined_ && have_nav_) send_halo_nav(t);
     if (discover_ && !joined_ && t - last_query_ns_ > 2'000'000'000) {
       send(cmd_beacon_query(), kBeaconGen3);
       last_query_ns_ = t;
@@ -318,6 +334,21 @@ class DriverNode : public Node {
     if (r >= 0) send(cmd_rain(r), addr_.send);
     if (ir >= 0) send(cmd_interference_rejection(uint8_t(ir)), addr_.send);
   }
+  // What an MFD sends a HALO (radar_pi does the same when it hears no MFD). The packets carry
+  // the stamp in ms since 1970: the wall clock with wall_clock_stamps, else graph time.
+  void send_halo_nav(int64_t t) {
+    constexpr double kDeg = 180.0 / std::numbers::pi;
+    const uint64_t epoch_ms = uint64_t(std::max<int64_t>(0, t / 1'000'000));
+    if ((nav_.valid & PEL_NAV_VALID_HEADING) && t - last_heading_ns_ >= 100'000'000) {
+      send(encode_halo_heading(nav_.heading_rad * kDeg, nav_counter_++, epoch_ms), kHaloInfoGroup);
+      last_heading_ns_ = t;
+    }
+    if ((nav_.valid & PEL_NAV_VALID_VELOCITY) && t - last_navigation_ns_ >= 250'000'000) {
+      send(encode_halo_navigation(nav_.course_rad * kDeg, nav_.speed_mps, nav_counter_++, epoch_ms),
+           kHaloInfoGroup);
+      last_navigation_ns_ = t;
+    }
+  }
   void send(const Datagram& d, const Endpoint& to) {
     if (!sender_.send(to, d.data(), d.size()) && send_errors_++ < 5)
       log_warn("sending " + std::to_string(d.size()) + " bytes to " + to.str() + " failed");
@@ -351,6 +382,10 @@ class DriverNode : public Node {
   UdpSocket data_, reports_, beacon_, sender_;
   bool joined_ = false, halo_logged_ = false;
   std::vector<Datagram> halo_cmds_;
+  bool send_nav_ = false, have_nav_ = false;
+  pel_nav_state_t nav_{};
+  uint16_t nav_counter_ = 0;
+  int64_t last_heading_ns_ = INT64_MIN / 2, last_navigation_ns_ = INT64_MIN / 2;
   int64_t last_ka_ns_ = INT64_MIN / 2, last_status_ns_ = INT64_MIN / 2,
           last_query_ns_ = INT64_MIN / 2;
   uint32_t ka_count_ = 0;
