@@ -54,6 +54,10 @@ plugins:
       speed: {type: double, default: 1, range: [0.001, 1000000], description: "playback speed; 1 = as recorded"}
       channel: {type: string, default: "any", description: "A, B, any (both on `spokes`) or split (A on `spokes`, B on `spokes_b`: dual range as two streams)"}
       header_variant: {type: string, default: "auto", description: "spoke header layout: auto, br24 or 4g"}
+      data_group_a: {type: string, default: "", description: "extra spoke group ip:port of channel A ('' = none)"}
+      report_group_a: {type: string, default: "", description: "extra report group ip:port of channel A"}
+      data_group_b: {type: string, default: "", description: "extra spoke group ip:port of channel B"}
+      report_group_b: {type: string, default: "", description: "extra report group ip:port of channel B"}
       loop: {type: bool, default: false, description: "start over at the end instead of stopping"}
       stop_at_end: {type: bool, default: true, description: "request_stop when the capture is exhausted"}
   - id: org.pelorus.radar_simrad.simulator

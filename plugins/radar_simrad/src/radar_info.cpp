@@ -123,7 +123,13 @@ void rejects_json(Json& j, const char* k, const RejectCounters& r) {
 
 }  // namespace
 
-RadarInfo analyse_capture(const std::string& path, HeaderVariant variant) {
+void CaptureGroups::add_to(NavicoStream& s) const {
+  for (int c = 0; c < 2; ++c)
+    if (data[c].ip || report[c].ip) s.add_channel(Channel(c), {data[c], Endpoint{}, report[c]});
+}
+
+RadarInfo analyse_capture(const std::string& path, HeaderVariant variant,
+                          const CaptureGroups& groups) {
   RadarInfo info;
   info.file = path;
   CaptureReader reader;
@@ -135,6 +141,7 @@ RadarInfo analyse_capture(const std::string& path, HeaderVariant variant) {
   info.format = reader.format();
   info.compressed = reader.compressed();
   NavicoStream stream(variant);
+  groups.add_to(stream);
   RevolutionTracker revs[2];
   std::vector<uint32_t> rev_spokes;
   uint32_t spokes_this_rev[2] = {0, 0};
@@ -238,6 +245,13 @@ RadarInfo analyse_capture(const std::string& path, HeaderVariant variant) {
   if (info.stream.spokes == 0 && info.stream.reports_decoded == 0 && info.beacons == 0) {
     info.supported = false;
     if (info.error.empty()) info.error = "no Navico radar traffic in the capture";
+    if (info.stream.foreign_spoke_frames > 0)
+      info.error = std::to_string(info.stream.foreign_spoke_frames) +
+                   " spoke frames on groups no beacon in the capture announces (first: " +
+                   info.stream.first_foreign_group.str() +
+                   "; a HALO captured after its beacon?): give the groups with "
+                   "--data-a/--report-a/--data-b/--report-b (radar-info) or "
+                   "data_group_a/report_group_a/... (pcap_replay)";
   } else {
     info.supported = true;
   }

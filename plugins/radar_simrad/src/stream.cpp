@@ -211,7 +211,7 @@ void NavicoStream::feed(const UdpDatagram& d) {
   const auto& p = d.payload;
   if (p.size() > kFrameHeaderLen && p[0] == 0x01 &&
       (p.size() - kFrameHeaderLen) % kSpokeLineLen == 0 && p[kFrameHeaderLen] == kSpokeHeaderLen) {
-    ++c_.foreign_spoke_frames;
+    if (c_.foreign_spoke_frames++ == 0) c_.first_foreign_group = Endpoint{d.dst_ip, d.dst_port};
     reject(Reject::kUnsupportedRadar, Role::kSpoke);
     return;
   }

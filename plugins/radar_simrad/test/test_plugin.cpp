@@ -185,6 +185,57 @@ TEST(radar_plugin, ReplaySplitsDualRangeIntoTwoStreams) {
   EXPECT_NE(bad.last_error.find("split"), std::string::npos) << bad.last_error;
 }
 
+TEST(radar_plugin, ReplayOfAHaloCaptureWithoutBeaconNeedsItsGroups) {
+  // HALO frames and reports on the bundled capture's groups, but no beacon.
+  std::vector<uint8_t> samples(1024, 15);
+  std::vector<std::pair<rs::Endpoint, std::vector<uint8_t>>> dgs;
+  dgs.emplace_back(rs::make_endpoint(236, 6, 9, 51, 7061), rs::encode_model_report(0x00));
+  dgs.emplace_back(rs::make_endpoint(236, 6, 9, 51, 7061),
+                   rs::encode_halo_advanced_report(rs::DopplerMode::kBoth, 207, 0));
+  for (uint32_t f = 0; f < 8; ++f) {
+    std::vector<rs::SpokeIn> in(32);
+    for (uint32_t i = 0; i < 32; ++i) {
+      in[i].angle_raw = uint16_t(2 * (f * 32 + i) + 1);
+      in[i].range_m = 25465;
+      in[i].samples = samples.data();
+    }
+    std::vector<uint8_t> d;
+    rs::encode_halo_spoke_frame(in, 4, uint16_t(f), d);
+    dgs.emplace_back(rs::make_endpoint(236, 6, 9, 51, 7059), d);
+  }
+  const std::string file = write_pcap("halo_no_beacon.pcap", dgs);
+  FakeHost a("org.pelorus.radar_simrad.pcap_replay");
+  a.set("file", file);
+  EXPECT_EQ(a.create_and_configure(), PEL_ERR_CONFIG);
+  EXPECT_NE(a.last_error.find("236.6.9.51:7059"), std::string::npos) << a.last_error;
+  EXPECT_NE(a.last_error.find("data_group_a"), std::string::npos) << a.last_error;
+  FakeHost h("org.pelorus.radar_simrad.pcap_replay");
+  h.set("file", file);
+  h.set("speed", 1000.0);
+  h.set("data_group_a", "236.6.9.51:7059");
+  h.set("report_group_a", "236.6.9.51:7061");
+  ASSERT_EQ(h.create_and_configure(), PEL_OK) << h.last_error;
+  ASSERT_EQ(h.activate(), PEL_OK);
+  for (int64_t t = 0; t < 100 && !h.stop_requested; ++t) ASSERT_EQ(h.step(t * 1'000'000), PEL_OK);
+  size_t spokes = 0, flagged = 0;
+  for (auto& p : h.published) {
+    if (p.port != 0) continue;
+    auto* m = reinterpret_cast<const pel_radar_spokes_t*>(p.bytes.data());
+    auto* s = reinterpret_cast<const pel_radar_spoke_t*>(p.spans[0].data());
+    EXPECT_EQ(m->radar_type, 4u);  // the 03C4 type 0x00 on the given report group
+    for (uint32_t i = 0; i < m->spokes.count; ++i)
+      flagged += (s[i].flags & rs::kSpokeFlagDoppler) != 0;
+    spokes += m->spokes.count;
+  }
+  EXPECT_EQ(spokes, 256u);
+  EXPECT_EQ(flagged, 256u);
+  FakeHost bad("org.pelorus.radar_simrad.pcap_replay");
+  bad.set("file", file);
+  bad.set("data_group_b", "236.6.9");
+  EXPECT_EQ(bad.create_and_configure(), PEL_ERR_CONFIG);
+  EXPECT_NE(bad.last_error.find("data_group_b"), std::string::npos) << bad.last_error;
+}
+
 TEST(radar_plugin, BadParametersAreConfigErrors) {
   FakeHost a("org.pelorus.radar_simrad.driver");
   a.set("channel", "C");

@@ -26,6 +26,10 @@ class ReplayNode : public Node {
                       "A, B, any (both on `spokes`) or split (A on `spokes`, B on `spokes_b`: "
                       "dual range as two streams)")
         .param_string("header_variant", "auto", "spoke header layout: auto, br24 or 4g")
+        .param_string("data_group_a", "", "extra spoke group ip:port of channel A ('' = none)")
+        .param_string("report_group_a", "", "extra report group ip:port of channel A")
+        .param_string("data_group_b", "", "extra spoke group ip:port of channel B")
+        .param_string("report_group_b", "", "extra report group ip:port of channel B")
         .param_bool("loop", false, "start over at the end instead of stopping")
         .param_bool("stop_at_end", true, "request_stop when the capture is exhausted");
   }
@@ -40,10 +44,18 @@ class ReplayNode : public Node {
     channel_ = ch == "A" ? 0 : ch == "B" ? 1 : -1;
     split_ = ch == "split";
     variant_ = parse_variant(param_string("header_variant"), "header_variant");
+    // Groups no beacon in the capture announces (a HALO capture that starts after the beacon).
+    for (int c = 0; c < 2; ++c) {
+      const std::string sfx = c == 0 ? "_a" : "_b";
+      if (const std::string g = param_string("data_group" + sfx); !g.empty())
+        groups_.data[c] = parse_endpoint(g, "data_group" + sfx);
+      if (const std::string g = param_string("report_group" + sfx); !g.empty())
+        groups_.report[c] = parse_endpoint(g, "report_group" + sfx);
+    }
     loop_ = param_bool("loop");
     stop_at_end_ = param_bool("stop_at_end");
     // Refuse unusable captures up front, with radar-info's diagnosis.
-    RadarInfo info = analyse_capture(file_, variant_);
+    RadarInfo info = analyse_capture(file_, variant_, groups_);
     if (!info.read_ok) throw ConfigError("parameter 'file': " + info.error);
     if (!info.supported) throw ConfigError("parameter 'file': " + file_ + ": " + info.error);
     if (info.stream.spokes == 0) log_warn(file_ + " holds no spokes (reports only)");
@@ -100,6 +112,7 @@ class ReplayNode : public Node {
     have_pending_ = false;
     have_first_ = false;
     stream_ = std::make_unique<NavicoStream>(variant_);
+    groups_.add_to(*stream_);
     NavicoStream::Handlers h;
     h.on_frame = [this](const UdpDatagram& d, const SpokeFrame& f, Channel ch) {
       if (channel_ >= 0 && int(ch) != channel_) return;
@@ -154,6 +167,7 @@ class ReplayNode : public Node {
   double speed_ = 1.0;
   int channel_ = -1;
   HeaderVariant variant_ = HeaderVariant::kAuto;
+  CaptureGroups groups_;
   bool loop_ = false, stop_at_end_ = true, done_ = false, started_ = false;
   bool have_pending_ = false, have_first_ = false;
   CaptureReader reader_;

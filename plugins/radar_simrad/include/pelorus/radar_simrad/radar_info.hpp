@@ -58,7 +58,16 @@ struct RadarInfo {
   std::optional<Beacon> beacon;
 };
 
-RadarInfo analyse_capture(const std::string& path, HeaderVariant variant = HeaderVariant::kAuto);
+// Groups to decode besides the well-known and beacon-announced ones: a HALO capture that starts
+// after the radar's beacon (ip 0 = not given).
+struct CaptureGroups {
+  Endpoint data[2], report[2];  // [Channel]
+  bool any() const { return data[0].ip || data[1].ip || report[0].ip || report[1].ip; }
+  void add_to(NavicoStream& s) const;
+};
+
+RadarInfo analyse_capture(const std::string& path, HeaderVariant variant = HeaderVariant::kAuto,
+                          const CaptureGroups& groups = {});
 std::string radar_info_json(const RadarInfo& info);
 // Process exit code for `pelorus radar-info`: 0 Navico radar traffic found, 2 unreadable file,
 // 3 no Navico radar traffic.

@@ -62,6 +62,7 @@ struct StreamCounters {
   uint64_t spoke_datagrams = 0, spokes = 0, report_datagrams = 0, reports_decoded = 0,
            command_datagrams = 0, beacon_datagrams = 0, other_navico = 0, other = 0;
   uint64_t foreign_spoke_frames = 0;  // spoke-shaped datagrams on groups no beacon announced
+  Endpoint first_foreign_group;       // where the first of them went
   uint64_t nav_datagrams = 0;         // HALO heading/navigation (239.238.55.73) and speed packets
   uint64_t halo_heading = 0, halo_navigation = 0, halo_speed = 0;
   RejectCounters rejected_datagrams;  // whole datagrams refused
