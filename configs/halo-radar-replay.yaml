@@ -33,6 +33,9 @@ nodes:
     params:
       scan_period_s: 2.0        # the HALO's measured rotation period in this capture
       use_radar_heading: true   # the spokes carry true heading (HDT 296.0 deg)
+      # The HALO fills the first 6 cells of every spoke with level 14 (the main bang; 14 also
+      # reads as "receding" with Doppler on): 6 x 24.9 m at this capture's 25465 m spoke range.
+      min_range_m: 160
   tracker:
     plugin: org.pelorus.ipda
     trigger: plots
