@@ -7,6 +7,7 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "pelorus/radar_simrad/capture.hpp"
 #include "pelorus/radar_simrad/halo.hpp"
 #include "pelorus/radar_simrad/navico.hpp"
 #include "pelorus/radar_simrad/plot_extractor.hpp"
@@ -524,4 +525,57 @@ TEST(radar_halo, SimulatorHaloModeIsDeterministic) {
   ASSERT_FALSE(a.empty());
   EXPECT_EQ(a, b);
   EXPECT_NE(a, c);
+}
+
+TEST_F(HaloCapture, RealDopplerClassesReachThePlots) {
+  // The capture through the stream and the extractor as the replay + extractor nodes do it.
+  CaptureReader reader;
+  ASSERT_TRUE(reader.open_file(data("navico-halo-pcap/halo_and_0183.pcap"))) << reader.error();
+  NavicoStream stream;
+  ExtractorConfig cfg;
+  cfg.min_range_m = 160;  // the HALO's 6-cell main bang
+  cfg.doppler_split = true;
+  PlotExtractor ex(cfg);
+  RevolutionTracker revs;
+  std::vector<std::vector<Plot>> scans;
+  uint8_t samples[kSamplesPerSpoke];
+  NavicoStream::Handlers h;
+  h.on_frame = [&](const UdpDatagram& d, const SpokeFrame& f, Channel ch) {
+    for (uint32_t i = 0; i < f.count; ++i) {
+      const Spoke& s = f.spokes[i];
+      if (revs.add(s.spoke_index(), d.stamp_ns)) {
+        auto plots = ex.finish_revolution();
+        if (revs.revolution() > 1) scans.push_back(std::move(plots));  // skip the partial first
+      }
+      unpack_spoke(s, samples, 17);
+      SpokeData sd;
+      sd.stamp_ns = d.stamp_ns;
+      sd.index = s.spoke_index();
+      sd.bearing_rad = s.bearing_index() * 2 * kPi / kSpokesPerRev;
+      sd.range_m = s.range_m;
+      sd.samples = samples;
+      sd.count = kSamplesPerSpoke;
+      sd.doppler = stream.doppler_mode(ch);
+      sd.doppler_speed_cms = stream.doppler_speed_cms(ch);
+      ex.add_spoke(sd);
+    }
+  };
+  stream.set_handlers(h);
+  UdpDatagram d;
+  while (reader.next(d)) stream.feed(d);
+  // The two revolutions that are complete (the first wrap closes a partial one, dropped).
+  ASSERT_EQ(scans.size(), 2u);
+  for (const auto& plots : scans) {
+    size_t approaching = 0, receding = 0, measured = 0;
+    for (const Plot& p : plots) {
+      measured += (p.flags & kPlotFlagDopplerMeasured) != 0;
+      approaching += p.doppler() == DopplerClass::kApproaching;
+      receding += p.doppler() == DopplerClass::kReceding;
+      EXPECT_EQ(speed_from_flags(p.flags), 207u);
+    }
+    EXPECT_EQ(measured, plots.size());
+    EXPECT_GT(approaching, 0u);
+    EXPECT_GT(receding, 0u);
+    EXPECT_GT(plots.size(), approaching + receding);  // most of a harbour does not move
+  }
 }
