@@ -148,7 +148,8 @@ TEST(radar_halo, FrameRoundTripIn4And8Bits) {
     EXPECT_EQ(d.size(), 8 + 3 * (bits == 4 ? kSpokeLineLen : kSpokeLineLen8));
     SpokeFrame f;
     RejectCounters c;
-    ASSERT_FALSE(decode_spoke_frame(exact(d, d.size()), HeaderVariant::kAuto, f, c));
+    const std::vector<uint8_t> copy = exact(d, d.size());  // the spokes point into it
+    ASSERT_FALSE(decode_spoke_frame(copy, HeaderVariant::kAuto, f, c));
     ASSERT_EQ(f.count, 3u);
     EXPECT_EQ(f.sample_bits, bits);
     EXPECT_EQ(f.variant, HeaderVariant::kGen3Plus);
