@@ -28,19 +28,6 @@ std::atomic<bool> g_running{false};
 
 namespace {
 
-// Names the node and call in progress, so that a second SIGINT while a plugin
-// hangs can say where (the handler reads the two pointers).
-struct CallScope {
-  CallScope(const std::string& node, const char* call) {
-    g_current_node.store(node.c_str());
-    g_current_call.store(call);
-  }
-  ~CallScope() {
-    g_current_node.store(nullptr);
-    g_current_call.store(nullptr);
-  }
-};
-
 uint64_t splitmix(uint64_t x) {
   x += 0x9E3779B97F4A7C15ull;
   x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
@@ -89,6 +76,25 @@ struct NodeRt {
   uint64_t published = 0, received = 0, errors = 0;
   std::string publish_error;  // a publish the host refused during the current call
 };
+
+// Names the node and call in progress, so that a second SIGINT while a plugin
+// hangs can say where (the handler reads the two pointers), and so that a
+// publish through another node's host table is seen for what it is.
+thread_local NodeRt* g_calling = nullptr;
+struct CallScope {
+  CallScope(NodeRt& n, const char* call);
+  ~CallScope() {
+    g_calling = nullptr;
+    g_current_node.store(nullptr);
+    g_current_call.store(nullptr);
+  }
+};
+
+CallScope::CallScope(NodeRt& n, const char* call) {
+  g_calling = &n;
+  g_current_node.store(n.spec->name.c_str());
+  g_current_call.store(call);
+}
 
 // A connection whose source runs here and whose destination runs elsewhere.
 struct RemoteWriter {
@@ -216,14 +222,14 @@ struct Runtime {
       delivered++;
       pel_status_t st;
       {
-        CallScope in(n.spec->name, "on_input");
+        CallScope in(n, "on_input");
         st = n.inst->on_input(n.inst, d.port, d.msg->view());
       }
       if (!handle(n, st, "on_input")) continue;
       if (int(d.port) == n.spec->trigger_port) {
         n.ticks++;
         {
-          CallScope in(n.spec->name, "step");
+          CallScope in(n, "step");
           st = n.inst->step(n.inst, clock_now());
         }
         handle(n, st, "step");
@@ -320,14 +326,26 @@ pel_status_t h_get_param(const pel_host_t* h, const char* name, pel_param_value_
     }
   return PEL_ERR_NOT_FOUND;
 }
+// A refused publish: logged, and kept (the first of a call) so that the node's
+// on_error policy applies even if the plugin ignores the status.
+pel_status_t refuse_publish(NodeRt& n, const std::string& why) {
+  n.log->error("{}", why);
+  if (n.publish_error.empty()) n.publish_error = why;
+  return PEL_ERR_INVALID_ARGUMENT;
+}
+
 pel_status_t h_publish(const pel_host_t* h, uint32_t port, const void* msg) {
   auto& n = self(h);
   Runtime& rt = *n.rt;
-  if (port >= n.outputs.size()) {
-    n.log->error("publish on output index {} but the plugin declares {} outputs", port,
-                 n.outputs.size());
-    return PEL_ERR_INVALID_ARGUMENT;
-  }
+  // A raw-ABI plugin may keep another instance's table: it would publish on
+  // a port it does not own, under that node's name.
+  if (g_calling && g_calling != &n)
+    return refuse_publish(*g_calling, "publish through the host table of node '" + n.spec->name +
+                                          "' (a node publishes only on its own outputs)");
+  if (port >= n.outputs.size())
+    return refuse_publish(n, "publish on output index " + std::to_string(port) +
+                                 " but the plugin declares " + std::to_string(n.outputs.size()) +
+                                 " outputs");
   OutputRoute& out = n.outputs[port];
   if (!out.schema) return PEL_ERR_UNSUPPORTED;
   std::string err = validate_message(*out.schema, msg);
@@ -346,14 +364,10 @@ pel_status_t h_publish(const pel_host_t* h, uint32_t port, const void* msg) {
       return PEL_ERR_INVALID_ARGUMENT;
     }
   }
-  if (!err.empty()) {
-    n.log->error("malformed message on output '{}' ({}): {}",
-                 n.spec->plugin->desc->outputs[port].name, out.schema->name, err);
-    // The node's on_error policy applies even if the plugin ignores the status.
-    n.publish_error = "malformed message on output '" +
-                      std::string(n.spec->plugin->desc->outputs[port].name) + "': " + err;
-    return PEL_ERR_INVALID_ARGUMENT;
-  }
+  if (!err.empty())
+    return refuse_publish(n, "malformed message on output '" +
+                                 std::string(n.spec->plugin->desc->outputs[port].name) + "' (" +
+                                 out.schema->name + "): " + err);
   n.published++;
   if (!out.recorded && out.direct.empty() && out.delayed.empty() && out.remote.empty())
     return PEL_OK;
@@ -1190,7 +1204,7 @@ int run_graph(Graph& g, const RunOptions& opt) {
   auto lifecycle = [&](const char* what,
                        pel_status_t (*const pel_plugin_t::*fn)(const pel_plugin_t*)) {
     for (NodeRt* n : created) {
-      CallScope in(n->spec->name, what);
+      CallScope in(*n, what);
       pel_status_t st = (n->inst->*fn)(n->inst);
       if (st != PEL_OK) {
         spdlog::error("node '{}' ({}): {} failed: {}", n->spec->name, n->spec->plugin_id, what,
@@ -1205,7 +1219,7 @@ int run_graph(Graph& g, const RunOptions& opt) {
   }
   if (result == kExitOk) {
     for (NodeRt* n : created) {
-      CallScope in(n->spec->name, "activate");
+      CallScope in(*n, "activate");
       pel_status_t st = n->inst->activate(n->inst);
       if (st != PEL_OK) {
         spdlog::error("node '{}' ({}): activate failed: {}", n->spec->name, n->spec->plugin_id,
@@ -1310,7 +1324,7 @@ int run_graph(Graph& g, const RunOptions& opt) {
         n.periodic_steps++;
         pel_status_t st;
         {
-          CallScope in(n.spec->name, "step");
+          CallScope in(n, "step");
           st = n.inst->step(n.inst, rt.clock_now());
         }
         rt.handle(n, st, "step");
@@ -1327,7 +1341,7 @@ int run_graph(Graph& g, const RunOptions& opt) {
     NodeRt* n = *it;
     if (n->active) {
       n->active = false;
-      CallScope in(n->spec->name, "deactivate");
+      CallScope in(*n, "deactivate");
       if (n->inst->deactivate(n->inst) != PEL_OK)
         spdlog::warn("node '{}': deactivate failed: {}", n->spec->name,
                      n->inst->last_error(n->inst));

@@ -8,6 +8,14 @@ set_target_properties(pelorus_test_bad_abi PROPERTIES PREFIX "" C_VISIBILITY_PRE
 target_compile_options(pelorus_test_bad_abi PRIVATE -Wall -Wextra -pedantic)
 add_dependencies(pelorus_all_plugins pelorus_test_bad_abi)
 
+# A raw-C-ABI plugin that misuses publish() and ignores every status.
+add_library(pelorus_test_raw_rogue MODULE plugins/raw_rogue.c)
+target_link_libraries(pelorus_test_raw_rogue PRIVATE pelorus::abi)
+set_target_properties(pelorus_test_raw_rogue PROPERTIES PREFIX "" C_VISIBILITY_PRESET hidden
+  C_STANDARD 99 C_EXTENSIONS OFF LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/test-plugins)
+target_compile_options(pelorus_test_raw_rogue PRIVATE -Wall -Wextra -pedantic)
+add_dependencies(pelorus_all_plugins pelorus_test_raw_rogue)
+
 add_executable(abi_c_compile abi_c_compile.c)
 target_link_libraries(abi_c_compile PRIVATE pelorus::abi)
 target_compile_options(abi_c_compile PRIVATE -std=c99 -Wall -Wextra -pedantic -Werror)
@@ -37,6 +45,6 @@ target_include_directories(framework_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/su
 pel_add_plugin(test_spool_transport SOURCES plugins/spool_transport.cpp OUTPUT_DIR ${CMAKE_BINARY_DIR}/test-plugins)
 
 # Hostile input and faults: crashes, hangs, silent data loss (the host, the recorder, export).
-pel_add_gtest(framework_hardening_test SOURCES hardening_test.cpp LIBS pelorus::host)
+pel_add_gtest(framework_hardening_test SOURCES hardening_test.cpp LIBS pelorus::host ZLIB::ZLIB)
 target_include_directories(framework_hardening_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/support
   ${PROJECT_SOURCE_DIR}/framework/src)

@@ -5,6 +5,7 @@
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
+#include <zlib.h>
 
 #include <chrono>
 #include <filesystem>
@@ -316,6 +317,95 @@ TEST(HardenPlugins, TruncatedOrGarbageLibraryIsRefusedNamingTheFile) {
   r = sh("PELORUS_PLUGIN_PATH=" + d + ":" + kTestPlugins + " " + bin() + " run " + g +
          " --no-record");
   EXPECT_EQ(r.code, 0) << r.out;
+}
+
+TEST(HardenPlugins, RawAbiPluginMisusingPublishMeetsItsOnErrorPolicy) {
+  // mode -> what the host must say; the plugin ignores every status it gets.
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"foreign_port", "publish on output index 1 but the plugin declares 1 outputs"},
+      {"null_message", "null message pointer"},
+      {"short_message", "struct_size 4 does not fit pelorus.msg.NavState"},
+      {"borrowed_host", "publish through the host table of node 'first'"}};
+  auto d = tmpdir("rogue");
+  for (const auto& [mode, says] : cases) {
+    for (const std::string policy : {"stop", "continue"}) {
+      SCOPED_TRACE(mode + " under on_error: " + policy);
+      const std::string counts = d + "/" + mode + "_" + policy + ".txt";
+      // `first` is created first: its host table is the one `rogue` borrows.
+      auto g = write(d, mode + "_" + policy + ".yaml",
+                     "nodes:\n"
+                     "  first: {plugin: org.pelorus.test.raw_rogue, rate_hz: 10, params: "
+                     "{mode: good, stop_after: 1000}}\n"
+                     "  rogue: {plugin: org.pelorus.test.raw_rogue, rate_hz: 10, on_error: " +
+                         policy + ", params: {mode: " + mode +
+                         ", stop_after: 20}}\n"
+                         "  sink: {plugin: org.pelorus.test.sink, params: {out_file: " +
+                         counts +
+                         "}}\n"
+                         "connections:\n  - {from: rogue.out, to: sink.in}\n");
+      auto r = host_cmd("run " + g + " --no-record");
+      EXPECT_TRUE(has(r, says)) << r.out;
+      if (policy == "stop") {
+        EXPECT_EQ(r.code, 4) << r.out;
+        EXPECT_TRUE(has(r, "run ended at t = 0.000 s: node 'rogue' step failed: ")) << r.out;
+      } else {
+        // The run goes on: every valid message of the rogue arrives, nothing else.
+        EXPECT_EQ(r.code, 0) << r.out;
+        EXPECT_EQ(slurp(counts).substr(0, 6), "20 20 ") << r.out;
+      }
+    }
+  }
+}
+
+// ---- 8. compressed input --------------------------------------------------------------------
+
+// `copies` gzip members of 1 MiB of zeros each: tiny on disk, huge inflated.
+std::string gzip_bomb(int copies) {
+  std::string zeros(1 << 20, '\0'), member(1 << 16, '\0');
+  z_stream zs{};
+  EXPECT_EQ(deflateInit2(&zs, 9, Z_DEFLATED, 16 + MAX_WBITS, 9, Z_DEFAULT_STRATEGY), Z_OK);
+  zs.next_in = reinterpret_cast<Bytef*>(zeros.data());
+  zs.avail_in = uInt(zeros.size());
+  zs.next_out = reinterpret_cast<Bytef*>(member.data());
+  zs.avail_out = uInt(member.size());
+  EXPECT_EQ(deflate(&zs, Z_FINISH), Z_STREAM_END);
+  member.resize(zs.total_out);
+  deflateEnd(&zs);
+  std::string out;
+  for (int i = 0; i < copies; ++i) out += member;
+  return out;
+}
+
+TEST(HardenInput, GzipBombCaptureIsRefusedNamingTheFileAndTheLimit) {
+  auto d = tmpdir("bomb");
+  // 300 MiB inflated from ~300 KiB: beyond the 256 MiB floor of the bound.
+  auto bomb = write(d, "bomb.pcap.gz", gzip_bomb(300));
+  ASSERT_LT(fs::file_size(bomb), 1u << 20);
+  auto r = host_cmd("radar-info " + bomb);
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_TRUE(has(r, bomb + ": decompressed capture exceeds 268435456 bytes")) << r.out;
+  // The same file played by a graph: a config error naming the parameter, file and limit.
+  auto g = write(d, "g.yaml",
+                 "nodes:\n  radar: {plugin: org.pelorus.radar_simrad.pcap_replay, params: {file: " +
+                     bomb + "}}\n");
+  r = host_cmd("run " + g + " --no-record");
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_TRUE(has(r, "parameter 'file': " + bomb + ": decompressed capture exceeds 268435456"))
+      << r.out;
+}
+
+TEST(HardenInput, OversizedCaptureIsRefusedBeforeItIsRead) {
+  auto d = tmpdir("huge");
+  // Sparse: 4 GiB + 1 byte that take no disk space; read, they would take 4 GiB of memory.
+  const std::string huge = d + "/huge.pcap.gz";
+  write(d, "huge.pcap.gz", "\x1f\x8b");
+  std::error_code ec;
+  fs::resize_file(huge, (uintmax_t(4) << 30) + 1, ec);
+  if (ec) GTEST_SKIP() << "no sparse 4 GiB file here: " << ec.message();
+  auto r = host_cmd("radar-info " + huge);
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_TRUE(has(r, huge + ": 4294967297 bytes is more than the 4294967296 bytes")) << r.out;
+  fs::remove(huge);
 }
 
 // ---- 7. minor -------------------------------------------------------------------------

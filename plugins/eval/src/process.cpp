@@ -7,9 +7,13 @@
 
 #include <atomic>
 #include <cerrno>
+#include <chrono>
 #include <csignal>
+#include <cstdio>
 #include <cstring>
+#include <optional>
 #include <stdexcept>
+#include <thread>
 
 extern char** environ;
 
@@ -63,6 +67,12 @@ pid_t spawn(const std::vector<std::string>& argv, posix_spawn_file_actions_t* fa
   return pid;
 }
 
+int exit_code_of(int status) {
+  if (WIFEXITED(status)) return WEXITSTATUS(status);
+  if (WIFSIGNALED(status)) return 128 + WTERMSIG(status);
+  return 127;
+}
+
 int wait_for(pid_t pid) {
   if (pid < 0) return 130;  // not started: the suite is stopping
   int status = 0;
@@ -73,9 +83,56 @@ int wait_for(pid_t pid) {
     }
   }
   forget(pid);
-  if (WIFEXITED(status)) return WEXITSTATUS(status);
-  if (WIFSIGNALED(status)) return 128 + WTERMSIG(status);
-  return 127;
+  return exit_code_of(status);
+}
+
+std::string seconds_text(double s) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%g s", s);
+  return b;
+}
+
+// As wait_for, but a child that outlives its time limit gets SIGTERM, and one
+// that is still there `kill_after_s` after a SIGTERM (its own limit's or the
+// one a stop of the suite sent) gets SIGKILL: a plugin hung in a call that
+// ignores SIGTERM must not hold the suite forever.
+int wait_watched(pid_t pid, const Watchdog& w, std::string* why) {
+  if (pid < 0) return 130;
+  using clock = std::chrono::steady_clock;
+  const auto start = clock::now();
+  std::optional<clock::time_point> term_at;
+  std::string reason;
+  auto secs = [](clock::duration d) { return std::chrono::duration<double>(d).count(); };
+  for (;;) {
+    int status = 0;
+    pid_t r = waitpid(pid, &status, WNOHANG);
+    if (r == pid) {
+      forget(pid);
+      if (why) *why = reason;
+      return exit_code_of(status);
+    }
+    if (r < 0 && errno != EINTR) {
+      forget(pid);
+      return 127;
+    }
+    const auto now = clock::now();
+    if (!term_at && g_stop.load()) {
+      term_at = now;  // on_stop() sent the SIGTERM
+      reason = "stopped by a signal to eval";
+    }
+    if (!term_at && w.timeout_s > 0 && secs(now - start) > w.timeout_s) {
+      kill(pid, SIGTERM);
+      term_at = now;
+      reason = "timed out after " + seconds_text(w.timeout_s) + " (--run-timeout)";
+    }
+    if (term_at && reason.find("SIGKILL") == std::string::npos &&
+        secs(now - *term_at) > w.kill_after_s) {
+      kill(pid, SIGKILL);
+      reason += "; still running " + seconds_text(w.kill_after_s) +
+                " after SIGTERM (hung in a plugin?): killed with SIGKILL (--kill-after)";
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
 }
 
 }  // namespace
@@ -100,6 +157,24 @@ int run_process(const std::vector<std::string>& argv, const std::string& log_pat
     posix_spawn_file_actions_adddup2(&f.fa, 1, 2);
   }
   return wait_for(spawn(argv, &f.fa));
+}
+
+int run_process(const std::vector<std::string>& argv, const std::string& log_path,
+                const Watchdog& watchdog, std::string* killed) {
+  if (killed) killed->clear();
+  FileActions f;
+  if (!log_path.empty()) {
+    posix_spawn_file_actions_addopen(&f.fa, 1, log_path.c_str(), O_WRONLY | O_CREAT | O_APPEND,
+                                     0644);
+    posix_spawn_file_actions_adddup2(&f.fa, 1, 2);
+  }
+  std::string why;
+  int rc = wait_watched(spawn(argv, &f.fa), watchdog, &why);
+  // Only a SIGTERM or SIGKILL of ours explains the exit; a run that stopped
+  // cleanly on the suite's SIGTERM exits 130 as before.
+  if (killed && (rc == 128 + SIGKILL || why.find("--run-timeout") != std::string::npos))
+    *killed = why;
+  return rc;
 }
 
 int run_process_lines(const std::vector<std::string>& argv,

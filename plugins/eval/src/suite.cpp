@@ -46,6 +46,8 @@ const char* kEvalUsage =
     "             take the scenario from ${scenario} (set with --set vars.scenario=...)\n"
     "  --seeds    seeds 1..N per scenario (default 1)      --jobs  parallel runs (default 2)\n"
     "  --duration limit every run to S simulated seconds  --force re-run runs already done\n"
+    "  --run-timeout S  end a run after S wall-clock seconds (SIGTERM; default 0: no limit)\n"
+    "  --kill-after S   SIGKILL a run still there S s after a SIGTERM (default 10)\n"
     "  --d-safe   safety distance d_safe in m (default 185.2)\n"
     "  --r-detect range at which an encounter starts for COLREGs scoring (default 2500 m)\n"
     "  --r-stand-on range inside which a stand-on vessel may act (rule 17, default 1100 m)\n"
@@ -251,6 +253,10 @@ EvalOptions parse_eval_args(const std::vector<std::string>& args, bool& help) {
       o.duration_s = parse_num(a, value(), 0, 1e9);
     else if (a == "--out")
       o.out_dir = value();
+    else if (a == "--run-timeout")
+      o.watchdog.timeout_s = parse_num(a, value(), 0, 1e9);
+    else if (a == "--kill-after")
+      o.watchdog.kill_after_s = parse_num(a, value(), 0, 1e6);
     else if (a == "--set")
       o.sets.push_back(value());
     else if (a == "--force")
@@ -802,6 +808,7 @@ int eval_main(const std::string& exe, const std::vector<std::string>& args) {
       std::optional<double> duration = o.duration_s;
       std::vector<std::string> sets = run_sets;
       Json rob = robust;
+      std::string killed;  // why the watchdog ended the run (empty: it exited by itself)
       try {
         if (job.reanalyse) {
           // Keep what the run itself was: its exit code and arguments.
@@ -822,13 +829,23 @@ int eval_main(const std::string& exe, const std::vector<std::string>& args) {
           job.id.exit_code =
               run_process(worker_argv(exe, graph, job.id.scenario, job.id.seed,
                                       (out / job.id.recording).string(), o.duration_s, sets),
-                          log.string());
+                          log.string(), o.watchdog, &killed);
         }
-        // Stopped by a signal to the suite: not a result, re-run on resume.
-        if (stop_requested()) job.id.exit_code = 130;
-        if (job.id.exit_code == 130) throw Interrupted{};
-        j = analyse_run(exe, out.string(), job.id, o.topics, o.params, &rob, o.png,
-                        job.scenario_source);
+        // Stopped by a signal to the suite: not a result, re-run on resume. A
+        // run the watchdog had to end is a failed result (retried on resume).
+        if (killed.empty()) {
+          if (stop_requested()) job.id.exit_code = 130;
+          if (job.id.exit_code == 130) throw Interrupted{};
+        }
+        if (!killed.empty()) {
+          RunIdentity id = job.id;
+          id.error = "run failed (exit " + std::to_string(id.exit_code) + "): " + killed;
+          j = run_json(id, nullptr);
+          j.set("robustness", rob);
+        } else {
+          j = analyse_run(exe, out.string(), job.id, o.topics, o.params, &rob, o.png,
+                          job.scenario_source);
+        }
         // Radar-chain recordings hold every spoke (~1 GB per run); the JSON
         // and plots are all the report and replay need.
         if (o.discard_recordings && j.find("error") && j.find("error")->is_null()) {
@@ -844,7 +861,8 @@ int eval_main(const std::string& exe, const std::vector<std::string>& args) {
         j = run_json(id, nullptr);
         j.set("robustness", rob);
       }
-      if (stop_requested()) job.id.exit_code = 130;  // the analysis itself was cut short
+      // The analysis itself was cut short (a killed run's result is already complete).
+      if (stop_requested() && killed.empty()) job.id.exit_code = 130;
       if (!job.scenario_source.empty()) j.set("scenario_source", job.scenario_source);
       double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       j.set("wall_time_s", wall);
@@ -914,6 +932,7 @@ int eval_main(const std::string& exe, const std::vector<std::string>& args) {
     if (tty) std::cerr << "\n";
   }
   for (auto& t : pool) t.join();
+  if (stop_requested()) interrupted = true;  // also when the last run was killed, not skipped
 
   // The summary comes from the per-run files, so resumed and new runs are treated alike.
   Json summary = Json::array();

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 
@@ -174,11 +175,21 @@ bool CaptureReader::open_file(const std::string& path) {
     error_ = "cannot open " + path;
     return false;
   }
+  // The whole file is read into memory: one larger than the inflation bound
+  // could never be a capture we accept, so it is refused before it is read.
+  std::error_code ec;
+  const auto file_size = std::filesystem::file_size(path, ec);
+  if (!ec && file_size > kMaxCaptureBytes) {
+    error_ = path + ": " + std::to_string(file_size) + " bytes is more than the " +
+             std::to_string(kMaxCaptureBytes) +
+             " bytes a capture may have (split it, e.g. with editcap -c)";
+    return false;
+  }
   std::vector<uint8_t> img((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
   // Real captures inflate about 10-20x; a gzip bomb about 1000x. Bounding by
   // the compressed size refuses a bomb before it takes gigabytes of memory.
   const size_t bound =
-      std::min(size_t(4) << 30, std::max(size_t(256) << 20, img.size() * size_t(100)));
+      std::min(kMaxCaptureBytes, std::max(size_t(256) << 20, img.size() * size_t(100)));
   if (!open_memory(std::move(img), bound)) {
     error_ = path + ": " + error_;
     return false;

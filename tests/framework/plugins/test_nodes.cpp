@@ -3,6 +3,8 @@
 // with one parameter of every type. Built only for the framework tests.
 #include <chrono>
 #include <cmath>
+#include <csignal>
+#include <filesystem>
 #include <fstream>
 #include <pelorus/sdk/plugin.hpp>
 #include <thread>
@@ -126,8 +128,11 @@ class Faulty : public pelorus::Node {
     return pelorus::PluginSpec(PEL_TEST_ID_PREFIX "faulty", PEL_KIND_OTHER)
         .output<pel_tracks_t>("out")
         .output<pel_nav_state_t>("nav")
-        .param_string("mode", "throw", "throw | error | malformed | fatal | configure | hang | nan")
-        .param_string("marker", "", "hang: file created when the step starts to hang");
+        .param_string("mode", "throw",
+                      "throw | error | malformed | fatal | configure | hang | stubborn | nan")
+        .param_string("marker", "",
+                      "hang: file created when the step starts to hang; stubborn: hangs only "
+                      "while this file does not exist yet (creates it), so that a retry runs");
   }
   using Node::Node;
   void configure() override {
@@ -141,6 +146,13 @@ class Faulty : public pelorus::Node {
     if (mode_ == "fatal") throw pelorus::Error("fatal on purpose", PEL_ERR_FATAL);
     if (mode_ == "hang") {
       if (!marker_.empty()) std::ofstream(marker_) << "hanging\n";
+      for (;;) std::this_thread::sleep_for(std::chrono::seconds(1));
+    }
+    if (mode_ == "stubborn") {  // a plugin that takes SIGTERM away from the host, then hangs
+      std::error_code ec;
+      if (!marker_.empty() && std::filesystem::exists(marker_, ec)) return;
+      std::signal(SIGTERM, SIG_IGN);
+      if (!marker_.empty()) std::ofstream(marker_) << "hanging, ignoring SIGTERM\n";
       for (;;) std::this_thread::sleep_for(std::chrono::seconds(1));
     }
     if (mode_ == "nan") {  // a state that blew up, after one good step

@@ -25,6 +25,20 @@ bool stop_requested();
 /// or throws std::runtime_error if it could not be started.
 int run_process(const std::vector<std::string>& argv, const std::string& log_path);
 
+/// Time limits of one child: after `timeout_s` of wall time (0: none) it gets
+/// SIGTERM; `kill_after_s` after any SIGTERM (its limit's or a stop of the
+/// suite) it gets SIGKILL.
+struct Watchdog {
+  double timeout_s = 0;
+  double kill_after_s = 10;
+};
+
+/// run_process under a watchdog. `killed` (if given) is set to why the child
+/// was ended by the watchdog (its time limit, or SIGKILL after the grace
+/// period), empty if it exited by itself or on the suite's SIGTERM.
+int run_process(const std::vector<std::string>& argv, const std::string& log_path,
+                const Watchdog& watchdog, std::string* killed);
+
 /// Runs argv[0] and calls on_line for every line of its stdout (without the
 /// newline); stderr goes to `stderr_path` (empty: discarded). Returns the
 /// exit code as run_process does.

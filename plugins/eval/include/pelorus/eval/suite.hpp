@@ -21,6 +21,7 @@
 
 #include "pelorus/eval/json.hpp"
 #include "pelorus/eval/metrics.hpp"
+#include "pelorus/eval/process.hpp"
 #include "pelorus/eval/recording.hpp"
 #include "pelorus/eval/robustness.hpp"
 
@@ -33,6 +34,7 @@ struct EvalOptions {
   int jobs = 2;
   std::optional<double> duration_s;
   std::string out_dir;
+  Watchdog watchdog;              // --run-timeout, --kill-after
   std::vector<std::string> sets;  // forwarded to every run as --set
   bool force = false;             // re-run even if the run's JSON exists
   bool report = true;

@@ -69,12 +69,15 @@ class Ipv4Reassembler {
   std::map<Key, Pending> pending_;  // ordered: eviction order is deterministic
 };
 
+// Largest capture image, compressed file or inflated (4 GiB): more is refused, not read.
+inline constexpr size_t kMaxCaptureBytes = size_t(4) << 30;
+
 class CaptureReader {
  public:
   // Reads the whole file (gunzipping if it starts with 1f 8b). False + error() on failure.
   bool open_file(const std::string& path);
   // Takes an in-memory file image (plain or gzip). `max_inflated` bounds decompression.
-  bool open_memory(std::vector<uint8_t> image, size_t max_inflated = size_t(4) << 30);
+  bool open_memory(std::vector<uint8_t> image, size_t max_inflated = kMaxCaptureBytes);
   // Next UDP datagram; false at end of file or on a fatal format error (then error() is set).
   bool next(UdpDatagram& out);
   const std::string& error() const { return error_; }

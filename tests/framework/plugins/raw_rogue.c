@@ -1,0 +1,169 @@
+/* A plugin written against the raw C ABI (no SDK) that misuses the host's
+ * publish(): on an output index it does not declare, with a NULL or a too
+ * short message, or from another node's host table. It ignores every status
+ * the host returns, as careless C code does; the host must neither crash nor
+ * let the error pass unseen (the node's on_error policy applies). Each step
+ * also publishes one valid NavState on its own output 0, so that a run that
+ * goes on can be seen to go on. */
+#include <pelorus/abi/pelorus.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define ROGUE_ID "org.pelorus.test.raw_rogue"
+
+typedef struct rogue {
+  pel_plugin_t self;
+  const pel_host_t* host;
+  char mode[32];
+  int64_t steps;
+  int64_t stop_after;
+  char error[128];
+} rogue_t;
+
+/* The host table of the first instance, for the "borrowed_host" mode. */
+static const pel_host_t* g_first_host = 0;
+
+static const pel_port_descriptor_t k_outputs[] = {
+    {"out", PEL_SCHEMA_NAV_STATE, PEL_SCHEMA_NAV_STATE_VERSION, 0u, "one valid NavState per step"}};
+static const pel_param_descriptor_t k_params[] = {
+    {"mode", PEL_PARAM_STRING, 0u, "foreign_port", 0.0, 0.0, "",
+     "foreign_port | null_message | short_message | borrowed_host | good"},
+    {"stop_after", PEL_PARAM_INT, PEL_PARAM_HAS_MIN, "20", 1.0, 0.0, "",
+     "request stop after this many steps"}};
+static const pel_plugin_descriptor_t k_desc = {sizeof(pel_plugin_descriptor_t),
+                                               ROGUE_ID,
+                                               PEL_KIND_OTHER,
+                                               0u,
+                                               "raw-ABI rogue publisher",
+                                               "Pelorus tests",
+                                               "0.1.0",
+                                               "misuses publish() and ignores its status",
+                                               0,
+                                               0u,
+                                               1u,
+                                               k_outputs,
+                                               k_params,
+                                               2u,
+                                               0u};
+
+static rogue_t* of(const pel_plugin_t* p) {
+  return (rogue_t*)p->plugin_data;
+}
+
+static pel_status_t r_configure(const pel_plugin_t* p) {
+  rogue_t* r = of(p);
+  pel_param_value_t v;
+  if (r->host->get_param(r->host, "mode", &v) != PEL_OK || !v.s) {
+    snprintf(r->error, sizeof r->error, "no mode");
+    return PEL_ERR_CONFIG;
+  }
+  snprintf(r->mode, sizeof r->mode, "%s", v.s);
+  if (r->host->get_param(r->host, "stop_after", &v) == PEL_OK) r->stop_after = v.i;
+  return PEL_OK;
+}
+static pel_status_t r_activate(const pel_plugin_t* p) {
+  (void)p;
+  return PEL_OK;
+}
+static pel_status_t r_on_input(const pel_plugin_t* p, uint32_t port, const void* m) {
+  (void)p;
+  (void)port;
+  (void)m;
+  return PEL_OK;
+}
+static pel_status_t r_step(const pel_plugin_t* p, int64_t now) {
+  rogue_t* r = of(p);
+  const pel_host_t* h = r->host;
+  pel_nav_state_t m;
+  memset(&m, 0, sizeof m);
+  m.header.struct_size = sizeof m;
+  m.header.stamp_ns = now;
+  m.valid = PEL_NAV_VALID_POSITION;
+  m.north_m = (double)++r->steps;
+  h->publish(h, 0u, &m);
+  /* Every status below is ignored on purpose. */
+  if (strcmp(r->mode, "foreign_port") == 0) {
+    h->publish(h, 1u, &m);
+    h->publish(h, 0xFFFFFFFFu, &m);
+  } else if (strcmp(r->mode, "null_message") == 0) {
+    h->publish(h, 0u, 0);
+  } else if (strcmp(r->mode, "short_message") == 0) {
+    pel_nav_state_t s = m;
+    s.header.struct_size = 4u;
+    h->publish(h, 0u, &s);
+  } else if (strcmp(r->mode, "borrowed_host") == 0) {
+    /* Publishes through the first instance's table, i.e. on its port. */
+    if (g_first_host && g_first_host != h) g_first_host->publish(g_first_host, 0u, &m);
+  }
+  if (r->stop_after > 0 && r->steps >= r->stop_after) h->request_stop(h, "rogue done");
+  return PEL_OK;
+}
+static pel_status_t r_deactivate(const pel_plugin_t* p) {
+  (void)p;
+  return PEL_OK;
+}
+static void r_destroy(const pel_plugin_t* p) {
+  rogue_t* r = of(p);
+  if (g_first_host == r->host) g_first_host = 0;
+  free(r);
+}
+static const char* r_last_error(const pel_plugin_t* p) {
+  return of(p)->error;
+}
+static const void* r_get_extension(const pel_plugin_t* p, const char* id) {
+  (void)p;
+  (void)id;
+  return 0;
+}
+
+static pel_status_t init(void) {
+  return PEL_OK;
+}
+static void deinit(void) {}
+static uint32_t count(void) {
+  return 1u;
+}
+static const pel_plugin_descriptor_t* desc(uint32_t i) {
+  return i == 0 ? &k_desc : 0;
+}
+static uint32_t ccount(void) {
+  return 0;
+}
+static const pel_command_descriptor_t* cdesc(uint32_t i) {
+  (void)i;
+  return 0;
+}
+static const pel_plugin_t* create(const char* id, const pel_host_t* h, char* e, uint32_t n) {
+  rogue_t* r;
+  if (strcmp(id, ROGUE_ID) != 0) {
+    snprintf(e, n, "unknown plugin id %s", id);
+    return 0;
+  }
+  r = (rogue_t*)calloc(1, sizeof *r);
+  if (!r) {
+    snprintf(e, n, "out of memory");
+    return 0;
+  }
+  r->host = h;
+  r->self.struct_size = sizeof(pel_plugin_t);
+  r->self.plugin_data = r;
+  r->self.configure = r_configure;
+  r->self.activate = r_activate;
+  r->self.on_input = r_on_input;
+  r->self.step = r_step;
+  r->self.deactivate = r_deactivate;
+  r->self.destroy = r_destroy;
+  r->self.last_error = r_last_error;
+  r->self.get_extension = r_get_extension;
+  if (!g_first_host) g_first_host = h;
+  return &r->self;
+}
+static const pel_plugin_factory_t factory = {
+    sizeof(pel_plugin_factory_t), count, desc, create, ccount, cdesc};
+static const pel_plugin_factory_t* get_factory(void) {
+  return &factory;
+}
+
+PEL_EXPORT const pel_plugin_entry_t pel_plugin_entry = {
+    sizeof(pel_plugin_entry_t), PEL_ABI_VERSION_INIT, init, deinit, get_factory};
