@@ -27,8 +27,8 @@
 schema: pelorus.graph/1
 name: default
 vars:
-  scenario: ../scenarios/paper/fig4_noncooperating_headon_crossing_port.yaml
-  vessel: vessels/telemetron.yaml
+  scenario: !path ../scenarios/paper/fig4_noncooperating_headon_crossing_port.yaml
+  vessel: !path vessels/telemetron.yaml
   perception: radar          # radar | plots | truth
   world: realistic           # realistic | ideal
 clock: {mode: sim, seed: 1}

@@ -8,10 +8,10 @@ schema: pelorus.graph/1
 name: halo-replay
 vars:
   # Relative to this file once it lives in configs/ (from the draft folder: --set vars.capture=...).
-  capture: ../data/navico-halo-pcap/halo_and_0183.pcap
+  capture: !path ../data/navico-halo-pcap/halo_and_0183.pcap
   origin_lat: 53.179           # near the capture's GLL positions (Harlingen, NL)
   origin_lon: 5.268
-  arpa_file: halo-replay-arpa.nmea
+  arpa_file: !path halo-replay-arpa.nmea
 clock: {mode: sim, duration_s: 30, seed: 1}
 nodes:
   nmea_in:

@@ -12,9 +12,9 @@
 schema: pelorus.graph/1
 name: replay-decision
 vars:
-  recording: ../out/default.mcap
-  scenario: ../scenarios/paper/fig4_noncooperating_headon_crossing_port.yaml
-  vessel: vessels/telemetron.yaml
+  recording: !path ../out/default.mcap
+  scenario: !path ../scenarios/paper/fig4_noncooperating_headon_crossing_port.yaml
+  vessel: !path vessels/telemetron.yaml
 clock: {mode: sim, seed: 1}
 play:
   file: "${recording}"

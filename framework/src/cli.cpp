@@ -289,8 +289,10 @@ int cmd_run(int argc, char** argv, bool validate_only) {
     } else if (!validate_only && a == "--peer-timeout") {
       if (!num(opt.peer_timeout_s, kMaxDurationS)) return kExitUsage;
     } else if (!validate_only && a == "--clock") {
-      if (!take(i, argc, argv, opt.clock_mode)) return kExitUsage;
-      if (opt.clock_mode != "sim" && opt.clock_mode != "wall") {
+      std::string mode;
+      if (!take(i, argc, argv, mode)) return kExitUsage;
+      opt.clock_mode = parse_clock_mode(mode);
+      if (!opt.clock_mode) {
         std::cerr << "error: --clock must be sim or wall\n";
         return kExitUsage;
       }

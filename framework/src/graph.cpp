@@ -20,6 +20,23 @@ constexpr size_t kMaxIncludeLoads = 256;
 constexpr size_t kMaxIncludeDepth = 32;
 }  // namespace
 
+std::optional<OnError> parse_on_error(const std::string& s) {
+  if (s == "stop") return OnError::kStop;
+  if (s == "continue") return OnError::kContinue;
+  if (s == "deactivate") return OnError::kDeactivate;
+  return std::nullopt;
+}
+
+const char* clock_mode_name(ClockMode m) {
+  return m == ClockMode::kWall ? "wall" : "sim";
+}
+
+std::optional<ClockMode> parse_clock_mode(const std::string& s) {
+  if (s == "sim") return ClockMode::kSim;
+  if (s == "wall") return ClockMode::kWall;
+  return std::nullopt;
+}
+
 const char* on_error_name(OnError e) {
   switch (e) {
     case OnError::kStop:
@@ -69,6 +86,18 @@ void check_keys(const YAML::Node& map, const std::string& file,
   }
 }
 
+// A variable declared a path (tagged !path) stays one when an overlay or
+// --set gives it a new value.
+void set_var(std::map<std::string, Sourced>& vars, const std::string& key, Sourced s) {
+  auto it = vars.find(key);
+  if (it != vars.end() && it->second.value.Tag() == kPathTag && s.value.IsScalar() &&
+      s.value.Tag() != kPathTag) {
+    s.value = YAML::Clone(s.value);
+    s.value.SetTag(kPathTag);
+  }
+  vars[key] = std::move(s);
+}
+
 struct Loader {
   std::vector<std::string>& errors;
   RawGraph& g;
@@ -114,7 +143,9 @@ struct Loader {
     }
     std::string text;
     YAML::Node root;
-    if (!read_text_file(path, text, errors) || !load_yaml_checked(text, path, root, errors)) return;
+    if (!read_text_file(path, text, errors) ||
+        load_yaml_checked(text, path, root, errors) != YamlLoad::kOk)
+      return;
     if (!root.IsMap()) {
       // An empty file has no node marks; its only sensible location is 1:1.
       const bool empty = !root.IsDefined() || root.IsNull();
@@ -137,6 +168,17 @@ struct Loader {
         errors.push_back(loc_of(path, s).str() + ": unsupported schema '" + s.as<std::string>("") +
                          "' (expected pelorus.graph/1)");
     }
+    includes(root, path, dir);
+    header(root, path, dir);
+    processes(root, path, dir);
+    transport(root, path, dir);
+    nodes(root, path, dir);
+    connections(root, path, dir);
+    stack.pop_back();
+  }
+
+  // Included files first, so that this file overlays them.
+  void includes(const YAML::Node& root, const std::string& path, const std::string& dir) {
     if (auto inc = root["include"]) {
       std::vector<YAML::Node> items;
       if (inc.IsScalar())
@@ -161,6 +203,10 @@ struct Loader {
         file(p.string());
       }
     }
+  }
+
+  // name, vars, clock, record, record_exclude, plugin_path, play.
+  void header(const YAML::Node& root, const std::string& path, const std::string& dir) {
     if (stack.size() == 1 || g.name.empty())
       if (auto n = root["name"]) g.name = n.as<std::string>("");
     if (auto v = root["vars"]) {
@@ -168,7 +214,7 @@ struct Loader {
         errors.push_back(loc_of(path, v).str() + ": 'vars' must be a mapping");
       else
         for (auto it = v.begin(); it != v.end(); ++it)
-          g.vars[it->first.as<std::string>()] = {it->second, loc_of(path, it->second), dir};
+          set_var(g.vars, it->first.as<std::string>(), {it->second, loc_of(path, it->second), dir});
     }
     if (auto c = root["clock"]) {
       if (!c.IsMap())
@@ -200,6 +246,10 @@ struct Loader {
       else if (pp.IsSequence())
         for (auto x : pp) add(x);
     }
+    if (auto pl = root["play"]) g.play = Sourced{pl, loc_of(path, pl), dir};
+  }
+
+  void processes(const YAML::Node& root, const std::string& path, const std::string& /*dir*/) {
     if (auto pr = root["processes"]) {
       // A list of names, or a mapping name -> {description}; order matters (the
       // first is the default process and drives the simulated clock).
@@ -233,7 +283,9 @@ struct Loader {
           g.processes.push_back({name, loc_of(path, k)});
       }
     }
-    if (auto pl = root["play"]) g.play = Sourced{pl, loc_of(path, pl), dir};
+  }
+
+  void transport(const YAML::Node& root, const std::string& path, const std::string& dir) {
     if (auto tr = root["transport"]) {
       if (!tr.IsMap()) {
         errors.push_back(loc_of(path, tr).str() +
@@ -261,6 +313,10 @@ struct Loader {
         }
       }
     }
+  }
+
+  // Nodes by name: a later file adds fields and parameters to an earlier one.
+  void nodes(const YAML::Node& root, const std::string& path, const std::string& dir) {
     if (auto nodes = root["nodes"]) {
       if (!nodes.IsMap())
         errors.push_back(loc_of(path, nodes).str() +
@@ -302,6 +358,9 @@ struct Loader {
           }
         }
     }
+  }
+
+  void connections(const YAML::Node& root, const std::string& path, const std::string& dir) {
     if (auto conns = root["connections"]) {
       if (!conns.IsSequence())
         errors.push_back(loc_of(path, conns).str() + ": 'connections' must be a list");
@@ -338,7 +397,6 @@ struct Loader {
             g.connections.push_back(rc);
         }
     }
-    stack.pop_back();
   }
 };
 
@@ -420,8 +478,9 @@ YAML::Node expand_node(const YAML::Node& n, const std::map<std::string, std::str
     // The expanded text is YAML again: bounded like a file (aliases in a variable's value).
     YAML::Node v;
     std::vector<std::string> refused;
-    if (load_yaml_checked(out, loc.str(), v, refused)) return v;
-    if (!refused.empty() && refused.front().find("YAML syntax error") == std::string::npos) {
+    const YamlLoad loaded = load_yaml_checked(out, loc.str(), v, refused);
+    if (loaded == YamlLoad::kOk) return v;
+    if (loaded == YamlLoad::kRefused) {
       errors.push_back(loc.str() + ": value of '" + s + "': " + refused.front());
       return n;
     }
@@ -529,8 +588,9 @@ RawGraph load_raw_graph(const std::string& path, const std::vector<std::string>&
                 val = o.substr(eq + 1);
     YAML::Node v;
     std::vector<std::string> refused;
-    if (!load_yaml_checked(val, loc.str(), v, refused)) {
-      if (refused.front().find("YAML syntax error") == std::string::npos) {
+    if (const YamlLoad loaded = load_yaml_checked(val, loc.str(), v, refused);
+        loaded != YamlLoad::kOk) {
+      if (loaded == YamlLoad::kRefused) {
         errors.push_back(refused.front());
         continue;
       }
@@ -539,7 +599,7 @@ RawGraph load_raw_graph(const std::string& path, const std::vector<std::string>&
     if (val.empty()) v = YAML::Node("");
     Sourced s{v, loc, cwd};
     if (head == "vars")
-      g.vars[key] = s;
+      set_var(g.vars, key, s);
     else if (head == "transport") {
       if (!g.transport) {
         errors.push_back(loc.str() + ": the graph has no 'transport' section");
@@ -569,131 +629,322 @@ RawGraph load_raw_graph(const std::string& path, const std::vector<std::string>&
   return g;
 }
 
-Graph resolve_graph(const RawGraph& raw, const PluginRegistry& registry,
-                    std::vector<std::string>& errors) {
-  Graph g;
-  g.file = raw.file;
-  g.name = raw.name;
-  for (char ch : raw.name.empty() ? std::string("graph") : raw.name)
-    g.topic_name += std::isalnum(static_cast<unsigned char>(ch)) ? ch : '_';
-  if (!std::isalpha(static_cast<unsigned char>(g.topic_name[0]))) g.topic_name = "g" + g.topic_name;
-  g.plugin_paths = raw.plugin_paths;
-  g.record_exclude = raw.record_exclude;
-  // Variables first: they may refer to each other only by plain value.
-  for (const auto& [k, v] : raw.vars) {
-    if (v.value.IsScalar())
-      g.vars[k] = v.value.Scalar();
-    else
-      errors.push_back(v.loc.str() + ": variable '" + k + "' must be a scalar");
+namespace {
+
+// One parameter value against its descriptor: type, range, finiteness, and
+// for a required path that the file exists. Errors go to `errors`, each
+// starting with `where` (file:line:column: node 'x': parameter 'y').
+struct ParamCheck {
+  std::vector<std::string>& errors;
+  const pel_param_descriptor_t& pd;
+  std::string where;
+
+  bool fail(const std::string& why) {
+    errors.push_back(where + why);
+    return false;
   }
-  // Paths in vars are relative to the file that defines them; resolve those that look like files.
-  std::error_code path_ec;  // a name the OS refuses (too long, ...) is simply not a file
-  for (const auto& [k, v] : raw.vars) {
-    if (!v.value.IsScalar()) continue;
-    const std::string& s = v.value.Scalar();
-    if ((s.find('/') != std::string::npos || s.size() > 5) && fs::path(s).is_relative() &&
-        s.find("${") == std::string::npos && fs::exists(fs::path(v.base_dir) / s, path_ec))
-      g.vars[k] = (fs::path(v.base_dir) / s).lexically_normal().string();
+
+  bool range_ok(double x) {
+    if (!std::isfinite(x)) return fail(" must be finite, got " + fmt_num(x));
+    if (((pd.flags & PEL_PARAM_HAS_MIN) && x < pd.min) ||
+        ((pd.flags & PEL_PARAM_HAS_MAX) && x > pd.max))
+      return fail(" = " + fmt_num(x) + " is out of range [" +
+                  ((pd.flags & PEL_PARAM_HAS_MIN) ? fmt_num(pd.min) : "-inf") + ", " +
+                  ((pd.flags & PEL_PARAM_HAS_MAX) ? fmt_num(pd.max) : "inf") + "]" +
+                  (pd.unit && *pd.unit ? std::string(" ") + pd.unit : ""));
+    return true;
   }
-  for (const auto& [k, v] : raw.clock) {
-    YAML::Node val = expand_node(v.value, g.vars, v.loc, errors);
+
+  // Fills `out` (strings and arrays stored in `n`). False if an error was reported.
+  bool value(const YAML::Node& val, const std::string& base, bool is_transport, ResolvedNode& n,
+             pel_param_value_t& out) {
+    switch (pd.type) {
+      case PEL_PARAM_BOOL: {
+        bool b;
+        if (!val.IsScalar() || !as_bool(val, b)) return fail(" must be true or false");
+        out.i = b;
+        return true;
+      }
+      case PEL_PARAM_INT: {
+        double x;
+        if (!as_double(val, x) || std::floor(x) != x) return fail(" must be an integer");
+        if (!range_ok(x)) return false;
+        out.i = int64_t(x);
+        return true;
+      }
+      case PEL_PARAM_DOUBLE: {
+        double x;
+        if (!as_double(val, x)) return fail(" must be a number");
+        if (!range_ok(x)) return false;
+        out.d = x;
+        return true;
+      }
+      case PEL_PARAM_STRING:
+      case PEL_PARAM_PATH:
+        return text(val, base, is_transport, n, out);
+      case PEL_PARAM_DOUBLE_ARRAY:
+        return array(val, n, out);
+      case PEL_PARAM_YAML:
+        n.strings.push_back(std::make_shared<const std::string>(YAML::Dump(val)));
+        out.s = n.strings.back()->c_str();
+        return true;
+      default:
+        return fail(": plugin declares an unknown parameter type");
+    }
+  }
+
+  bool text(const YAML::Node& val, const std::string& base, bool is_transport, ResolvedNode& n,
+            pel_param_value_t& out) {
+    if (!val.IsScalar() && !val.IsNull()) return fail(" must be a string");
+    std::string s = val.IsNull() ? "" : val.Scalar();
+    bool ok = true;
+    if (pd.type == PEL_PARAM_PATH && !s.empty()) {
+      fs::path p = s;
+      if (p.is_relative()) p = fs::path(base) / p;
+      s = p.lexically_normal().string();
+      // A required path of a node is an input it reads (a scenario, a vessel file):
+      // "valid" must not be said of a graph that cannot start. (A transport's
+      // required folder may be created by it, so transports are not checked.)
+      std::error_code pec;
+      if ((pd.flags & PEL_PARAM_REQUIRED) && !is_transport && !fs::exists(p, pec))
+        ok = fail(": '" + s + "' not found" + (pec ? " (" + pec.message() + ")" : ""));
+    }
+    n.strings.push_back(std::make_shared<const std::string>(s));
+    out.s = n.strings.back()->c_str();
+    return ok;
+  }
+
+  bool array(const YAML::Node& val, ResolvedNode& n, pel_param_value_t& out) {
+    if (!val.IsSequence()) return fail(" must be a list of numbers");
+    std::vector<double> a;
+    bool ok = true;
+    for (auto x : val) {
+      double v;
+      if (!as_double(x, v)) {
+        ok = fail(" must contain only numbers");
+        break;
+      }
+      if (!range_ok(v)) {
+        ok = false;
+        break;
+      }
+      a.push_back(v);
+    }
+    n.arrays.push_back(std::make_shared<const std::vector<double>>(a));
+    out.array = n.arrays.back()->data();
+    out.array_count = uint32_t(a.size());
+    return ok;
+  }
+};
+
+// ---- resolution: one pass per part of the graph, all errors collected ------------------------
+//
+// The passes run in this order because each needs the one before: vars (every
+// ${var} below expands with them), clock (${seed}), record, nodes (plugins,
+// fields, parameters), connections, placement (transport, processes), play,
+// required inputs, and the scheduling order. Each error names its
+// file:line:column.
+class Resolver {
+ public:
+  Resolver(const RawGraph& raw, const PluginRegistry& registry, std::vector<std::string>& errors)
+      : raw_(raw), registry_(registry), errors_(errors) {}
+
+  Graph run() {
+    identity();
+    vars();
+    clock();
+    record();
+    for (const auto& [name, _] : raw_.processes) g_.processes.push_back(name);
+    nodes();
+    connections();
+    unique_topics();
+    placement();
+    play();
+    required_inputs();
+    if (!order()) return std::move(g_);
+    g_.resolved_yaml = resolved_yaml(g_);
+    return std::move(g_);
+  }
+
+ private:
+  // How resolve_node ended.
+  enum class NodeResult { kResolved, kDisabled, kFailed };
+
+  const RawGraph& raw_;
+  const PluginRegistry& registry_;
+  std::vector<std::string>& errors_;
+  Graph g_;
+  std::map<std::string, size_t> index_;  // node name -> index into tmp_
+  std::vector<const RawNode*> raws_;     // the RawNode of each tmp_ entry
+  std::vector<ResolvedNode> tmp_;        // in declaration order until order() sorts them
+  std::vector<std::string> disabled_;
+  std::map<std::pair<size_t, size_t>, Location> wired_;  // (node, input) -> where it is wired
+
+  void error(const std::string& e) { errors_.push_back(e); }
+  YAML::Node expand(const Sourced& s) { return expand_node(s.value, g_.vars, s.loc, errors_); }
+
+  void identity() {
+    g_.file = raw_.file;
+    g_.name = raw_.name;
+    for (char ch : raw_.name.empty() ? std::string("graph") : raw_.name)
+      g_.topic_name += std::isalnum(static_cast<unsigned char>(ch)) ? ch : '_';
+    if (!std::isalpha(static_cast<unsigned char>(g_.topic_name[0])))
+      g_.topic_name = "g" + g_.topic_name;
+    g_.plugin_paths = raw_.plugin_paths;
+    g_.record_exclude = raw_.record_exclude;
+  }
+
+  // Variables may refer to each other only by plain value. A variable tagged
+  // `!path` is a path: relative to the file that sets it (the working
+  // directory for --set); every other value is text as written.
+  void vars() {
+    for (const auto& [k, v] : raw_.vars) {
+      if (!v.value.IsScalar()) {
+        error(v.loc.str() + ": variable '" + k + "' must be a scalar");
+        continue;
+      }
+      const std::string& s = v.value.Scalar();
+      g_.vars[k] = s;
+      if (v.value.Tag() == kPathTag && !s.empty() && fs::path(s).is_relative() &&
+          s.find("${") == std::string::npos)
+        g_.vars[k] = (fs::path(v.base_dir) / s).lexically_normal().string();
+    }
+  }
+
+  void clock() {
+    for (const auto& [k, v] : raw_.clock) clock_key(k, v);
+    // ${seed} is the run seed (clock.seed, `--seed`), unless the graph defines its own, so that
+    // a node can tell seed k of a scenario from another (sim_world's perturb_seed).
+    if (!raw_.vars.count("seed")) g_.vars["seed"] = std::to_string(g_.clock.seed);
+  }
+
+  void clock_key(const std::string& k, const Sourced& v) {
+    YAML::Node val = expand(v);
     double d = 0;
     if (k == "mode") {
       std::string m = val.as<std::string>("");
-      if (m != "sim" && m != "wall")
-        errors.push_back(v.loc.str() + ": clock.mode must be 'sim' or 'wall', not '" + m + "'");
+      if (auto mode = parse_clock_mode(m))
+        g_.clock.mode = *mode;
       else
-        g.clock.mode = m;
+        error(v.loc.str() + ": clock.mode must be 'sim' or 'wall', not '" + m + "'");
     } else if (k != "realtime_factor" && k != "duration_s" && k != "seed") {
       // Reached only through --set (the file's keys are checked when it is read).
-      errors.push_back(v.loc.str() + ": unknown clock key '" + k +
-                       "' (expected one of: duration_s, mode, realtime_factor, seed)");
+      error(v.loc.str() + ": unknown clock key '" + k +
+            "' (expected one of: duration_s, mode, realtime_factor, seed)");
     } else if (!as_double(val, d) || !std::isfinite(d) || d < 0) {
-      errors.push_back(v.loc.str() + ": clock." + k + " must be a finite number >= 0");
+      error(v.loc.str() + ": clock." + k + " must be a finite number >= 0");
     } else if (k == "realtime_factor") {
       if (d != 0 && (d < kMinRealtimeFactor || d > kMaxRealtimeFactor))
-        errors.push_back(v.loc.str() + ": clock.realtime_factor = " + fmt_num(d) +
-                         " is out of range (0 = as fast as possible, or [" +
-                         fmt_num(kMinRealtimeFactor) + ", " + fmt_num(kMaxRealtimeFactor) + "])");
+        error(v.loc.str() + ": clock.realtime_factor = " + fmt_num(d) +
+              " is out of range (0 = as fast as possible, or [" + fmt_num(kMinRealtimeFactor) +
+              ", " + fmt_num(kMaxRealtimeFactor) + "])");
       else
-        g.clock.realtime_factor = d;
+        g_.clock.realtime_factor = d;
     } else if (k == "duration_s") {
       if (d > kMaxDurationS)
-        errors.push_back(v.loc.str() + ": clock.duration_s = " + fmt_num(d) +
-                         " s is out of range [0, " + fmt_num(kMaxDurationS) +
-                         "] (0 = until a node requests stop)");
+        error(v.loc.str() + ": clock.duration_s = " + fmt_num(d) + " s is out of range [0, " +
+              fmt_num(kMaxDurationS) + "] (0 = until a node requests stop)");
       else
-        g.clock.duration_s = d;
+        g_.clock.duration_s = d;
     } else if (k == "seed") {
       if (std::floor(d) != d || d > kMaxSeed)
-        errors.push_back(v.loc.str() + ": clock.seed must be an integer in [0, 2^53], got " +
-                         v.value.as<std::string>(""));
+        error(v.loc.str() + ": clock.seed must be an integer in [0, 2^53], got " +
+              v.value.as<std::string>(""));
       else
-        g.clock.seed = uint64_t(d);
+        g_.clock.seed = uint64_t(d);
     }
   }
-  // ${seed} is the run seed (clock.seed, `--seed`), unless the graph defines its own, so that
-  // a node can tell seed k of a scenario from another (sim_world's perturb_seed).
-  if (!raw.vars.count("seed")) g.vars["seed"] = std::to_string(g.clock.seed);
-  if (raw.record) {
-    YAML::Node r = expand_node(raw.record->value, g.vars, raw.record->loc, errors);
+
+  void record() {
+    if (!raw_.record) return;
+    YAML::Node r = expand(*raw_.record);
     bool b;
     if (r.IsScalar() && !(as_bool(r, b) && !b) && !r.Scalar().empty()) {
       fs::path p = r.Scalar();
-      if (p.is_relative())
-        p = fs::current_path(path_ec) / p;  // recordings land where the user runs
-      g.record_path = p.lexically_normal().string();
+      std::error_code ec;
+      if (p.is_relative()) p = fs::current_path(ec) / p;  // recordings land where the user runs
+      g_.record_path = p.lexically_normal().string();
     }
   }
 
-  for (const auto& [name, _] : raw.processes) g.processes.push_back(name);
-
   // ---- nodes
-  std::map<std::string, size_t> index;
-  std::vector<const RawNode*> raws;
-  std::vector<ResolvedNode> tmp;
-  std::vector<std::string> disabled;
-  // One node (or the transport) against its plugin's schema: 1 = resolved,
-  // 0 = disabled, -1 = errors reported.
-  auto resolve_node = [&](const RawNode& rn, ResolvedNode& n) -> int {
+
+  void nodes() {
+    for (const auto& rn : raw_.nodes) {
+      ResolvedNode n;
+      NodeResult r = resolve_node(rn, n);
+      if (r == NodeResult::kDisabled) disabled_.push_back(rn.name);
+      if (r != NodeResult::kResolved) continue;
+      if (auto it = rn.fields.find("process"); it != rn.fields.end()) place(rn, it->second, n);
+      index_[n.name] = tmp_.size();
+      raws_.push_back(&rn);
+      tmp_.push_back(std::move(n));
+    }
+  }
+
+  void place(const RawNode& rn, const Sourced& field, ResolvedNode& n) {
+    std::string pn = expand(field).as<std::string>("");
+    auto pit = std::find(g_.processes.begin(), g_.processes.end(), pn);
+    if (g_.processes.empty())
+      error(field.loc.str() + ": node '" + rn.name + "' is placed in process '" + pn +
+            "' but the graph declares no 'processes'");
+    else if (pit == g_.processes.end())
+      error(field.loc.str() + ": node '" + rn.name + "': unknown process '" + pn +
+            "' (processes: " + join(g_.processes) + ")");
+    else
+      n.process = size_t(pit - g_.processes.begin());
+  }
+
+  // One node (or the transport) against its plugin's schema.
+  NodeResult resolve_node(const RawNode& rn, ResolvedNode& n) {
     n.name = rn.name;
     n.loc = rn.loc;
     std::map<std::string, YAML::Node> f;
-    for (const auto& [k, v] : rn.fields) f[k] = expand_node(v.value, g.vars, v.loc, errors);
+    for (const auto& [k, v] : rn.fields) f[k] = expand(v);
     if (f.count("enabled")) {
       bool en = true;
       if (!as_bool(f["enabled"], en))
-        errors.push_back(rn.fields.at("enabled").loc.str() + ": 'enabled' must be true or false");
-      if (!en) return 0;
+        error(rn.fields.at("enabled").loc.str() + ": 'enabled' must be true or false");
+      if (!en) return NodeResult::kDisabled;
     }
     if (!f.count("plugin")) {
-      errors.push_back(rn.loc.str() + ": node '" + rn.name +
-                       "' has no 'plugin' (a plugin id such as org.pelorus.ipda)");
-      return -1;
+      error(rn.loc.str() + ": node '" + rn.name +
+            "' has no 'plugin' (a plugin id such as org.pelorus.ipda)");
+      return NodeResult::kFailed;
     }
     n.plugin_id = f["plugin"].as<std::string>("");
-    n.plugin = registry.find(n.plugin_id);
-    const Location& ploc = rn.fields.at("plugin").loc;
+    n.plugin = registry_.find(n.plugin_id);
     if (!n.plugin) {
-      std::vector<std::string> known;
-      for (const auto& [id, _] : registry.plugins()) known.push_back(id);
-      std::string msg =
-          ploc.str() + ": node '" + rn.name + "': unknown plugin id '" + n.plugin_id + "'";
-      msg += known.empty() ? " (no plugins found on the plugin path)"
-                           : " (known: " + join(known) + ")";
-      for (const auto& e : registry.errors()) msg += "\n  note: " + e.path + ": " + e.reason;
-      errors.push_back(msg);
-      g.unknown_plugin = true;
-      return -1;
+      unknown_plugin(rn, n);
+      return NodeResult::kFailed;
     }
+    node_fields(rn, f, n);
+    node_params(rn, n);
+    return NodeResult::kResolved;
+  }
+
+  void unknown_plugin(const RawNode& rn, const ResolvedNode& n) {
+    std::vector<std::string> known;
+    for (const auto& [id, _] : registry_.plugins()) known.push_back(id);
+    std::string msg = rn.fields.at("plugin").loc.str() + ": node '" + rn.name +
+                      "': unknown plugin id '" + n.plugin_id + "'";
+    msg +=
+        known.empty() ? " (no plugins found on the plugin path)" : " (known: " + join(known) + ")";
+    for (const auto& e : registry_.errors()) msg += "\n  note: " + e.path + ": " + e.reason;
+    error(msg);
+    g_.unknown_plugin = true;
+  }
+
+  // rate_hz, trigger and on_error.
+  void node_fields(const RawNode& rn, std::map<std::string, YAML::Node>& f, ResolvedNode& n) {
     const auto* d = n.plugin->desc;
     if (f.count("rate_hz")) {
       double r = 0;
       // Bounded below so that the period in ns (and its multiples over a run) fit int64.
       if (!as_double(f["rate_hz"], r) || !std::isfinite(r) || r < kMinRateHz || r > kMaxRateHz)
-        errors.push_back(rn.fields.at("rate_hz").loc.str() + ": rate_hz must be a number in [" +
-                         fmt_num(kMinRateHz) + ", " + fmt_num(kMaxRateHz) + "] Hz, got " +
-                         f["rate_hz"].as<std::string>("?"));
+        error(rn.fields.at("rate_hz").loc.str() + ": rate_hz must be a number in [" +
+              fmt_num(kMinRateHz) + ", " + fmt_num(kMaxRateHz) + "] Hz, got " +
+              f["rate_hz"].as<std::string>("?"));
       else
         n.rate_hz = r;
     }
@@ -704,443 +955,339 @@ Graph resolve_graph(const RawGraph& raw, const PluginRegistry& registry,
       if (n.trigger_port < 0) {
         std::vector<std::string> ins;
         for (uint32_t i = 0; i < d->input_count; ++i) ins.push_back(d->inputs[i].name);
-        errors.push_back(rn.fields.at("trigger").loc.str() + ": trigger '" + t +
-                         "' is not an input of " + n.plugin_id + " (inputs: " + join(ins) + ")");
+        error(rn.fields.at("trigger").loc.str() + ": trigger '" + t + "' is not an input of " +
+              n.plugin_id + " (inputs: " + join(ins) + ")");
       }
     }
     if (f.count("on_error")) {
       std::string p = f["on_error"].as<std::string>("");
-      if (p == "stop")
-        n.on_error = OnError::kStop;
-      else if (p == "continue")
-        n.on_error = OnError::kContinue;
-      else if (p == "deactivate")
-        n.on_error = OnError::kDeactivate;
+      if (auto pol = parse_on_error(p))
+        n.on_error = *pol;
       else
-        errors.push_back(rn.fields.at("on_error").loc.str() +
-                         ": on_error must be stop, continue or deactivate, not '" + p + "'");
+        error(rn.fields.at("on_error").loc.str() +
+              ": on_error must be stop, continue or deactivate, not '" + p + "'");
     }
-    // ---- parameters against the plugin's schema
+  }
+
+  // ---- parameters against the plugin's schema
+
+  void node_params(const RawNode& rn, ResolvedNode& n) {
+    const auto* d = n.plugin->desc;
     for (const auto& [k, v] : rn.params) {
       bool known = false;
       for (uint32_t i = 0; i < d->param_count; ++i) known |= (k == d->params[i].name);
       if (!known) {
         std::vector<std::string> names;
         for (uint32_t i = 0; i < d->param_count; ++i) names.push_back(d->params[i].name);
-        errors.push_back(
-            v.loc.str() + ": node '" + rn.name + "': unknown parameter '" + k + "' for " +
-            n.plugin_id +
-            (names.empty() ? " (it takes none)" : " (expected one of: " + join(names) + ")"));
+        error(v.loc.str() + ": node '" + rn.name + "': unknown parameter '" + k + "' for " +
+              n.plugin_id +
+              (names.empty() ? " (it takes none)" : " (expected one of: " + join(names) + ")"));
       }
     }
     n.params.resize(d->param_count);
-    for (uint32_t i = 0; i < d->param_count; ++i) {
-      const auto& pd = d->params[i];
-      pel_param_value_t& out = n.params[i];
-      out = pel_param_value_t{};
-      out.type = pd.type;
-      YAML::Node val;
-      Location vloc = rn.loc;
-      std::string base = fs::path(raw.file).parent_path().string();
-      auto it = rn.params.find(pd.name);
-      if (it != rn.params.end()) {
-        val = expand_node(it->second.value, g.vars, it->second.loc, errors);
-        vloc = it->second.loc;
-        base = it->second.base_dir;
-      } else if (pd.default_yaml) {
-        try {
-          val = YAML::Load(pd.default_yaml);
-        } catch (...) {
-          errors.push_back(std::string(n.plugin->library->path) + ": plugin " + n.plugin_id +
-                           " declares an unparsable default for '" + pd.name + "'");
-          continue;
-        }
-      } else {
-        if (pd.flags & PEL_PARAM_REQUIRED)
-          errors.push_back(
-              rn.loc.str() + ": node '" + rn.name + "': required parameter '" + pd.name + "' (" +
+    for (uint32_t i = 0; i < d->param_count; ++i) param(rn, d->params[i], n, n.params[i]);
+  }
+
+  // The value of one parameter: set in the graph, the plugin's default, or missing.
+  void param(const RawNode& rn, const pel_param_descriptor_t& pd, ResolvedNode& n,
+             pel_param_value_t& out) {
+    out = pel_param_value_t{};
+    out.type = pd.type;
+    YAML::Node val;
+    Location vloc = rn.loc;
+    std::string base = fs::path(raw_.file).parent_path().string();
+    auto it = rn.params.find(pd.name);
+    if (it != rn.params.end()) {
+      val = expand(it->second);
+      vloc = it->second.loc;
+      base = it->second.base_dir;
+    } else if (pd.default_yaml) {
+      try {
+        val = YAML::Load(pd.default_yaml);
+      } catch (...) {
+        error(std::string(n.plugin->library->path) + ": plugin " + n.plugin_id +
+              " declares an unparsable default for '" + pd.name + "'");
+        return;
+      }
+    } else {
+      if (pd.flags & PEL_PARAM_REQUIRED)
+        error(rn.loc.str() + ": node '" + rn.name + "': required parameter '" + pd.name + "' (" +
               type_name(pd.type) +
               (pd.description && *pd.description ? ": " + std::string(pd.description) : "") +
               ") is missing");
-        continue;
-      }
-      std::string where = vloc.str() + ": node '" + rn.name + "': parameter '" + pd.name + "'";
-      auto range_ok = [&](double x) {
-        if (!std::isfinite(x)) {
-          errors.push_back(where + " must be finite, got " + fmt_num(x));
-          return false;
-        }
-        if (((pd.flags & PEL_PARAM_HAS_MIN) && x < pd.min) ||
-            ((pd.flags & PEL_PARAM_HAS_MAX) && x > pd.max)) {
-          errors.push_back(where + " = " + fmt_num(x) + " is out of range [" +
-                           ((pd.flags & PEL_PARAM_HAS_MIN) ? fmt_num(pd.min) : "-inf") + ", " +
-                           ((pd.flags & PEL_PARAM_HAS_MAX) ? fmt_num(pd.max) : "inf") + "]" +
-                           (pd.unit && *pd.unit ? std::string(" ") + pd.unit : ""));
-          return false;
-        }
-        return true;
-      };
-      bool ok = true;
-      switch (pd.type) {
-        case PEL_PARAM_BOOL: {
-          bool b;
-          if (!val.IsScalar() || !as_bool(val, b)) {
-            errors.push_back(where + " must be true or false");
-            ok = false;
-          } else
-            out.i = b;
-          break;
-        }
-        case PEL_PARAM_INT: {
-          double x;
-          if (!as_double(val, x) || std::floor(x) != x) {
-            errors.push_back(where + " must be an integer");
-            ok = false;
-          } else if (range_ok(x))
-            out.i = int64_t(x);
-          else
-            ok = false;
-          break;
-        }
-        case PEL_PARAM_DOUBLE: {
-          double x;
-          if (!as_double(val, x)) {
-            errors.push_back(where + " must be a number");
-            ok = false;
-          } else if (range_ok(x))
-            out.d = x;
-          else
-            ok = false;
-          break;
-        }
-        case PEL_PARAM_STRING:
-        case PEL_PARAM_PATH: {
-          if (!val.IsScalar() && !val.IsNull()) {
-            errors.push_back(where + " must be a string");
-            ok = false;
-            break;
-          }
-          std::string s = val.IsNull() ? "" : val.Scalar();
-          if (pd.type == PEL_PARAM_PATH && !s.empty()) {
-            fs::path p = s;
-            if (p.is_relative()) p = fs::path(base) / p;
-            s = p.lexically_normal().string();
-            // A required path of a node is an input it reads (a scenario, a vessel file):
-            // "valid" must not be said of a graph that cannot start. (A transport's
-            // required folder may be created by it, so transports are not checked.)
-            std::error_code pec;
-            const bool is_transport = raw.transport && &rn == &*raw.transport;
-            if ((pd.flags & PEL_PARAM_REQUIRED) && !is_transport && !fs::exists(p, pec)) {
-              errors.push_back(where + ": '" + s + "' not found" +
-                               (pec ? " (" + pec.message() + ")" : ""));
-              ok = false;
-            }
-          }
-          n.strings.push_back(std::make_shared<const std::string>(s));
-          out.s = n.strings.back()->c_str();
-          break;
-        }
-        case PEL_PARAM_DOUBLE_ARRAY: {
-          if (!val.IsSequence()) {
-            errors.push_back(where + " must be a list of numbers");
-            ok = false;
-            break;
-          }
-          std::vector<double> a;
-          for (auto x : val) {
-            double v;
-            if (!as_double(x, v)) {
-              errors.push_back(where + " must contain only numbers");
-              ok = false;
-              break;
-            }
-            if (!range_ok(v)) {
-              ok = false;
-              break;
-            }
-            a.push_back(v);
-          }
-          n.arrays.push_back(std::make_shared<const std::vector<double>>(a));
-          out.array = n.arrays.back()->data();
-          out.array_count = uint32_t(a.size());
-          break;
-        }
-        case PEL_PARAM_YAML: {
-          n.strings.push_back(std::make_shared<const std::string>(YAML::Dump(val)));
-          out.s = n.strings.back()->c_str();
-          break;
-        }
-        default:
-          errors.push_back(where + ": plugin declares an unknown parameter type");
-          ok = false;
-      }
-      if (ok) {
-        out.is_set = 1;
-        n.param_text[pd.name] = to_yaml_text(val);
-      }
+      return;
     }
-    return 1;
-  };
-  for (const auto& rn : raw.nodes) {
-    ResolvedNode n;
-    int r = resolve_node(rn, n);
-    if (r == 0) disabled.push_back(rn.name);
-    if (r <= 0) continue;
-    if (auto it = rn.fields.find("process"); it != rn.fields.end()) {
-      YAML::Node v = expand_node(it->second.value, g.vars, it->second.loc, errors);
-      std::string pn = v.as<std::string>("");
-      auto pit = std::find(g.processes.begin(), g.processes.end(), pn);
-      if (g.processes.empty())
-        errors.push_back(it->second.loc.str() + ": node '" + rn.name + "' is placed in process '" +
-                         pn + "' but the graph declares no 'processes'");
-      else if (pit == g.processes.end())
-        errors.push_back(it->second.loc.str() + ": node '" + rn.name + "': unknown process '" + pn +
-                         "' (processes: " + join(g.processes) + ")");
-      else
-        n.process = size_t(pit - g.processes.begin());
+    ParamCheck c{errors_, pd, vloc.str() + ": node '" + rn.name + "': parameter '" + pd.name + "'"};
+    const bool is_transport = raw_.transport && &rn == &*raw_.transport;
+    if (c.value(val, base, is_transport, n, out)) {
+      out.is_set = 1;
+      n.param_text[pd.name] = to_yaml_text(val);
     }
-    index[n.name] = tmp.size();
-    raws.push_back(&rn);
-    tmp.push_back(std::move(n));
   }
 
   // ---- connections
-  auto parse_end = [&](const Sourced& s, bool output, size_t& node, size_t& port) -> int {
-    YAML::Node v = expand_node(s.value, g.vars, s.loc, errors);
-    std::string text = v.as<std::string>("");
+
+  // Resolves "node.port" to indices. Returns kResolved, kDisabled (an end on a
+  // disabled node: the connection is dropped) or kFailed (error reported).
+  NodeResult parse_end(const Sourced& s, bool output, size_t& node, size_t& port) {
+    std::string text = expand(s).as<std::string>("");
     auto dot = text.find('.');
     if (dot == std::string::npos || dot == 0 || dot + 1 == text.size()) {
-      errors.push_back(s.loc.str() + ": '" + text + "' must be node.port");
-      return -1;
+      error(s.loc.str() + ": '" + text + "' must be node.port");
+      return NodeResult::kFailed;
     }
     std::string nn = text.substr(0, dot), pn = text.substr(dot + 1);
-    if (std::find(disabled.begin(), disabled.end(), nn) != disabled.end()) return 0;  // dropped
-    auto it = index.find(nn);
-    if (it == index.end()) {
-      bool exists = std::any_of(raw.nodes.begin(), raw.nodes.end(),
+    if (std::find(disabled_.begin(), disabled_.end(), nn) != disabled_.end())
+      return NodeResult::kDisabled;
+    auto it = index_.find(nn);
+    if (it == index_.end()) {
+      bool exists = std::any_of(raw_.nodes.begin(), raw_.nodes.end(),
                                 [&](const RawNode& r) { return r.name == nn; });
-      if (!exists) errors.push_back(s.loc.str() + ": no node named '" + nn + "'");
-      return -1;
+      if (!exists) error(s.loc.str() + ": no node named '" + nn + "'");
+      return NodeResult::kFailed;
     }
     node = it->second;
-    const auto* d = tmp[node].plugin->desc;
+    const auto* d = tmp_[node].plugin->desc;
     uint32_t count = output ? d->output_count : d->input_count;
     const pel_port_descriptor_t* ports = output ? d->outputs : d->inputs;
     for (uint32_t i = 0; i < count; ++i)
       if (pn == ports[i].name) {
         port = i;
-        return 1;
+        return NodeResult::kResolved;
       }
     std::vector<std::string> names;
     for (uint32_t i = 0; i < count; ++i) names.push_back(ports[i].name);
-    errors.push_back(s.loc.str() + ": '" + pn + "' is not an " + (output ? "output" : "input") +
-                     " of node '" + nn + "' (" + tmp[node].plugin_id + " " +
-                     (output ? "outputs" : "inputs") + ": " +
-                     (names.empty() ? "none" : join(names)) + ")");
-    return -1;
-  };
-  std::map<std::pair<size_t, size_t>, Location> wired;
-  for (const auto& rc : raw.connections) {
+    error(s.loc.str() + ": '" + pn + "' is not an " + (output ? "output" : "input") + " of node '" +
+          nn + "' (" + tmp_[node].plugin_id + " " + (output ? "outputs" : "inputs") + ": " +
+          (names.empty() ? "none" : join(names)) + ")");
+    return NodeResult::kFailed;
+  }
+
+  // Marks an input wired; false (error reported) if it already is and takes one connection.
+  bool wire(size_t node, size_t port, const Location& loc) {
+    const auto& in = tmp_[node].plugin->desc->inputs[port];
+    auto key = std::make_pair(node, port);
+    if (wired_.count(key) && !(in.flags & PEL_PORT_MULTIPLE)) {
+      error(loc.str() + ": input " + tmp_[node].name + "." + in.name + " is already wired at " +
+            wired_[key].str() + " (an input takes one connection)");
+      return false;
+    }
+    wired_[key] = loc;
+    return true;
+  }
+
+  void connections() {
+    for (const auto& rc : raw_.connections) connection(rc);
+  }
+
+  void connection(const RawConnection& rc) {
     if (rc.enabled) {
       bool en = true;
-      YAML::Node v = expand_node(rc.enabled->value, g.vars, rc.enabled->loc, errors);
-      if (!as_bool(v, en))
-        errors.push_back(rc.enabled->loc.str() + ": 'enabled' must be true or false");
-      if (!en) continue;
+      if (!as_bool(expand(*rc.enabled), en))
+        error(rc.enabled->loc.str() + ": 'enabled' must be true or false");
+      if (!en) return;
     }
     ResolvedConnection c;
     c.loc = rc.loc;
-    int a = parse_end(rc.from, true, c.from_node, c.from_port);
-    int b = parse_end(rc.to, false, c.to_node, c.to_port);
-    if (a <= 0 || b <= 0) continue;
+    NodeResult a = parse_end(rc.from, true, c.from_node, c.from_port);
+    NodeResult b = parse_end(rc.to, false, c.to_node, c.to_port);
+    if (a != NodeResult::kResolved || b != NodeResult::kResolved) return;
     if (rc.delay) {
       bool dl = false;
-      if (!as_bool(expand_node(rc.delay->value, g.vars, rc.delay->loc, errors), dl))
-        errors.push_back(rc.delay->loc.str() + ": 'delay' must be true or false");
+      if (!as_bool(expand(*rc.delay), dl))
+        error(rc.delay->loc.str() + ": 'delay' must be true or false");
       c.delay = dl;
     }
-    const auto& out = tmp[c.from_node].plugin->desc->outputs[c.from_port];
-    const auto& in = tmp[c.to_node].plugin->desc->inputs[c.to_port];
-    c.text = tmp[c.from_node].name + "." + out.name + " -> " + tmp[c.to_node].name + "." + in.name;
+    const auto& out = tmp_[c.from_node].plugin->desc->outputs[c.from_port];
+    const auto& in = tmp_[c.to_node].plugin->desc->inputs[c.to_port];
+    c.text =
+        tmp_[c.from_node].name + "." + out.name + " -> " + tmp_[c.to_node].name + "." + in.name;
     if (std::string(out.schema) != in.schema || out.schema_version != in.schema_version) {
-      errors.push_back(rc.loc.str() + ": type mismatch on " + c.text + ": output is " + out.schema +
-                       "/" + std::to_string(out.schema_version) + ", input expects " + in.schema +
-                       "/" + std::to_string(in.schema_version));
-      continue;
+      error(rc.loc.str() + ": type mismatch on " + c.text + ": output is " + out.schema + "/" +
+            std::to_string(out.schema_version) + ", input expects " + in.schema + "/" +
+            std::to_string(in.schema_version));
+      return;
     }
-    auto key = std::make_pair(c.to_node, c.to_port);
-    if (wired.count(key) && !(in.flags & PEL_PORT_MULTIPLE)) {
-      errors.push_back(rc.loc.str() + ": input " + tmp[c.to_node].name + "." + in.name +
-                       " is already wired at " + wired[key].str() +
-                       " (an input takes one connection)");
-      continue;
-    }
-    wired[key] = rc.loc;
-    if (rc.qos) {
-      YAML::Node q = expand_node(rc.qos->value, g.vars, rc.qos->loc, errors);
-      std::string where = rc.qos->loc.str() + ": qos of " + c.text;
-      if (!q.IsMap()) {
-        errors.push_back(where +
-                         " must be a mapping {reliability, history_depth, deadline_s, "
-                         "liveliness_s}");
-      } else {
-        check_keys(rc.qos->value, rc.qos->loc.file,
-                   {"reliability", "history_depth", "deadline_s", "liveliness_s"}, "'qos'", errors);
-        if (auto r = q["reliability"]) {
-          std::string v = r.as<std::string>("");
-          if (v == "reliable" || v == "best_effort")
-            c.qos.reliable = v == "reliable";
-          else
-            errors.push_back(where + ": reliability must be 'reliable' or 'best_effort', not '" +
-                             v + "'");
-        }
-        double x = 0;
-        if (auto h = q["history_depth"]) {
-          if (!as_double(h, x) || std::floor(x) != x || x < 0 || x > 1e6)
-            errors.push_back(where +
-                             ": history_depth must be an integer in [0, 1e6] (0 = keep all)");
-          else
-            c.qos.history_depth = uint32_t(x);
-        }
-        if (auto d = q["deadline_s"]) {
-          if (!as_double(d, x) || !std::isfinite(x) || x < 0)
-            errors.push_back(where + ": deadline_s must be a finite number >= 0 s (0 = none)");
-          else
-            c.qos.deadline_s = x;
-        }
-        if (auto l = q["liveliness_s"]) {
-          if (!as_double(l, x) || !std::isfinite(x) || x < 0)
-            errors.push_back(where +
-                             ": liveliness_s must be a finite number >= 0 s (0 = infinite)");
-          else
-            c.qos.liveliness_s = x;
-        }
-      }
-    }
+    if (!wire(c.to_node, c.to_port, rc.loc)) return;
+    if (rc.qos) qos(*rc.qos, c);
     if (rc.topic) {
-      YAML::Node t = expand_node(rc.topic->value, g.vars, rc.topic->loc, errors);
+      YAML::Node t = expand(*rc.topic);
       static const std::regex topic_re("[A-Za-z_][A-Za-z0-9_]*(/[A-Za-z_][A-Za-z0-9_]*)*");
       c.topic = t.as<std::string>("");
       if (!std::regex_match(c.topic, topic_re))
-        errors.push_back(rc.topic->loc.str() + ": topic '" + c.topic +
-                         "' must be '/'-separated identifiers, e.g. pelorus/fig4/tracks");
+        error(rc.topic->loc.str() + ": topic '" + c.topic +
+              "' must be '/'-separated identifiers, e.g. pelorus/fig4/tracks");
     } else {
-      c.topic = "pelorus/" + g.topic_name + "/" + tmp[c.from_node].name + "/" + out.name + "/" +
-                tmp[c.to_node].name + "/" + in.name;
+      c.topic = "pelorus/" + g_.topic_name + "/" + tmp_[c.from_node].name + "/" + out.name + "/" +
+                tmp_[c.to_node].name + "/" + in.name;
     }
-    g.connections.push_back(c);
+    g_.connections.push_back(c);
   }
+
+  void qos(const Sourced& s, ResolvedConnection& c) {
+    YAML::Node q = expand(s);
+    std::string where = s.loc.str() + ": qos of " + c.text;
+    if (!q.IsMap()) {
+      error(where + " must be a mapping {reliability, history_depth, deadline_s, liveliness_s}");
+      return;
+    }
+    check_keys(s.value, s.loc.file, {"reliability", "history_depth", "deadline_s", "liveliness_s"},
+               "'qos'", errors_);
+    if (auto r = q["reliability"]) {
+      std::string v = r.as<std::string>("");
+      if (v == "reliable" || v == "best_effort")
+        c.qos.reliable = v == "reliable";
+      else
+        error(where + ": reliability must be 'reliable' or 'best_effort', not '" + v + "'");
+    }
+    double x = 0;
+    if (auto h = q["history_depth"]) {
+      if (!as_double(h, x) || std::floor(x) != x || x < 0 || x > 1e6)
+        error(where + ": history_depth must be an integer in [0, 1e6] (0 = keep all)");
+      else
+        c.qos.history_depth = uint32_t(x);
+    }
+    if (auto d = q["deadline_s"]) {
+      if (!as_double(d, x) || !std::isfinite(x) || x < 0)
+        error(where + ": deadline_s must be a finite number >= 0 s (0 = none)");
+      else
+        c.qos.deadline_s = x;
+    }
+    if (auto l = q["liveliness_s"]) {
+      if (!as_double(l, x) || !std::isfinite(x) || x < 0)
+        error(where + ": liveliness_s must be a finite number >= 0 s (0 = infinite)");
+      else
+        c.qos.liveliness_s = x;
+    }
+  }
+
   // Each crossing connection needs a topic of its own: the lockstep counts samples per topic.
-  {
+  void unique_topics() {
     std::map<std::string, const ResolvedConnection*> topics;
-    for (const auto& c : g.connections) {
+    for (const auto& c : g_.connections) {
       if (c.topic.find("/_") != std::string::npos)
-        errors.push_back(c.loc.str() + ": topic '" + c.topic +
-                         "': levels starting with '_' are reserved for the host");
+        error(c.loc.str() + ": topic '" + c.topic +
+              "': levels starting with '_' are reserved for the host");
       auto [it, fresh] = topics.emplace(c.topic, &c);
       if (!fresh)
-        errors.push_back(c.loc.str() + ": topic '" + c.topic + "' is already used by " +
-                         it->second->text + " (" + it->second->loc.str() + ")");
+        error(c.loc.str() + ": topic '" + c.topic + "' is already used by " + it->second->text +
+              " (" + it->second->loc.str() + ")");
     }
   }
+
   // ---- placement: a connection between processes needs a transport
-  if (raw.transport) {
-    ResolvedNode t;
-    if (resolve_node(*raw.transport, t) > 0) {
-      if (t.plugin->desc->kind != PEL_KIND_TRANSPORT)
-        errors.push_back(raw.transport->fields.at("plugin").loc.str() + ": plugin '" + t.plugin_id +
-                         "' is not a transport (its kind is not 'transport')");
-      else
-        g.transport = std::move(t);
+  void placement() {
+    if (raw_.transport) {
+      ResolvedNode t;
+      if (resolve_node(*raw_.transport, t) == NodeResult::kResolved) {
+        if (t.plugin->desc->kind != PEL_KIND_TRANSPORT)
+          error(raw_.transport->fields.at("plugin").loc.str() + ": plugin '" + t.plugin_id +
+                "' is not a transport (its kind is not 'transport')");
+        else
+          g_.transport = std::move(t);
+      }
     }
-  }
-  if (!g.processes.empty() && !raw.transport) {
-    for (const auto& c : g.connections)
-      if (tmp[c.from_node].process != tmp[c.to_node].process) {
-        errors.push_back(c.loc.str() + ": connection " + c.text + " crosses processes '" +
-                         g.processes[tmp[c.from_node].process] + "' -> '" +
-                         g.processes[tmp[c.to_node].process] +
-                         "' but the graph has no 'transport' (e.g. transport: {plugin: "
-                         "org.pelorus.dds})");
+    if (g_.processes.empty() || raw_.transport) return;
+    for (const auto& c : g_.connections)
+      if (tmp_[c.from_node].process != tmp_[c.to_node].process) {
+        error(c.loc.str() + ": connection " + c.text + " crosses processes '" +
+              g_.processes[tmp_[c.from_node].process] + "' -> '" +
+              g_.processes[tmp_[c.to_node].process] +
+              "' but the graph has no 'transport' (e.g. transport: {plugin: org.pelorus.dds})");
         break;
       }
   }
+
   // ---- play: recorded topics into inputs (the recording is read when the run starts)
-  if (raw.play) {
-    const Sourced& ps = *raw.play;
-    YAML::Node pl = expand_node(ps.value, g.vars, ps.loc, errors);
+  void play() {
+    if (!raw_.play) return;
+    const Sourced& ps = *raw_.play;
+    YAML::Node pl = expand(ps);
     if (!pl.IsMap() || !pl["file"] || !pl["topics"] || !pl["topics"].IsSequence()) {
-      errors.push_back(ps.loc.str() +
-                       ": 'play' must be {file: RECORDING.mcap, topics: [{topic: /node/port, to: "
-                       "node.input}, ...]}");
-    } else {
-      check_keys(ps.value, ps.loc.file, {"file", "topics"}, "'play'", errors);
-      fs::path f = pl["file"].as<std::string>("");
-      if (f.is_relative()) f = fs::path(ps.base_dir) / f;
-      g.play_file = f.lexically_normal().string();
-      g.play_loc = ps.loc;
-      size_t k = 0;
-      for (auto t : pl["topics"]) {
-        const YAML::Node raw_t = ps.value["topics"][k++];
-        Location tl = loc_of(ps.loc.file, raw_t);
-        if (!t.IsMap() || !t["topic"] || !t["to"]) {
-          errors.push_back(tl.str() + ": a played topic is {topic: /node/port, to: node.input}");
-          continue;
-        }
-        check_keys(raw_t, ps.loc.file, {"topic", "to"}, "a played topic", errors);
-        PlayRoute r;
-        r.topic = t["topic"].as<std::string>("");
-        r.loc = tl;
-        size_t node = 0, port = 0;
-        if (parse_end(Sourced{t["to"], tl, ps.base_dir}, false, node, port) <= 0) continue;
-        r.to_node = node;
-        r.to_port = uint32_t(port);
-        const auto& in = tmp[node].plugin->desc->inputs[port];
-        auto key = std::make_pair(node, port);
-        if (wired.count(key) && !(in.flags & PEL_PORT_MULTIPLE)) {
-          errors.push_back(tl.str() + ": input " + tmp[node].name + "." + in.name +
-                           " is already wired at " + wired[key].str() +
-                           " (an input takes one connection)");
-          continue;
-        }
-        wired[key] = tl;
-        g.play.push_back(r);
+      error(ps.loc.str() +
+            ": 'play' must be {file: RECORDING.mcap, topics: [{topic: /node/port, to: "
+            "node.input}, ...]}");
+      return;
+    }
+    check_keys(ps.value, ps.loc.file, {"file", "topics"}, "'play'", errors_);
+    fs::path f = pl["file"].as<std::string>("");
+    if (f.is_relative()) f = fs::path(ps.base_dir) / f;
+    g_.play_file = f.lexically_normal().string();
+    g_.play_loc = ps.loc;
+    size_t k = 0;
+    for (auto t : pl["topics"]) {
+      const YAML::Node raw_t = ps.value["topics"][k++];
+      Location tl = loc_of(ps.loc.file, raw_t);
+      if (!t.IsMap() || !t["topic"] || !t["to"]) {
+        error(tl.str() + ": a played topic is {topic: /node/port, to: node.input}");
+        continue;
       }
+      check_keys(raw_t, ps.loc.file, {"topic", "to"}, "a played topic", errors_);
+      PlayRoute r;
+      r.topic = t["topic"].as<std::string>("");
+      r.loc = tl;
+      size_t node = 0, port = 0;
+      if (parse_end(Sourced{t["to"], tl, ps.base_dir}, false, node, port) != NodeResult::kResolved)
+        continue;
+      r.to_node = node;
+      r.to_port = uint32_t(port);
+      if (!wire(node, port, tl)) continue;
+      g_.play.push_back(r);
     }
   }
-  for (size_t i = 0; i < tmp.size(); ++i) {
-    const auto* d = tmp[i].plugin->desc;
-    for (uint32_t p = 0; p < d->input_count; ++p)
-      if ((d->inputs[p].flags & PEL_PORT_REQUIRED) && !wired.count({i, p}))
-        errors.push_back(tmp[i].loc.str() + ": node '" + tmp[i].name + "': required input '" +
-                         d->inputs[p].name + "' (" + d->inputs[p].schema + ") is not connected");
+
+  void required_inputs() {
+    for (size_t i = 0; i < tmp_.size(); ++i) {
+      const auto* d = tmp_[i].plugin->desc;
+      for (uint32_t p = 0; p < d->input_count; ++p)
+        if ((d->inputs[p].flags & PEL_PORT_REQUIRED) && !wired_.count({i, p}))
+          error(tmp_[i].loc.str() + ": node '" + tmp_[i].name + "': required input '" +
+                d->inputs[p].name + "' (" + d->inputs[p].schema + ") is not connected");
+    }
   }
 
   // ---- cycles and order: Kahn over undelayed connections, ties by declaration order.
-  size_t n = tmp.size();
-  std::vector<std::vector<size_t>> adj(n);
-  std::vector<int> indeg(n, 0);
-  for (const auto& c : g.connections)
-    if (!c.delay && c.from_node != c.to_node) {
-      adj[c.from_node].push_back(c.to_node);
-      indeg[c.to_node]++;
-    } else if (!c.delay) {
-      errors.push_back(c.loc.str() + ": connection " + c.text +
-                       " feeds a node back into itself without 'delay: true'");
+  bool order() {
+    const size_t n = tmp_.size();
+    std::vector<std::vector<size_t>> adj(n);
+    std::vector<int> indeg(n, 0);
+    for (const auto& c : g_.connections)
+      if (!c.delay && c.from_node != c.to_node) {
+        adj[c.from_node].push_back(c.to_node);
+        indeg[c.to_node]++;
+      } else if (!c.delay) {
+        error(c.loc.str() + ": connection " + c.text +
+              " feeds a node back into itself without 'delay: true'");
+      }
+    std::vector<size_t> order;
+    std::set<std::pair<size_t, size_t>> ready;  // (declaration order, index)
+    for (size_t i = 0; i < n; ++i)
+      if (!indeg[i]) ready.insert({raws_[i]->order, i});
+    while (!ready.empty()) {
+      size_t i = ready.begin()->second;
+      ready.erase(ready.begin());
+      order.push_back(i);
+      for (size_t j : adj[i])
+        if (--indeg[j] == 0) ready.insert({raws_[j]->order, j});
     }
-  std::vector<size_t> order;
-  std::set<std::pair<size_t, size_t>> ready;  // (declaration order, index)
-  for (size_t i = 0; i < n; ++i)
-    if (!indeg[i]) ready.insert({raws[i]->order, i});
-  while (!ready.empty()) {
-    size_t i = ready.begin()->second;
-    ready.erase(ready.begin());
-    order.push_back(i);
-    for (size_t j : adj[i])
-      if (--indeg[j] == 0) ready.insert({raws[j]->order, j});
+    if (order.size() != n) {
+      report_cycle(adj);
+      return false;
+    }
+    std::vector<size_t> remap(n);
+    for (size_t k = 0; k < n; ++k) remap[order[k]] = k;
+    for (size_t k = 0; k < n; ++k) g_.nodes.push_back(std::move(tmp_[order[k]]));
+    for (auto& c : g_.connections) {
+      c.from_node = remap[c.from_node];
+      c.to_node = remap[c.to_node];
+    }
+    for (auto& r : g_.play) r.to_node = remap[r.to_node];
+    return true;
   }
-  if (order.size() != n) {
-    // Report one concrete cycle so the user sees where to put the delay.
+
+  // One concrete cycle, so that the user sees where to put the delay.
+  void report_cycle(const std::vector<std::vector<size_t>>& adj) {
+    const size_t n = tmp_.size();
     std::vector<int> state(n, 0);
     std::vector<size_t> path;
     std::function<bool(size_t)> dfs = [&](size_t u) {
@@ -1150,13 +1297,13 @@ Graph resolve_graph(const RawGraph& raw, const PluginRegistry& registry,
         if (state[v] == 1) {
           std::string cyc;
           auto it = std::find(path.begin(), path.end(), v);
-          for (; it != path.end(); ++it) cyc += tmp[*it].name + " -> ";
-          cyc += tmp[v].name;
+          for (; it != path.end(); ++it) cyc += tmp_[*it].name + " -> ";
+          cyc += tmp_[v].name;
           Location where;
-          for (const auto& c : g.connections)
+          for (const auto& c : g_.connections)
             if (!c.delay && c.from_node == u && c.to_node == v) where = c.loc;
-          errors.push_back(where.str() + ": cycle without a declared delay: " + cyc +
-                           " (mark one connection of the loop with 'delay: true')");
+          error(where.str() + ": cycle without a declared delay: " + cyc +
+                " (mark one connection of the loop with 'delay: true')");
           return true;
         }
         if (state[v] == 0 && dfs(v)) return true;
@@ -1167,41 +1314,41 @@ Graph resolve_graph(const RawGraph& raw, const PluginRegistry& registry,
     };
     for (size_t i = 0; i < n; ++i)
       if (state[i] == 0 && dfs(i)) break;
-    return g;
   }
-  std::vector<size_t> remap(n);
-  for (size_t k = 0; k < n; ++k) remap[order[k]] = k;
-  for (size_t k = 0; k < n; ++k) g.nodes.push_back(std::move(tmp[order[k]]));
-  for (auto& c : g.connections) {
-    c.from_node = remap[c.from_node];
-    c.to_node = remap[c.to_node];
-  }
-  for (auto& r : g.play) r.to_node = remap[r.to_node];
 
   // The resolved config, as recorded: deterministic text independent of includes.
-  YAML::Emitter e;
-  e << YAML::BeginMap << YAML::Key << "schema" << YAML::Value << "pelorus.graph/1";
-  // The transport's parameters are left out on purpose: the parts of a
-  // distributed run compare this text, and each host may need its own peers.
-  if (!g.processes.empty())
-    e << YAML::Key << "processes" << YAML::Value << YAML::Flow << g.processes;
-  e << YAML::Key << "nodes" << YAML::Value << YAML::BeginMap;
-  for (const auto& nd : g.nodes) {
-    e << YAML::Key << nd.name << YAML::Value << YAML::BeginMap << YAML::Key << "plugin"
-      << YAML::Value << nd.plugin_id;
-    if (nd.rate_hz > 0) e << YAML::Key << "rate_hz" << YAML::Value << nd.rate_hz;
-    if (!g.processes.empty()) e << YAML::Key << "process" << YAML::Value << g.processes[nd.process];
-    if (nd.trigger_port >= 0)
-      e << YAML::Key << "trigger" << YAML::Value << nd.plugin->desc->inputs[nd.trigger_port].name;
-    e << YAML::Key << "params" << YAML::Value << YAML::BeginMap;
-    for (const auto& [k, v] : nd.param_text) e << YAML::Key << k << YAML::Value << v;
-    e << YAML::EndMap << YAML::EndMap;
+  static std::string resolved_yaml(const Graph& g) {
+    YAML::Emitter e;
+    e << YAML::BeginMap << YAML::Key << "schema" << YAML::Value << "pelorus.graph/1";
+    // The transport's parameters are left out on purpose: the parts of a
+    // distributed run compare this text, and each host may need its own peers.
+    if (!g.processes.empty())
+      e << YAML::Key << "processes" << YAML::Value << YAML::Flow << g.processes;
+    e << YAML::Key << "nodes" << YAML::Value << YAML::BeginMap;
+    for (const auto& nd : g.nodes) {
+      e << YAML::Key << nd.name << YAML::Value << YAML::BeginMap << YAML::Key << "plugin"
+        << YAML::Value << nd.plugin_id;
+      if (nd.rate_hz > 0) e << YAML::Key << "rate_hz" << YAML::Value << nd.rate_hz;
+      if (!g.processes.empty())
+        e << YAML::Key << "process" << YAML::Value << g.processes[nd.process];
+      if (nd.trigger_port >= 0)
+        e << YAML::Key << "trigger" << YAML::Value << nd.plugin->desc->inputs[nd.trigger_port].name;
+      e << YAML::Key << "params" << YAML::Value << YAML::BeginMap;
+      for (const auto& [k, v] : nd.param_text) e << YAML::Key << k << YAML::Value << v;
+      e << YAML::EndMap << YAML::EndMap;
+    }
+    e << YAML::EndMap << YAML::Key << "connections" << YAML::Value << YAML::BeginSeq;
+    for (const auto& c : g.connections) e << c.text + (c.delay ? " (delay)" : "");
+    e << YAML::EndSeq << YAML::EndMap;
+    return e.c_str();
   }
-  e << YAML::EndMap << YAML::Key << "connections" << YAML::Value << YAML::BeginSeq;
-  for (const auto& c : g.connections) e << c.text + (c.delay ? " (delay)" : "");
-  e << YAML::EndSeq << YAML::EndMap;
-  g.resolved_yaml = e.c_str();
-  return g;
+};
+
+}  // namespace
+
+Graph resolve_graph(const RawGraph& raw, const PluginRegistry& registry,
+                    std::vector<std::string>& errors) {
+  return Resolver(raw, registry, errors).run();
 }
 
 }  // namespace pelorus::host

@@ -58,8 +58,13 @@ inline constexpr double kMinRealtimeFactor = 1e-3;
 inline constexpr double kMaxRealtimeFactor = 1e6;
 inline constexpr double kMaxSeed = 9007199254740992.0;  // 2^53: every integer exact in YAML/JSON
 
+/// The graph clock: simulated (as fast as possible or paced) or the wall clock.
+enum class ClockMode { kSim, kWall };
+const char* clock_mode_name(ClockMode m);  // "sim" | "wall", as in the config
+std::optional<ClockMode> parse_clock_mode(const std::string& s);
+
 struct ClockSettings {
-  std::string mode = "sim";    // sim | wall
+  ClockMode mode = ClockMode::kSim;
   double realtime_factor = 0;  // sim only; 0 = as fast as possible
   double duration_s = 0;       // 0 = until a node requests stop (or SIGINT)
   uint64_t seed = 1;
@@ -68,6 +73,11 @@ struct ClockSettings {
 /// What the host does when a node's call fails (the node's `on_error`).
 enum class OnError { kStop, kContinue, kDeactivate };
 const char* on_error_name(OnError e);
+std::optional<OnError> parse_on_error(const std::string& s);
+
+/// The YAML tag that makes a variable a path (`vars: {scenario: !path ../x.yaml}`):
+/// resolved relative to the file that sets it, or the working directory for --set.
+inline constexpr const char* kPathTag = "!path";
 
 struct ResolvedNode {
   std::string name;

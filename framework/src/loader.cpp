@@ -174,7 +174,7 @@ bool PluginRegistry::load_file(const std::string& path) {
     errors_.push_back({path, "refused before loading: " + why});
     return false;
   }
-  LoadGuard guard(lib->path);  // until init() and the factory have run
+  LoadGuard guard(lib->path);     // until init() and the factory have run
   boost::dll::fs::error_code ec;  // std::error_code where BOOST_DLL_USE_STD_FS is set
   lib->lib.load(path, boost::dll::load_mode::rtld_local | boost::dll::load_mode::rtld_now, ec);
   if (ec) {

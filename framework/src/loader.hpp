@@ -5,8 +5,8 @@
 // ELF header and program headers are checked against the file (class, byte
 // order, machine, type, every segment inside the file), so a truncated or
 // overwritten .so is refused naming the file and what is wrong; the dynamic
-// loader's own reason is kept (Boost.DLL reports only an error code); and a fault while a library's constructors or
-// init() run ends the process with exit 3 naming the library, not a core dump.
+// loader's own reason is kept (Boost.DLL reports only an error code); and a fault while a library's
+// constructors or init() run ends the process with exit 3 naming the library, not a core dump.
 // Commands load only as many libraries (in path order) as they need.
 //
 // Libraries are never unloaded while the registry lives: instances, descriptor
@@ -17,7 +17,6 @@
 #include <pelorus/abi/plugin.h>
 
 #include <boost/dll/shared_library.hpp>
-
 #include <functional>
 #include <map>
 #include <memory>

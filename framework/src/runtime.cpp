@@ -12,6 +12,8 @@
 #include <cstring>
 #include <deque>
 #include <filesystem>
+#include <functional>
+#include <optional>
 #include <random>
 #include <set>
 #include <thread>
@@ -133,6 +135,21 @@ struct Played {
   std::shared_ptr<const MessageBuffer> msg;
 };
 
+// Why a run ends. The control flow goes by this; stop_reason is the text for the log.
+enum class StopCause {
+  kNone,
+  kRequested,        // a node called request_stop()
+  kInterrupted,      // SIGINT/SIGTERM
+  kNodeFailed,       // a call failed under on_error: stop
+  kNonFinite,        // a node published a non-finite state
+  kRecordingFailed,  // a write to the recording failed
+  kMessageFlood,     // too many messages in one tick
+  kEndOfPlayback,
+  kNoPeriodicNode,
+  kDuration,
+  kPeer  // another process of a distributed run stopped, ended or went silent
+};
+
 struct Runtime {
   Graph& g;
   std::deque<NodeRt> nodes;
@@ -146,8 +163,8 @@ struct Runtime {
   uint64_t seed = 1;
   bool stop = false;
   std::string stop_reason;
-  bool interrupted = false;  // stopped by SIGINT/SIGTERM
-  int failure = 0;           // exit code if a node failed
+  StopCause cause = StopCause::kNone;  // why the run stops (stop_reason says it in words)
+  int failure = 0;                     // exit code if a node failed
   uint64_t delivered = 0;
   // distributed runs
   const pel_transport_t* tp = nullptr;
@@ -165,10 +182,11 @@ struct Runtime {
 
   // The first failed write ends the run: a recording with a hole is worse than none.
   void recording_failed() {
-    if (failure == kExitRuntime && stop_reason.rfind("recording", 0) == 0) return;
+    if (failure == kExitRuntime && cause == StopCause::kRecordingFailed) return;
     spdlog::error("recording: {}", rec.error());
     stop = true;
     failure = kExitRuntime;
+    cause = StopCause::kRecordingFailed;
     stop_reason = "recording failed: " + rec.error();
   }
 
@@ -189,7 +207,10 @@ struct Runtime {
     const OnError pol = n.spec->on_error;
     if (pol == OnError::kStop) {
       stop = true;
-      if (!failure) stop_reason = "node '" + n.spec->name + "' " + what + " failed: " + reason;
+      if (!failure) {
+        stop_reason = "node '" + n.spec->name + "' " + what + " failed: " + reason;
+        cause = StopCause::kNodeFailed;
+      }
       failure = kExitRuntime;
       return false;
     }
@@ -214,6 +235,7 @@ struct Runtime {
         stop = true;
         failure = kExitRuntime;
         stop_reason = "more than 10 million messages in one tick (a loop of triggered nodes?)";
+        cause = StopCause::kMessageFlood;
         return;
       }
       NodeRt& n = nodes[d.node];
@@ -309,6 +331,7 @@ void h_request_stop(const pel_host_t* h, const char* reason) {
   if (!n.rt->stop) {
     n.rt->stop = true;
     n.rt->stop_reason = "node '" + n.spec->name + "' requested stop: " + (reason ? reason : "");
+    n.rt->cause = StopCause::kRequested;
   }
 }
 int h_input_connected(const pel_host_t* h, uint32_t port) {
@@ -360,6 +383,7 @@ pel_status_t h_publish(const pel_host_t* h, uint32_t port, const void* msg) {
         rt.stop = true;
         rt.failure = kExitRuntime;
         rt.stop_reason = "node '" + n.spec->name + "' published a " + err;
+        rt.cause = StopCause::kNonFinite;
       }
       return PEL_ERR_INVALID_ARGUMENT;
     }
@@ -607,76 +631,118 @@ std::shared_ptr<spdlog::logger> node_logger(const std::string& name) {
   return l;
 }
 
-}  // namespace
+// ---- the parts of a run --------------------------------------------------------------------
 
-int run_graph(Graph& g, const RunOptions& opt) {
-  g_running.store(true);  // a first SIGINT from now on ends the run cleanly
-  Runtime rt(g);
+ClockSettings effective_clock(const Graph& g, const RunOptions& opt) {
   ClockSettings clock = g.clock;
-  if (!opt.clock_mode.empty()) clock.mode = opt.clock_mode;
+  if (opt.clock_mode) clock.mode = *opt.clock_mode;
   if (opt.duration_s >= 0) clock.duration_s = opt.duration_s;
   if (opt.realtime_factor >= 0) clock.realtime_factor = opt.realtime_factor;
   if (opt.seed >= 0) clock.seed = uint64_t(opt.seed);
-  rt.wall = clock.mode == "wall";
-  rt.seed = clock.seed;
-  size_t local_proc = 0;
-  const bool distributed = !opt.process.empty();
-  if (distributed) {
-    auto it = std::find(g.processes.begin(), g.processes.end(), opt.process);
-    if (g.processes.empty()) {
-      spdlog::error("{}: --process {} given but the graph declares no 'processes'", g.file,
-                    opt.process);
-      return kExitConfig;
-    }
-    if (it == g.processes.end()) {
-      std::string all;
-      for (auto& p : g.processes) all += (all.empty() ? "" : ", ") + p;
-      spdlog::error("{}: unknown process '{}' (processes: {})", g.file, opt.process, all);
-      return kExitConfig;
-    }
-    local_proc = size_t(it - g.processes.begin());
-    bool any = std::any_of(g.nodes.begin(), g.nodes.end(),
-                           [&](const ResolvedNode& n) { return n.process == local_proc; });
-    if (!any) {
-      spdlog::error("{}: process '{}' has no nodes in this graph (all disabled?): nothing to run",
-                    g.file, opt.process);
-      return kExitConfig;
-    }
-  }
-  auto is_local = [&](size_t node) { return !distributed || g.nodes[node].process == local_proc; };
-  rt.wall_epoch = std::chrono::duration_cast<std::chrono::nanoseconds>(
-                      std::chrono::system_clock::now().time_since_epoch())
-                      .count();
+  return clock;
+}
 
-  std::string record =
-      opt.no_record ? ""
-                    : (!opt.record_path.empty() ? opt.record_path : g.record_path.value_or(""));
-  if (!record.empty() && !g.play_file.empty()) {
-    std::error_code ec;
-    if (fs_same(record, g.play_file)) {
-      spdlog::error(
-          "{}: the recording to write is the played recording {}: choose another --record",
-          g.play_loc.str(), g.play_file);
-      return kExitConfig;
-    }
+// `--process NAME`: the index of the process this run plays. kExitOk or a refusal.
+int select_process(const Graph& g, const RunOptions& opt, size_t& local_proc) {
+  auto it = std::find(g.processes.begin(), g.processes.end(), opt.process);
+  if (g.processes.empty()) {
+    spdlog::error("{}: --process {} given but the graph declares no 'processes'", g.file,
+                  opt.process);
+    return kExitConfig;
   }
-  if (!record.empty()) {
-    std::error_code ec;
-    auto parent = std::filesystem::path(record).parent_path();
-    if (!parent.empty() && !std::filesystem::create_directories(parent, ec) && ec) {
-      // The folder's own errno (EROFS, EACCES, ...), not the ENOENT fopen would report.
-      spdlog::error("cannot create the folder of the recording '{}': {}", record, ec.message());
-      return kExitRuntime;
-    }
-    std::string err;
-    if (!rt.rec.open(record, &err)) {
-      spdlog::error("{}", err);
-      return kExitRuntime;
-    }
-    rt.recording = true;
+  if (it == g.processes.end()) {
+    std::string all;
+    for (auto& p : g.processes) all += (all.empty() ? "" : ", ") + p;
+    spdlog::error("{}: unknown process '{}' (processes: {})", g.file, opt.process, all);
+    return kExitConfig;
   }
+  local_proc = size_t(it - g.processes.begin());
+  bool any = std::any_of(g.nodes.begin(), g.nodes.end(),
+                         [&](const ResolvedNode& n) { return n.process == local_proc; });
+  if (!any) {
+    spdlog::error("{}: process '{}' has no nodes in this graph (all disabled?): nothing to run",
+                  g.file, opt.process);
+    return kExitConfig;
+  }
+  return kExitOk;
+}
 
-  // ---- wiring
+// ---- recording: open the file, then declare its schemas, channels and metadata
+
+int open_recording(Runtime& rt, const Graph& g, const std::string& record) {
+  if (record.empty()) return kExitOk;
+  if (!g.play_file.empty() && fs_same(record, g.play_file)) {
+    spdlog::error("{}: the recording to write is the played recording {}: choose another --record",
+                  g.play_loc.str(), g.play_file);
+    return kExitConfig;
+  }
+  std::error_code ec;
+  auto parent = std::filesystem::path(record).parent_path();
+  if (!parent.empty() && !std::filesystem::create_directories(parent, ec) && ec) {
+    // The folder's own errno (EROFS, EACCES, ...), not the ENOENT fopen would report.
+    spdlog::error("cannot create the folder of the recording '{}': {}", record, ec.message());
+    return kExitRuntime;
+  }
+  std::string err;
+  if (!rt.rec.open(record, &err)) {
+    spdlog::error("{}", err);
+    return kExitRuntime;
+  }
+  rt.recording = true;
+  return kExitOk;
+}
+
+void declare_recording(Runtime& rt, const RunOptions& opt, const ClockSettings& clock) {
+  Graph& g = rt.g;
+  std::map<std::string, uint16_t> schema_ids;
+  for (const auto& s : all_schemas())
+    schema_ids[s.name] = rt.rec.add_schema(s.name + "/" + std::to_string(s.version), "pelorus-c",
+                                           describe_schema(s));
+  std::vector<std::string> exclude = g.record_exclude;
+  exclude.insert(exclude.end(), opt.record_exclude.begin(), opt.record_exclude.end());
+  for (auto& n : rt.nodes) {
+    if (!n.local) continue;
+    const auto* d = n.spec->plugin->desc;
+    for (uint32_t p = 0; p < d->output_count; ++p) {
+      auto& out = n.outputs[p];
+      if (!out.schema) continue;
+      std::string topic = "/" + n.spec->name + "/" + d->outputs[p].name;
+      bool skip = false;
+      for (const auto& x : exclude) skip |= fnmatch(x.c_str(), topic.c_str(), 0) == 0;
+      if (skip) {
+        spdlog::debug("not recording {} (record_exclude)", topic);
+        continue;
+      }
+      out.recorded = true;
+      out.channel = rt.rec.add_channel(schema_ids[out.schema->name],
+                                       "/" + n.spec->name + "/" + d->outputs[p].name, "pelorus-c",
+                                       {{"node", n.spec->name}, {"plugin", n.spec->plugin_id}});
+    }
+  }
+  std::map<std::string, std::string> meta{{"config", g.resolved_yaml},
+                                          {"seed", std::to_string(clock.seed)},
+                                          {"clock", clock_mode_name(clock.mode)},
+                                          {"host_version", PELORUS_VERSION}};
+  for (auto& n : rt.nodes)
+    if (n.local)
+      meta["plugin." + n.spec->name] = n.spec->plugin_id + " " + n.spec->plugin->desc->version;
+  if (!opt.process.empty()) meta["process"] = opt.process;
+  rt.rec.add_metadata("pelorus.run", meta);
+  if (!rt.readers.empty()) {
+    uint16_t ls =
+        rt.rec.add_schema("pelorus.LinkStatus", "jsonschema",
+                          R"({"type":"object","properties":{"time_ns":{"type":"integer"},)"
+                          R"("connection":{"type":"string"},"topic":{"type":"string"},)"
+                          R"("status":{"enum":["lost","alive"]},"matched":{"type":"integer"}}})");
+    rt.link_channel = rt.rec.add_channel(ls, "/_pelorus/links", "json", {});
+  }
+}
+
+// ---- wiring: routes of every output, remote ends of crossing connections
+
+// Returns true if a connection crosses processes.
+bool wire(Runtime& rt, const std::function<bool(size_t)>& is_local, bool distributed) {
+  Graph& g = rt.g;
   for (size_t i = 0; i < g.nodes.size(); ++i) {
     NodeRt& n = rt.nodes.emplace_back();
     n.spec = &g.nodes[i];
@@ -716,155 +782,11 @@ int run_graph(Graph& g, const RunOptions& opt) {
     if (to_here) rt.nodes[c.to_node].input_connected[c.to_port] = 1;
     crosses |= distributed && g.nodes[c.from_node].process != g.nodes[c.to_node].process;
   }
-  // Open-loop replay: every message of the played topics, in recorded order.
-  if (!g.play_file.empty()) {
-    McapReader reader;
-    std::string err;
-    if (!reader.open(g.play_file, &err)) {
-      spdlog::error("{}: play: {}", g.play_loc.str(), err);
-      return kExitRuntime;
-    }
-    // Channels are known only once the records have been read: one pass for them first.
-    uint64_t first_log = UINT64_MAX;
-    if (!reader.for_each([&](const McapMessage& m) { first_log = std::min(first_log, m.log_time); },
-                         &err)) {
-      spdlog::error("{}: play: {} is damaged: {}", g.play_loc.str(), g.play_file, err);
-      return kExitRuntime;
-    }
-    std::map<uint16_t, std::vector<size_t>> routes;  // channel -> play routes
-    // A wall-clock recording counts from the Unix epoch: play it from its first message.
-    int64_t base = 0;
-    if (auto md = reader.metadata().find("pelorus.run"); md != reader.metadata().end()) {
-      auto ck = md->second.find("clock");
-      if (ck != md->second.end() && ck->second == "wall" && first_log != UINT64_MAX) {
-        base = int64_t(first_log);
-        spdlog::info("play: {} was recorded on the wall clock; played from its first message",
-                     g.play_file);
-      }
-    }
-    for (size_t i = 0; i < g.play.size(); ++i) {
-      const auto& r = g.play[i];
-      if (!is_local(r.to_node)) continue;  // played by the process that runs the node
-      const auto& in = rt.nodes[r.to_node].spec->plugin->desc->inputs[r.to_port];
-      const std::string want = std::string(in.schema) + "/" + std::to_string(in.schema_version);
-      bool found = false;
-      for (const auto& [id, ch] : reader.channels()) {
-        if (ch.topic != r.topic) continue;
-        found = true;
-        const std::string have = reader.schemas().count(ch.schema_id)
-                                     ? reader.schemas().at(ch.schema_id).name
-                                     : std::string("?");
-        if (have != want) {
-          spdlog::error("{}: play: topic {} in {} is {}, but {}.{} expects {}", r.loc.str(),
-                        r.topic, g.play_file, have, rt.nodes[r.to_node].spec->name, in.name, want);
-          return kExitConfig;
-        }
-        routes[id].push_back(i);
-      }
-      if (!found) {
-        std::string topics;
-        for (const auto& [id, ch] : reader.channels()) topics += " " + ch.topic;
-        spdlog::error("{}: play: no topic {} in {} (it has:{})", r.loc.str(), r.topic, g.play_file,
-                      topics);
-        return kExitConfig;
-      }
-    }
-    size_t bad = 0;
-    bool ok = reader.for_each(
-        [&](const McapMessage& m) {
-          auto it = routes.find(m.channel);
-          if (it == routes.end()) return;
-          for (size_t ri : it->second) {
-            const auto& r = g.play[ri];
-            const auto& in = rt.nodes[r.to_node].spec->plugin->desc->inputs[r.to_port];
-            const Schema* schema = find_schema(in.schema);
-            auto buf = std::make_shared<MessageBuffer>();
-            std::string e;
-            if (!schema || !deserialise(*schema, m.data, m.size, *buf, &e)) {
-              if (bad++ < 5)
-                spdlog::warn("play: {} message {} at {} ns skipped: {}", r.topic, m.sequence,
-                             m.log_time, schema ? e : "schema unknown to this host");
-              continue;
-            }
-            rt.played.push_back({int64_t(m.log_time) - base, ri, std::move(buf)});
-          }
-        },
-        &err);
-    if (!ok) {
-      spdlog::error("{}: play: {} is damaged: {}", g.play_loc.str(), g.play_file, err);
-      return kExitRuntime;
-    }
-    if (bad) spdlog::warn("play: {} malformed messages skipped", bad);
-    std::stable_sort(rt.played.begin(), rt.played.end(),
-                     [](const Played& a, const Played& b) { return a.time_ns < b.time_ns; });
-    for (const auto& r : g.play)
-      if (is_local(r.to_node)) rt.nodes[r.to_node].input_connected[r.to_port] = 1;
-    spdlog::info("play: {} messages from {}", rt.played.size(), g.play_file);
-  }
+  return crosses;
+}
 
-  // Processes that share this run: the lockstep waits for all of them.
-  std::vector<size_t> peers;
-  if (distributed)
-    for (size_t p = 0; p < g.processes.size(); ++p) {
-      if (p == local_proc) continue;
-      bool used = false;
-      for (const auto& nd : g.nodes) used |= nd.process == p;
-      if (used) peers.push_back(p);
-    }
-  if (distributed && (crosses || !peers.empty()) && !g.transport) {
-    spdlog::error("{}: the graph places nodes in several processes but has no 'transport'", g.file);
-    return kExitConfig;
-  }
-  if (rt.recording) {
-    std::map<std::string, uint16_t> schema_ids;
-    for (const auto& s : all_schemas())
-      schema_ids[s.name] = rt.rec.add_schema(s.name + "/" + std::to_string(s.version), "pelorus-c",
-                                             describe_schema(s));
-    std::vector<std::string> exclude = g.record_exclude;
-    exclude.insert(exclude.end(), opt.record_exclude.begin(), opt.record_exclude.end());
-    for (auto& n : rt.nodes) {
-      if (!n.local) continue;
-      const auto* d = n.spec->plugin->desc;
-      for (uint32_t p = 0; p < d->output_count; ++p) {
-        auto& out = n.outputs[p];
-        if (!out.schema) continue;
-        std::string topic = "/" + n.spec->name + "/" + d->outputs[p].name;
-        bool skip = false;
-        for (const auto& x : exclude) skip |= fnmatch(x.c_str(), topic.c_str(), 0) == 0;
-        if (skip) {
-          spdlog::debug("not recording {} (record_exclude)", topic);
-          continue;
-        }
-        out.recorded = true;
-        out.channel = rt.rec.add_channel(schema_ids[out.schema->name],
-                                         "/" + n.spec->name + "/" + d->outputs[p].name, "pelorus-c",
-                                         {{"node", n.spec->name}, {"plugin", n.spec->plugin_id}});
-      }
-    }
-    std::map<std::string, std::string> meta{{"config", g.resolved_yaml},
-                                            {"seed", std::to_string(clock.seed)},
-                                            {"clock", clock.mode},
-                                            {"host_version", PELORUS_VERSION}};
-    for (auto& n : rt.nodes)
-      if (n.local)
-        meta["plugin." + n.spec->name] = n.spec->plugin_id + " " + n.spec->plugin->desc->version;
-    if (distributed) meta["process"] = opt.process;
-    rt.rec.add_metadata("pelorus.run", meta);
-    if (!rt.readers.empty()) {
-      uint16_t ls =
-          rt.rec.add_schema("pelorus.LinkStatus", "jsonschema",
-                            R"({"type":"object","properties":{"time_ns":{"type":"integer"},)"
-                            R"("connection":{"type":"string"},"topic":{"type":"string"},)"
-                            R"("status":{"enum":["lost","alive"]},"matched":{"type":"integer"}}})");
-      rt.link_channel = rt.rec.add_channel(ls, "/_pelorus/links", "json", {});
-    }
-  }
-  if (rt.recording && rt.rec.failed()) {
-    spdlog::error("recording: {}", rt.rec.error());
-    rt.rec.close();
-    return kExitRuntime;
-  }
-  for (auto& n : rt.nodes) {
+void warn_unrouted(const Runtime& rt) {
+  for (const auto& n : rt.nodes) {
     if (!n.local) continue;
     for (uint32_t p = 0; p < n.spec->plugin->desc->output_count; ++p)
       if (!n.outputs[p].schema)
@@ -873,470 +795,160 @@ int run_graph(Graph& g, const RunOptions& opt) {
             n.spec->name, n.spec->plugin->desc->outputs[p].name,
             n.spec->plugin->desc->outputs[p].schema);
   }
+}
 
-  // ---- lifecycle: create, configure, activate
-  int result = kExitOk;
-  std::vector<NodeRt*> created;
-  auto init_host = [](NodeRt& n) {
-    n.host.struct_size = sizeof(pel_host_t);
-    n.host.abi_version = PEL_ABI_VERSION_INIT;
-    n.host.host_data = &n;
-    n.host.node_name = n.spec->name.c_str();
-    n.host.log = h_log;
-    n.host.now_ns = h_now;
-    n.host.publish = h_publish;
-    n.host.get_param = h_get_param;
-    n.host.seed = h_seed;
-    n.host.request_stop = h_request_stop;
-    n.host.input_connected = h_input_connected;
-  };
-  // The transport comes up before every node (so that nothing a node publishes
-  // in activate() is lost) and goes down after all of them.
-  NodeRt tnode;
-  bool transport_active = false;
-  const bool lockstep = distributed && !rt.wall && !peers.empty();
-  rt.lockstep = lockstep;
-  // What the parts must agree on: the graph, its effective clock, and how the
-  // crossing connections are carried (not the transport's own parameters).
-  const uint64_t graph_hash = [&] {
-    std::string id = g.resolved_yaml + "\nclock " + clock.mode + " " + std::to_string(clock.seed) +
-                     " " + std::to_string(clock.duration_s) + " " +
-                     std::to_string(clock.realtime_factor) + "\nplay " + g.play_file;
-    for (const auto& c : g.connections)
-      id += "\n" + c.text + " " + c.topic + " " + std::to_string(c.qos.reliable) + " " +
-            std::to_string(c.qos.history_depth) + " " + std::to_string(c.qos.deadline_s) + " " +
-            std::to_string(c.qos.liveliness_s);
-    for (const auto& n : g.nodes)
-      id += "\n" + n.name + " " + n.plugin_id + " " + n.plugin->desc->version + " " +
-            on_error_name(n.on_error);
-    return fnv1a(id);
-  }();
-  uint32_t clock_writer = 0, clock_reader = 0;
-  auto fail_transport = [&](const std::string& what) {
-    spdlog::error("transport ({}): {}", g.transport ? g.transport->plugin_id : "-", what);
-    result = kExitRuntime;
-  };
-  if (distributed && g.transport && (crosses || !peers.empty())) {
-    tnode.spec = &*g.transport;
-    tnode.rt = &rt;
-    tnode.index = SIZE_MAX;
-    tnode.log = node_logger("transport");
-    init_host(tnode);
-    char err[512] = {0};
-    tnode.inst = tnode.spec->plugin->library->factory->create(tnode.spec->plugin_id.c_str(),
-                                                              &tnode.host, err, sizeof err);
-    if (!tnode.inst) {
-      fail_transport(std::string("cannot create: ") + err);
-    } else if (tnode.inst->configure(tnode.inst) != PEL_OK) {
-      fail_transport(std::string("configure failed: ") + tnode.inst->last_error(tnode.inst));
-      result = kExitConfig;
-    } else if (tnode.inst->activate(tnode.inst) != PEL_OK) {
-      fail_transport(std::string("activate failed: ") + tnode.inst->last_error(tnode.inst));
-    } else {
-      transport_active = true;
-      rt.tp = tnode.inst->get_extension
-                  ? static_cast<const pel_transport_t*>(
-                        tnode.inst->get_extension(tnode.inst, PEL_EXT_TRANSPORT))
-                  : nullptr;
-      if (!rt.tp || rt.tp->struct_size < sizeof(pel_transport_t))
-        fail_transport("the plugin does not provide " PEL_EXT_TRANSPORT);
+// ---- playback: every message of the played topics, in recorded order (open-loop replay)
+
+// The play routes of each channel of `reader`; kExitOk or a refusal.
+int play_routes(Runtime& rt, const McapReader& reader, const std::function<bool(size_t)>& is_local,
+                std::map<uint16_t, std::vector<size_t>>& routes) {
+  Graph& g = rt.g;
+  for (size_t i = 0; i < g.play.size(); ++i) {
+    const auto& r = g.play[i];
+    if (!is_local(r.to_node)) continue;  // played by the process that runs the node
+    const auto& in = rt.nodes[r.to_node].spec->plugin->desc->inputs[r.to_port];
+    const std::string want = std::string(in.schema) + "/" + std::to_string(in.schema_version);
+    bool found = false;
+    for (const auto& [id, ch] : reader.channels()) {
+      if (ch.topic != r.topic) continue;
+      found = true;
+      const std::string have = reader.schemas().count(ch.schema_id)
+                                   ? reader.schemas().at(ch.schema_id).name
+                                   : std::string("?");
+      if (have != want) {
+        spdlog::error("{}: play: topic {} in {} is {}, but {}.{} expects {}", r.loc.str(), r.topic,
+                      g.play_file, have, rt.nodes[r.to_node].spec->name, in.name, want);
+        return kExitConfig;
+      }
+      routes[id].push_back(i);
     }
-    // One endpoint per crossing connection, typed by its schema.
-    auto open = [&](auto open_fn, const char* what, size_t conn, const Schema* sc, uint32_t* id) {
-      const auto& c = g.connections[conn];
-      const std::string type = sc ? sc->name + "/" + std::to_string(sc->version) : "";
-      pel_qos_t q = qos_of(c.qos);
-      // The lockstep waits for every sample it was told about: a keep-last
-      // history could drop one before it is acknowledged, so keep all.
-      if (lockstep && c.qos.reliable) q.history_depth = 0;
-      if (sc && open_fn(rt.tp, c.topic.c_str(), type.c_str(), &q, id) == PEL_OK) return true;
-      fail_transport(std::string("cannot open a ") + what + " for " + c.text + " on topic " +
-                     c.topic + ": " +
-                     (sc ? rt.tp->last_error(rt.tp) : "schema unknown to this host"));
-      return false;
-    };
-    for (auto& w : rt.writers) {
-      const auto& c = g.connections[w.conn];
-      if (result != kExitOk || !open(rt.tp->open_writer, "writer", w.conn,
-                                     rt.nodes[c.from_node].outputs[c.from_port].schema, &w.id))
-        break;
-    }
-    for (auto& r : rt.readers)
-      if (result != kExitOk || !open(rt.tp->open_reader, "reader", r.conn, r.schema, &r.id)) break;
-    if (result == kExitOk && lockstep) {
-      std::string topic = "pelorus/" + g.topic_name + "/_clock";
-      ConnectionQos cq;  // reliable, keep all
-      pel_qos_t q = qos_of(cq);
-      if (rt.tp->open_writer(rt.tp, topic.c_str(), "pelorus.Clock/1", &q, &clock_writer) !=
-              PEL_OK ||
-          rt.tp->open_reader(rt.tp, topic.c_str(), "pelorus.Clock/1", &q, &clock_reader) != PEL_OK)
-        fail_transport("cannot open the clock topic " + topic + ": " + rt.tp->last_error(rt.tp));
+    if (!found) {
+      std::string topics;
+      for (const auto& [id, ch] : reader.channels()) topics += " " + ch.topic;
+      spdlog::error("{}: play: no topic {} in {} (it has:{})", r.loc.str(), r.topic, g.play_file,
+                    topics);
+      return kExitConfig;
     }
   }
+  return kExitOk;
+}
 
-  // ---- shared clock: control messages and the waits of the lockstep
-  std::deque<ClockMsg> inbox;
-  uint64_t peer_mask = 0;
-  for (size_t p : peers) peer_mask |= 1ull << p;
-  const uint64_t instance_id =
-      std::random_device{}() ^ (uint64_t(std::random_device{}()) << 32) ^ uint64_t(getpid());
-  bool duplicate = false;
-  bool handshake_done = false;
-  std::vector<uint64_t> deliver_limit(rt.readers.size(), 0);
-  auto send = [&](const ClockMsg& m) {
-    ClockMsg c = m;
-    c.instance = instance_id;
-    auto b = encode(c);
-    if (rt.tp->write(rt.tp, clock_writer, b.data(), b.size()) != PEL_OK)
-      spdlog::warn("transport: clock message not sent: {}", rt.tp->last_error(rt.tp));
-  };
-  auto poll_clock = [&] {
-    uint32_t count = 0;
-    rt.tp->take(
-        rt.tp, clock_reader,
-        [](void* user, const void* data, size_t size) {
-          ClockMsg m;
-          if (decode(static_cast<const uint8_t*>(data), size, m))
-            static_cast<std::deque<ClockMsg>*>(user)->push_back(std::move(m));
-        },
-        &inbox, &count);
-    // Our own messages may come back (same topic); another run of our process
-    // on the same domain is an error; anything from a process that takes no
-    // part in this run is foreign and ignored.
-    for (auto it = inbox.begin(); it != inbox.end();) {
-      if (it->process == local_proc && it->instance != instance_id && !duplicate) {
-        duplicate = true;
-        spdlog::error("another run of process '{}' is on this transport (same DDS domain?)",
-                      opt.process);
-      }
-      bool peer = it->process < 64 && ((peer_mask >> it->process) & 1);
-      it = peer ? std::next(it) : inbox.erase(it);
-    }
-  };
-  const int64_t peer_timeout_ns = ns_of(std::max(0.1, opt.peer_timeout_s));
-  auto peer_names = [&](const std::vector<size_t>& ps) {
-    std::string s;
-    for (size_t p : ps) s += (s.empty() ? "" : ", ") + g.processes[p];
-    return s;
-  };
-  // Start-up: every peer is there, runs the same graph, and every connection is matched.
-  auto handshake = [&]() -> bool {
-    const uint64_t all = [&] {
-      uint64_t m = 1ull << local_proc;
-      for (size_t p : peers) m |= 1ull << p;
-      return m;
-    }();
-    uint64_t seen = 1ull << local_proc, confirmed = 0;
-    auto send_hello = [&] {
-      ClockMsg h;
-      h.kind = kHello;
-      h.process = uint32_t(local_proc);
-      h.graph_hash = graph_hash;
-      h.seen_mask = seen;
-      send(h);
-    };
-    auto start = std::chrono::steady_clock::now();
-    auto last_hello = start - std::chrono::seconds(1);
-    spdlog::info("process '{}': waiting for {}", opt.process, peer_names(peers));
-    for (;;) {
-      auto nowc = std::chrono::steady_clock::now();
-      if (nowc - last_hello > std::chrono::milliseconds(100)) {
-        send_hello();
-        last_hello = nowc;
-      }
-      poll_clock();
-      if (duplicate) return false;
-      for (auto it = inbox.begin(); it != inbox.end();) {
-        if (it->kind == kBye) {
-          spdlog::error("process '{}' ended before the run started{}", g.processes[it->process],
-                        it->reason.empty() ? "" : ": " + it->reason);
-          return false;
-        }
-        if (it->kind != kHello) {
-          ++it;
-          continue;
-        }
-        if (it->graph_hash != graph_hash) {
-          spdlog::error(
-              "process '{}' runs a different graph than this one ({}): check that both "
-              "use the same config and --set options",
-              it->process < g.processes.size() ? g.processes[it->process] : "?", g.file);
-          return false;
-        }
-        seen |= 1ull << it->process;
-        if ((it->seen_mask & all) == all) confirmed |= 1ull << it->process;
-        it = inbox.erase(it);
-      }
-      auto has_peer = [&](auto status_fn, uint32_t id) {
-        pel_endpoint_status_t st{};
-        st.struct_size = sizeof st;
-        return status_fn(rt.tp, id, &st) == PEL_OK && st.matched > 0;
-      };
-      bool matched = true;
-      for (auto& w : rt.writers) matched &= has_peer(rt.tp->writer_status, w.id);
-      for (auto& r : rt.readers) matched &= has_peer(rt.tp->reader_status, r.id);
-      if (((confirmed | (1ull << local_proc)) & all) == all && (seen & all) == all && matched) {
-        send_hello();  // a last one, so that every peer sees our complete set
-        spdlog::info("process '{}': all processes connected", opt.process);
-        return true;
-      }
-      if (g_stop_requested.load()) return false;
-      if (nowc - start > std::chrono::nanoseconds(peer_timeout_ns)) {
-        std::vector<size_t> missing;
-        for (size_t p : peers)
-          if (!((seen >> p) & 1) || !((confirmed >> p) & 1)) missing.push_back(p);
-        spdlog::error("process '{}': no complete connection to {} after {:.0f} s", opt.process,
-                      missing.empty() ? std::string("the peers' endpoints") : peer_names(missing),
-                      std::chrono::duration<double>(nowc - start).count());
-        return false;
-      }
-      rt.tp->wait(rt.tp, 20'000'000);
-    }
-  };
-  // End of tick k: tell the peers, then wait for theirs and for every sample
-  // they counted. Returns false if a peer cannot be heard (failure set).
-  uint64_t tick_k = 0;
-  auto barrier = [&](int64_t& next, bool& stop, std::string& reason, int& peer_exit) -> bool {
-    ClockMsg d;
-    d.kind = kDone;
-    d.process = uint32_t(local_proc);
-    d.graph_hash = graph_hash;
-    d.tick = tick_k;
-    d.next = next;
-    d.stop = stop ? 1 : 0;
-    d.exit_code = uint32_t(rt.failure);
-    d.reason = stop ? rt.stop_reason : "";
-    for (auto& w : rt.writers) d.counts.push_back({uint32_t(w.conn), w.written});
-    send(d);
-    std::map<size_t, ClockMsg> got;
-    auto last_progress = std::chrono::steady_clock::now();
-    for (;;) {
-      poll_clock();
-      size_t before = got.size();
-      for (auto it = inbox.begin(); it != inbox.end();) {
-        if (it->kind == kHello) {
-          it = inbox.erase(it);
-        } else if (it->kind == kDone && it->tick == tick_k) {
-          got[it->process] = *it;
-          it = inbox.erase(it);
-        } else if (it->kind == kBye) {
-          // A BYE right behind this tick's DONE adds nothing; keep it for the
-          // end-of-run wait instead.
-          if (!got.count(it->process)) got[it->process] = *it;
-          ++it;
-        } else if (it->kind == kDone && it->tick < tick_k) {
-          it = inbox.erase(it);  // stale (cannot happen with an in-order transport)
-        } else {
-          ++it;  // a later tick of a faster peer
-        }
-      }
-      bool bye = false;
-      for (auto& [p, m] : got) bye |= m.kind == kBye;
-      if (bye) break;
-      bool all = got.size() == peers.size();
-      if (all) {
-        take_all(rt);
-        for (size_t i = 0; i < rt.readers.size(); ++i) {
-          auto& r = rt.readers[i];
-          uint64_t need = 0;
-          for (auto [c, n] : got.at(r.from_process).counts)
-            if (c == r.conn) need = n;
-          deliver_limit[i] = need;
-          uint64_t have = r.taken;
-          if (have < need && g.connections[r.conn].qos.reliable) all = false;
-        }
-        if (all) break;
-      }
-      auto nowc = std::chrono::steady_clock::now();
-      if (got.size() != before) last_progress = nowc;
-      if (g_stop_requested.load()) {
-        rt.stop_reason = "interrupted";
-        rt.interrupted = true;
-        return false;
-      }
-      if (nowc - last_progress > std::chrono::nanoseconds(peer_timeout_ns)) {
-        std::vector<size_t> missing;
-        for (size_t p : peers)
-          if (!got.count(p)) missing.push_back(p);
-        rt.stop_reason =
-            "no answer from process " +
-            (missing.empty() ? std::string("(samples missing)") : peer_names(missing)) + " for " +
-            std::to_string(opt.peer_timeout_s) +
-            " s at t = " + std::to_string(double(rt.now) * 1e-9) + " s";
-        rt.failure = kExitRuntime;
-        return false;
-      }
-      rt.tp->wait(rt.tp, 20'000'000);
-    }
-    for (auto& [p, m] : got) {
-      if (m.kind == kDone) next = std::min(next, m.next);
-      if (m.kind == kBye || m.stop) {
-        stop = true;
-        if (reason.empty())
-          reason = "process '" + g.processes[p] + "' " + (m.kind == kBye ? "ended" : "stopped") +
-                   (m.reason.empty() ? "" : ": " + m.reason);
-        if (m.exit_code != 0) peer_exit = kExitRuntime;
-      }
-    }
-    tick_k++;
-    return true;
-  };
-  if (result == kExitOk && lockstep) {
-    if (handshake())
-      handshake_done = true;
-    else
-      result = g_stop_requested.load() ? kExitInterrupted : kExitRuntime;
+int load_playback(Runtime& rt, const std::function<bool(size_t)>& is_local) {
+  Graph& g = rt.g;
+  if (g.play_file.empty()) return kExitOk;
+  McapReader reader;
+  std::string err;
+  if (!reader.open(g.play_file, &err)) {
+    spdlog::error("{}: play: {}", g.play_loc.str(), err);
+    return kExitRuntime;
   }
+  // Channels are known only once the records have been read: one pass for them first.
+  uint64_t first_log = UINT64_MAX;
+  if (!reader.for_each([&](const McapMessage& m) { first_log = std::min(first_log, m.log_time); },
+                       &err)) {
+    spdlog::error("{}: play: {} is damaged: {}", g.play_loc.str(), g.play_file, err);
+    return kExitRuntime;
+  }
+  std::map<uint16_t, std::vector<size_t>> routes;  // channel -> play routes
+  // A wall-clock recording counts from the Unix epoch: play it from its first message.
+  int64_t base = 0;
+  if (auto md = reader.metadata().find("pelorus.run"); md != reader.metadata().end()) {
+    auto ck = md->second.find("clock");
+    if (ck != md->second.end() && ck->second == clock_mode_name(ClockMode::kWall) &&
+        first_log != UINT64_MAX) {
+      base = int64_t(first_log);
+      spdlog::info("play: {} was recorded on the wall clock; played from its first message",
+                   g.play_file);
+    }
+  }
+  if (int rc = play_routes(rt, reader, is_local, routes)) return rc;
+  size_t bad = 0;
+  bool ok = reader.for_each(
+      [&](const McapMessage& m) {
+        auto it = routes.find(m.channel);
+        if (it == routes.end()) return;
+        for (size_t ri : it->second) {
+          const auto& r = g.play[ri];
+          const auto& in = rt.nodes[r.to_node].spec->plugin->desc->inputs[r.to_port];
+          const Schema* schema = find_schema(in.schema);
+          auto buf = std::make_shared<MessageBuffer>();
+          std::string e;
+          if (!schema || !deserialise(*schema, m.data, m.size, *buf, &e)) {
+            if (bad++ < 5)
+              spdlog::warn("play: {} message {} at {} ns skipped: {}", r.topic, m.sequence,
+                           m.log_time, schema ? e : "schema unknown to this host");
+            continue;
+          }
+          rt.played.push_back({int64_t(m.log_time) - base, ri, std::move(buf)});
+        }
+      },
+      &err);
+  if (!ok) {
+    spdlog::error("{}: play: {} is damaged: {}", g.play_loc.str(), g.play_file, err);
+    return kExitRuntime;
+  }
+  if (bad) spdlog::warn("play: {} malformed messages skipped", bad);
+  std::stable_sort(rt.played.begin(), rt.played.end(),
+                   [](const Played& a, const Played& b) { return a.time_ns < b.time_ns; });
+  for (const auto& r : g.play)
+    if (is_local(r.to_node)) rt.nodes[r.to_node].input_connected[r.to_port] = 1;
+  spdlog::info("play: {} messages from {}", rt.played.size(), g.play_file);
+  return kExitOk;
+}
 
+// ---- node instances: host tables, creation, configure, activate
+
+void init_host(NodeRt& n) {
+  n.host.struct_size = sizeof(pel_host_t);
+  n.host.abi_version = PEL_ABI_VERSION_INIT;
+  n.host.host_data = &n;
+  n.host.node_name = n.spec->name.c_str();
+  n.host.log = h_log;
+  n.host.now_ns = h_now;
+  n.host.publish = h_publish;
+  n.host.get_param = h_get_param;
+  n.host.seed = h_seed;
+  n.host.request_stop = h_request_stop;
+  n.host.input_connected = h_input_connected;
+}
+
+// Creates, configures and activates the local nodes (those created are added
+// to `created`, for the shutdown). kExitOk or the exit code of the failure.
+int start_nodes(Runtime& rt, std::vector<NodeRt*>& created) {
   for (auto& n : rt.nodes) {
-    if (!n.local || result != kExitOk) continue;
+    if (!n.local) continue;
     init_host(n);
     char err[512] = {0};
     n.inst = n.spec->plugin->library->factory->create(n.spec->plugin_id.c_str(), &n.host, err,
                                                       sizeof err);
     if (!n.inst) {
       spdlog::error("node '{}': cannot create {}: {}", n.spec->name, n.spec->plugin_id, err);
-      result = kExitRuntime;
-      break;
+      return kExitRuntime;
     }
     created.push_back(&n);
   }
-  auto lifecycle = [&](const char* what,
-                       pel_status_t (*const pel_plugin_t::*fn)(const pel_plugin_t*)) {
-    for (NodeRt* n : created) {
-      CallScope in(*n, what);
-      pel_status_t st = (n->inst->*fn)(n->inst);
-      if (st != PEL_OK) {
-        spdlog::error("node '{}' ({}): {} failed: {}", n->spec->name, n->spec->plugin_id, what,
-                      n->inst->last_error(n->inst));
-        return false;
-      }
-    }
-    return true;
-  };
-  if (result == kExitOk) {
-    if (!lifecycle("configure", &pel_plugin_t::configure)) result = kExitConfig;
-  }
-  if (result == kExitOk) {
-    for (NodeRt* n : created) {
-      CallScope in(*n, "activate");
-      pel_status_t st = n->inst->activate(n->inst);
-      if (st != PEL_OK) {
-        spdlog::error("node '{}' ({}): activate failed: {}", n->spec->name, n->spec->plugin_id,
-                      n->inst->last_error(n->inst));
-        result = kExitRuntime;
-        break;
-      }
-      n->active = true;
+  for (NodeRt* n : created) {
+    CallScope in(*n, "configure");
+    if (n->inst->configure(n->inst) != PEL_OK) {
+      spdlog::error("node '{}' ({}): {} failed: {}", n->spec->name, n->spec->plugin_id, "configure",
+                    n->inst->last_error(n->inst));
+      return kExitConfig;
     }
   }
+  for (NodeRt* n : created) {
+    CallScope in(*n, "activate");
+    if (n->inst->activate(n->inst) != PEL_OK) {
+      spdlog::error("node '{}' ({}): activate failed: {}", n->spec->name, n->spec->plugin_id,
+                    n->inst->last_error(n->inst));
+      return kExitRuntime;
+    }
+    n->active = true;
+  }
+  return kExitOk;
+}
 
-  // ---- scheduler
-  const int64_t duration_ns = clock.duration_s > 0 ? std::llround(clock.duration_s * 1e9) : -1;
-  auto t0 = std::chrono::steady_clock::now();
-  uint64_t ticks = 0;
-  if (result == kExitOk) {
-    for (;;) {
-      if (g_stop_requested.load() && !rt.stop) {
-        rt.stop = true;
-        rt.stop_reason = "interrupted";
-        rt.interrupted = true;
-        result = kExitInterrupted;
-      }
-      if (rt.stop && !lockstep) break;
-      int64_t next = INT64_MAX;
-      for (auto& n : rt.nodes)
-        if (n.active && n.period_ns > 0) next = std::min(next, n.next_due);
-      if (!rt.delayed.empty()) next = std::min(next, rt.now + 1);
-      if (rt.play_next < rt.played.size()) {
-        next = std::min(next, std::max(rt.now, rt.played[rt.play_next].time_ns));
-      } else if (!rt.played.empty() && duration_ns < 0 && !rt.stop) {
-        rt.stop = true;
-        rt.stop_reason = "end of the played recording";
-        if (!lockstep) break;  // in lockstep the barrier ends every part at this tick
-      }
-      if (lockstep) {
-        // What we wrote this tick reaches the peers at the next tick, like a
-        // delayed connection; then every process agrees on time and stop.
-        if (rt.wrote_remote) next = std::min(next, rt.now + 1);
-        rt.wrote_remote = false;
-        bool stop = rt.stop;
-        std::string reason;
-        int peer_exit = 0;
-        if (!barrier(next, stop, reason, peer_exit)) {
-          if (rt.interrupted) result = kExitInterrupted;
-          break;
-        }
-        if (stop) {
-          if (!rt.stop) {
-            rt.stop = true;
-            rt.stop_reason = reason;
-            if (peer_exit && !rt.failure) rt.failure = peer_exit;
-          }
-          break;
-        }
-      } else if (distributed && !rt.readers.empty()) {
-        // Wall clock: keep polling the links even when nothing local is due.
-        next = std::min(next, rt.now + 10'000'000);
-      }
-      if (next == INT64_MAX) {
-        rt.stop_reason = "no periodic node left to run";
-        break;
-      }
-      if (duration_ns >= 0 && next > duration_ns) {
-        rt.stop_reason = "duration reached";
-        break;
-      }
-      if (rt.wall || clock.realtime_factor > 0) {
-        double f = rt.wall ? 1.0 : clock.realtime_factor;
-        auto target = t0 + std::chrono::nanoseconds(int64_t(double(next) / f));
-        // Sleep in slices so that SIGINT is honoured promptly.
-        while (std::chrono::steady_clock::now() < target && !g_stop_requested.load())
-          std::this_thread::sleep_until(
-              std::min(target, std::chrono::steady_clock::now() + std::chrono::milliseconds(50)));
-      }
-      rt.now = next;
-      ticks++;
-      // In lockstep a peer's loss shows as a missing DONE (or its BYE), never
-      // as a wall-clock lease event that would make the run timing-dependent.
-      if (rt.tp && !lockstep) {
-        take_all(rt);
-        update_links(rt);
-      }
-      if (!rt.delayed.empty() || !rt.readers.empty()) {
-        for (auto& d : rt.delayed) rt.queue.push_back(std::move(d));
-        rt.delayed.clear();
-        for (size_t i = 0; i < rt.readers.size(); ++i)
-          deliver_pending(rt, rt.readers[i], lockstep ? deliver_limit[i] : UINT64_MAX);
-        rt.drain();
-      }
-      // Played messages of this instant, as they were delivered in the recorded run:
-      // before the periodic steps that followed their publication.
-      while (rt.play_next < rt.played.size() && rt.played[rt.play_next].time_ns <= rt.now) {
-        const Played& p = rt.played[rt.play_next++];
-        rt.queue.push_back({g.play[p.route].to_node, g.play[p.route].to_port, p.msg});
-      }
-      rt.drain();
-      for (auto& n : rt.nodes) {
-        if (rt.failure) break;
-        if (!n.active || n.period_ns <= 0 || n.next_due != rt.now) continue;
-        n.ticks++;
-        n.periodic_steps++;
-        pel_status_t st;
-        {
-          CallScope in(n, "step");
-          st = n.inst->step(n.inst, rt.clock_now());
-        }
-        rt.handle(n, st, "step");
-        // Integer schedule: phase 0 plus k periods, so that rates never drift.
-        n.next_due = int64_t(n.periodic_steps * uint64_t(n.period_ns));
-        rt.drain();
-      }
-    }
-    if (rt.failure) result = rt.failure;
-    spdlog::info("run ended at t = {:.3f} s: {}", double(rt.now) * 1e-9, rt.stop_reason);
-  }
-  // ---- shutdown: deactivate, destroy (reverse order), then flush the recording
+// Deactivates (reverse order), flushes what they published meanwhile, destroys.
+void stop_nodes(Runtime& rt, const std::vector<NodeRt*>& created) {
   for (auto it = created.rbegin(); it != created.rend(); ++it) {
     NodeRt* n = *it;
     if (n->active) {
@@ -1349,48 +961,637 @@ int run_graph(Graph& g, const RunOptions& opt) {
   }
   rt.drain();  // messages published during deactivate go to the recording only
   for (auto it = created.rbegin(); it != created.rend(); ++it) (*it)->inst->destroy((*it)->inst);
-  if (tnode.inst) {
-    if (lockstep && rt.tp) {
-      // Peers still in the lockstep learn that we left instead of timing out;
-      // after a normal end, waiting for their BYE (briefly) makes sure they
-      // read our last DONE before this process takes its endpoints down.
-      ClockMsg bye;
-      bye.kind = kBye;
-      bye.process = uint32_t(local_proc);
-      bye.graph_hash = graph_hash;
-      bye.exit_code = uint32_t(result);
-      bye.reason = !rt.stop_reason.empty()
-                       ? rt.stop_reason
-                       : (result == kExitConfig ? std::string("its nodes failed to configure")
-                                                : "exit code " + std::to_string(result));
-      send(bye);
-      std::set<uint32_t> byes;
-      for (auto& m : inbox)
-        if (m.kind == kBye) byes.insert(m.process);
-      auto until = std::chrono::steady_clock::now() + std::chrono::seconds(handshake_done ? 2 : 0);
-      while (byes.size() < peers.size() && std::chrono::steady_clock::now() < until &&
-             !g_stop_requested.load()) {
-        rt.tp->wait(rt.tp, 10'000'000);
-        poll_clock();
-        for (auto& m : inbox)
-          if (m.kind == kBye) byes.insert(m.process);
-        inbox.clear();
+}
+
+// ---- the transport of a distributed run: its instance and one endpoint per crossing connection
+
+struct Transport {
+  NodeRt node;
+  bool active = false;
+  uint32_t clock_writer = 0, clock_reader = 0;  // the lockstep's control topic
+};
+
+// Brings the transport up. kExitOk or the exit code of the failure.
+int start_transport(Runtime& rt, Transport& t, bool lockstep) {
+  Graph& g = rt.g;
+  int result = kExitOk;
+  auto fail_transport = [&](const std::string& what, int code = kExitRuntime) {
+    spdlog::error("transport ({}): {}", g.transport ? g.transport->plugin_id : "-", what);
+    result = code;
+  };
+  NodeRt& tnode = t.node;
+  tnode.spec = &*g.transport;
+  tnode.rt = &rt;
+  tnode.index = SIZE_MAX;
+  tnode.log = node_logger("transport");
+  init_host(tnode);
+  char err[512] = {0};
+  tnode.inst = tnode.spec->plugin->library->factory->create(tnode.spec->plugin_id.c_str(),
+                                                            &tnode.host, err, sizeof err);
+  if (!tnode.inst) {
+    fail_transport(std::string("cannot create: ") + err);
+  } else if (tnode.inst->configure(tnode.inst) != PEL_OK) {
+    fail_transport(std::string("configure failed: ") + tnode.inst->last_error(tnode.inst),
+                   kExitConfig);
+  } else if (tnode.inst->activate(tnode.inst) != PEL_OK) {
+    fail_transport(std::string("activate failed: ") + tnode.inst->last_error(tnode.inst));
+  } else {
+    t.active = true;
+    rt.tp = tnode.inst->get_extension
+                ? static_cast<const pel_transport_t*>(
+                      tnode.inst->get_extension(tnode.inst, PEL_EXT_TRANSPORT))
+                : nullptr;
+    if (!rt.tp || rt.tp->struct_size < sizeof(pel_transport_t))
+      fail_transport("the plugin does not provide " PEL_EXT_TRANSPORT);
+  }
+  // One endpoint per crossing connection, typed by its schema.
+  auto open = [&](auto open_fn, const char* what, size_t conn, const Schema* sc, uint32_t* id) {
+    const auto& c = g.connections[conn];
+    const std::string type = sc ? sc->name + "/" + std::to_string(sc->version) : "";
+    pel_qos_t q = qos_of(c.qos);
+    // The lockstep waits for every sample it was told about: a keep-last
+    // history could drop one before it is acknowledged, so keep all.
+    if (lockstep && c.qos.reliable) q.history_depth = 0;
+    if (sc && open_fn(rt.tp, c.topic.c_str(), type.c_str(), &q, id) == PEL_OK) return true;
+    fail_transport(std::string("cannot open a ") + what + " for " + c.text + " on topic " +
+                   c.topic + ": " +
+                   (sc ? rt.tp->last_error(rt.tp) : "schema unknown to this host"));
+    return false;
+  };
+  for (auto& w : rt.writers) {
+    const auto& c = g.connections[w.conn];
+    if (result != kExitOk || !open(rt.tp->open_writer, "writer", w.conn,
+                                   rt.nodes[c.from_node].outputs[c.from_port].schema, &w.id))
+      break;
+  }
+  for (auto& r : rt.readers)
+    if (result != kExitOk || !open(rt.tp->open_reader, "reader", r.conn, r.schema, &r.id)) break;
+  if (result == kExitOk && lockstep) {
+    std::string topic = "pelorus/" + g.topic_name + "/_clock";
+    ConnectionQos cq;  // reliable, keep all
+    pel_qos_t q = qos_of(cq);
+    if (rt.tp->open_writer(rt.tp, topic.c_str(), "pelorus.Clock/1", &q, &t.clock_writer) !=
+            PEL_OK ||
+        rt.tp->open_reader(rt.tp, topic.c_str(), "pelorus.Clock/1", &q, &t.clock_reader) != PEL_OK)
+      fail_transport("cannot open the clock topic " + topic + ": " + rt.tp->last_error(rt.tp));
+  }
+  return result;
+}
+
+void stop_transport(Runtime& rt, Transport& t) {
+  if (!t.node.inst) return;
+  for (auto& r : rt.readers)
+    if (r.malformed)
+      spdlog::warn("{}: {} malformed samples dropped", rt.g.connections[r.conn].text, r.malformed);
+  rt.tp = nullptr;
+  if (t.active && t.node.inst->deactivate(t.node.inst) != PEL_OK)
+    spdlog::warn("transport: deactivate failed: {}", t.node.inst->last_error(t.node.inst));
+  t.node.inst->destroy(t.node.inst);
+}
+
+// What the parts of a distributed run must agree on: the graph, its effective
+// clock, and how the crossing connections are carried (not the transport's
+// own parameters).
+uint64_t graph_hash(const Graph& g, const ClockSettings& clock) {
+  std::string id = g.resolved_yaml + "\nclock " + clock_mode_name(clock.mode) + " " +
+                   std::to_string(clock.seed) + " " + std::to_string(clock.duration_s) + " " +
+                   std::to_string(clock.realtime_factor) + "\nplay " + g.play_file;
+  for (const auto& c : g.connections)
+    id += "\n" + c.text + " " + c.topic + " " + std::to_string(c.qos.reliable) + " " +
+          std::to_string(c.qos.history_depth) + " " + std::to_string(c.qos.deadline_s) + " " +
+          std::to_string(c.qos.liveliness_s);
+  for (const auto& n : g.nodes)
+    id += "\n" + n.name + " " + n.plugin_id + " " + n.plugin->desc->version + " " +
+          on_error_name(n.on_error);
+  return fnv1a(id);
+}
+
+// ---- the shared clock of a distributed run on simulated time (see "control messages")
+
+class Lockstep {
+ public:
+  Lockstep(Runtime& rt, const RunOptions& opt, size_t local_proc, std::vector<size_t> peers,
+           uint64_t graph_hash, const Transport& t)
+      : rt_(rt),
+        g_(rt.g),
+        opt_(opt),
+        local_proc_(local_proc),
+        peers_(std::move(peers)),
+        graph_hash_(graph_hash),
+        clock_writer_(t.clock_writer),
+        clock_reader_(t.clock_reader),
+        deliver_limit_(rt.readers.size(), 0),
+        peer_timeout_ns_(ns_of(std::max(0.1, opt.peer_timeout_s))) {
+    for (size_t p : peers_) peer_mask_ |= 1ull << p;
+  }
+
+  uint64_t deliver_limit(size_t reader) const { return deliver_limit_[reader]; }
+
+  // Start-up: every peer is there, runs the same graph, and every connection is matched.
+  bool handshake() {
+    uint64_t all = 1ull << local_proc_;
+    for (size_t p : peers_) all |= 1ull << p;
+    uint64_t seen = 1ull << local_proc_, confirmed = 0;
+    auto send_hello = [&] {
+      ClockMsg h;
+      h.kind = kHello;
+      h.process = uint32_t(local_proc_);
+      h.graph_hash = graph_hash_;
+      h.seen_mask = seen;
+      send(h);
+    };
+    auto start = std::chrono::steady_clock::now();
+    auto last_hello = start - std::chrono::seconds(1);
+    spdlog::info("process '{}': waiting for {}", opt_.process, peer_names(peers_));
+    for (;;) {
+      auto nowc = std::chrono::steady_clock::now();
+      if (nowc - last_hello > std::chrono::milliseconds(100)) {
+        send_hello();
+        last_hello = nowc;
+      }
+      poll();
+      if (duplicate_) return false;
+      if (!take_hellos(seen, confirmed, all)) return false;
+      if (((confirmed | (1ull << local_proc_)) & all) == all && (seen & all) == all &&
+          endpoints_matched()) {
+        send_hello();  // a last one, so that every peer sees our complete set
+        spdlog::info("process '{}': all processes connected", opt_.process);
+        handshake_done_ = true;
+        return true;
+      }
+      if (g_stop_requested.load()) return false;
+      if (nowc - start > std::chrono::nanoseconds(peer_timeout_ns_)) {
+        std::vector<size_t> missing;
+        for (size_t p : peers_)
+          if (!((seen >> p) & 1) || !((confirmed >> p) & 1)) missing.push_back(p);
+        spdlog::error("process '{}': no complete connection to {} after {:.0f} s", opt_.process,
+                      missing.empty() ? std::string("the peers' endpoints") : peer_names(missing),
+                      std::chrono::duration<double>(nowc - start).count());
+        return false;
+      }
+      rt_.tp->wait(rt_.tp, 20'000'000);
+    }
+  }
+
+  // End of tick k: tell the peers, then wait for theirs and for every sample
+  // they counted. Returns false if a peer cannot be heard (failure set).
+  bool barrier(int64_t& next, bool& stop, std::string& reason, int& peer_exit) {
+    send_done(next, stop);
+    std::map<size_t, ClockMsg> got;
+    auto last_progress = std::chrono::steady_clock::now();
+    for (;;) {
+      poll();
+      size_t before = got.size();
+      collect_done(got);
+      if (peers_done(got)) break;
+      auto nowc = std::chrono::steady_clock::now();
+      if (got.size() != before) last_progress = nowc;
+      if (g_stop_requested.load()) {
+        rt_.stop_reason = "interrupted";
+        rt_.cause = StopCause::kInterrupted;
+        return false;
+      }
+      if (nowc - last_progress > std::chrono::nanoseconds(peer_timeout_ns_)) {
+        std::vector<size_t> missing;
+        for (size_t p : peers_)
+          if (!got.count(p)) missing.push_back(p);
+        rt_.stop_reason =
+            "no answer from process " +
+            (missing.empty() ? std::string("(samples missing)") : peer_names(missing)) + " for " +
+            std::to_string(opt_.peer_timeout_s) +
+            " s at t = " + std::to_string(double(rt_.now) * 1e-9) + " s";
+        rt_.cause = StopCause::kPeer;
+        rt_.failure = kExitRuntime;
+        return false;
+      }
+      rt_.tp->wait(rt_.tp, 20'000'000);
+    }
+    for (auto& [p, m] : got) {
+      if (m.kind == kDone) next = std::min(next, m.next);
+      if (m.kind == kBye || m.stop) {
+        stop = true;
+        if (reason.empty())
+          reason = "process '" + g_.processes[p] + "' " + (m.kind == kBye ? "ended" : "stopped") +
+                   (m.reason.empty() ? "" : ": " + m.reason);
+        if (m.exit_code != 0) peer_exit = kExitRuntime;
       }
     }
-    for (auto& r : rt.readers)
-      if (r.malformed)
-        spdlog::warn("{}: {} malformed samples dropped", g.connections[r.conn].text, r.malformed);
-    rt.tp = nullptr;
-    if (transport_active && tnode.inst->deactivate(tnode.inst) != PEL_OK)
-      spdlog::warn("transport: deactivate failed: {}", tnode.inst->last_error(tnode.inst));
-    tnode.inst->destroy(tnode.inst);
+    tick_k_++;
+    return true;
   }
+
+  // Peers still in the lockstep learn that we left instead of timing out;
+  // after a normal end, waiting for their BYE (briefly) makes sure they read
+  // our last DONE before this process takes its endpoints down.
+  void bye(int result) {
+    ClockMsg bye;
+    bye.kind = kBye;
+    bye.process = uint32_t(local_proc_);
+    bye.graph_hash = graph_hash_;
+    bye.exit_code = uint32_t(result);
+    bye.reason = !rt_.stop_reason.empty()
+                     ? rt_.stop_reason
+                     : (result == kExitConfig ? std::string("its nodes failed to configure")
+                                              : "exit code " + std::to_string(result));
+    send(bye);
+    std::set<uint32_t> byes;
+    for (auto& m : inbox_)
+      if (m.kind == kBye) byes.insert(m.process);
+    auto until = std::chrono::steady_clock::now() + std::chrono::seconds(handshake_done_ ? 2 : 0);
+    while (byes.size() < peers_.size() && std::chrono::steady_clock::now() < until &&
+           !g_stop_requested.load()) {
+      rt_.tp->wait(rt_.tp, 10'000'000);
+      poll();
+      for (auto& m : inbox_)
+        if (m.kind == kBye) byes.insert(m.process);
+      inbox_.clear();
+    }
+  }
+
+ private:
+  Runtime& rt_;
+  Graph& g_;
+  const RunOptions& opt_;
+  size_t local_proc_;
+  std::vector<size_t> peers_;
+  uint64_t graph_hash_;
+  uint32_t clock_writer_, clock_reader_;
+  std::deque<ClockMsg> inbox_;
+  uint64_t peer_mask_ = 0;
+  const uint64_t instance_id_ =
+      std::random_device{}() ^ (uint64_t(std::random_device{}()) << 32) ^ uint64_t(getpid());
+  bool duplicate_ = false;
+  bool handshake_done_ = false;
+  std::vector<uint64_t> deliver_limit_;
+  uint64_t tick_k_ = 0;
+  int64_t peer_timeout_ns_;
+
+  std::string peer_names(const std::vector<size_t>& ps) const {
+    std::string s;
+    for (size_t p : ps) s += (s.empty() ? "" : ", ") + g_.processes[p];
+    return s;
+  }
+
+  void send(const ClockMsg& m) {
+    ClockMsg c = m;
+    c.instance = instance_id_;
+    auto b = encode(c);
+    if (rt_.tp->write(rt_.tp, clock_writer_, b.data(), b.size()) != PEL_OK)
+      spdlog::warn("transport: clock message not sent: {}", rt_.tp->last_error(rt_.tp));
+  }
+
+  void poll() {
+    uint32_t count = 0;
+    rt_.tp->take(
+        rt_.tp, clock_reader_,
+        [](void* user, const void* data, size_t size) {
+          ClockMsg m;
+          if (decode(static_cast<const uint8_t*>(data), size, m))
+            static_cast<std::deque<ClockMsg>*>(user)->push_back(std::move(m));
+        },
+        &inbox_, &count);
+    // Our own messages may come back (same topic); another run of our process
+    // on the same domain is an error; anything from a process that takes no
+    // part in this run is foreign and ignored.
+    for (auto it = inbox_.begin(); it != inbox_.end();) {
+      if (it->process == local_proc_ && it->instance != instance_id_ && !duplicate_) {
+        duplicate_ = true;
+        spdlog::error("another run of process '{}' is on this transport (same DDS domain?)",
+                      opt_.process);
+      }
+      bool peer = it->process < 64 && ((peer_mask_ >> it->process) & 1);
+      it = peer ? std::next(it) : inbox_.erase(it);
+    }
+  }
+
+  // HELLOs received during the handshake; false (error logged) on a BYE or another graph.
+  bool take_hellos(uint64_t& seen, uint64_t& confirmed, uint64_t all) {
+    for (auto it = inbox_.begin(); it != inbox_.end();) {
+      if (it->kind == kBye) {
+        spdlog::error("process '{}' ended before the run started{}", g_.processes[it->process],
+                      it->reason.empty() ? "" : ": " + it->reason);
+        return false;
+      }
+      if (it->kind != kHello) {
+        ++it;
+        continue;
+      }
+      if (it->graph_hash != graph_hash_) {
+        spdlog::error(
+            "process '{}' runs a different graph than this one ({}): check that both "
+            "use the same config and --set options",
+            it->process < g_.processes.size() ? g_.processes[it->process] : "?", g_.file);
+        return false;
+      }
+      seen |= 1ull << it->process;
+      if ((it->seen_mask & all) == all) confirmed |= 1ull << it->process;
+      it = inbox_.erase(it);
+    }
+    return true;
+  }
+
+  bool endpoints_matched() const {
+    auto has_peer = [&](auto status_fn, uint32_t id) {
+      pel_endpoint_status_t st{};
+      st.struct_size = sizeof st;
+      return status_fn(rt_.tp, id, &st) == PEL_OK && st.matched > 0;
+    };
+    bool matched = true;
+    for (auto& w : rt_.writers) matched &= has_peer(rt_.tp->writer_status, w.id);
+    for (auto& r : rt_.readers) matched &= has_peer(rt_.tp->reader_status, r.id);
+    return matched;
+  }
+
+  void send_done(int64_t next, bool stop) {
+    ClockMsg d;
+    d.kind = kDone;
+    d.process = uint32_t(local_proc_);
+    d.graph_hash = graph_hash_;
+    d.tick = tick_k_;
+    d.next = next;
+    d.stop = stop ? 1 : 0;
+    d.exit_code = uint32_t(rt_.failure);
+    d.reason = stop ? rt_.stop_reason : "";
+    for (auto& w : rt_.writers) d.counts.push_back({uint32_t(w.conn), w.written});
+    send(d);
+  }
+
+  // Moves this tick's DONEs (and any BYE) from the inbox into `got`.
+  void collect_done(std::map<size_t, ClockMsg>& got) {
+    for (auto it = inbox_.begin(); it != inbox_.end();) {
+      if (it->kind == kHello) {
+        it = inbox_.erase(it);
+      } else if (it->kind == kDone && it->tick == tick_k_) {
+        got[it->process] = *it;
+        it = inbox_.erase(it);
+      } else if (it->kind == kBye) {
+        // A BYE right behind this tick's DONE adds nothing; keep it for the
+        // end-of-run wait instead.
+        if (!got.count(it->process)) got[it->process] = *it;
+        ++it;
+      } else if (it->kind == kDone && it->tick < tick_k_) {
+        it = inbox_.erase(it);  // stale (cannot happen with an in-order transport)
+      } else {
+        ++it;  // a later tick of a faster peer
+      }
+    }
+  }
+
+  // True when the tick can end: a peer left, or every peer is done and every
+  // sample it counted on a reliable connection has arrived.
+  bool peers_done(const std::map<size_t, ClockMsg>& got) {
+    for (auto& [p, m] : got)
+      if (m.kind == kBye) return true;
+    if (got.size() != peers_.size()) return false;
+    take_all(rt_);
+    bool all = true;
+    for (size_t i = 0; i < rt_.readers.size(); ++i) {
+      auto& r = rt_.readers[i];
+      uint64_t need = 0;
+      for (auto [c, n] : got.at(r.from_process).counts)
+        if (c == r.conn) need = n;
+      deliver_limit_[i] = need;
+      if (r.taken < need && g_.connections[r.conn].qos.reliable) all = false;
+    }
+    return all;
+  }
+};
+
+// ---- the scheduler loop
+
+class Scheduler {
+ public:
+  Scheduler(Runtime& rt, const ClockSettings& clock, Lockstep* lockstep, bool distributed)
+      : rt_(rt),
+        clock_(clock),
+        lockstep_(lockstep),
+        distributed_(distributed),
+        duration_ns_(clock.duration_s > 0 ? std::llround(clock.duration_s * 1e9) : -1) {}
+
+  // Runs until a stop; the exit code of the run (kExitOk if nothing failed).
+  int run() {
+    int result = kExitOk;
+    for (;;) {
+      if (g_stop_requested.load() && !rt_.stop) {
+        rt_.stop = true;
+        rt_.stop_reason = "interrupted";
+        rt_.cause = StopCause::kInterrupted;
+        result = kExitInterrupted;
+      }
+      if (rt_.stop && !lockstep_) break;
+      int64_t next = next_due();
+      if (rt_.stop && !lockstep_) break;  // the end of the played recording
+      if (lockstep_) {
+        bool ended = false;
+        if (!agree(next, ended)) {
+          if (rt_.cause == StopCause::kInterrupted) result = kExitInterrupted;
+          break;
+        }
+        if (ended) break;
+      } else if (distributed_ && !rt_.readers.empty()) {
+        // Wall clock: keep polling the links even when nothing local is due.
+        next = std::min(next, rt_.now + 10'000'000);
+      }
+      if (next == INT64_MAX) {
+        rt_.stop_reason = "no periodic node left to run";
+        rt_.cause = StopCause::kNoPeriodicNode;
+        break;
+      }
+      if (duration_ns_ >= 0 && next > duration_ns_) {
+        rt_.stop_reason = "duration reached";
+        rt_.cause = StopCause::kDuration;
+        break;
+      }
+      pace(next);
+      tick(next);
+    }
+    if (rt_.failure) result = rt_.failure;
+    spdlog::info("run ended at t = {:.3f} s: {}", double(rt_.now) * 1e-9, rt_.stop_reason);
+    return result;
+  }
+
+  uint64_t ticks() const { return ticks_; }
+  std::chrono::steady_clock::time_point start() const { return t0_; }
+
+ private:
+  Runtime& rt_;
+  const ClockSettings& clock_;
+  Lockstep* lockstep_;
+  bool distributed_;
+  int64_t duration_ns_;
+  std::chrono::steady_clock::time_point t0_ = std::chrono::steady_clock::now();
+  uint64_t ticks_ = 0;
+
+  // The next time anything is due; at the end of a played recording (and no
+  // duration) the run stops.
+  int64_t next_due() {
+    int64_t next = INT64_MAX;
+    for (auto& n : rt_.nodes)
+      if (n.active && n.period_ns > 0) next = std::min(next, n.next_due);
+    if (!rt_.delayed.empty()) next = std::min(next, rt_.now + 1);
+    if (rt_.play_next < rt_.played.size()) {
+      next = std::min(next, std::max(rt_.now, rt_.played[rt_.play_next].time_ns));
+    } else if (!rt_.played.empty() && duration_ns_ < 0 && !rt_.stop) {
+      rt_.stop = true;
+      rt_.stop_reason = "end of the played recording";
+      rt_.cause = StopCause::kEndOfPlayback;
+      // in lockstep the barrier ends every part at this tick
+    }
+    return next;
+  }
+
+  // Lockstep: what we wrote this tick reaches the peers at the next tick, like
+  // a delayed connection; then every process agrees on time and stop. False
+  // if a peer cannot be heard; `ended` when the run stops at this tick.
+  bool agree(int64_t& next, bool& ended) {
+    if (rt_.wrote_remote) next = std::min(next, rt_.now + 1);
+    rt_.wrote_remote = false;
+    bool stop = rt_.stop;
+    std::string reason;
+    int peer_exit = 0;
+    if (!lockstep_->barrier(next, stop, reason, peer_exit)) return false;
+    if (stop) {
+      if (!rt_.stop) {
+        rt_.stop = true;
+        rt_.stop_reason = reason;
+        rt_.cause = StopCause::kPeer;
+        if (peer_exit && !rt_.failure) rt_.failure = peer_exit;
+      }
+      ended = true;
+    }
+    return true;
+  }
+
+  void pace(int64_t next) {
+    if (!rt_.wall && clock_.realtime_factor <= 0) return;
+    double f = rt_.wall ? 1.0 : clock_.realtime_factor;
+    auto target = t0_ + std::chrono::nanoseconds(int64_t(double(next) / f));
+    // Sleep in slices so that SIGINT is honoured promptly.
+    while (std::chrono::steady_clock::now() < target && !g_stop_requested.load())
+      std::this_thread::sleep_until(
+          std::min(target, std::chrono::steady_clock::now() + std::chrono::milliseconds(50)));
+  }
+
+  void tick(int64_t next) {
+    rt_.now = next;
+    ticks_++;
+    // In lockstep a peer's loss shows as a missing DONE (or its BYE), never
+    // as a wall-clock lease event that would make the run timing-dependent.
+    if (rt_.tp && !lockstep_) {
+      take_all(rt_);
+      update_links(rt_);
+    }
+    if (!rt_.delayed.empty() || !rt_.readers.empty()) {
+      for (auto& d : rt_.delayed) rt_.queue.push_back(std::move(d));
+      rt_.delayed.clear();
+      for (size_t i = 0; i < rt_.readers.size(); ++i)
+        deliver_pending(rt_, rt_.readers[i], lockstep_ ? lockstep_->deliver_limit(i) : UINT64_MAX);
+      rt_.drain();
+    }
+    // Played messages of this instant, as they were delivered in the recorded run:
+    // before the periodic steps that followed their publication.
+    while (rt_.play_next < rt_.played.size() && rt_.played[rt_.play_next].time_ns <= rt_.now) {
+      const Played& p = rt_.played[rt_.play_next++];
+      rt_.queue.push_back({rt_.g.play[p.route].to_node, rt_.g.play[p.route].to_port, p.msg});
+    }
+    rt_.drain();
+    for (auto& n : rt_.nodes) {
+      if (rt_.failure) break;
+      if (!n.active || n.period_ns <= 0 || n.next_due != rt_.now) continue;
+      n.ticks++;
+      n.periodic_steps++;
+      pel_status_t st;
+      {
+        CallScope in(n, "step");
+        st = n.inst->step(n.inst, rt_.clock_now());
+      }
+      rt_.handle(n, st, "step");
+      // Integer schedule: phase 0 plus k periods, so that rates never drift.
+      n.next_due = int64_t(n.periodic_steps * uint64_t(n.period_ns));
+      rt_.drain();
+    }
+  }
+};
+
+// Processes that share this run: the lockstep waits for all of them.
+std::vector<size_t> peers_of(const Graph& g, size_t local_proc) {
+  std::vector<size_t> peers;
+  for (size_t p = 0; p < g.processes.size(); ++p) {
+    if (p == local_proc) continue;
+    bool used = false;
+    for (const auto& nd : g.nodes) used |= nd.process == p;
+    if (used) peers.push_back(p);
+  }
+  return peers;
+}
+
+}  // namespace
+
+int run_graph(Graph& g, const RunOptions& opt) {
+  g_running.store(true);  // a first SIGINT from now on ends the run cleanly
+  Runtime rt(g);
+  const ClockSettings clock = effective_clock(g, opt);
+  rt.wall = clock.mode == ClockMode::kWall;
+  rt.seed = clock.seed;
+  size_t local_proc = 0;
+  const bool distributed = !opt.process.empty();
+  if (distributed)
+    if (int rc = select_process(g, opt, local_proc)) return rc;
+  std::function<bool(size_t)> is_local = [&](size_t node) {
+    return !distributed || g.nodes[node].process == local_proc;
+  };
+  rt.wall_epoch = std::chrono::duration_cast<std::chrono::nanoseconds>(
+                      std::chrono::system_clock::now().time_since_epoch())
+                      .count();
+  const std::string record =
+      opt.no_record ? ""
+                    : (!opt.record_path.empty() ? opt.record_path : g.record_path.value_or(""));
+  if (int rc = open_recording(rt, g, record)) return rc;
+  const bool crosses = wire(rt, is_local, distributed);
+  if (int rc = load_playback(rt, is_local)) return rc;
+  const std::vector<size_t> peers = distributed ? peers_of(g, local_proc) : std::vector<size_t>{};
+  if (distributed && (crosses || !peers.empty()) && !g.transport) {
+    spdlog::error("{}: the graph places nodes in several processes but has no 'transport'", g.file);
+    return kExitConfig;
+  }
+  if (rt.recording) declare_recording(rt, opt, clock);
+  if (rt.recording && rt.rec.failed()) {
+    spdlog::error("recording: {}", rt.rec.error());
+    rt.rec.close();
+    return kExitRuntime;
+  }
+  warn_unrouted(rt);
+
+  // The transport comes up before every node (so that nothing a node publishes
+  // in activate() is lost) and goes down after all of them.
+  int result = kExitOk;
+  Transport transport;
+  const bool lockstep = distributed && !rt.wall && !peers.empty();
+  rt.lockstep = lockstep;
+  if (distributed && g.transport && (crosses || !peers.empty()))
+    result = start_transport(rt, transport, lockstep);
+  std::optional<Lockstep> step;
+  if (lockstep) step.emplace(rt, opt, local_proc, peers, graph_hash(g, clock), transport);
+  if (result == kExitOk && lockstep && !step->handshake())
+    result = g_stop_requested.load() ? kExitInterrupted : kExitRuntime;
+
+  std::vector<NodeRt*> created;
+  if (result == kExitOk) result = start_nodes(rt, created);
+  Scheduler scheduler(rt, clock, step ? &*step : nullptr, distributed);
+  if (result == kExitOk) result = scheduler.run();
+
+  // ---- shutdown: deactivate, destroy (reverse order), then flush the recording
+  stop_nodes(rt, created);
+  if (transport.node.inst && lockstep && rt.tp) step->bye(result);
+  stop_transport(rt, transport);
   if (rt.recording && !rt.rec.close()) {
     spdlog::error("recording: {}", rt.rec.error());
     if (result == kExitOk || result == kExitInterrupted) result = kExitRuntime;
   }
-  double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  spdlog::debug("{} ticks, {} messages delivered, {:.3f} s wall", ticks, rt.delivered, wall_s);
+  double wall_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - scheduler.start()).count();
+  spdlog::debug("{} ticks, {} messages delivered, {:.3f} s wall", scheduler.ticks(), rt.delivered,
+                wall_s);
   if (!record.empty() && result != kExitConfig && !rt.rec.failed())
     spdlog::info("recording: {}", record);
   return result;

@@ -26,6 +26,7 @@
 #include <atomic>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -34,11 +35,11 @@
 namespace pelorus::host {
 
 struct RunOptions {
-  std::string clock_mode;       // overrides the graph's clock if non-empty
-  double duration_s = -1;       // < 0: the graph's
-  double realtime_factor = -1;  // < 0: the graph's
-  int64_t seed = -1;            // < 0: the graph's
-  std::string record_path;      // empty: the graph's (if any)
+  std::optional<ClockMode> clock_mode;  // overrides the graph's clock if set
+  double duration_s = -1;               // < 0: the graph's
+  double realtime_factor = -1;          // < 0: the graph's
+  int64_t seed = -1;                    // < 0: the graph's
+  std::string record_path;              // empty: the graph's (if any)
   bool no_record = false;
   std::vector<std::string> record_exclude;  // extra topic globs to leave out
   // Distributed runs: run only the nodes placed in this process (empty = the

@@ -39,8 +39,8 @@ namespace {
   }
 #define HDR(T) I64(T, header.stamp_ns)
 
-std::vector<Schema> build() {
-  std::vector<Schema> s;
+// Own-ship state and the simulator's truth.
+void add_navigation(std::vector<Schema>& s) {
   s.push_back({PEL_SCHEMA_NAV_STATE,
                PEL_SCHEMA_NAV_STATE_VERSION,
                sizeof(pel_nav_state_t),
@@ -63,6 +63,10 @@ std::vector<Schema> build() {
          {U32(VT, id), U32(VT, flags), F64(VT, north_m), F64(VT, east_m), F64(VT, heading_rad),
           F64(VT, course_rad), F64(VT, speed_mps), F64(VT, v_north_mps), F64(VT, v_east_mps),
           F64(VT, yaw_rate_radps), F64(VT, length_m), F64(VT, width_m), CHARS(VT, name)}}}});
+}
+
+// Radar spokes, plots and status.
+void add_radar(std::vector<Schema>& s) {
   using SP = pel_radar_spoke_t;
   s.push_back(
       {PEL_SCHEMA_RADAR_SPOKES,
@@ -98,6 +102,10 @@ std::vector<Schema> build() {
                 I32(RS, sea_clutter), I32(RS, rain_clutter), I32(RS, interference_rejection),
                 U32(RS, datagrams_ok), U32(RS, datagrams_rejected), CHARS(RS, serial)},
                {}});
+}
+
+// Tracks and obstacles.
+void add_tracking(std::vector<Schema>& s) {
   using TR = pel_track_t;
   s.push_back({PEL_SCHEMA_TRACKS,
                PEL_SCHEMA_TRACKS_VERSION,
@@ -122,6 +130,10 @@ std::vector<Schema> build() {
                   F64(OB, course_rad), F64(OB, sigma_speed_mps), F64(OB, sigma_course_rad),
                   ARR(OB, cov), F64(OB, length_m), F64(OB, width_m), F64(OB, age_s),
                   F64(OB, time_lost_s), F64(OB, loss_factor), U32(OB, mmsi)}}}});
+}
+
+// Guidance, collision avoidance and actuation.
+void add_control(std::vector<Schema>& s) {
   using GR = pel_guidance_reference_t;
   s.push_back({PEL_SCHEMA_GUIDANCE_REFERENCE,
                PEL_SCHEMA_GUIDANCE_REFERENCE_VERSION,
@@ -163,6 +175,10 @@ std::vector<Schema> build() {
                {HDR(AC), F64(AC, surge_force_n), F64(AC, sway_force_n), F64(AC, yaw_moment_nm),
                 F64(AC, rudder_rad)},
                {}});
+}
+
+// AIS targets.
+void add_ais(std::vector<Schema>& s) {
   using AT = pel_ais_target_t;
   s.push_back(
       {PEL_SCHEMA_AIS_TARGETS,
@@ -176,6 +192,16 @@ std::vector<Schema> build() {
           F64(AT, lon_rad), F64(AT, north_m), F64(AT, east_m), F64(AT, sog_mps), F64(AT, cog_rad),
           F64(AT, heading_rad), F64(AT, to_bow_m), F64(AT, to_stern_m), F64(AT, to_port_m),
           F64(AT, to_starboard_m), U32(AT, msg_type), U32(AT, nav_status), CHARS(AT, name)}}}});
+}
+
+// In this order: a recording's schema ids follow it.
+std::vector<Schema> build() {
+  std::vector<Schema> s;
+  add_navigation(s);
+  add_radar(s);
+  add_tracking(s);
+  add_control(s);
+  add_ais(s);
   return s;
 }
 

@@ -133,21 +133,22 @@ class Guard : public YAML::EventHandler {
 
 }  // namespace
 
-bool load_yaml_checked(const std::string& text, const std::string& file, YAML::Node& out,
-                       std::vector<std::string>& errors, uint64_t max_nodes) {
+YamlLoad load_yaml_checked(const std::string& text, const std::string& file, YAML::Node& out,
+                           std::vector<std::string>& errors, uint64_t max_nodes) {
   try {
     std::istringstream in(text);
     YAML::Parser parser(in);
     Guard guard(file, max_nodes);
     parser.HandleNextDocument(guard);
     out = YAML::Load(text);
-    return true;
+    return YamlLoad::kOk;
   } catch (const Refused& r) {
     errors.push_back(r.what);
+    return YamlLoad::kRefused;
   } catch (const YAML::Exception& e) {
     errors.push_back(where(file, e.mark) + ": YAML syntax error: " + e.msg);
   }
-  return false;
+  return YamlLoad::kSyntaxError;
 }
 
 bool read_text_file(const std::string& path, std::string& text, std::vector<std::string>& errors,

@@ -25,11 +25,16 @@ inline constexpr uint64_t kYamlMaxExpandedNodes = 1'000'000;
 /// Bytes a graph file may have (graphs are small; this bounds memory, not design).
 inline constexpr uint64_t kYamlMaxFileBytes = 16u << 20;
 
+/// How load_yaml_checked ended: a syntax error is text that is not YAML (a
+/// --set value may then be taken as plain text); a refusal is YAML beyond the
+/// limits above.
+enum class YamlLoad { kOk, kSyntaxError, kRefused };
+
 /// Checks `text` (from `file`, for messages) and loads its first document into `out`.
-/// Returns false with errors appended (file:line:column: reason) if it is refused.
-bool load_yaml_checked(const std::string& text, const std::string& file, YAML::Node& out,
-                       std::vector<std::string>& errors,
-                       uint64_t max_nodes = kYamlMaxExpandedNodes);
+/// Unless kOk, an error is appended (file:line:column: reason).
+YamlLoad load_yaml_checked(const std::string& text, const std::string& file, YAML::Node& out,
+                           std::vector<std::string>& errors,
+                           uint64_t max_nodes = kYamlMaxExpandedNodes);
 
 /// Reads a file for load_yaml_checked: refuses directories, unreadable and oversized
 /// files with the operating system's reason. Returns false with an error appended.

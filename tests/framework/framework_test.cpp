@@ -177,6 +177,33 @@ TEST(FrameworkRun, PipelineRunsTriggersAndStops) {
   EXPECT_EQ(tracks, 3 * 101);
 }
 
+TEST(FrameworkRun, PathVariablesAreDeclaredNotGuessed) {
+  // `!path` makes a variable a path relative to the file that sets it (the working directory
+  // for --set, also when --set overrides a declared path). Any other value stays the text it
+  // is, even if it names a file next to its file (no guess by content).
+  auto d = tmpdir("pathvars");
+  fs::create_directories(d + "/sub");
+  std::ofstream(d + "/sub/base.yaml")
+      << "vars: {out: !path sink.txt, plain: base.yaml}\n"
+      << "nodes:\n  source: {plugin: org.pelorus.test.counter, rate_hz: 10, params: "
+         "{stop_after: 3}}\n";
+  const std::string base_text = slurp(d + "/sub/base.yaml");
+  std::ofstream(d + "/top.yaml")
+      << "include: sub/base.yaml\n"
+      << "nodes:\n  a: {plugin: org.pelorus.test.sink, params: {out_file: \"${out}\"}}\n"
+      << "  b: {plugin: org.pelorus.test.sink, params: {out_file: \"${plain}\"}}\n"
+      << "connections:\n  - {from: source.out, to: a.in}\n  - {from: source.out, to: b.in}\n";
+  auto r = pelorus("run " + d + "/top.yaml --no-record");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_TRUE(fs::exists(d + "/sub/sink.txt")) << "relative to sub/base.yaml, which sets it";
+  EXPECT_TRUE(fs::exists(d + "/base.yaml")) << "a plain value, relative to top.yaml's param";
+  EXPECT_EQ(slurp(d + "/sub/base.yaml"), base_text) << "the included file was not overwritten";
+  r = sh("cd " + d + " && PELORUS_PLUGIN_PATH=" + kTestPlugins + " " + bin() + " run " + d +
+         "/top.yaml --no-record --set vars.out=from_cwd.txt");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_TRUE(fs::exists(d + "/from_cwd.txt")) << r.out;
+}
+
 TEST(FrameworkRun, OverlayChangesOneValue) {
   auto d = tmpdir("overlay");
   auto r = pelorus("run " + kConfigs + "/pipeline-overlay.yaml --set vars.out=" + d +

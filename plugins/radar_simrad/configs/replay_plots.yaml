@@ -3,7 +3,7 @@
 schema: pelorus.graph/1
 name: radar_replay_plots
 vars:
-  capture: ../../../data/radar_pi/4g-heading.pcap.gz
+  capture: !path ../../../data/radar_pi/4g-heading.pcap.gz
 clock: {mode: sim, seed: 1}
 nodes:
   replay:

@@ -4,7 +4,7 @@
 schema: pelorus.graph/1
 name: radar_sim_plots
 vars:
-  scenario: ../../../scenarios/paper/fig4_noncooperating_headon_crossing_port.yaml
+  scenario: !path ../../../scenarios/paper/fig4_noncooperating_headon_crossing_port.yaml
 clock: {mode: sim, seed: 1}
 nodes:
   sim:

@@ -3,8 +3,8 @@
 schema: pelorus.graph/1
 name: los_mission
 vars:
-  scenario: square_mission.yaml
-  vessel: ../../../../configs/vessels/telemetron.yaml
+  scenario: !path square_mission.yaml
+  vessel: !path ../../../../configs/vessels/telemetron.yaml
 clock: {mode: sim, seed: 1}
 nodes:
   sim:
