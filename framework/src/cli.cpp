@@ -394,7 +394,7 @@ int cmd_plugins(int argc, char** argv) {
                 << ", \"library\": " << json_str(p.library->path) << ", \"inputs\": [";
       for (uint32_t i = 0; i < d->input_count; ++i)
         std::cout << (i ? "," : "") << "{\"name\": " << json_str(d->inputs[i].name)
-                  << ", \"schema\": "
+                  << ", \"id\": " << d->inputs[i].id << ", \"schema\": "
                   << json_str(std::string(d->inputs[i].schema) + "/" +
                               std::to_string(d->inputs[i].schema_version))
                   << ", \"required\": "
@@ -402,7 +402,7 @@ int cmd_plugins(int argc, char** argv) {
       std::cout << "], \"outputs\": [";
       for (uint32_t i = 0; i < d->output_count; ++i)
         std::cout << (i ? "," : "") << "{\"name\": " << json_str(d->outputs[i].name)
-                  << ", \"schema\": "
+                  << ", \"id\": " << d->outputs[i].id << ", \"schema\": "
                   << json_str(std::string(d->outputs[i].schema) + "/" +
                               std::to_string(d->outputs[i].schema_version))
                   << "}";

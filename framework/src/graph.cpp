@@ -992,6 +992,7 @@ class Resolver {
   void param(const RawNode& rn, const pel_param_descriptor_t& pd, ResolvedNode& n,
              pel_param_value_t& out) {
     out = pel_param_value_t{};
+    out.struct_size = sizeof(pel_param_value_t);
     out.type = pd.type;
     YAML::Node val;
     Location vloc = rn.loc;

@@ -11,7 +11,9 @@
 #include <atomic>
 #include <cerrno>
 #include <csignal>
+#include <cstddef>
 #include <cstring>
+#include <deque>
 #include <filesystem>
 
 namespace pelorus::host {
@@ -212,41 +214,127 @@ bool PluginRegistry::load_file(const std::string& path) {
                                  " (majors must match and the plugin minor must not be newer)"});
     return false;
   }
-  if (e->init && e->init() != PEL_OK) {
+  if (e->init && e->init(path.c_str()) != PEL_OK) {
     errors_.push_back({path, "library init() failed"});
     return false;
   }
   lib->initialised = true;
-  lib->factory = e->get_factory ? e->get_factory() : nullptr;
-  if (!lib->factory || lib->factory->struct_size < sizeof(pel_plugin_factory_t)) {
-    errors_.push_back({path, "library returned no usable factory"});
+  if (e->get_factory) {
+    lib->factory = static_cast<const pel_plugin_factory_t*>(e->get_factory(PEL_PLUGIN_FACTORY_ID));
+    lib->command_factory =
+        static_cast<const pel_command_factory_t*>(e->get_factory(PEL_COMMAND_FACTORY_ID));
+  }
+  if (lib->factory && lib->factory->struct_size < sizeof(pel_plugin_factory_t)) {
+    errors_.push_back({path, "its plugin factory table is too small (" +
+                                 std::to_string(lib->factory->struct_size) + " bytes)"});
+    return false;
+  }
+  if (lib->command_factory && lib->command_factory->struct_size < sizeof(pel_command_factory_t)) {
+    errors_.push_back({path, "its command factory table is too small (" +
+                                 std::to_string(lib->command_factory->struct_size) + " bytes)"});
+    return false;
+  }
+  if (!lib->factory && !lib->command_factory) {
+    errors_.push_back({path, "library has neither a " PEL_PLUGIN_FACTORY_ID
+                             " nor a " PEL_COMMAND_FACTORY_ID " factory"});
     return false;
   }
   LoadedLibrary* raw = lib.get();
   libs_.push_back(std::move(lib));
-  const auto* f = raw->factory;
-  uint32_t n = f->plugin_count ? f->plugin_count() : 0;
+  index_plugins(*raw);
+  index_commands(*raw);
+  return true;
+}
+
+namespace {
+
+// Copies what the plugin compiled (struct_size bytes, at most the host's
+// struct) and leaves the rest at its default.
+template <class T>
+T grown_copy(const T* from) {
+  T to{};
+  std::memcpy(&to, from, std::min<size_t>(from->struct_size, sizeof(T)));
+  to.struct_size = sizeof(T);
+  return to;
+}
+
+// A descriptor array read with its stride. Empty with `why` set if it is unusable.
+template <class T, class At>
+std::vector<T> read_array(const T* first, uint32_t count, At at, const char* what,
+                          std::string& why) {
+  std::vector<T> out;
+  if (count == 0) return out;
+  // The fields the host reads unconditionally (name, schema, ...) must be there.
+  if (!first || first->struct_size < offsetof(T, flags) + sizeof(uint32_t)) {
+    why = std::string(what) + " descriptors are missing or smaller than the 1.0 layout";
+    return out;
+  }
+  for (uint32_t i = 0; i < count; ++i) out.push_back(grown_copy(at(first, i)));
+  return out;
+}
+
+}  // namespace
+
+void PluginRegistry::index_plugins(LoadedLibrary& lib) {
+  const auto* f = lib.factory;
+  if (!f) return;
+  uint32_t n = f->plugin_count ? f->plugin_count(f) : 0;
   for (uint32_t i = 0; i < n; ++i) {
-    const auto* d = f->plugin_descriptor(i);
+    const auto* d = f->plugin_descriptor(f, i);
     if (!d || !d->id) {
-      warnings_.push_back(path + ": descriptor " + std::to_string(i) + " is null");
+      warnings_.push_back(lib.path + ": descriptor " + std::to_string(i) + " is null");
       continue;
     }
-    auto [it, inserted] = plugins_.emplace(d->id, PluginInfo{d, raw});
+    HostDescriptor h;
+    h.desc = grown_copy(d);
+    std::string why;
+    h.inputs = read_array(d->inputs, d->input_count, pel_port_at, "input", why);
+    h.outputs = read_array(d->outputs, d->output_count, pel_port_at, "output", why);
+    h.params = read_array(d->params, d->param_count, pel_param_at, "parameter", why);
+    for (const auto* ports : {&h.inputs, &h.outputs})
+      for (size_t a = 0; a < ports->size(); ++a)
+        for (size_t b = a + 1; b < ports->size(); ++b)
+          if ((*ports)[a].id == (*ports)[b].id)
+            why = std::string("ports '") + (*ports)[a].name + "' and '" + (*ports)[b].name +
+                  "' have the same stable id " + std::to_string((*ports)[a].id);
+    if (!why.empty()) {
+      errors_.push_back({lib.path, "plugin '" + std::string(d->id) + "': " + why});
+      continue;
+    }
+    // Strings a plugin of an older layout did not have read as empty, not NULL.
+    for (auto* ports : {&h.inputs, &h.outputs})
+      for (auto& pd : *ports)
+        if (!pd.description) pd.description = "";
+    for (auto& pd : h.params) {
+      if (!pd.unit) pd.unit = "";
+      if (!pd.description) pd.description = "";
+    }
+    HostDescriptor& kept = lib.descriptors.emplace_back(std::move(h));
+    kept.desc.inputs = kept.inputs.empty() ? nullptr : kept.inputs.data();
+    kept.desc.outputs = kept.outputs.empty() ? nullptr : kept.outputs.data();
+    kept.desc.params = kept.params.empty() ? nullptr : kept.params.data();
+    auto [it, inserted] = plugins_.emplace(d->id, PluginInfo{&kept.desc, &lib});
     if (!inserted)
-      warnings_.push_back(path + ": plugin id '" + d->id + "' already provided by " +
+      warnings_.push_back(lib.path + ": plugin id '" + d->id + "' already provided by " +
                           it->second.library->path + " (ignored)");
   }
-  uint32_t nc = f->command_count ? f->command_count() : 0;
+}
+
+void PluginRegistry::index_commands(LoadedLibrary& lib) {
+  const auto* f = lib.command_factory;
+  if (!f) return;
+  uint32_t nc = f->command_count ? f->command_count(f) : 0;
   for (uint32_t i = 0; i < nc; ++i) {
-    const auto* c = f->command_descriptor(i);
-    if (!c || !c->name || !c->run) continue;
-    auto [it, inserted] = commands_.emplace(c->name, CommandInfo{c, raw});
+    const auto* c = f->command_descriptor(f, i);
+    if (!c || c->struct_size < offsetof(pel_command_descriptor_t, run) + sizeof c->run ||
+        !c->name || !c->run)
+      continue;
+    const pel_command_descriptor_t* kept = &lib.command_descriptors.emplace_back(grown_copy(c));
+    auto [it, inserted] = commands_.emplace(c->name, CommandInfo{kept, &lib});
     if (!inserted)
-      warnings_.push_back(path + ": command '" + c->name + "' already provided by " +
+      warnings_.push_back(lib.path + ": command '" + c->name + "' already provided by " +
                           it->second.library->path + " (ignored)");
   }
-  return true;
 }
 
 const PluginInfo* PluginRegistry::find(const std::string& id) const {

@@ -17,6 +17,7 @@
 #include <pelorus/abi/plugin.h>
 
 #include <boost/dll/shared_library.hpp>
+#include <deque>
 #include <functional>
 #include <map>
 #include <memory>
@@ -25,11 +26,24 @@
 
 namespace pelorus::host {
 
+// A plugin's descriptor as the host reads it: copied out of the library into
+// the host's own layout (fields beyond the plugin's struct_size take their
+// defaults), so that the rest of the host indexes plain arrays whatever
+// minor the plugin was built with. Strings still point into the library.
+struct HostDescriptor {
+  pel_plugin_descriptor_t desc{};
+  std::vector<pel_port_descriptor_t> inputs, outputs;
+  std::vector<pel_param_descriptor_t> params;
+};
+
 struct LoadedLibrary {
   std::string path;
   boost::dll::shared_library lib;  // never unloaded while the registry lives (see above)
   const pel_plugin_entry_t* entry = nullptr;
-  const pel_plugin_factory_t* factory = nullptr;
+  const pel_plugin_factory_t* factory = nullptr;           // PEL_PLUGIN_FACTORY_ID, may be null
+  const pel_command_factory_t* command_factory = nullptr;  // PEL_COMMAND_FACTORY_ID, may be null
+  std::deque<HostDescriptor> descriptors;
+  std::deque<pel_command_descriptor_t> command_descriptors;
   bool initialised = false;
 };
 
@@ -68,6 +82,9 @@ class PluginRegistry {
   const std::vector<std::string>& warnings() const { return warnings_; }
 
  private:
+  void index_plugins(LoadedLibrary& lib);
+  void index_commands(LoadedLibrary& lib);
+
   std::vector<std::unique_ptr<LoadedLibrary>> libs_;
   std::map<std::string, PluginInfo> plugins_;
   std::map<std::string, CommandInfo> commands_;

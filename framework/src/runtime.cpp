@@ -340,14 +340,31 @@ int h_input_connected(const pel_host_t* h, uint32_t port) {
 }
 pel_status_t h_get_param(const pel_host_t* h, const char* name, pel_param_value_t* out) {
   auto& n = self(h);
-  if (!name || !out) return PEL_ERR_INVALID_ARGUMENT;
+  if (!name || !out || out->struct_size == 0) return PEL_ERR_INVALID_ARGUMENT;
   const auto* d = n.spec->plugin->desc;
   for (uint32_t i = 0; i < d->param_count; ++i)
     if (std::strcmp(d->params[i].name, name) == 0) {
-      *out = n.spec->params[i];
+      // No more than the caller's struct holds (an older plugin's is smaller).
+      const uint32_t size = std::min<uint32_t>(out->struct_size, sizeof(pel_param_value_t));
+      std::memcpy(out, &n.spec->params[i], size);
+      out->struct_size = size;
       return PEL_OK;
     }
   return PEL_ERR_NOT_FOUND;
+}
+int h_log_enabled(const pel_host_t* h, pel_log_level_t level) {
+  static constexpr spdlog::level::level_enum kLevels[] = {spdlog::level::trace,
+                                                          spdlog::level::debug, spdlog::level::info,
+                                                          spdlog::level::warn, spdlog::level::err};
+  const int i = std::clamp(int(level), 0, 4);
+  return self(h).log->should_log(kLevels[i]) ? 1 : 0;
+}
+// Host services added after 1.0 are extensions: the host table keeps its layout.
+const void* h_get_extension(const pel_host_t* h, const char* id) {
+  (void)h;
+  static const pel_host_log_t kLog = {sizeof(pel_host_log_t), h_log_enabled, h_log};
+  if (id && std::strcmp(id, PEL_HOST_EXT_LOG) == 0) return &kLog;
+  return nullptr;
 }
 // A refused publish: logged, and kept (the first of a call) so that the node's
 // on_error policy applies even if the plugin ignores the status.
@@ -910,6 +927,7 @@ void init_host(NodeRt& n) {
   n.host.seed = h_seed;
   n.host.request_stop = h_request_stop;
   n.host.input_connected = h_input_connected;
+  n.host.get_extension = h_get_extension;
 }
 
 // Creates, configures and activates the local nodes (those created are added
@@ -919,8 +937,8 @@ int start_nodes(Runtime& rt, std::vector<NodeRt*>& created) {
     if (!n.local) continue;
     init_host(n);
     char err[512] = {0};
-    n.inst = n.spec->plugin->library->factory->create(n.spec->plugin_id.c_str(), &n.host, err,
-                                                      sizeof err);
+    const pel_plugin_factory_t* f = n.spec->plugin->library->factory;
+    n.inst = f->create(f, n.spec->plugin_id.c_str(), &n.host, err, sizeof err);
     if (!n.inst) {
       spdlog::error("node '{}': cannot create {}: {}", n.spec->name, n.spec->plugin_id, err);
       return kExitRuntime;
@@ -986,8 +1004,8 @@ int start_transport(Runtime& rt, Transport& t, bool lockstep) {
   tnode.log = node_logger("transport");
   init_host(tnode);
   char err[512] = {0};
-  tnode.inst = tnode.spec->plugin->library->factory->create(tnode.spec->plugin_id.c_str(),
-                                                            &tnode.host, err, sizeof err);
+  const pel_plugin_factory_t* f = tnode.spec->plugin->library->factory;
+  tnode.inst = f->create(f, tnode.spec->plugin_id.c_str(), &tnode.host, err, sizeof err);
   if (!tnode.inst) {
     fail_transport(std::string("cannot create: ") + err);
   } else if (tnode.inst->configure(tnode.inst) != PEL_OK) {

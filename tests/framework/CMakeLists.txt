@@ -7,6 +7,13 @@ set_target_properties(pelorus_test_bad_abi PROPERTIES PREFIX "" C_VISIBILITY_PRE
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/test-plugins-badabi)
 target_compile_options(pelorus_test_bad_abi PRIVATE -Wall -Wextra -pedantic)
 add_dependencies(pelorus_all_plugins pelorus_test_bad_abi)
+add_library(pelorus_test_old_abi MODULE plugins/bad_abi.c)
+target_link_libraries(pelorus_test_old_abi PRIVATE pelorus::abi)
+target_compile_definitions(pelorus_test_old_abi PRIVATE PEL_TEST_OLD_ABI)
+set_target_properties(pelorus_test_old_abi PROPERTIES PREFIX "" C_VISIBILITY_PRESET hidden
+  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/test-plugins-oldabi)
+target_compile_options(pelorus_test_old_abi PRIVATE -Wall -Wextra -pedantic)
+add_dependencies(pelorus_all_plugins pelorus_test_old_abi)
 
 # A raw-C-ABI plugin that misuses publish() and ignores every status.
 add_library(pelorus_test_raw_rogue MODULE plugins/raw_rogue.c)
@@ -15,6 +22,14 @@ set_target_properties(pelorus_test_raw_rogue PROPERTIES PREFIX "" C_VISIBILITY_P
   C_STANDARD 99 C_EXTENSIONS OFF LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/test-plugins)
 target_compile_options(pelorus_test_raw_rogue PRIVATE -Wall -Wextra -pedantic)
 add_dependencies(pelorus_all_plugins pelorus_test_raw_rogue)
+
+# Descriptors of another minor (larger ports, shorter parameters), in a folder of its own.
+add_library(pelorus_test_grown_abi MODULE plugins/grown_abi.c)
+target_link_libraries(pelorus_test_grown_abi PRIVATE pelorus::abi)
+set_target_properties(pelorus_test_grown_abi PROPERTIES PREFIX "" C_VISIBILITY_PRESET hidden
+  C_STANDARD 99 C_EXTENSIONS OFF LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/test-plugins-abi)
+target_compile_options(pelorus_test_grown_abi PRIVATE -Wall -Wextra -pedantic)
+add_dependencies(pelorus_all_plugins pelorus_test_grown_abi)
 
 add_executable(abi_c_compile abi_c_compile.c)
 target_link_libraries(abi_c_compile PRIVATE pelorus::abi)

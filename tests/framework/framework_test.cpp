@@ -303,8 +303,16 @@ TEST(FrameworkAbi, OtherMajorVersionIsRefusedNamingFileAndVersions) {
       sh(bin() + " plugins --path " + std::string(PELORUS_BINARY_DIR) + "/test-plugins-badabi");
   EXPECT_EQ(r.code, 3) << r.out;
   EXPECT_NE(r.out.find("pelorus_test_bad_abi.so"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("plugin ABI 1.0 is incompatible with host ABI 0.1"), std::string::npos)
+  EXPECT_NE(r.out.find("plugin ABI 2.0 is incompatible with host ABI 1.0"), std::string::npos)
       << r.out;
+  // A library built before 1.0 (0.1: factories without `self`) is refused too, not called.
+  auto old =
+      sh(bin() + " plugins --path " + std::string(PELORUS_BINARY_DIR) + "/test-plugins-oldabi");
+  EXPECT_EQ(old.code, 3) << old.out;
+  EXPECT_NE(
+      old.out.find("pelorus_test_old_abi.so: plugin ABI 0.1 is incompatible with host ABI 1.0"),
+      std::string::npos)
+      << old.out;
   // A graph needing a plugin from a refused library exits with the load-error code.
   auto d = tmpdir("badabi");
   auto g = write(d, "g.yaml", "nodes:\n  x: {plugin: org.pelorus.test.whatever, rate_hz: 1}\n");
@@ -373,6 +381,33 @@ TEST(FrameworkFaults, ConfigureFailureIsAConfigError) {
   EXPECT_EQ(r.code, 2) << r.out;
   EXPECT_NE(r.out.find("node 'bad'"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("configure refused on purpose"), std::string::npos) << r.out;
+}
+
+TEST(FrameworkAbi, GrowableDescriptorsAreReadByTheirOwnSizeBothWays) {
+  // Ports from a newer minor (larger struct_size: the host must use the plugin's stride) and
+  // parameters from an older one (smaller: the host must not read past them); the plugin also
+  // checks init(path), the host log extension, and get_param() into a shorter value struct.
+  const std::string dir = std::string(PELORUS_BINARY_DIR) + "/test-plugins-abi";
+  auto list = sh(bin() + " plugins --json --path " + dir);
+  ASSERT_EQ(list.code, 0) << list.out;
+  EXPECT_NE(list.out.find(R"({"name": "first", "id": 11, "schema": "pelorus.msg.NavState/1"})"),
+            std::string::npos)
+      << list.out;
+  EXPECT_NE(list.out.find(R"({"name": "second", "id": 22, "schema": "pelorus.msg.NavState/1"})"),
+            std::string::npos)
+      << list.out;
+  EXPECT_NE(list.out.find(R"("name": "label")"), std::string::npos) << list.out;
+  auto d = tmpdir("grown");
+  auto g = write(d, "g.yaml",
+                 "nodes:\n  grown: {plugin: org.pelorus.test.grown, rate_hz: 10}\n"
+                 "  sink: {plugin: org.pelorus.test.sink, params: {out_file: " +
+                     d + "/s.txt}}\nconnections:\n  - {from: grown.second, to: sink.in}\n");
+  auto r = sh("PELORUS_PLUGIN_PATH=" + kTestPlugins + ":" + dir + " " + bin() + " run " + g +
+              " --no-record");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("grown: init path " + dir + "/pelorus_test_grown_abi.so"), std::string::npos)
+      << r.out;
+  EXPECT_EQ(slurp(d + "/s.txt").substr(0, 2), "3 ") << "three messages on the second output";
 }
 
 TEST(FrameworkAbi, PluginBuiltWithClangAndLibcxxExchangesMessages) {

@@ -161,11 +161,11 @@ class Module {
     lib_ = dlopen(AUTOPILOT_PD_PLUGIN, RTLD_NOW | RTLD_LOCAL);
     if (!lib_) throw std::runtime_error(dlerror());
     auto* e = static_cast<const pel_plugin_entry_t*>(dlsym(lib_, PEL_ENTRY_SYMBOL));
-    if (!e || e->init() != PEL_OK) throw std::runtime_error("bad entry");
-    factory = e->get_factory();
-    for (uint32_t i = 0; i < factory->plugin_count(); ++i)
-      if (std::strcmp(factory->plugin_descriptor(i)->id, "org.pelorus.autopilot_pd") == 0)
-        desc = factory->plugin_descriptor(i);
+    if (!e || e->init(nullptr) != PEL_OK) throw std::runtime_error("bad entry");
+    factory = static_cast<const pel_plugin_factory_t*>(e->get_factory(PEL_PLUGIN_FACTORY_ID));
+    for (uint32_t i = 0; i < factory->plugin_count(factory); ++i)
+      if (std::strcmp(factory->plugin_descriptor(factory, i)->id, "org.pelorus.autopilot_pd") == 0)
+        desc = factory->plugin_descriptor(factory, i);
     if (!desc) throw std::runtime_error("plugin id not found");
     host.struct_size = sizeof host;
     host.abi_version = PEL_ABI_VERSION_INIT;
@@ -192,7 +192,7 @@ class Module {
   }
   pel_status_t configure() {
     char err[256] = {0};
-    inst = factory->create(desc->id, &host, err, sizeof err);
+    inst = factory->create(factory, desc->id, &host, err, sizeof err);
     if (!inst) throw std::runtime_error(err);
     return inst->configure(inst);
   }

@@ -29,16 +29,16 @@ class Library {
     if (!h_) throw std::runtime_error(std::string("dlopen: ") + dlerror());
     auto* e = static_cast<const pel_plugin_entry_t*>(dlsym(h_, PEL_ENTRY_SYMBOL));
     if (!e) throw std::runtime_error("no pel_plugin_entry");
-    if (e->init() != PEL_OK) throw std::runtime_error("init refused");
-    factory_ = e->get_factory();
+    if (e->init(nullptr) != PEL_OK) throw std::runtime_error("init refused");
+    factory_ = static_cast<const pel_plugin_factory_t*>(e->get_factory(PEL_PLUGIN_FACTORY_ID));
   }
   ~Library() {
     if (h_) dlclose(h_);
   }
   const pel_plugin_factory_t* factory() const { return factory_; }
   const pel_plugin_descriptor_t* descriptor(const std::string& id) const {
-    for (uint32_t i = 0; i < factory_->plugin_count(); ++i) {
-      auto* d = factory_->plugin_descriptor(i);
+    for (uint32_t i = 0; i < factory_->plugin_count(factory_); ++i) {
+      auto* d = factory_->plugin_descriptor(factory_, i);
       if (id == d->id) return d;
     }
     return nullptr;
@@ -80,7 +80,7 @@ class Node {
       return 0;
     };
     char err[256] = {0};
-    inst_ = lib.factory()->create(id.c_str(), &host_, err, sizeof err);
+    inst_ = lib.factory()->create(lib.factory(), id.c_str(), &host_, err, sizeof err);
     if (!inst_) throw std::runtime_error(std::string("create: ") + err);
   }
   ~Node() {

@@ -83,9 +83,10 @@ TEST(obstacle_manager_plugin, GroundTruthModeThroughTheAbi) {
   ASSERT_NE(lib, nullptr) << dlerror();
   auto* entry = static_cast<const pel_plugin_entry_t*>(dlsym(lib, PEL_ENTRY_SYMBOL));
   ASSERT_NE(entry, nullptr);
-  const pel_plugin_factory_t* fac = entry->get_factory();
+  const pel_plugin_factory_t* fac =
+      static_cast<const pel_plugin_factory_t*>(entry->get_factory(PEL_PLUGIN_FACTORY_ID));
   FakeHost f;
-  f.desc = fac->plugin_descriptor(0);
+  f.desc = fac->plugin_descriptor(fac, 0);
   ASSERT_STREQ(f.desc->id, "org.pelorus.obstacle_manager");
   EXPECT_EQ(f.desc->kind, uint32_t(PEL_KIND_OBSTACLE_MANAGER));
   f.host.struct_size = sizeof f.host;
@@ -99,7 +100,8 @@ TEST(obstacle_manager_plugin, GroundTruthModeThroughTheAbi) {
   f.host.request_stop = h_stop;
   f.host.input_connected = h_connected;
   char err[256] = {0};
-  const pel_plugin_t* p = fac->create("org.pelorus.obstacle_manager", &f.host, err, sizeof err);
+  const pel_plugin_t* p =
+      fac->create(fac, "org.pelorus.obstacle_manager", &f.host, err, sizeof err);
   ASSERT_NE(p, nullptr) << err;
   ASSERT_EQ(p->configure(p), PEL_OK) << p->last_error(p);
   ASSERT_EQ(p->activate(p), PEL_OK);
@@ -142,10 +144,11 @@ TEST(obstacle_manager_plugin, TracksOnChartedLandAreIgnored) {
   void* lib = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
   ASSERT_NE(lib, nullptr) << dlerror();
   auto* entry = static_cast<const pel_plugin_entry_t*>(dlsym(lib, PEL_ENTRY_SYMBOL));
-  const pel_plugin_factory_t* fac = entry->get_factory();
+  const pel_plugin_factory_t* fac =
+      static_cast<const pel_plugin_factory_t*>(entry->get_factory(PEL_PLUGIN_FACTORY_ID));
   for (bool masked : {false, true}) {
     FakeHost f;
-    f.desc = fac->plugin_descriptor(0);
+    f.desc = fac->plugin_descriptor(fac, 0);
     if (masked)
       f.strings["scenario"] =
           std::string(PELORUS_SOURCE_DIR) + "/scenarios/trondheim/trd04_headon_munkholmen.yaml";
@@ -160,7 +163,8 @@ TEST(obstacle_manager_plugin, TracksOnChartedLandAreIgnored) {
     f.host.request_stop = h_stop;
     f.host.input_connected = h_connected;
     char err[256] = {0};
-    const pel_plugin_t* p = fac->create("org.pelorus.obstacle_manager", &f.host, err, sizeof err);
+    const pel_plugin_t* p =
+        fac->create(fac, "org.pelorus.obstacle_manager", &f.host, err, sizeof err);
     ASSERT_NE(p, nullptr) << err;
     ASSERT_EQ(p->configure(p), PEL_OK) << p->last_error(p);
     ASSERT_EQ(p->activate(p), PEL_OK);

@@ -28,10 +28,10 @@ class FakeHost {
     if (!lib_) throw std::runtime_error(std::string("dlopen: ") + dlerror());
     auto* entry = static_cast<const pel_plugin_entry_t*>(dlsym(lib_, PEL_ENTRY_SYMBOL));
     if (!entry) throw std::runtime_error("no pel_plugin_entry");
-    factory_ = entry->get_factory();
-    for (uint32_t i = 0; i < factory_->plugin_count(); ++i)
-      if (std::strcmp(factory_->plugin_descriptor(i)->id, plugin_id.c_str()) == 0)
-        desc_ = factory_->plugin_descriptor(i);
+    factory_ = static_cast<const pel_plugin_factory_t*>(entry->get_factory(PEL_PLUGIN_FACTORY_ID));
+    for (uint32_t i = 0; i < factory_->plugin_count(factory_); ++i)
+      if (std::strcmp(factory_->plugin_descriptor(factory_, i)->id, plugin_id.c_str()) == 0)
+        desc_ = factory_->plugin_descriptor(factory_, i);
     if (!desc_) throw std::runtime_error("no plugin " + plugin_id);
     host_.struct_size = sizeof host_;
     host_.abi_version = PEL_ABI_VERSION_INIT;
@@ -65,7 +65,7 @@ class FakeHost {
 
   pel_status_t create_and_configure() {
     char err[256] = {0};
-    inst_ = factory_->create(id_.c_str(), &host_, err, sizeof err);
+    inst_ = factory_->create(factory_, id_.c_str(), &host_, err, sizeof err);
     if (!inst_) {
       last_error = err;
       return PEL_ERR_CONFIG;

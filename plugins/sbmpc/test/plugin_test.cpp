@@ -104,10 +104,11 @@ class sbmpc_plugin : public ::testing::Test {
     ASSERT_NE(lib_, nullptr) << dlerror();
     auto* entry = static_cast<const pel_plugin_entry_t*>(dlsym(lib_, PEL_ENTRY_SYMBOL));
     ASSERT_NE(entry, nullptr);
-    ASSERT_EQ(entry->init(), PEL_OK);
-    const pel_plugin_factory_t* fac = entry->get_factory();
-    ASSERT_EQ(fac->plugin_count(), 1u);
-    fake_.desc = fac->plugin_descriptor(0);
+    ASSERT_EQ(entry->init(nullptr), PEL_OK);
+    const pel_plugin_factory_t* fac =
+        static_cast<const pel_plugin_factory_t*>(entry->get_factory(PEL_PLUGIN_FACTORY_ID));
+    ASSERT_EQ(fac->plugin_count(fac), 1u);
+    fake_.desc = fac->plugin_descriptor(fac, 0);
     ASSERT_STREQ(fake_.desc->id, "org.pelorus.sbmpc");
     fake_.host.struct_size = sizeof(pel_host_t);
     fake_.host.host_data = &fake_;
@@ -120,7 +121,7 @@ class sbmpc_plugin : public ::testing::Test {
     fake_.host.request_stop = h_stop;
     fake_.host.input_connected = h_connected;
     char err[256] = {0};
-    inst_ = fac->create("org.pelorus.sbmpc", &fake_.host, err, sizeof err);
+    inst_ = fac->create(fac, "org.pelorus.sbmpc", &fake_.host, err, sizeof err);
     ASSERT_NE(inst_, nullptr) << err;
     ASSERT_EQ(inst_->configure(inst_), PEL_OK) << inst_->last_error(inst_);
     ASSERT_EQ(inst_->activate(inst_), PEL_OK);

@@ -25,12 +25,13 @@ typedef struct rogue {
 static const pel_host_t* g_first_host = 0;
 
 static const pel_port_descriptor_t k_outputs[] = {
-    {"out", PEL_SCHEMA_NAV_STATE, PEL_SCHEMA_NAV_STATE_VERSION, 0u, "one valid NavState per step"}};
+    {sizeof(pel_port_descriptor_t), 1u, "out", PEL_SCHEMA_NAV_STATE, PEL_SCHEMA_NAV_STATE_VERSION,
+     0u, "one valid NavState per step"}};
 static const pel_param_descriptor_t k_params[] = {
-    {"mode", PEL_PARAM_STRING, 0u, "foreign_port", 0.0, 0.0, "",
-     "foreign_port | null_message | short_message | borrowed_host | good"},
-    {"stop_after", PEL_PARAM_INT, PEL_PARAM_HAS_MIN, "20", 1.0, 0.0, "",
-     "request stop after this many steps"}};
+    {sizeof(pel_param_descriptor_t), PEL_PARAM_STRING, "mode", 0u, 0u, "\"foreign_port\"", 0.0, 0.0,
+     "", "foreign_port | null_message | short_message | borrowed_host | good"},
+    {sizeof(pel_param_descriptor_t), PEL_PARAM_INT, "stop_after", PEL_PARAM_HAS_MIN, 0u, "20", 1.0,
+     0.0, "", "request stop after this many steps"}};
 static const pel_plugin_descriptor_t k_desc = {sizeof(pel_plugin_descriptor_t),
                                                ROGUE_ID,
                                                PEL_KIND_OTHER,
@@ -54,6 +55,8 @@ static rogue_t* of(const pel_plugin_t* p) {
 static pel_status_t r_configure(const pel_plugin_t* p) {
   rogue_t* r = of(p);
   pel_param_value_t v;
+  memset(&v, 0, sizeof v);
+  v.struct_size = sizeof v;
   if (r->host->get_param(r->host, "mode", &v) != PEL_OK || !v.s) {
     snprintf(r->error, sizeof r->error, "no mode");
     return PEL_ERR_CONFIG;
@@ -117,25 +120,23 @@ static const void* r_get_extension(const pel_plugin_t* p, const char* id) {
   return 0;
 }
 
-static pel_status_t init(void) {
+static pel_status_t init(const char* path) {
+  (void)path;
   return PEL_OK;
 }
 static void deinit(void) {}
-static uint32_t count(void) {
+static uint32_t count(const pel_plugin_factory_t* self) {
+  (void)self;
   return 1u;
 }
-static const pel_plugin_descriptor_t* desc(uint32_t i) {
+static const pel_plugin_descriptor_t* desc(const pel_plugin_factory_t* self, uint32_t i) {
+  (void)self;
   return i == 0 ? &k_desc : 0;
 }
-static uint32_t ccount(void) {
-  return 0;
-}
-static const pel_command_descriptor_t* cdesc(uint32_t i) {
-  (void)i;
-  return 0;
-}
-static const pel_plugin_t* create(const char* id, const pel_host_t* h, char* e, uint32_t n) {
+static const pel_plugin_t* create(const pel_plugin_factory_t* self, const char* id,
+                                  const pel_host_t* h, char* e, uint32_t n) {
   rogue_t* r;
+  (void)self;
   if (strcmp(id, ROGUE_ID) != 0) {
     snprintf(e, n, "unknown plugin id %s", id);
     return 0;
@@ -159,10 +160,9 @@ static const pel_plugin_t* create(const char* id, const pel_host_t* h, char* e, 
   if (!g_first_host) g_first_host = h;
   return &r->self;
 }
-static const pel_plugin_factory_t factory = {
-    sizeof(pel_plugin_factory_t), count, desc, create, ccount, cdesc};
-static const pel_plugin_factory_t* get_factory(void) {
-  return &factory;
+static const pel_plugin_factory_t factory = {sizeof(pel_plugin_factory_t), count, desc, create};
+static const void* get_factory(const char* id) {
+  return strcmp(id, PEL_PLUGIN_FACTORY_ID) == 0 ? &factory : 0;
 }
 
 PEL_EXPORT const pel_plugin_entry_t pel_plugin_entry = {

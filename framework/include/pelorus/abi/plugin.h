@@ -3,10 +3,13 @@
  *
  * This is the hourglass waist between the host and every plugin. A plugin
  * library exports exactly one symbol, `pel_plugin_entry` (a pel_plugin_entry_t).
- * Through it the host finds the factory, which describes the plugins of the
- * library (ports, parameters) and creates instances. An instance is a function
- * table with a Nav2-style lifecycle. The host hands each instance its own
- * pel_host_t with the services it may use.
+ * Through it the host asks for factories by versioned id: the plugin factory
+ * describes the plugins of the library (ports, parameters) and creates
+ * instances, the command factory lists `pelorus <name>` subcommands. An
+ * instance is a function table with a Nav2-style lifecycle. The host hands
+ * each instance its own pel_host_t with the services it may use; services
+ * added after 1.0 come through host->get_extension(). The compatibility
+ * policy (what a minor may add) is in abi/README.md.
  *
  * Rules for every function in this file:
  * - No exceptions, RTTI or C++ standard-library types cross it; errors are
@@ -16,7 +19,12 @@
  * - Strings are NUL-terminated UTF-8. Whoever allocates frees: pointers
  *   returned by the plugin stay owned by the plugin, pointers passed in by the
  *   host stay owned by the host and are valid only for the call unless a
- *   function says otherwise. */
+ *   function says otherwise.
+ * - Every struct that may grow starts with struct_size (the size its producer
+ *   compiled). A reader uses only the fields inside struct_size and takes the
+ *   defaults (0, NULL) for the others. In an array of descriptors every element
+ *   has the struct_size of the first, which is the array's stride: use
+ *   pel_port_at() / pel_param_at(), never ptr[i]. */
 #ifndef PELORUS_ABI_PLUGIN_H
 #define PELORUS_ABI_PLUGIN_H
 
@@ -48,6 +56,11 @@ enum {
 };
 
 typedef struct pel_port_descriptor {
+  uint32_t struct_size; /* sizeof(pel_port_descriptor_t) as the plugin compiled it */
+  /* Stable id, unique among the plugin's inputs (or outputs), kept by later
+   * versions of the plugin when ports are added or reordered (the index is
+   * only the position in this version's array). The SDK uses a hash of the name. */
+  uint32_t id;
   const char* name;        /* identifier, unique among the plugin's inputs (or outputs) */
   const char* schema;      /* e.g. PEL_SCHEMA_TRACKS */
   uint32_t schema_version; /* major version of the schema */
@@ -68,9 +81,11 @@ typedef enum pel_param_type {
 enum { PEL_PARAM_REQUIRED = 1u, PEL_PARAM_HAS_MIN = 2u, PEL_PARAM_HAS_MAX = 4u };
 
 typedef struct pel_param_descriptor {
+  uint32_t struct_size; /* sizeof(pel_param_descriptor_t) as the plugin compiled it */
+  uint32_t type;        /* pel_param_type_t */
   const char* name;
-  uint32_t type;  /* pel_param_type_t */
   uint32_t flags; /* PEL_PARAM_* */
+  uint32_t reserved;
   const char*
       default_yaml; /* default as YAML text, NULL if none (then REQUIRED or optional-absent) */
   double min;       /* inclusive; for numbers and array elements, if HAS_MIN */
@@ -88,7 +103,7 @@ typedef struct pel_plugin_descriptor {
   const char* vendor;
   const char* version; /* semantic version "1.2.3" */
   const char* description;
-  const pel_port_descriptor_t* inputs;
+  const pel_port_descriptor_t* inputs; /* input_count elements, stride inputs->struct_size */
   uint32_t input_count;
   uint32_t output_count;
   const pel_port_descriptor_t* outputs;
@@ -97,13 +112,25 @@ typedef struct pel_plugin_descriptor {
   uint32_t reserved2;
 } pel_plugin_descriptor_t;
 
+/* Element `i` of a descriptor array (the stride is the first element's struct_size). */
+static inline const pel_port_descriptor_t* pel_port_at(const pel_port_descriptor_t* ports,
+                                                       uint32_t i) {
+  return (const pel_port_descriptor_t*)((const char*)ports + (size_t)i * ports->struct_size);
+}
+static inline const pel_param_descriptor_t* pel_param_at(const pel_param_descriptor_t* params,
+                                                         uint32_t i) {
+  return (const pel_param_descriptor_t*)((const char*)params + (size_t)i * params->struct_size);
+}
+
 /* A parameter value as the host resolved it (YAML default or graph value). */
 typedef struct pel_param_value {
-  uint32_t type;   /* pel_param_type_t of the descriptor */
-  uint32_t is_set; /* 0 if absent and without default */
-  int64_t i;       /* BOOL (0/1) and INT */
-  double d;        /* DOUBLE */
-  const char* s;   /* STRING, PATH (absolute), YAML text; valid until the instance is destroyed */
+  uint32_t struct_size; /* set by the caller of get_param(): the host fills no more */
+  uint32_t type;        /* pel_param_type_t of the descriptor */
+  uint32_t is_set;      /* 0 if absent and without default */
+  uint32_t reserved0;
+  int64_t i;     /* BOOL (0/1) and INT */
+  double d;      /* DOUBLE */
+  const char* s; /* STRING, PATH (absolute), YAML text; valid until the instance is destroyed */
   const double* array; /* DOUBLE_ARRAY; valid until the instance is destroyed */
   uint32_t array_count;
   uint32_t reserved;
@@ -127,7 +154,8 @@ typedef struct pel_host {
    * memory stays the plugin's. Subscribers receive it later in the same tick, in
    * publish order. Returns PEL_ERR_INVALID_ARGUMENT for a malformed message. */
   pel_status_t (*publish)(const struct pel_host* host, uint32_t port, const void* message);
-  /* Resolved parameter by name. PEL_ERR_NOT_FOUND if the schema has no such name. */
+  /* Resolved parameter by name into `out`, whose struct_size the caller sets
+   * (PEL_ERR_INVALID_ARGUMENT if it is 0). PEL_ERR_NOT_FOUND if the schema has no such name. */
   pel_status_t (*get_param)(const struct pel_host* host, const char* name, pel_param_value_t* out);
   /* Deterministic seed for this node: a hash of the run seed and the node name. */
   uint64_t (*seed)(const struct pel_host* host);
@@ -135,7 +163,19 @@ typedef struct pel_host {
   void (*request_stop)(const struct pel_host* host, const char* reason);
   /* Non-zero if input port `port` is connected in the graph. */
   int (*input_connected)(const struct pel_host* host, uint32_t port);
+  /* Versioned host services, e.g. PEL_HOST_EXT_LOG; NULL if this host has none
+   * by that id. The table stays valid as long as the host table. [any call] */
+  const void* (*get_extension)(const struct pel_host* host, const char* id);
 } pel_host_t;
+
+/* Host extension "pelorus.host.log/1": leveled logging with a cheap level check. */
+#define PEL_HOST_EXT_LOG "pelorus.host.log/1"
+typedef struct pel_host_log {
+  uint32_t struct_size;
+  /* Non-zero if a message at `level` would be shown (build costly messages only then). */
+  int (*enabled)(const struct pel_host* host, pel_log_level_t level);
+  void (*log)(const struct pel_host* host, pel_log_level_t level, const char* message);
+} pel_host_log_t;
 
 /* One plugin instance. Created by the factory, destroyed by its own destroy(). */
 typedef struct pel_plugin {
@@ -179,6 +219,8 @@ typedef struct pel_tool_host {
 } pel_tool_host_t;
 
 typedef struct pel_command_descriptor {
+  uint32_t struct_size;
+  uint32_t reserved;
   const char* name;    /* subcommand, e.g. "radar-info" */
   const char* summary; /* one line for `pelorus --help` */
   /* argv[0] is the command name. Writes its own output to stdout/stderr.
@@ -186,28 +228,42 @@ typedef struct pel_command_descriptor {
   int (*run)(const pel_tool_host_t* host, int argc, const char* const* argv);
 } pel_command_descriptor_t;
 
+/* Factory ids: the version after the '/' is the factory table's major. */
+#define PEL_PLUGIN_FACTORY_ID "pelorus.plugin-factory/1"
+#define PEL_COMMAND_FACTORY_ID "pelorus.command-factory/1"
+
+/* get_factory(PEL_PLUGIN_FACTORY_ID). Every call gets the factory it is made on. */
 typedef struct pel_plugin_factory {
   uint32_t struct_size;
-  uint32_t (*plugin_count)(void);
-  const pel_plugin_descriptor_t* (*plugin_descriptor)(uint32_t index);
+  uint32_t (*plugin_count)(const struct pel_plugin_factory* self);
+  const pel_plugin_descriptor_t* (*plugin_descriptor)(const struct pel_plugin_factory* self,
+                                                      uint32_t index);
   /* Create an instance of `plugin_id`. The host table outlives the instance.
    * Returns NULL on failure and then writes a reason to `error` (capacity
    * `error_size`, always NUL-terminated). Ownership: the instance belongs to
    * the host, which releases it with instance->destroy(). */
-  const pel_plugin_t* (*create)(const char* plugin_id, const pel_host_t* host, char* error,
-                                uint32_t error_size);
-  uint32_t (*command_count)(void);
-  const pel_command_descriptor_t* (*command_descriptor)(uint32_t index);
+  const pel_plugin_t* (*create)(const struct pel_plugin_factory* self, const char* plugin_id,
+                                const pel_host_t* host, char* error, uint32_t error_size);
 } pel_plugin_factory_t;
+
+/* get_factory(PEL_COMMAND_FACTORY_ID). */
+typedef struct pel_command_factory {
+  uint32_t struct_size;
+  uint32_t (*command_count)(const struct pel_command_factory* self);
+  const pel_command_descriptor_t* (*command_descriptor)(const struct pel_command_factory* self,
+                                                        uint32_t index);
+} pel_command_factory_t;
 
 typedef struct pel_plugin_entry {
   uint32_t struct_size;
   pel_version_t abi_version; /* PEL_ABI_VERSION_INIT of the headers the plugin was built with */
-  /* Called once after loading, before anything else. Non-OK = library refused. */
-  pel_status_t (*init)(void);
+  /* Called once after loading, before anything else, with the library's own
+   * path (so that it finds its data next to itself). Non-OK = library refused. */
+  pel_status_t (*init)(const char* plugin_path);
   /* Called once after every instance is destroyed, before unloading. */
   void (*deinit)(void);
-  const pel_plugin_factory_t* (*get_factory)(void);
+  /* The factory of that id (e.g. PEL_PLUGIN_FACTORY_ID), NULL if the library has none. */
+  const void* (*get_factory)(const char* factory_id);
 } pel_plugin_entry_t;
 
 #ifdef __cplusplus

@@ -4,14 +4,14 @@
  * The ABI version is independent of the product version. A host loads a plugin
  * library when the majors are equal and the plugin's minor is not newer than the
  * host's minor: minors only ever append fields (guarded by struct_size) and
- * functions at the end of tables. */
+ * functions at the end of tables. The full policy is in abi/README.md. */
 #ifndef PELORUS_ABI_VERSION_H
 #define PELORUS_ABI_VERSION_H
 
 #include <stdint.h>
 
-#define PEL_ABI_VERSION_MAJOR 0u
-#define PEL_ABI_VERSION_MINOR 1u
+#define PEL_ABI_VERSION_MAJOR 1u
+#define PEL_ABI_VERSION_MINOR 0u
 #define PEL_ABI_VERSION_PATCH 0u
 
 #ifdef __cplusplus

@@ -95,20 +95,20 @@ class PluginSpec {
 
   template <class M>
   PluginSpec& input(std::string name, uint32_t flags = 0, std::string description = "") {
-    inputs_.push_back({keep(std::move(name)), MessageTraits<M>::schema, MessageTraits<M>::version,
-                       flags, keep(std::move(description))});
+    inputs_.push_back(port(std::move(name), MessageTraits<M>::schema, MessageTraits<M>::version,
+                           flags, std::move(description)));
     return *this;
   }
   template <class M>
   PluginSpec& output(std::string name, std::string description = "") {
-    outputs_.push_back({keep(std::move(name)), MessageTraits<M>::schema, MessageTraits<M>::version,
-                        0u, keep(std::move(description))});
+    outputs_.push_back(port(std::move(name), MessageTraits<M>::schema, MessageTraits<M>::version,
+                            0u, std::move(description)));
     return *this;
   }
   /// Port with a schema the SDK has no traits for (third-party message types).
   PluginSpec& raw_input(std::string name, std::string schema, uint32_t version,
                         uint32_t flags = 0) {
-    inputs_.push_back({keep(std::move(name)), keep(std::move(schema)), version, flags, keep("")});
+    inputs_.push_back(port(std::move(name), keep(std::move(schema)), version, flags, ""));
     return *this;
   }
 
@@ -179,6 +179,25 @@ class PluginSpec {
     strings_->push_back(std::move(s));
     return strings_->back().c_str();
   }
+  // A port's stable id is a hash of its name (FNV-1a, 32 bits): it survives
+  // adding and reordering ports; the host refuses a library where two collide.
+  static uint32_t port_id(const std::string& name) {
+    uint32_t h = 2166136261u;
+    for (unsigned char c : name) h = (h ^ c) * 16777619u;
+    return h;
+  }
+  pel_port_descriptor_t port(std::string name, const char* schema, uint32_t version, uint32_t flags,
+                             std::string description) {
+    pel_port_descriptor_t p{};
+    p.struct_size = sizeof(pel_port_descriptor_t);
+    p.id = port_id(name);
+    p.name = keep(std::move(name));
+    p.schema = schema;
+    p.schema_version = version;
+    p.flags = flags;
+    p.description = keep(std::move(description));
+    return p;
+  }
   static std::string num(double v) {
     char buf[64];
     std::snprintf(buf, sizeof buf, "%.17g", v);
@@ -196,6 +215,7 @@ class PluginSpec {
                         double min, double max, std::string unit, std::string description,
                         bool no_default = false) {
     pel_param_descriptor_t p{};
+    p.struct_size = sizeof(pel_param_descriptor_t);
     p.name = keep(std::move(name));
     p.type = static_cast<uint32_t>(type);
     p.flags = flags;
@@ -257,6 +277,20 @@ class Node {
   void log(pel_log_level_t level, const std::string& msg) const {
     host_->log(host_, level, msg.c_str());
   }
+  /// A host service by versioned id (e.g. PEL_HOST_EXT_LOG), cast to its table; null if the
+  /// host has none (an older host, or a table smaller than T).
+  template <class T>
+  const T* host_extension(const char* id) const {
+    if (host_->struct_size < sizeof(pel_host_t) || !host_->get_extension) return nullptr;
+    auto* t = static_cast<const T*>(host_->get_extension(host_, id));
+    return t && t->struct_size >= sizeof(T) ? t : nullptr;
+  }
+  /// True if a message at `level` would be shown (always true on a host without the log
+  /// extension), so that costly messages are built only when needed.
+  bool log_enabled(pel_log_level_t level) const {
+    const auto* l = host_extension<pel_host_log_t>(PEL_HOST_EXT_LOG);
+    return !l || l->enabled(host_, level) != 0;
+  }
   void log_debug(const std::string& m) const { log(PEL_LOG_DEBUG, m); }
   void log_info(const std::string& m) const { log(PEL_LOG_INFO, m); }
   void log_warn(const std::string& m) const { log(PEL_LOG_WARN, m); }
@@ -276,6 +310,7 @@ class Node {
 
   pel_param_value_t param(const std::string& name) const {
     pel_param_value_t v{};
+    v.struct_size = sizeof v;
     if (host_->get_param(host_, name.c_str(), &v) != PEL_OK) {
       throw ConfigError("parameter '" + name + "' is not declared in the plugin's schema");
     }
@@ -335,6 +370,12 @@ struct CommandRegistration {
   pel_command_descriptor_t desc;
   CommandFn fn;
 };
+
+/// The library's own path, given to init() by the host (empty before).
+PEL_SDK_HIDDEN inline std::string& library_path() {
+  static std::string p;
+  return p;
+}
 
 PEL_SDK_HIDDEN inline std::deque<NodeRegistration>& nodes() {
   static std::deque<NodeRegistration> r;
@@ -409,10 +450,11 @@ inline void copy_error(char* buf, uint32_t size, const std::string& msg) {
   std::snprintf(buf, size, "%s", msg.c_str());
 }
 
-PEL_SDK_HIDDEN inline uint32_t f_plugin_count() {
+PEL_SDK_HIDDEN inline uint32_t f_plugin_count(const pel_plugin_factory_t*) {
   return static_cast<uint32_t>(nodes().size());
 }
-PEL_SDK_HIDDEN inline const pel_plugin_descriptor_t* f_plugin_descriptor(uint32_t i) {
+PEL_SDK_HIDDEN inline const pel_plugin_descriptor_t* f_plugin_descriptor(
+    const pel_plugin_factory_t*, uint32_t i) {
   try {
     if (i >= nodes().size()) return nullptr;
     return spec_of(nodes()[i]).descriptor();
@@ -420,8 +462,9 @@ PEL_SDK_HIDDEN inline const pel_plugin_descriptor_t* f_plugin_descriptor(uint32_
     return nullptr;
   }
 }
-PEL_SDK_HIDDEN inline const pel_plugin_t* f_create(const char* id, const pel_host_t* host,
-                                                   char* err, uint32_t err_size) {
+PEL_SDK_HIDDEN inline const pel_plugin_t* f_create(const pel_plugin_factory_t*, const char* id,
+                                                   const pel_host_t* host, char* err,
+                                                   uint32_t err_size) {
   try {
     for (auto& r : nodes()) {
       if (std::strcmp(spec_of(r).id(), id) != 0) continue;
@@ -447,11 +490,32 @@ PEL_SDK_HIDDEN inline const pel_plugin_t* f_create(const char* id, const pel_hos
   }
   return nullptr;
 }
-PEL_SDK_HIDDEN inline uint32_t f_command_count() {
+PEL_SDK_HIDDEN inline uint32_t f_command_count(const pel_command_factory_t*) {
   return static_cast<uint32_t>(commands().size());
 }
-PEL_SDK_HIDDEN inline const pel_command_descriptor_t* f_command_descriptor(uint32_t i) {
+PEL_SDK_HIDDEN inline const pel_command_descriptor_t* f_command_descriptor(
+    const pel_command_factory_t*, uint32_t i) {
   return i < commands().size() ? &commands()[i].desc : nullptr;
+}
+
+PEL_SDK_HIDDEN inline pel_status_t f_init(const char* plugin_path) {
+  try {
+    library_path() = plugin_path ? plugin_path : "";
+    return PEL_OK;
+  } catch (...) {
+    return PEL_ERR_RUNTIME;
+  }
+}
+
+PEL_SDK_HIDDEN inline const void* f_get_factory(const char* id) {
+  static const pel_plugin_factory_t plugins = {sizeof(pel_plugin_factory_t), &f_plugin_count,
+                                               &f_plugin_descriptor, &f_create};
+  static const pel_command_factory_t cmds = {sizeof(pel_command_factory_t), &f_command_count,
+                                             &f_command_descriptor};
+  if (!id) return nullptr;
+  if (std::strcmp(id, PEL_PLUGIN_FACTORY_ID) == 0) return &plugins;
+  if (std::strcmp(id, PEL_COMMAND_FACTORY_ID) == 0) return &cmds;
+  return nullptr;
 }
 
 template <class T>
@@ -481,7 +545,9 @@ int command_trampoline(const pel_tool_host_t* h, int argc, const char* const* ar
 template <CommandFn Fn>
 struct CommandRegistrar {
   CommandRegistrar(const char* name, const char* summary) {
-    commands().push_back({pel_command_descriptor_t{name, summary, &command_trampoline<Fn>}, Fn});
+    commands().push_back({pel_command_descriptor_t{sizeof(pel_command_descriptor_t), 0u, name,
+                                                   summary, &command_trampoline<Fn>},
+                          Fn});
   }
 };
 
@@ -502,23 +568,19 @@ struct CommandRegistrar {
   static ::pelorus::sdk_detail::CommandRegistrar<fn> PEL_SDK_CONCAT(pel_reg_cmd_, __COUNTER__)( \
       name, summary)
 
+/// The path of this plugin library (as the host loaded it), e.g. to find data installed next
+/// to it; empty before the host called init().
+namespace pelorus {
+inline std::string plugin_library_path() {
+  return sdk_detail::library_path();
+}
+}  // namespace pelorus
+
 /// Defines the library's exported entry point. Exactly once per plugin library.
-#define PEL_PLUGIN_LIBRARY()                                                                   \
-  namespace {                                                                                  \
-  pel_status_t pel_sdk_init() {                                                                \
-    return PEL_OK;                                                                             \
-  }                                                                                            \
-  void pel_sdk_deinit() {}                                                                     \
-  const pel_plugin_factory_t pel_sdk_factory = {sizeof(pel_plugin_factory_t),                  \
-                                                &::pelorus::sdk_detail::f_plugin_count,        \
-                                                &::pelorus::sdk_detail::f_plugin_descriptor,   \
-                                                &::pelorus::sdk_detail::f_create,              \
-                                                &::pelorus::sdk_detail::f_command_count,       \
-                                                &::pelorus::sdk_detail::f_command_descriptor}; \
-  const pel_plugin_factory_t* pel_sdk_get_factory() {                                          \
-    return &pel_sdk_factory;                                                                   \
-  }                                                                                            \
-  }                                                                                            \
-  extern "C" PEL_EXPORT const pel_plugin_entry_t pel_plugin_entry = {                          \
-      sizeof(pel_plugin_entry_t), PEL_ABI_VERSION_INIT, &pel_sdk_init, &pel_sdk_deinit,        \
-      &pel_sdk_get_factory}
+#define PEL_PLUGIN_LIBRARY()                                                            \
+  namespace {                                                                           \
+  void pel_sdk_deinit() {}                                                              \
+  }                                                                                     \
+  extern "C" PEL_EXPORT const pel_plugin_entry_t pel_plugin_entry = {                   \
+      sizeof(pel_plugin_entry_t), PEL_ABI_VERSION_INIT, &::pelorus::sdk_detail::f_init, \
+      &pel_sdk_deinit, &::pelorus::sdk_detail::f_get_factory}

@@ -42,10 +42,11 @@ class FakeHost {
     if (!lib_) throw std::runtime_error(std::string("dlopen: ") + dlerror());
     auto* entry = static_cast<const pel_plugin_entry_t*>(dlsym(lib_, PEL_ENTRY_SYMBOL));
     if (!entry) throw std::runtime_error("no pel_plugin_entry in " + so_path);
-    if (entry->init() != PEL_OK) throw std::runtime_error("plugin init failed");
-    factory_ = entry->get_factory();
-    for (uint32_t i = 0; i < factory_->plugin_count(); ++i) {
-      const pel_plugin_descriptor_t* d = factory_->plugin_descriptor(i);
+    if (entry->init(so_path.c_str()) != PEL_OK) throw std::runtime_error("plugin init failed");
+    factory_ = static_cast<const pel_plugin_factory_t*>(entry->get_factory(PEL_PLUGIN_FACTORY_ID));
+    if (!factory_) throw std::runtime_error("no plugin factory in " + so_path);
+    for (uint32_t i = 0; i < factory_->plugin_count(factory_); ++i) {
+      const pel_plugin_descriptor_t* d = factory_->plugin_descriptor(factory_, i);
       if (std::strcmp(d->id, plugin_id.c_str()) == 0) desc_ = d;
     }
     if (!desc_) throw std::runtime_error("no plugin " + plugin_id + " in " + so_path);
@@ -72,6 +73,7 @@ class FakeHost {
     host_.input_connected = [](const pel_host_t* h, uint32_t) {
       return self(h)->inputs_connected ? 1 : 0;
     };
+    host_.get_extension = [](const pel_host_t*, const char*) -> const void* { return nullptr; };
   }
   ~FakeHost() {
     if (inst_) inst_->destroy(inst_);
@@ -86,7 +88,7 @@ class FakeHost {
   /// create + configure; returns the configure status (error text in last_error()).
   pel_status_t create_and_configure() {
     char err[512] = {0};
-    inst_ = factory_->create(desc_->id, &host_, err, sizeof err);
+    inst_ = factory_->create(factory_, desc_->id, &host_, err, sizeof err);
     if (!inst_) throw std::runtime_error(std::string("create failed: ") + err);
     return inst_->configure(inst_);
   }
@@ -132,9 +134,12 @@ class FakeHost {
   pel_status_t get_param(const char* name, pel_param_value_t* out) {
     const pel_param_descriptor_t* pd = nullptr;
     for (uint32_t i = 0; i < desc_->param_count; ++i)
-      if (std::strcmp(desc_->params[i].name, name) == 0) pd = &desc_->params[i];
+      if (std::strcmp(pel_param_at(desc_->params, i)->name, name) == 0)
+        pd = pel_param_at(desc_->params, i);
     if (!pd) return PEL_ERR_NOT_FOUND;
+    if (out->struct_size < sizeof(pel_param_value_t)) return PEL_ERR_INVALID_ARGUMENT;
     *out = pel_param_value_t{};
+    out->struct_size = sizeof(pel_param_value_t);
     out->type = pd->type;
     std::string text;
     auto it = params_.find(name);
