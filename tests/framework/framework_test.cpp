@@ -438,7 +438,7 @@ TEST(FrameworkAbi, PluginBuiltWithClangAndLibcxxExchangesMessages) {
 TEST(FrameworkCli, VersionAndHelp) {
   auto v = sh(bin() + " --version");
   EXPECT_EQ(v.code, 0);
-  EXPECT_NE(v.out.find("ABI 0.1"), std::string::npos) << v.out;
+  EXPECT_NE(v.out.find("ABI 1.0"), std::string::npos) << v.out;
   auto h = sh(bin() + " run --help");
   EXPECT_EQ(h.code, 0);
   EXPECT_NE(h.out.find("--duration"), std::string::npos);

@@ -410,6 +410,17 @@ TEST(HardenInput, OversizedCaptureIsRefusedBeforeItIsRead) {
 
 // ---- 7. minor -------------------------------------------------------------------------
 
+TEST(HardenMinor, ValidateRefusesAMissingRequiredInputFile) {
+  auto d = tmpdir("missing");
+  auto g = write(d, "g.yaml",
+                 "nodes:\n  radar: {plugin: org.pelorus.radar_simrad.pcap_replay, params: {file: "
+                 "no_such_capture.pcap}}\n");
+  auto r = host_cmd("validate " + g);
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_TRUE(has(r, g + ":2:")) << r.out;
+  EXPECT_TRUE(has(r, "parameter 'file': '" + d + "/no_such_capture.pcap' not found")) << r.out;
+}
+
 TEST(HardenMinor, DuplicateKeysAreRefused) {
   auto d = tmpdir("dup");
   auto g = write(d, "g.yaml", "clock: {seed: 1}\nnodes: {}\nclock: {seed: 2}\n");
