@@ -289,8 +289,10 @@ int cmd_run(int argc, char** argv, bool validate_only) {
     } else if (!validate_only && a == "--peer-timeout") {
       if (!num(opt.peer_timeout_s, kMaxDurationS)) return kExitUsage;
     } else if (!validate_only && a == "--clock") {
-      if (!take(i, argc, argv, opt.clock_mode)) return kExitUsage;
-      if (opt.clock_mode != "sim" && opt.clock_mode != "wall") {
+      std::string mode;
+      if (!take(i, argc, argv, mode)) return kExitUsage;
+      opt.clock_mode = parse_clock_mode(mode);
+      if (!opt.clock_mode) {
         std::cerr << "error: --clock must be sim or wall\n";
         return kExitUsage;
       }
@@ -392,7 +394,7 @@ int cmd_plugins(int argc, char** argv) {
                 << ", \"library\": " << json_str(p.library->path) << ", \"inputs\": [";
       for (uint32_t i = 0; i < d->input_count; ++i)
         std::cout << (i ? "," : "") << "{\"name\": " << json_str(d->inputs[i].name)
-                  << ", \"schema\": "
+                  << ", \"id\": " << d->inputs[i].id << ", \"schema\": "
                   << json_str(std::string(d->inputs[i].schema) + "/" +
                               std::to_string(d->inputs[i].schema_version))
                   << ", \"required\": "
@@ -400,7 +402,7 @@ int cmd_plugins(int argc, char** argv) {
       std::cout << "], \"outputs\": [";
       for (uint32_t i = 0; i < d->output_count; ++i)
         std::cout << (i ? "," : "") << "{\"name\": " << json_str(d->outputs[i].name)
-                  << ", \"schema\": "
+                  << ", \"id\": " << d->outputs[i].id << ", \"schema\": "
                   << json_str(std::string(d->outputs[i].schema) + "/" +
                               std::to_string(d->outputs[i].schema_version))
                   << "}";

@@ -177,6 +177,33 @@ TEST(FrameworkRun, PipelineRunsTriggersAndStops) {
   EXPECT_EQ(tracks, 3 * 101);
 }
 
+TEST(FrameworkRun, PathVariablesAreDeclaredNotGuessed) {
+  // `!path` makes a variable a path relative to the file that sets it (the working directory
+  // for --set, also when --set overrides a declared path). Any other value stays the text it
+  // is, even if it names a file next to its file (no guess by content).
+  auto d = tmpdir("pathvars");
+  fs::create_directories(d + "/sub");
+  std::ofstream(d + "/sub/base.yaml")
+      << "vars: {out: !path sink.txt, plain: base.yaml}\n"
+      << "nodes:\n  source: {plugin: org.pelorus.test.counter, rate_hz: 10, params: "
+         "{stop_after: 3}}\n";
+  const std::string base_text = slurp(d + "/sub/base.yaml");
+  std::ofstream(d + "/top.yaml")
+      << "include: sub/base.yaml\n"
+      << "nodes:\n  a: {plugin: org.pelorus.test.sink, params: {out_file: \"${out}\"}}\n"
+      << "  b: {plugin: org.pelorus.test.sink, params: {out_file: \"${plain}\"}}\n"
+      << "connections:\n  - {from: source.out, to: a.in}\n  - {from: source.out, to: b.in}\n";
+  auto r = pelorus("run " + d + "/top.yaml --no-record");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_TRUE(fs::exists(d + "/sub/sink.txt")) << "relative to sub/base.yaml, which sets it";
+  EXPECT_TRUE(fs::exists(d + "/base.yaml")) << "a plain value, relative to top.yaml's param";
+  EXPECT_EQ(slurp(d + "/sub/base.yaml"), base_text) << "the included file was not overwritten";
+  r = sh("cd " + d + " && PELORUS_PLUGIN_PATH=" + kTestPlugins + " " + bin() + " run " + d +
+         "/top.yaml --no-record --set vars.out=from_cwd.txt");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_TRUE(fs::exists(d + "/from_cwd.txt")) << r.out;
+}
+
 TEST(FrameworkRun, OverlayChangesOneValue) {
   auto d = tmpdir("overlay");
   auto r = pelorus("run " + kConfigs + "/pipeline-overlay.yaml --set vars.out=" + d +
@@ -276,8 +303,16 @@ TEST(FrameworkAbi, OtherMajorVersionIsRefusedNamingFileAndVersions) {
       sh(bin() + " plugins --path " + std::string(PELORUS_BINARY_DIR) + "/test-plugins-badabi");
   EXPECT_EQ(r.code, 3) << r.out;
   EXPECT_NE(r.out.find("pelorus_test_bad_abi.so"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("plugin ABI 1.0 is incompatible with host ABI 0.1"), std::string::npos)
+  EXPECT_NE(r.out.find("plugin ABI 2.0 is incompatible with host ABI 1.0"), std::string::npos)
       << r.out;
+  // A library built before 1.0 (0.1: factories without `self`) is refused too, not called.
+  auto old =
+      sh(bin() + " plugins --path " + std::string(PELORUS_BINARY_DIR) + "/test-plugins-oldabi");
+  EXPECT_EQ(old.code, 3) << old.out;
+  EXPECT_NE(
+      old.out.find("pelorus_test_old_abi.so: plugin ABI 0.1 is incompatible with host ABI 1.0"),
+      std::string::npos)
+      << old.out;
   // A graph needing a plugin from a refused library exits with the load-error code.
   auto d = tmpdir("badabi");
   auto g = write(d, "g.yaml", "nodes:\n  x: {plugin: org.pelorus.test.whatever, rate_hz: 1}\n");
@@ -348,6 +383,33 @@ TEST(FrameworkFaults, ConfigureFailureIsAConfigError) {
   EXPECT_NE(r.out.find("configure refused on purpose"), std::string::npos) << r.out;
 }
 
+TEST(FrameworkAbi, GrowableDescriptorsAreReadByTheirOwnSizeBothWays) {
+  // Ports from a newer minor (larger struct_size: the host must use the plugin's stride) and
+  // parameters from an older one (smaller: the host must not read past them); the plugin also
+  // checks init(path), the host log extension, and get_param() into a shorter value struct.
+  const std::string dir = std::string(PELORUS_BINARY_DIR) + "/test-plugins-abi";
+  auto list = sh(bin() + " plugins --json --path " + dir);
+  ASSERT_EQ(list.code, 0) << list.out;
+  EXPECT_NE(list.out.find(R"({"name": "first", "id": 11, "schema": "pelorus.msg.NavState/1"})"),
+            std::string::npos)
+      << list.out;
+  EXPECT_NE(list.out.find(R"({"name": "second", "id": 22, "schema": "pelorus.msg.NavState/1"})"),
+            std::string::npos)
+      << list.out;
+  EXPECT_NE(list.out.find(R"("name": "label")"), std::string::npos) << list.out;
+  auto d = tmpdir("grown");
+  auto g = write(d, "g.yaml",
+                 "nodes:\n  grown: {plugin: org.pelorus.test.grown, rate_hz: 10}\n"
+                 "  sink: {plugin: org.pelorus.test.sink, params: {out_file: " +
+                     d + "/s.txt}}\nconnections:\n  - {from: grown.second, to: sink.in}\n");
+  auto r = sh("PELORUS_PLUGIN_PATH=" + kTestPlugins + ":" + dir + " " + bin() + " run " + g +
+              " --no-record");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("grown: init path " + dir + "/pelorus_test_grown_abi.so"), std::string::npos)
+      << r.out;
+  EXPECT_EQ(slurp(d + "/s.txt").substr(0, 2), "3 ") << "three messages on the second output";
+}
+
 TEST(FrameworkAbi, PluginBuiltWithClangAndLibcxxExchangesMessages) {
   std::string so = std::string(PELORUS_BINARY_DIR) + "/test-plugins-libcxx/pelorus_test_libcxx.so";
   if (!fs::exists(so)) GTEST_SKIP() << "clang++/libc++ not available at configure time";
@@ -376,7 +438,7 @@ TEST(FrameworkAbi, PluginBuiltWithClangAndLibcxxExchangesMessages) {
 TEST(FrameworkCli, VersionAndHelp) {
   auto v = sh(bin() + " --version");
   EXPECT_EQ(v.code, 0);
-  EXPECT_NE(v.out.find("ABI 0.1"), std::string::npos) << v.out;
+  EXPECT_NE(v.out.find("ABI 1.0"), std::string::npos) << v.out;
   auto h = sh(bin() + " run --help");
   EXPECT_EQ(h.code, 0);
   EXPECT_NE(h.out.find("--duration"), std::string::npos);
