@@ -58,6 +58,10 @@ find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(PCAP IMPORTED_TARGET libpcap)
 find_package(ZLIB REQUIRED)
+# MCAP chunk compression (zstd, lz4) and JSON for the Foxglove views: Debian's libraries.
+pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
+pkg_check_modules(LZ4 REQUIRED IMPORTED_TARGET liblz4)
+find_package(nlohmann_json 3.10 REQUIRED)
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_SOURCE_DIR}/framework/cmake")
 include(PelorusTesting)

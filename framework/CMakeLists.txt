@@ -23,6 +23,7 @@ target_compile_definitions(pelorus_host PUBLIC BOOST_DLL_USE_STD_FS
   PELORUS_VERSION="${PROJECT_VERSION}")
 target_link_libraries(pelorus_host PUBLIC pelorus_sdk yaml-cpp spdlog::spdlog fmt::fmt Boost::boost
                                           ${CMAKE_DL_LIBS} Threads::Threads)
+target_link_libraries(pelorus_host PRIVATE PkgConfig::ZSTD PkgConfig::LZ4 nlohmann_json::nlohmann_json)
 target_compile_options(pelorus_host PRIVATE ${PELORUS_WARNINGS})
 
 add_executable(pelorus apps/pelorus/main.cpp)
@@ -65,6 +66,8 @@ if(PELORUS_FUZZ)
     target_compile_options(host_fuzz_${t} PRIVATE -fsanitize=fuzzer,address,undefined -g)
     target_link_options(host_fuzz_${t} PRIVATE -fsanitize=fuzzer,address,undefined)
     target_link_libraries(host_fuzz_${t} PRIVATE pelorus_sdk yaml-cpp spdlog::spdlog fmt::fmt
-                                                 Boost::boost ${CMAKE_DL_LIBS} Threads::Threads)
+                                                 Boost::boost ${CMAKE_DL_LIBS} Threads::Threads
+                                                 PkgConfig::ZSTD PkgConfig::LZ4
+                                                 nlohmann_json::nlohmann_json)
   endforeach()
 endif()

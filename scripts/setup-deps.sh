@@ -12,6 +12,7 @@ PKGS=(
   valgrind
   libfastrtps-dev libfastcdr-dev iproute2
   librsvg2-dev libcairo2-dev
+  libzstd-dev liblz4-dev nlohmann-json3-dev nodejs
 )
 missing=()
 for p in "${PKGS[@]}"; do

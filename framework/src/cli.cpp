@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "foxglove.hpp"
 #include "graph.hpp"
 #include "loader.hpp"
 #include "mcap.hpp"
@@ -47,6 +48,7 @@ commands:
   export RECORDING  export a recorded topic: --topic NAME [--format csv|jsonl] [--out FILE]
                     (--list shows the topics and what is missing; --recover reads an
                     unfinished or damaged recording up to the damage)
+                    or Foxglove views: --to foxglove OUT.mcap [--origin LAT,LON]
   --version         host and ABI versions
 %s
 exit codes: 0 ok, 1 usage, 2 config error, 3 plugin load/ABI error, 4 runtime failure,
@@ -514,12 +516,51 @@ std::string field_value(const Field& f, const uint8_t* base, bool json) {
   return o.str();
 }
 
+// `export --to foxglove OUT.mcap`: the options checked here, the work in foxglove.cpp.
+int export_views(const std::string& file, const std::string& to, const std::string& out,
+                 const std::string& origin, const std::string& compression, bool recover) {
+  if (file.empty() || to != "foxglove" || out.empty()) {
+    std::cerr << "error: usage: pelorus export RECORDING --to foxglove OUT.mcap\n";
+    return kExitUsage;
+  }
+  McapCompression c;
+  if (!parse_mcap_compression(compression, &c)) {
+    std::cerr << "error: --compression must be none, lz4 or zstd, not '" << compression << "'\n";
+    return kExitUsage;
+  }
+  std::optional<std::pair<double, double>> o;
+  if (!origin.empty()) {
+    double lat = NAN, lon = NAN;
+    char tail = 0;
+    if (std::sscanf(origin.c_str(), "%lf,%lf%c", &lat, &lon, &tail) != 2 || !std::isfinite(lat) ||
+        !std::isfinite(lon) || std::fabs(lat) > 90 || std::fabs(lon) > 180) {
+      std::cerr << "error: --origin must be LAT,LON in degrees (|LAT| <= 90, |LON| <= 180), not '"
+                << origin << "'\n";
+      return kExitUsage;
+    }
+    o = std::make_pair(lat, lon);
+  }
+  if (std::filesystem::exists(out) && std::filesystem::exists(file) &&
+      std::filesystem::equivalent(out, file)) {
+    std::cerr << "error: the output " << out << " is the recording itself\n";
+    return kExitUsage;
+  }
+  setup_logging("warn");
+  return export_foxglove(file, out, recover, o, c);
+}
+
 int cmd_export(int argc, char** argv) {
-  std::string file, topic, format = "csv", out_path;
+  std::string file, topic, format = "csv", out_path, to, to_path, origin, compression = "zstd";
   bool list = false, recover = false;
   for (int i = 0; i < argc; ++i) {
     std::string a = argv[i];
-    if (a == "--topic") {
+    if (a == "--to") {  // --to foxglove OUT.mcap
+      if (!take(i, argc, argv, to) || !take(i, argc, argv, to_path)) return kExitUsage;
+    } else if (a == "--origin") {
+      if (!take(i, argc, argv, origin)) return kExitUsage;
+    } else if (a == "--compression") {
+      if (!take(i, argc, argv, compression)) return kExitUsage;
+    } else if (a == "--topic") {
       if (!take(i, argc, argv, topic)) return kExitUsage;
     } else if (a == "--format") {
       if (!take(i, argc, argv, format)) return kExitUsage;
@@ -536,7 +577,14 @@ int cmd_export(int argc, char** argv) {
                    "recording\n"
                    "             also what is missing\n"
                    "  --recover  export what is readable from an unfinished or damaged "
-                   "recording\n";
+                   "recording\n"
+                   "       pelorus export RECORDING --to foxglove OUT.mcap [--origin LAT,LON] "
+                   "[--compression none|lz4|zstd] [--recover]\n"
+                   "  --to foxglove  Foxglove views (3D scene, map fixes, radar, log, decisions) "
+                   "as JSON\n"
+                   "             channels with Foxglove schemas; --origin: WGS-84 degrees of the "
+                   "graph\n"
+                   "             origin where the navigation has no latitude/longitude\n";
       return 0;
     } else if (file.empty())
       file = a;
@@ -545,6 +593,7 @@ int cmd_export(int argc, char** argv) {
       return kExitUsage;
     }
   }
+  if (!to.empty()) return export_views(file, to, to_path, origin, compression, recover);
   if (file.empty() || (!list && topic.empty()) || (format != "csv" && format != "jsonl")) {
     std::cerr << "error: usage: pelorus export RECORDING --topic NAME [--format csv|jsonl]\n";
     return kExitUsage;
@@ -695,7 +744,10 @@ int cmd_export(int argc, char** argv) {
     else if (!integrity.crc_checked)
       std::cout << "complete (no data CRC recorded: written by an older host)\n";
     else
-      std::cout << "complete, data CRC verified\n";
+      std::cout << "complete, data CRC verified"
+                << (integrity.summary_checked ? ", summary CRC verified" : "") << "\n";
+    if (integrity.chunks)
+      std::cout << integrity.chunks << " chunks (" << integrity.compression << ")\n";
     std::cout.flush();
     if (!std::cout) {
       std::cerr << "error: writing the list failed: " << std::strerror(errno ? errno : EIO) << "\n";

@@ -127,11 +127,11 @@ struct Loader {
     }
     stack.push_back(path);
     std::string dir = fs::path(path).parent_path().string();
-    check_keys(
-        root, path,
-        {"schema", "name", "description", "include", "vars", "plugin_path", "clock", "record",
-         "record_exclude", "nodes", "connections", "processes", "transport", "play"},
-        "the graph", errors);
+    check_keys(root, path,
+               {"schema", "name", "description", "include", "vars", "plugin_path", "clock",
+                "record", "record_exclude", "record_compression", "record_chunk_kib",
+                "record_views", "nodes", "connections", "processes", "transport", "play"},
+               "the graph", errors);
     if (auto s = root["schema"]) {
       if (s.as<std::string>("") != "pelorus.graph/1")
         errors.push_back(loc_of(path, s).str() + ": unsupported schema '" + s.as<std::string>("") +
@@ -180,6 +180,8 @@ struct Loader {
       }
     }
     if (auto r = root["record"]) g.record = Sourced{r, loc_of(path, r), dir};
+    for (const char* k : {"record_compression", "record_chunk_kib", "record_views"})
+      if (auto r = root[k]) g.record_settings[k] = Sourced{r, loc_of(path, r), dir};
     if (auto rx = root["record_exclude"]) {
       if (!rx.IsSequence()) {
         errors.push_back(
@@ -569,6 +571,33 @@ RawGraph load_raw_graph(const std::string& path, const std::vector<std::string>&
   return g;
 }
 
+// record_compression / record_chunk_kib / record_views: how the recording is written.
+static void resolve_record_settings(const RawGraph& raw, Graph& g,
+                                    std::vector<std::string>& errors) {
+  for (const auto& [k, v] : raw.record_settings) {
+    YAML::Node val = expand_node(v.value, g.vars, v.loc, errors);
+    const std::string text = val.IsScalar() ? val.Scalar() : std::string("(not a scalar)");
+    double d = 0;
+    bool b = false;
+    if (k == "record_compression") {
+      if (!val.IsScalar() || !parse_mcap_compression(text, &g.recording.compression))
+        errors.push_back(v.loc.str() + ": record_compression must be none, lz4 or zstd, not '" +
+                         text + "'");
+    } else if (k == "record_chunk_kib") {
+      if (!as_double(val, d) || !std::isfinite(d) || std::floor(d) != d || d < 1 || d > 65536)
+        errors.push_back(v.loc.str() +
+                         ": record_chunk_kib must be an integer in [1, 65536], not '" + text + "'");
+      else
+        g.recording.chunk_kib = uint32_t(d);
+    } else if (k == "record_views") {
+      if (!val.IsScalar() || !as_bool(val, b))
+        errors.push_back(v.loc.str() + ": record_views must be true or false, not '" + text + "'");
+      else
+        g.recording.views = b;
+    }
+  }
+}
+
 Graph resolve_graph(const RawGraph& raw, const PluginRegistry& registry,
                     std::vector<std::string>& errors) {
   Graph g;
@@ -645,6 +674,7 @@ Graph resolve_graph(const RawGraph& raw, const PluginRegistry& registry,
       g.record_path = p.lexically_normal().string();
     }
   }
+  resolve_record_settings(raw, g, errors);
 
   for (const auto& [name, _] : raw.processes) g.processes.push_back(name);
 

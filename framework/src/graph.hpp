@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "loader.hpp"
+#include "mcap.hpp"
 
 namespace pelorus::host {
 
@@ -111,6 +112,13 @@ struct PlayRoute {
   Location loc;
 };
 
+/// How the recording is written (`record_compression`, `record_chunk_kib`, `record_views`).
+struct RecordSettings {
+  McapCompression compression = McapCompression::Zstd;
+  uint32_t chunk_kib = 1024;  // a chunk closes at this many KiB of uncompressed records
+  bool views = false;         // also write the Foxglove view channels (foxglove.hpp)
+};
+
 struct Graph {
   std::string file;
   std::string name;
@@ -119,6 +127,7 @@ struct Graph {
   ClockSettings clock;
   std::optional<std::string> record_path;   // from the config (absolute)
   std::vector<std::string> record_exclude;  // topic globs left out of the recording
+  RecordSettings recording;
   std::vector<std::string> plugin_paths;
   std::map<std::string, std::string> vars;
   std::deque<ResolvedNode> nodes;  // in scheduling order (topological, then declaration)
@@ -140,6 +149,7 @@ struct RawGraph {
   std::map<std::string, Sourced> vars;
   std::map<std::string, Sourced> clock;
   std::optional<Sourced> record;
+  std::map<std::string, Sourced> record_settings;  // record_compression, record_chunk_kib, ...
   std::vector<std::string> record_exclude;
   std::vector<std::string> plugin_paths;
   std::vector<RawNode> nodes;

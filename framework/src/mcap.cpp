@@ -1,11 +1,15 @@
 #include "mcap.hpp"
 
+#include <lz4frame.h>
+#include <zstd.h>
+
 #include <array>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <memory>
 
 namespace pelorus::host {
 namespace {
@@ -17,9 +21,19 @@ enum : uint8_t {
   OP_SCHEMA = 0x03,
   OP_CHANNEL = 0x04,
   OP_MESSAGE = 0x05,
+  OP_CHUNK = 0x06,
+  OP_MESSAGE_INDEX = 0x07,
+  OP_CHUNK_INDEX = 0x08,
+  OP_STATISTICS = 0x0B,
   OP_METADATA = 0x0C,
+  OP_METADATA_INDEX = 0x0D,
+  OP_SUMMARY_OFFSET = 0x0E,
   OP_DATA_END = 0x0F
 };
+// zstd's own default: a good ratio at a speed far above what a run records.
+constexpr int kZstdLevel = 3;
+// A chunk claiming more than this is refused rather than allocated (hostile files).
+constexpr uint64_t kMaxChunkBytes = uint64_t(1) << 31;
 
 void put_u16(std::vector<uint8_t>& b, uint16_t v) {
   for (int i = 0; i < 2; ++i) b.push_back(uint8_t(v >> (8 * i)));
@@ -42,6 +56,80 @@ void put_map(std::vector<uint8_t>& b, const std::map<std::string, std::string>& 
   }
   put_u32(b, uint32_t(inner.size()));
   b.insert(b.end(), inner.begin(), inner.end());
+}
+
+// Compresses `in` as a Chunk's records; false (error set) if the library fails.
+bool compress(McapCompression c, const std::vector<uint8_t>& in, std::vector<uint8_t>& out,
+              std::string* error) {
+  if (c == McapCompression::Zstd) {
+    out.resize(ZSTD_compressBound(in.size()));
+    size_t n = ZSTD_compress(out.data(), out.size(), in.data(), in.size(), kZstdLevel);
+    if (ZSTD_isError(n)) {
+      *error = std::string("zstd compression failed: ") + ZSTD_getErrorName(n);
+      return false;
+    }
+    out.resize(n);
+    return true;
+  }
+  LZ4F_preferences_t prefs{};
+  prefs.frameInfo.contentSize = in.size();
+  out.resize(LZ4F_compressFrameBound(in.size(), &prefs));
+  size_t n = LZ4F_compressFrame(out.data(), out.size(), in.data(), in.size(), &prefs);
+  if (LZ4F_isError(n)) {
+    *error = std::string("lz4 compression failed: ") + LZ4F_getErrorName(n);
+    return false;
+  }
+  out.resize(n);
+  return true;
+}
+
+// Decompresses a chunk's records into exactly `size` bytes; the error says why not.
+bool decompress(const std::string& compression, const uint8_t* in, size_t n, uint8_t* out,
+                size_t size, std::string* error) {
+  if (compression == "zstd") {
+    size_t got = ZSTD_decompress(out, size, in, n);
+    if (ZSTD_isError(got)) {
+      *error = std::string("zstd: ") + ZSTD_getErrorName(got);
+      return false;
+    }
+    if (got != size) {
+      *error = "zstd: " + std::to_string(got) + " bytes instead of " + std::to_string(size);
+      return false;
+    }
+    return true;
+  }
+  if (compression == "lz4") {
+    LZ4F_dctx* ctx = nullptr;
+    if (LZ4F_isError(LZ4F_createDecompressionContext(&ctx, LZ4F_VERSION))) {
+      *error = "lz4: cannot create a decompression context";
+      return false;
+    }
+    std::unique_ptr<LZ4F_dctx, decltype(&LZ4F_freeDecompressionContext)> guard(
+        ctx, &LZ4F_freeDecompressionContext);
+    size_t in_pos = 0, out_pos = 0;
+    while (in_pos < n) {
+      size_t src = n - in_pos, dst = size - out_pos;
+      size_t r = LZ4F_decompress(ctx, out + out_pos, &dst, in + in_pos, &src, nullptr);
+      if (LZ4F_isError(r)) {
+        *error = std::string("lz4: ") + LZ4F_getErrorName(r);
+        return false;
+      }
+      in_pos += src;
+      out_pos += dst;
+      if (r == 0) break;  // end of frame
+      if (src == 0 && dst == 0) {
+        *error = "lz4: the frame is truncated";
+        return false;
+      }
+    }
+    if (out_pos != size) {
+      *error = "lz4: " + std::to_string(out_pos) + " bytes instead of " + std::to_string(size);
+      return false;
+    }
+    return true;
+  }
+  *error = "unsupported compression '" + compression + "' (this host reads none, lz4, zstd)";
+  return false;
 }
 
 struct Cursor {
@@ -109,8 +197,35 @@ uint32_t crc32_update(uint32_t crc, const void* data, size_t size) {
   return ~crc;
 }
 
-bool McapWriter::open(const std::string& path, std::string* error) {
+bool parse_mcap_compression(const std::string& text, McapCompression* out) {
+  if (text == "none")
+    *out = McapCompression::None;
+  else if (text == "lz4")
+    *out = McapCompression::Lz4;
+  else if (text == "zstd")
+    *out = McapCompression::Zstd;
+  else
+    return false;
+  return true;
+}
+
+const char* mcap_compression_name(McapCompression c) {
+  switch (c) {
+    case McapCompression::Lz4:
+      return "lz4";
+    case McapCompression::Zstd:
+      return "zstd";
+    case McapCompression::None:
+      break;
+  }
+  return "";
+}
+
+bool McapWriter::open(const std::string& path, std::string* error,
+                      const McapWriterOptions& options) {
   path_ = path;
+  options_ = options;
+  if (options_.chunk_size == 0) options_.chunk_size = 1;
   error_.clear();
   offset_ = 0;
   crc_ = 0;
@@ -139,7 +254,10 @@ void McapWriter::put(const void* data, size_t size) {
              std::strerror(errno ? errno : EIO);
     return;
   }
-  crc_ = crc32_update(crc_, data, size);
+  if (in_summary_)
+    summary_crc_ = crc32_update(summary_crc_, data, size);
+  else
+    crc_ = crc32_update(crc_, data, size);
   offset_ += size;
 }
 
@@ -160,7 +278,12 @@ uint16_t McapWriter::add_schema(const std::string& name, const std::string& enco
   put_str(b, name);
   put_str(b, encoding);
   put_str(b, data);
+  // Definitions stay outside chunks, ahead of the messages that use them, so that
+  // a reader of a damaged file (or a streaming reader) knows every channel.
+  flush_chunk();
   record(OP_SCHEMA, b);
+  schema_records_.push_back(std::move(b));
+  stats_.schemas++;
   return id;
 }
 
@@ -174,7 +297,10 @@ uint16_t McapWriter::add_channel(uint16_t schema_id, const std::string& topic,
   put_str(b, topic);
   put_str(b, encoding);
   put_map(b, metadata);
+  flush_chunk();
   record(OP_CHANNEL, b);
+  channel_records_.push_back(std::move(b));
+  stats_.channels++;
   return id;
 }
 
@@ -183,35 +309,174 @@ void McapWriter::add_metadata(const std::string& name,
   std::vector<uint8_t> b;
   put_str(b, name);
   put_map(b, kv);
+  flush_chunk();
+  const uint64_t at = offset_;
   record(OP_METADATA, b);
+  std::vector<uint8_t> ix;
+  put_u64(ix, at);
+  put_u64(ix, offset_ - at);
+  put_str(ix, name);
+  metadata_index_.push_back(std::move(ix));
+  stats_.metadata++;
 }
 
 bool McapWriter::write_message(uint16_t channel, uint32_t sequence, uint64_t log_time,
                                uint64_t publish_time, const uint8_t* data, size_t size) {
   if (!f_) return false;
-  std::vector<uint8_t> h;
-  h.reserve(9 + 22);
-  h.push_back(OP_MESSAGE);
-  put_u64(h, 22 + size);
-  put_u16(h, channel);
-  put_u32(h, sequence);
-  put_u64(h, log_time);
-  put_u64(h, publish_time);
-  put(h.data(), h.size());
-  put(data, size);
+  if (failed()) return false;
+  if (chunk_.empty()) {
+    chunk_start_time_ = log_time;
+    chunk_end_time_ = log_time;
+  }
+  chunk_start_time_ = std::min(chunk_start_time_, log_time);
+  chunk_end_time_ = std::max(chunk_end_time_, log_time);
+  chunk_index_[channel].emplace_back(log_time, chunk_.size());
+  chunk_.push_back(OP_MESSAGE);
+  put_u64(chunk_, 22 + size);
+  put_u16(chunk_, channel);
+  put_u32(chunk_, sequence);
+  put_u64(chunk_, log_time);
+  put_u64(chunk_, publish_time);
+  if (size) chunk_.insert(chunk_.end(), data, data + size);
+  stats_.messages++;
+  channel_counts_[channel]++;
+  message_start_ = std::min(message_start_, log_time);
+  message_end_ = std::max(message_end_, log_time);
+  if (chunk_.size() >= options_.chunk_size) flush_chunk();
   return !failed();
+}
+
+// Chunk, then its MessageIndex records (one per channel, in channel order); the
+// ChunkIndex that points at both goes to the summary section.
+void McapWriter::flush_chunk() {
+  if (!f_ || chunk_.empty()) return;
+  const uint32_t crc = crc32_update(0, chunk_.data(), chunk_.size());
+  std::vector<uint8_t> packed;
+  const std::vector<uint8_t>* records = &chunk_;
+  if (options_.compression != McapCompression::None) {
+    std::string e;
+    if (!compress(options_.compression, chunk_, packed, &e)) {
+      if (!failed()) error_ = "recording '" + path_ + "': " + e;
+      chunk_.clear();
+      chunk_index_.clear();
+      return;
+    }
+    records = &packed;
+  }
+  const std::string comp = mcap_compression_name(options_.compression);
+  std::vector<uint8_t> head;
+  put_u64(head, chunk_start_time_);
+  put_u64(head, chunk_end_time_);
+  put_u64(head, chunk_.size());
+  put_u32(head, crc);
+  put_str(head, comp);
+  put_u64(head, records->size());
+  const uint64_t chunk_start = offset_;
+  std::vector<uint8_t> h;
+  h.push_back(OP_CHUNK);
+  put_u64(h, head.size() + records->size());
+  put(h.data(), h.size());
+  put(head.data(), head.size());
+  put(records->data(), records->size());
+  const uint64_t chunk_length = offset_ - chunk_start;
+  std::map<uint16_t, uint64_t> index_offsets;
+  const uint64_t index_start = offset_;
+  for (const auto& [channel, entries] : chunk_index_) {
+    std::vector<uint8_t> b;
+    put_u16(b, channel);
+    put_u32(b, uint32_t(entries.size() * 16));
+    for (const auto& [t, o] : entries) {
+      put_u64(b, t);
+      put_u64(b, o);
+    }
+    index_offsets[channel] = offset_;
+    record(OP_MESSAGE_INDEX, b);
+  }
+  std::vector<uint8_t> ix;
+  put_u64(ix, chunk_start_time_);
+  put_u64(ix, chunk_end_time_);
+  put_u64(ix, chunk_start);
+  put_u64(ix, chunk_length);
+  put_u32(ix, uint32_t(index_offsets.size() * 10));
+  for (const auto& [channel, o] : index_offsets) {
+    put_u16(ix, channel);
+    put_u64(ix, o);
+  }
+  put_u64(ix, offset_ - index_start);
+  put_str(ix, comp);
+  put_u64(ix, records->size());
+  put_u64(ix, chunk_.size());
+  chunk_indexes_.push_back(std::move(ix));
+  stats_.chunks++;
+  chunk_.clear();
+  chunk_index_.clear();
+}
+
+// Summary section: definitions, statistics and indexes in groups, then one
+// SummaryOffset per group, so that a reader seeks without scanning the data.
+uint64_t McapWriter::write_summary() {
+  struct Group {
+    uint8_t op;
+    uint64_t start, length;
+  };
+  std::vector<Group> groups;
+  auto group = [&](uint8_t op, const std::vector<std::vector<uint8_t>>& bodies) {
+    if (bodies.empty()) return;
+    const uint64_t at = offset_;
+    for (const auto& b : bodies) record(op, b);
+    groups.push_back({op, at, offset_ - at});
+  };
+  group(OP_SCHEMA, schema_records_);
+  group(OP_CHANNEL, channel_records_);
+  std::vector<uint8_t> st;
+  put_u64(st, stats_.messages);
+  put_u16(st, uint16_t(stats_.schemas));
+  put_u32(st, stats_.channels);
+  put_u32(st, 0);  // attachments
+  put_u32(st, stats_.metadata);
+  put_u32(st, stats_.chunks);
+  put_u64(st, stats_.messages ? message_start_ : 0);
+  put_u64(st, stats_.messages ? message_end_ : 0);
+  put_u32(st, uint32_t(channel_counts_.size() * 10));
+  for (const auto& [channel, n] : channel_counts_) {
+    put_u16(st, channel);
+    put_u64(st, n);
+  }
+  group(OP_STATISTICS, {st});
+  group(OP_METADATA_INDEX, metadata_index_);
+  group(OP_CHUNK_INDEX, chunk_indexes_);
+  const uint64_t offsets_start = offset_;
+  for (const auto& g : groups) {
+    std::vector<uint8_t> b;
+    b.push_back(g.op);
+    put_u64(b, g.start);
+    put_u64(b, g.length);
+    record(OP_SUMMARY_OFFSET, b);
+  }
+  return offsets_start;
 }
 
 bool McapWriter::close() {
   if (!f_) return !failed();
+  flush_chunk();
   std::vector<uint8_t> b;
   put_u32(b, crc_);  // data section CRC: every byte from the magic up to this record
   record(OP_DATA_END, b);
-  b.clear();
-  put_u64(b, 0);  // no summary section
-  put_u64(b, 0);
-  put_u32(b, 0);
-  record(OP_FOOTER, b);
+  const uint64_t summary_start = offset_;
+  in_summary_ = true;
+  summary_crc_ = 0;
+  const uint64_t summary_offset_start = write_summary();
+  // The Footer's CRC covers the summary section and the Footer up to the CRC field.
+  std::vector<uint8_t> foot;
+  foot.push_back(OP_FOOTER);
+  put_u64(foot, 20);
+  put_u64(foot, summary_start);
+  put_u64(foot, summary_offset_start);
+  put(foot.data(), foot.size());
+  std::vector<uint8_t> crc;
+  put_u32(crc, summary_crc_);
+  put(crc.data(), crc.size());
+  in_summary_ = false;
   put(kMagic, 8);
   // Buffered bytes reach the device only now: a full disk shows here.
   errno = 0;
@@ -266,6 +531,37 @@ bool McapReader::for_each(const std::function<void(const McapMessage&)>& fn, std
     if (error) *error = "not an open MCAP file";
     return false;
   }
+  // A complete file names its DataEnd from the Footer: check the data section CRC
+  // before anything is delivered or decompressed, so that damage anywhere is reported
+  // as such (recovery reads on up to the damage instead).
+  bool data_crc_done = false;
+  if (!recover_ && bytes_.size() >= 8 + 13 + 29 + 8 &&
+      std::memcmp(bytes_.data() + bytes_.size() - 8, kMagic, 8) == 0) {
+    const size_t foot = bytes_.size() - 8 - 29;
+    Cursor f{bytes_.data() + foot, bytes_.data() + bytes_.size() - 8};
+    const uint64_t op = f.get(1), len = f.get(8), summary_start = f.get(8);
+    const bool plausible = summary_start == 0 || (summary_start >= 8 + 13 && summary_start <= foot);
+    const uint64_t de = !plausible ? 0 : summary_start ? summary_start - 13 : foot - 13;
+    if (f.ok && plausible && op == OP_FOOTER && len == 20 && de >= 8 && de + 13 <= foot &&
+        bytes_[de] == OP_DATA_END) {
+      Cursor d{bytes_.data() + de + 1, bytes_.data() + de + 13};
+      const uint64_t dlen = d.get(8);
+      const uint32_t stored = uint32_t(d.get(4));
+      if (d.ok && dlen == 4 && stored != 0) {
+        const uint32_t computed = crc32_update(0, bytes_.data(), size_t(de));
+        if (computed != stored) {
+          char b[96];
+          std::snprintf(b, sizeof b, " (stored %08x, computed %08x)", stored, computed);
+          integrity_.end_of_data = de;
+          if (error)
+            *error = "data section CRC mismatch" + std::string(b) +
+                     ": the file is damaged somewhere before byte " + std::to_string(de);
+          return false;
+        }
+        data_crc_done = true;
+      }
+    }
+  }
   Cursor c{bytes_.data() + 8, bytes_.data() + bytes_.size()};
   bool data_end = false;
   // Damage: fatal unless recovering, when it ends the pass and says what is missing.
@@ -281,22 +577,8 @@ bool McapReader::for_each(const std::function<void(const McapMessage&)>& fn, std
   const std::string unfinished =
       " (no DataEnd/Footer: the recording did not finish; `pelorus export --list` shows what "
       "is readable, `--recover` exports it)";
-  while (c.p < c.end) {
-    const uint64_t at = uint64_t(c.p - bytes_.data());
-    if (c.end - c.p == 8 && std::memcmp(c.p, kMagic, 8) == 0) {
-      integrity_.complete = data_end;
-      integrity_.end_of_data = at;
-      if (!data_end) return damaged("the file has no DataEnd record before its closing magic");
-      return true;
-    }
-    uint8_t op = uint8_t(c.get(1));
-    uint64_t len = c.get(8);
-    if (!c.ok || uint64_t(c.end - c.p) < len) {
-      c.p = bytes_.data() + at;
-      return damaged("truncated record at byte " + std::to_string(at) + " of " +
-                     std::to_string(bytes_.size()) + unfinished);
-    }
-    Cursor r{c.p, c.p + len};
+  // Records that may appear both in the data section and inside a chunk.
+  auto content = [&](uint8_t op, Cursor& r) {
     switch (op) {
       case OP_SCHEMA: {
         McapSchemaRec s;
@@ -317,12 +599,6 @@ bool McapReader::for_each(const std::function<void(const McapMessage&)>& fn, std
         if (r.ok) channels_[ch.id] = ch;
         break;
       }
-      case OP_METADATA: {
-        std::string name = r.str();
-        auto m = r.map();
-        if (r.ok) metadata_[name] = m;
-        break;
-      }
       case OP_MESSAGE: {
         McapMessage m;
         m.channel = uint16_t(r.get(2));
@@ -335,12 +611,112 @@ bool McapReader::for_each(const std::function<void(const McapMessage&)>& fn, std
         if (r.ok) fn(m);
         break;
       }
+      default:
+        break;
+    }
+  };
+  while (c.p < c.end) {
+    const uint64_t at = uint64_t(c.p - bytes_.data());
+    if (c.end - c.p == 8 && std::memcmp(c.p, kMagic, 8) == 0) {
+      integrity_.complete = data_end;
+      integrity_.end_of_data = at;
+      if (!data_end) return damaged("the file has no DataEnd record before its closing magic");
+      return true;
+    }
+    uint8_t op = uint8_t(c.get(1));
+    uint64_t len = c.get(8);
+    if (!c.ok || uint64_t(c.end - c.p) < len) {
+      c.p = bytes_.data() + at;
+      return damaged("truncated record at byte " + std::to_string(at) + " of " +
+                     std::to_string(bytes_.size()) + unfinished);
+    }
+    Cursor r{c.p, c.p + len};
+    switch (op) {
+      case OP_SCHEMA:
+      case OP_CHANNEL:
+      case OP_MESSAGE:
+        // The summary section repeats the definitions; messages never appear there.
+        if (!data_end || op != OP_MESSAGE) content(op, r);
+        break;
+      case OP_METADATA: {
+        std::string name = r.str();
+        auto m = r.map();
+        if (r.ok) metadata_[name] = m;
+        break;
+      }
+      case OP_CHUNK: {
+        r.get(8);  // message start and end time: the messages carry their own
+        r.get(8);
+        const uint64_t usize = r.get(8);
+        const uint32_t ucrc = uint32_t(r.get(4));
+        std::string comp = r.str();
+        const uint64_t clen = r.get(8);
+        if (!r.ok || uint64_t(r.end - r.p) < clen) break;  // malformed, below
+        const std::string where = "chunk at byte " + std::to_string(at);
+        if (usize > kMaxChunkBytes) {
+          c.p = bytes_.data() + at;
+          return damaged(where + " claims " + std::to_string(usize) +
+                         " uncompressed bytes (more than this host accepts)");
+        }
+        // Not value-initialised: a hostile size costs address space, not memory.
+        std::unique_ptr<uint8_t[]> owned;
+        const uint8_t* data = r.p;
+        if (!comp.empty()) {
+          owned.reset(new uint8_t[usize ? usize : 1]);
+          std::string e;
+          if (!decompress(comp, r.p, size_t(clen), owned.get(), size_t(usize), &e)) {
+            c.p = bytes_.data() + at;
+            return damaged(where + " cannot be decompressed: " + e);
+          }
+          data = owned.get();
+        } else if (usize != clen) {
+          c.p = bytes_.data() + at;
+          return damaged(where + ": uncompressed size " + std::to_string(usize) +
+                         " differs from its " + std::to_string(clen) + " stored bytes");
+        }
+        if (ucrc != 0) {
+          const uint32_t computed = crc32_update(0, data, size_t(usize));
+          if (computed != ucrc) {
+            char b[96];
+            std::snprintf(b, sizeof b, " (stored %08x, computed %08x)", ucrc, computed);
+            c.p = bytes_.data() + at;
+            return damaged(where + ": CRC mismatch" + std::string(b) + ": the chunk is damaged");
+          }
+        }
+        const std::string name = comp.empty() ? "none" : comp;
+        if (integrity_.compression.empty())
+          integrity_.compression = name;
+        else if (integrity_.compression != name)
+          integrity_.compression = "mixed";
+        integrity_.chunks++;
+        Cursor in{data, data + usize};
+        while (in.p < in.end) {
+          const uint64_t rat = uint64_t(in.p - data);
+          uint8_t iop = uint8_t(in.get(1));
+          uint64_t ilen = in.get(8);
+          if (!in.ok || uint64_t(in.end - in.p) < ilen) {
+            c.p = bytes_.data() + at;
+            return damaged(where + ": truncated record at byte " + std::to_string(rat) +
+                           " of its records");
+          }
+          Cursor ir{in.p, in.p + ilen};
+          content(iop, ir);
+          if (!ir.ok) {
+            c.p = bytes_.data() + at;
+            return damaged(where + ": malformed record at byte " + std::to_string(rat) +
+                           " of its records (opcode " + std::to_string(iop) + ")");
+          }
+          in.p += ilen;
+        }
+        r.p += clen;
+        break;
+      }
       case OP_DATA_END: {
         uint32_t stored = uint32_t(r.get(4));
         if (!r.ok) break;
         data_end = true;
         if (stored != 0) {
-          uint32_t computed = crc32_update(0, bytes_.data(), size_t(at));
+          uint32_t computed = data_crc_done ? stored : crc32_update(0, bytes_.data(), size_t(at));
           if (computed != stored) {
             char b[96];
             std::snprintf(b, sizeof b, " (stored %08x, computed %08x)", stored, computed);
@@ -352,11 +728,32 @@ bool McapReader::for_each(const std::function<void(const McapMessage&)>& fn, std
         }
         break;
       }
-      case OP_FOOTER:
+      case OP_FOOTER: {
         integrity_.complete = data_end;
         integrity_.end_of_data = at;
         if (!data_end) return damaged("the file has a Footer but no DataEnd record");
+        const uint64_t summary_start = r.get(8);
+        r.get(8);
+        const uint32_t stored = uint32_t(r.get(4));
+        if (r.ok && stored != 0 && summary_start != 0) {
+          // Covers the summary section and the Footer up to its CRC field.
+          const uint64_t end = at + 1 + 8 + 16;
+          uint32_t computed = summary_start <= at ? crc32_update(0, bytes_.data() + summary_start,
+                                                                 size_t(end - summary_start))
+                                                  : ~stored;
+          if (computed != stored) {
+            char b[96];
+            std::snprintf(b, sizeof b, " (stored %08x, computed %08x)", stored, computed);
+            c.p = bytes_.data() + at;
+            integrity_.complete = false;
+            return damaged("summary section CRC mismatch" + std::string(b) +
+                           ": the file is damaged between byte " + std::to_string(summary_start) +
+                           " and its Footer");
+          }
+          integrity_.summary_checked = true;
+        }
         return true;
+      }
       default:
         break;
     }

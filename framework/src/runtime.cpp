@@ -16,6 +16,7 @@
 #include <set>
 #include <thread>
 
+#include "foxglove.hpp"
 #include "mcap.hpp"
 #include "schema.hpp"
 
@@ -134,6 +135,7 @@ struct Runtime {
   std::vector<Delivery> delayed;
   McapWriter rec;
   bool recording = false;
+  std::unique_ptr<FoxgloveViews> views;  // record_views: Foxglove channels beside the raw ones
   bool wall = false;
   int64_t now = 0;         // scheduler time, ns since start
   int64_t wall_epoch = 0;  // wall clock at start, ns since the Unix epoch
@@ -355,6 +357,9 @@ pel_status_t h_publish(const pel_host_t* h, uint32_t port, const void* msg) {
     return PEL_ERR_INVALID_ARGUMENT;
   }
   n.published++;
+  if (rt.views)  // every output, also those left out of the raw recording (spokes)
+    rt.views->on_message(uint32_t(n.index << 16 | port), out.schema->name, msg,
+                         uint64_t(rt.clock_now()));
   if (!out.recorded && out.direct.empty() && out.delayed.empty() && out.remote.empty())
     return PEL_OK;
   auto buf = std::make_shared<MessageBuffer>();
@@ -655,7 +660,8 @@ int run_graph(Graph& g, const RunOptions& opt) {
       return kExitRuntime;
     }
     std::string err;
-    if (!rt.rec.open(record, &err)) {
+    if (!rt.rec.open(record, &err,
+                     {g.recording.compression, size_t(g.recording.chunk_kib) * 1024})) {
       spdlog::error("{}", err);
       return kExitRuntime;
     }
@@ -844,6 +850,13 @@ int run_graph(Graph& g, const RunOptions& opt) {
                             R"("status":{"enum":["lost","alive"]},"matched":{"type":"integer"}}})");
       rt.link_channel = rt.rec.add_channel(ls, "/_pelorus/links", "json", {});
     }
+  }
+  if (rt.recording && g.recording.views) {
+    rt.views = std::make_unique<FoxgloveViews>(rt.rec, view_options_from_config(g.resolved_yaml));
+    rt.views->add_channels();
+    std::vector<std::shared_ptr<spdlog::logger>> loggers{spdlog::default_logger()};
+    for (auto& n : rt.nodes) loggers.push_back(n.log);
+    rt.views->attach_log(loggers);
   }
   if (rt.recording && rt.rec.failed()) {
     spdlog::error("recording: {}", rt.rec.error());
@@ -1371,14 +1384,22 @@ int run_graph(Graph& g, const RunOptions& opt) {
       spdlog::warn("transport: deactivate failed: {}", tnode.inst->last_error(tnode.inst));
     tnode.inst->destroy(tnode.inst);
   }
+  if (rt.views) rt.views->finish();
   if (rt.recording && !rt.rec.close()) {
     spdlog::error("recording: {}", rt.rec.error());
     if (result == kExitOk || result == kExitInterrupted) result = kExitRuntime;
   }
   double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   spdlog::debug("{} ticks, {} messages delivered, {:.3f} s wall", ticks, rt.delivered, wall_s);
-  if (!record.empty() && result != kExitConfig && !rt.rec.failed())
+  if (!record.empty() && result != kExitConfig && !rt.rec.failed()) {
+    const auto& st = rt.rec.stats();
+    spdlog::info("recorded {} messages, {} channels, {} schemas, {} chunks ({})", st.messages,
+                 st.channels, st.schemas, st.chunks,
+                 g.recording.compression == McapCompression::None
+                     ? "uncompressed"
+                     : mcap_compression_name(g.recording.compression));
     spdlog::info("recording: {}", record);
+  }
   return result;
 }
 

@@ -237,8 +237,8 @@ TEST(HardenDataLoss, FlippedBitIsCaughtByTheDataCrc) {
   EXPECT_EQ(ok.code, 0) << ok.out;
   EXPECT_TRUE(has(ok, "complete, data CRC verified")) << ok.out;
   std::string bytes = slurp(rec);
-  // A bit in the last message's payload (well before DataEnd + Footer).
-  bytes[bytes.size() - 80] ^= 0x10;
+  // A bit in the middle of the data section (inside a compressed chunk).
+  bytes[bytes.size() / 2] ^= 0x10;
   write(d, "flipped.mcap", bytes);
   auto r = sh(bin() + " export " + d + "/flipped.mcap --topic /source/out");
   EXPECT_EQ(r.code, 4) << r.out;
