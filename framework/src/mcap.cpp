@@ -33,7 +33,7 @@ enum : uint8_t {
 // zstd's own default: a good ratio at a speed far above what a run records.
 constexpr int kZstdLevel = 3;
 // A chunk claiming more than this is refused rather than allocated (hostile files).
-constexpr uint64_t kMaxChunkBytes = uint64_t(1) << 31;
+constexpr uint64_t kMaxChunkBytes = uint64_t(1) << 30;
 
 void put_u16(std::vector<uint8_t>& b, uint16_t v) {
   for (int i = 0; i < 2; ++i) b.push_back(uint8_t(v >> (8 * i)));
@@ -657,6 +657,16 @@ bool McapReader::for_each(const std::function<void(const McapMessage&)>& fn, std
           c.p = bytes_.data() + at;
           return damaged(where + " claims " + std::to_string(usize) +
                          " uncompressed bytes (more than this host accepts)");
+        }
+        if (comp == "zstd") {  // a frame that states its size must agree before we allocate
+          const unsigned long long fs = ZSTD_getFrameContentSize(r.p, size_t(clen));
+          if (fs != ZSTD_CONTENTSIZE_UNKNOWN && fs != usize) {
+            c.p = bytes_.data() + at;
+            return damaged(where + ": its zstd frame holds " +
+                           (fs == ZSTD_CONTENTSIZE_ERROR ? std::string("no valid size")
+                                                         : std::to_string(fs) + " bytes") +
+                           ", the chunk claims " + std::to_string(usize));
+          }
         }
         // Not value-initialised: a hostile size costs address space, not memory.
         std::unique_ptr<uint8_t[]> owned;

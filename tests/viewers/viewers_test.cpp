@@ -9,8 +9,10 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <regex>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -145,7 +147,24 @@ TEST(ViewersMcap, EveryKindOfRecordingOpensInTheOfficialReader) {
   // 5. A run with the Foxglove views beside the raw channels.
   auto views = overlay(d, "views.yaml", "ground-truth.yaml", "record_views: true\n");
   run_and_check(views + " --duration 30", d + "/views.mcap", "zstd");
-  // 6. The Foxglove export of the first recording; the host's counts are those it prints.
+  // 6. The default graph split over two processes (DDS): each part writes its own recording.
+  if (fs::exists(std::string(PELORUS_PLUGIN_DIR) + "/pelorus_dds.so")) {
+    // A DDS domain of this test process's own, so that concurrent runs never meet.
+    const std::string split = kConfigs + "/split.yaml --duration 30 --set transport.domain_id=" +
+                              std::to_string(10 + int(getpid() % 200));
+    pid_t control = pelorus_test::spawn(bin() + " run " + split + " --process control --record " +
+                                        d + "/control.mcap > " + d + "/control.log 2>&1");
+    run_and_check(split + " --process radar", d + "/radar.mcap", "zstd");
+    ASSERT_EQ(pelorus_test::wait_exit(control), 0) << slurp(d + "/control.log");
+    HostCounts host = host_counts(slurp(d + "/control.log"));
+    auto c = node("mcap_check.cjs", d + "/control.mcap");
+    EXPECT_EQ(c.code, 0) << c.out;
+    json j = last_json(c);
+    ASSERT_TRUE(j.is_object() && host.found) << c.out;
+    EXPECT_EQ(j["messages"].get<uint64_t>(), host.messages) << c.out;
+    EXPECT_EQ(j["channels"].get<uint64_t>(), host.channels) << c.out;
+  }
+  // 7. The Foxglove export of the first recording; the host's counts are those it prints.
   auto e = sh(bin() + " export " + d + "/default.mcap --to foxglove " + d + "/fox.mcap");
   ASSERT_EQ(e.code, 0) << e.out;
   std::smatch m;
@@ -337,6 +356,45 @@ TEST(ViewersFoxglove, ExportAndRecordedViewsValidateAgainstFoxgloveSchemas) {
       EXPECT_GT(j["topics"].value("/foxglove/radar", 0), 0) << c.out;
     }
   }
+}
+
+// Every topic the layout in docs/foxglove refers to (a message path's topic part) is a
+// view channel, and the layout has the 3D, Map, Plot and Log panels it promises.
+TEST(ViewersFoxglove, TheLayoutRefersOnlyToViewChannels) {
+  auto d = tmpdir("layout");
+  auto g = overlay(d, "g.yaml", "ground-truth.yaml", "");
+  ASSERT_EQ(sh(bin() + " run " + g + " --duration 10 --record " + d + "/run.mcap").code, 0);
+  ASSERT_EQ(sh(bin() + " export " + d + "/run.mcap --to foxglove " + d + "/fox.mcap").code, 0);
+  pelorus::host::McapReader r;
+  std::string err;
+  ASSERT_TRUE(r.open(d + "/fox.mcap", &err)) << err;
+  ASSERT_TRUE(r.verify(&err)) << err;
+  std::set<std::string> channels;
+  for (const auto& [id, ch] : r.channels()) channels.insert(ch.topic);
+  json layout =
+      json::parse(slurp(std::string(PELORUS_SOURCE_DIR) + "/docs/foxglove/pelorus-layout.json"),
+                  nullptr, false);
+  ASSERT_TRUE(layout.is_object());
+  std::set<std::string> used;
+  std::function<void(const json&)> walk = [&](const json& j) {
+    if (j.is_string()) {
+      const std::string s = j.get<std::string>();
+      if (s.rfind("/foxglove/", 0) == 0) used.insert(s.substr(0, s.find('.')));
+      return;
+    }
+    if (!j.is_structured()) return;
+    for (const auto& [k, v] : j.items()) {
+      if (j.is_object() && k.rfind("/foxglove/", 0) == 0) used.insert(k);
+      walk(v);
+    }
+  };
+  walk(layout);
+  EXPECT_GE(used.size(), 8u);
+  for (const auto& t : used) EXPECT_TRUE(channels.count(t)) << t << " is not a view channel";
+  std::set<std::string> panels;
+  for (const auto& [id, cfg] : layout["configById"].items())
+    panels.insert(id.substr(0, id.find('!')));
+  for (const char* p : {"3D", "map", "Plot", "RosOut"}) EXPECT_TRUE(panels.count(p)) << p;
 }
 
 TEST(ViewersFoxglove, TheSchemaCheckFindsAnInvalidMessage) {
