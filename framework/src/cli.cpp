@@ -41,7 +41,7 @@ usage: pelorus <command> [options]
 commands:
   run CONFIG        run a graph (default configs/default.yaml)
       [--duration S] [--clock sim|wall] [--realtime-factor X] [--seed N]
-      [--record FILE | --no-record] [--record-exclude TOPIC_GLOB]...
+      [--record FILE | --no-record] [--record-exclude TOPIC_GLOB]... [--foxglove-ws [HOST:]PORT]
       [--set node.param=value]... [--plugin-path DIR]... [--log-level trace|debug|info|warn|error]
   validate CONFIG   check a graph strictly without running it [--set ...] [--plugin-path DIR]
   plugins           list plugins and commands on the plugin path [--path DIR]... [--json]
@@ -229,11 +229,15 @@ int cmd_run(int argc, char** argv, bool validate_only) {
                           "[--record-exclude TOPIC_GLOB]...\n"
                           "                   [--set node.param=value]...\n"
                           "                   [--process NAME [--peer-timeout S]]\n"
+                          "                   [--foxglove-ws [HOST:]PORT]\n"
                           "                   [--plugin-path DIR]... [--log-level LEVEL]\n"
                           "  --process NAME  run only the nodes placed in process NAME of a "
                           "graph with\n"
                           "                  'processes:'; the other processes run the other "
-                          "parts\n");
+                          "parts\n"
+                          "  --foxglove-ws [HOST:]PORT  serve the Foxglove views live "
+                          "(foxglove.websocket.v1;\n"
+                          "                  HOST 127.0.0.1 unless given)\n");
       return 0;
     }
     auto num = [&](double& d, double max = 1e300) {
@@ -286,6 +290,8 @@ int cmd_run(int argc, char** argv, bool validate_only) {
     else if (!validate_only && a == "--record-exclude") {
       if (!take(i, argc, argv, v)) return kExitUsage;
       opt.record_exclude.push_back(v);
+    } else if (!validate_only && a == "--foxglove-ws") {
+      if (!take(i, argc, argv, opt.foxglove_ws)) return kExitUsage;
     } else if (!validate_only && a == "--process") {
       if (!take(i, argc, argv, opt.process)) return kExitUsage;
     } else if (!validate_only && a == "--peer-timeout") {

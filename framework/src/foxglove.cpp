@@ -12,6 +12,7 @@
 #include <mutex>
 #include <nlohmann/json.hpp>
 
+#include "foxglove_ws.hpp"
 #include "runtime.hpp"
 #include "schema.hpp"
 
@@ -197,7 +198,9 @@ class LogQueue : public spdlog::sinks::base_sink<std::mutex> {
 };
 
 struct FoxgloveViews::State {
-  McapWriter& w;
+  McapWriter* w;                         // null: live only
+  FoxgloveServer* server;                // null: recording only
+  std::map<std::string, uint32_t> live;  // view topic -> server channel
   FoxgloveViewOptions o;
   std::map<std::string, uint16_t> ch;       // view topic -> channel
   std::map<std::string, uint32_t> source;   // Pelorus schema -> the source that feeds it
@@ -226,15 +229,18 @@ struct FoxgloveViews::State {
     for (auto& l : log_queue->take()) log(t, l.level, l.name, l.text);
   }
 
-  State(McapWriter& writer, FoxgloveViewOptions options) : w(writer), o(options) {}
+  State(McapWriter* writer, FoxgloveServer* srv, FoxgloveViewOptions options)
+      : w(writer), server(srv), o(options) {}
 
   void write(const std::string& topic, uint64_t t, const json& j) {
-    auto it = ch.find(topic);
-    if (it == ch.end()) return;
     const std::string text = j.dump(-1, ' ', false, json::error_handler_t::replace);
-    w.write_message(it->second, seq[topic]++, t, t, reinterpret_cast<const uint8_t*>(text.data()),
-                    text.size());
-    messages++;
+    if (auto it = ch.find(topic); w && it != ch.end()) {
+      w->write_message(it->second, seq[topic]++, t, t,
+                       reinterpret_cast<const uint8_t*>(text.data()), text.size());
+      messages++;
+    }
+    if (auto it = live.find(topic); server && it != live.end())
+      server->publish(it->second, t, text);
   }
 
   // Latitude/longitude of a NED point: from the origin if known, else relative to the
@@ -507,7 +513,10 @@ FoxgloveViewOptions view_options_from_config(const std::string& resolved_yaml) {
 }
 
 FoxgloveViews::FoxgloveViews(McapWriter& writer, FoxgloveViewOptions options)
-    : s_(std::make_unique<State>(writer, options)) {}
+    : s_(std::make_unique<State>(&writer, nullptr, options)) {}
+FoxgloveViews::FoxgloveViews(McapWriter* writer, FoxgloveServer* server,
+                             FoxgloveViewOptions options)
+    : s_(std::make_unique<State>(writer, server, options)) {}
 
 void FoxgloveViews::add_channels() {
   const auto& schemas = foxglove_schemas();
@@ -516,7 +525,7 @@ void FoxgloveViews::add_channels() {
     auto it = ids.find(name);
     if (it != ids.end()) return it->second;
     const std::string data = name == "pelorus.views.Decision" ? kDecisionSchema : schemas.at(name);
-    return ids[name] = s_->w.add_schema(name, "jsonschema", data);
+    return ids[name] = s_->w ? s_->w->add_schema(name, "jsonschema", data) : 0;
   };
   const std::pair<const char*, const char*> channels[] = {
       {"/foxglove/tf", "foxglove.FrameTransform"},
@@ -531,8 +540,15 @@ void FoxgloveViews::add_channels() {
       {"/foxglove/log", "foxglove.Log"},
       {"/foxglove/decision", "pelorus.views.Decision"},
   };
-  for (const auto& [topic, type] : channels)
-    s_->ch[topic] = s_->w.add_channel(schema(type), topic, "json", {{"view", "foxglove"}});
+  for (const auto& [topic, type] : channels) {
+    if (s_->w)
+      s_->ch[topic] = s_->w->add_channel(schema(type), topic, "json", {{"view", "foxglove"}});
+    if (s_->server) {
+      const std::string data =
+          std::string(type) == "pelorus.views.Decision" ? kDecisionSchema : schemas.at(type);
+      s_->live[topic] = s_->server->add_channel(topic, type, data);
+    }
+  }
 }
 
 void FoxgloveViews::attach_log(const std::vector<std::shared_ptr<spdlog::logger>>& loggers) {

@@ -53,9 +53,13 @@ struct FoxgloveViewOptions {
 /// recording's pelorus.run metadata), where the config sets them.
 FoxgloveViewOptions view_options_from_config(const std::string& resolved_yaml);
 
+class FoxgloveServer;
+
 class FoxgloveViews {
  public:
   FoxgloveViews(McapWriter& writer, FoxgloveViewOptions options);
+  /// Into a recording, to live clients of a Foxglove WebSocket server, or both.
+  FoxgloveViews(McapWriter* writer, FoxgloveServer* server, FoxgloveViewOptions options);
   ~FoxgloveViews();
   FoxgloveViews(const FoxgloveViews&) = delete;
   FoxgloveViews& operator=(const FoxgloveViews&) = delete;

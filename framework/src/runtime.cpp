@@ -17,6 +17,7 @@
 #include <thread>
 
 #include "foxglove.hpp"
+#include "foxglove_ws.hpp"
 #include "mcap.hpp"
 #include "schema.hpp"
 
@@ -135,6 +136,7 @@ struct Runtime {
   std::vector<Delivery> delayed;
   McapWriter rec;
   bool recording = false;
+  std::unique_ptr<FoxgloveServer> ws;    // --foxglove-ws: live clients (outlives the views)
   std::unique_ptr<FoxgloveViews> views;  // record_views: Foxglove channels beside the raw ones
   bool wall = false;
   int64_t now = 0;         // scheduler time, ns since start
@@ -851,8 +853,19 @@ int run_graph(Graph& g, const RunOptions& opt) {
       rt.link_channel = rt.rec.add_channel(ls, "/_pelorus/links", "json", {});
     }
   }
-  if (rt.recording && g.recording.views) {
-    rt.views = std::make_unique<FoxgloveViews>(rt.rec, view_options_from_config(g.resolved_yaml));
+  if (!opt.foxglove_ws.empty()) {
+    rt.ws = std::make_unique<FoxgloveServer>();
+    std::string err;
+    if (!rt.ws->start(opt.foxglove_ws, &err)) {
+      spdlog::error("--foxglove-ws: {}", err);
+      return kExitUsage;
+    }
+    spdlog::info("foxglove-ws: serving the views on port {}", rt.ws->port());
+  }
+  if ((rt.recording && g.recording.views) || rt.ws) {
+    rt.views =
+        std::make_unique<FoxgloveViews>(rt.recording && g.recording.views ? &rt.rec : nullptr,
+                                        rt.ws.get(), view_options_from_config(g.resolved_yaml));
     rt.views->add_channels();
     std::vector<std::shared_ptr<spdlog::logger>> loggers{spdlog::default_logger()};
     for (auto& n : rt.nodes) loggers.push_back(n.log);
@@ -1385,6 +1398,7 @@ int run_graph(Graph& g, const RunOptions& opt) {
     tnode.inst->destroy(tnode.inst);
   }
   if (rt.views) rt.views->finish();
+  if (rt.ws) spdlog::info("foxglove-ws: {}", rt.ws->summary());
   if (rt.recording && !rt.rec.close()) {
     spdlog::error("recording: {}", rt.rec.error());
     if (result == kExitOk || result == kExitInterrupted) result = kExitRuntime;

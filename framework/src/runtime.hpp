@@ -44,6 +44,7 @@ struct RunOptions {
   // Distributed runs: run only the nodes placed in this process (empty = the
   // whole graph in this process, placement ignored).
   std::string process;
+  std::string foxglove_ws;     // "[HOST:]PORT": serve the Foxglove views live (empty = no)
   double peer_timeout_s = 60;  // sim clock: give up on a silent or missing peer after this long
 };
 

@@ -4,6 +4,7 @@
 // validated against @foxglove/schemas' JSON Schemas (ajv). The npm packages are
 // vendored (tests/npm) and unpacked into the build tree: no network at test time.
 #include <gtest/gtest.h>
+#include <signal.h>
 #include <unistd.h>
 
 #include <cstring>
@@ -443,4 +444,56 @@ TEST(ViewersFoxglove, ExportRefusesBadOptionsAndDamagedInput) {
   r = sh(bin() + " export " + d + "/run.mcap --to foxglove " + d + "/no/such/x.mcap");
   EXPECT_EQ(r.code, 4) << r.out;
   EXPECT_TRUE(has(r, "No such file or directory")) << r.out;
+}
+
+// Live: `--foxglove-ws` serves the views to clients of the Foxglove WebSocket protocol
+// (@foxglove/ws-protocol's client); a client that stops reading loses messages, the run
+// loses nothing.
+TEST(ViewersLive, ClientsReceiveEveryChannelAndASlowClientDoesNotHoldTheRun) {
+  auto d = tmpdir("live");
+  // Paced (50x real time) so that clients connect while it runs; port 0: a free port.
+  pid_t run = pelorus_test::spawn(bin() + " run " + kConfigs +
+                                  "/ground-truth.yaml --duration 300 --realtime-factor 50 "
+                                  "--no-record --foxglove-ws 127.0.0.1:0 > " +
+                                  d + "/run.log 2>&1");
+  std::string port;
+  static const std::regex re(R"(serving the views on port (\d+))");
+  for (int i = 0; i < 400 && port.empty(); ++i) {  // up to 40 s for the graph to load
+    std::smatch m;
+    const std::string log = slurp(d + "/run.log");
+    if (std::regex_search(log, m, re))
+      port = m[1];
+    else
+      usleep(100000);
+  }
+  ASSERT_FALSE(port.empty()) << slurp(d + "/run.log");
+  // exec: the pid is node's, ended below once the run is over.
+  pid_t slow = pelorus_test::spawn("NODE_PATH=" + std::string(PELORUS_NPM_MODULES) + " exec node " +
+                                   kScripts + "/ws_check.cjs " + port + " --slow --timeout 30 > " +
+                                   d + "/slow.out 2>&1");
+  auto fast =
+      node("ws_check.cjs", port +
+                               " --want /foxglove/tf,/foxglove/own_ship,/foxglove/vessels,"
+                               "/foxglove/obstacles,/foxglove/path,/foxglove/fix/own_ship,"
+                               "/foxglove/fix/targets,/foxglove/decision --min 5 --timeout 30");
+  EXPECT_EQ(fast.code, 0) << fast.out;
+  json j = last_json(fast);
+  ASSERT_TRUE(j.is_object()) << fast.out;
+  EXPECT_EQ(j["advertised"].get<int>(), 11) << fast.out;
+  EXPECT_GT(j["time_messages"].get<int>(), 0) << fast.out;
+  ASSERT_EQ(pelorus_test::wait_exit(run), 0) << slurp(d + "/run.log");
+  kill(slow, SIGTERM);
+  pelorus_test::wait_exit(slow);
+  const std::string log = slurp(d + "/run.log");
+  EXPECT_NE(log.find("duration reached"), std::string::npos) << log;
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(
+      log, m, std::regex(R"(foxglove-ws: (\d+) clients, (\d+) messages sent, (\d+) dropped)")))
+      << log;
+  EXPECT_EQ(m[1], "2") << log;
+  EXPECT_GT(std::stoull(m[3]), 0u) << "the slow client's queue overflowed (drop-oldest)\n" << log;
+  auto bad = sh(bin() + " run " + kConfigs + "/ground-truth.yaml --duration 1 --no-record " +
+                "--foxglove-ws 127.0.0.1:99999");
+  EXPECT_EQ(bad.code, 1) << bad.out;
+  EXPECT_TRUE(has(bad, "is not [HOST:]PORT")) << bad.out;
 }
