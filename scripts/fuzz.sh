@@ -37,6 +37,11 @@ if [[ -x "$host" && ! -s "$work/seed_mcap/head.mcap" ]]; then
     head -c 60000 "$work/seed_mcap/run.mcap" > "$work/seed_mcap/head.mcap"
     rm -f "$work/seed_mcap/run.mcap"
   fi
+  # Stored (uncompressed) small chunks too: mutations then reach the records inside chunks.
+  printf 'include: %s\nrecord_compression: none\nrecord_chunk_kib: 2\n' \
+    "$root/configs/ground-truth.yaml" > "$work/stored.yaml"
+  "$host" run "$work/stored.yaml" --duration 5 --record "$work/seed_mcap/stored.mcap" \
+    --log-level error >/dev/null 2>&1 || true
 fi
 targets=(
   "plugins/radar_simrad/radar_fuzz_datagram $build/plugins/radar_simrad/fuzz_corpus/datagram 20000"

@@ -212,7 +212,6 @@ struct FoxgloveViews::State {
   pel_nav_state_t nav{};
   pel_guidance_reference_t guidance{};
   double own_length = 10, own_width = 4;  // until GroundTruth says
-  bool tf_static_done = false;
   int32_t last_behaviour = INT32_MIN;
   std::map<uint64_t, uint32_t> track_status;  // for confirm/terminate events
   // The radar picture of the revolution being assembled.
@@ -280,17 +279,15 @@ struct FoxgloveViews::State {
     nav = m;
     have_nav = true;
     have_latlon = (m.valid & PEL_NAV_VALID_LATLON) && std::isfinite(m.lat_rad);
-    if (!tf_static_done) {
-      // NED -> world (ENU-like, z up): (n, e, d) -> (e, n, -d), a half turn about (1, 1, 0).
-      const double h = std::sqrt(0.5);
-      write("/foxglove/tf", t,
-            {{"timestamp", stamp(t)},
-             {"parent_frame_id", "world"},
-             {"child_frame_id", "ned"},
-             {"translation", vec3(0, 0, 0)},
-             {"rotation", {{"x", h}, {"y", h}, {"z", 0.0}, {"w", 0.0}}}});
-      tf_static_done = true;
-    }
+    // NED -> world (ENU-like, z up): (n, e, d) -> (e, n, -d), a half turn about (1, 1, 0).
+    // Repeated with every fix so that a live client joining late or a seek finds it.
+    const double h = std::sqrt(0.5);
+    write("/foxglove/tf", t,
+          {{"timestamp", stamp(t)},
+           {"parent_frame_id", "world"},
+           {"child_frame_id", "ned"},
+           {"translation", vec3(0, 0, 0)},
+           {"rotation", {{"x", h}, {"y", h}, {"z", 0.0}, {"w", 0.0}}}});
     write("/foxglove/tf", t,
           {{"timestamp", stamp(t)},
            {"parent_frame_id", "ned"},

@@ -334,6 +334,45 @@ TEST(ViewersMcap, ExportReadsUnchunkedRecordingsOfOlderHosts) {
   EXPECT_TRUE(has(e, "\n200000000,")) << e.out;
 }
 
+// Hostile chunks are refused naming the chunk, never allocated or decoded blindly.
+TEST(ViewersMcap, HostileChunksAreRefusedNamingTheByte) {
+  auto d = tmpdir("hostile");
+  auto file = [&](uint64_t usize, const std::string& comp, const std::string& payload) {
+    std::string b("\x89MCAP0\r\n", 8);
+    auto u = [&](uint64_t v, int n) {
+      for (int i = 0; i < n; ++i) b.push_back(char(uint8_t(v >> (8 * i))));
+    };
+    b.push_back(0x01);  // Header
+    u(8, 8);
+    u(0, 4);
+    u(0, 4);
+    b.push_back(0x06);  // Chunk
+    u(8 + 8 + 8 + 4 + 4 + comp.size() + 8 + payload.size(), 8);
+    u(0, 8);
+    u(0, 8);
+    u(usize, 8);
+    u(0, 4);
+    u(comp.size(), 4);
+    b += comp;
+    u(payload.size(), 8);
+    b += payload;
+    return b;
+  };
+  write(d, "huge.mcap", file(uint64_t(1) << 40, "zstd", "garbage"));
+  auto r = sh(bin() + " export " + d + "/huge.mcap --list");
+  EXPECT_EQ(r.code, 0) << r.out;
+  EXPECT_TRUE(has(r, "chunk at byte 25 claims 1099511627776 uncompressed bytes")) << r.out;
+  write(d, "garbage.mcap", file(64, "zstd", "not a zstd frame"));
+  r = sh(bin() + " export " + d + "/garbage.mcap --list");
+  EXPECT_TRUE(has(r, "chunk at byte 25")) << r.out;
+  write(d, "lz4.mcap", file(64, "lz4", "not an lz4 frame"));
+  r = sh(bin() + " export " + d + "/lz4.mcap --list");
+  EXPECT_TRUE(has(r, "chunk at byte 25 cannot be decompressed: lz4")) << r.out;
+  write(d, "brotli.mcap", file(4, "brotli", "abcd"));
+  r = sh(bin() + " export " + d + "/brotli.mcap --list");
+  EXPECT_TRUE(has(r, "unsupported compression 'brotli'")) << r.out;
+}
+
 TEST(ViewersFoxglove, ExportAndRecordedViewsValidateAgainstFoxgloveSchemas) {
   auto d = tmpdir("fox");
   // The default graph with the radar video recorded for the PPI view (views see every
