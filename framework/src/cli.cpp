@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "foxglove.hpp"
 #include "graph.hpp"
 #include "loader.hpp"
 #include "mcap.hpp"
@@ -40,13 +41,14 @@ usage: pelorus <command> [options]
 commands:
   run CONFIG        run a graph (default configs/default.yaml)
       [--duration S] [--clock sim|wall] [--realtime-factor X] [--seed N]
-      [--record FILE | --no-record] [--record-exclude TOPIC_GLOB]...
+      [--record FILE | --no-record] [--record-exclude TOPIC_GLOB]... [--foxglove-ws [HOST:]PORT]
       [--set node.param=value]... [--plugin-path DIR]... [--log-level trace|debug|info|warn|error]
   validate CONFIG   check a graph strictly without running it [--set ...] [--plugin-path DIR]
   plugins           list plugins and commands on the plugin path [--path DIR]... [--json]
   export RECORDING  export a recorded topic: --topic NAME [--format csv|jsonl] [--out FILE]
                     (--list shows the topics and what is missing; --recover reads an
                     unfinished or damaged recording up to the damage)
+                    or Foxglove views: --to foxglove OUT.mcap [--origin LAT,LON]
   --version         host and ABI versions
 %s
 exit codes: 0 ok, 1 usage, 2 config error, 3 plugin load/ABI error, 4 runtime failure,
@@ -227,11 +229,15 @@ int cmd_run(int argc, char** argv, bool validate_only) {
                           "[--record-exclude TOPIC_GLOB]...\n"
                           "                   [--set node.param=value]...\n"
                           "                   [--process NAME [--peer-timeout S]]\n"
+                          "                   [--foxglove-ws [HOST:]PORT]\n"
                           "                   [--plugin-path DIR]... [--log-level LEVEL]\n"
                           "  --process NAME  run only the nodes placed in process NAME of a "
                           "graph with\n"
                           "                  'processes:'; the other processes run the other "
-                          "parts\n");
+                          "parts\n"
+                          "  --foxglove-ws [HOST:]PORT  serve the Foxglove views live "
+                          "(foxglove.websocket.v1;\n"
+                          "                  HOST 127.0.0.1 unless given)\n");
       return 0;
     }
     auto num = [&](double& d, double max = 1e300) {
@@ -284,6 +290,8 @@ int cmd_run(int argc, char** argv, bool validate_only) {
     else if (!validate_only && a == "--record-exclude") {
       if (!take(i, argc, argv, v)) return kExitUsage;
       opt.record_exclude.push_back(v);
+    } else if (!validate_only && a == "--foxglove-ws") {
+      if (!take(i, argc, argv, opt.foxglove_ws)) return kExitUsage;
     } else if (!validate_only && a == "--process") {
       if (!take(i, argc, argv, opt.process)) return kExitUsage;
     } else if (!validate_only && a == "--peer-timeout") {
@@ -516,12 +524,51 @@ std::string field_value(const Field& f, const uint8_t* base, bool json) {
   return o.str();
 }
 
+// `export --to foxglove OUT.mcap`: the options checked here, the work in foxglove.cpp.
+int export_views(const std::string& file, const std::string& to, const std::string& out,
+                 const std::string& origin, const std::string& compression, bool recover) {
+  if (file.empty() || to != "foxglove" || out.empty()) {
+    std::cerr << "error: usage: pelorus export RECORDING --to foxglove OUT.mcap\n";
+    return kExitUsage;
+  }
+  McapCompression c;
+  if (!parse_mcap_compression(compression, &c)) {
+    std::cerr << "error: --compression must be none, lz4 or zstd, not '" << compression << "'\n";
+    return kExitUsage;
+  }
+  std::optional<std::pair<double, double>> o;
+  if (!origin.empty()) {
+    double lat = NAN, lon = NAN;
+    char tail = 0;
+    if (std::sscanf(origin.c_str(), "%lf,%lf%c", &lat, &lon, &tail) != 2 || !std::isfinite(lat) ||
+        !std::isfinite(lon) || std::fabs(lat) > 90 || std::fabs(lon) > 180) {
+      std::cerr << "error: --origin must be LAT,LON in degrees (|LAT| <= 90, |LON| <= 180), not '"
+                << origin << "'\n";
+      return kExitUsage;
+    }
+    o = std::make_pair(lat, lon);
+  }
+  if (std::filesystem::exists(out) && std::filesystem::exists(file) &&
+      std::filesystem::equivalent(out, file)) {
+    std::cerr << "error: the output " << out << " is the recording itself\n";
+    return kExitUsage;
+  }
+  setup_logging("warn");
+  return export_foxglove(file, out, recover, o, c);
+}
+
 int cmd_export(int argc, char** argv) {
-  std::string file, topic, format = "csv", out_path;
+  std::string file, topic, format = "csv", out_path, to, to_path, origin, compression = "zstd";
   bool list = false, recover = false;
   for (int i = 0; i < argc; ++i) {
     std::string a = argv[i];
-    if (a == "--topic") {
+    if (a == "--to") {  // --to foxglove OUT.mcap
+      if (!take(i, argc, argv, to) || !take(i, argc, argv, to_path)) return kExitUsage;
+    } else if (a == "--origin") {
+      if (!take(i, argc, argv, origin)) return kExitUsage;
+    } else if (a == "--compression") {
+      if (!take(i, argc, argv, compression)) return kExitUsage;
+    } else if (a == "--topic") {
       if (!take(i, argc, argv, topic)) return kExitUsage;
     } else if (a == "--format") {
       if (!take(i, argc, argv, format)) return kExitUsage;
@@ -538,7 +585,14 @@ int cmd_export(int argc, char** argv) {
                    "recording\n"
                    "             also what is missing\n"
                    "  --recover  export what is readable from an unfinished or damaged "
-                   "recording\n";
+                   "recording\n"
+                   "       pelorus export RECORDING --to foxglove OUT.mcap [--origin LAT,LON] "
+                   "[--compression none|lz4|zstd] [--recover]\n"
+                   "  --to foxglove  Foxglove views (3D scene, map fixes, radar, log, decisions) "
+                   "as JSON\n"
+                   "             channels with Foxglove schemas; --origin: WGS-84 degrees of the "
+                   "graph\n"
+                   "             origin where the navigation has no latitude/longitude\n";
       return 0;
     } else if (file.empty())
       file = a;
@@ -547,6 +601,7 @@ int cmd_export(int argc, char** argv) {
       return kExitUsage;
     }
   }
+  if (!to.empty()) return export_views(file, to, to_path, origin, compression, recover);
   if (file.empty() || (!list && topic.empty()) || (format != "csv" && format != "jsonl")) {
     std::cerr << "error: usage: pelorus export RECORDING --topic NAME [--format csv|jsonl]\n";
     return kExitUsage;
@@ -697,7 +752,10 @@ int cmd_export(int argc, char** argv) {
     else if (!integrity.crc_checked)
       std::cout << "complete (no data CRC recorded: written by an older host)\n";
     else
-      std::cout << "complete, data CRC verified\n";
+      std::cout << "complete, data CRC verified"
+                << (integrity.summary_checked ? ", summary CRC verified" : "") << "\n";
+    if (integrity.chunks)
+      std::cout << integrity.chunks << " chunks (" << integrity.compression << ")\n";
     std::cout.flush();
     if (!std::cout) {
       std::cerr << "error: writing the list failed: " << std::strerror(errno ? errno : EIO) << "\n";

@@ -18,6 +18,8 @@
 #include <set>
 #include <thread>
 
+#include "foxglove.hpp"
+#include "foxglove_ws.hpp"
 #include "mcap.hpp"
 #include "schema.hpp"
 
@@ -157,6 +159,8 @@ struct Runtime {
   std::vector<Delivery> delayed;
   McapWriter rec;
   bool recording = false;
+  std::unique_ptr<FoxgloveServer> ws;    // --foxglove-ws: live clients (outlives the views)
+  std::unique_ptr<FoxgloveViews> views;  // record_views: Foxglove channels beside the raw ones
   bool wall = false;
   int64_t now = 0;         // scheduler time, ns since start
   int64_t wall_epoch = 0;  // wall clock at start, ns since the Unix epoch
@@ -410,6 +414,9 @@ pel_status_t h_publish(const pel_host_t* h, uint32_t port, const void* msg) {
                                  std::string(n.spec->plugin->desc->outputs[port].name) + "' (" +
                                  out.schema->name + "): " + err);
   n.published++;
+  if (rt.views)  // every output, also those left out of the raw recording (spokes)
+    rt.views->on_message(uint32_t(n.index << 16 | port), out.schema->name, msg,
+                         uint64_t(rt.clock_now()));
   if (!out.recorded && out.direct.empty() && out.delayed.empty() && out.remote.empty())
     return PEL_OK;
   auto buf = std::make_shared<MessageBuffer>();
@@ -701,7 +708,7 @@ int open_recording(Runtime& rt, const Graph& g, const std::string& record) {
     return kExitRuntime;
   }
   std::string err;
-  if (!rt.rec.open(record, &err)) {
+  if (!rt.rec.open(record, &err, {g.recording.compression, size_t(g.recording.chunk_kib) * 1024})) {
     spdlog::error("{}", err);
     return kExitRuntime;
   }
@@ -753,6 +760,29 @@ void declare_recording(Runtime& rt, const RunOptions& opt, const ClockSettings& 
                           R"("status":{"enum":["lost","alive"]},"matched":{"type":"integer"}}})");
     rt.link_channel = rt.rec.add_channel(ls, "/_pelorus/links", "json", {});
   }
+}
+
+// Foxglove views (record_views) and the live Foxglove WebSocket server (--foxglove-ws).
+int start_views(Runtime& rt, const Graph& g, const RunOptions& opt) {
+  if (!opt.foxglove_ws.empty()) {
+    rt.ws = std::make_unique<FoxgloveServer>();
+    std::string err;
+    if (!rt.ws->start(opt.foxglove_ws, &err)) {
+      spdlog::error("--foxglove-ws: {}", err);
+      return kExitUsage;
+    }
+    spdlog::info("foxglove-ws: serving the views on port {}", rt.ws->port());
+  }
+  if ((rt.recording && g.recording.views) || rt.ws) {
+    rt.views =
+        std::make_unique<FoxgloveViews>(rt.recording && g.recording.views ? &rt.rec : nullptr,
+                                        rt.ws.get(), view_options_from_config(g.resolved_yaml));
+    rt.views->add_channels();
+    std::vector<std::shared_ptr<spdlog::logger>> loggers{spdlog::default_logger()};
+    for (auto& n : rt.nodes) loggers.push_back(n.log);
+    rt.views->attach_log(loggers);
+  }
+  return kExitOk;
 }
 
 // ---- wiring: routes of every output, remote ends of crossing connections
@@ -1573,6 +1603,7 @@ int run_graph(Graph& g, const RunOptions& opt) {
     return kExitConfig;
   }
   if (rt.recording) declare_recording(rt, opt, clock);
+  if (int rc = start_views(rt, g, opt)) return rc;
   if (rt.recording && rt.rec.failed()) {
     spdlog::error("recording: {}", rt.rec.error());
     rt.rec.close();
@@ -1602,6 +1633,8 @@ int run_graph(Graph& g, const RunOptions& opt) {
   stop_nodes(rt, created);
   if (transport.node.inst && lockstep && rt.tp) step->bye(result);
   stop_transport(rt, transport);
+  if (rt.views) rt.views->finish();
+  if (rt.ws) spdlog::info("foxglove-ws: {}", rt.ws->summary());
   if (rt.recording && !rt.rec.close()) {
     spdlog::error("recording: {}", rt.rec.error());
     if (result == kExitOk || result == kExitInterrupted) result = kExitRuntime;
@@ -1610,8 +1643,15 @@ int run_graph(Graph& g, const RunOptions& opt) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - scheduler.start()).count();
   spdlog::debug("{} ticks, {} messages delivered, {:.3f} s wall", scheduler.ticks(), rt.delivered,
                 wall_s);
-  if (!record.empty() && result != kExitConfig && !rt.rec.failed())
+  if (!record.empty() && result != kExitConfig && !rt.rec.failed()) {
+    const auto& st = rt.rec.stats();
+    spdlog::info("recorded {} messages, {} channels, {} schemas, {} chunks ({})", st.messages,
+                 st.channels, st.schemas, st.chunks,
+                 g.recording.compression == McapCompression::None
+                     ? "uncompressed"
+                     : mcap_compression_name(g.recording.compression));
     spdlog::info("recording: {}", record);
+  }
   return result;
 }
 
