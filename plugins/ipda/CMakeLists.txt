@@ -7,7 +7,7 @@ add_library(pelorus_ipda_core STATIC
   src/core/clutter_map.cpp
   src/core/tracker.cpp)
 target_include_directories(pelorus_ipda_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(pelorus_ipda_core PUBLIC Eigen3::Eigen)
+target_link_libraries(pelorus_ipda_core PUBLIC pelorus::tracking Eigen3::Eigen)
 target_compile_options(pelorus_ipda_core PRIVATE ${PELORUS_WARNINGS})
 
 # --- evaluation: GOSPA, pairing metrics, JSON, Autoferry loader, config --------

@@ -186,6 +186,75 @@ TrackEstimate Tracker::estimate(const Track& t, TrackStatus status) const {
   return e;
 }
 
+void Tracker::associate(std::vector<std::vector<Gated>>& gated, const ScanContext& ctx) {
+  for (size_t i = 0; i < tracks_.size(); ++i) ipda_update(tracks_[i], gated[i], ctx);
+}
+
+void Tracker::ipda_update(Track& t, const std::vector<Gated>& gated, const ScanContext& ctx) {
+  const double pd = ctx.pd, pg = ctx.pg;
+  double sum_ratio = 0.0;
+  for (const Gated& g : gated) sum_ratio += g.ratio;
+  // Existence update: visible branch times the likelihood ratio
+  // L = 1 - P_D P_G + sum P_D l_i / lambda_i; invisible and non-existing
+  // branches unchanged (Markov chain two; chain one has p_invisible = 0).
+  const double L = 1.0 - pd * pg + sum_ratio;
+  const double pv = t.p_visible, pi = t.p_invisible;
+  const double Z = pv * L + pi + (1.0 - pv - pi);
+  // PDA weights conditional on existence.
+  const double w0 = pv * (1.0 - pd * pg) + pi;
+  const double wsum = w0 + pv * sum_ratio;
+  // Posterior expected detections (EM statistic of P_D P_G): P(exists, detected) = pv sum_ratio /
+  // Z.
+  const bool update_state = !gated.empty() && wsum > 0.0;
+  std::vector<double>& b = weights_scratch_;
+  b.clear();
+  if (update_state) {
+    for (const Gated& g : gated) b.push_back(pv * g.ratio / wsum);
+  }
+  apply_posterior(t, gated, pv * L / Z, pi / Z, pv * sum_ratio / Z, update_state,
+                  update_state ? w0 / wsum : 1.0, b, ctx);
+}
+
+void Tracker::apply_posterior(Track& t, const std::vector<Gated>& gated, double p_visible,
+                              double p_invisible, double p_detected, bool update_state, double b0,
+                              const std::vector<double>& b, const ScanContext& ctx) {
+  t.p_visible = p_visible;
+  t.p_invisible = p_invisible;
+  if (t.confirmed) {
+    // Posterior expected detections and visible opportunities (EM statistic
+    // of P_D P_G): P(exists, detected) and P(exists, visible).
+    pd_detected_ += p_detected;
+    pd_visible_ += t.p_visible;
+  }
+  if (!update_state) return;
+  const Mat4 P = t.P;
+  const Vec4 x = t.x;
+  Vec4 xm = b0 * x;
+  Mat4 Pm = b0 * P;
+  std::vector<Vec4> xs;
+  xs.reserve(gated.size());
+  double beta_meas = 0.0;
+  for (size_t k = 0; k < gated.size(); ++k) {
+    const Gated& g = gated[k];
+    const Mat42 W = P * H_.transpose() * g.S_inv;
+    const Vec4 xi = x + W * g.nu;
+    xs.push_back(xi);
+    xm += b[k] * xi;
+    Pm += b[k] * (P - W * H_ * P);
+    beta_meas += b[k];
+    // A preliminary track explains a plot by as much as it is believed to
+    // exist: a young target track keeps its plots out of the clutter map,
+    // a clutter-born one (low existence) does not.
+    (*ctx.explained)[g.plot] += t.confirmed ? b[k] : b[k] * (t.p_visible + t.p_invisible);
+  }
+  // Spread of the means.
+  Pm += b0 * (x - xm) * (x - xm).transpose();
+  for (size_t k = 0; k < gated.size(); ++k) Pm += b[k] * (xs[k] - xm) * (xs[k] - xm).transpose();
+  t.x = xm;
+  t.P = 0.5 * (Pm + Pm.transpose());
+  if (beta_meas >= 0.5) t.last_update_ns = ctx.now;
+}
+
 ScanResult Tracker::process(const Scan& scan) {
   ScanResult out;
   if (have_time_ && scan.stamp_ns <= last_ns_) {
@@ -248,9 +317,10 @@ ScanResult Tracker::process(const Scan& scan) {
     pd_detected_ *= keep;
     pd_visible_ *= keep;
   }
-  std::vector<Gated> gated;
-  for (Track& t : tracks_) {
-    gated.clear();
+  std::vector<std::vector<Gated>> gated_all(tracks_.size());
+  for (size_t ti = 0; ti < tracks_.size(); ++ti) {
+    Track& t = tracks_[ti];
+    std::vector<Gated>& gated = gated_all[ti];
     const Vec2 zhat = H_ * t.x;
     const Mat2 HPH = H_ * t.P * H_.transpose();
     if (!valid.empty()) {
@@ -286,61 +356,12 @@ ScanResult Tracker::process(const Scan& scan) {
     } else {
       for (Gated& g : gated) g.ratio /= lambda[g.plot];
     }
-    double sum_ratio = 0.0;
-    for (const Gated& g : gated) {
-      sum_ratio += g.ratio;
-      in_gate[g.plot] = 1;
-    }
-    // Existence update: visible branch times the likelihood ratio
-    // L = 1 - P_D P_G + sum P_D l_i / lambda_i; invisible and non-existing
-    // branches unchanged (Markov chain two; chain one has p_invisible = 0).
-    const double L = 1.0 - pd * pg + sum_ratio;
-    const double pv = t.p_visible, pi = t.p_invisible;
-    const double Z = pv * L + pi + (1.0 - pv - pi);
-    // PDA weights conditional on existence.
-    const double w0 = pv * (1.0 - pd * pg) + pi;
-    const double wsum = w0 + pv * sum_ratio;
-    t.p_visible = pv * L / Z;
-    t.p_invisible = pi / Z;
-    if (t.confirmed) {
-      // Posterior expected detections and visible opportunities (EM statistic
-      // of P_D P_G): P(exists, detected) = pv sum_ratio / Z, P(exists, visible) = pv L / Z.
-      pd_detected_ += pv * sum_ratio / Z;
-      pd_visible_ += t.p_visible;
-    }
-    if (!gated.empty() && wsum > 0.0) {
-      const Mat4 P = t.P;
-      const Vec4 x = t.x;
-      const double b0 = w0 / wsum;
-      Vec4 xm = b0 * x;
-      Mat4 Pm = b0 * P;
-      std::vector<Vec4> xs;
-      xs.reserve(gated.size());
-      double beta_meas = 0.0;
-      for (const Gated& g : gated) {
-        const double b = pv * g.ratio / wsum;
-        const Mat42 W = P * H_.transpose() * g.S_inv;
-        const Vec4 xi = x + W * g.nu;
-        xs.push_back(xi);
-        xm += b * xi;
-        Pm += b * (P - W * H_ * P);
-        beta_meas += b;
-        // A preliminary track explains a plot by as much as it is believed to
-        // exist: a young target track keeps its plots out of the clutter map,
-        // a clutter-born one (low existence) does not.
-        explained[g.plot] += t.confirmed ? b : b * (t.p_visible + t.p_invisible);
-      }
-      // Spread of the means.
-      Pm += b0 * (x - xm) * (x - xm).transpose();
-      for (size_t k = 0; k < gated.size(); ++k) {
-        const double b = pv * gated[k].ratio / wsum;
-        Pm += b * (xs[k] - xm) * (xs[k] - xm).transpose();
-      }
-      t.x = xm;
-      t.P = 0.5 * (Pm + Pm.transpose());
-      if (beta_meas >= 0.5) t.last_update_ns = now;
-    }
+    for (const Gated& g : gated) in_gate[g.plot] = 1;
   }
+  // Gating reads only each track's own prediction, so all gates are known
+  // before any track is updated; the association step then updates them.
+  const ScanContext ctx{pd, pg, now, &explained};
+  associate(gated_all, ctx);
 
   // 4. Track logic: terminate below P_T (or after coasting too long), confirm at P_C.
   {

@@ -71,6 +71,7 @@ class Tracker {
  public:
   // Throws std::invalid_argument if the parameters fail validation.
   explicit Tracker(const TrackerParams& params);
+  virtual ~Tracker() = default;
 
   // Processes one scan. Never throws for bad data: bad plots are dropped and
   // a scan whose time does not advance is rejected, each with a reason in
@@ -83,7 +84,10 @@ class Tracker {
   // P_D the next scan will use: the parameter, or the online estimate.
   double detection_probability() const;
 
- private:
+ protected:
+  // The association step is the one place where trackers of this family differ
+  // (plugins/jipda overrides it); prediction, gating, the existence chain,
+  // initiation, merging, the clutter map and the online P_D are shared.
   struct Track {
     uint64_t id;
     bool confirmed = false;
@@ -104,6 +108,30 @@ class Tracker {
     Mat2 S_inv;
   };
 
+  // What the association step needs besides the tracks and their gates.
+  struct ScanContext {
+    double pd = 0.0;  // P_D of this scan
+    double pg = 0.0;  // P_G
+    int64_t now = 0;
+    std::vector<double>* explained = nullptr;  // per plot: sum of beta (clutter map)
+  };
+
+  // Turns every track's gated plots (gated[i] belongs to tracks_[i], ascending
+  // plot index, ratio = P_D l / lambda) into its posterior. Default: the
+  // parallel IPDA, every track on its own gate.
+  virtual void associate(std::vector<std::vector<Gated>>& gated, const ScanContext& ctx);
+  // The single-target IPDA update of one track from its own gate.
+  void ipda_update(Track& t, const std::vector<Gated>& gated, const ScanContext& ctx);
+  // Applies a posterior: P(exists, visible), P(exists, invisible), P(exists,
+  // detected in the gate) (online P_D statistic), and, if update_state, the PDA
+  // mixture with weights conditional on existence (b0: no plot, b[k]: gated[k]).
+  void apply_posterior(Track& t, const std::vector<Gated>& gated, double p_visible,
+                       double p_invisible, double p_detected, bool update_state, double b0,
+                       const std::vector<double>& b, const ScanContext& ctx);
+
+  std::vector<Track> tracks_;
+
+ private:
   Mat2 measurement_cov(const Vec2& at, const Plot& plot) const;
   Mat2 polar_cov(const Vec2& at, const Plot& plot, double sigma_r, double sigma_b) const;
   double clutter_at(const Plot& plot, int64_t stamp_ns) const;
@@ -115,7 +143,7 @@ class Tracker {
   double gamma_;
   double gamma_excl_;  // initiation-exclusion gate of confirmed tracks (0 = off)
   Mat24 H_;
-  std::vector<Track> tracks_;
+  std::vector<double> weights_scratch_;
   uint64_t next_id_ = 1;
   bool have_time_ = false;
   int64_t last_ns_ = 0;
