@@ -5,6 +5,8 @@
 #   autopilot_pd --actuator--> sim_world (delayed one tick: the physical feedback loop)
 #
 # Scenario: the paper's Fig. 4 run (non-cooperating head-on + crossing from port).
+# Swap the tracker with one line: `--set vars.tracker=jipda` (joint association,
+# plugins/jipda) instead of the paper's parallel IPDAs; the parameters below serve both.
 # Swap perception with one line: `perception: truth` (configs/ground-truth.yaml) feeds
 # the simulator's ground truth straight to the obstacle manager; `perception: plots`
 # (configs/plots.yaml) replaces the spoke-level radar by the fast plot-level model.
@@ -31,6 +33,7 @@ vars:
   vessel: vessels/telemetron.yaml
   perception: radar          # radar | plots | truth
   world: realistic           # realistic | ideal
+  tracker: ipda              # ipda | jipda: the tracker plugin (org.pelorus.<tracker>), same ports and params
 clock: {mode: sim, seed: 1}
 # Raw radar video is ~0.8 GB per run; keep it out of the recording unless asked
 # for (`--set` cannot clear a list: record it with an overlay without this key).
@@ -85,7 +88,7 @@ nodes:
       false_plot_min_range_m: "${world} == realistic ? 50 : 200"
       false_plot_max_range_m: "${world} == realistic ? 1000 : 0"
   tracker:
-    plugin: org.pelorus.ipda
+    plugin: org.pelorus.${tracker}
     enabled: "${perception} != truth"
     trigger: plots
     # One set for the simulated Simrad 4G (spoke and plot models): configs/tracking/simrad4g-sim.yaml.

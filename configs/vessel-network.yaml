@@ -10,6 +10,7 @@ vars:
   nmea_port: 10110             # NMEA-UDP from the multiplexer / AIS transponder
   plotter: 255.255.255.255     # where TTM/TLL/OSD go (OpenCPN: add a UDP input on this port)
   plotter_port: 10111
+  tracker: ipda                # ipda | jipda (org.pelorus.<tracker>)
 clock: {mode: wall}
 nodes:
   radar:
@@ -28,7 +29,7 @@ nodes:
     plugin: org.pelorus.radar_simrad.plot_extractor
     trigger: spokes
   tracker:
-    plugin: org.pelorus.ipda
+    plugin: org.pelorus.${tracker}
     trigger: plots
   fusion:                      # radar tracks + AIS: length_m from AIS, AIS-only targets added
     plugin: org.pelorus.nmea.ais_fusion

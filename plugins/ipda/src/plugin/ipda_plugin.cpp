@@ -21,6 +21,7 @@
 #include "pelorus/ipda/evaluation.hpp"
 #include "pelorus/ipda/json.hpp"
 #include "pelorus/ipda/tracker.hpp"
+#include "pelorus/ipda/tracker_node.hpp"
 
 namespace pelorus::ipda {
 namespace {
@@ -44,177 +45,20 @@ std::string num_text(double v) {
   return buf;
 }
 
-// Tracks message order (north, east, v_north, v_east) from the paper's
-// (p_N, v_N, p_E, v_E).
-constexpr int kOutIndex[4] = {0, 2, 1, 3};
-
-pel_track_t to_abi(const TrackEstimate& e) {
-  pel_track_t t{};
-  t.id = e.id;
-  t.status = e.status == TrackStatus::kConfirmed    ? PEL_TRACK_CONFIRMED
-             : e.status == TrackStatus::kTerminated ? PEL_TRACK_TERMINATED
-                                                    : PEL_TRACK_PRELIMINARY;
-  for (int i = 0; i < 4; ++i) {
-    t.state[i] = e.x(kOutIndex[i]);
-    for (int j = 0; j < 4; ++j) t.cov[i * 4 + j] = e.P(kOutIndex[i], kOutIndex[j]);
-  }
-  t.existence = e.existence;
-  t.speed_mps = std::hypot(e.x(1), e.x(3));
-  t.course_rad = std::atan2(e.x(3), e.x(1));
-  t.first_stamp_ns = e.first_stamp_ns;
-  t.last_update_ns = e.last_update_ns;
-  t.length_m = 0.0;
-  return t;
-}
-
 // ---------------------------------------------------------------------------
-// org.pelorus.ipda: the tracker.
-class IpdaNode : public Node {
- public:
-  static PluginSpec spec() {
-    PluginSpec s(kTrackerId, PEL_KIND_TRACKER);
-    s.name("IPDA tracker")
-        .vendor("Pelorus")
-        .version("1.0.0")
-        .description(
-            "Parallel single-target IPDAs with NCV motion, converted polar noise, single-point "
-            "initiation, P_C/P_T track logic (Kufoalor et al. Sec. II)")
-        .input<pel_radar_plots_t>("plots", PEL_PORT_REQUIRED,
-                                  "radar plots of one scan (trigger this node on it)")
-        .input<pel_nav_state_t>("nav", 0, "own ship; used as antenna position if sensor_from_nav")
-        .output<pel_tracks_t>("tracks",
-                              "confirmed tracks, plus one TERMINATED entry per confirmed track "
-                              "that ended in this scan")
-        .output<pel_tracks_t>("preliminary", "preliminary tracks (debug)");
-    for (const ParamInfo& p : tracker_param_table()) {
-      switch (p.type) {
-        case ParamType::kDouble:
-          s.param_double(p.name, std::strtod(p.default_text, nullptr), p.min, p.max, p.unit,
-                         p.description);
-          break;
-        case ParamType::kInt:
-          s.param_int(p.name, std::strtoll(p.default_text, nullptr, 10),
-                      static_cast<int64_t>(p.min), static_cast<int64_t>(p.max), p.description);
-          break;
-        case ParamType::kBool:
-          s.param_bool(p.name, std::string(p.default_text) == "true", p.description);
-          break;
-        case ParamType::kString:
-          s.param_string(p.name, p.default_text,
-                         std::string(p.description) + " (one of " + p.choices + ")");
-          break;
-      }
-    }
-    s.param_bool("sensor_from_nav", false,
-                 "replace each plot's antenna position by the latest NavState position");
-    s.param_int("max_logged_rejections", 20, 0, 1000000,
-                "rejection messages logged per scan before they are only counted");
-    return s;
+// org.pelorus.ipda: the tracker (the node is shared with plugins/jipda).
+struct IpdaTraits {
+  static constexpr const char* kId = kTrackerId;
+  static constexpr const char* kName = "IPDA tracker";
+  static constexpr const char* kDescription =
+      "Parallel single-target IPDAs with NCV motion, converted polar noise, single-point "
+      "initiation, P_C/P_T track logic (Kufoalor et al. Sec. II)";
+  static void extra_params(PluginSpec&) {}
+  static std::unique_ptr<Tracker> make(const TrackerParams& p, Node&) {
+    return std::make_unique<Tracker>(p);
   }
-  using Node::Node;
-
-  void configure() override {
-    TrackerParams p;
-    for (const ParamInfo& info : tracker_param_table()) {
-      std::string text;
-      switch (info.type) {
-        case ParamType::kDouble:
-          text = num_text(param_double(info.name));
-          break;
-        case ParamType::kInt:
-          text = std::to_string(param_int(info.name));
-          break;
-        case ParamType::kBool:
-          text = param_bool(info.name) ? "true" : "false";
-          break;
-        case ParamType::kString:
-          text = param_string(info.name);
-          break;
-      }
-      const std::string err = set_tracker_param(p, info.name, text);
-      if (!err.empty()) throw ConfigError(err);
-    }
-    const std::string err = validate_tracker_params(p);
-    if (!err.empty()) throw ConfigError(err);
-    tracker_ = std::make_unique<Tracker>(p);
-    sensor_from_nav_ = param_bool("sensor_from_nav");
-    max_logged_ = static_cast<size_t>(param_int("max_logged_rejections"));
-  }
-
-  void on_input(uint32_t port, const void* message) override {
-    if (port == 1) {
-      const auto* nav = static_cast<const pel_nav_state_t*>(message);
-      if ((nav->valid & PEL_NAV_VALID_POSITION) && std::isfinite(nav->north_m) &&
-          std::isfinite(nav->east_m)) {
-        nav_north_ = nav->north_m;
-        nav_east_ = nav->east_m;
-        have_nav_ = true;
-      }
-      return;
-    }
-    const auto* msg = static_cast<const pel_radar_plots_t*>(message);
-    pending_.stamp_ns = msg->header.stamp_ns;
-    pending_scan_ = msg->scan;
-    pending_.plots.clear();
-    const Span<pel_radar_plot_t> plots(msg->plots);
-    pending_.plots.reserve(plots.size());
-    for (uint32_t i = 0; i < plots.size(); ++i) {
-      const pel_radar_plot_t rp = plots[i];
-      Plot p;
-      p.north = rp.north_m;
-      p.east = rp.east_m;
-      p.sensor_north = rp.sensor_north_m;
-      p.sensor_east = rp.sensor_east_m;
-      if (sensor_from_nav_ && have_nav_) {
-        p.sensor_north = nav_north_;
-        p.sensor_east = nav_east_;
-      }
-      p.sigma_range = rp.sigma_range_m;
-      p.sigma_bearing = rp.sigma_bearing_rad;
-      for (int k = 0; k < 4; ++k) p.cov_ne[k] = rp.cov_ne[k];
-      pending_.plots.push_back(p);
-    }
-    have_pending_ = true;
-  }
-
-  void step(int64_t) override {
-    if (!have_pending_) return;
-    have_pending_ = false;
-    const ScanResult r = tracker_->process(pending_);
-    size_t logged = 0;
-    for (const std::string& why : r.rejections) {
-      if (logged++ < max_logged_) log_warn("scan " + std::to_string(pending_scan_) + ": " + why);
-    }
-    if (r.rejections.size() > max_logged_) {
-      log_warn("scan " + std::to_string(pending_scan_) + ": " +
-               std::to_string(r.rejections.size() - max_logged_) + " more rejections not logged");
-    }
-    out_.clear();
-    for (const auto& t : r.confirmed) out_.push_back(to_abi(t));
-    for (const auto& t : r.terminated) out_.push_back(to_abi(t));
-    auto msg = make_message<pel_tracks_t>(pending_.stamp_ns);
-    msg.scan = pending_scan_;
-    msg.tracks = make_span(out_);
-    publish(0, msg);
-    prelim_.clear();
-    for (const auto& t : r.preliminary) prelim_.push_back(to_abi(t));
-    auto pm = make_message<pel_tracks_t>(pending_.stamp_ns);
-    pm.scan = pending_scan_;
-    pm.tracks = make_span(prelim_);
-    publish(1, pm);
-  }
-
- private:
-  std::unique_ptr<Tracker> tracker_;
-  Scan pending_;
-  uint32_t pending_scan_ = 0;
-  bool have_pending_ = false;
-  bool sensor_from_nav_ = false;
-  bool have_nav_ = false;
-  double nav_north_ = 0.0, nav_east_ = 0.0;
-  size_t max_logged_ = 20;
-  std::vector<pel_track_t> out_, prelim_;
 };
+using IpdaNode = TrackerNode<IpdaTraits>;
 
 // ---------------------------------------------------------------------------
 // org.pelorus.ipda.autoferry_source: one RadarPlots message per radar scan.
