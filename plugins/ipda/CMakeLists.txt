@@ -38,9 +38,14 @@ if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/src/plugin/ipda_plugin.cpp" AND COMMAND p
   pel_add_plugin(ipda
     SOURCES src/plugin/ipda_plugin.cpp
     MANIFEST ${CMAKE_CURRENT_SOURCE_DIR}/ipda.plugin.yaml
-    LIBS pelorus_ipda_eval yaml-cpp)
+    LIBS pelorus_ipda_eval yaml-cpp $<TARGET_NAME_IF_EXISTS:pelorus_jipda_core>)
+  # track-eval --cv also runs the JIPDA core (plugins/jipda, defined later in the glob order)
+  # when that plugin is part of the build.
   target_compile_definitions(pelorus_ipda PRIVATE
-    PELORUS_IPDA_DEFAULT_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/../../configs/tracking/autoferry.yaml")
+    PELORUS_IPDA_DEFAULT_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/../../configs/tracking/autoferry.yaml"
+    $<$<TARGET_EXISTS:pelorus_jipda_core>:PELORUS_HAVE_JIPDA=1>)
+  target_include_directories(pelorus_ipda PRIVATE
+    $<$<TARGET_EXISTS:pelorus_jipda_core>:${CMAKE_CURRENT_SOURCE_DIR}/../jipda/include>)
 endif()
 
 # --- tests ----------------------------------------------------------------------
@@ -71,7 +76,11 @@ endif()
 if(PELORUS_BUILD_BENCHMARKS)
   add_executable(bench_ipda bench/bench_ipda.cpp bench/bench_capacity.cpp)
   target_include_directories(bench_ipda PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/test)
-  target_link_libraries(bench_ipda PRIVATE pelorus_ipda_eval pelorus_radar_sim benchmark::benchmark)
+  target_link_libraries(bench_ipda PRIVATE pelorus_ipda_eval pelorus_radar_sim benchmark::benchmark
+                                           $<TARGET_NAME_IF_EXISTS:pelorus_jipda_core>)
+  target_compile_definitions(bench_ipda PRIVATE $<$<TARGET_EXISTS:pelorus_jipda_core>:PELORUS_HAVE_JIPDA=1>)
+  target_include_directories(bench_ipda PRIVATE
+    $<$<TARGET_EXISTS:pelorus_jipda_core>:${CMAKE_CURRENT_SOURCE_DIR}/../jipda/include>)
   target_compile_definitions(bench_ipda PRIVATE
     IPDA_SIM_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/../../configs/tracking/simrad4g-sim.yaml")
   target_compile_options(bench_ipda PRIVATE ${PELORUS_WARNINGS})

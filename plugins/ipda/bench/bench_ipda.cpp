@@ -14,15 +14,22 @@
 // "online" (online P_D + polar clutter map, the committed simulated-radar mode) and
 // "nonparametric" (online P_D + per-gate clutter estimate, the Autoferry mode). The binary
 // prints each mode's CPU time per scan as a ratio to "fixed" measured in the same run.
+// With the JIPDA core in the build (plugins/jipda) every mode also runs with it (tracker:1),
+// on the same grid and on "pairs" (the 100 targets as 50 pairs 60 m apart, so every pair
+// is a joint cluster), each printed as a ratio to IPDA "fixed" on the grid.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <memory>
 #include <random>
 #include <string>
 
 #include "pelorus/ipda/tracker.hpp"
+#ifdef PELORUS_HAVE_JIPDA
+#include "pelorus/jipda/tracker.hpp"
+#endif
 
 using namespace pelorus::ipda;
 
@@ -33,6 +40,7 @@ constexpr double kClutterDensity = 1e-5;  // plots per m^2 per scan
 struct World {
   int targets;
   double side;
+  bool pairs = false;  // targets 2k and 2k+1 60 m apart (beyond merging, inside each other's gate)
   std::mt19937_64 rng{12345};
   // The area grows with the clutter so its density stays at kClutterDensity:
   // every gate then sees the same expected number of plots, as on a radar
@@ -42,6 +50,14 @@ struct World {
         side(std::max(500.0 * std::ceil(std::sqrt(n)) + 1000.0,
                       std::sqrt(clutter / kClutterDensity))) {}
   Vec2 target(int i, double t) const {
+    if (pairs) {
+      const int per_row = static_cast<int>(std::ceil(std::sqrt((targets + 1) / 2)));
+      const int k = i / 2;
+      // Born 400 m apart (two tracks, not one), closing at 2 m/s each until 60 m apart.
+      const double half = 30.0 + std::max(0.0, 170.0 - 2.0 * t);
+      return Vec2(500.0 + 500.0 * (k / per_row) + 5.0 * t,
+                  500.0 + 500.0 * (k % per_row) + (i % 2 ? half : -half));
+    }
     const int per_row = static_cast<int>(std::ceil(std::sqrt(targets)));
     return Vec2(500.0 + 500.0 * (i / per_row) + 5.0 * t, 500.0 + 500.0 * (i % per_row));
   }
@@ -82,9 +98,10 @@ TrackerParams bench_params(double clutter_density, int max_tracks) {
 enum class Mode { kFixed, kOnline, kNonparametric };
 
 void run_scans(benchmark::State& state, int targets, int plots, bool initiation,
-               Mode mode = Mode::kFixed) {
+               Mode mode = Mode::kFixed, bool jipda = false, bool pairs = false) {
   const int clutter = std::max(plots - targets, 0);
   World w(targets, clutter);
+  w.pairs = pairs;
   const double density = clutter / (w.side * w.side);
   TrackerParams params = bench_params(density, initiation ? 1000000 : targets);
   if (mode != Mode::kFixed) {
@@ -96,9 +113,22 @@ void run_scans(benchmark::State& state, int targets, int plots, bool initiation,
       params.clutter_model = "nonparametric";
     }
   }
-  Tracker tr(params);
+  std::unique_ptr<Tracker> core;
+#ifdef PELORUS_HAVE_JIPDA
+  if (jipda) core = std::make_unique<pelorus::jipda::Tracker>(params);
+#endif
+  if (!core) {
+    if (jipda) {
+      state.SkipWithError("built without plugins/jipda");
+      return;
+    }
+    core = std::make_unique<Tracker>(params);
+  }
+  Tracker& tr = *core;
   double t = 0.0;
-  for (int k = 0; k < 12; ++k, t += 2.5) tr.process(w.scan(t, 0));  // establish the tracks
+  const int warm_up = pairs ? 40 : 12;  // pairs: until they have closed in
+  for (int k = 0; k < warm_up; ++k, t += 2.5) tr.process(w.scan(t, 0));  // establish the tracks
+  size_t joint = 0;
   size_t confirmed = 0, live = 0;
   for (auto _ : state) {
     state.PauseTiming();
@@ -109,7 +139,11 @@ void run_scans(benchmark::State& state, int targets, int plots, bool initiation,
     benchmark::DoNotOptimize(r);
     confirmed = r.confirmed.size();
     live = tr.track_count();
+#ifdef PELORUS_HAVE_JIPDA
+    if (jipda) joint = static_cast<pelorus::jipda::Tracker&>(tr).last_stats().joint_clusters;
+#endif
   }
+  if (jipda) state.counters["joint_clusters"] = static_cast<double>(joint);
   state.counters["tracks"] = static_cast<double>(live);
   state.counters["confirmed"] = static_cast<double>(confirmed);
   state.counters["plots"] = plots;
@@ -147,14 +181,23 @@ BENCHMARK(BM_ScanWithInitiation)
     ->ArgsProduct({{100, 200}, {1000, 10000}})
     ->Unit(benchmark::kMillisecond);
 
+// tracker: 0 IPDA, 1 JIPDA; layout: 0 grid, 1 pairs.
 void BM_Capacity100x1000(benchmark::State& state) {
-  run_scans(state, 100, 1000, false, static_cast<Mode>(state.range(0)));
+  run_scans(state, 100, 1000, false, static_cast<Mode>(state.range(0)), state.range(1) != 0,
+            state.range(2) != 0);
 }
+#ifdef PELORUS_HAVE_JIPDA
+constexpr int kTrackers = 2;
+#else
+constexpr int kTrackers = 1;
+#endif
 BENCHMARK(BM_Capacity100x1000)
-    ->ArgName("mode")
-    ->Arg(static_cast<int>(Mode::kFixed))
-    ->Arg(static_cast<int>(Mode::kOnline))
-    ->Arg(static_cast<int>(Mode::kNonparametric))
+    ->ArgNames({"mode", "tracker", "pairs"})
+    ->Apply([](benchmark::internal::Benchmark* b) {
+      for (int layout = 0; layout < 2; ++layout)
+        for (int tracker = 0; tracker < kTrackers; ++tracker)
+          for (int mode = 0; mode < 3; ++mode) b->Args({mode, tracker, layout});
+    })
     ->Unit(benchmark::kMillisecond);
 
 // Console output plus, at the end, the capacity modes' CPU time as a ratio to the fixed mode.
@@ -172,16 +215,28 @@ class RatioReporter : public benchmark::ConsoleReporter {
   }
   void Finalize() override {
     ConsoleReporter::Finalize();
-    const char* names[] = {"fixed", "online", "nonparametric"};
-    auto key = [](int m) { return "BM_Capacity100x1000/mode:" + std::to_string(m); };
-    auto base = cpu_ms_.find(key(0));
+    const char* modes[] = {"fixed", "online", "nonparametric"};
+    const char* trackers[] = {"ipda", "jipda"};
+    const char* layouts[] = {"grid", "pairs"};
+    auto key = [](int m, int t, int l) {
+      return "BM_Capacity100x1000/mode:" + std::to_string(m) + "/tracker:" + std::to_string(t) +
+             "/pairs:" + std::to_string(l);
+    };
+    auto base = cpu_ms_.find(key(0, 0, 0));
     if (base == cpu_ms_.end() || base->second <= 0.0) return;
-    std::printf("capacity 100 tracks x 1000 plots (CPU ms/scan, ratio to fixed in this run):\n");
-    for (int m = 0; m < 3; ++m) {
-      auto it = cpu_ms_.find(key(m));
-      if (it == cpu_ms_.end()) continue;
-      std::printf("  %-14s %8.3f ms  x%.2f  %s\n", names[m], it->second, it->second / base->second,
-                  it->second < 5.0 ? "< 5 ms: met" : ">= 5 ms: MISSED");
+    std::printf(
+        "capacity 100 tracks x 1000 plots (CPU ms/scan, ratio to ipda fixed grid in this "
+        "run):\n");
+    for (int l = 0; l < 2; ++l) {
+      for (int t = 0; t < 2; ++t) {
+        for (int m = 0; m < 3; ++m) {
+          auto it = cpu_ms_.find(key(m, t, l));
+          if (it == cpu_ms_.end()) continue;
+          std::printf("  %-5s %-5s %-14s %8.3f ms  x%.2f  %s\n", trackers[t], layouts[l], modes[m],
+                      it->second, it->second / base->second,
+                      it->second < 5.0 ? "< 5 ms: met" : ">= 5 ms: MISSED");
+        }
+      }
     }
   }
 

@@ -235,9 +235,11 @@ std::string tracks_out_line(double time_s, const std::vector<OutputTrack>& track
 }
 
 ReplayResult replay_autoferry(const AutoferryScenario& sc, const TrackerParams& params,
-                              const PlotNoise& noise, const EvalParams& eval, bool keep_lines) {
+                              const PlotNoise& noise, const EvalParams& eval, bool keep_lines,
+                              const TrackerFactory& make) {
   ReplayResult r;
-  Tracker tracker(params);
+  const std::unique_ptr<Tracker> core = make ? make(params) : std::make_unique<Tracker>(params);
+  Tracker& tracker = *core;
   Evaluator ev(eval);
   double busy_s = 0.0;
   for (const AutoferryScan& s : sc.scans) {

@@ -277,7 +277,8 @@ Candidate neutral_start(const Candidate& c, const std::vector<SearchDim>& dims) 
 
 std::string autoferry_cv_json(const std::vector<AutoferryScenario>& scenarios,
                               const Candidate& given, const std::vector<SearchDim>& dims,
-                              const SearchOptions& opt, const EvalParams& scoring) {
+                              const SearchOptions& opt, const EvalParams& scoring,
+                              const TrackerFactory& make) {
   // The given values of the free parameters were found on these scenarios; a
   // fold must not start from them.
   const Candidate start = neutral_start(given, dims);
@@ -287,7 +288,7 @@ std::string autoferry_cv_json(const std::vector<AutoferryScenario>& scenarios,
       bad.gospa_mean = kInf;
       return bad;
     }
-    return replay_autoferry(scenarios[s], c.tracker, c.noise, scoring).eval;
+    return replay_autoferry(scenarios[s], c.tracker, c.noise, scoring, false, make).eval;
   };
   const std::vector<CvFold> folds = leave_one_out(scenarios.size(), start, dims, opt, eval);
   // The set to commit: the same search on every scenario (its score is in-sample).

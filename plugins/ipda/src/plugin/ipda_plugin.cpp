@@ -22,11 +22,17 @@
 #include "pelorus/ipda/json.hpp"
 #include "pelorus/ipda/tracker.hpp"
 #include "pelorus/ipda/tracker_node.hpp"
+#ifdef PELORUS_HAVE_JIPDA
+#include "pelorus/jipda/tracker.hpp"
+#endif
 
 namespace pelorus::ipda {
 namespace {
 
 constexpr const char* kTrackerId = "org.pelorus.ipda";
+// The JIPDA plugin (plugins/jipda) shares this tracker's core and parameters;
+// track-eval runs it like this one, also with --cv.
+constexpr const char* kJipdaId = "org.pelorus.jipda";
 constexpr const char* kSourceId = "org.pelorus.ipda.autoferry_source";
 constexpr const char* kScorerId = "org.pelorus.ipda.track_scorer";
 
@@ -270,11 +276,12 @@ constexpr const char* kUsage =
     "  --params FILE: tracking config (tracker/source/scoring sections); default\n"
     "       configs/tracking/autoferry.yaml\n"
     "  --set name=value: override a tracker parameter\n"
-    "  --tracker ID: tracker plugin to evaluate (default org.pelorus.ipda)\n"
+    "  --tracker ID: tracker plugin to evaluate (default org.pelorus.ipda; ipda and jipda\n"
+    "               are short for org.pelorus.ipda and org.pelorus.jipda)\n"
     "  --tracks-out FILE: confirmed tracks per scan as JSON lines (with several scenarios,\n"
     "       FILE gets the scenario name inserted before its extension)\n"
     "  --cv: leave-one-scenario-out: the parameter search on all scenarios but one, scored\n"
-    "       on the one left out, every scenario once (org.pelorus.ipda, direct replay)\n"
+    "       on the one left out, every scenario once (ipda or jipda, direct replay)\n"
     "  --cv-free a,b,...: the search's free parameters (default: the documented space)\n"
     "  --cv-samples N, --cv-local N, --cv-seed N: random samples, coordinate-search\n"
     "       evaluations (default 300 each) and seed (default 1) of the search\n";
@@ -359,19 +366,45 @@ int track_eval(const ToolHost& host, const std::vector<std::string>& args) {
     return 2;
   }
   if (!params_given) params_path = default_config_path();
-  const bool ours = tracker == kTrackerId;
+  // Short names as in the graphs' vars.tracker.
+  if (tracker == "ipda") tracker = kTrackerId;
+  if (tracker == "jipda") tracker = kJipdaId;
+  const bool jipda = tracker == kJipdaId;
+  // ours: a tracker of the IPDA family (same parameters, same nav input).
+  const bool ours = tracker == kTrackerId || jipda;
   EvalConfig cfg;
   std::string err;
-  if (!load_eval_config(params_path, ours, &cfg, &err)) {
+  if (!load_eval_config(params_path, tracker == kTrackerId, &cfg, &err)) {
     std::fprintf(stderr, "track-eval: %s\n", err.c_str());
     return 2;
   }
   for (const std::string& s : sets) {
-    if (!apply_tracker_override(s, ours, &cfg, &err)) {
+    if (!apply_tracker_override(s, tracker == kTrackerId, &cfg, &err)) {
       std::fprintf(stderr, "track-eval: %s\n", err.c_str());
       return 2;
     }
   }
+#ifdef PELORUS_HAVE_JIPDA
+  // JIPDA: the IPDA parameters by the IPDA rules, plus its own.
+  jipda::JipdaParams jipda_params;
+  if (jipda) {
+    for (const auto& [k, v] : cfg.tracker_raw) {
+      bool own = false;
+      for (const ParamInfo& info : jipda::jipda_param_table()) own = own || k == info.name;
+      const std::string e =
+          own ? jipda::set_jipda_param(jipda_params, k, v) : set_tracker_param(cfg.tracker, k, v);
+      if (!e.empty()) {
+        std::fprintf(stderr, "track-eval: %s: %s\n", params_path.c_str(), e.c_str());
+        return 2;
+      }
+    }
+    const std::string e = validate_tracker_params(cfg.tracker);
+    if (!e.empty()) {
+      std::fprintf(stderr, "track-eval: %s\n", e.c_str());
+      return 2;
+    }
+  }
+#endif
   const std::vector<std::string> dirs = autoferry_scenario_dirs(dir);
   if (dirs.empty()) {
     std::fprintf(stderr, "track-eval: %s holds no *_detections.json (nor do its sub-folders)\n",
@@ -379,8 +412,17 @@ int track_eval(const ToolHost& host, const std::vector<std::string>& args) {
     return 2;
   }
   if (cv) {
-    if (!ours) {
-      std::fprintf(stderr, "track-eval: --cv searches the parameters of %s only\n", kTrackerId);
+    TrackerFactory make;
+#ifdef PELORUS_HAVE_JIPDA
+    if (jipda) {
+      make = [jipda_params](const TrackerParams& p) -> std::unique_ptr<Tracker> {
+        return std::make_unique<jipda::Tracker>(p, jipda_params);
+      };
+    }
+#endif
+    if (!ours || (jipda && !make)) {
+      std::fprintf(stderr, "track-eval: --cv searches the parameters of %s and %s only\n",
+                   kTrackerId, kJipdaId);
       return 2;
     }
     if (dirs.size() < 2) {
@@ -403,7 +445,8 @@ int track_eval(const ToolHost& host, const std::vector<std::string>& args) {
     }
     cv_opt.seed = static_cast<uint64_t>(cv_seed);
     const Candidate start{cfg.tracker, cfg.noise};
-    std::printf("%s\n", autoferry_cv_json(scenarios, start, dims, cv_opt, cfg.scoring).c_str());
+    std::printf("%s\n",
+                autoferry_cv_json(scenarios, start, dims, cv_opt, cfg.scoring, make).c_str());
     return 0;
   }
   std::error_code ec;

@@ -14,6 +14,8 @@
 // give the same numbers.
 #pragma once
 
+#include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -66,8 +68,12 @@ struct ReplayResult {
   size_t rejections = 0;
 };
 
+// Builds the tracker core a replay runs: IPDA by default; any core derived
+// from Tracker (plugins/jipda) runs through the same replay and scoring.
+using TrackerFactory = std::function<std::unique_ptr<Tracker>(const TrackerParams&)>;
+
 ReplayResult replay_autoferry(const AutoferryScenario& sc, const TrackerParams& params,
                               const PlotNoise& noise, const EvalParams& eval,
-                              bool keep_lines = false);
+                              bool keep_lines = false, const TrackerFactory& make = {});
 
 }  // namespace pelorus::ipda

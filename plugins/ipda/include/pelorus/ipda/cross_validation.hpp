@@ -110,6 +110,7 @@ Candidate neutral_start(const Candidate& c, const std::vector<SearchDim>& dims);
 // the same scenarios), in_sample_params, start, config (`given` as it is).
 std::string autoferry_cv_json(const std::vector<AutoferryScenario>& scenarios,
                               const Candidate& start, const std::vector<SearchDim>& dims,
-                              const SearchOptions& opt, const EvalParams& scoring);
+                              const SearchOptions& opt, const EvalParams& scoring,
+                              const TrackerFactory& make = {});
 
 }  // namespace pelorus::ipda

@@ -56,7 +56,7 @@ class TrackerNode : public Node {
     s.vendor("Pelorus").version("1.0.0");
     s.description(Traits::kDescription);
     s.input<pel_radar_plots_t>("plots", PEL_PORT_REQUIRED,
-                                  "radar plots of one scan (trigger this node on it)")
+                               "radar plots of one scan (trigger this node on it)")
         .input<pel_nav_state_t>("nav", 0, "own ship; used as antenna position if sensor_from_nav")
         .output<pel_tracks_t>("tracks",
                               "confirmed tracks, plus one TERMINATED entry per confirmed track "
