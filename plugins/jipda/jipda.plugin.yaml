@@ -39,6 +39,7 @@ plugins:
       clutter_map_geometry: [string, ned]                           # ned | polar (around the antenna)
       clutter_map_range_cell_m: [double, 50, 1, 1e5, m]
       clutter_map_bearing_cell_deg: [double, 10, 0.1, 90, deg]
+      clutter_map_prior_density: [double, 0, 0, 1, "1/m^2"]         # polar map start (0 = clutter_density)
       survival_probability: [double, 0.99, 0.5, 1]                  # per markov_interval_s
       markov_interval_s: [double, 2.8, 0.01, 1000, s]
       visibility_model: [bool, false]                               # IPDA Markov chain two
