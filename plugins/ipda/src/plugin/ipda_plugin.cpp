@@ -21,11 +21,18 @@
 #include "pelorus/ipda/evaluation.hpp"
 #include "pelorus/ipda/json.hpp"
 #include "pelorus/ipda/tracker.hpp"
+#include "pelorus/ipda/tracker_node.hpp"
+#ifdef PELORUS_HAVE_JIPDA
+#include "pelorus/jipda/tracker.hpp"
+#endif
 
 namespace pelorus::ipda {
 namespace {
 
 constexpr const char* kTrackerId = "org.pelorus.ipda";
+// The JIPDA plugin (plugins/jipda) shares this tracker's core and parameters;
+// track-eval runs it like this one, also with --cv.
+constexpr const char* kJipdaId = "org.pelorus.jipda";
 constexpr const char* kSourceId = "org.pelorus.ipda.autoferry_source";
 constexpr const char* kScorerId = "org.pelorus.ipda.track_scorer";
 
@@ -44,177 +51,20 @@ std::string num_text(double v) {
   return buf;
 }
 
-// Tracks message order (north, east, v_north, v_east) from the paper's
-// (p_N, v_N, p_E, v_E).
-constexpr int kOutIndex[4] = {0, 2, 1, 3};
-
-pel_track_t to_abi(const TrackEstimate& e) {
-  pel_track_t t{};
-  t.id = e.id;
-  t.status = e.status == TrackStatus::kConfirmed    ? PEL_TRACK_CONFIRMED
-             : e.status == TrackStatus::kTerminated ? PEL_TRACK_TERMINATED
-                                                    : PEL_TRACK_PRELIMINARY;
-  for (int i = 0; i < 4; ++i) {
-    t.state[i] = e.x(kOutIndex[i]);
-    for (int j = 0; j < 4; ++j) t.cov[i * 4 + j] = e.P(kOutIndex[i], kOutIndex[j]);
-  }
-  t.existence = e.existence;
-  t.speed_mps = std::hypot(e.x(1), e.x(3));
-  t.course_rad = std::atan2(e.x(3), e.x(1));
-  t.first_stamp_ns = e.first_stamp_ns;
-  t.last_update_ns = e.last_update_ns;
-  t.length_m = 0.0;
-  return t;
-}
-
 // ---------------------------------------------------------------------------
-// org.pelorus.ipda: the tracker.
-class IpdaNode : public Node {
- public:
-  static PluginSpec spec() {
-    PluginSpec s(kTrackerId, PEL_KIND_TRACKER);
-    s.name("IPDA tracker")
-        .vendor("Pelorus")
-        .version("1.0.0")
-        .description(
-            "Parallel single-target IPDAs with NCV motion, converted polar noise, single-point "
-            "initiation, P_C/P_T track logic (Kufoalor et al. Sec. II)")
-        .input<pel_radar_plots_t>("plots", PEL_PORT_REQUIRED,
-                                  "radar plots of one scan (trigger this node on it)")
-        .input<pel_nav_state_t>("nav", 0, "own ship; used as antenna position if sensor_from_nav")
-        .output<pel_tracks_t>("tracks",
-                              "confirmed tracks, plus one TERMINATED entry per confirmed track "
-                              "that ended in this scan")
-        .output<pel_tracks_t>("preliminary", "preliminary tracks (debug)");
-    for (const ParamInfo& p : tracker_param_table()) {
-      switch (p.type) {
-        case ParamType::kDouble:
-          s.param_double(p.name, std::strtod(p.default_text, nullptr), p.min, p.max, p.unit,
-                         p.description);
-          break;
-        case ParamType::kInt:
-          s.param_int(p.name, std::strtoll(p.default_text, nullptr, 10),
-                      static_cast<int64_t>(p.min), static_cast<int64_t>(p.max), p.description);
-          break;
-        case ParamType::kBool:
-          s.param_bool(p.name, std::string(p.default_text) == "true", p.description);
-          break;
-        case ParamType::kString:
-          s.param_string(p.name, p.default_text,
-                         std::string(p.description) + " (one of " + p.choices + ")");
-          break;
-      }
-    }
-    s.param_bool("sensor_from_nav", false,
-                 "replace each plot's antenna position by the latest NavState position");
-    s.param_int("max_logged_rejections", 20, 0, 1000000,
-                "rejection messages logged per scan before they are only counted");
-    return s;
+// org.pelorus.ipda: the tracker (the node is shared with plugins/jipda).
+struct IpdaTraits {
+  static constexpr const char* kId = kTrackerId;
+  static constexpr const char* kName = "IPDA tracker";
+  static constexpr const char* kDescription =
+      "Parallel single-target IPDAs with NCV motion, converted polar noise, single-point "
+      "initiation, P_C/P_T track logic (Kufoalor et al. Sec. II)";
+  static void extra_params(PluginSpec&) {}
+  static std::unique_ptr<Tracker> make(const TrackerParams& p, Node&) {
+    return std::make_unique<Tracker>(p);
   }
-  using Node::Node;
-
-  void configure() override {
-    TrackerParams p;
-    for (const ParamInfo& info : tracker_param_table()) {
-      std::string text;
-      switch (info.type) {
-        case ParamType::kDouble:
-          text = num_text(param_double(info.name));
-          break;
-        case ParamType::kInt:
-          text = std::to_string(param_int(info.name));
-          break;
-        case ParamType::kBool:
-          text = param_bool(info.name) ? "true" : "false";
-          break;
-        case ParamType::kString:
-          text = param_string(info.name);
-          break;
-      }
-      const std::string err = set_tracker_param(p, info.name, text);
-      if (!err.empty()) throw ConfigError(err);
-    }
-    const std::string err = validate_tracker_params(p);
-    if (!err.empty()) throw ConfigError(err);
-    tracker_ = std::make_unique<Tracker>(p);
-    sensor_from_nav_ = param_bool("sensor_from_nav");
-    max_logged_ = static_cast<size_t>(param_int("max_logged_rejections"));
-  }
-
-  void on_input(uint32_t port, const void* message) override {
-    if (port == 1) {
-      const auto* nav = static_cast<const pel_nav_state_t*>(message);
-      if ((nav->valid & PEL_NAV_VALID_POSITION) && std::isfinite(nav->north_m) &&
-          std::isfinite(nav->east_m)) {
-        nav_north_ = nav->north_m;
-        nav_east_ = nav->east_m;
-        have_nav_ = true;
-      }
-      return;
-    }
-    const auto* msg = static_cast<const pel_radar_plots_t*>(message);
-    pending_.stamp_ns = msg->header.stamp_ns;
-    pending_scan_ = msg->scan;
-    pending_.plots.clear();
-    const Span<pel_radar_plot_t> plots(msg->plots);
-    pending_.plots.reserve(plots.size());
-    for (uint32_t i = 0; i < plots.size(); ++i) {
-      const pel_radar_plot_t rp = plots[i];
-      Plot p;
-      p.north = rp.north_m;
-      p.east = rp.east_m;
-      p.sensor_north = rp.sensor_north_m;
-      p.sensor_east = rp.sensor_east_m;
-      if (sensor_from_nav_ && have_nav_) {
-        p.sensor_north = nav_north_;
-        p.sensor_east = nav_east_;
-      }
-      p.sigma_range = rp.sigma_range_m;
-      p.sigma_bearing = rp.sigma_bearing_rad;
-      for (int k = 0; k < 4; ++k) p.cov_ne[k] = rp.cov_ne[k];
-      pending_.plots.push_back(p);
-    }
-    have_pending_ = true;
-  }
-
-  void step(int64_t) override {
-    if (!have_pending_) return;
-    have_pending_ = false;
-    const ScanResult r = tracker_->process(pending_);
-    size_t logged = 0;
-    for (const std::string& why : r.rejections) {
-      if (logged++ < max_logged_) log_warn("scan " + std::to_string(pending_scan_) + ": " + why);
-    }
-    if (r.rejections.size() > max_logged_) {
-      log_warn("scan " + std::to_string(pending_scan_) + ": " +
-               std::to_string(r.rejections.size() - max_logged_) + " more rejections not logged");
-    }
-    out_.clear();
-    for (const auto& t : r.confirmed) out_.push_back(to_abi(t));
-    for (const auto& t : r.terminated) out_.push_back(to_abi(t));
-    auto msg = make_message<pel_tracks_t>(pending_.stamp_ns);
-    msg.scan = pending_scan_;
-    msg.tracks = make_span(out_);
-    publish(0, msg);
-    prelim_.clear();
-    for (const auto& t : r.preliminary) prelim_.push_back(to_abi(t));
-    auto pm = make_message<pel_tracks_t>(pending_.stamp_ns);
-    pm.scan = pending_scan_;
-    pm.tracks = make_span(prelim_);
-    publish(1, pm);
-  }
-
- private:
-  std::unique_ptr<Tracker> tracker_;
-  Scan pending_;
-  uint32_t pending_scan_ = 0;
-  bool have_pending_ = false;
-  bool sensor_from_nav_ = false;
-  bool have_nav_ = false;
-  double nav_north_ = 0.0, nav_east_ = 0.0;
-  size_t max_logged_ = 20;
-  std::vector<pel_track_t> out_, prelim_;
 };
+using IpdaNode = TrackerNode<IpdaTraits>;
 
 // ---------------------------------------------------------------------------
 // org.pelorus.ipda.autoferry_source: one RadarPlots message per radar scan.
@@ -426,11 +276,12 @@ constexpr const char* kUsage =
     "  --params FILE: tracking config (tracker/source/scoring sections); default\n"
     "       configs/tracking/autoferry.yaml\n"
     "  --set name=value: override a tracker parameter\n"
-    "  --tracker ID: tracker plugin to evaluate (default org.pelorus.ipda)\n"
+    "  --tracker ID: tracker plugin to evaluate (default org.pelorus.ipda; ipda and jipda\n"
+    "               are short for org.pelorus.ipda and org.pelorus.jipda)\n"
     "  --tracks-out FILE: confirmed tracks per scan as JSON lines (with several scenarios,\n"
     "       FILE gets the scenario name inserted before its extension)\n"
     "  --cv: leave-one-scenario-out: the parameter search on all scenarios but one, scored\n"
-    "       on the one left out, every scenario once (org.pelorus.ipda, direct replay)\n"
+    "       on the one left out, every scenario once (ipda or jipda, direct replay)\n"
     "  --cv-free a,b,...: the search's free parameters (default: the documented space)\n"
     "  --cv-samples N, --cv-local N, --cv-seed N: random samples, coordinate-search\n"
     "       evaluations (default 300 each) and seed (default 1) of the search\n";
@@ -515,19 +366,45 @@ int track_eval(const ToolHost& host, const std::vector<std::string>& args) {
     return 2;
   }
   if (!params_given) params_path = default_config_path();
-  const bool ours = tracker == kTrackerId;
+  // Short names as in the graphs' vars.tracker.
+  if (tracker == "ipda") tracker = kTrackerId;
+  if (tracker == "jipda") tracker = kJipdaId;
+  const bool jipda = tracker == kJipdaId;
+  // ours: a tracker of the IPDA family (same parameters, same nav input).
+  const bool ours = tracker == kTrackerId || jipda;
   EvalConfig cfg;
   std::string err;
-  if (!load_eval_config(params_path, ours, &cfg, &err)) {
+  if (!load_eval_config(params_path, tracker == kTrackerId, &cfg, &err)) {
     std::fprintf(stderr, "track-eval: %s\n", err.c_str());
     return 2;
   }
   for (const std::string& s : sets) {
-    if (!apply_tracker_override(s, ours, &cfg, &err)) {
+    if (!apply_tracker_override(s, tracker == kTrackerId, &cfg, &err)) {
       std::fprintf(stderr, "track-eval: %s\n", err.c_str());
       return 2;
     }
   }
+#ifdef PELORUS_HAVE_JIPDA
+  // JIPDA: the IPDA parameters by the IPDA rules, plus its own.
+  jipda::JipdaParams jipda_params;
+  if (jipda) {
+    for (const auto& [k, v] : cfg.tracker_raw) {
+      bool own = false;
+      for (const ParamInfo& info : jipda::jipda_param_table()) own = own || k == info.name;
+      const std::string e =
+          own ? jipda::set_jipda_param(jipda_params, k, v) : set_tracker_param(cfg.tracker, k, v);
+      if (!e.empty()) {
+        std::fprintf(stderr, "track-eval: %s: %s\n", params_path.c_str(), e.c_str());
+        return 2;
+      }
+    }
+    const std::string e = validate_tracker_params(cfg.tracker);
+    if (!e.empty()) {
+      std::fprintf(stderr, "track-eval: %s\n", e.c_str());
+      return 2;
+    }
+  }
+#endif
   const std::vector<std::string> dirs = autoferry_scenario_dirs(dir);
   if (dirs.empty()) {
     std::fprintf(stderr, "track-eval: %s holds no *_detections.json (nor do its sub-folders)\n",
@@ -535,8 +412,17 @@ int track_eval(const ToolHost& host, const std::vector<std::string>& args) {
     return 2;
   }
   if (cv) {
-    if (!ours) {
-      std::fprintf(stderr, "track-eval: --cv searches the parameters of %s only\n", kTrackerId);
+    TrackerFactory make;
+#ifdef PELORUS_HAVE_JIPDA
+    if (jipda) {
+      make = [jipda_params](const TrackerParams& p) -> std::unique_ptr<Tracker> {
+        return std::make_unique<jipda::Tracker>(p, jipda_params);
+      };
+    }
+#endif
+    if (!ours || (jipda && !make)) {
+      std::fprintf(stderr, "track-eval: --cv searches the parameters of %s and %s only\n",
+                   kTrackerId, kJipdaId);
       return 2;
     }
     if (dirs.size() < 2) {
@@ -559,7 +445,8 @@ int track_eval(const ToolHost& host, const std::vector<std::string>& args) {
     }
     cv_opt.seed = static_cast<uint64_t>(cv_seed);
     const Candidate start{cfg.tracker, cfg.noise};
-    std::printf("%s\n", autoferry_cv_json(scenarios, start, dims, cv_opt, cfg.scoring).c_str());
+    std::printf("%s\n",
+                autoferry_cv_json(scenarios, start, dims, cv_opt, cfg.scoring, make).c_str());
     return 0;
   }
   std::error_code ec;
