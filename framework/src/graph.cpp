@@ -885,6 +885,7 @@ class Resolver {
   }
 
   void record() {
+    resolve_record_settings(raw_, g_, errors_);
     if (!raw_.record) return;
     YAML::Node r = expand(*raw_.record);
     bool b;
@@ -894,7 +895,6 @@ class Resolver {
       if (p.is_relative()) p = fs::current_path(ec) / p;  // recordings land where the user runs
       g_.record_path = p.lexically_normal().string();
     }
-    resolve_record_settings(raw_, g_, errors_);
   }
 
   // ---- nodes
