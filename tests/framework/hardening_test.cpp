@@ -217,6 +217,20 @@ TEST(HardenDataLoss, RecordingOntoAFullDeviceFailsWithTheErrno) {
   EXPECT_FALSE(has(r, "recording: /dev/full\n")) << r.out;
 }
 
+// The folder of the recording cannot be made: the error is that folder's own errno (here a
+// file in the way: ENOTDIR; a read-only file system gives EROFS the same way), not the
+// ENOENT that opening the file would report.
+TEST(HardenDataLoss, RecordFolderThatCannotBeMadeReportsItsOwnErrno) {
+  auto d = tmpdir("recdir");
+  auto g = write(d, "g.yaml", kRun);
+  write(d, "blocker", "not a folder\n");
+  auto r = host_cmd("run " + g + " --record " + d + "/blocker/sub/x.mcap");
+  EXPECT_EQ(r.code, 4) << r.out;
+  EXPECT_TRUE(has(r, "cannot create the folder of the recording")) << r.out;
+  EXPECT_TRUE(has(r, "Not a directory")) << r.out;
+  EXPECT_FALSE(has(r, "No such file or directory")) << r.out;
+}
+
 TEST(HardenDataLoss, ExportToAMissingFolderOrFullDeviceFails) {
   auto d = tmpdir("exportout");
   auto rec = record_run(d);
