@@ -162,8 +162,8 @@ def update_readme(readme, root):
     if BEGIN not in text or END not in text:
         return
     rows = [
-        "| campaign (realistic world) | runs | hull contact | < d_safe/2 | < d_safe | wrong first side | stand-on broken | switches p50 / p95 / max | false tracks per hour | commit |",
-        "|---|---|---|---|---|---|---|---|---|---|",
+        "| campaign (realistic world) | runs | hull contact | grounding | < d_safe/2 | < d_safe | wrong first side | stand-on broken | switches p50 / p95 / max | false tracks per hour | commit |",
+        "|---|---|---|---|---|---|---|---|---|---|---|",
     ]
     for c in ORDER:
         d = root / c
@@ -177,7 +177,7 @@ def update_readme(readme, root):
         fth = f"{sum(r['tracking'].get('false_tracks', 0) for r in tr) / hours:.2f}" if hours else "-"
         sw = camp.get("switches", {})
         rows.append(
-            f"| {TITLES[c]} | {camp.get('runs')} | {rate(camp.get('collision'))} | {rate(camp.get('below_half_dsafe'))} | "
+            f"| {TITLES[c]} | {camp.get('runs')} | {rate(camp.get('collision'))} | {rate(camp.get('grounding'))} | {rate(camp.get('below_half_dsafe'))} | "
             f"{rate(camp.get('below_dsafe'))} | {rate(camp.get('wrong_side'))} | {rate(camp.get('stand_on_broken'))} | "
             f"{num(sw.get('p50'), '{:.0f}')} / {num(sw.get('p95'), '{:.0f}')} / {num(sw.get('max'), '{:.0f}')} | {fth} | {meta.get('commit', '?')} |"
         )
