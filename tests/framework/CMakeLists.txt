@@ -1,35 +1,24 @@
 # Framework tests: test plugins (kept out of the user's plugin folder), the ABI
 # compiled as C, a plugin built by clang++/libc++, and the host end to end.
 pel_add_plugin(test_nodes SOURCES plugins/test_nodes.cpp OUTPUT_DIR ${CMAKE_BINARY_DIR}/test-plugins)
-add_library(pelorus_test_bad_abi MODULE plugins/bad_abi.c)
-target_link_libraries(pelorus_test_bad_abi PRIVATE pelorus::abi)
-set_target_properties(pelorus_test_bad_abi PROPERTIES PREFIX "" C_VISIBILITY_PRESET hidden
-  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/test-plugins-badabi)
-target_compile_options(pelorus_test_bad_abi PRIVATE -Wall -Wextra -pedantic)
-add_dependencies(pelorus_all_plugins pelorus_test_bad_abi)
-add_library(pelorus_test_old_abi MODULE plugins/bad_abi.c)
-target_link_libraries(pelorus_test_old_abi PRIVATE pelorus::abi)
+# A plugin written against the raw C ABI (C99, pedantic), built into a folder of its own so that
+# a test chooses it by plugin path.
+function(pel_add_c_test_plugin name source out_dir)
+  add_library(${name} MODULE ${source})
+  target_link_libraries(${name} PRIVATE pelorus::abi)
+  set_target_properties(${name} PROPERTIES PREFIX "" C_VISIBILITY_PRESET hidden
+    C_STANDARD 99 C_EXTENSIONS OFF LIBRARY_OUTPUT_DIRECTORY ${out_dir})
+  target_compile_options(${name} PRIVATE -Wall -Wextra -pedantic)
+  add_dependencies(pelorus_all_plugins ${name})
+endfunction()
+
+pel_add_c_test_plugin(pelorus_test_bad_abi plugins/bad_abi.c ${CMAKE_BINARY_DIR}/test-plugins-badabi)
+pel_add_c_test_plugin(pelorus_test_old_abi plugins/bad_abi.c ${CMAKE_BINARY_DIR}/test-plugins-oldabi)
 target_compile_definitions(pelorus_test_old_abi PRIVATE PEL_TEST_OLD_ABI)
-set_target_properties(pelorus_test_old_abi PROPERTIES PREFIX "" C_VISIBILITY_PRESET hidden
-  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/test-plugins-oldabi)
-target_compile_options(pelorus_test_old_abi PRIVATE -Wall -Wextra -pedantic)
-add_dependencies(pelorus_all_plugins pelorus_test_old_abi)
-
-# A raw-C-ABI plugin that misuses publish() and ignores every status.
-add_library(pelorus_test_raw_rogue MODULE plugins/raw_rogue.c)
-target_link_libraries(pelorus_test_raw_rogue PRIVATE pelorus::abi)
-set_target_properties(pelorus_test_raw_rogue PROPERTIES PREFIX "" C_VISIBILITY_PRESET hidden
-  C_STANDARD 99 C_EXTENSIONS OFF LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/test-plugins)
-target_compile_options(pelorus_test_raw_rogue PRIVATE -Wall -Wextra -pedantic)
-add_dependencies(pelorus_all_plugins pelorus_test_raw_rogue)
-
-# Descriptors of another minor (larger ports, shorter parameters), in a folder of its own.
-add_library(pelorus_test_grown_abi MODULE plugins/grown_abi.c)
-target_link_libraries(pelorus_test_grown_abi PRIVATE pelorus::abi)
-set_target_properties(pelorus_test_grown_abi PROPERTIES PREFIX "" C_VISIBILITY_PRESET hidden
-  C_STANDARD 99 C_EXTENSIONS OFF LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/test-plugins-abi)
-target_compile_options(pelorus_test_grown_abi PRIVATE -Wall -Wextra -pedantic)
-add_dependencies(pelorus_all_plugins pelorus_test_grown_abi)
+# Misuses publish() and ignores every status.
+pel_add_c_test_plugin(pelorus_test_raw_rogue plugins/raw_rogue.c ${CMAKE_BINARY_DIR}/test-plugins)
+# Descriptors of another minor (larger ports, shorter parameters).
+pel_add_c_test_plugin(pelorus_test_grown_abi plugins/grown_abi.c ${CMAKE_BINARY_DIR}/test-plugins-abi)
 
 add_executable(abi_c_compile abi_c_compile.c)
 target_link_libraries(abi_c_compile PRIVATE pelorus::abi)

@@ -18,42 +18,28 @@
 
 namespace fs = std::filesystem;
 using pelorus_test::bin;
+using pelorus_test::has;
+using pelorus_test::Result;
 using pelorus_test::slurp;
 
 namespace {
 
-struct Result {
-  int code;
-  std::string out;
-};
-
 const std::string kTestPlugins = std::string(PELORUS_BINARY_DIR) + "/test-plugins";
 
 Result sh(const std::string& cmd) {
-  Result r{0, {}};
-  r.out = pelorus_test::sh(cmd, &r.code);
-  return r;
+  return pelorus_test::run(cmd);
 }
 
 std::string tmpdir(const std::string& name) {
-  auto d = fs::temp_directory_path() / ("pelorus_hard_" + std::to_string(getpid()) + "_" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d.string();
+  return pelorus_test::scratch_dir("pelorus_hard", name);
 }
 
 std::string write(const std::string& dir, const std::string& name, const std::string& text) {
-  std::string p = dir + "/" + name;
-  std::ofstream(p, std::ios::binary) << text;
-  return p;
+  return pelorus_test::write_file(dir, name, text);
 }
 
 Result host_cmd(const std::string& args) {
   return sh("PELORUS_PLUGIN_PATH=" + kTestPlugins + " " + bin() + " " + args);
-}
-
-bool has(const Result& r, const std::string& s) {
-  return r.out.find(s) != std::string::npos;
 }
 
 // A short run with one recorded topic that has span items.

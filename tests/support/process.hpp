@@ -1,7 +1,7 @@
 // Helpers shared by the tests that drive the `pelorus` binary: run a shell
 // command and capture its output and exit code, start one in the background,
-// wait for it, read a file. Test-only; needs the PELORUS_BINARY_DIR definition
-// that pel_add_gtest() sets.
+// wait for it, read and write files in a per-process scratch folder. Test-only; needs the
+// PELORUS_BINARY_DIR definition that pel_add_gtest() sets.
 #pragma once
 
 #include <sys/wait.h>
@@ -10,6 +10,7 @@
 #include <array>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -49,6 +50,39 @@ inline int wait_exit(pid_t pid) {
   int st = 0;
   waitpid(pid, &st, 0);
   return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+}
+
+/// Output and exit code of a command (`sh` in one value, for EXPECT chains).
+struct Result {
+  int code = -1;
+  std::string out;
+};
+
+inline Result run(const std::string& cmd) {
+  Result r;
+  r.out = sh(cmd, &r.code);
+  return r;
+}
+
+inline bool has(const Result& r, const std::string& s) {
+  return r.out.find(s) != std::string::npos;
+}
+
+/// A fresh folder `<tmp>/<prefix>_<pid>_<name>` (the pid keeps parallel test binaries apart).
+inline std::string scratch_dir(const std::string& prefix, const std::string& name) {
+  auto d = std::filesystem::temp_directory_path() /
+           (prefix + "_" + std::to_string(getpid()) + "_" + name);
+  std::filesystem::remove_all(d);
+  std::filesystem::create_directories(d);
+  return d.string();
+}
+
+/// Writes `text` to dir/name; returns the path.
+inline std::string write_file(const std::string& dir, const std::string& name,
+                              const std::string& text) {
+  std::string p = dir + "/" + name;
+  std::ofstream(p, std::ios::binary) << text;
+  return p;
 }
 
 inline std::string slurp(const std::string& path) {

@@ -23,36 +23,22 @@
 namespace fs = std::filesystem;
 using json = nlohmann::json;
 using pelorus_test::bin;
+using pelorus_test::has;
+using pelorus_test::Result;
 using pelorus_test::slurp;
 
 namespace {
 
-struct Result {
-  int code = -1;
-  std::string out;
-};
-
 Result sh(const std::string& cmd) {
-  Result r;
-  r.out = pelorus_test::sh(cmd, &r.code);
-  return r;
-}
-
-bool has(const Result& r, const std::string& s) {
-  return r.out.find(s) != std::string::npos;
+  return pelorus_test::run(cmd);
 }
 
 std::string tmpdir(const std::string& name) {
-  auto d = fs::temp_directory_path() / ("pelorus_viewers_" + std::to_string(getpid()) + "_" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d.string();
+  return pelorus_test::scratch_dir("pelorus_viewers", name);
 }
 
 std::string write(const std::string& dir, const std::string& name, const std::string& text) {
-  std::string p = dir + "/" + name;
-  std::ofstream(p, std::ios::binary) << text;
-  return p;
+  return pelorus_test::write_file(dir, name, text);
 }
 
 const std::string kConfigs = std::string(PELORUS_SOURCE_DIR) + "/configs";

@@ -391,14 +391,8 @@ std::string radar_info_json(const RadarInfo& info) {
   for (auto& [k, v] : info.report_types) j.integer(k.c_str(), v);
   j.close();
   const Report& r = info.last;
-  if (r.power) j.str("status", power_state_name(*r.power));
-  if (r.range_dm) j.num("range_m", *r.range_dm / 10.0, 8);
-  if (r.mode) j.integer("mode", *r.mode);
-  if (r.gain) j.integer("gain", *r.gain);
-  if (r.gain_auto) j.boolean("gain_auto", *r.gain_auto);
-  if (r.sea) j.integer("sea", *r.sea);
-  if (r.sea_auto) j.integer("sea_auto", *r.sea_auto);
-  if (r.rain) j.integer("rain", *r.rain);
+  // The settings every channel reports, then what only the radar as a whole reports.
+  settings_json(j, r);
   if (r.interference_rejection) j.integer("interference_rejection", *r.interference_rejection);
   if (r.target_expansion) j.integer("target_expansion", *r.target_expansion);
   if (r.target_boost) j.integer("target_boost", *r.target_boost);
@@ -409,10 +403,6 @@ std::string radar_info_json(const RadarInfo& info) {
   if (r.bearing_alignment_ddeg) j.num("bearing_alignment_deg", *r.bearing_alignment_ddeg / 10.0);
   if (r.antenna_height_mm) j.num("antenna_height_m", *r.antenna_height_mm / 1000.0);
   if (r.sea_state) j.integer("sea_state", *r.sea_state);
-  if (r.scan_speed) j.integer("scan_speed", *r.scan_speed);
-  if (r.halo_sea) j.integer("halo_sea", *r.halo_sea);
-  if (r.doppler_mode) j.str("doppler", doppler_mode_name(doppler_mode_from_code(*r.doppler_mode)));
-  if (r.doppler_speed_cms) j.num("doppler_speed_threshold_mps", *r.doppler_speed_cms / 100.0);
   if (r.name) j.str("name", *r.name);
   if (r.serial) j.str("serial", *r.serial);
   j.close();

@@ -691,20 +691,24 @@ size_t Sbmpc::choose(const OwnKinematics& own0) {
     for (size_t i = 0; i < no; ++i) d = std::min(d, acc_[k * no + i].cpa_nom - pre_[i].d_safe);
     return d;
   };
-  // Available = clear of every branch of every obstacle by d_safe_i and of land.
-  auto clear = [&](size_t k) {
+  // Available = clear of land and of every obstacle by d_safe_i: on every branch, or on the
+  // nominal branch only.
+  auto clear = [&](size_t k, bool every_branch = true) {
     if (bc[k].grounding > 0) return false;
-    for (size_t i = 0; i < no; ++i)
-      if (acc_[k * no + i].cpa_all < pre_[i].d_safe) return false;
+    for (size_t i = 0; i < no; ++i) {
+      const Acc& a = acc_[k * no + i];
+      if ((every_branch ? a.cpa_all : a.cpa_nom) < pre_[i].d_safe) return false;
+    }
     return true;
   };
-
-  auto clear_nominal = [&](size_t k) {
-    if (bc[k].grounding > 0) return false;
-    for (size_t i = 0; i < no; ++i)
-      if (acc_[k * no + i].cpa_nom < pre_[i].d_safe) return false;
-    return true;
-  };
+  // Roles present: give way to someone; to a head-on or crossing-from-starboard vessel
+  // (then the give-way action is to starboard, Rules 14, 15).
+  bool give_way = false, starboard_rule = false;
+  for (const auto& pr : pre_) {
+    if (pr.s0 == Situation::kHeadOn || pr.s0 == Situation::kCrossingFromStarboard)
+      give_way = starboard_rule = true;
+    if (pr.s0 == Situation::kOvertaking) give_way = true;
+  }
 
   // ---- Rule 17(b) / 8(e): inside d_safe_i with the range closing -------------------
   if (p_.emergency) {
@@ -801,27 +805,21 @@ size_t Sbmpc::choose(const OwnKinematics& own0) {
 
   // ---- give-way by a readily apparent course change (Rules 8, 14, 15, 16) -------------
   if (p_.course_change_first && is_manoeuvre(size_t(best))) {
-    bool give_way = false, starboard_only = false;
-    for (const auto& pr : pre_) {
-      if (pr.s0 == Situation::kHeadOn || pr.s0 == Situation::kCrossingFromStarboard)
-        give_way = starboard_only = true;
-      if (pr.s0 == Situation::kOvertaking) give_way = true;
-    }
     const double c = beh_[size_t(best)].chi, u = beh_[size_t(best)].u;
     const bool first = chi_last_ == 0.0 && u_last_ == 1.0;
     const bool not_course =
-        u < 1.0 || (first && std::abs(c) < p_.min_apparent_offset_rad) || (starboard_only && c < 0);
+        u < 1.0 || (first && std::abs(c) < p_.min_apparent_offset_rad) || (starboard_rule && c < 0);
     if (give_way && not_course) {
       auto apparent = [&](size_t k) {
         const double ck = beh_[k].chi;
         return allowed(k) && beh_[k].u == 1.0 &&
-               std::abs(ck) >= p_.min_apparent_offset_rad - 1e-9 && (!starboard_only || ck > 0);
+               std::abs(ck) >= p_.min_apparent_offset_rad - 1e-9 && (!starboard_rule || ck > 0);
       };
       int alt = argmin([&](size_t k) { return apparent(k) && clear(k); });
       // A fast vessel from fine on the starboard bow: no course change clears every
       // uncertainty branch, but one that clears its expected motion is still the readily
       // apparent action the rules ask for (a halving of speed is not).
-      if (alt < 0) alt = argmin([&](size_t k) { return apparent(k) && clear_nominal(k); });
+      if (alt < 0) alt = argmin([&](size_t k) { return apparent(k) && clear(k, false); });
       if (alt >= 0) {
         best = alt;
         out_.mode = DecisionMode::kCourseChange;
@@ -857,11 +855,8 @@ size_t Sbmpc::choose(const OwnKinematics& own0) {
       return true;
     };
     if (!req.empty() && !passes(size_t(best))) {
-      // Towards a head-on or crossing-from-starboard vessel the action is to starboard
-      // (Rules 14, 15) whenever a starboard (or speed) plan passes.
-      bool starboard_rule = false;
-      for (const auto& pr : pre_)
-        starboard_rule |= pr.s0 == Situation::kHeadOn || pr.s0 == Situation::kCrossingFromStarboard;
+      // To starboard (or by speed) when a starboard-rule vessel is present and such a plan
+      // passes.
       int alt = -1;
       if (starboard_rule)
         alt = argmin([&](size_t k) { return allowed(k) && passes(k) && beh_[k].chi >= 0.0; });
