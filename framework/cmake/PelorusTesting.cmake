@@ -3,6 +3,7 @@ include_guard(GLOBAL)
 include(GoogleTest OPTIONAL)
 
 # pel_add_plugin(<name> SOURCES ... [MANIFEST file] [LIBS ...])
+# MANIFEST is the generated <name>.plugin.yaml (scripts/manifests.sh), checked by a test.
 # Builds plugins/<name> as a MODULE library "pelorus_<name>.so" into build/plugins,
 # with hidden visibility so only pel_plugin_entry is exported. OUTPUT_DIR puts
 # test-only plugins elsewhere so users never see them.
@@ -25,7 +26,17 @@ function(pel_add_plugin name)
     target_link_options(${target} PRIVATE -Wl,--no-undefined)
   endif()
   if(P_MANIFEST)
+    # The manifest is generated from the descriptors (scripts/manifests.sh) and checked
+    # by a test, so the copy beside the .so always says what the library does.
     configure_file(${P_MANIFEST} "${P_OUTPUT_DIR}/${target}.plugin.yaml" COPYONLY)
+    if(PELORUS_BUILD_TESTS)
+      get_filename_component(mf "${P_MANIFEST}" ABSOLUTE BASE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
+      add_test(NAME manifest.${name}
+               COMMAND ${CMAKE_COMMAND} -DBIN=$<TARGET_FILE:pelorus> -DLIB=$<TARGET_FILE:${target}>
+                       -DFILE=${mf}
+                       -DOUT=${CMAKE_CURRENT_BINARY_DIR}/${target}.plugin.yaml.generated
+                       -P ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/CheckManifest.cmake)
+    endif()
   endif()
   add_dependencies(pelorus_all_plugins ${target})
   if(P_OUTPUT_DIR STREQUAL PELORUS_PLUGIN_OUTPUT_DIR)

@@ -24,6 +24,7 @@
 #include "graph.hpp"
 #include "loader.hpp"
 #include "mcap.hpp"
+#include "plugin_info.hpp"
 #include "runtime.hpp"
 #include "schema.hpp"
 
@@ -337,11 +338,6 @@ int cmd_run(int argc, char** argv, bool validate_only) {
   return run_graph(graph, opt);
 }
 
-std::string param_type(uint32_t t) {
-  static const char* n[] = {"bool", "int", "double", "string", "path", "double[]", "yaml"};
-  return t < 7 ? n[t] : "?";
-}
-
 std::string json_str(const std::string& s) {
   std::string o = "\"";
   for (char ch : s) {
@@ -372,72 +368,46 @@ std::string json_str(const std::string& s) {
 
 int cmd_plugins(int argc, char** argv) {
   std::vector<std::string> dirs;
+  std::string manifest;
   bool json = false;
+  const char* usage = "usage: pelorus plugins [--path DIR]... [--json] | --manifest LIBRARY.so\n";
   for (int i = 0; i < argc; ++i) {
     std::string a = argv[i], v;
     if (a == "--path") {
       if (!take(i, argc, argv, v)) return kExitUsage;
       dirs.push_back(v);
+    } else if (a == "--manifest") {
+      if (!take(i, argc, argv, manifest)) return kExitUsage;
     } else if (a == "--json")
       json = true;
     else if (a == "--help" || a == "-h") {
-      std::cout << "usage: pelorus plugins [--path DIR]... [--json]\n";
+      std::cout << usage;
       return 0;
     } else {
-      std::cerr << "error: unknown option '" << a << "'\n";
+      std::cerr << "error: unknown option '" << a << "'\n" << usage;
       return kExitUsage;
     }
   }
   setup_logging("warn");
   PluginRegistry reg;
+  if (!manifest.empty()) {
+    // One library, loaded on its own: its manifest must not depend on the plugin path.
+    if (!reg.load_file(manifest)) {
+      for (const auto& e : reg.errors())
+        std::cerr << "error: " << e.path << ": " << e.reason << "\n";
+      return kExitPluginLoad;
+    }
+    std::string text = library_manifest_yaml(reg, manifest);
+    if (text.empty()) {
+      std::cerr << "error: " << manifest << ": the library provides no plugin and no command\n";
+      return kExitPluginLoad;
+    }
+    std::cout << text;
+    return kExitOk;
+  }
   reg.scan(search_path(dirs, {}));
   if (json) {
-    std::cout << "{\"plugins\": [";
-    bool first = true;
-    for (const auto& [id, p] : reg.plugins()) {
-      const auto* d = p.desc;
-      std::cout << (first ? "" : ",") << "\n {\"id\": " << json_str(id)
-                << ", \"kind\": " << json_str(kind_name(d->kind))
-                << ", \"version\": " << json_str(d->version)
-                << ", \"library\": " << json_str(p.library->path) << ", \"inputs\": [";
-      for (uint32_t i = 0; i < d->input_count; ++i)
-        std::cout << (i ? "," : "") << "{\"name\": " << json_str(d->inputs[i].name)
-                  << ", \"id\": " << d->inputs[i].id << ", \"schema\": "
-                  << json_str(std::string(d->inputs[i].schema) + "/" +
-                              std::to_string(d->inputs[i].schema_version))
-                  << ", \"required\": "
-                  << ((d->inputs[i].flags & PEL_PORT_REQUIRED) ? "true" : "false") << "}";
-      std::cout << "], \"outputs\": [";
-      for (uint32_t i = 0; i < d->output_count; ++i)
-        std::cout << (i ? "," : "") << "{\"name\": " << json_str(d->outputs[i].name)
-                  << ", \"id\": " << d->outputs[i].id << ", \"schema\": "
-                  << json_str(std::string(d->outputs[i].schema) + "/" +
-                              std::to_string(d->outputs[i].schema_version))
-                  << "}";
-      std::cout << "], \"params\": [";
-      for (uint32_t i = 0; i < d->param_count; ++i)
-        std::cout << (i ? "," : "") << "{\"name\": " << json_str(d->params[i].name)
-                  << ", \"type\": " << json_str(param_type(d->params[i].type)) << ", \"default\": "
-                  << (d->params[i].default_yaml ? json_str(d->params[i].default_yaml) : "null")
-                  << "}";
-      std::cout << "]}";
-      first = false;
-    }
-    std::cout << "\n], \"commands\": [";
-    first = true;
-    for (const auto& [name, c] : reg.commands()) {
-      std::cout << (first ? "" : ", ") << "{\"name\": " << json_str(name)
-                << ", \"library\": " << json_str(c.library->path) << "}";
-      first = false;
-    }
-    std::cout << "], \"errors\": [";
-    first = true;
-    for (const auto& e : reg.errors()) {
-      std::cout << (first ? "" : ", ") << "{\"library\": " << json_str(e.path)
-                << ", \"reason\": " << json_str(e.reason) << "}";
-      first = false;
-    }
-    std::cout << "]}\n";
+    std::cout << registry_json(reg).dump(1) << "\n";
     return reg.errors().empty() ? kExitOk : kExitPluginLoad;
   }
   for (const auto& [id, p] : reg.plugins()) {
@@ -455,7 +425,7 @@ int cmd_plugins(int argc, char** argv) {
                 << d->outputs[i].schema_version << "\n";
     for (uint32_t i = 0; i < d->param_count; ++i) {
       const auto& pd = d->params[i];
-      std::cout << "    param " << pd.name << " : " << param_type(pd.type);
+      std::cout << "    param " << pd.name << " : " << param_type_name(pd.type);
       if (pd.default_yaml)
         std::cout << " = " << pd.default_yaml;
       else if (pd.flags & PEL_PARAM_REQUIRED)

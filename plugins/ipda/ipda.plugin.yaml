@@ -1,88 +1,356 @@
-# Human-readable mirror of the descriptors compiled into pelorus_ipda.so
-# (authoritative: `pelorus plugins --json`).
+# Generated from the descriptors compiled into pelorus_ipda.so by `pelorus plugins --manifest`
+# (scripts/manifests.sh); do not edit: change the plugin's descriptor and regenerate.
+# CTest's manifest check fails when this file and the library disagree.
 library: pelorus_ipda
 plugins:
   - id: org.pelorus.ipda
     kind: tracker
+    name: IPDA tracker
+    vendor: Pelorus
     version: 1.0.0
-    description: >
-      Parallel single-target IPDAs (Kufoalor et al. Sec. II): NCV model over the actual scan
-      interval, polar noise converted to NED, ellipsoidal gating on a grid index, PDA mixture
-      update, existence (optionally existence+visibility) Markov chain, single-point initiation
-      with a max-speed velocity prior, P_C/P_T track logic, duplicate merging, optional clutter map.
+    description: Parallel single-target IPDAs with NCV motion, converted polar noise, single-point initiation, P_C/P_T track logic (Kufoalor et al. Sec. II)
     inputs:
-      - {name: plots, schema: pelorus.msg.RadarPlots/1, required: true, note: "trigger the node on it"}
-      - {name: nav, schema: pelorus.msg.NavState/1, required: false}
+      - {name: plots, id: 3679976195, schema: pelorus.msg.RadarPlots/1, required: true, description: radar plots of one scan (trigger this node on it)}
+      - {name: nav, id: 395242994, schema: pelorus.msg.NavState/1, required: false, description: own ship; used as antenna position if sensor_from_nav}
     outputs:
-      - {name: tracks, schema: pelorus.msg.Tracks/1, note: "CONFIRMED tracks + one TERMINATED entry per confirmed track ending this scan"}
-      - {name: preliminary, schema: pelorus.msg.Tracks/1, note: "PRELIMINARY tracks (debug)"}
-    params:   # name: [type, default, min, max, unit] -- description
-      process_noise: [double, 0.0025, 0, 100, "m^2/s^4"]            # q (Table II (0.05)^2)
-      sigma_range_m: [double, 20.0, 0.01, 1000, m]                  # Table II
-      sigma_bearing_deg: [double, 2.3, 0.001, 45, deg]              # Table II
-      sigma_cartesian_m: [double, 0.0, 0, 1000, m]                  # isotropic floor (target extent)
-      use_plot_sigmas: [bool, false]                                # take sigmas from the plots
-      detection_probability: [double, 0.8, 0.01, 0.999]             # P_D (prior when online)
-      detection_probability_online: [bool, false]                   # estimate P_D on line
-      detection_probability_time_constant_s: [double, 300, 1, 1e6, s]
-      detection_probability_prior_scans: [double, 20, 0, 1e6]
-      gate_probability: [double, 0.99, 0.5, 0.999999]               # P_G
-      init_exclusion_probability: [double, 0, 0, 0.999999]          # no births near confirmed tracks
-      clutter_model: [string, parametric]                           # parametric | nonparametric
-      clutter_density: [double, 1e-5, 1e-12, 1, "1/m^2"]            # lambda (floor with clutter map)
-      clutter_map: [bool, false]
-      clutter_map_cell_m: [double, 10, 1, 1000, m]
-      clutter_map_time_constant_s: [double, 60, 1, 1e6, s]
-      clutter_map_geometry: [string, ned]                           # ned | polar (around the antenna)
-      clutter_map_prior_density: [double, 0, 0, 1, "1/m^2"]         # polar map start (0 = clutter_density)
-      clutter_map_range_cell_m: [double, 50, 1, 1e5, m]
-      clutter_map_bearing_cell_deg: [double, 10, 0.1, 90, deg]
-      survival_probability: [double, 0.99, 0.5, 1]                  # per markov_interval_s
-      markov_interval_s: [double, 2.8, 0.01, 1000, s]
-      visibility_model: [bool, false]                               # IPDA Markov chain two
-      visibility_loss_probability: [double, 0.1, 0, 1]
-      visibility_recovery_probability: [double, 0.1, 0, 1]
-      initial_existence: [double, 0.2, 1e-6, 0.99]
-      birth_density: [double, 0.0, 0, 1, "1/m^2"]
-      max_speed_mps: [double, 15, 0.1, 100, m/s]
-      confirm_threshold: [double, 0.95, 0.5, 0.999999]              # P_C
-      terminate_threshold: [double, 0.1, 1e-6, 0.5]                 # P_T
-      max_coast_s: [double, 0, 0, 1e6, s]
-      termination_grace_scans: [int, 0, 0, 10]
-      merge_threshold: [double, 7.78, 0, 1000]
-      merge_max_distance_m: [double, 30, 0, 1e5, m]
-      merge_distance_m: [double, 10, 0, 1e5, m]
-      merge_speed_diff_mps: [double, 1.5, 0, 100, m/s]
-      grid_cell_m: [double, 50, 1, 1e6, m]
-      max_tracks: [int, 5000, 1, 1000000]
-      sensor_from_nav: [bool, false]
-      max_logged_rejections: [int, 20, 0, 1000000]
+      - {name: tracks, id: 1353810013, schema: pelorus.msg.Tracks/1, description: "confirmed tracks, plus one TERMINATED entry per confirmed track that ended in this scan"}
+      - {name: preliminary, id: 990649403, schema: pelorus.msg.Tracks/1, description: preliminary tracks (debug)}
+    params:
+      - name: process_noise
+        type: double
+        default: 0.0025
+        min: 0
+        max: 100
+        unit: m^2/s^4
+        description: "q of the NCV model (Table II: (0.05 m/s^2)^2)"
+      - name: sigma_range_m
+        type: double
+        default: 20
+        min: 0.01
+        max: 1000
+        unit: m
+        description: "1-sigma range noise (Table II: 20 m)"
+      - name: sigma_bearing_deg
+        type: double
+        default: 2.3
+        min: 0.001
+        max: 45
+        unit: deg
+        description: "1-sigma bearing noise (Table II: 2.3 deg)"
+      - name: sigma_cartesian_m
+        type: double
+        default: 0
+        min: 0
+        max: 1000
+        unit: m
+        description: isotropic Cartesian noise added to the converted covariance (target extent)
+      - name: use_plot_sigmas
+        type: bool
+        default: false
+        description: use each plot's sigma_range/sigma_bearing instead of the two parameters above
+      - name: detection_probability
+        type: double
+        default: 0.8
+        min: 0.01
+        max: 0.999
+        description: P_D of a visible target
+      - name: detection_probability_online
+        type: bool
+        default: false
+        description: estimate P_D on line from the confirmed tracks (detection_probability is the prior)
+      - name: detection_probability_time_constant_s
+        type: double
+        default: 300
+        min: 1
+        max: 1000000
+        unit: s
+        description: memory of the online P_D estimate (exponential forgetting)
+      - name: detection_probability_prior_scans
+        type: double
+        default: 20
+        min: 0
+        max: 1000000
+        description: weight of detection_probability at the start of the online estimate, in confirmed-track scans (forgotten like the data)
+      - name: gate_probability
+        type: double
+        default: 0.99
+        min: 0.5
+        max: 0.999999
+        description: P_G; gate threshold gamma = -2 ln(1 - P_G) (chi^2, 2 dof)
+      - name: init_exclusion_probability
+        type: double
+        default: 0
+        min: 0
+        max: 0.999999
+        description: "> 0: plots inside this gate (chi^2, 2 dof) of a confirmed track start no track (0 = off)"
+      - name: clutter_model
+        type: string
+        default: parametric
+        description: "parametric: clutter_density (and clutter map); nonparametric: m_k/V_k estimate per track (one of parametric|nonparametric)"
+      - name: clutter_density
+        type: double
+        default: 1e-05
+        min: 1e-12
+        max: 1
+        unit: 1/m^2
+        description: lambda, false plots per m^2 per scan (floor when the clutter map is on)
+      - name: clutter_map
+        type: bool
+        default: false
+        description: learn a spatial clutter density from plots not explained by confirmed tracks
+      - name: clutter_map_cell_m
+        type: double
+        default: 10
+        min: 1
+        max: 1000
+        unit: m
+        description: clutter map cell size (density read as a 3x3-cell average)
+      - name: clutter_map_time_constant_s
+        type: double
+        default: 60
+        min: 1
+        max: 1000000
+        unit: s
+        description: memory of the clutter map (exponential forgetting)
+      - name: clutter_map_geometry
+        type: string
+        default: ned
+        description: "ned: square cells fixed in the graph frame; polar: range x bearing cells around the plot's antenna (sea clutter) (one of ned|polar)"
+      - name: clutter_map_prior_density
+        type: double
+        default: 0
+        min: 0
+        max: 1
+        unit: 1/m^2
+        description: "polar map: density assumed where the map has no data yet, forgotten with tau (0 = clutter_density)"
+      - name: clutter_map_range_cell_m
+        type: double
+        default: 50
+        min: 1
+        max: 100000
+        unit: m
+        description: range size of a polar clutter-map cell
+      - name: clutter_map_bearing_cell_deg
+        type: double
+        default: 10
+        min: 0.1
+        max: 90
+        unit: deg
+        description: bearing size of a polar clutter-map cell (rounded to divide 360)
+      - name: survival_probability
+        type: double
+        default: 0.99
+        min: 0.5
+        max: 1
+        description: P_S over markov_interval_s; P_S(dt) = P_S^(dt / markov_interval_s)
+      - name: markov_interval_s
+        type: double
+        default: 2.8
+        min: 0.01
+        max: 1000
+        unit: s
+        description: reference interval of survival/visibility probabilities (Table II T_r)
+      - name: visibility_model
+        type: bool
+        default: false
+        description: "IPDA Markov chain two: existing targets may be invisible (occlusion)"
+      - name: visibility_loss_probability
+        type: double
+        default: 0.1
+        min: 0
+        max: 1
+        description: visible -> invisible per markov_interval_s
+      - name: visibility_recovery_probability
+        type: double
+        default: 0.1
+        min: 0
+        max: 1
+        description: invisible -> visible per markov_interval_s
+      - name: initial_existence
+        type: double
+        default: 0.2
+        min: 1e-06
+        max: 0.99
+        description: existence probability of a new preliminary track
+      - name: birth_density
+        type: double
+        default: 0
+        min: 0
+        max: 1
+        unit: 1/m^2
+        description: "if > 0: r0 = P_D b / (lambda + P_D b) with the local clutter density"
+      - name: max_speed_mps
+        type: double
+        default: 15
+        min: 0.1
+        max: 100
+        unit: m/s
+        description: v_max of the initiation velocity prior, sigma_v^2 = v_max^2 / 3
+      - name: confirm_threshold
+        type: double
+        default: 0.95
+        min: 0.5
+        max: 0.999999
+        description: "P_C (Table II: 0.95)"
+      - name: terminate_threshold
+        type: double
+        default: 0.1
+        min: 1e-06
+        max: 0.5
+        description: "P_T (Table II: 0.1)"
+      - name: max_coast_s
+        type: double
+        default: 0
+        min: 0
+        max: 1000000
+        unit: s
+        description: terminate a track without a likely plot for this long (0 = off)
+      - name: termination_grace_scans
+        type: int
+        default: 0
+        min: 0
+        max: 10
+        description: a preliminary track is exempt from the P_T test for its first N scans (lets a small initial_existence survive the weak first update of a single-point track)
+      - name: merge_threshold
+        type: double
+        default: 7.78
+        min: 0
+        max: 1000
+        description: merge two tracks if their state difference has Mahalanobis^2 below this (4 dof, 0 = off)
+      - name: merge_max_distance_m
+        type: double
+        default: 30
+        min: 0
+        max: 100000
+        unit: m
+        description: and their positions are closer than this
+      - name: merge_distance_m
+        type: double
+        default: 10
+        min: 0
+        max: 100000
+        unit: m
+        description: also merge two tracks closer than this whose velocities differ by less than merge_speed_diff_mps (covariances of long-lived tracks get too small for the test above)
+      - name: merge_speed_diff_mps
+        type: double
+        default: 1.5
+        min: 0
+        max: 100
+        unit: m/s
+        description: velocity difference limit of that Euclidean merge rule (0 = rule off)
+      - name: grid_cell_m
+        type: double
+        default: 50
+        min: 1
+        max: 1000000
+        unit: m
+        description: cell size of the spatial index used for gating
+      - name: max_tracks
+        type: int
+        default: 5000
+        min: 1
+        max: 1000000
+        description: cap on live tracks; unused plots beyond it start no track (logged)
+      - name: sensor_from_nav
+        type: bool
+        default: false
+        description: replace each plot's antenna position by the latest NavState position
+      - name: max_logged_rejections
+        type: int
+        default: 20
+        min: 0
+        max: 1000000
+        description: rejection messages logged per scan before they are only counted
   - id: org.pelorus.ipda.autoferry_source
     kind: other
+    name: Autoferry radar replay
+    vendor: Pelorus
     version: 1.0.0
-    description: Replays an Autoferry scenario's radar detections as RadarPlots, one scan per step; stops at the end.
+    description: Replays the radar detections (sensorID 2) of an Autoferry sensor-fusion scenario folder as RadarPlots, one scan per step, in the dataset's Piren NED frame; stops the run after the last scan
+    inputs:
+      []
     outputs:
-      - {name: plots, schema: pelorus.msg.RadarPlots/1}
-      - {name: nav, schema: pelorus.msg.NavState/1}
+      - {name: plots, id: 3679976195, schema: pelorus.msg.RadarPlots/1, description: stamp = scan time as unix ns}
+      - {name: nav, id: 395242994, schema: pelorus.msg.NavState/1, description: own-ship position at each scan}
     params:
-      dataset_dir: [path, required]
-      sigma_range_m: [double, 5.0, 0.01, 1000, m]
-      sigma_bearing_deg: [double, 1.5, 0.001, 45, deg]
-      sensor_id: [int, 2, 0, 100]
+      - name: dataset_dir
+        type: path
+        required: true
+        description: scenario folder with *_detections.json
+      - name: sigma_range_m
+        type: double
+        default: 5
+        min: 0.01
+        max: 1000
+        unit: m
+        description: declared range noise of plots
+      - name: sigma_bearing_deg
+        type: double
+        default: 1.5
+        min: 0.001
+        max: 45
+        unit: deg
+        description: declared bearing noise of plots
+      - name: sensor_id
+        type: int
+        default: 2
+        min: 0
+        max: 100
+        description: sensorID to replay (2 = radar)
   - id: org.pelorus.ipda.track_scorer
     kind: evaluation
+    name: Autoferry track scorer
+    vendor: Pelorus
     version: 1.0.0
-    description: Scores CONFIRMED tracks against the scenario's GNSS truth per radar scan; writes a JSON result at deactivate.
+    description: Scores the CONFIRMED entries of Tracks against the GNSS ground truth of an Autoferry scenario, per radar scan (GOSPA, coverage, breaks, false tracks, ...); writes the result JSON at deactivate
     inputs:
-      - {name: tracks, schema: pelorus.msg.Tracks/1, required: true}
+      - {name: tracks, id: 1353810013, schema: pelorus.msg.Tracks/1, required: true, description: tracker output}
+    outputs:
+      []
     params:
-      dataset_dir: [path, required]
-      result_file: [path, ""]
-      tracks_out: [path, ""]
-      gospa_c: [double, 20, 0.001, 1e6, m]
-      gospa_p: [double, 2, 1, 10]
-      gospa_alpha: [double, 2, 0.001, 2]
-      pair_distance_m: [double, 20, 0.001, 1e6, m]
-      sensor_id: [int, 2, 0, 100]
+      - name: dataset_dir
+        type: path
+        required: true
+        description: scenario folder with *_groundTruth.json
+      - name: result_file
+        type: path
+        default: ""
+        description: JSON result written at deactivate (optional)
+      - name: tracks_out
+        type: path
+        default: ""
+        description: JSON lines, one per scan, of confirmed tracks (optional)
+      - name: gospa_c
+        type: double
+        default: 20
+        min: 0.001
+        max: 1000000
+        unit: m
+        description: GOSPA cut-off c
+      - name: gospa_p
+        type: double
+        default: 2
+        min: 1
+        max: 10
+        description: GOSPA order p
+      - name: gospa_alpha
+        type: double
+        default: 2
+        min: 0.001
+        max: 2
+        description: GOSPA alpha
+      - name: pair_distance_m
+        type: double
+        default: 20
+        min: 0.001
+        max: 1000000
+        unit: m
+        description: track-target pairing distance (coverage, breaks, false tracks)
+      - name: sensor_id
+        type: int
+        default: 2
+        min: 0
+        max: 100
+        description: sensorID whose scans are scored
 commands:
-  - {name: track-eval, summary: "score a tracker plugin on Autoferry radar data against ground truth"}
+  - {name: track-eval, summary: score a tracker plugin on Autoferry radar data against ground truth}

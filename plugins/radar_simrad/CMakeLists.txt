@@ -84,11 +84,7 @@ if(PELORUS_BUILD_BENCHMARKS)
   target_compile_options(bench_radar_simrad PRIVATE ${PELORUS_WARNINGS})
 endif()
 
-add_executable(radar_manifest_gen tools/manifest_gen.cpp)
-target_link_libraries(radar_manifest_gen PRIVATE pelorus::abi ${CMAKE_DL_LIBS})
-
 pel_add_gtest(radar_plugin_test SOURCES test/test_plugin.cpp LIBS pelorus_navico pelorus::abi ${CMAKE_DL_LIBS})
 if(TARGET radar_plugin_test)
-  add_dependencies(radar_plugin_test radar_manifest_gen)
   target_compile_definitions(radar_plugin_test PRIVATE RADAR_SIMRAD_DIR="${_rs}")
 endif()

@@ -1,76 +1,384 @@
-# Human-readable mirror of the compiled descriptor (src/plugin.cpp). Angles in the
-# parameters are degrees (converted at the edge); everything inside is radians, NED,
-# positive course offset = starboard.
-id: org.pelorus.sbmpc
-kind: collision_avoidance
-name: SB-MPC collision avoidance (Kufoalor et al. 2019, Sec. III)
-version: 0.1.0
-library: pelorus_sbmpc.so
-recommended_rate_hz: 0.2          # = 1 / sample_time_s
-inputs:
-  - {name: nav, schema: pelorus.msg.NavState/1, required: true}
-  - {name: obstacles, schema: pelorus.msg.Obstacles/1, required: true}
-  - {name: guidance, schema: pelorus.msg.GuidanceReference/1, required: false, description: "chi_d, u_d and active leg"}
-outputs:
-  - {name: colav, schema: pelorus.msg.ColavCommand/1, description: "PEL_COLAV_OFFSETS, published on every step"}
-  - {name: diagnostics, schema: pelorus.msg.ColavDiagnostics/1, description: "cost of every behaviour, per-obstacle situation/CPA/cost"}
-params:
-  scenario: {type: path, default: "", description: "own-ship waypoints (LOS in the prediction) and land/no-go polygons"}
-  vessel: {type: path, default: "", description: "vessel file; default scenario own ship, else Telemetron"}
-  sample_time_s: {type: double, default: 5.0, unit: s, range: [0.1, 60]}
-  horizon_s: {type: double, default: 300.0, unit: s, range: [1, 3600]}
-  own_dt_s: {type: double, default: 2.5, unit: s, range: [0.01, 60], description: "guidance step of the own-ship prediction (libs/marine splits RK4 to <= 0.5 s)"}
-  own_steady_state: {type: bool, default: true, description: "own-ship prediction: once the closed loop has converged, advance analytically along the straight line until the guidance changes (libs/marine steady-state path; bound in README)"}
-  course_offsets_deg: {type: double_array, default: [-90, -75, -60, -45, -30, -15, 0, 15, 30, 45, 60, 75, 90], unit: deg}
-  speed_factors: {type: double_array, default: [1, 0.5, 0]}
-  d_init_m: {type: double, default: 1852.0, unit: m}
-  d_init_hysteresis_m: {type: double, default: 185.2, unit: m}
-  d_close_m: {type: double, default: 1000.0, unit: m}
-  d_safe_m: {type: double, default: 185.2, unit: m}
-  k_coll: {type: double, default: 5.0}
-  p: {type: double, default: 1.0}
-  q: {type: double, default: 4.0}
-  risk_time_floor_s: {type: double, default: 5.0, unit: s}
-  kappa: {type: double, default: 3.0}
-  kappa_tc: {type: double, default: 100.0}
-  phi_ah_deg: {type: double, default: 68.5, unit: deg}
-  phi_ot_deg: {type: double, default: 68.5, unit: deg}
-  phi_ho_deg: {type: double, default: 22.5, unit: deg}
-  phi_cr_deg: {type: double, default: 68.5, unit: deg}
-  abaft_beam_deg: {type: double, default: 112.5, unit: deg}
-  stand_on_range_m: {type: double, default: 1000.0, unit: m, description: "0 disables the Rule 17 extension"}
-  stand_on_collision_weight: {type: double, default: 0.0, range: [0, 1]}
-  kappa_so: {type: double, default: 3.0}
-  stand_on_tcpa_s: {type: double, default: 90.0, unit: s, description: "Rule 17(a)(ii) point: CPA < d_safe, range <= stand_on_range_m, time to CPA <= this"}
-  stand_on_no_port: {type: bool, default: true, description: "Rule 17(c)"}
-  course_change_first: {type: bool, default: true, description: "give-way by an available readily apparent course change"}
-  switch_margin: {type: double, default: 0.5, description: "hysteresis between manoeuvres"}
-  commit: {type: bool, default: true, description: "hold a chosen manoeuvre until the situation changes"}
-  emergency: {type: bool, default: true, description: "Rule 17(b)/8(e) escalation inside d_safe"}
-  action_required: {type: bool, default: true, description: "Rules 8(d)/17(a)(ii): at the action point of a vessel not stood on, a plan passing at d_safe"}
-  gate_obstacles_at_d_init: {type: bool, default: true, description: "consider an obstacle only once inside d_init"}
-  k_p: {type: double, default: 10.5}
-  k_dp: {type: double, default: 0.5}
-  k_chi_sb: {type: double, default: 1.5}
-  k_chi_p: {type: double, default: 10.5}
-  k_dchi_sb: {type: double, default: 0.5}
-  k_dchi_p: {type: double, default: 0.9}
-  k_apparent: {type: double, default: 1.0, description: "Rule 8: extra cost of a first alteration < min_apparent_offset"}
-  min_apparent_offset_deg: {type: double, default: 30.0, unit: deg}
-  k_ground: {type: double, default: 1000.0}
-  d_ground_m: {type: double, default: 100.0, unit: m}
-  q_ground: {type: double, default: 4.0}
-  branches: {type: int, default: 9, description: "9 (U_i x Psi_i) or 1 (nominal)"}
-  u_br1_mps: {type: double, default: 1.0, unit: m/s}
-  u_br2_mps: {type: double, default: 0.1, unit: m/s}
-  chi_br1_deg: {type: double, default: 1.0, unit: deg, description: "port branch"}
-  chi_br2_deg: {type: double, default: 5.0, unit: deg, description: "starboard branch"}
-  sigma_u_max_mps: {type: double, default: 2.0, unit: m/s}
-  sigma_chi_max_deg: {type: double, default: 17.76, unit: deg, description: "0.31 rad"}
-  min_age_s: {type: double, default: 15.0, unit: s, description: "younger obstacles ignored (false-track guard)"}
-  threads: {type: int, default: 1, range: [1, 64], description: "bit-identical for any value"}
-  los_lookahead_m: {type: double, default: 145.0, unit: m}
-  los_acceptance_radius_m: {type: double, default: 20.0, unit: m}
-  stale_timeout_s: {type: double, default: 10.0, unit: s}
-  fallback_hold_s: {type: double, default: 10.0, unit: s}
-  report_compute_time: {type: bool, default: false, description: "wall time of each decision in diagnostics (breaks byte-identical sim recordings)"}
+# Generated from the descriptors compiled into pelorus_sbmpc.so by `pelorus plugins --manifest`
+# (scripts/manifests.sh); do not edit: change the plugin's descriptor and regenerate.
+# CTest's manifest check fails when this file and the library disagree.
+library: pelorus_sbmpc
+plugins:
+  - id: org.pelorus.sbmpc
+    kind: collision-avoidance
+    name: SB-MPC collision avoidance (Kufoalor et al. 2019, Sec. III)
+    vendor: Pelorus
+    version: 0.1.0
+    description: "Scenario-based MPC: 13 course offsets x 3 speed factors over 300 s, obstacle uncertainty branches, COLREGs, transitional, effort and grounding costs"
+    inputs:
+      - {name: nav, id: 395242994, schema: pelorus.msg.NavState/1, required: true, description: own ship}
+      - {name: obstacles, id: 3190269333, schema: pelorus.msg.Obstacles/1, required: true, description: obstacle manager output}
+      - {name: guidance, id: 2009492183, schema: pelorus.msg.GuidanceReference/1, required: false, description: "chi_d, u_d and the active leg (optional)"}
+    outputs:
+      - {name: colav, id: 828095794, schema: pelorus.msg.ColavCommand/1, description: "PEL_COLAV_OFFSETS: chi_m, u_m"}
+      - {name: diagnostics, id: 3917517815, schema: pelorus.msg.ColavDiagnostics/1, description: "cost of every behaviour, per obstacle"}
+    params:
+      - name: scenario
+        type: path
+        default: ""
+        description: "scenario file: own-ship waypoints (LOS prediction) and land/no-go polygons"
+      - name: vessel
+        type: path
+        default: ""
+        description: "vessel parameter file; default: the scenario's own ship, else Telemetron"
+      - name: sample_time_s
+        type: double
+        default: 5
+        min: 0.1
+        max: 60
+        unit: s
+        description: T_s
+      - name: horizon_s
+        type: double
+        default: 300
+        min: 1
+        max: 3600
+        unit: s
+        description: T
+      - name: own_dt_s
+        type: double
+        default: 2.5
+        min: 0.01
+        max: 60
+        unit: s
+        description: own-ship integration step
+      - name: own_steady_state
+        type: bool
+        default: true
+        description: "own-ship prediction: advance analytically once converged (README bound)"
+      - name: course_offsets_deg
+        type: double[]
+        default: [-90, -75, -60, -45, -30, -15, 0, 15, 30, 45, 60, 75, 90]
+        min: -180
+        max: 180
+        unit: deg
+        description: chi_m grid, positive = starboard
+      - name: speed_factors
+        type: double[]
+        default: [1, 0.5, 0]
+        min: 0
+        max: 2
+        description: u_m grid
+      - name: d_init_m
+        type: double
+        default: 1852
+        min: 1
+        max: 100000
+        unit: m
+        description: activation range
+      - name: d_init_hysteresis_m
+        type: double
+        default: 185.2
+        min: 0
+        max: 100000
+        unit: m
+        description: deactivate beyond d_init + this
+      - name: d_close_m
+        type: double
+        default: 1000
+        min: 1
+        max: 100000
+        unit: m
+        description: COLREGs/transitional range
+      - name: d_safe_m
+        type: double
+        default: 185.2
+        min: 1
+        max: 100000
+        unit: m
+        description: safety distance (+ L_i/2)
+      - name: k_coll
+        type: double
+        default: 5
+        min: 0
+        max: 1000000
+        description: K_coll
+      - name: p
+        type: double
+        default: 1
+        min: 0
+        max: 10
+        description: time exponent of the risk
+      - name: q
+        type: double
+        default: 4
+        min: 0
+        max: 20
+        description: distance exponent of the risk
+      - name: risk_time_floor_s
+        type: double
+        default: 5
+        min: 0.01
+        max: 600
+        unit: s
+        description: t floor
+      - name: kappa
+        type: double
+        default: 3
+        min: 0
+        max: 1000000
+        description: COLREGs weight
+      - name: kappa_tc
+        type: double
+        default: 100
+        min: 0
+        max: 1000000
+        description: transitional weight
+      - name: phi_ah_deg
+        type: double
+        default: 68.5
+        min: 0.1
+        max: 179.9
+        unit: deg
+        description: ahead sector
+      - name: phi_ot_deg
+        type: double
+        default: 68.5
+        min: 0.1
+        max: 179.9
+        unit: deg
+        description: overtaking angle
+      - name: phi_ho_deg
+        type: double
+        default: 22.5
+        min: 0.1
+        max: 179.9
+        unit: deg
+        description: head-on angle
+      - name: phi_cr_deg
+        type: double
+        default: 68.5
+        min: 0.1
+        max: 179.9
+        unit: deg
+        description: crossing angle
+      - name: abaft_beam_deg
+        type: double
+        default: 112.5
+        min: 0.1
+        max: 179.9
+        unit: deg
+        description: Rule 13 sector
+      - name: stand_on_range_m
+        type: double
+        default: 1000
+        min: 0
+        max: 100000
+        unit: m
+        description: stand-on (Rule 17) extension while farther than this (0 = off)
+      - name: stand_on_collision_weight
+        type: double
+        default: 0
+        min: 0
+        max: 1
+        description: collision-cost weight of a give-way obstacle while standing on
+      - name: kappa_so
+        type: double
+        default: 3
+        min: 0
+        max: 1000000
+        description: cost of manoeuvring while standing on
+      - name: stand_on_tcpa_s
+        type: double
+        default: 90
+        min: 0
+        max: 3600
+        unit: s
+        description: "Rule 17(a)(ii): stand-on ends when CPA < d_safe, range <= stand_on_range_m and time to CPA <= this"
+      - name: stand_on_no_port
+        type: bool
+        default: true
+        description: "Rule 17(c): no port alteration for a stand-on-role vessel on the port side"
+      - name: course_change_first
+        type: bool
+        default: true
+        description: "give-way: replace speed-only / small / port actions by an available readily apparent course change"
+      - name: switch_margin
+        type: double
+        default: 0.5
+        min: 0
+        max: 1000000
+        description: "hysteresis: keep the previous manoeuvre unless another is cheaper by more"
+      - name: commit
+        type: bool
+        default: true
+        description: hold a chosen manoeuvre until the situation changes
+      - name: emergency
+        type: bool
+        default: true
+        description: "inside d_safe with the range closing: hard starboard and/or stop"
+      - name: action_required
+        type: bool
+        default: true
+        description: "inside the Rule 17 action point of a vessel not stood on: choose a plan that passes it at d_safe if one exists"
+      - name: gate_obstacles_at_d_init
+        type: bool
+        default: true
+        description: consider an obstacle only once it has been inside d_init
+      - name: k_p
+        type: double
+        default: 10.5
+        min: 0
+        max: 1000000
+        description: K_P
+      - name: k_dp
+        type: double
+        default: 0.5
+        min: 0
+        max: 1000000
+        description: K_DP
+      - name: k_chi_sb
+        type: double
+        default: 1.5
+        min: 0
+        max: 1000000
+        description: K_CHI starboard
+      - name: k_chi_p
+        type: double
+        default: 10.5
+        min: 0
+        max: 1000000
+        description: K_CHI port
+      - name: k_dchi_sb
+        type: double
+        default: 0.5
+        min: 0
+        max: 1000000
+        description: K_DCHI to starboard
+      - name: k_dchi_p
+        type: double
+        default: 0.9
+        min: 0
+        max: 1000000
+        description: K_DCHI to port
+      - name: k_apparent
+        type: double
+        default: 1
+        min: 0
+        max: 1000000
+        description: extra cost of a first alteration smaller than min_apparent_offset
+      - name: min_apparent_offset_deg
+        type: double
+        default: 30
+        min: 0
+        max: 90
+        unit: deg
+        description: smallest readily apparent first alteration (Rule 8)
+      - name: k_ground
+        type: double
+        default: 1000
+        min: 0
+        max: 1000000000
+        description: grounding weight G
+      - name: d_ground_m
+        type: double
+        default: 100
+        min: 0.1
+        max: 100000
+        unit: m
+        description: land safety distance
+      - name: q_ground
+        type: double
+        default: 4
+        min: 0
+        max: 20
+        description: grounding distance exponent
+      - name: branches
+        type: int
+        default: 9
+        min: 1
+        max: 9
+        description: "obstacle branches: 9 (U x Psi) or 1"
+      - name: u_br1_mps
+        type: double
+        default: 1
+        min: 0
+        max: 20
+        unit: m/s
+        description: slower branch offset
+      - name: u_br2_mps
+        type: double
+        default: 0.1
+        min: 0
+        max: 20
+        unit: m/s
+        description: faster branch offset
+      - name: chi_br1_deg
+        type: double
+        default: 1
+        min: 0
+        max: 89
+        unit: deg
+        description: port branch offset
+      - name: chi_br2_deg
+        type: double
+        default: 5
+        min: 0
+        max: 89
+        unit: deg
+        description: starboard branch offset
+      - name: sigma_u_max_mps
+        type: double
+        default: 2
+        min: 0
+        max: 20
+        unit: m/s
+        description: sigma_u limit
+      - name: sigma_chi_max_deg
+        type: double
+        default: 17.7616916490555
+        min: 0
+        max: 89
+        unit: deg
+        description: sigma_chi limit
+      - name: min_age_s
+        type: double
+        default: 15
+        min: 0
+        max: 3600
+        unit: s
+        description: obstacles with younger source tracks are ignored (false-track guard)
+      - name: threads
+        type: int
+        default: 1
+        min: 1
+        max: 64
+        description: behaviours in parallel (bit-identical)
+      - name: los_lookahead_m
+        type: double
+        default: 145
+        min: 1
+        max: 100000
+        unit: m
+        description: LOS lookahead in the prediction
+      - name: los_acceptance_radius_m
+        type: double
+        default: 20
+        min: 0
+        max: 100000
+        unit: m
+        description: waypoint switching radius
+      - name: stale_timeout_s
+        type: double
+        default: 10
+        min: 0.1
+        max: 3600
+        unit: s
+        description: nav/obstacles older than this count as missing
+      - name: fallback_hold_s
+        type: double
+        default: 10
+        min: 0
+        max: 3600
+        unit: s
+        description: hold the last command this long before commanding stop
+      - name: report_compute_time
+        type: bool
+        default: false
+        description: "fill diagnostics.compute_time_s with the wall time of each decision (off by default: it would make simulated recordings differ run to run)"
+commands:
+  []

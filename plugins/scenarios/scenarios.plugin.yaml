@@ -1,8 +1,8 @@
-# Human-readable mirror of the compiled command table (src/scenarios_plugin.cpp).
-# This library provides no graph nodes, only a subcommand of `pelorus`.
-library: pelorus_scenarios.so
-nodes: []
+# Generated from the descriptors compiled into pelorus_scenarios.so by `pelorus plugins --manifest`
+# (scripts/manifests.sh); do not edit: change the plugin's descriptor and regenerate.
+# CTest's manifest check fails when this file and the library disagree.
+library: pelorus_scenarios
+plugins:
+  []
 commands:
-  - name: scenarios
-    summary: "generate labelled COLREGs encounter suites (pelorus.scenario/1 files + labels.json)"
-    usage: "pelorus scenarios generate --types HO,CR_GW,CR_SO,OT_ing,OT_en,MS --count N --seed S --out DIR [--vessel FILE] [--own-speed MIN:MAX] [--d-safe M] [--cpa-max-factor F] [--tcpa MIN:MAX] [--non-cooperating SHARE] [--force]"
+  - {name: scenarios, summary: generate labelled COLREGs encounter suites (pelorus.scenario/1 files + labels.json)}

@@ -12,6 +12,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 
@@ -390,13 +391,23 @@ TEST(FrameworkAbi, GrowableDescriptorsAreReadByTheirOwnSizeBothWays) {
   const std::string dir = std::string(PELORUS_BINARY_DIR) + "/test-plugins-abi";
   auto list = sh(bin() + " plugins --json --path " + dir);
   ASSERT_EQ(list.code, 0) << list.out;
-  EXPECT_NE(list.out.find(R"({"name": "first", "id": 11, "schema": "pelorus.msg.NavState/1"})"),
-            std::string::npos)
-      << list.out;
-  EXPECT_NE(list.out.find(R"({"name": "second", "id": 22, "schema": "pelorus.msg.NavState/1"})"),
-            std::string::npos)
-      << list.out;
-  EXPECT_NE(list.out.find(R"("name": "label")"), std::string::npos) << list.out;
+  auto j = nlohmann::json::parse(list.out, nullptr, false);
+  ASSERT_FALSE(j.is_discarded()) << list.out;
+  nlohmann::json p;
+  for (const auto& e : j["plugins"])
+    if (e["library"].get<std::string>().rfind(dir, 0) == 0) p = e;
+  ASSERT_TRUE(p.is_object()) << "no plugin from " << dir << ":\n" << list.out;
+  // Outputs were compiled with a larger struct_size (a newer minor), parameters with a
+  // smaller one (an older minor): both arrays must read back element by element.
+  ASSERT_EQ(p["outputs"].size(), 2u) << list.out;
+  EXPECT_EQ(p["outputs"][0]["name"], "first");
+  EXPECT_EQ(p["outputs"][0]["id"], 11);
+  EXPECT_EQ(p["outputs"][0]["schema"], "pelorus.msg.NavState/1");
+  EXPECT_EQ(p["outputs"][1]["name"], "second");
+  EXPECT_EQ(p["outputs"][1]["id"], 22);
+  EXPECT_EQ(p["outputs"][1]["schema"], "pelorus.msg.NavState/1");
+  ASSERT_EQ(p["params"].size(), 2u) << list.out;
+  EXPECT_EQ(p["params"][1]["name"], "label") << list.out;
   auto d = tmpdir("grown");
   auto g = write(d, "g.yaml",
                  "nodes:\n  grown: {plugin: org.pelorus.test.grown, rate_hz: 10}\n"
@@ -475,6 +486,21 @@ TEST(FrameworkCli, PluginsListsEveryInTreePlugin) {
   }
   auto v = sh(bin() + " validate " + std::string(PELORUS_SOURCE_DIR) + "/configs/default.yaml");
   EXPECT_EQ(v.code, 0) << v.out;
+}
+
+TEST(FrameworkCli, ManifestIsGeneratedFromOneLibraryAndRefusesOthers) {
+  const std::string lib = std::string(PELORUS_PLUGIN_DIR) + "/pelorus_autopilot_pd.so";
+  auto r = sh(bin() + " plugins --manifest " + lib);
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_EQ(
+      r.out.rfind("# Generated from the descriptors compiled into pelorus_autopilot_pd.so", 0), 0u)
+      << r.out;
+  EXPECT_NE(r.out.find("id: org.pelorus.autopilot_pd"), std::string::npos) << r.out;
+  // Only this library: no plugin of another library leaks in from the plugin path.
+  EXPECT_EQ(r.out.find("org.pelorus.sbmpc"), std::string::npos) << r.out;
+  auto bad = sh(bin() + " plugins --manifest " + std::string(PELORUS_SOURCE_DIR) + "/README.md");
+  EXPECT_NE(bad.code, 0) << bad.out;
+  EXPECT_NE(bad.out.find("README.md"), std::string::npos) << bad.out;
 }
 
 TEST(FrameworkRecord, ExcludedTopicsAreNotRecorded) {

@@ -252,12 +252,13 @@ TEST(autopilot_pd_Module, DescriptorMatchesManifest) {
   ASSERT_EQ(m.desc->output_count, 1u);
   EXPECT_STREQ(m.desc->outputs[0].name, "actuator");
   EXPECT_STREQ(m.desc->outputs[0].schema, PEL_SCHEMA_ACTUATOR_COMMAND);
-  // Every parameter in the compiled descriptor is documented in the manifest.
+  // The manifest is generated (ctest -R manifest checks it is current); this names what it misses.
   std::ifstream f(std::string(PELORUS_SOURCE_DIR) +
                   "/plugins/autopilot_pd/autopilot_pd.plugin.yaml");
   const std::string manifest((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
   for (uint32_t i = 0; i < m.desc->param_count; ++i)
-    EXPECT_NE(manifest.find(std::string("  ") + m.desc->params[i].name + ":"), std::string::npos)
+    EXPECT_NE(manifest.find(std::string("- name: ") + m.desc->params[i].name + "\n"),
+              std::string::npos)
         << m.desc->params[i].name;
 }
 

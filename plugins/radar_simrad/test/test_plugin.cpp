@@ -867,24 +867,6 @@ TEST(radar_plugin, PlotSimulatorScansEveryPeriod) {
   }
 }
 
-TEST(radar_plugin, ManifestMatchesDescriptors) {
-  // The committed manifest must be what tools/manifest_gen prints for the built module.
-  const std::string gen =
-      std::string(PELORUS_BINARY_DIR) + "/plugins/radar_simrad/radar_manifest_gen";
-  const std::string cmd = gen + " " + PELORUS_PLUGIN_DIR + "/pelorus_radar_simrad.so";
-  FILE* p = popen(cmd.c_str(), "r");
-  ASSERT_NE(p, nullptr);
-  std::string generated;
-  char buf[4096];
-  size_t n;
-  while ((n = fread(buf, 1, sizeof buf, p)) > 0) generated.append(buf, n);
-  ASSERT_EQ(pclose(p), 0) << cmd;
-  std::ifstream f(std::string(RADAR_SIMRAD_DIR) + "/radar_simrad.plugin.yaml");
-  std::string committed((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
-  EXPECT_EQ(committed, generated) << "regenerate with: " << cmd
-                                  << " > plugins/radar_simrad/radar_simrad.plugin.yaml";
-}
-
 TEST_F(radar_loopback, DriverDiscoversGroupsFromBeacon) {
   Sock locator, tx;
   ASSERT_TRUE(open_rx(locator, "236.6.7.5", 6878));

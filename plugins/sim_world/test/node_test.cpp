@@ -38,12 +38,12 @@ TEST_F(sim_world_Node, DescriptorMatchesManifest) {
   ASSERT_EQ(d->output_count, 2u);
   EXPECT_STREQ(d->outputs[0].name, "nav");
   EXPECT_STREQ(d->outputs[1].name, "truth");
-  // Every parameter of the descriptor is documented in the manifest.
+  // The manifest is generated (ctest -R manifest checks it is current); this names what it misses.
   std::ifstream mf(kSrc + "/plugins/sim_world/sim_world.plugin.yaml");
   std::stringstream ss;
   ss << mf.rdbuf();
   for (uint32_t i = 0; i < d->param_count; ++i)
-    EXPECT_NE(ss.str().find(std::string("  ") + d->params[i].name + ":"), std::string::npos)
+    EXPECT_NE(ss.str().find(std::string("- name: ") + d->params[i].name + "\n"), std::string::npos)
         << d->params[i].name;
 }
 
