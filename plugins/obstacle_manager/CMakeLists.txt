@@ -13,10 +13,10 @@ pel_add_gtest(obstacle_manager_test
   SOURCES test/obstacle_manager_test.cpp
   LIBS pelorus_obstacle_manager_core pelorus::scenario)
 
-# The plugin library through the C ABI with a fake host.
+# The plugin library through the C ABI with the SDK's FakeHost.
 pel_add_gtest(obstacle_manager_plugin_test
   SOURCES test/plugin_test.cpp
-  LIBS pelorus::abi ${CMAKE_DL_LIBS})
+  LIBS pelorus::sdk ${CMAKE_DL_LIBS})
 if(TARGET obstacle_manager_plugin_test)
   add_dependencies(obstacle_manager_plugin_test pelorus_obstacle_manager)
 endif()

@@ -1,6 +1,7 @@
 // The shipped plugin module driven through the C ABI: replay, simulator -> extractor, plot
 // model, and the driver receiving real UDP multicast on the loopback interface.
 #include <arpa/inet.h>
+#include <gtest/gtest.h>
 #include <netinet/in.h>
 #include <sys/socket.h>
 #include <unistd.h>
@@ -34,8 +35,8 @@ TEST(radar_plugin, ReplayPublishesEverySpokeAndStopsAtEnd) {
   FakeHost h("org.pelorus.radar_simrad.pcap_replay");
   h.set("file", data("radar_pi/br24-standby-transmit.pcap.gz"));
   h.set("speed", 1000.0);
-  ASSERT_EQ(h.create_and_configure(), PEL_OK) << h.last_error;
-  ASSERT_EQ(h.activate(), PEL_OK) << h.last_error;
+  ASSERT_EQ(h.create_and_configure(), PEL_OK) << h.last_error();
+  ASSERT_EQ(h.activate(), PEL_OK) << h.last_error();
   for (int64_t t = 0; t < 200 && !h.stop_requested; ++t) ASSERT_EQ(h.step(t * 1'000'000), PEL_OK);
   EXPECT_TRUE(h.stop_requested);
   size_t spokes = 0;
@@ -53,8 +54,8 @@ TEST(radar_plugin, ReplayPlaysHaloCaptureWithDopplerFlags) {
   FakeHost h("org.pelorus.radar_simrad.pcap_replay");
   h.set("file", data("navico-halo-pcap/halo_and_0183.pcap"));
   h.set("speed", 1000.0);
-  ASSERT_EQ(h.create_and_configure(), PEL_OK) << h.last_error;
-  ASSERT_EQ(h.activate(), PEL_OK) << h.last_error;
+  ASSERT_EQ(h.create_and_configure(), PEL_OK) << h.last_error();
+  ASSERT_EQ(h.activate(), PEL_OK) << h.last_error();
   for (int64_t t = 0; t < 200 && !h.stop_requested; ++t) ASSERT_EQ(h.step(t * 1'000'000), PEL_OK);
   EXPECT_TRUE(h.stop_requested);
   size_t spokes = 0, doppler_spokes = 0, messages = 0;
@@ -159,8 +160,8 @@ TEST(radar_plugin, ReplaySplitsDualRangeIntoTwoStreams) {
   h.set("file", file);
   h.set("speed", 1000.0);
   h.set("channel", "split");
-  ASSERT_EQ(h.create_and_configure(), PEL_OK) << h.last_error;
-  ASSERT_EQ(h.activate(), PEL_OK) << h.last_error;
+  ASSERT_EQ(h.create_and_configure(), PEL_OK) << h.last_error();
+  ASSERT_EQ(h.activate(), PEL_OK) << h.last_error();
   for (int64_t t = 0; t < 400 && !h.stop_requested; ++t) ASSERT_EQ(h.step(t * 1'000'000), PEL_OK);
   size_t spokes[3] = {0, 0, 0};
   uint32_t last_rev[3] = {0, 0, 0};
@@ -182,7 +183,7 @@ TEST(radar_plugin, ReplaySplitsDualRangeIntoTwoStreams) {
   bad.set("file", file);
   bad.set("channel", "C");
   EXPECT_EQ(bad.create_and_configure(), PEL_ERR_CONFIG);
-  EXPECT_NE(bad.last_error.find("split"), std::string::npos) << bad.last_error;
+  EXPECT_NE(bad.last_error().find("split"), std::string::npos) << bad.last_error();
 }
 
 TEST(radar_plugin, ReplayOfAHaloCaptureWithoutBeaconNeedsItsGroups) {
@@ -207,14 +208,14 @@ TEST(radar_plugin, ReplayOfAHaloCaptureWithoutBeaconNeedsItsGroups) {
   FakeHost a("org.pelorus.radar_simrad.pcap_replay");
   a.set("file", file);
   EXPECT_EQ(a.create_and_configure(), PEL_ERR_CONFIG);
-  EXPECT_NE(a.last_error.find("236.6.9.51:7059"), std::string::npos) << a.last_error;
-  EXPECT_NE(a.last_error.find("data_group_a"), std::string::npos) << a.last_error;
+  EXPECT_NE(a.last_error().find("236.6.9.51:7059"), std::string::npos) << a.last_error();
+  EXPECT_NE(a.last_error().find("data_group_a"), std::string::npos) << a.last_error();
   FakeHost h("org.pelorus.radar_simrad.pcap_replay");
   h.set("file", file);
   h.set("speed", 1000.0);
   h.set("data_group_a", "236.6.9.51:7059");
   h.set("report_group_a", "236.6.9.51:7061");
-  ASSERT_EQ(h.create_and_configure(), PEL_OK) << h.last_error;
+  ASSERT_EQ(h.create_and_configure(), PEL_OK) << h.last_error();
   ASSERT_EQ(h.activate(), PEL_OK);
   for (int64_t t = 0; t < 100 && !h.stop_requested; ++t) ASSERT_EQ(h.step(t * 1'000'000), PEL_OK);
   size_t spokes = 0, flagged = 0;
@@ -233,22 +234,22 @@ TEST(radar_plugin, ReplayOfAHaloCaptureWithoutBeaconNeedsItsGroups) {
   bad.set("file", file);
   bad.set("data_group_b", "236.6.9");
   EXPECT_EQ(bad.create_and_configure(), PEL_ERR_CONFIG);
-  EXPECT_NE(bad.last_error.find("data_group_b"), std::string::npos) << bad.last_error;
+  EXPECT_NE(bad.last_error().find("data_group_b"), std::string::npos) << bad.last_error();
 }
 
 TEST(radar_plugin, BadParametersAreConfigErrors) {
   FakeHost a("org.pelorus.radar_simrad.driver");
   a.set("channel", "C");
   EXPECT_EQ(a.create_and_configure(), PEL_ERR_CONFIG);
-  EXPECT_NE(a.last_error.find("channel"), std::string::npos);
+  EXPECT_NE(a.last_error().find("channel"), std::string::npos);
   FakeHost b("org.pelorus.radar_simrad.simulator");
   b.set("land", "[[[0, 0], [1, 1]]]");
   EXPECT_EQ(b.create_and_configure(), PEL_ERR_CONFIG);
-  EXPECT_NE(b.last_error.find("fewer than 3"), std::string::npos) << b.last_error;
+  EXPECT_NE(b.last_error().find("fewer than 3"), std::string::npos) << b.last_error();
   FakeHost c("org.pelorus.radar_simrad.driver");
   c.set("data_group", "236.6.7.8");
   EXPECT_EQ(c.create_and_configure(), PEL_ERR_CONFIG);
-  EXPECT_NE(c.last_error.find("data_group"), std::string::npos);
+  EXPECT_NE(c.last_error().find("data_group"), std::string::npos);
 }
 
 // ---- real UDP multicast on the loopback interface -------------------------------------------
@@ -360,8 +361,8 @@ TEST_F(radar_loopback, DriverReceivesSpokesReportsAndSendsCommands) {
   h.set("transmit", "true");
   h.set("range_m", 1852.0);
   h.set("gain", -1.0);
-  ASSERT_EQ(h.create_and_configure(), PEL_OK) << h.last_error;
-  ASSERT_EQ(h.activate(), PEL_OK) << h.last_error;
+  ASSERT_EQ(h.create_and_configure(), PEL_OK) << h.last_error();
+  ASSERT_EQ(h.activate(), PEL_OK) << h.last_error();
 
   ASSERT_TRUE(send_to(tx, "236.6.7.9", 16679, rs::encode_status_report(rs::PowerState::kTransmit)));
   ASSERT_TRUE(
@@ -374,7 +375,7 @@ TEST_F(radar_loopback, DriverReceivesSpokesReportsAndSendsCommands) {
   for (uint32_t f = 0; f < 66; ++f) {
     ASSERT_TRUE(send_to(tx, "236.6.7.8", 16678, frame_bytes((f * 32) % 2048, 1852.0)));
     if (f % 2 == 1) {
-      ASSERT_EQ(h.step(t += 20'000'000), PEL_OK) << h.last_error;
+      ASSERT_EQ(h.step(t += 20'000'000), PEL_OK) << h.last_error();
     }
   }
   for (int i = 0; i < 200; ++i) {
@@ -451,8 +452,8 @@ TEST_F(radar_loopback, HaloDriverSendsHaloControlsAndFlagsDopplerSpokes) {
   h.set("doppler_speed_mps", 2.5);
   h.set("scan_speed", 1.0);
   h.set("no_transmit_sectors", "120:150");
-  ASSERT_EQ(h.create_and_configure(), PEL_OK) << h.last_error;
-  ASSERT_EQ(h.activate(), PEL_OK) << h.last_error;
+  ASSERT_EQ(h.create_and_configure(), PEL_OK) << h.last_error();
+  ASSERT_EQ(h.activate(), PEL_OK) << h.last_error();
   // The radar's side: it is a HALO with Doppler "approaching" at 2.5 m/s, then one frame.
   ASSERT_TRUE(send_to(tx, "236.6.9.51", 17061, rs::encode_model_report(0x00)));
   ASSERT_TRUE(send_to(tx, "236.6.9.51", 17061,
@@ -521,8 +522,8 @@ TEST_F(radar_loopback, HaloDriverFeedsTheRadarHeadingAndNavigation) {
   h.set("command_group", "236.6.9.52:17160");
   h.set("keep_alive", "false");
   h.set("send_halo_nav", "true");
-  ASSERT_EQ(h.create_and_configure(), PEL_OK) << h.last_error;
-  ASSERT_EQ(h.activate(), PEL_OK) << h.last_error;
+  ASSERT_EQ(h.create_and_configure(), PEL_OK) << h.last_error();
+  ASSERT_EQ(h.activate(), PEL_OK) << h.last_error();
   pel_nav_state_t nav{};
   nav.header.struct_size = sizeof nav;
   nav.valid = PEL_NAV_VALID_HEADING | PEL_NAV_VALID_VELOCITY;
@@ -552,7 +553,7 @@ TEST_F(radar_loopback, HaloDriverFeedsTheRadarHeadingAndNavigation) {
   FakeHost bad("org.pelorus.radar_simrad.driver");
   bad.set("send_halo_nav", "true");
   EXPECT_EQ(bad.create_and_configure(), PEL_ERR_CONFIG);
-  EXPECT_NE(bad.last_error.find("HALO only"), std::string::npos) << bad.last_error;
+  EXPECT_NE(bad.last_error().find("HALO only"), std::string::npos) << bad.last_error();
 }
 
 TEST_F(radar_loopback, HaloSimulatorSendsToHaloDriverOverTheWire) {
@@ -570,10 +571,10 @@ TEST_F(radar_loopback, HaloSimulatorSendsToHaloDriverOverTheWire) {
   drv.set("data_group", "236.6.9.51:16859");
   drv.set("report_group", "236.6.9.51:16861");
   drv.set("command_group", "236.6.9.52:16860");
-  ASSERT_EQ(sim.create_and_configure(), PEL_OK) << sim.last_error;
-  ASSERT_EQ(drv.create_and_configure(), PEL_OK) << drv.last_error;
+  ASSERT_EQ(sim.create_and_configure(), PEL_OK) << sim.last_error();
+  ASSERT_EQ(drv.create_and_configure(), PEL_OK) << drv.last_error();
   ASSERT_EQ(sim.activate(), PEL_OK);
-  ASSERT_EQ(drv.activate(), PEL_OK) << drv.last_error;
+  ASSERT_EQ(drv.activate(), PEL_OK) << drv.last_error();
   pel_nav_state_t nav{};
   nav.header.struct_size = sizeof nav;
   nav.valid = PEL_NAV_VALID_POSITION | PEL_NAV_VALID_HEADING;
@@ -589,8 +590,8 @@ TEST_F(radar_loopback, HaloSimulatorSendsToHaloDriverOverTheWire) {
   ASSERT_EQ(sim.input(0, &nav), PEL_OK);
   ASSERT_EQ(sim.input(1, &gt), PEL_OK);
   for (int64_t k = 1; k <= 300; ++k) {
-    ASSERT_EQ(sim.step(k * 10'000'000), PEL_OK) << sim.last_error;
-    ASSERT_EQ(drv.step(k * 10'000'000), PEL_OK) << drv.last_error;
+    ASSERT_EQ(sim.step(k * 10'000'000), PEL_OK) << sim.last_error();
+    ASSERT_EQ(drv.step(k * 10'000'000), PEL_OK) << drv.last_error();
   }
   for (int i = 0; i < 100; ++i) {
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
@@ -636,10 +637,10 @@ TEST_F(radar_loopback, SimulatorSendsToDriverOverTheWire) {
   drv.set("data_group", "236.6.7.8:16778");
   drv.set("report_group", "236.6.7.9:16779");
   drv.set("command_group", "236.6.7.10:16780");
-  ASSERT_EQ(sim.create_and_configure(), PEL_OK) << sim.last_error;
-  ASSERT_EQ(drv.create_and_configure(), PEL_OK) << drv.last_error;
+  ASSERT_EQ(sim.create_and_configure(), PEL_OK) << sim.last_error();
+  ASSERT_EQ(drv.create_and_configure(), PEL_OK) << drv.last_error();
   ASSERT_EQ(sim.activate(), PEL_OK);
-  ASSERT_EQ(drv.activate(), PEL_OK) << drv.last_error;
+  ASSERT_EQ(drv.activate(), PEL_OK) << drv.last_error();
   pel_nav_state_t nav{};
   nav.header.struct_size = sizeof nav;
   nav.valid = PEL_NAV_VALID_POSITION | PEL_NAV_VALID_HEADING;
@@ -656,8 +657,8 @@ TEST_F(radar_loopback, SimulatorSendsToDriverOverTheWire) {
   ASSERT_EQ(sim.input(1, &gt), PEL_OK);
   size_t spokes = 0;
   for (int64_t k = 1; k <= 300; ++k) {  // 3 s of graph time at 100 Hz
-    ASSERT_EQ(sim.step(k * 10'000'000), PEL_OK) << sim.last_error;
-    ASSERT_EQ(drv.step(k * 10'000'000), PEL_OK) << drv.last_error;
+    ASSERT_EQ(sim.step(k * 10'000'000), PEL_OK) << sim.last_error();
+    ASSERT_EQ(drv.step(k * 10'000'000), PEL_OK) << drv.last_error();
   }
   for (int i = 0; i < 100; ++i) {
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
@@ -714,8 +715,8 @@ TEST(radar_plugin, SimulatorToExtractorNodesFindTheTarget) {
   sim.set("sea_state", 1.0);
   sim.set("p_d", 1.0);
   FakeHost ex("org.pelorus.radar_simrad.plot_extractor");
-  ASSERT_EQ(sim.create_and_configure(), PEL_OK) << sim.last_error;
-  ASSERT_EQ(ex.create_and_configure(), PEL_OK) << ex.last_error;
+  ASSERT_EQ(sim.create_and_configure(), PEL_OK) << sim.last_error();
+  ASSERT_EQ(ex.create_and_configure(), PEL_OK) << ex.last_error();
   ASSERT_EQ(sim.activate(), PEL_OK);
   ASSERT_EQ(ex.activate(), PEL_OK);
   World w(-3000, 4000);
@@ -726,15 +727,15 @@ TEST(radar_plugin, SimulatorToExtractorNodesFindTheTarget) {
     ASSERT_EQ(sim.input(0, &w.nav), PEL_OK);
     ASSERT_EQ(sim.input(1, &w.gt), PEL_OK);
     ASSERT_EQ(ex.input(1, &w.nav), PEL_OK);
-    ASSERT_EQ(sim.step(t), PEL_OK) << sim.last_error;
+    ASSERT_EQ(sim.step(t), PEL_OK) << sim.last_error();
     for (; consumed < sim.published.size(); ++consumed) {
       auto& p = sim.published[consumed];
       pel_radar_spokes_t m;
       std::memcpy(&m, p.bytes.data(), sizeof m);
       m.spokes.data = p.spans[0].data();
       m.samples.data = p.spans[1].data();
-      ASSERT_EQ(ex.input(0, &m), PEL_OK) << ex.last_error;
-      ASSERT_EQ(ex.step(t), PEL_OK) << ex.last_error;
+      ASSERT_EQ(ex.input(0, &m), PEL_OK) << ex.last_error();
+      ASSERT_EQ(ex.step(t), PEL_OK) << ex.last_error();
     }
   }
   ASSERT_EQ(count_port(ex, 0), 2u);
@@ -771,7 +772,7 @@ TEST(radar_plugin, HaloSimulatorGuardZoneAlarmAndExclusion) {
   FakeHost excl("org.pelorus.radar_simrad.plot_extractor");
   excl.set("exclusion_zones", "[" + sector + "}]");
   for (FakeHost* h : {&sim, &guard, &excl}) {
-    ASSERT_EQ(h->create_and_configure(), PEL_OK) << h->last_error;
+    ASSERT_EQ(h->create_and_configure(), PEL_OK) << h->last_error();
     ASSERT_EQ(h->activate(), PEL_OK);
   }
   World w(-3000, 4000);
@@ -784,7 +785,7 @@ TEST(radar_plugin, HaloSimulatorGuardZoneAlarmAndExclusion) {
     ASSERT_EQ(sim.input(1, &w.gt), PEL_OK);
     ASSERT_EQ(guard.input(1, &w.nav), PEL_OK);
     ASSERT_EQ(excl.input(1, &w.nav), PEL_OK);
-    ASSERT_EQ(sim.step(t), PEL_OK) << sim.last_error;
+    ASSERT_EQ(sim.step(t), PEL_OK) << sim.last_error();
     for (; consumed < sim.published.size(); ++consumed) {
       auto& p = sim.published[consumed];
       pel_radar_spokes_t m;
@@ -793,8 +794,8 @@ TEST(radar_plugin, HaloSimulatorGuardZoneAlarmAndExclusion) {
       m.spokes.data = p.spans[0].data();
       m.samples.data = p.spans[1].data();
       for (FakeHost* h : {&guard, &excl}) {
-        ASSERT_EQ(h->input(0, &m), PEL_OK) << h->last_error;
-        ASSERT_EQ(h->step(t), PEL_OK) << h->last_error;
+        ASSERT_EQ(h->input(0, &m), PEL_OK) << h->last_error();
+        ASSERT_EQ(h->step(t), PEL_OK) << h->last_error();
       }
     }
   }
@@ -826,26 +827,26 @@ TEST(radar_plugin, HaloSimulatorGuardZoneAlarmAndExclusion) {
   FakeHost bad("org.pelorus.radar_simrad.plot_extractor");
   bad.set("guard_zones", "[{name: g, range: [0, 1]}]");
   EXPECT_EQ(bad.create_and_configure(), PEL_ERR_CONFIG);
-  EXPECT_NE(bad.last_error.find("guard_zones"), std::string::npos) << bad.last_error;
-  EXPECT_NE(bad.last_error.find("unknown key 'range'"), std::string::npos) << bad.last_error;
+  EXPECT_NE(bad.last_error().find("guard_zones"), std::string::npos) << bad.last_error();
+  EXPECT_NE(bad.last_error().find("unknown key 'range'"), std::string::npos) << bad.last_error();
   FakeHost bad2("org.pelorus.radar_simrad.plot_extractor");
   bad2.set("doppler_keep", "fast");
   EXPECT_EQ(bad2.create_and_configure(), PEL_ERR_CONFIG);
   FakeHost bad3("org.pelorus.radar_simrad.driver");
   bad3.set("doppler", "both");  // a 4G has no Doppler
   EXPECT_EQ(bad3.create_and_configure(), PEL_ERR_CONFIG);
-  EXPECT_NE(bad3.last_error.find("HALO only"), std::string::npos) << bad3.last_error;
+  EXPECT_NE(bad3.last_error().find("HALO only"), std::string::npos) << bad3.last_error();
   FakeHost bad4("org.pelorus.radar_simrad.driver");
   bad4.set("radar_type", "HALO");  // no beacon discovery and no groups
   EXPECT_EQ(bad4.create_and_configure(), PEL_ERR_CONFIG);
-  EXPECT_NE(bad4.last_error.find("discover"), std::string::npos) << bad4.last_error;
+  EXPECT_NE(bad4.last_error().find("discover"), std::string::npos) << bad4.last_error();
 }
 
 TEST(radar_plugin, PlotSimulatorScansEveryPeriod) {
   FakeHost ps("org.pelorus.radar_simrad.plot_simulator");
   ps.set("p_d", 1.0);
   ps.set("clutter_per_km2", 0.0);
-  ASSERT_EQ(ps.create_and_configure(), PEL_OK) << ps.last_error;
+  ASSERT_EQ(ps.create_and_configure(), PEL_OK) << ps.last_error();
   ASSERT_EQ(ps.activate(), PEL_OK);
   World w(1000, 2000);
   w.v[1].v_north_mps = 5;
@@ -855,7 +856,7 @@ TEST(radar_plugin, PlotSimulatorScansEveryPeriod) {
     w.v[1].north_m = 1000 + 5 * t * 1e-9;
     ASSERT_EQ(ps.input(0, &w.nav), PEL_OK);
     ASSERT_EQ(ps.input(1, &w.gt), PEL_OK);
-    ASSERT_EQ(ps.step(t), PEL_OK) << ps.last_error;
+    ASSERT_EQ(ps.step(t), PEL_OK) << ps.last_error();
   }
   ASSERT_EQ(count_port(ps, 0), 10u);  // 2.8, 5.6, ..., 28.0 s
   for (auto& p : ps.published) {
@@ -874,8 +875,8 @@ TEST_F(radar_loopback, DriverDiscoversGroupsFromBeacon) {
   FakeHost h("org.pelorus.radar_simrad.driver");
   h.set("interface", "127.0.0.1");
   h.set("discover", "true");
-  ASSERT_EQ(h.create_and_configure(), PEL_OK) << h.last_error;
-  ASSERT_EQ(h.activate(), PEL_OK) << h.last_error;
+  ASSERT_EQ(h.create_and_configure(), PEL_OK) << h.last_error();
+  ASSERT_EQ(h.activate(), PEL_OK) << h.last_error();
   // The driver asks the locator group...
   std::vector<uint8_t> buf(2048);
   ssize_t n = -1;
@@ -895,9 +896,9 @@ TEST_F(radar_loopback, DriverDiscoversGroupsFromBeacon) {
   ASSERT_TRUE(send_to(tx, "236.6.7.5", 6878, rs::encode_beacon(b)));
   int64_t t = 0;
   for (int i = 0; i < 100; ++i) {
-    ASSERT_EQ(h.step(t += 10'000'000), PEL_OK) << h.last_error;
+    ASSERT_EQ(h.step(t += 10'000'000), PEL_OK) << h.last_error();
     if (std::any_of(h.logs.begin(), h.logs.end(),
-                    [](auto& l) { return l.find("found by beacon") != std::string::npos; }))
+                    [](auto& l) { return l.text.find("found by beacon") != std::string::npos; }))
       break;
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }

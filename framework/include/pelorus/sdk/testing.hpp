@@ -59,6 +59,8 @@ class FakeHost {
     };
     host_.now_ns = [](const pel_host_t* h) { return self(h)->now; };
     host_.publish = [](const pel_host_t* h, uint32_t port, const void* msg) {
+      // As the real host: a port the descriptor does not have is the plugin's error.
+      if (port >= self(h)->desc_->output_count || !msg) return PEL_ERR_INVALID_ARGUMENT;
       if (self(h)->on_publish) self(h)->on_publish(port, msg);
       return PEL_OK;
     };
@@ -85,11 +87,15 @@ class FakeHost {
   /// Graph value of a parameter, as YAML scalar text (or YAML text for yaml params).
   void set(const std::string& name, const std::string& value) { params_[name] = value; }
 
-  /// create + configure; returns the configure status (error text in last_error()).
+  /// create + configure; returns the configure status (error text in last_error()). A
+  /// refused create is PEL_ERR_CONFIG with the factory's reason as last_error().
   pel_status_t create_and_configure() {
     char err[512] = {0};
     inst_ = factory_->create(factory_, desc_->id, &host_, err, sizeof err);
-    if (!inst_) throw std::runtime_error(std::string("create failed: ") + err);
+    if (!inst_) {
+      create_error_ = err[0] ? err : "create refused without a reason";
+      return PEL_ERR_CONFIG;
+    }
     return inst_->configure(inst_);
   }
   pel_status_t activate() { return inst_->activate(inst_); }
@@ -99,7 +105,7 @@ class FakeHost {
     return inst_->step(inst_, t_ns);
   }
   pel_status_t deactivate() { return inst_->deactivate(inst_); }
-  std::string last_error() const { return inst_ ? inst_->last_error(inst_) : ""; }
+  std::string last_error() const { return inst_ ? inst_->last_error(inst_) : create_error_; }
   /// The instance's optional interface `id` (e.g. PEL_EXT_TRANSPORT), or nullptr.
   const void* extension(const char* id) const {
     return inst_ ? inst_->get_extension(inst_, id) : nullptr;
@@ -193,6 +199,7 @@ class FakeHost {
   const pel_plugin_t* inst_ = nullptr;
   pel_host_t host_{};
   std::string node_name_;
+  std::string create_error_;
   std::map<std::string, std::string> params_;
   std::deque<std::string> strings_;
   std::deque<std::vector<double>> arrays_;
