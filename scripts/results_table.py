@@ -1,7 +1,10 @@
 #!/usr/bin/env python3
 """Writes docs/results.md from the campaigns of scripts/results.sh.
 
-usage: results_table.py RESULTS_DIR OUT.md
+usage: results_table.py RESULTS_DIR OUT.md [--readme README.md]
+
+The README's block between the results markers is replaced too (default: the repository's
+README.md; tests pass their own copy).
 
 Every figure comes from a campaign's campaign.json (the eval's own statistics, 95 % Wilson
 intervals) or summary.json (per-run fields); nothing is typed by hand. Campaigns missing from
@@ -57,12 +60,15 @@ def decision_targets(runs):
         for r in runs
         if r.get("situation_type") in ("HO", "CR_GW") and r.get("first_manoeuvre_side") not in (None, "none")
     ]
+    # Rule 8(b)/(c): the first action is a course change to starboard, readily apparent;
+    # a speed reduction with it is allowed, a speed change alone is not.
     gw_sb = [
         r
         for r in gw
         if r.get("first_manoeuvre_side") == "starboard"
-        and (r.get("first_manoeuvre_speed_factor") in (None, 1, 1.0))
+        and abs(r.get("first_manoeuvre_course_offset_deg") or 0) > 0
     ]
+    gw_full = [r for r in gw_sb if r.get("first_manoeuvre_speed_factor") in (None, 1, 1.0)]
     so = [r for r in runs if r.get("situation_type") in ("CR_SO", "OT_en")]
     so_kept = [r for r in so if not r.get("stand_on_broken")]
     ot = [r["time_lost_s"] for r in runs if r.get("situation_type") == "OT_ing" and r.get("time_lost_s") is not None]
@@ -70,7 +76,10 @@ def decision_targets(runs):
     reversals = sum(1 for r in single if (r.get("side_reversals") or 0) > 0)
     out = []
     if gw:
-        out.append(f"give-way (HO, CR_GW) runs with a manoeuvre whose first action is a full-speed starboard course change: {len(gw_sb)}/{len(gw)} ({100 * len(gw_sb) / len(gw):.1f} %)")
+        out.append(
+            f"give-way (HO, CR_GW) runs with a manoeuvre whose first action is a starboard course change: "
+            f"{len(gw_sb)}/{len(gw)} ({100 * len(gw_sb) / len(gw):.1f} %; at full speed {len(gw_full)}/{len(gw)})"
+        )
     if so:
         out.append(f"stand-on (CR_SO, OT_en) kept to the Rule 17 point: {len(so_kept)}/{len(so)} ({100 * len(so_kept) / len(so):.1f} %)")
     if ot:
@@ -96,10 +105,15 @@ def tracking_line(runs):
 
 
 def main():
-    if len(sys.argv) != 3:
+    args = sys.argv[1:]
+    readme = Path(__file__).resolve().parent.parent / "README.md"
+    if len(args) == 4 and args[2] == "--readme":
+        readme = Path(args[3])
+        args = args[:2]
+    if len(args) != 2:
         print(__doc__, file=sys.stderr)
         return 2
-    root, out = Path(sys.argv[1]), Path(sys.argv[2])
+    root, out = Path(args[0]), Path(args[1])
     lines = [
         "# Measured results",
         "",
@@ -147,7 +161,6 @@ def main():
         lines.append("")
     out.parent.mkdir(parents=True, exist_ok=True)
     out.write_text("\n".join(lines) + "\n")
-    readme = Path(__file__).resolve().parent.parent / "README.md"
     if readme.exists():
         update_readme(readme, root)
     return 0
