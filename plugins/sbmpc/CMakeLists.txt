@@ -18,10 +18,10 @@ pel_add_gtest(sbmpc_chain_test
   SOURCES test/chain_test.cpp
   LIBS pelorus_sbmpc_core pelorus_obstacle_manager_core)
 
-# The plugin library through the C ABI with a fake host (fallback behaviour).
+# The plugin library through the C ABI with the SDK FakeHost (fallback behaviour).
 pel_add_gtest(sbmpc_plugin_test
   SOURCES test/plugin_test.cpp
-  LIBS pelorus::abi ${CMAKE_DL_LIBS})
+  LIBS pelorus::sdk ${CMAKE_DL_LIBS})
 if(TARGET sbmpc_plugin_test)
   add_dependencies(sbmpc_plugin_test pelorus_sbmpc)
 endif()
