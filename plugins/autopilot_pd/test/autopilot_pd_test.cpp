@@ -10,6 +10,7 @@
 #include <fstream>
 #include <iterator>
 #include <map>
+#include <pelorus/sdk/testing.hpp>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -155,86 +156,26 @@ TEST(autopilot_pd_Core, ClosedLoopCourseStepSettles) {
 
 // ---- the built module through the C ABI ------------------------------------
 
-class Module {
+// The SDK's FakeHost on the autopilot module; `params` are the graph values, applied when
+// the test configures, and every actuator command is kept.
+class Module : public pelorus::testing::FakeHost {
  public:
-  Module() {
-    lib_ = dlopen(AUTOPILOT_PD_PLUGIN, RTLD_NOW | RTLD_LOCAL);
-    if (!lib_) throw std::runtime_error(dlerror());
-    auto* e = static_cast<const pel_plugin_entry_t*>(dlsym(lib_, PEL_ENTRY_SYMBOL));
-    if (!e || e->init(nullptr) != PEL_OK) throw std::runtime_error("bad entry");
-    factory = static_cast<const pel_plugin_factory_t*>(e->get_factory(PEL_PLUGIN_FACTORY_ID));
-    for (uint32_t i = 0; i < factory->plugin_count(factory); ++i)
-      if (std::strcmp(factory->plugin_descriptor(factory, i)->id, "org.pelorus.autopilot_pd") == 0)
-        desc = factory->plugin_descriptor(factory, i);
-    if (!desc) throw std::runtime_error("plugin id not found");
-    host.struct_size = sizeof host;
-    host.abi_version = PEL_ABI_VERSION_INIT;
-    host.host_data = this;
-    host.node_name = "autopilot";
-    host.log = [](const pel_host_t* h, pel_log_level_t, const char* m) {
-      self(h)->logs.push_back(m);
+  Module()
+      : pelorus::testing::FakeHost(AUTOPILOT_PD_PLUGIN, "org.pelorus.autopilot_pd", "autopilot") {
+    desc = descriptor();
+    on_publish = [this](uint32_t, const void* m) {
+      published.push_back(*static_cast<const pel_actuator_command_t*>(m));
     };
-    host.now_ns = [](const pel_host_t* h) { return self(h)->now; };
-    host.publish = [](const pel_host_t* h, uint32_t port, const void* m) {
-      if (port != 0) return PEL_ERR_INVALID_ARGUMENT;
-      self(h)->published.push_back(*static_cast<const pel_actuator_command_t*>(m));
-      return PEL_OK;
-    };
-    host.get_param = [](const pel_host_t* h, const char* n, pel_param_value_t* o) {
-      return self(h)->get(n, o);
-    };
-    host.seed = [](const pel_host_t*) { return uint64_t{1}; };
-    host.request_stop = [](const pel_host_t*, const char*) {};
-    host.input_connected = [](const pel_host_t*, uint32_t) { return 1; };
-  }
-  ~Module() {
-    if (inst) inst->destroy(inst);
   }
   pel_status_t configure() {
-    char err[256] = {0};
-    inst = factory->create(factory, desc->id, &host, err, sizeof err);
-    if (!inst) throw std::runtime_error(err);
-    return inst->configure(inst);
+    for (const auto& [k, v] : params) set(k, v);
+    return create_and_configure();
   }
-  std::string error() const { return inst->last_error(inst); }
+  std::string error() const { return last_error(); }
 
   std::map<std::string, std::string> params;
-  std::vector<std::string> logs;
   std::vector<pel_actuator_command_t> published;
-  const pel_plugin_factory_t* factory = nullptr;
   const pel_plugin_descriptor_t* desc = nullptr;
-  const pel_plugin_t* inst = nullptr;
-  pel_host_t host{};
-  int64_t now = 0;
-
- private:
-  static Module* self(const pel_host_t* h) { return static_cast<Module*>(h->host_data); }
-  // Minimal stand-in for the host's parameter resolution (graph value or default).
-  pel_status_t get(const char* name, pel_param_value_t* out) {
-    const pel_param_descriptor_t* pd = nullptr;
-    for (uint32_t i = 0; i < desc->param_count; ++i)
-      if (std::strcmp(desc->params[i].name, name) == 0) pd = &desc->params[i];
-    if (!pd) return PEL_ERR_NOT_FOUND;
-    *out = pel_param_value_t{};
-    out->type = pd->type;
-    std::string text;
-    if (auto it = params.find(name); it != params.end())
-      text = it->second;
-    else if (pd->default_yaml)
-      text = pd->default_yaml;
-    else
-      return PEL_OK;  // is_set = 0
-    out->is_set = 1;
-    if (text.size() >= 2 && text.front() == '"') text = text.substr(1, text.size() - 2);
-    strings_.push_back(text);
-    const char* s = strings_.back().c_str();
-    out->s = s;
-    out->d = std::strtod(s, nullptr);
-    out->i = pd->type == PEL_PARAM_BOOL ? (text == "true") : std::strtoll(s, nullptr, 10);
-    return PEL_OK;
-  }
-  std::deque<std::string> strings_;
-  void* lib_ = nullptr;
 };
 
 TEST(autopilot_pd_Module, DescriptorMatchesManifest) {
@@ -288,21 +229,21 @@ TEST(autopilot_pd_Module, PublishesOneCommandPerNav) {
   m.params["vessel"] = kVessel;
   m.params["kp_psi"] = "4.0";
   ASSERT_EQ(m.configure(), PEL_OK) << m.error();
-  ASSERT_EQ(m.inst->activate(m.inst), PEL_OK);
+  ASSERT_EQ(m.activate(), PEL_OK);
   marine::VesselState s;
   s.u = 5.0;
   s.heading = marine::deg2rad(179.0);
   const pel_nav_state_t nav = nav_of(s, 100 * kMs);
   // Nav before any guidance: nothing published, noted in the log.
-  ASSERT_EQ(m.inst->on_input(m.inst, 0, &nav), PEL_OK);
-  ASSERT_EQ(m.inst->step(m.inst, 100 * kMs), PEL_OK);
+  ASSERT_EQ(m.input(0, &nav), PEL_OK);
+  ASSERT_EQ(m.step(100 * kMs), PEL_OK);
   EXPECT_TRUE(m.published.empty());
   EXPECT_FALSE(m.logs.empty());
   const pel_guidance_reference_t g = guidance(marine::deg2rad(-179.0), 5.0, 100 * kMs);
-  ASSERT_EQ(m.inst->on_input(m.inst, 1, &g), PEL_OK);
+  ASSERT_EQ(m.input(1, &g), PEL_OK);
   const pel_nav_state_t nav2 = nav_of(s, 200 * kMs);
-  ASSERT_EQ(m.inst->on_input(m.inst, 0, &nav2), PEL_OK);
-  ASSERT_EQ(m.inst->step(m.inst, 200 * kMs), PEL_OK);
+  ASSERT_EQ(m.input(0, &nav2), PEL_OK);
+  ASSERT_EQ(m.step(200 * kMs), PEL_OK);
   ASSERT_EQ(m.published.size(), 1u);
   const pel_actuator_command_t& a = m.published[0];
   EXPECT_EQ(a.header.struct_size, sizeof(pel_actuator_command_t));
@@ -312,17 +253,17 @@ TEST(autopilot_pd_Module, PublishesOneCommandPerNav) {
   EXPECT_GT(a.yaw_moment_nm, 0.0);
   EXPECT_NEAR(a.yaw_moment_nm, 4.0 * a.sway_force_n, 1e-9);
   // No new nav: a step publishes nothing more.
-  ASSERT_EQ(m.inst->step(m.inst, 300 * kMs), PEL_OK);
+  ASSERT_EQ(m.step(300 * kMs), PEL_OK);
   EXPECT_EQ(m.published.size(), 1u);
   // COLAV offsets take effect.
   const pel_colav_command_t c = offsets(marine::deg2rad(-10.0), 1.0, 300 * kMs);
-  ASSERT_EQ(m.inst->on_input(m.inst, 2, &c), PEL_OK);
+  ASSERT_EQ(m.input(2, &c), PEL_OK);
   const pel_nav_state_t nav3 = nav_of(s, 400 * kMs);
-  ASSERT_EQ(m.inst->on_input(m.inst, 0, &nav3), PEL_OK);
-  ASSERT_EQ(m.inst->step(m.inst, 400 * kMs), PEL_OK);
+  ASSERT_EQ(m.input(0, &nav3), PEL_OK);
+  ASSERT_EQ(m.step(400 * kMs), PEL_OK);
   ASSERT_EQ(m.published.size(), 2u);
   EXPECT_LT(m.published[1].yaw_moment_nm, 0.0);  // -179 - 10 = 171 deg: now to port
-  ASSERT_EQ(m.inst->deactivate(m.inst), PEL_OK);
+  ASSERT_EQ(m.deactivate(), PEL_OK);
 }
 
 }  // namespace

@@ -93,8 +93,9 @@ TEST(NmeaPluginInput, FileReplayPublishesNavAndAisInNed) {
   int64_t t = 0;
   for (; t <= 500 * kMs; t += 100 * kMs) ASSERT_EQ(n.step(t), PEL_OK) << n.error();
   EXPECT_EQ(n.out.nav.size(), 1u);
-  for (; t <= 5000 * kMs && !n.stopped; t += 100 * kMs) ASSERT_EQ(n.step(t), PEL_OK) << n.error();
-  EXPECT_TRUE(n.stopped);
+  for (; t <= 5000 * kMs && !n.stop_requested; t += 100 * kMs)
+    ASSERT_EQ(n.step(t), PEL_OK) << n.error();
+  EXPECT_TRUE(n.stop_requested);
   ASSERT_EQ(n.out.nav.size(), 3u);
   const pel_nav_state_t& m = n.out.nav.back();
   ASSERT_EQ(m.valid & (PEL_NAV_VALID_POSITION | PEL_NAV_VALID_HEADING | PEL_NAV_VALID_VELOCITY),
@@ -127,10 +128,7 @@ TEST(NmeaPluginInput, FileReplayPublishesNavAndAisInNed) {
   EXPECT_FALSE(a.flags & PEL_AIS_HAS_HEADING);  // 511 = not available
   ASSERT_EQ(n.deactivate(), PEL_OK);
   // The bad line was counted and reported, not dropped silently.
-  bool reported = false;
-  for (const auto& l : n.logs)
-    if (l.find("bad_checksum") != std::string::npos) reported = true;
-  EXPECT_TRUE(reported);
+  EXPECT_TRUE(n.logged("bad_checksum")) << n.last_log();
 }
 
 TEST(NmeaPluginInput, BadConfigurationIsAConfigError) {
@@ -161,9 +159,9 @@ TEST(NmeaPluginInput, HaloCaptureNmeaStreamReplays) {
        {"origin_lon_deg", "5.268"}});
   ASSERT_EQ(n.configure(), PEL_OK) << n.error();
   ASSERT_EQ(n.activate(), PEL_OK) << n.error();
-  for (int64_t t = 0; t <= 20000 * kMs && !n.stopped; t += 100 * kMs)
+  for (int64_t t = 0; t <= 20000 * kMs && !n.stop_requested; t += 100 * kMs)
     ASSERT_EQ(n.step(t), PEL_OK) << n.error();
-  EXPECT_TRUE(n.stopped) << "6.4 s capture should end within 20 s of replay";
+  EXPECT_TRUE(n.stop_requested) << "6.4 s capture should end within 20 s of replay";
   ASSERT_GT(n.out.nav.size(), 20u);
   const auto& m = n.out.nav.back();
   EXPECT_TRUE(m.valid & PEL_NAV_VALID_POSITION);  // from GLL
@@ -173,10 +171,7 @@ TEST(NmeaPluginInput, HaloCaptureNmeaStreamReplays) {
   ASSERT_FALSE(n.out.ais.empty());
   EXPECT_FALSE(n.out.ais.back().empty());
   ASSERT_EQ(n.deactivate(), PEL_OK);
-  bool clean = false;
-  for (const auto& l : n.logs)
-    if (l.find(" 0 rejected") != std::string::npos) clean = true;
-  EXPECT_TRUE(clean) << (n.logs.empty() ? "" : n.logs.back());
+  EXPECT_TRUE(n.logged(" 0 rejected")) << n.last_log();
 }
 
 namespace {

@@ -72,8 +72,9 @@ class FakeHost {
       self(h)->stop_reason = reason ? reason : "";
       self(h)->stop_requested = true;
     };
-    host_.input_connected = [](const pel_host_t* h, uint32_t) {
-      return self(h)->inputs_connected ? 1 : 0;
+    host_.input_connected = [](const pel_host_t* h, uint32_t port) {
+      const FakeHost* f = self(h);
+      return (f->connected ? f->connected(port) : f->inputs_connected) ? 1 : 0;
     };
     host_.get_extension = [](const pel_host_t*, const char*) -> const void* { return nullptr; };
   }
@@ -127,7 +128,8 @@ class FakeHost {
   uint64_t seed_value = 42;
   bool stop_requested = false;
   std::string stop_reason;
-  bool inputs_connected = true;
+  bool inputs_connected = true;                  // what input_connected() answers for every port...
+  std::function<bool(uint32_t port)> connected;  // ...unless this answers per port
 
  private:
   static FakeHost* self(const pel_host_t* h) { return static_cast<FakeHost*>(h->host_data); }
