@@ -8,7 +8,7 @@ set(_np ${CMAKE_CURRENT_SOURCE_DIR})
 add_library(pelorus_nmea_plugin_core STATIC
   src/state.cpp src/fusion.cpp src/sources.cpp src/pcap_udp.cpp)
 target_include_directories(pelorus_nmea_plugin_core PUBLIC ${_np}/src)
-target_link_libraries(pelorus_nmea_plugin_core PUBLIC pelorus_nmea0183 pelorus::abi)
+target_link_libraries(pelorus_nmea_plugin_core PUBLIC pelorus_nmea0183 pelorus::abi pelorus::marine)
 target_compile_options(pelorus_nmea_plugin_core PRIVATE ${PELORUS_WARNINGS})
 
 pel_add_plugin(nmea

@@ -9,12 +9,6 @@ namespace pelorus::nmea_plugin {
 
 using namespace pelorus::nmea;
 
-double wrap_pi(double a) {
-  double w = std::fmod(a + kPi, 2.0 * kPi);
-  if (w < 0) w += 2.0 * kPi;
-  return w - kPi;
-}
-
 bool OwnShip::update(const NavSentence& s, int64_t now) {
   bool changed = false;
   std::visit(

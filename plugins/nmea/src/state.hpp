@@ -11,6 +11,7 @@
 #include <optional>
 #include <vector>
 
+#include "pelorus/marine/angles.hpp"
 #include "pelorus/nmea/ais.hpp"
 #include "pelorus/nmea/geo.hpp"
 #include "pelorus/nmea/nav.hpp"
@@ -18,10 +19,11 @@
 namespace pelorus::nmea_plugin {
 
 constexpr double kKnot = 1852.0 / 3600.0;  // m/s per knot
-constexpr double kPi = 3.14159265358979323846;
-
-// Wraps to [-pi, pi) as NavState requires.
-double wrap_pi(double a);
+using marine::kPi;
+// NavState angles are in [-pi, pi): the one wrap of the tree (libs/marine/angles.hpp).
+inline double wrap_pi(double a) {
+  return marine::wrap_to_pi(a);
+}
 
 struct NavOptions {
   bool use_magnetic_heading = false;  // HDG/HDM only if no true heading source

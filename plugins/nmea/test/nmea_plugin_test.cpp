@@ -24,7 +24,7 @@ using namespace pelorus::nmea_plugin;
 namespace {
 
 const std::string kPlugin = std::string(PELORUS_PLUGIN_DIR) + "/pelorus_nmea.so";
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
+constexpr double kDeg = pelorus::marine::deg2rad(1.0);
 constexpr int64_t kMs = 1000000;
 
 fs::path temp_dir() {

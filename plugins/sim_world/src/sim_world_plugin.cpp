@@ -14,6 +14,7 @@
 #include <optional>
 #include <pelorus/sdk/plugin.hpp>
 
+#include "pelorus/marine/angles.hpp"
 #include "pelorus/scenario/loader.hpp"
 #include "world.hpp"
 
@@ -89,7 +90,7 @@ class SimWorldNode : public Node {
     cfg.seed = seed();
     cfg.own_vessel_file = param_string("own_vessel");
     cfg.default_own_vessel_file = param_string("default_own_vessel");
-    constexpr double kDeg = 3.14159265358979323846 / 180.0;
+    constexpr double kDeg = marine::deg2rad(1.0);
     cfg.perturb.seed = uint64_t(param_int("perturb_seed"));
     cfg.perturb.geometry = param_bool("perturb_geometry");
     cfg.perturb.bounds.cross_track_m = param_double("perturb_cross_track_m");
