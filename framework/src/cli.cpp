@@ -15,6 +15,7 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <string>
@@ -214,31 +215,34 @@ bool take(int& i, int argc, char** argv, std::string& out) {
   return true;
 }
 
-int cmd_run(int argc, char** argv, bool validate_only) {
-  Common c;
-  RunOptions opt;
-  std::string config;
+void print_run_usage(bool validate_only) {
+  std::cout << (validate_only ? "usage: pelorus validate CONFIG [--set node.param=value]... "
+                                "[--plugin-path DIR]...\n"
+                              : "usage: pelorus run CONFIG [--duration S] [--clock sim|wall] "
+                                "[--realtime-factor X]\n"
+                                "                   [--seed N] [--record FILE | --no-record] "
+                                "[--record-exclude TOPIC_GLOB]...\n"
+                                "                   [--set node.param=value]...\n"
+                                "                   [--process NAME [--peer-timeout S]]\n"
+                                "                   [--foxglove-ws [HOST:]PORT]\n"
+                                "                   [--plugin-path DIR]... [--log-level LEVEL]\n"
+                                "  --process NAME  run only the nodes placed in process NAME of a "
+                                "graph with\n"
+                                "                  'processes:'; the other processes run the other "
+                                "parts\n"
+                                "  --foxglove-ws [HOST:]PORT  serve the Foxglove views live "
+                                "(foxglove.websocket.v1;\n"
+                                "                  HOST 127.0.0.1 unless given)\n");
+}
+
+// The options of `pelorus run` / `validate`. Returns an exit code when the command must end
+// here (--help, a usage error), nothing when it goes on.
+std::optional<int> parse_run_args(int argc, char** argv, bool validate_only, Common& c,
+                                  RunOptions& opt, std::string& config) {
   for (int i = 0; i < argc; ++i) {
     std::string a = argv[i], v;
     if (a == "--help" || a == "-h") {
-      std::cout << (validate_only
-                        ? "usage: pelorus validate CONFIG [--set node.param=value]... "
-                          "[--plugin-path DIR]...\n"
-                        : "usage: pelorus run CONFIG [--duration S] [--clock sim|wall] "
-                          "[--realtime-factor X]\n"
-                          "                   [--seed N] [--record FILE | --no-record] "
-                          "[--record-exclude TOPIC_GLOB]...\n"
-                          "                   [--set node.param=value]...\n"
-                          "                   [--process NAME [--peer-timeout S]]\n"
-                          "                   [--foxglove-ws [HOST:]PORT]\n"
-                          "                   [--plugin-path DIR]... [--log-level LEVEL]\n"
-                          "  --process NAME  run only the nodes placed in process NAME of a "
-                          "graph with\n"
-                          "                  'processes:'; the other processes run the other "
-                          "parts\n"
-                          "  --foxglove-ws [HOST:]PORT  serve the Foxglove views live "
-                          "(foxglove.websocket.v1;\n"
-                          "                  HOST 127.0.0.1 unless given)\n");
+      print_run_usage(validate_only);
       return 0;
     }
     auto num = [&](double& d, double max = 1e300) {
@@ -315,6 +319,28 @@ int cmd_run(int argc, char** argv, bool validate_only) {
       return kExitUsage;
     }
   }
+  return std::nullopt;
+}
+
+void print_valid(const std::string& config, const Graph& graph) {
+  std::cout << config << ": valid (" << graph.nodes.size() << " nodes, " << graph.connections.size()
+            << " connections";
+  if (!graph.processes.empty()) {
+    std::cout << "; processes:";
+    for (size_t p = 0; p < graph.processes.size(); ++p) {
+      size_t k = 0;
+      for (const auto& n : graph.nodes) k += n.process == p;
+      std::cout << (p ? ", " : " ") << graph.processes[p] << " (" << k << " nodes)";
+    }
+  }
+  std::cout << ")\n";
+}
+
+int cmd_run(int argc, char** argv, bool validate_only) {
+  Common c;
+  RunOptions opt;
+  std::string config;
+  if (auto rc = parse_run_args(argc, argv, validate_only, c, opt, config)) return *rc;
   if (config.empty()) config = "configs/default.yaml";
   setup_logging(c.log_level);
   PluginRegistry reg;
@@ -322,17 +348,7 @@ int cmd_run(int argc, char** argv, bool validate_only) {
   int rc = prepare(config, c, reg, graph);
   if (rc != kExitOk) return rc;
   if (validate_only) {
-    std::cout << config << ": valid (" << graph.nodes.size() << " nodes, "
-              << graph.connections.size() << " connections";
-    if (!graph.processes.empty()) {
-      std::cout << "; processes:";
-      for (size_t p = 0; p < graph.processes.size(); ++p) {
-        size_t k = 0;
-        for (const auto& n : graph.nodes) k += n.process == p;
-        std::cout << (p ? ", " : " ") << graph.processes[p] << " (" << k << " nodes)";
-      }
-    }
-    std::cout << ")\n";
+    print_valid(config, graph);
     return kExitOk;
   }
   return run_graph(graph, opt);
