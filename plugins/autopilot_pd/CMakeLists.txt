@@ -6,7 +6,7 @@ target_link_libraries(pelorus_autopilot_pd_core PUBLIC pelorus::marine pelorus::
 target_compile_options(pelorus_autopilot_pd_core PRIVATE ${PELORUS_WARNINGS})
 
 pel_add_plugin(autopilot_pd
-  SOURCES src/autopilot_pd_plugin.cpp
+  SOURCES src/plugin.cpp
   MANIFEST ${CMAKE_CURRENT_SOURCE_DIR}/autopilot_pd.plugin.yaml
   LIBS pelorus_autopilot_pd_core)
 

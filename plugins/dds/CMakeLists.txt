@@ -17,7 +17,7 @@ target_compile_options(pelorus_dds_names PRIVATE ${PELORUS_WARNINGS})
 set_target_properties(pelorus_dds_names PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 pel_add_plugin(dds
-  SOURCES src/dds_plugin.cpp src/dds_transport.cpp
+  SOURCES src/plugin.cpp src/dds_transport.cpp
   MANIFEST ${CMAKE_CURRENT_SOURCE_DIR}/dds.plugin.yaml
   LIBS pelorus_dds_names fastrtps fastcdr)
 

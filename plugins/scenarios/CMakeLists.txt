@@ -8,7 +8,7 @@ target_link_libraries(pelorus_scenarios_core PUBLIC pelorus::scenario pelorus::m
 target_compile_options(pelorus_scenarios_core PRIVATE ${PELORUS_WARNINGS})
 
 pel_add_plugin(scenarios
-  SOURCES src/scenarios_plugin.cpp
+  SOURCES src/plugin.cpp
   MANIFEST ${CMAKE_CURRENT_SOURCE_DIR}/scenarios.plugin.yaml
   LIBS pelorus_scenarios_core)
 

@@ -7,7 +7,7 @@ target_link_libraries(pelorus_sim_world_core PUBLIC pelorus::scenario pelorus::m
 target_compile_options(pelorus_sim_world_core PRIVATE ${PELORUS_WARNINGS})
 
 pel_add_plugin(sim_world
-  SOURCES src/sim_world_plugin.cpp
+  SOURCES src/plugin.cpp
   MANIFEST ${CMAKE_CURRENT_SOURCE_DIR}/sim_world.plugin.yaml
   LIBS pelorus_sim_world_core)
 
