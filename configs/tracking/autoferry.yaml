@@ -14,7 +14,7 @@
 # no land echoes; a clutter map lost leave-one-out: it turned bursts into tracks); the
 # measurement noise is the radar's declared error model (source section), read from each plot.
 tracker:
-  process_noise: 0.164628          # search: (0.41 m/s^2)^2, manoeuvring leisure craft + antenna offset
+  process_noise: 0.527682          # search: (0.73 m/s^2)^2, manoeuvring leisure craft + antenna offset
   use_plot_sigmas: true            # sigma_range/bearing of each plot (the source's error model)
   sigma_cartesian_m: 0.0
   detection_probability: 0.9       # prior of the online estimate
@@ -22,21 +22,27 @@ tracker:
   gate_probability: 0.99
   clutter_model: nonparametric
   clutter_map: false
-  survival_probability: 0.96372    # search; per markov_interval_s
+  survival_probability: 0.9        # search; per markov_interval_s
   markov_interval_s: 2.8
   visibility_model: true           # occlusions behind boats and the quay (IPDA Markov chain two)
-  visibility_loss_probability: 0.108042       # search
-  visibility_recovery_probability: 0.477599   # search
-  initial_existence: 0.0638901     # search
+  visibility_loss_probability: 0.005          # search
+  visibility_recovery_probability: 0.592604   # search
+  initial_existence: 0.0620666     # search
   termination_grace_scans: 1
-  max_speed_mps: 7.01148           # search; sigma_v = v_max / sqrt(3) = 4.0 m/s
+  # Re-initiation (plugins/ipda/README.md, eq. 12): a confirmed track lost to an occlusion or a
+  # merged echo is kept predicted for 30 s (the longest shadow behind a boat or quay seen in
+  # this harbour is ~15 s); a track confirmed in its gate takes its ID, and a plot in its gate
+  # starts a track at reinit_existence instead of initial_existence.
+  reinit_window_s: 30
+  reinit_existence: 0.389273       # search
+  max_speed_mps: 8.97908           # search; sigma_v = v_max / sqrt(3) = 5.2 m/s
   confirm_threshold: 0.95          # P_C, Table II
   terminate_threshold: 0.1         # P_T, Table II
 source:
   # The radar's error model as declared on every plot (the dataset states none; search).
   # Trackers that read the plots' covariance or sigmas use it.
-  sigma_range_m: 0.609878
-  sigma_bearing_deg: 0.374216
+  sigma_range_m: 0.740684
+  sigma_bearing_deg: 0.61449
   sensor_id: 2
 scoring:
   gospa_c: 20

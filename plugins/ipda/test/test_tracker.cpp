@@ -185,6 +185,86 @@ TEST(ipda_tracker, ReappearingTargetGetsANewId) {
   EXPECT_GT(second, first);
 }
 
+// Re-initiation: a target hidden long enough for its track to be deleted (P_T), then seen again
+// on its course (eq. 12). Returns the confirmed IDs in order of appearance, the scans from the
+// reappearance to the first confirmation, and whether any message carried one ID as both
+// CONFIRMED and TERMINATED.
+namespace {
+struct Reappearance {
+  std::vector<uint64_t> ids;
+  int scans_to_reconfirm = -1;
+  bool id_both_in_one_message = false;
+};
+Reappearance reappear(double window_s, double reinit_existence, double hidden_s,
+                      double offset_east_m) {
+  TrackerParams p = base_params();
+  // A small r0 (with the grace scans it needs) so that confirming takes several plots.
+  p.initial_existence = 0.01;
+  p.termination_grace_scans = 3;
+  p.reinit_window_s = window_s;
+  p.reinit_existence = reinit_existence;
+  Tracker tr(p);
+  Reappearance out;
+  const double T = 1.5;
+  const int hidden = static_cast<int>(std::lround(hidden_s / T));
+  bool terminated = false;
+  std::set<uint64_t> alive;  // confirmed in the previous scan
+  for (int k = 0; k < 20 + hidden + 20; ++k) {
+    const bool visible = k < 20 || k >= 20 + hidden;
+    std::vector<Plot> plots;
+    const double east = 100.0 + 4.0 * T * k + (k >= 20 ? offset_east_m : 0.0);
+    if (visible) plots.push_back(plot_at(700.0, east));
+    const ScanResult r = tr.process(scan_at(T * k, plots));
+    for (const auto& t : r.terminated) {
+      terminated = true;
+      if (find_id(r.confirmed, t.id)) out.id_both_in_one_message = true;
+    }
+    std::set<uint64_t> now;
+    for (const auto& t : r.confirmed) {
+      now.insert(t.id);
+      if (!alive.count(t.id)) out.ids.push_back(t.id);  // a (re)confirmation
+      if (k >= 20 + hidden && out.scans_to_reconfirm < 0 && terminated)
+        out.scans_to_reconfirm = k - (20 + hidden);
+    }
+    alive = std::move(now);
+  }
+  EXPECT_TRUE(terminated) << "the occlusion must outlast the track";
+  return out;
+}
+}  // namespace
+
+TEST(ipda_tracker, ReinitiationGivesAReappearingTargetItsLostId) {
+  const Reappearance off = reappear(0.0, 0.0, 15.0, 0.0);
+  ASSERT_EQ(off.ids.size(), 2u);  // without it: a new ID (a track break)
+  const Reappearance on = reappear(30.0, 0.0, 15.0, 0.0);
+  ASSERT_EQ(on.ids.size(), 2u);     // TERMINATED, then CONFIRMED again ...
+  EXPECT_EQ(on.ids[0], on.ids[1]);  // ... with the same ID
+  EXPECT_FALSE(on.id_both_in_one_message);
+  // The same initial existence: re-use changes the ID, not when the track confirms.
+  EXPECT_EQ(on.scans_to_reconfirm, off.scans_to_reconfirm);
+}
+
+TEST(ipda_tracker, ReinitiationExistenceConfirmsAReappearingTargetSooner) {
+  const Reappearance plain = reappear(30.0, 0.0, 15.0, 0.0);
+  const Reappearance seeded = reappear(30.0, 0.6, 15.0, 0.0);
+  ASSERT_GE(plain.scans_to_reconfirm, 0);
+  ASSERT_GE(seeded.scans_to_reconfirm, 0);
+  EXPECT_LT(seeded.scans_to_reconfirm, plain.scans_to_reconfirm);
+  ASSERT_EQ(seeded.ids.size(), 2u);
+  EXPECT_EQ(seeded.ids[0], seeded.ids[1]);
+}
+
+TEST(ipda_tracker, ReinitiationDoesNotReuseAnIdOutsideItsGateOrWindow) {
+  // 400 m off the predicted position: another vessel, not the lost one.
+  const Reappearance far = reappear(30.0, 0.6, 15.0, 400.0);
+  ASSERT_EQ(far.ids.size(), 2u);
+  EXPECT_NE(far.ids[0], far.ids[1]);
+  // Hidden for longer than the window: the lost track is forgotten.
+  const Reappearance late = reappear(10.0, 0.6, 30.0, 0.0);
+  ASSERT_EQ(late.ids.size(), 2u);
+  EXPECT_NE(late.ids[0], late.ids[1]);
+}
+
 TEST(ipda_tracker, BadPlotsAreRejectedWithAReasonAndTheRestIsUsed) {
   Tracker tr(base_params());
   Plot nan_plot = plot_at(100.0, 100.0);
@@ -249,6 +329,14 @@ TEST(ipda_tracker, InvalidParametersThrowNamingTheField) {
   p.terminate_threshold = 0.5;
   p.confirm_threshold = 0.5;
   EXPECT_THROW(Tracker{p}, std::invalid_argument);
+  p = base_params();
+  p.reinit_existence = 0.95;  // a single plot in a lost gate would confirm
+  try {
+    Tracker tr(p);
+    FAIL() << "expected an exception";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("reinit_existence"), std::string::npos);
+  }
   TrackerParams q;
   EXPECT_NE(set_tracker_param(q, "gate_probability", "nan"), "");
   EXPECT_NE(set_tracker_param(q, "clutter_model", "magic"), "");

@@ -132,6 +132,16 @@ const std::vector<Entry>& entries() {
         "initial_existence survive the weak first update of a single-point track)",
         nullptr},
        {&P::termination_grace_scans}},
+      {{"reinit_window_s", ParamType::kDouble, "0.0", 0.0, 1e6, "s",
+        "a confirmed track deleted by P_T or coasting is kept predicted this long; a new track "
+        "confirmed inside its gate takes its ID (0 = off: every track a new ID)",
+        nullptr},
+       {&P::reinit_window_s}},
+      {{"reinit_existence", ParamType::kDouble, "0.0", 0.0, 0.99, "",
+        "with reinit_window_s: initial existence of a track started inside a lost track's gate "
+        "(0 = initial_existence; the larger of the two is used)",
+        nullptr},
+       {&P::reinit_existence}},
       {{"merge_threshold", ParamType::kDouble, "7.78", 0.0, 1000.0, "",
         "merge two tracks if their state difference has Mahalanobis^2 below this (4 dof, 0 = "
         "off)",
@@ -247,6 +257,9 @@ std::string validate_tracker_params(const TrackerParams& p) {
   }
   if (p.terminate_threshold >= p.confirm_threshold) {
     return "terminate_threshold must be below confirm_threshold";
+  }
+  if (p.reinit_existence >= p.confirm_threshold) {
+    return "reinit_existence must be below confirm_threshold (a single plot confirms nothing)";
   }
   if (p.initial_existence >= p.confirm_threshold) {
     return "initial_existence must be below confirm_threshold (a single plot confirms nothing)";

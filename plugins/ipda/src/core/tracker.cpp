@@ -122,6 +122,22 @@ Tracker::Tracker(const TrackerParams& params) : params_(params) {
   }
 }
 
+int Tracker::lost_gate(const Vec2& z, const Mat2& R) const {
+  int best = -1;
+  double best_d2 = gamma_;
+  for (size_t k = 0; k < lost_.size(); ++k) {
+    const Track& l = lost_[k].track;
+    const Vec2 d = z - H_ * l.x;
+    const Mat2 S = H_ * l.P * H_.transpose() + R;
+    const double d2 = d.dot(S.inverse() * d);
+    if (d2 <= best_d2) {
+      best_d2 = d2;
+      best = static_cast<int>(k);
+    }
+  }
+  return best;
+}
+
 double Tracker::detection_probability() const {
   if (!params_.detection_probability_online) return params_.detection_probability;
   // Below a thousandth of a track-scan of evidence the ratio is noise: keep the prior.
@@ -296,6 +312,19 @@ ScanResult Tracker::process(const Scan& scan) {
 
   // 2. Predict.
   for (Track& t : tracks_) predict(t, dt);
+  if (!lost_.empty()) {
+    const double window_ns = params_.reinit_window_s * 1e9;
+    std::erase_if(
+        lost_, [&](const Lost& l) { return static_cast<double>(now - l.deleted_ns) > window_ns; });
+    if (dt > 0.0) {
+      const Mat4 F = ncv_transition(dt);
+      const Mat4 Q = ncv_process_noise(dt, params_.process_noise);
+      for (Lost& l : lost_) {
+        l.track.x = F * l.track.x;
+        l.track.P = F * l.track.P * F.transpose() + Q;
+      }
+    }
+  }
 
   // 3. Gate and update every track independently (parallel IPDAs).
   double max_sr = params_.sigma_range_m, max_sb = sigma_bearing_rad_;
@@ -367,22 +396,41 @@ ScanResult Tracker::process(const Scan& scan) {
   {
     std::vector<Track> kept;
     kept.reserve(tracks_.size());
+    // Lost from this scan on; eligible for re-use from the next scan (one message never
+    // carries an ID both TERMINATED and CONFIRMED).
+    std::vector<Lost> newly_lost;
     for (Track& t : tracks_) {
       const bool coasted = params_.max_coast_s > 0.0 &&
                            static_cast<double>(now - t.last_update_ns) * 1e-9 > params_.max_coast_s;
       ++t.updates;
       const bool grace = !t.confirmed && t.updates <= params_.termination_grace_scans;
       if ((t.existence() < params_.terminate_threshold && !grace) || coasted) {
-        if (t.confirmed) out.terminated.push_back(estimate(t, TrackStatus::kTerminated));
+        if (t.confirmed) {
+          out.terminated.push_back(estimate(t, TrackStatus::kTerminated));
+          if (params_.reinit_window_s > 0.0) newly_lost.push_back({t, now});
+        }
         continue;
       }
       if (!t.confirmed && t.existence() >= params_.confirm_threshold) {
         t.confirmed = true;
         t.confirmed_ns = now;
+        // A target seen again where a confirmed track was lost keeps that track's ID.
+        if (!lost_.empty()) {
+          const int k = lost_gate(H_ * t.x, H_ * t.P * H_.transpose());
+          if (k >= 0) {
+            const Track& l = lost_[static_cast<size_t>(k)].track;
+            t.id = l.id;
+            t.first_ns = l.first_ns;
+            t.confirmed_ns = l.confirmed_ns;
+            lost_.erase(lost_.begin() + k);
+            ++out.tracks_reinitiated;
+          }
+        }
       }
       kept.push_back(std::move(t));
     }
     tracks_ = std::move(kept);
+    for (Lost& l : newly_lost) lost_.push_back(std::move(l));
   }
 
   // 5. Merge duplicates: two tracks whose states are statistically the same.
@@ -508,6 +556,9 @@ ScanResult Tracker::process(const Scan& scan) {
         const double b = params_.birth_density;
         r0 = pd * b / (lambda[i] + pd * b);
         r0 = std::min(r0, 0.5 * (params_.confirm_threshold + params_.initial_existence));
+      }
+      if (params_.reinit_existence > r0 && !lost_.empty() && lost_gate(z, R) >= 0) {
+        r0 = params_.reinit_existence;
       }
       t.p_visible = r0;
       t.p_invisible = 0.0;

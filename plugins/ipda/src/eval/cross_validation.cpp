@@ -30,6 +30,7 @@ const std::vector<SearchDim>& known_dims() {
       {"visibility_recovery_probability", 0.05, 0.9, false},
       {"initial_existence", 0.01, 0.5, true},
       {"max_speed_mps", 1.0, 15.0, false},
+      {"reinit_existence", 0.01, 0.9, true},
   };
   return k;
 }
@@ -108,6 +109,7 @@ std::vector<SearchDim> default_search_space(const TrackerParams& p) {
     if (n == "detection_probability" && p.detection_probability_online) continue;
     if (n == "clutter_density" && (p.clutter_model != "parametric" || p.clutter_map)) continue;
     if (n.rfind("visibility_", 0) == 0 && !p.visibility_model) continue;
+    if (n == "reinit_existence" && !(p.reinit_window_s > 0.0)) continue;
     out.push_back(d);
   }
   return out;

@@ -63,7 +63,15 @@ struct TrackerParams {
   double terminate_threshold = 0.1;    // P_T
   double max_coast_s = 0.0;            // 0 = off
   double termination_grace_scans = 0;  // new tracks skip the P_T test this many scans
-  double merge_threshold = 7.78;       // chi^2_4 gate; 0 = no merging
+  // Re-initiation after a loss (occlusion, merged echoes): a confirmed track deleted by P_T or
+  // coasting stays "lost" for reinit_window_s, its state predicted (NCV, NED of the graph
+  // origin); a track confirmed inside a lost track's gate (P_G, position) takes the lost ID,
+  // so a target that reappears keeps the ID consumers know. 0 = off (a new ID every time).
+  double reinit_window_s = 0.0;
+  // A plot inside a lost track's gate starts a track at max(initial_existence, this): the
+  // loss itself is evidence that a target is near there. 0 = initial_existence.
+  double reinit_existence = 0.0;
+  double merge_threshold = 7.78;  // chi^2_4 gate; 0 = no merging
   double merge_max_distance_m = 30.0;
   double merge_distance_m = 10.0;     // also merge if this close ...
   double merge_speed_diff_mps = 1.5;  // ... and velocities differ by less (0 = off)

@@ -64,6 +64,7 @@ struct ScanResult {
   size_t plots_used = 0;  // valid plots
   size_t tracks_started = 0;
   size_t tracks_merged = 0;
+  size_t tracks_reinitiated = 0;       // confirmed this scan with the ID of a lost track
   double detection_probability = 0.0;  // P_D used in this scan (the online estimate if on)
 };
 
@@ -148,6 +149,16 @@ class Tracker {
   bool have_time_ = false;
   int64_t last_ns_ = 0;
   std::unique_ptr<ClutterMap> map_;
+  // Confirmed tracks deleted by P_T or coasting in the last reinit_window_s (state predicted,
+  // existence unused); deleted_ns = scan of deletion.
+  struct Lost {
+    Track track;
+    int64_t deleted_ns;
+  };
+  std::vector<Lost> lost_;
+  // Index into lost_ of the lost track whose gate holds position z (with extra covariance R),
+  // closest in Mahalanobis distance, or -1.
+  int lost_gate(const Vec2& z, const Mat2& R) const;
   // Online P_D: forgotten sums over confirmed tracks of P(exists, detected in gate | data)
   // and P(exists, visible | data); their ratio is P_D P_G. Both start with the prior's
   // pseudo-counts.
