@@ -211,6 +211,19 @@ plugins:
         min: 0
         max: 10
         description: a preliminary track is exempt from the P_T test for its first N scans (lets a small initial_existence survive the weak first update of a single-point track)
+      - name: reinit_window_s
+        type: double
+        default: 0
+        min: 0
+        max: 1000000
+        unit: s
+        description: "a confirmed track deleted by P_T or coasting is kept predicted this long; a new track confirmed inside its gate takes its ID (0 = off: every track a new ID)"
+      - name: reinit_existence
+        type: double
+        default: 0
+        min: 0
+        max: 0.99
+        description: "with reinit_window_s: initial existence of a track started inside a lost track's gate (0 = initial_existence; the larger of the two is used)"
       - name: merge_threshold
         type: double
         default: 7.78
