@@ -4,6 +4,9 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace pelorus::radar_simrad {
 namespace {
@@ -242,11 +245,57 @@ std::optional<Reject> decode_spoke_frame(std::span<const uint8_t> d, HeaderVaria
   return std::nullopt;
 }
 
-void unpack_samples(const uint8_t* packed, uint8_t* out, uint8_t scale) {
-  for (size_t i = 0; i < kSpokeDataLen; ++i) {
-    out[2 * i] = uint8_t((packed[i] & 0x0F) * scale);
-    out[2 * i + 1] = uint8_t((packed[i] >> 4) * scale);
+namespace {
+
+// 1024 levels (clamped to 15) -> 512 bytes, low nibble first. The samples and the datagram never
+// overlap; saying so (restrict) and a fixed trip count let the compiler vectorise the loop.
+void pack_samples(const uint8_t* __restrict in, uint8_t* __restrict out) {
+  for (size_t k = 0; k < kSpokeDataLen; ++k) {
+    const uint8_t lo = in[2 * k] < 15 ? in[2 * k] : 15;
+    const uint8_t hi = in[2 * k + 1] < 15 ? in[2 * k + 1] : 15;
+    out[k] = uint8_t(lo | (hi << 4));
   }
+}
+
+}  // namespace
+
+void unpack_samples(const uint8_t* packed, uint8_t* out, uint8_t scale) {
+  // One table look-up per byte (both nibbles) instead of two multiplies: every simulated and
+  // replayed spoke passes through here (~730 spokes per simulated second).
+  struct Pairs {
+    uint16_t v[256];
+    explicit Pairs(uint8_t scale) {
+      for (int b = 0; b < 256; ++b) {
+        const uint8_t two[2] = {uint8_t((b & 0x0F) * scale), uint8_t((b >> 4) * scale)};
+        std::memcpy(&v[b], two, 2);
+      }
+    }
+  };
+  auto run = [&](const uint16_t* pair) {
+    for (size_t i = 0; i < kSpokeDataLen; ++i) std::memcpy(out + 2 * i, &pair[packed[i]], 2);
+  };
+  if (scale == 17) {  // the RadarSpokes scale (level x 17); other scales build their table
+#if defined(__SSE2__)
+    // level x 17 == level | level << 4 for a 4-bit level: split, interleave, duplicate nibbles.
+    const __m128i low = _mm_set1_epi8(0x0F);
+    for (size_t i = 0; i < kSpokeDataLen; i += 16) {
+      const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(packed + i));
+      const __m128i lo = _mm_and_si128(v, low);
+      const __m128i hi = _mm_and_si128(_mm_srli_epi16(v, 4), low);
+      __m128i a = _mm_unpacklo_epi8(lo, hi), b = _mm_unpackhi_epi8(lo, hi);
+      a = _mm_or_si128(a, _mm_slli_epi16(a, 4));
+      b = _mm_or_si128(b, _mm_slli_epi16(b, 4));
+      _mm_storeu_si128(reinterpret_cast<__m128i*>(out + 2 * i), a);
+      _mm_storeu_si128(reinterpret_cast<__m128i*>(out + 2 * i + 16), b);
+    }
+    return;
+#endif
+    static const Pairs by17(17);
+    run(by17.v);
+    return;
+  }
+  const Pairs other(scale);
+  run(other.v);
 }
 
 void unpack_spoke(const Spoke& s, uint8_t* out, uint8_t scale) {
@@ -298,11 +347,7 @@ void encode_halo_spoke_frame(std::span<const SpokeIn> spokes, uint8_t sample_bit
     if (wide) {
       std::memcpy(data, s.samples, kSpokeDataLen8);
     } else {
-      for (size_t k = 0; k < kSpokeDataLen; ++k) {
-        uint8_t lo = std::min<uint8_t>(s.samples[2 * k], 15);
-        uint8_t hi = std::min<uint8_t>(s.samples[2 * k + 1], 15);
-        data[k] = uint8_t(lo | (hi << 4));
-      }
+      pack_samples(s.samples, data);
     }
   }
 }
@@ -336,14 +381,7 @@ void encode_spoke_frame(std::span<const SpokeIn> spokes, HeaderVariant variant,
       put16(h + 14, s.scan_number);
       put32(h + 16, 0xFFFFFFFFu);
     }
-    uint8_t* data = h + kSpokeHeaderLen;
-    if (s.samples) {
-      for (size_t k = 0; k < kSpokeDataLen; ++k) {
-        uint8_t lo = std::min<uint8_t>(s.samples[2 * k], 15);
-        uint8_t hi = std::min<uint8_t>(s.samples[2 * k + 1], 15);
-        data[k] = uint8_t(lo | (hi << 4));
-      }
-    }
+    if (s.samples) pack_samples(s.samples, h + kSpokeHeaderLen);
   }
 }
 

@@ -2,8 +2,35 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace pelorus::radar_simrad {
+
+namespace {
+
+// First index in [i, n) whose sample is >= thr, or n. Nearly every cell of a spoke is below the
+// detection floor, so the scan runs 16 cells at a time where SSE2 is there.
+uint32_t next_at_least(const uint8_t* x, uint32_t i, uint32_t n, int thr) {
+  if (thr <= 0) return i;
+  if (thr > 255) return n;
+#if defined(__SSE2__)
+  const __m128i t = _mm_set1_epi8(char(uint8_t(thr)));
+  for (; i + 16 <= n; i += 16) {
+    const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(x + i));
+    // max(v, t) == v  <=>  v >= t (unsigned)
+    const int m = _mm_movemask_epi8(_mm_cmpeq_epi8(_mm_max_epu8(v, t), v));
+    if (m) return i + uint32_t(__builtin_ctz(unsigned(m)));
+  }
+#endif
+  for (; i < n; ++i)
+    if (x[i] >= thr) return i;
+  return n;
+}
+
+}  // namespace
 
 PlotExtractor::PlotExtractor(ExtractorConfig cfg, uint32_t spokes_per_rev)
     : cfg_(std::move(cfg)), n_spokes_(std::max<uint32_t>(1, spokes_per_rev)) {
@@ -51,14 +78,27 @@ void PlotExtractor::detect(const SpokeData& s) {
   const int thr = cfg_.threshold;
   const int G = std::max(cfg_.cfar_guard, int(std::lround(cfg_.cfar_guard_m / cell)));
   const int T = std::max(cfg_.cfar_train, int(std::lround(cfg_.cfar_train_m / cell)));
-  if (cfg_.detector == ExtractorConfig::Detector::kCaCfar) {
+  // Cheap test first: most cells are below the floor, and CFAR can only raise the bar.
+  cand_.clear();
+  for (uint32_t i = next_at_least(x, start, n, thr); i < n; i = next_at_least(x, i + 1, n, thr))
+    cand_.push_back(i);
+  if (cand_.empty()) return;
+  // CA-CFAR window sums: from a prefix sum when many cells are candidates (land, clutter
+  // banks), else summed per candidate (2T cells each). Both are exact integer sums.
+  const bool use_prefix = cfg_.detector == ExtractorConfig::Detector::kCaCfar &&
+                          uint64_t(cand_.size()) * uint64_t(2 * T) > n;
+  if (use_prefix) {
     prefix_.resize(n + 1);
     prefix_[0] = 0;
     for (uint32_t i = 0; i < n; ++i) prefix_[i + 1] = prefix_[i] + x[i];
   }
-  for (uint32_t i = start; i < n; ++i) {
-    // Cheap test first: most cells are below the floor, and CFAR can only raise the bar.
-    if (x[i] < thr) continue;
+  auto sum = [&](int64_t a, int64_t b) {
+    if (use_prefix) return prefix_[b] - prefix_[a];
+    uint32_t acc = 0;
+    for (int64_t k = a; k < b; ++k) acc += x[k];
+    return acc;
+  };
+  for (const uint32_t i : cand_) {
     if (cfg_.detector == ExtractorConfig::Detector::kThreshold) {
       mask_[i] = 1;
       continue;
@@ -74,7 +114,7 @@ void PlotExtractor::detect(const SpokeData& s) {
     }
     double noise;
     if (cfg_.detector == ExtractorConfig::Detector::kCaCfar) {
-      noise = double(prefix_[lo1] - prefix_[lo0] + prefix_[hi1] - prefix_[hi0]) / double(cnt);
+      noise = double(sum(lo0, lo1) + sum(hi0, hi1)) / double(cnt);
     } else {
       window_.clear();
       for (int64_t k = lo0; k < lo1; ++k) window_.push_back(x[k]);
@@ -88,7 +128,7 @@ void PlotExtractor::detect(const SpokeData& s) {
   }
   if (!cfg_.land.empty()) {
     const double c = std::cos(s.bearing_rad), sn = std::sin(s.bearing_rad);
-    for (uint32_t i = start; i < n; ++i) {
+    for (const uint32_t i : cand_) {
       if (!mask_[i]) continue;
       const double r = (i + 0.5) * cell;
       if (on_land(s.pose, r, s.bearing_rad, c, sn)) mask_[i] = 0;
@@ -157,8 +197,10 @@ void PlotExtractor::add_spoke(const SpokeData& s) {
   };
   for (uint32_t i = 0; i < s.count;) {
     if (!mask_[i]) {
-      ++i;
-      continue;
+      // Skip to the next detection (memchr scans many cells per instruction).
+      const void* hit = std::memchr(mask_.data() + i, 1, s.count - i);
+      if (!hit) break;
+      i = uint32_t(static_cast<const uint8_t*>(hit) - mask_.data());
     }
     uint32_t e = i;
     Blob b;

@@ -219,6 +219,14 @@ void SpokeSimulator::render_spoke(uint32_t idx, int64_t t_ns, uint8_t* out) {
     power_rec_.assign(power_.size(), 0.0f);
   }
   bool any_signal = false;
+  // Cells [sig_lo, sig_hi) are the only ones a target, echo or land may have given power: the
+  // signal-free rest of the spoke needs no per-cell test.
+  uint32_t sig_lo = n, sig_hi = 0;
+  auto touch = [&](int k0, int k1) {  // [k0, k1)
+    if (k0 >= k1) return;
+    sig_lo = std::min(sig_lo, uint32_t(k0));
+    sig_hi = std::max(sig_hi, uint32_t(k1));
+  };
 
   // Visibility per target is drawn once per revolution, in target order, so it is a function
   // of the seed and the truth sequence only.
@@ -262,6 +270,7 @@ void SpokeSimulator::render_spoke(uint32_t idx, int64_t t_ns, uint8_t* out) {
     const double s = snr_1km * per * g2 / (rk * rk * rk * rk);
     const int c0 = std::max(0, int((r - 3 * sig_p) / cell));
     const int c1 = std::min(int(n) - 1, int((r + 3 * sig_p) / cell));
+    touch(c0, c1 + 1);
     for (int k = c0; k <= c1; ++k) {
       const double x = ((k + 0.5) * cell - r) / sig_p;
       const float add = float(s * std::exp(-0.5 * x * x));
@@ -308,9 +317,21 @@ void SpokeSimulator::render_spoke(uint32_t idx, int64_t t_ns, uint8_t* out) {
       }
     }
   }
+  // A cheap, conservative test before the exact one: an echo more than the half window (plus a
+  // margin far above rounding) off the beam, judged by the dot product with the beam direction,
+  // cannot pass the atan2 test below, so most echoes of a spoke cost no atan2.
+  const double echo_half = 1.5 * bw;
+  const bool echo_prefilter = echo_half + 1e-6 < 0.5 * kPi - 1e-3;
+  const double beam_c = std::cos(beam), beam_s = std::sin(beam);
+  const double echo_c = echo_prefilter ? std::cos(echo_half + 1e-6) : 0.0;
+  const double echo_c2 = echo_c * echo_c;
   for (const auto& e : false_.echoes()) {
     const double cn = e.north_m - pose.north_m, ce = e.east_m - pose.east_m;
-    if (std::abs(wrap_pi(beam - std::atan2(ce, cn))) > 1.5 * bw) continue;
+    if (echo_prefilter) {
+      const double dot = cn * beam_c + ce * beam_s;
+      if (dot < 0 || dot * dot < echo_c2 * (cn * cn + ce * ce)) continue;
+    }
+    if (std::abs(wrap_pi(beam - std::atan2(ce, cn))) > echo_half) continue;
     scatter(cn, ce, cfg_.false_echo_rcs_m2 / 20.0);
   }
 
@@ -328,6 +349,7 @@ void SpokeSimulator::render_spoke(uint32_t idx, int64_t t_ns, uint8_t* out) {
         if (inside) {
           const int k0 = std::max(0, int(from / cell)),
                     k1 = std::min(int(n), int(std::ceil(c / cell)));
+          touch(k0, k1);
           for (int k = k0; k < k1; ++k) {
             const double rk = std::max((k + 0.5) * cell, 1.0) / 1000.0;
             power_[k] += float(land_1km / (rk * rk * rk) * rng_.gamma(2.0) * 0.5);
@@ -393,7 +415,7 @@ void SpokeSimulator::render_spoke(uint32_t idx, int64_t t_ns, uint8_t* out) {
       out[k] = level_of(clutter_gain_[k] * ((1.0 + clutter) * double(et[k]) + pw[k]));
     }
     std::copy(nt + kc, nt + n, out + kc);
-    for (uint32_t k = kc; k < n; ++k)
+    for (uint32_t k = std::max(kc, sig_lo); k < sig_hi; ++k)
       if (pw[k] != 0.0f) out[k] = level_of(double(et[k]) + pw[k]);
   } else {
     for (uint32_t k = 0; k < kc; ++k) {

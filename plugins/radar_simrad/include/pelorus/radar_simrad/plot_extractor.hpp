@@ -144,6 +144,7 @@ class PlotExtractor {
   uint64_t spokes_ = 0, hits_ = 0;
   std::vector<uint8_t> mask_;
   std::vector<uint32_t> prefix_;
+  std::vector<uint32_t> cand_;  // cells at or above the threshold floor, ascending
   std::vector<uint8_t> window_;
 };
 
