@@ -453,6 +453,23 @@ int cmd_plugins(int argc, char** argv) {
       std::cout << "\n";
     }
   }
+  for (const auto& sc : all_schemas()) {
+    if (sc.origin == "built-in") continue;
+    std::cout << "message " << sc.name << "/" << sc.version << "  (" << sc.size << " bytes)  "
+              << sc.doc << "\n    library: " << sc.origin << "\n";
+    auto field = [](const char* indent, const Field& f) {
+      std::cout << indent << f.name;
+      if (f.array || f.type == FieldType::Chars) std::cout << "[" << f.count << "]";
+      if (!f.unit.empty()) std::cout << " " << f.unit;
+      if (!f.doc.empty()) std::cout << "  — " << f.doc;
+      std::cout << "\n";
+    };
+    for (const auto& f : sc.fields) field("    ", f);
+    for (const auto& sp : sc.spans) {
+      std::cout << "    " << sp.name << "[]" << (sp.doc.empty() ? "" : "  — " + sp.doc) << "\n";
+      for (const auto& f : sp.item_fields) field("      ", f);
+    }
+  }
   for (const auto& [name, c] : reg.commands())
     std::cout << "command " << name << "  — " << (c.desc->summary ? c.desc->summary : "") << "  ("
               << c.library->path << ")\n";
@@ -461,51 +478,71 @@ int cmd_plugins(int argc, char** argv) {
 }
 
 // ---- export ------------------------------------------------------------------
-std::string field_value(const Field& f, const uint8_t* base, bool json) {
-  const uint8_t* p = base + f.offset;
-  std::ostringstream o;
-  o.precision(17);
+// One value of a numeric field at `p`; returns its size in bytes.
+size_t print_value(std::ostream& o, FieldType t, const uint8_t* p, bool json) {
   auto rd = [&](auto v) {
     std::memcpy(&v, p, sizeof v);
     return v;
   };
-  switch (f.type) {
-    case FieldType::F64: {
-      double v = rd(0.0);
-      if (json && !std::isfinite(v))
-        o << "null";
-      else
-        o << v;
-      break;
-    }
+  auto real = [&](double v) {
+    if (json && !std::isfinite(v))
+      o << "null";
+    else
+      o << v;
+  };
+  switch (t) {
+    case FieldType::F64:
+      real(rd(0.0));
+      return 8;
+    case FieldType::F32:
+      real(rd(0.0f));
+      return 4;
     case FieldType::I64:
       o << rd(int64_t(0));
-      break;
+      return 8;
     case FieldType::U64:
       o << rd(uint64_t(0));
-      break;
+      return 8;
     case FieldType::I32:
       o << rd(int32_t(0));
-      break;
+      return 4;
     case FieldType::U32:
       o << rd(uint32_t(0));
-      break;
-    case FieldType::Chars: {
-      std::string s(reinterpret_cast<const char*>(p),
-                    strnlen(reinterpret_cast<const char*>(p), f.count));
-      o << (json ? json_str(s) : s);
-      break;
+      return 4;
+    case FieldType::I16:
+      o << rd(int16_t(0));
+      return 2;
+    case FieldType::U16:
+      o << rd(uint16_t(0));
+      return 2;
+    case FieldType::I8:
+      o << int(rd(int8_t(0)));
+      return 1;
+    case FieldType::U8:
+    case FieldType::Chars:
+      o << unsigned(rd(uint8_t(0)));
+      return 1;
+  }
+  return 1;
+}
+
+std::string field_value(const Field& f, const uint8_t* base, bool json) {
+  std::ostringstream o;
+  o.precision(17);
+  const uint8_t* p = base + f.offset;
+  if (f.type == FieldType::Chars) {
+    std::string s(reinterpret_cast<const char*>(p),
+                  strnlen(reinterpret_cast<const char*>(p), f.count));
+    o << (json ? json_str(s) : s);
+  } else if (!f.array) {
+    print_value(o, f.type, p, json);
+  } else {
+    o << (json ? "[" : "");
+    for (uint32_t i = 0; i < f.count; ++i) {
+      if (i) o << (json ? "," : ";");
+      p += print_value(o, f.type, p, json);
     }
-    case FieldType::F64Array: {
-      o << (json ? "[" : "");
-      for (uint32_t i = 0; i < f.count; ++i) {
-        double v;
-        std::memcpy(&v, p + 8 * i, 8);
-        o << (i ? (json ? "," : ";") : "") << v;
-      }
-      o << (json ? "]" : "");
-      break;
-    }
+    o << (json ? "]" : "");
   }
   return o.str();
 }
@@ -625,6 +662,7 @@ int cmd_export(int argc, char** argv) {
   bool header_done = false;
   bool found = false;
   std::map<uint16_t, size_t> counts;
+  std::map<uint16_t, Schema> recorded;  // schema id -> layout read from the recording
   bool ok = r.for_each(
       [&](const McapMessage& m) {
         counts[m.channel]++;
@@ -650,10 +688,23 @@ int cmd_export(int argc, char** argv) {
         }
         std::string sname = scit->second.name;
         sname = sname.substr(0, sname.rfind('/'));
+        // A type no plugin told this host about is read from the layout the recording stores.
         const Schema* s = find_schema(sname);
         if (!s) {
-          skipped["schema '" + scit->second.name + "' is unknown to this host"]++;
-          return;
+          auto [it, fresh] = recorded.try_emplace(ch.schema_id);
+          std::string why;
+          if (fresh && (!parse_schema_description(scit->second.data, it->second, &why) ||
+                        it->second.name != sname)) {
+            std::cerr << "warning: schema '" << scit->second.name << "' of " << ch.topic
+                      << ": its stored layout is unreadable: "
+                      << (why.empty() ? "it names another schema" : why) << "\n";
+            it->second.name.clear();
+          }
+          if (it->second.name.empty()) {
+            skipped["schema '" + scit->second.name + "' is unknown to this host"]++;
+            return;
+          }
+          s = &it->second;
         }
         MessageBuffer buf;
         std::string e;

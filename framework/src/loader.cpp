@@ -1,4 +1,5 @@
 #include "loader.hpp"
+#include "schema.hpp"
 
 #include <dlfcn.h>
 #include <elf.h>
@@ -223,6 +224,8 @@ bool PluginRegistry::load_file(const std::string& path) {
     lib->factory = static_cast<const pel_plugin_factory_t*>(e->get_factory(PEL_PLUGIN_FACTORY_ID));
     lib->command_factory =
         static_cast<const pel_command_factory_t*>(e->get_factory(PEL_COMMAND_FACTORY_ID));
+    lib->schema_factory =
+        static_cast<const pel_schema_factory_t*>(e->get_factory(PEL_SCHEMA_FACTORY_ID));
   }
   if (lib->factory && lib->factory->struct_size < sizeof(pel_plugin_factory_t)) {
     errors_.push_back({path, "its plugin factory table is too small (" +
@@ -232,6 +235,16 @@ bool PluginRegistry::load_file(const std::string& path) {
   if (lib->command_factory && lib->command_factory->struct_size < sizeof(pel_command_factory_t)) {
     errors_.push_back({path, "its command factory table is too small (" +
                                  std::to_string(lib->command_factory->struct_size) + " bytes)"});
+    return false;
+  }
+  if (lib->schema_factory && lib->schema_factory->struct_size < sizeof(pel_schema_factory_t)) {
+    errors_.push_back({path, "its schema factory table is too small (" +
+                                 std::to_string(lib->schema_factory->struct_size) + " bytes)"});
+    return false;
+  }
+  // Before any plugin of the library is indexed: a port may use a type it declares.
+  if (std::string why = register_schemas(*lib); !why.empty()) {
+    errors_.push_back({path, why});
     return false;
   }
   if (!lib->factory && !lib->command_factory) {
@@ -318,6 +331,44 @@ void PluginRegistry::index_plugins(LoadedLibrary& lib) {
       warnings_.push_back(lib.path + ": plugin id '" + d->id + "' already provided by " +
                           it->second.library->path + " (ignored)");
   }
+}
+
+// Every descriptor is read and checked before any is registered, so that a
+// library with one bad message type adds none.
+std::string PluginRegistry::register_schemas(LoadedLibrary& lib) {
+  const auto* f = lib.schema_factory;
+  if (!f) return {};
+  auto plugins_of = [&] {
+    std::string ids;
+    const auto* pf = lib.factory;
+    uint32_t n = pf && pf->plugin_count ? pf->plugin_count(pf) : 0;
+    for (uint32_t i = 0; i < n; ++i)
+      if (const auto* d = pf->plugin_descriptor(pf, i); d && d->id)
+        ids += std::string(ids.empty() ? "" : ", ") + "'" + d->id + "'";
+    return ids.empty() ? std::string("a library without plugins") : "plugin " + ids;
+  };
+  uint32_t n = f->schema_count ? f->schema_count(f) : 0;
+  if (n > 4096) return plugins_of() + ": declares " + std::to_string(n) + " message schemas";
+  std::vector<Schema> mine;
+  for (uint32_t i = 0; i < n; ++i) {
+    Schema s;
+    std::string why = f->schema_descriptor
+                          ? schema_from_descriptor(f->schema_descriptor(f, i), s)
+                          : std::string("the schema factory has no schema_descriptor function");
+    if (why.empty()) why = can_register(s);
+    for (const auto& m : mine)
+      if (why.empty() && m.name == s.name && !same_layout(m, s))
+        why = "schema '" + s.name + "' is declared twice with different layouts";
+    if (!why.empty())
+      return plugins_of() + ": message schema " + std::to_string(i) + ": " + why;
+    s.origin = lib.path;
+    mine.push_back(std::move(s));
+  }
+  for (auto& s : mine) {
+    lib.schemas.push_back(s.name + "/" + std::to_string(s.version));
+    register_schema(std::move(s));
+  }
+  return {};
 }
 
 void PluginRegistry::index_commands(LoadedLibrary& lib) {

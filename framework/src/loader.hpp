@@ -15,6 +15,7 @@
 #pragma once
 
 #include <pelorus/abi/plugin.h>
+#include <pelorus/abi/schema.h>
 
 #include <boost/dll/shared_library.hpp>
 #include <deque>
@@ -42,6 +43,8 @@ struct LoadedLibrary {
   const pel_plugin_entry_t* entry = nullptr;
   const pel_plugin_factory_t* factory = nullptr;           // PEL_PLUGIN_FACTORY_ID, may be null
   const pel_command_factory_t* command_factory = nullptr;  // PEL_COMMAND_FACTORY_ID, may be null
+  const pel_schema_factory_t* schema_factory = nullptr;    // PEL_SCHEMA_FACTORY_ID, may be null
+  std::vector<std::string> schemas;  // "name/version" of the message types it declares
   std::deque<HostDescriptor> descriptors;
   std::deque<pel_command_descriptor_t> command_descriptors;
   bool initialised = false;
@@ -83,6 +86,7 @@ class PluginRegistry {
 
  private:
   void index_plugins(LoadedLibrary& lib);
+  std::string register_schemas(LoadedLibrary& lib);
   void index_commands(LoadedLibrary& lib);
 
   std::vector<std::unique_ptr<LoadedLibrary>> libs_;

@@ -2,6 +2,7 @@
 
 #include <pelorus/abi/messages.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <sstream>
@@ -9,199 +10,168 @@
 namespace pelorus::host {
 namespace {
 
-#define F64(T, f)                         \
-  Field {                                 \
-#f, offsetof(T, f), FieldType::F64, 1 \
-  }
-#define I64(T, f)                         \
-  Field {                                 \
-#f, offsetof(T, f), FieldType::I64, 1 \
-  }
-#define U64(T, f)                         \
-  Field {                                 \
-#f, offsetof(T, f), FieldType::U64, 1 \
-  }
-#define I32(T, f)                         \
-  Field {                                 \
-#f, offsetof(T, f), FieldType::I32, 1 \
-  }
-#define U32(T, f)                         \
-  Field {                                 \
-#f, offsetof(T, f), FieldType::U32, 1 \
-  }
-#define CHARS(T, f)                                                \
-  Field {                                                          \
-#f, offsetof(T, f), FieldType::Chars, sizeof(((T*)nullptr)->f) \
-  }
-#define ARR(T, f)                                                                      \
-  Field {                                                                              \
-#f, offsetof(T, f), FieldType::F64Array, sizeof(((T*)nullptr)->f) / sizeof(double) \
-  }
-#define HDR(T) I64(T, header.stamp_ns)
+struct TypeInfo {
+  uint32_t c_type;
+  FieldType type;
+  const char* name;  // as describe_schema writes it
+  size_t size;
+};
+constexpr TypeInfo kTypes[] = {
+    {PEL_FIELD_F64, FieldType::F64, "f64", 8},   {PEL_FIELD_F32, FieldType::F32, "f32", 4},
+    {PEL_FIELD_I64, FieldType::I64, "i64", 8},   {PEL_FIELD_U64, FieldType::U64, "u64", 8},
+    {PEL_FIELD_I32, FieldType::I32, "i32", 4},   {PEL_FIELD_U32, FieldType::U32, "u32", 4},
+    {PEL_FIELD_I16, FieldType::I16, "i16", 2},   {PEL_FIELD_U16, FieldType::U16, "u16", 2},
+    {PEL_FIELD_I8, FieldType::I8, "i8", 1},      {PEL_FIELD_U8, FieldType::U8, "u8", 1},
+    {PEL_FIELD_CHARS, FieldType::Chars, "char", 1}};
 
-// Own-ship state and the simulator's truth.
-void add_navigation(std::vector<Schema>& s) {
-  s.push_back({PEL_SCHEMA_NAV_STATE,
-               PEL_SCHEMA_NAV_STATE_VERSION,
-               sizeof(pel_nav_state_t),
-               {HDR(pel_nav_state_t), U32(pel_nav_state_t, valid), F64(pel_nav_state_t, north_m),
-                F64(pel_nav_state_t, east_m), F64(pel_nav_state_t, heading_rad),
-                F64(pel_nav_state_t, surge_mps), F64(pel_nav_state_t, sway_mps),
-                F64(pel_nav_state_t, yaw_rate_radps), F64(pel_nav_state_t, course_rad),
-                F64(pel_nav_state_t, speed_mps), F64(pel_nav_state_t, lat_rad),
-                F64(pel_nav_state_t, lon_rad)},
-               {}});
-  using VT = pel_vessel_truth_t;
-  s.push_back(
-      {PEL_SCHEMA_GROUND_TRUTH,
-       PEL_SCHEMA_GROUND_TRUTH_VERSION,
-       sizeof(pel_ground_truth_t),
-       {HDR(pel_ground_truth_t)},
-       {{"vessels",
-         offsetof(pel_ground_truth_t, vessels),
-         sizeof(VT),
-         {U32(VT, id), U32(VT, flags), F64(VT, north_m), F64(VT, east_m), F64(VT, heading_rad),
-          F64(VT, course_rad), F64(VT, speed_mps), F64(VT, v_north_mps), F64(VT, v_east_mps),
-          F64(VT, yaw_rate_radps), F64(VT, length_m), F64(VT, width_m), CHARS(VT, name)}}}});
+const TypeInfo* type_info(FieldType t) {
+  for (const auto& i : kTypes)
+    if (i.type == t) return &i;
+  return nullptr;
 }
 
-// Radar spokes, plots and status.
-void add_radar(std::vector<Schema>& s) {
-  using SP = pel_radar_spoke_t;
-  s.push_back(
-      {PEL_SCHEMA_RADAR_SPOKES,
-       PEL_SCHEMA_RADAR_SPOKES_VERSION,
-       sizeof(pel_radar_spokes_t),
-       {HDR(pel_radar_spokes_t), U32(pel_radar_spokes_t, radar_type),
-        U32(pel_radar_spokes_t, spokes_per_revolution), U32(pel_radar_spokes_t, sample_bits),
-        U32(pel_radar_spokes_t, revolution)},
-       {{"spokes",
-         offsetof(pel_radar_spokes_t, spokes),
-         sizeof(SP),
-         {I64(SP, stamp_ns), F64(SP, angle_rad), F64(SP, bearing_rad), F64(SP, range_m),
-          U32(SP, angle_index), U32(SP, flags), U32(SP, sample_offset), U32(SP, sample_count)}},
-        {"samples", offsetof(pel_radar_spokes_t, samples), 1, {}}}});
-  using PL = pel_radar_plot_t;
-  s.push_back({PEL_SCHEMA_RADAR_PLOTS,
-               PEL_SCHEMA_RADAR_PLOTS_VERSION,
-               sizeof(pel_radar_plots_t),
-               {HDR(pel_radar_plots_t), U32(pel_radar_plots_t, scan),
-                F64(pel_radar_plots_t, scan_period_s), F64(pel_radar_plots_t, max_range_m)},
-               {{"plots",
-                 offsetof(pel_radar_plots_t, plots),
-                 sizeof(PL),
-                 {I64(PL, stamp_ns), F64(PL, range_m), F64(PL, bearing_rad), F64(PL, sigma_range_m),
-                  F64(PL, sigma_bearing_rad), F64(PL, north_m), F64(PL, east_m), ARR(PL, cov_ne),
-                  F64(PL, sensor_north_m), F64(PL, sensor_east_m), F64(PL, extent_range_m),
-                  F64(PL, extent_cross_m), F64(PL, amplitude), U32(PL, cells)}}}});
-  using RS = pel_radar_status_t;
-  s.push_back({PEL_SCHEMA_RADAR_STATUS,
-               PEL_SCHEMA_RADAR_STATUS_VERSION,
-               sizeof(RS),
-               {HDR(RS), U32(RS, radar_type), U32(RS, power_state), F64(RS, range_m), I32(RS, gain),
-                I32(RS, sea_clutter), I32(RS, rain_clutter), I32(RS, interference_rejection),
-                U32(RS, datagrams_ok), U32(RS, datagrams_rejected), CHARS(RS, serial)},
-               {}});
+constexpr uint32_t kMaxStructSize = 1u << 20;  // as validate_message's bound on struct_size
+constexpr uint32_t kMaxFields = 4096;
+
+// Copies what the producer compiled (struct_size bytes, at most the host's
+// struct) and leaves the rest at its default, as the loader does for the
+// other descriptors.
+template <class T>
+T grown_copy(const T* from) {
+  T to{};
+  std::memcpy(&to, from, std::min<size_t>(from->struct_size, sizeof(T)));
+  to.struct_size = sizeof(T);
+  return to;
 }
 
-// Tracks and obstacles.
-void add_tracking(std::vector<Schema>& s) {
-  using TR = pel_track_t;
-  s.push_back({PEL_SCHEMA_TRACKS,
-               PEL_SCHEMA_TRACKS_VERSION,
-               sizeof(pel_tracks_t),
-               {HDR(pel_tracks_t), U32(pel_tracks_t, scan)},
-               {{"tracks",
-                 offsetof(pel_tracks_t, tracks),
-                 sizeof(TR),
-                 {U64(TR, id), U32(TR, status), ARR(TR, state), ARR(TR, cov), F64(TR, existence),
-                  F64(TR, speed_mps), F64(TR, course_rad), I64(TR, first_stamp_ns),
-                  I64(TR, last_update_ns), F64(TR, length_m)}}}});
-  using OB = pel_obstacle_t;
-  s.push_back({PEL_SCHEMA_OBSTACLES,
-               PEL_SCHEMA_OBSTACLES_VERSION,
-               sizeof(pel_obstacles_t),
-               {HDR(pel_obstacles_t)},
-               {{"obstacles",
-                 offsetof(pel_obstacles_t, obstacles),
-                 sizeof(OB),
-                 {U64(OB, id), U32(OB, status), U32(OB, source), F64(OB, north_m), F64(OB, east_m),
-                  F64(OB, v_north_mps), F64(OB, v_east_mps), F64(OB, speed_mps),
-                  F64(OB, course_rad), F64(OB, sigma_speed_mps), F64(OB, sigma_course_rad),
-                  ARR(OB, cov), F64(OB, length_m), F64(OB, width_m), F64(OB, age_s),
-                  F64(OB, time_lost_s), F64(OB, loss_factor), U32(OB, mmsi)}}}});
+std::string str(const char* s) {
+  return s ? std::string(s) : std::string();
 }
 
-// Guidance, collision avoidance and actuation.
-void add_control(std::vector<Schema>& s) {
-  using GR = pel_guidance_reference_t;
-  s.push_back({PEL_SCHEMA_GUIDANCE_REFERENCE,
-               PEL_SCHEMA_GUIDANCE_REFERENCE_VERSION,
-               sizeof(GR),
-               {HDR(GR), F64(GR, course_rad), F64(GR, speed_mps), F64(GR, cross_track_m),
-                F64(GR, along_track_m), U32(GR, leg), U32(GR, finished)},
-               {}});
-  using CC = pel_colav_command_t;
-  s.push_back(
-      {PEL_SCHEMA_COLAV_COMMAND,
-       PEL_SCHEMA_COLAV_COMMAND_VERSION,
-       sizeof(CC),
-       {HDR(CC), U32(CC, mode), U32(CC, active), F64(CC, course_offset_rad), F64(CC, speed_factor),
-        F64(CC, course_ref_rad), F64(CC, speed_ref_mps), I32(CC, behaviour)},
-       {}});
-  using BC = pel_colav_behaviour_cost_t;
-  using OD = pel_colav_obstacle_diag_t;
-  s.push_back({PEL_SCHEMA_COLAV_DIAGNOSTICS,
-               PEL_SCHEMA_COLAV_DIAGNOSTICS_VERSION,
-               sizeof(pel_colav_diagnostics_t),
-               {HDR(pel_colav_diagnostics_t), I32(pel_colav_diagnostics_t, chosen),
-                U32(pel_colav_diagnostics_t, active), F64(pel_colav_diagnostics_t, compute_time_s)},
-               {{"behaviours",
-                 offsetof(pel_colav_diagnostics_t, behaviours),
-                 sizeof(BC),
-                 {F64(BC, course_offset_rad), F64(BC, speed_factor), F64(BC, total),
-                  F64(BC, collision), F64(BC, colregs), F64(BC, transitional), F64(BC, effort),
-                  F64(BC, grounding), U64(BC, worst_obstacle)}},
-                {"obstacles",
-                 offsetof(pel_colav_diagnostics_t, obstacles),
-                 sizeof(OD),
-                 {U64(OD, id), U32(OD, situation), U32(OD, branches), F64(OD, range_m),
-                  F64(OD, bearing_rad), F64(OD, cpa_m), F64(OD, tcpa_s), F64(OD, cost),
-                  F64(OD, loss_factor)}}}});
-  using AC = pel_actuator_command_t;
-  s.push_back({PEL_SCHEMA_ACTUATOR_COMMAND,
-               PEL_SCHEMA_ACTUATOR_COMMAND_VERSION,
-               sizeof(AC),
-               {HDR(AC), F64(AC, surge_force_n), F64(AC, sway_force_n), F64(AC, yaw_moment_nm),
-                F64(AC, rudder_rad)},
-               {}});
+// Fields of one struct (the message, or a span item) into `fields`/`spans`.
+std::string read_fields(const pel_field_descriptor_t* first, uint32_t count, bool top,
+                        const std::string& where, std::vector<Field>& fields,
+                        std::vector<SpanInfo>* spans) {
+  if (count == 0) return {};
+  if (count > kMaxFields)
+    return where + ": " + std::to_string(count) + " fields (at most " +
+           std::to_string(kMaxFields) + ")";
+  // type, name, offset and count are read unconditionally.
+  if (!first) return where + ": field_count is " + std::to_string(count) + " but fields is NULL";
+  if (first->struct_size < offsetof(pel_field_descriptor_t, count) + sizeof(uint32_t))
+    return where + ": field descriptors of " + std::to_string(first->struct_size) +
+           " bytes are smaller than the 1.1 layout (" +
+           std::to_string(offsetof(pel_field_descriptor_t, count) + sizeof(uint32_t)) + ")";
+  for (uint32_t i = 0; i < count; ++i) {
+    pel_field_descriptor_t f = grown_copy(pel_field_at(first, i));
+    f.struct_size = first->struct_size;  // every element has the first's size
+    std::string name = f.name ? f.name : "";
+    std::string fw = where + " field " + (name.empty() ? "#" + std::to_string(i) : "'" + name + "'");
+    if (f.type == PEL_FIELD_SPAN) {
+      if (!top || !spans) return fw + ": a span inside a span item (items hold no pointers)";
+      if (f.struct_size < offsetof(pel_field_descriptor_t, item_fields) + sizeof(void*))
+        return fw + ": a span field needs the item_size/item_fields of the 1.1 layout";
+      if (f.count != 0) return fw + ": a span has count 0, not " + std::to_string(f.count);
+      if (f.item_size == 0 || f.item_size > kMaxStructSize)
+        return fw + ": item_size " + std::to_string(f.item_size) + " (must be 1.." +
+               std::to_string(kMaxStructSize) + ")";
+      SpanInfo sp{name, f.offset, f.item_size, {}, str(f.doc)};
+      if (auto e = read_fields(f.item_fields, f.item_field_count, false, fw + " item",
+                               sp.item_fields, nullptr);
+          !e.empty())
+        return e;
+      spans->push_back(std::move(sp));
+      continue;
+    }
+    const TypeInfo* ti = nullptr;
+    for (const auto& t : kTypes)
+      if (t.c_type == f.type) ti = &t;
+    if (!ti) return fw + ": unknown field type " + std::to_string(f.type);
+    if (f.type == PEL_FIELD_CHARS && f.count == 0)
+      return fw + ": a chars field needs its length in count";
+    Field out{name, f.offset, ti->type, std::max<uint32_t>(f.count, 1u),
+              f.type != PEL_FIELD_CHARS && f.count > 0, str(f.unit), str(f.doc)};
+    fields.push_back(std::move(out));
+  }
+  return {};
 }
 
-// AIS targets.
-void add_ais(std::vector<Schema>& s) {
-  using AT = pel_ais_target_t;
-  s.push_back(
-      {PEL_SCHEMA_AIS_TARGETS,
-       PEL_SCHEMA_AIS_TARGETS_VERSION,
-       sizeof(pel_ais_targets_t),
-       {HDR(pel_ais_targets_t)},
-       {{"targets",
-         offsetof(pel_ais_targets_t, targets),
-         sizeof(AT),
-         {U32(AT, mmsi), U32(AT, flags), I64(AT, report_stamp_ns), F64(AT, lat_rad),
-          F64(AT, lon_rad), F64(AT, north_m), F64(AT, east_m), F64(AT, sog_mps), F64(AT, cog_rad),
-          F64(AT, heading_rad), F64(AT, to_bow_m), F64(AT, to_stern_m), F64(AT, to_port_m),
-          F64(AT, to_starboard_m), U32(AT, msg_type), U32(AT, nav_status), CHARS(AT, name)}}}});
+bool valid_name(const std::string& n, bool allow_slash) {
+  if (n.empty() || n.size() > 200) return false;
+  for (char c : n)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.' ||
+          (allow_slash && c == '/')))
+      return false;
+  return true;
+}
+
+// Checks one struct's fields: names, bounds, overlaps (bytes [0, reserved) are the host's).
+std::string check_struct(const std::string& where, size_t size, size_t reserved,
+                         const std::vector<Field>& fields, const std::vector<SpanInfo>* spans) {
+  struct Extent {
+    size_t begin, end;
+    std::string name;
+  };
+  std::vector<Extent> ext;
+  std::vector<std::string> names;
+  auto add = [&](const std::string& name, size_t off, size_t len) -> std::string {
+    std::string fw = where + " field '" + name + "'";
+    if (!valid_name(name, false)) return fw + ": a name must be [A-Za-z0-9_.]+";
+    if (std::find(names.begin(), names.end(), name) != names.end())
+      return fw + ": the name is used twice";
+    names.push_back(name);
+    if (off > size || len > size - off)
+      return fw + ": offset " + std::to_string(off) + " + " + std::to_string(len) +
+             " bytes lies beyond the struct size " + std::to_string(size);
+    if (off < reserved)
+      return fw + ": offset " + std::to_string(off) + " overlaps the header's struct_size/flags";
+    ext.push_back({off, off + len, name});
+    return {};
+  };
+  for (const auto& f : fields) {
+    const TypeInfo* ti = type_info(f.type);
+    if (auto e = add(f.name, f.offset, ti->size * f.count); !e.empty()) return e;
+  }
+  if (spans)
+    for (const auto& sp : *spans) {
+      if (auto e = add(sp.name, sp.offset, sizeof(pel_span_t)); !e.empty()) return e;
+      if (auto e = check_struct(where + " span '" + sp.name + "' item", sp.item_size, 0,
+                                sp.item_fields, nullptr);
+          !e.empty())
+        return e;
+    }
+  std::sort(ext.begin(), ext.end(),
+            [](const Extent& a, const Extent& b) { return a.begin < b.begin; });
+  for (size_t i = 1; i < ext.size(); ++i)
+    if (ext[i].begin < ext[i - 1].end)
+      return where + " field '" + ext[i].name + "': bytes " + std::to_string(ext[i].begin) + ".." +
+             std::to_string(ext[i].end) + " overlap field '" + ext[i - 1].name + "' (bytes " +
+             std::to_string(ext[i - 1].begin) + ".." + std::to_string(ext[i - 1].end) + ")";
+  return {};
 }
 
 // In this order: a recording's schema ids follow it.
-std::vector<Schema> build() {
-  std::vector<Schema> s;
-  add_navigation(s);
-  add_radar(s);
-  add_tracking(s);
-  add_control(s);
-  add_ais(s);
+std::deque<Schema> build() {
+  using Fn = const pel_schema_descriptor_t* (*)();
+  const Fn builtin[] = {pel_schema_nav_state,         pel_schema_ground_truth,
+                        pel_schema_radar_spokes,      pel_schema_radar_plots,
+                        pel_schema_radar_status,      pel_schema_tracks,
+                        pel_schema_obstacles,         pel_schema_guidance_reference,
+                        pel_schema_colav_command,     pel_schema_colav_diagnostics,
+                        pel_schema_actuator_command,  pel_schema_ais_targets};
+  std::deque<Schema> s;
+  for (Fn f : builtin) {
+    Schema x;
+    // A built-in table that does not check is a bug of this build, caught by the tests.
+    if (auto e = schema_from_descriptor(f(), x); !e.empty()) throw std::logic_error(e);
+    x.origin = "built-in";
+    s.push_back(std::move(x));
+  }
+  return s;
+}
+
+std::deque<Schema>& schemas() {
+  static std::deque<Schema> s = build();
   return s;
 }
 
@@ -213,15 +183,65 @@ size_t pad8(size_t n) {
 
 }  // namespace
 
-const std::vector<Schema>& all_schemas() {
-  static const std::vector<Schema> s = build();
-  return s;
+const char* field_type_name(FieldType t) {
+  return type_info(t)->name;
+}
+
+const std::deque<Schema>& all_schemas() {
+  return schemas();
 }
 
 const Schema* find_schema(const std::string& name) {
-  for (const auto& s : all_schemas())
+  for (const auto& s : schemas())
     if (s.name == name) return &s;
   return nullptr;
+}
+
+std::string schema_from_descriptor(const pel_schema_descriptor_t* d, Schema& out) {
+  if (!d) return "a NULL schema descriptor";
+  if (d->struct_size < offsetof(pel_schema_descriptor_t, fields) + sizeof(void*))
+    return "a schema descriptor of " + std::to_string(d->struct_size) +
+           " bytes, smaller than the 1.1 layout";
+  pel_schema_descriptor_t c = grown_copy(d);
+  out = Schema{};
+  out.name = str(c.name);
+  out.version = c.version;
+  out.size = c.size;
+  out.doc = str(c.doc);
+  const std::string where = "schema '" + out.name + "/" + std::to_string(c.version) + "'";
+  if (auto e = read_fields(c.fields, c.field_count, true, where, out.fields, &out.spans);
+      !e.empty())
+    return e;
+  return check_schema(out);
+}
+
+std::string check_schema(const Schema& s) {
+  const std::string where = "schema '" + s.name + "/" + std::to_string(s.version) + "'";
+  if (!valid_name(s.name, false)) return where + ": a schema name must be [A-Za-z0-9_.]+";
+  if (s.version == 0) return where + ": version must be >= 1";
+  if (s.size < sizeof(pel_header_t) || s.size > kMaxStructSize)
+    return where + ": struct size " + std::to_string(s.size) + " (must be " +
+           std::to_string(sizeof(pel_header_t)) + ".." + std::to_string(kMaxStructSize) +
+           ": a message starts with pel_header_t)";
+  return check_struct(where, s.size, offsetof(pel_header_t, stamp_ns), s.fields, &s.spans);
+}
+
+bool same_layout(const Schema& a, const Schema& b) {
+  return a.name == b.name && a.version == b.version && describe_schema(a) == describe_schema(b);
+}
+
+std::string can_register(const Schema& s) {
+  const Schema* known = find_schema(s.name);
+  if (!known || same_layout(*known, s)) return {};
+  return "schema '" + s.name + "/" + std::to_string(s.version) + "' is already known (" +
+         known->origin + ") as version " + std::to_string(known->version) +
+         " with another layout:\n" + describe_schema(*known) + "this library declares:\n" +
+         describe_schema(s);
+}
+
+void register_schema(Schema s) {
+  if (find_schema(s.name)) return;
+  schemas().push_back(std::move(s));
 }
 
 std::string validate_message(const Schema& schema, const void* msg) {
@@ -324,34 +344,89 @@ bool deserialise(const Schema& schema, const uint8_t* data, size_t size, Message
 std::string describe_schema(const Schema& schema) {
   std::ostringstream o;
   o << schema.name << "/" << schema.version << " size " << schema.size << "\n";
-  auto type_name = [](FieldType t) {
-    switch (t) {
-      case FieldType::F64:
-        return "f64";
-      case FieldType::I64:
-        return "i64";
-      case FieldType::U64:
-        return "u64";
-      case FieldType::I32:
-        return "i32";
-      case FieldType::U32:
-        return "u32";
-      case FieldType::Chars:
-        return "char";
-      case FieldType::F64Array:
-        return "f64[]";
-    }
-    return "?";
+  auto field = [&](const char* indent, const Field& f) {
+    o << indent << f.name << " @" << f.offset << " " << type_info(f.type)->name
+      << (f.array ? "[]" : "") << "x" << f.count << "\n";
   };
-  for (const auto& f : schema.fields)
-    o << "  " << f.name << " @" << f.offset << " " << type_name(f.type) << "x" << f.count << "\n";
+  for (const auto& f : schema.fields) field("  ", f);
   for (const auto& sp : schema.spans) {
     o << "  span " << sp.name << " @" << sp.offset << " item " << sp.item_size << "\n";
-    for (const auto& f : sp.item_fields)
-      o << "    " << f.name << " @" << f.offset << " " << type_name(f.type) << "x" << f.count
-        << "\n";
+    for (const auto& f : sp.item_fields) field("    ", f);
   }
   return o.str();
+}
+
+bool parse_schema_description(const std::string& text, Schema& out, std::string* error) {
+  auto fail = [&](size_t line, const std::string& why) {
+    if (error) *error = "schema description line " + std::to_string(line) + ": " + why;
+    return false;
+  };
+  auto number = [](const std::string& t, size_t& v) {
+    if (t.empty() || t.size() > 9 || t.find_first_not_of("0123456789") != std::string::npos)
+      return false;
+    v = std::stoul(t);
+    return true;
+  };
+  out = Schema{};
+  out.origin = "recording";
+  std::istringstream in(text);
+  std::string line;
+  size_t n = 0;
+  while (std::getline(in, line)) {
+    ++n;
+    std::istringstream ls(line);
+    std::vector<std::string> tok;
+    for (std::string t; ls >> t;) tok.push_back(t);
+    size_t indent = line.find_first_not_of(' ');
+    if (n == 1) {
+      size_t slash = tok.empty() ? std::string::npos : tok[0].rfind('/');
+      size_t v = 0, size = 0;
+      if (tok.size() != 3 || slash == std::string::npos || tok[1] != "size" ||
+          !number(tok[0].substr(slash + 1), v) || !number(tok[2], size))
+        return fail(n, "expected 'NAME/VERSION size BYTES'");
+      out.name = tok[0].substr(0, slash);
+      out.version = uint32_t(v);
+      out.size = size;
+      continue;
+    }
+    if (tok.empty()) continue;
+    size_t off = 0, count = 0;
+    if (indent == 2 && tok.size() == 5 && tok[0] == "span" && tok[2][0] == '@' &&
+        tok[3] == "item") {
+      size_t item = 0;
+      if (!number(tok[2].substr(1), off) || !number(tok[4], item) || item == 0)
+        return fail(n, "expected 'span NAME @OFFSET item BYTES'");
+      out.spans.push_back({tok[1], off, item, {}, ""});
+      continue;
+    }
+    size_t x = tok.size() == 3 ? tok[2].rfind('x') : std::string::npos;
+    if ((indent != 2 && indent != 4) || x == std::string::npos || tok[1].empty() ||
+        tok[1][0] != '@' || !number(tok[1].substr(1), off) || !number(tok[2].substr(x + 1), count) ||
+        count == 0)
+      return fail(n, "expected 'NAME @OFFSET TYPExCOUNT'");
+    std::string type = tok[2].substr(0, x);
+    bool array = type.size() > 2 && type.compare(type.size() - 2, 2, "[]") == 0;
+    if (array) type.resize(type.size() - 2);
+    const TypeInfo* ti = nullptr;
+    for (const auto& t : kTypes)
+      if (type == t.name) ti = &t;
+    if (!ti || (array && ti->type == FieldType::Chars) ||
+        (!array && ti->type != FieldType::Chars && count != 1))
+      return fail(n, "unknown field type '" + tok[2].substr(0, x) + "'");
+    Field f{tok[0], off, ti->type, uint32_t(count), array, "", ""};
+    if (indent == 2 && out.spans.empty())
+      out.fields.push_back(std::move(f));
+    else if (indent == 4 && !out.spans.empty())
+      out.spans.back().item_fields.push_back(std::move(f));
+    else
+      return fail(n, "a field out of place");
+  }
+  if (n == 0) return fail(1, "empty");
+  if (auto e = check_schema(out); !e.empty()) {
+    if (error) *error = e;
+    return false;
+  }
+  return true;
 }
 
 }  // namespace pelorus::host

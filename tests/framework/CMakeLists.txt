@@ -52,3 +52,15 @@ pel_add_plugin(test_spool_transport SOURCES plugins/spool_transport.cpp OUTPUT_D
 pel_add_gtest(framework_hardening_test SOURCES hardening_test.cpp LIBS pelorus::host ZLIB::ZLIB)
 target_include_directories(framework_hardening_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/support
   ${PROJECT_SOURCE_DIR}/framework/src)
+
+# Message types declared by plugins (ABI 1.1 schema factory): descriptors of another minor,
+# and one library per malformed descriptor.
+pel_add_c_test_plugin(pelorus_test_schema plugins/schema_plugin.c ${CMAKE_BINARY_DIR}/test-plugins-schema)
+foreach(bad 1 2 3 4)
+  pel_add_c_test_plugin(pelorus_test_bad_schema${bad} plugins/schema_plugin.c
+                        ${CMAKE_BINARY_DIR}/test-plugins-schema-bad${bad})
+  target_compile_definitions(pelorus_test_bad_schema${bad} PRIVATE PEL_TEST_BAD_SCHEMA=${bad})
+endforeach()
+pel_add_gtest(framework_schema_test SOURCES schema_test.cpp LIBS pelorus::host nlohmann_json::nlohmann_json)
+target_include_directories(framework_schema_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/support
+  ${PROJECT_SOURCE_DIR}/framework/src)

@@ -4,6 +4,7 @@
 #define PELORUS_ABI_PELORUS_H
 #include "messages.h"
 #include "plugin.h"
+#include "schema.h"
 #include "transport.h"
 #include "types.h"
 #include "version.h"

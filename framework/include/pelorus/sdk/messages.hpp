@@ -17,33 +17,54 @@
 
 namespace pelorus {
 
+/// What the SDK knows of a message struct: its C descriptor (abi/schema.h),
+/// and whether the host has it built in. A plugin's own message types get
+/// theirs from PEL_MESSAGE (below); a library declares every non-built-in type
+/// its ports use to the host, which then records, exports and carries it.
 template <class T>
 struct MessageTraits;
 
-#define PEL_SDK_MSG_TRAITS(T, SCHEMA, VERSION)    \
-  template <>                                     \
-  struct MessageTraits<T> {                       \
-    static constexpr const char* schema = SCHEMA; \
-    static constexpr uint32_t version = VERSION;  \
+#define PEL_SDK_MSG_TRAITS(T, DESCRIPTOR)                                                   \
+  template <>                                                                               \
+  struct MessageTraits<T> {                                                                 \
+    static const pel_schema_descriptor_t* descriptor() { return DESCRIPTOR(); }             \
+    static constexpr bool builtin = true;                                                   \
   };
 
-PEL_SDK_MSG_TRAITS(pel_nav_state_t, PEL_SCHEMA_NAV_STATE, PEL_SCHEMA_NAV_STATE_VERSION)
-PEL_SDK_MSG_TRAITS(pel_ground_truth_t, PEL_SCHEMA_GROUND_TRUTH, PEL_SCHEMA_GROUND_TRUTH_VERSION)
-PEL_SDK_MSG_TRAITS(pel_radar_spokes_t, PEL_SCHEMA_RADAR_SPOKES, PEL_SCHEMA_RADAR_SPOKES_VERSION)
-PEL_SDK_MSG_TRAITS(pel_radar_plots_t, PEL_SCHEMA_RADAR_PLOTS, PEL_SCHEMA_RADAR_PLOTS_VERSION)
-PEL_SDK_MSG_TRAITS(pel_radar_status_t, PEL_SCHEMA_RADAR_STATUS, PEL_SCHEMA_RADAR_STATUS_VERSION)
-PEL_SDK_MSG_TRAITS(pel_tracks_t, PEL_SCHEMA_TRACKS, PEL_SCHEMA_TRACKS_VERSION)
-PEL_SDK_MSG_TRAITS(pel_obstacles_t, PEL_SCHEMA_OBSTACLES, PEL_SCHEMA_OBSTACLES_VERSION)
-PEL_SDK_MSG_TRAITS(pel_guidance_reference_t, PEL_SCHEMA_GUIDANCE_REFERENCE,
-                   PEL_SCHEMA_GUIDANCE_REFERENCE_VERSION)
-PEL_SDK_MSG_TRAITS(pel_colav_command_t, PEL_SCHEMA_COLAV_COMMAND, PEL_SCHEMA_COLAV_COMMAND_VERSION)
-PEL_SDK_MSG_TRAITS(pel_colav_diagnostics_t, PEL_SCHEMA_COLAV_DIAGNOSTICS,
-                   PEL_SCHEMA_COLAV_DIAGNOSTICS_VERSION)
-PEL_SDK_MSG_TRAITS(pel_actuator_command_t, PEL_SCHEMA_ACTUATOR_COMMAND,
-                   PEL_SCHEMA_ACTUATOR_COMMAND_VERSION)
-PEL_SDK_MSG_TRAITS(pel_ais_targets_t, PEL_SCHEMA_AIS_TARGETS, PEL_SCHEMA_AIS_TARGETS_VERSION)
+PEL_SDK_MSG_TRAITS(pel_nav_state_t, pel_schema_nav_state)
+PEL_SDK_MSG_TRAITS(pel_ground_truth_t, pel_schema_ground_truth)
+PEL_SDK_MSG_TRAITS(pel_radar_spokes_t, pel_schema_radar_spokes)
+PEL_SDK_MSG_TRAITS(pel_radar_plots_t, pel_schema_radar_plots)
+PEL_SDK_MSG_TRAITS(pel_radar_status_t, pel_schema_radar_status)
+PEL_SDK_MSG_TRAITS(pel_tracks_t, pel_schema_tracks)
+PEL_SDK_MSG_TRAITS(pel_obstacles_t, pel_schema_obstacles)
+PEL_SDK_MSG_TRAITS(pel_guidance_reference_t, pel_schema_guidance_reference)
+PEL_SDK_MSG_TRAITS(pel_colav_command_t, pel_schema_colav_command)
+PEL_SDK_MSG_TRAITS(pel_colav_diagnostics_t, pel_schema_colav_diagnostics)
+PEL_SDK_MSG_TRAITS(pel_actuator_command_t, pel_schema_actuator_command)
+PEL_SDK_MSG_TRAITS(pel_ais_targets_t, pel_schema_ais_targets)
 
 #undef PEL_SDK_MSG_TRAITS
+
+}  // namespace pelorus
+
+/// Makes a plugin's own message struct T usable in ports, given the function
+/// returning its C descriptor (abi/schema.h). At global scope, in the header
+/// that defines T, so that publisher and subscriber share it:
+///
+///   typedef struct { pel_header_t header; double height_m; } wave_t;
+///   static inline const pel_schema_descriptor_t* wave_schema(void) { ... }
+///   PEL_MESSAGE(wave_t, wave_schema)
+///
+/// The library then declares the type to the host (schema factory) by itself.
+#define PEL_MESSAGE(T, DESCRIPTOR)                                                          \
+  template <>                                                                               \
+  struct pelorus::MessageTraits<T> {                                                        \
+    static const pel_schema_descriptor_t* descriptor() { return DESCRIPTOR(); }             \
+    static constexpr bool builtin = false;                                                  \
+  };
+
+namespace pelorus {
 
 /// A zero-initialised message with struct_size and stamp set.
 template <class M>

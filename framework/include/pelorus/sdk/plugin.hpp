@@ -32,6 +32,7 @@
 
 #include <pelorus/abi/pelorus.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstring>
 #include <deque>
@@ -95,15 +96,19 @@ class PluginSpec {
 
   template <class M>
   PluginSpec& input(std::string name, uint32_t flags = 0, std::string description = "") {
-    inputs_.push_back(port(std::move(name), MessageTraits<M>::schema, MessageTraits<M>::version,
-                           flags, std::move(description)));
+    const pel_schema_descriptor_t* d = uses<M>();
+    inputs_.push_back(port(std::move(name), d->name, d->version, flags, std::move(description)));
     return *this;
   }
   template <class M>
   PluginSpec& output(std::string name, std::string description = "") {
-    outputs_.push_back(port(std::move(name), MessageTraits<M>::schema, MessageTraits<M>::version,
-                            0u, std::move(description)));
+    const pel_schema_descriptor_t* d = uses<M>();
+    outputs_.push_back(port(std::move(name), d->name, d->version, 0u, std::move(description)));
     return *this;
+  }
+  /// The message types of the ports that the host does not have built in (PEL_MESSAGE).
+  const std::vector<const pel_schema_descriptor_t*>& declared_schemas() const {
+    return schemas_;
   }
   /// Port with a schema the SDK has no traits for (third-party message types).
   PluginSpec& raw_input(std::string name, std::string schema, uint32_t version,
@@ -186,6 +191,14 @@ class PluginSpec {
     for (unsigned char c : name) h = (h ^ c) * 16777619u;
     return h;
   }
+  template <class M>
+  const pel_schema_descriptor_t* uses() {
+    const pel_schema_descriptor_t* d = MessageTraits<M>::descriptor();
+    if (!MessageTraits<M>::builtin &&
+        std::find(schemas_.begin(), schemas_.end(), d) == schemas_.end())
+      schemas_.push_back(d);
+    return d;
+  }
   pel_port_descriptor_t port(std::string name, const char* schema, uint32_t version, uint32_t flags,
                              std::string description) {
     pel_port_descriptor_t p{};
@@ -232,6 +245,7 @@ class PluginSpec {
   std::vector<pel_port_descriptor_t> inputs_;
   std::vector<pel_port_descriptor_t> outputs_;
   std::vector<pel_param_descriptor_t> params_;
+  std::vector<const pel_schema_descriptor_t*> schemas_;
   // Shared so that copies of a spec (the builder returns by reference and is
   // copied into place) keep every descriptor pointer valid.
   std::shared_ptr<std::deque<std::string>> strings_ = std::make_shared<std::deque<std::string>>();
@@ -498,6 +512,31 @@ PEL_SDK_HIDDEN inline const pel_command_descriptor_t* f_command_descriptor(
   return i < commands().size() ? &commands()[i].desc : nullptr;
 }
 
+// The library's own message types: those its plugins' ports use, each once.
+PEL_SDK_HIDDEN inline std::vector<const pel_schema_descriptor_t*> declared_schemas() {
+  std::vector<const pel_schema_descriptor_t*> all;
+  for (auto& r : nodes())
+    for (const auto* d : spec_of(r).declared_schemas())
+      if (std::find(all.begin(), all.end(), d) == all.end()) all.push_back(d);
+  return all;
+}
+PEL_SDK_HIDDEN inline uint32_t f_schema_count(const pel_schema_factory_t*) {
+  try {
+    return static_cast<uint32_t>(declared_schemas().size());
+  } catch (...) {
+    return 0;
+  }
+}
+PEL_SDK_HIDDEN inline const pel_schema_descriptor_t* f_schema_descriptor(
+    const pel_schema_factory_t*, uint32_t i) {
+  try {
+    auto all = declared_schemas();
+    return i < all.size() ? all[i] : nullptr;
+  } catch (...) {
+    return nullptr;
+  }
+}
+
 PEL_SDK_HIDDEN inline pel_status_t f_init(const char* plugin_path) {
   try {
     library_path() = plugin_path ? plugin_path : "";
@@ -512,8 +551,11 @@ PEL_SDK_HIDDEN inline const void* f_get_factory(const char* id) {
                                                &f_plugin_descriptor, &f_create};
   static const pel_command_factory_t cmds = {sizeof(pel_command_factory_t), &f_command_count,
                                              &f_command_descriptor};
+  static const pel_schema_factory_t schemas = {sizeof(pel_schema_factory_t), &f_schema_count,
+                                               &f_schema_descriptor};
   if (!id) return nullptr;
   if (std::strcmp(id, PEL_PLUGIN_FACTORY_ID) == 0) return &plugins;
+  if (std::strcmp(id, PEL_SCHEMA_FACTORY_ID) == 0) return &schemas;
   if (std::strcmp(id, PEL_COMMAND_FACTORY_ID) == 0) return &cmds;
   return nullptr;
 }

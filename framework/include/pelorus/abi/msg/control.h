@@ -8,7 +8,7 @@
  * clockwise from north; a positive course offset is a turn to starboard. */
 #ifndef PELORUS_ABI_MSG_CONTROL_H
 #define PELORUS_ABI_MSG_CONTROL_H
-#include "../types.h"
+#include "../schema.h"
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -98,6 +98,91 @@ typedef struct pel_actuator_command {
   double yaw_moment_nm; /* tau_N, positive turns to starboard */
   double rudder_rad;    /* equivalent rudder angle if the vessel has one, else 0 */
 } pel_actuator_command_t;
+
+/* The descriptors of the guidance and control messages (abi/schema.h). */
+static inline const pel_schema_descriptor_t* pel_schema_guidance_reference(void) {
+  typedef pel_guidance_reference_t T;
+  static const pel_field_descriptor_t fields[] = {
+      PEL_FIELD_STAMP(T),
+      PEL_FIELD(T, course_rad, PEL_FIELD_F64, "rad", "chi_d, clockwise from north"),
+      PEL_FIELD(T, speed_mps, PEL_FIELD_F64, "m/s", "u_d"),
+      PEL_FIELD(T, cross_track_m, PEL_FIELD_F64, "m", "positive = starboard of the path"),
+      PEL_FIELD(T, along_track_m, PEL_FIELD_F64, "m", "along the current leg"),
+      PEL_FIELD(T, leg, PEL_FIELD_U32, "", "active leg"),
+      PEL_FIELD(T, finished, PEL_FIELD_U32, "", "1 after the last waypoint")};
+  static const pel_schema_descriptor_t d =
+      PEL_SCHEMA_DESCRIPTOR(T, PEL_SCHEMA_GUIDANCE_REFERENCE, PEL_SCHEMA_GUIDANCE_REFERENCE_VERSION,
+                            fields, "desired course and speed");
+  return &d;
+}
+
+static inline const pel_schema_descriptor_t* pel_schema_colav_command(void) {
+  typedef pel_colav_command_t T;
+  static const pel_field_descriptor_t fields[] = {
+      PEL_FIELD_STAMP(T),
+      PEL_FIELD(T, mode, PEL_FIELD_U32, "", "pel_colav_mode_t"),
+      PEL_FIELD(T, active, PEL_FIELD_U32, "", "1 while an obstacle is in range"),
+      PEL_FIELD(T, course_offset_rad, PEL_FIELD_F64, "rad", "chi_m, positive = starboard"),
+      PEL_FIELD(T, speed_factor, PEL_FIELD_F64, "", "u_m"),
+      PEL_FIELD(T, course_ref_rad, PEL_FIELD_F64, "rad", "in PEL_COLAV_REFERENCES mode"),
+      PEL_FIELD(T, speed_ref_mps, PEL_FIELD_F64, "m/s", "in PEL_COLAV_REFERENCES mode"),
+      PEL_FIELD(T, behaviour, PEL_FIELD_I32, "", "index into the diagnostics, -1 none")};
+  static const pel_schema_descriptor_t d =
+      PEL_SCHEMA_DESCRIPTOR(T, PEL_SCHEMA_COLAV_COMMAND, PEL_SCHEMA_COLAV_COMMAND_VERSION, fields,
+                            "collision avoidance command");
+  return &d;
+}
+
+static inline const pel_schema_descriptor_t* pel_schema_colav_diagnostics(void) {
+  typedef pel_colav_behaviour_cost_t B;
+  typedef pel_colav_obstacle_diag_t O;
+  typedef pel_colav_diagnostics_t T;
+  static const pel_field_descriptor_t behaviour[] = {
+      PEL_FIELD(B, course_offset_rad, PEL_FIELD_F64, "rad", ""),
+      PEL_FIELD(B, speed_factor, PEL_FIELD_F64, "", ""),
+      PEL_FIELD(B, total, PEL_FIELD_F64, "", "H^k"),
+      PEL_FIELD(B, collision, PEL_FIELD_F64, "", ""),
+      PEL_FIELD(B, colregs, PEL_FIELD_F64, "", ""),
+      PEL_FIELD(B, transitional, PEL_FIELD_F64, "", ""),
+      PEL_FIELD(B, effort, PEL_FIELD_F64, "", "f"),
+      PEL_FIELD(B, grounding, PEL_FIELD_F64, "", "g"),
+      PEL_FIELD(B, worst_obstacle, PEL_FIELD_U64, "", "0 if none")};
+  static const pel_field_descriptor_t obstacle[] = {
+      PEL_FIELD(O, id, PEL_FIELD_U64, "", ""),
+      PEL_FIELD(O, situation, PEL_FIELD_U32, "", "pel_colregs_situation_t"),
+      PEL_FIELD(O, branches, PEL_FIELD_U32, "", ""),
+      PEL_FIELD(O, range_m, PEL_FIELD_F64, "m", ""),
+      PEL_FIELD(O, bearing_rad, PEL_FIELD_F64, "rad", "true, from own ship"),
+      PEL_FIELD(O, cpa_m, PEL_FIELD_F64, "m", ""),
+      PEL_FIELD(O, tcpa_s, PEL_FIELD_F64, "s", ""),
+      PEL_FIELD(O, cost, PEL_FIELD_F64, "", ""),
+      PEL_FIELD(O, loss_factor, PEL_FIELD_F64, "", "")};
+  static const pel_field_descriptor_t fields[] = {
+      PEL_FIELD_STAMP(T),
+      PEL_FIELD(T, chosen, PEL_FIELD_I32, "", "index into behaviours"),
+      PEL_FIELD(T, active, PEL_FIELD_U32, "", ""),
+      PEL_FIELD(T, compute_time_s, PEL_FIELD_F64, "s", "wall time (not deterministic)"),
+      PEL_FIELD_SPAN_OF(T, behaviours, B, behaviour, ""),
+      PEL_FIELD_SPAN_OF(T, obstacles, O, obstacle, "")};
+  static const pel_schema_descriptor_t d =
+      PEL_SCHEMA_DESCRIPTOR(T, PEL_SCHEMA_COLAV_DIAGNOSTICS, PEL_SCHEMA_COLAV_DIAGNOSTICS_VERSION,
+                            fields, "why collision avoidance chose what it chose");
+  return &d;
+}
+
+static inline const pel_schema_descriptor_t* pel_schema_actuator_command(void) {
+  typedef pel_actuator_command_t T;
+  static const pel_field_descriptor_t fields[] = {
+      PEL_FIELD_STAMP(T),
+      PEL_FIELD(T, surge_force_n, PEL_FIELD_F64, "N", "tau_X, body x"),
+      PEL_FIELD(T, sway_force_n, PEL_FIELD_F64, "N", "tau_Y, body y"),
+      PEL_FIELD(T, yaw_moment_nm, PEL_FIELD_F64, "N*m", "tau_N, positive to starboard"),
+      PEL_FIELD(T, rudder_rad, PEL_FIELD_F64, "rad", "equivalent rudder angle, else 0")};
+  static const pel_schema_descriptor_t d =
+      PEL_SCHEMA_DESCRIPTOR(T, PEL_SCHEMA_ACTUATOR_COMMAND, PEL_SCHEMA_ACTUATOR_COMMAND_VERSION,
+                            fields, "forces for the vessel");
+  return &d;
+}
 
 #ifdef __cplusplus
 }

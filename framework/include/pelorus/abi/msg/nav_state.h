@@ -9,7 +9,7 @@
  * [-pi, pi). */
 #ifndef PELORUS_ABI_MSG_NAV_STATE_H
 #define PELORUS_ABI_MSG_NAV_STATE_H
-#include "../types.h"
+#include "../schema.h"
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -39,6 +39,27 @@ typedef struct pel_nav_state {
   double lat_rad;        /* WGS-84, valid if PEL_NAV_VALID_LATLON */
   double lon_rad;
 } pel_nav_state_t;
+
+/* The descriptor of pelorus.msg.NavState/1 (abi/schema.h). */
+static inline const pel_schema_descriptor_t* pel_schema_nav_state(void) {
+  typedef pel_nav_state_t T;
+  static const pel_field_descriptor_t fields[] = {
+      PEL_FIELD_STAMP(T),
+      PEL_FIELD(T, valid, PEL_FIELD_U32, "", "PEL_NAV_VALID_* bits"),
+      PEL_FIELD(T, north_m, PEL_FIELD_F64, "m", "NED north of the graph origin"),
+      PEL_FIELD(T, east_m, PEL_FIELD_F64, "m", "NED east of the graph origin"),
+      PEL_FIELD(T, heading_rad, PEL_FIELD_F64, "rad", "bow direction, clockwise from north"),
+      PEL_FIELD(T, surge_mps, PEL_FIELD_F64, "m/s", "body x (forward) velocity over ground"),
+      PEL_FIELD(T, sway_mps, PEL_FIELD_F64, "m/s", "body y (starboard) velocity over ground"),
+      PEL_FIELD(T, yaw_rate_radps, PEL_FIELD_F64, "rad/s", "positive turning to starboard"),
+      PEL_FIELD(T, course_rad, PEL_FIELD_F64, "rad", "course over ground, clockwise from north"),
+      PEL_FIELD(T, speed_mps, PEL_FIELD_F64, "m/s", "speed over ground"),
+      PEL_FIELD(T, lat_rad, PEL_FIELD_F64, "rad", "WGS-84, if PEL_NAV_VALID_LATLON"),
+      PEL_FIELD(T, lon_rad, PEL_FIELD_F64, "rad", "WGS-84, if PEL_NAV_VALID_LATLON")};
+  static const pel_schema_descriptor_t d = PEL_SCHEMA_DESCRIPTOR(
+      T, PEL_SCHEMA_NAV_STATE, PEL_SCHEMA_NAV_STATE_VERSION, fields, "own ship navigation");
+  return &d;
+}
 
 #ifdef __cplusplus
 }

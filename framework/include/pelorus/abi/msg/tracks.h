@@ -7,7 +7,7 @@
  * manager) can tell a termination from a track that is merely not listed. */
 #ifndef PELORUS_ABI_MSG_TRACKS_H
 #define PELORUS_ABI_MSG_TRACKS_H
-#include "../types.h"
+#include "../schema.h"
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -41,6 +41,29 @@ typedef struct pel_tracks {
   uint32_t reserved;
   pel_span_t tracks; /* of pel_track_t */
 } pel_tracks_t;
+
+/* The descriptor of pelorus.msg.Tracks/1 (abi/schema.h). */
+static inline const pel_schema_descriptor_t* pel_schema_tracks(void) {
+  typedef pel_track_t R;
+  typedef pel_tracks_t T;
+  static const pel_field_descriptor_t track[] = {
+      PEL_FIELD(R, id, PEL_FIELD_U64, "", "never reused within a run"),
+      PEL_FIELD(R, status, PEL_FIELD_U32, "", "pel_track_status_t"),
+      PEL_FIELD_ARRAY(R, state, PEL_FIELD_F64, "m, m/s", "NED [north, east, v_north, v_east]"),
+      PEL_FIELD_ARRAY(R, cov, PEL_FIELD_F64, "", "4x4 row-major, order of state"),
+      PEL_FIELD(R, existence, PEL_FIELD_F64, "", "existence probability 0..1"),
+      PEL_FIELD(R, speed_mps, PEL_FIELD_F64, "m/s", ""),
+      PEL_FIELD(R, course_rad, PEL_FIELD_F64, "rad", "clockwise from north"),
+      PEL_FIELD(R, first_stamp_ns, PEL_FIELD_I64, "ns", "initiation"),
+      PEL_FIELD(R, last_update_ns, PEL_FIELD_I64, "ns", "last associated plot"),
+      PEL_FIELD(R, length_m, PEL_FIELD_F64, "m", "0 if unknown")};
+  static const pel_field_descriptor_t fields[] = {
+      PEL_FIELD_STAMP(T), PEL_FIELD(T, scan, PEL_FIELD_U32, "", ""),
+      PEL_FIELD_SPAN_OF(T, tracks, R, track, "")};
+  static const pel_schema_descriptor_t d = PEL_SCHEMA_DESCRIPTOR(
+      T, PEL_SCHEMA_TRACKS, PEL_SCHEMA_TRACKS_VERSION, fields, "a tracker's output after a scan");
+  return &d;
+}
 
 #ifdef __cplusplus
 }
