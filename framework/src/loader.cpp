@@ -356,13 +356,17 @@ std::string PluginRegistry::register_schemas(LoadedLibrary& lib) {
                           ? schema_from_descriptor(f->schema_descriptor(f, i), s)
                           : std::string("the schema factory has no schema_descriptor function");
     if (why.empty()) why = can_register(s);
+    bool again = false;  // e.g. one copy of a static inline descriptor per translation unit
     for (const auto& m : mine)
-      if (why.empty() && m.name == s.name && !same_layout(m, s))
-        why = "schema '" + s.name + "' is declared twice with different layouts";
+      if (why.empty() && m.name == s.name) {
+        again = true;
+        if (!same_layout(m, s))
+          why = "schema '" + s.name + "' is declared twice with different layouts";
+      }
     if (!why.empty())
       return plugins_of() + ": message schema " + std::to_string(i) + ": " + why;
     s.origin = lib.path;
-    mine.push_back(std::move(s));
+    if (!again) mine.push_back(std::move(s));
   }
   for (auto& s : mine) {
     lib.schemas.push_back(s.name + "/" + std::to_string(s.version));
