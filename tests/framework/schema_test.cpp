@@ -7,6 +7,7 @@
 
 #include <cstddef>
 #include <nlohmann/json.hpp>
+#include <pelorus/abi/messages.h>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -29,6 +30,7 @@ struct Msg {
   char name[12];
   pel_span_t items;
 };
+static_assert(sizeof(Msg) == 56, "the expected messages below assume this layout");
 struct Item {
   double x;
   int32_t k;
@@ -74,7 +76,7 @@ TEST(SchemaDescriptor, MalformedOnesNameSchemaFieldAndReason) {
   };
   const Case cases[] = {
       {"offset beyond the struct", [](Desc& t) { t.fields[2].offset = sizeof(Msg) - 2; },
-       "schema 'test.Msg/1' field 'n': offset 62 + 4 bytes lies beyond the struct size 64"},
+       "schema 'test.Msg/1' field 'n': offset 54 + 4 bytes lies beyond the struct size 56"},
       {"unknown type", [](Desc& t) { t.fields[1].type = 77; },
        "schema 'test.Msg/1' field 'a': unknown field type 77"},
       {"duplicate name", [](Desc& t) { t.fields[2].name = "a"; },
