@@ -5,6 +5,7 @@
 // `pelorus export`; every exported value is checked against what the plugins
 // compute.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <nlohmann/json.hpp>
@@ -20,7 +21,9 @@ using pelorus_test::has;
 using pelorus_test::Result;
 using pelorus_test::run;
 
-const std::string kWork = std::string(PELORUS_BINARY_DIR) + "/sdk-custom-message-test";
+// Per process: CTest runs each test case in a process of its own, possibly in parallel.
+const std::string kWork =
+    std::string(PELORUS_BINARY_DIR) + "/sdk-custom-message-test/" + std::to_string(getpid());
 const std::string kPrefix = kWork + "/prefix";
 const std::string kExample = std::string(PELORUS_SOURCE_DIR) + "/examples/custom_message";
 
@@ -42,6 +45,7 @@ class CustomMessage : public ::testing::Test {
             kPrefix + " && cmake --build " + kWork + "/build");
     ASSERT_EQ(r.code, 0) << r.out;
   }
+  static void TearDownTestSuite() { run("rm -rf " + kWork); }
   static std::string pelorus() { return kPrefix + "/bin/pelorus"; }
 };
 
