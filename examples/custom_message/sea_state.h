@@ -29,21 +29,21 @@ typedef struct example_sea_state {
   float quality;     /* 0..1, the buoy's own confidence */
   double significant_height_m;
   double peak_period_s;
-  double direction_rad;   /* where the waves come from, clockwise from north */
-  double position_ne[2];  /* buoy position, NED north/east of the graph origin, m */
+  double direction_rad;  /* where the waves come from, clockwise from north */
+  double position_ne[2]; /* buoy position, NED north/east of the graph origin, m */
   uint16_t station_id;
   uint16_t reserved;
-  char station[20];       /* NUL-padded UTF-8 */
-  pel_span_t spectrum;    /* of example_spectrum_bin_t */
+  char station[20];    /* NUL-padded UTF-8 */
+  pel_span_t spectrum; /* of example_spectrum_bin_t */
 } example_sea_state_t;
 
 typedef struct example_sea_state_stats {
   pel_header_t header;
-  uint32_t reports;        /* SeaState messages received */
-  uint32_t out_of_order;   /* reports whose sequence did not follow the previous one */
-  double max_height_m;     /* largest significant height so far */
-  double mean_period_s;    /* mean peak period so far */
-  double last_energy_m2;   /* integral of the last spectrum (sum of density x bin width) */
+  uint32_t reports;      /* SeaState messages received */
+  uint32_t out_of_order; /* reports whose sequence did not follow the previous one */
+  double max_height_m;   /* largest significant height so far */
+  double mean_period_s;  /* mean peak period so far */
+  double last_energy_m2; /* integral of the last spectrum (sum of density x bin width) */
 } example_sea_state_stats_t;
 
 static inline const pel_schema_descriptor_t* example_sea_state_schema(void) {

@@ -33,8 +33,7 @@ class WaveBuoy : public pelorus::Node {
   void step(int64_t now_ns) override {
     const double k = ++sequence_;
     std::vector<example_spectrum_bin_t> bins(3);
-    for (size_t i = 0; i < bins.size(); ++i)
-      bins[i] = {0.05 * double(i + 1), k * double(i + 1)};
+    for (size_t i = 0; i < bins.size(); ++i) bins[i] = {0.05 * double(i + 1), k * double(i + 1)};
     auto m = pelorus::make_message<example_sea_state_t>(now_ns);
     m.sequence = sequence_;
     m.quality = 0.5f;

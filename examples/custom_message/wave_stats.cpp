@@ -1,9 +1,8 @@
 // Subscriber of the custom message com.example.msg.SeaState (built as a library
 // of its own, sharing only sea_state.h with the publisher): keeps a running
 // summary and publishes it as another custom type, com.example.msg.SeaStateStats.
-#include <pelorus/sdk/plugin.hpp>
-
 #include <algorithm>
+#include <pelorus/sdk/plugin.hpp>
 
 #include "sea_state.h"
 
@@ -25,8 +24,7 @@ class WaveStats : public pelorus::Node {
     // Copied out: a producer of an older minor may have sent a shorter struct.
     example_sea_state_t m{};
     std::memcpy(&m, message,
-                std::min<size_t>(sizeof m,
-                                 static_cast<const pel_header_t*>(message)->struct_size));
+                std::min<size_t>(sizeof m, static_cast<const pel_header_t*>(message)->struct_size));
     ++reports_;
     if (m.sequence != last_ + 1) ++out_of_order_;
     last_ = m.sequence;

@@ -1,5 +1,4 @@
 #include "loader.hpp"
-#include "schema.hpp"
 
 #include <dlfcn.h>
 #include <elf.h>
@@ -16,6 +15,8 @@
 #include <cstring>
 #include <deque>
 #include <filesystem>
+
+#include "schema.hpp"
 
 namespace pelorus::host {
 
@@ -363,8 +364,7 @@ std::string PluginRegistry::register_schemas(LoadedLibrary& lib) {
         if (!same_layout(m, s))
           why = "schema '" + s.name + "' is declared twice with different layouts";
       }
-    if (!why.empty())
-      return plugins_of() + ": message schema " + std::to_string(i) + ": " + why;
+    if (!why.empty()) return plugins_of() + ": message schema " + std::to_string(i) + ": " + why;
     s.origin = lib.path;
     if (!again) mine.push_back(std::move(s));
   }

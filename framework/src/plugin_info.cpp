@@ -1,11 +1,12 @@
 #include "plugin_info.hpp"
-#include "schema.hpp"
 
 #include <yaml-cpp/yaml.h>
 
 #include <charconv>
 #include <cstdio>
 #include <filesystem>
+
+#include "schema.hpp"
 
 namespace pelorus::host {
 namespace {
@@ -184,19 +185,19 @@ nlohmann::ordered_json registry_json(const PluginRegistry& reg) {
     if (sc.origin == "built-in") continue;
     auto field = [](const Field& f) {
       return nlohmann::ordered_json{{"name", f.name},     {"type", field_type_name(f.type)},
-                                    {"offset", f.offset},
-                                    {"count", f.count},   {"array", f.array},
-                                    {"unit", f.unit},     {"doc", f.doc}};
+                                    {"offset", f.offset}, {"count", f.count},
+                                    {"array", f.array},   {"unit", f.unit},
+                                    {"doc", f.doc}};
     };
-    nlohmann::ordered_json j{{"name", sc.name},     {"version", sc.version},
-                             {"size", sc.size},     {"doc", sc.doc},
+    nlohmann::ordered_json j{{"name", sc.name},      {"version", sc.version},
+                             {"size", sc.size},      {"doc", sc.doc},
                              {"library", sc.origin}, {"layout", describe_schema(sc)}};
     j["fields"] = nlohmann::ordered_json::array();
     for (const auto& f : sc.fields) j["fields"].push_back(field(f));
     j["spans"] = nlohmann::ordered_json::array();
     for (const auto& sp : sc.spans) {
-      nlohmann::ordered_json js{{"name", sp.name}, {"offset", sp.offset},
-                                {"item_size", sp.item_size}, {"doc", sp.doc}};
+      nlohmann::ordered_json js{
+          {"name", sp.name}, {"offset", sp.offset}, {"item_size", sp.item_size}, {"doc", sp.doc}};
       js["item_fields"] = nlohmann::ordered_json::array();
       for (const auto& f : sp.item_fields) js["item_fields"].push_back(field(f));
       j["spans"].push_back(std::move(js));

@@ -17,11 +17,11 @@ struct TypeInfo {
   size_t size;
 };
 constexpr TypeInfo kTypes[] = {
-    {PEL_FIELD_F64, FieldType::F64, "f64", 8},   {PEL_FIELD_F32, FieldType::F32, "f32", 4},
-    {PEL_FIELD_I64, FieldType::I64, "i64", 8},   {PEL_FIELD_U64, FieldType::U64, "u64", 8},
-    {PEL_FIELD_I32, FieldType::I32, "i32", 4},   {PEL_FIELD_U32, FieldType::U32, "u32", 4},
-    {PEL_FIELD_I16, FieldType::I16, "i16", 2},   {PEL_FIELD_U16, FieldType::U16, "u16", 2},
-    {PEL_FIELD_I8, FieldType::I8, "i8", 1},      {PEL_FIELD_U8, FieldType::U8, "u8", 1},
+    {PEL_FIELD_F64, FieldType::F64, "f64", 8},     {PEL_FIELD_F32, FieldType::F32, "f32", 4},
+    {PEL_FIELD_I64, FieldType::I64, "i64", 8},     {PEL_FIELD_U64, FieldType::U64, "u64", 8},
+    {PEL_FIELD_I32, FieldType::I32, "i32", 4},     {PEL_FIELD_U32, FieldType::U32, "u32", 4},
+    {PEL_FIELD_I16, FieldType::I16, "i16", 2},     {PEL_FIELD_U16, FieldType::U16, "u16", 2},
+    {PEL_FIELD_I8, FieldType::I8, "i8", 1},        {PEL_FIELD_U8, FieldType::U8, "u8", 1},
     {PEL_FIELD_CHARS, FieldType::Chars, "char", 1}};
 
 const TypeInfo* type_info(FieldType t) {
@@ -54,8 +54,8 @@ std::string read_fields(const pel_field_descriptor_t* first, uint32_t count, boo
                         std::vector<SpanInfo>* spans) {
   if (count == 0) return {};
   if (count > kMaxFields)
-    return where + ": " + std::to_string(count) + " fields (at most " +
-           std::to_string(kMaxFields) + ")";
+    return where + ": " + std::to_string(count) + " fields (at most " + std::to_string(kMaxFields) +
+           ")";
   // type, name, offset and count are read unconditionally.
   if (!first) return where + ": field_count is " + std::to_string(count) + " but fields is NULL";
   if (first->struct_size < offsetof(pel_field_descriptor_t, count) + sizeof(uint32_t))
@@ -66,7 +66,8 @@ std::string read_fields(const pel_field_descriptor_t* first, uint32_t count, boo
     pel_field_descriptor_t f = grown_copy(pel_field_at(first, i));
     f.struct_size = first->struct_size;  // every element has the first's size
     std::string name = f.name ? f.name : "";
-    std::string fw = where + " field " + (name.empty() ? "#" + std::to_string(i) : "'" + name + "'");
+    std::string fw =
+        where + " field " + (name.empty() ? "#" + std::to_string(i) : "'" + name + "'");
     if (f.type == PEL_FIELD_SPAN) {
       if (!top || !spans) return fw + ": a span inside a span item (items hold no pointers)";
       if (f.struct_size < offsetof(pel_field_descriptor_t, item_fields) + sizeof(void*))
@@ -89,8 +90,13 @@ std::string read_fields(const pel_field_descriptor_t* first, uint32_t count, boo
     if (!ti) return fw + ": unknown field type " + std::to_string(f.type);
     if (f.type == PEL_FIELD_CHARS && f.count == 0)
       return fw + ": a chars field needs its length in count";
-    Field out{name, f.offset, ti->type, std::max<uint32_t>(f.count, 1u),
-              f.type != PEL_FIELD_CHARS && f.count > 0, str(f.unit), str(f.doc)};
+    Field out{name,
+              f.offset,
+              ti->type,
+              std::max<uint32_t>(f.count, 1u),
+              f.type != PEL_FIELD_CHARS && f.count > 0,
+              str(f.unit),
+              str(f.doc)};
     fields.push_back(std::move(out));
   }
   return {};
@@ -153,12 +159,11 @@ std::string check_struct(const std::string& where, size_t size, size_t reserved,
 // In this order: a recording's schema ids follow it.
 std::deque<Schema> build() {
   using Fn = const pel_schema_descriptor_t* (*)();
-  const Fn builtin[] = {pel_schema_nav_state,         pel_schema_ground_truth,
-                        pel_schema_radar_spokes,      pel_schema_radar_plots,
-                        pel_schema_radar_status,      pel_schema_tracks,
-                        pel_schema_obstacles,         pel_schema_guidance_reference,
-                        pel_schema_colav_command,     pel_schema_colav_diagnostics,
-                        pel_schema_actuator_command,  pel_schema_ais_targets};
+  const Fn builtin[] = {
+      pel_schema_nav_state,         pel_schema_ground_truth,       pel_schema_radar_spokes,
+      pel_schema_radar_plots,       pel_schema_radar_status,       pel_schema_tracks,
+      pel_schema_obstacles,         pel_schema_guidance_reference, pel_schema_colav_command,
+      pel_schema_colav_diagnostics, pel_schema_actuator_command,   pel_schema_ais_targets};
   std::deque<Schema> s;
   for (Fn f : builtin) {
     Schema x;
@@ -401,8 +406,8 @@ bool parse_schema_description(const std::string& text, Schema& out, std::string*
     }
     size_t x = tok.size() == 3 ? tok[2].rfind('x') : std::string::npos;
     if ((indent != 2 && indent != 4) || x == std::string::npos || tok[1].empty() ||
-        tok[1][0] != '@' || !number(tok[1].substr(1), off) || !number(tok[2].substr(x + 1), count) ||
-        count == 0)
+        tok[1][0] != '@' || !number(tok[1].substr(1), off) ||
+        !number(tok[2].substr(x + 1), count) || count == 0)
       return fail(n, "expected 'NAME @OFFSET TYPExCOUNT'");
     std::string type = tok[2].substr(0, x);
     bool array = type.size() > 2 && type.compare(type.size() - 2, 2, "[]") == 0;

@@ -3,17 +3,18 @@
 // `pelorus` binary, message types declared by a plain-C plugin with growable
 // descriptors of a newer and an older minor, and libraries whose descriptors
 // are malformed (refused naming library, plugin, schema and field; no crash).
+#include "schema.hpp"
+
 #include <gtest/gtest.h>
+#include <pelorus/abi/messages.h>
 
 #include <cstddef>
 #include <nlohmann/json.hpp>
-#include <pelorus/abi/messages.h>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "process.hpp"
-#include "schema.hpp"
 
 namespace {
 
@@ -38,14 +39,14 @@ struct Item {
 
 // A descriptor under test: fields edited per case.
 struct Desc {
-  std::vector<pel_field_descriptor_t> item{
-      PEL_FIELD(Item, x, PEL_FIELD_F64, "m", ""), PEL_FIELD(Item, k, PEL_FIELD_I32, "", "")};
+  std::vector<pel_field_descriptor_t> item{PEL_FIELD(Item, x, PEL_FIELD_F64, "m", ""),
+                                           PEL_FIELD(Item, k, PEL_FIELD_I32, "", "")};
   std::vector<pel_field_descriptor_t> fields{
       PEL_FIELD_STAMP(Msg), PEL_FIELD(Msg, a, PEL_FIELD_F64, "m", "north"),
       PEL_FIELD(Msg, n, PEL_FIELD_U32, "", ""), PEL_FIELD_CHARS(Msg, name, ""),
       PEL_FIELD_ENTRY_(Msg, items, PEL_FIELD_SPAN, 0, "", "", sizeof(Item), 2, nullptr)};
-  pel_schema_descriptor_t d{sizeof(pel_schema_descriptor_t), 1, "test.Msg", sizeof(Msg), 0,
-                            nullptr, ""};
+  pel_schema_descriptor_t d{
+      sizeof(pel_schema_descriptor_t), 1, "test.Msg", sizeof(Msg), 0, nullptr, ""};
   std::string check() {
     fields.back().item_fields = item.data();
     fields.back().item_field_count = uint32_t(item.size());
@@ -94,8 +95,7 @@ TEST(SchemaDescriptor, MalformedOnesNameSchemaFieldAndReason) {
        "field 'name': a chars field needs its length in count"},
       {"no name", [](Desc& t) { t.fields[2].name = nullptr; }, "field '': a name must be"},
       {"bad name", [](Desc& t) { t.fields[2].name = "a b"; }, "field 'a b': a name must be"},
-      {"schema name with a slash", [](Desc& t) { t.d.name = "test/Msg"; },
-       "a schema name must be"},
+      {"schema name with a slash", [](Desc& t) { t.d.name = "test/Msg"; }, "a schema name must be"},
       {"version 0", [](Desc& t) { t.d.version = 0; }, "version must be >= 1"},
       {"smaller than a header", [](Desc& t) { t.d.size = 8; }, "struct size 8"},
       {"descriptor too small", [](Desc& t) { t.d.struct_size = 8; }, "smaller than the 1.1 layout"},
@@ -233,8 +233,10 @@ TEST(SchemaPlugin, MalformedDescriptorsAreRefusedNamingPluginSchemaAndField) {
   for (const auto& [n, why] : cases) {
     const std::string dir = plugin_dir("test-plugins-schema-bad" + std::to_string(n));
     const std::string lib = dir + "/pelorus_test_bad_schema" + std::to_string(n) + ".so";
-    const std::string expect = lib + ": plugin 'org.pelorus.test.bad_schema': message schema 0: "
-                               "schema 'org.pelorus.test.BadMsg/1' " + std::string(why);
+    const std::string expect = lib +
+                               ": plugin 'org.pelorus.test.bad_schema': message schema 0: "
+                               "schema 'org.pelorus.test.BadMsg/1' " +
+                               std::string(why);
     Result p = run(bin() + " plugins --path " + dir);
     EXPECT_EQ(p.code, 3) << p.out;  // a plugin library failed to load
     EXPECT_TRUE(has(p, expect)) << n << ":\n" << p.out;

@@ -56,9 +56,11 @@ typedef struct future_schema {
   uint64_t future_field;
 } future_schema_t;
 
-#define FF(T, member, type, count) \
-  {{sizeof(future_field_t), type, #member, offsetof(T, member), count, "u", "d", 0u, 0u, 0}, \
-   0xDEADBEEFull}
+#define FF(T, member, type, count)                                                            \
+  {                                                                                           \
+    {sizeof(future_field_t), type, #member, offsetof(T, member), count, "u", "d", 0u, 0u, 0}, \
+        0xDEADBEEFull                                                                         \
+  }
 
 static future_field_t k_item_fields[2] = {FF(test_item_t, x, PEL_FIELD_F64, 0u),
                                           FF(test_item_t, k, PEL_FIELD_I32, 0u)};
@@ -72,10 +74,10 @@ static future_field_t k_future_fields[7] = {
     {{sizeof(future_field_t), PEL_FIELD_SPAN, "items", offsetof(future_msg_t, items), 0u, "", "",
       sizeof(test_item_t), 2u, &k_item_fields[0].base},
      0xDEADBEEFull}};
-static future_schema_t k_future = {{sizeof(future_schema_t), 1u, "org.pelorus.test.FutureMsg",
-                                    sizeof(future_msg_t), 7u, &k_future_fields[0].base,
-                                    "from a newer minor"},
-                                   0xDEADBEEFull};
+static future_schema_t k_future = {
+    {sizeof(future_schema_t), 1u, "org.pelorus.test.FutureMsg", sizeof(future_msg_t), 7u,
+     &k_future_fields[0].base, "from a newer minor"},
+    0xDEADBEEFull};
 
 /* The older layouts: field descriptors end before `unit`, the schema before `doc`. */
 #define OLD_FIELD_SIZE ((uint32_t)offsetof(pel_field_descriptor_t, unit))
@@ -133,9 +135,21 @@ static pel_port_descriptor_t k_outputs[2] = {
     {sizeof(pel_port_descriptor_t), 1u, "future", "org.pelorus.test.FutureMsg", 1u, 0u, ""},
     {sizeof(pel_port_descriptor_t), 2u, "old", OLD_NAME, 1u, 0u, ""}};
 
-static const pel_plugin_descriptor_t k_desc = {
-    sizeof(pel_plugin_descriptor_t), PLUGIN_ID, PEL_KIND_OTHER, 0u, "schema test", "Pelorus tests",
-    "1.0.0", "publishes message types of its own", 0, 0u, 2u, k_outputs, 0, 0u, 0u};
+static const pel_plugin_descriptor_t k_desc = {sizeof(pel_plugin_descriptor_t),
+                                               PLUGIN_ID,
+                                               PEL_KIND_OTHER,
+                                               0u,
+                                               "schema test",
+                                               "Pelorus tests",
+                                               "1.0.0",
+                                               "publishes message types of its own",
+                                               0,
+                                               0u,
+                                               2u,
+                                               k_outputs,
+                                               0,
+                                               0u,
+                                               0u};
 
 typedef struct source {
   pel_plugin_t self;
@@ -251,8 +265,7 @@ static const pel_schema_descriptor_t* schema_at(const pel_schema_factory_t* self
 }
 
 static const pel_plugin_factory_t factory = {sizeof(pel_plugin_factory_t), count, desc, create};
-static const pel_schema_factory_t schemas = {sizeof(pel_schema_factory_t), schema_count,
-                                             schema_at};
+static const pel_schema_factory_t schemas = {sizeof(pel_schema_factory_t), schema_count, schema_at};
 static const void* get_factory(const char* id) {
   if (strcmp(id, PEL_PLUGIN_FACTORY_ID) == 0) return &factory;
   if (strcmp(id, PEL_SCHEMA_FACTORY_ID) == 0) return &schemas;
