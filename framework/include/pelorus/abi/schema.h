@@ -58,9 +58,9 @@ typedef struct pel_field_descriptor {
   const char* unit;     /* SI unit ("m", "s", "rad", "m/s", "rad/s", "N", "N*m", "ns"), "" */
   const char* doc;      /* meaning and frame, e.g. "NED north of the graph origin" */
   /* PEL_FIELD_SPAN only (0 otherwise): */
-  uint32_t item_size;                              /* sizeof an item (the smallest stride) */
-  uint32_t item_field_count;                       /* fields of an item */
-  const struct pel_field_descriptor* item_fields;  /* stride item_fields->struct_size */
+  uint32_t item_size;                             /* sizeof an item (the smallest stride) */
+  uint32_t item_field_count;                      /* fields of an item */
+  const struct pel_field_descriptor* item_fields; /* stride item_fields->struct_size */
 } pel_field_descriptor_t;
 
 typedef struct pel_schema_descriptor {
@@ -91,23 +91,25 @@ typedef struct pel_schema_factory {
                                                       uint32_t index);
 } pel_schema_factory_t;
 
-/* Descriptor table entries: PEL_FIELD(pel_nav_state_t, north_m, PEL_FIELD_F64, "m", "NED north"). */
-#define PEL_FIELD_ENTRY_(T, member, type, count, unit, doc, item_size, n_items, items)           \
-  {                                                                                             \
-    (uint32_t)sizeof(pel_field_descriptor_t), (uint32_t)(type), #member,                        \
-        (uint32_t)offsetof(T, member), (uint32_t)(count), unit, doc, (uint32_t)(item_size),     \
-        (uint32_t)(n_items), items                                                              \
+/* Descriptor table entries: PEL_FIELD(pel_nav_state_t, north_m, PEL_FIELD_F64, "m", "NED north").
+ */
+#define PEL_FIELD_ENTRY_(T, member, type, count, unit, doc, item_size, n_items, items)      \
+  {                                                                                         \
+    (uint32_t)sizeof(pel_field_descriptor_t), (uint32_t)(type), #member,                    \
+        (uint32_t)offsetof(T, member), (uint32_t)(count), unit, doc, (uint32_t)(item_size), \
+        (uint32_t)(n_items), items                                                          \
   }
-#define PEL_FIELD(T, member, type, unit, doc) PEL_FIELD_ENTRY_(T, member, type, 0, unit, doc, 0, 0, 0)
+#define PEL_FIELD(T, member, type, unit, doc) \
+  PEL_FIELD_ENTRY_(T, member, type, 0, unit, doc, 0, 0, 0)
 /* A fixed array member (`double cov[16]`): the length comes from the struct. */
-#define PEL_FIELD_ARRAY(T, member, type, unit, doc)                                            \
+#define PEL_FIELD_ARRAY(T, member, type, unit, doc)                                             \
   PEL_FIELD_ENTRY_(T, member, type, sizeof(((T*)0)->member) / sizeof(((T*)0)->member[0]), unit, \
                    doc, 0, 0, 0)
 #define PEL_FIELD_CHARS(T, member, doc) \
   PEL_FIELD_ENTRY_(T, member, PEL_FIELD_CHARS, sizeof(((T*)0)->member), "", doc, 0, 0, 0)
 /* A pel_span_t member holding items of type Item described by the array `item_fields`. */
-#define PEL_FIELD_SPAN_OF(T, member, Item, item_fields, doc)                                  \
-  PEL_FIELD_ENTRY_(T, member, PEL_FIELD_SPAN, 0, "", doc, sizeof(Item),                       \
+#define PEL_FIELD_SPAN_OF(T, member, Item, item_fields, doc)            \
+  PEL_FIELD_ENTRY_(T, member, PEL_FIELD_SPAN, 0, "", doc, sizeof(Item), \
                    sizeof(item_fields) / sizeof(item_fields[0]), item_fields)
 /* A span of raw bytes (no item fields; exported as its count). */
 #define PEL_FIELD_BYTES(T, member, doc) \
@@ -115,10 +117,10 @@ typedef struct pel_schema_factory {
 #define PEL_FIELD_STAMP(T) \
   PEL_FIELD(T, header.stamp_ns, PEL_FIELD_I64, "ns", "time of validity on the graph clock")
 /* The schema descriptor of struct T with the field array `fields`. */
-#define PEL_SCHEMA_DESCRIPTOR(T, name, version, fields, doc)                          \
-  {                                                                                   \
-    (uint32_t)sizeof(pel_schema_descriptor_t), (uint32_t)(version), name,             \
-        (uint32_t)sizeof(T), (uint32_t)(sizeof(fields) / sizeof(fields[0])), fields, doc \
+#define PEL_SCHEMA_DESCRIPTOR(T, name, version, fields, doc)                                   \
+  {                                                                                            \
+    (uint32_t)sizeof(pel_schema_descriptor_t), (uint32_t)(version), name, (uint32_t)sizeof(T), \
+        (uint32_t)(sizeof(fields) / sizeof(fields[0])), fields, doc                            \
   }
 
 #ifdef __cplusplus

@@ -24,11 +24,11 @@ namespace pelorus {
 template <class T>
 struct MessageTraits;
 
-#define PEL_SDK_MSG_TRAITS(T, DESCRIPTOR)                                                   \
-  template <>                                                                               \
-  struct MessageTraits<T> {                                                                 \
-    static const pel_schema_descriptor_t* descriptor() { return DESCRIPTOR(); }             \
-    static constexpr bool builtin = true;                                                   \
+#define PEL_SDK_MSG_TRAITS(T, DESCRIPTOR)                                       \
+  template <>                                                                   \
+  struct MessageTraits<T> {                                                     \
+    static const pel_schema_descriptor_t* descriptor() { return DESCRIPTOR(); } \
+    static constexpr bool builtin = true;                                       \
   };
 
 PEL_SDK_MSG_TRAITS(pel_nav_state_t, pel_schema_nav_state)
@@ -57,11 +57,11 @@ PEL_SDK_MSG_TRAITS(pel_ais_targets_t, pel_schema_ais_targets)
 ///   PEL_MESSAGE(wave_t, wave_schema)
 ///
 /// The library then declares the type to the host (schema factory) by itself.
-#define PEL_MESSAGE(T, DESCRIPTOR)                                                          \
-  template <>                                                                               \
-  struct pelorus::MessageTraits<T> {                                                        \
-    static const pel_schema_descriptor_t* descriptor() { return DESCRIPTOR(); }             \
-    static constexpr bool builtin = false;                                                  \
+#define PEL_MESSAGE(T, DESCRIPTOR)                                              \
+  template <>                                                                   \
+  struct pelorus::MessageTraits<T> {                                            \
+    static const pel_schema_descriptor_t* descriptor() { return DESCRIPTOR(); } \
+    static constexpr bool builtin = false;                                      \
   };
 
 namespace pelorus {

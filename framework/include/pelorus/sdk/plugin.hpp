@@ -107,9 +107,7 @@ class PluginSpec {
     return *this;
   }
   /// The message types of the ports that the host does not have built in (PEL_MESSAGE).
-  const std::vector<const pel_schema_descriptor_t*>& declared_schemas() const {
-    return schemas_;
-  }
+  const std::vector<const pel_schema_descriptor_t*>& declared_schemas() const { return schemas_; }
   /// Port with a schema the SDK has no traits for (third-party message types).
   PluginSpec& raw_input(std::string name, std::string schema, uint32_t version,
                         uint32_t flags = 0) {

@@ -68,8 +68,8 @@ static inline const pel_schema_descriptor_t* pel_schema_ais_targets(void) {
       PEL_FIELD(A, msg_type, PEL_FIELD_U32, "", "last position message type"),
       PEL_FIELD(A, nav_status, PEL_FIELD_U32, "", ""),
       PEL_FIELD_CHARS(A, name, "")};
-  static const pel_field_descriptor_t fields[] = {
-      PEL_FIELD_STAMP(T), PEL_FIELD_SPAN_OF(T, targets, A, target, "")};
+  static const pel_field_descriptor_t fields[] = {PEL_FIELD_STAMP(T),
+                                                  PEL_FIELD_SPAN_OF(T, targets, A, target, "")};
   static const pel_schema_descriptor_t d = PEL_SCHEMA_DESCRIPTOR(
       T, PEL_SCHEMA_AIS_TARGETS, PEL_SCHEMA_AIS_TARGETS_VERSION, fields, "vessels reported by AIS");
   return &d;

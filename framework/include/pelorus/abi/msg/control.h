@@ -173,8 +173,7 @@ static inline const pel_schema_descriptor_t* pel_schema_colav_diagnostics(void) 
 static inline const pel_schema_descriptor_t* pel_schema_actuator_command(void) {
   typedef pel_actuator_command_t T;
   static const pel_field_descriptor_t fields[] = {
-      PEL_FIELD_STAMP(T),
-      PEL_FIELD(T, surge_force_n, PEL_FIELD_F64, "N", "tau_X, body x"),
+      PEL_FIELD_STAMP(T), PEL_FIELD(T, surge_force_n, PEL_FIELD_F64, "N", "tau_X, body x"),
       PEL_FIELD(T, sway_force_n, PEL_FIELD_F64, "N", "tau_Y, body y"),
       PEL_FIELD(T, yaw_moment_nm, PEL_FIELD_F64, "N*m", "tau_N, positive to starboard"),
       PEL_FIELD(T, rudder_rad, PEL_FIELD_F64, "rad", "equivalent rudder angle, else 0")};

@@ -72,8 +72,8 @@ static inline const pel_schema_descriptor_t* pel_schema_obstacles(void) {
       PEL_FIELD(O, time_lost_s, PEL_FIELD_F64, "s", "0 while tracked"),
       PEL_FIELD(O, loss_factor, PEL_FIELD_F64, "", "1 while tracked"),
       PEL_FIELD(O, mmsi, PEL_FIELD_U32, "", "0 unless associated with AIS")};
-  static const pel_field_descriptor_t fields[] = {
-      PEL_FIELD_STAMP(T), PEL_FIELD_SPAN_OF(T, obstacles, O, obstacle, "")};
+  static const pel_field_descriptor_t fields[] = {PEL_FIELD_STAMP(T),
+                                                  PEL_FIELD_SPAN_OF(T, obstacles, O, obstacle, "")};
   static const pel_schema_descriptor_t d =
       PEL_SCHEMA_DESCRIPTOR(T, PEL_SCHEMA_OBSTACLES, PEL_SCHEMA_OBSTACLES_VERSION, fields,
                             "obstacles for collision avoidance");

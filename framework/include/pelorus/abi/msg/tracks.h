@@ -57,9 +57,9 @@ static inline const pel_schema_descriptor_t* pel_schema_tracks(void) {
       PEL_FIELD(R, first_stamp_ns, PEL_FIELD_I64, "ns", "initiation"),
       PEL_FIELD(R, last_update_ns, PEL_FIELD_I64, "ns", "last associated plot"),
       PEL_FIELD(R, length_m, PEL_FIELD_F64, "m", "0 if unknown")};
-  static const pel_field_descriptor_t fields[] = {
-      PEL_FIELD_STAMP(T), PEL_FIELD(T, scan, PEL_FIELD_U32, "", ""),
-      PEL_FIELD_SPAN_OF(T, tracks, R, track, "")};
+  static const pel_field_descriptor_t fields[] = {PEL_FIELD_STAMP(T),
+                                                  PEL_FIELD(T, scan, PEL_FIELD_U32, "", ""),
+                                                  PEL_FIELD_SPAN_OF(T, tracks, R, track, "")};
   static const pel_schema_descriptor_t d = PEL_SCHEMA_DESCRIPTOR(
       T, PEL_SCHEMA_TRACKS, PEL_SCHEMA_TRACKS_VERSION, fields, "a tracker's output after a scan");
   return &d;
