@@ -11,6 +11,7 @@ pel_add_plugin(sbmpc
 
 pel_add_gtest(sbmpc_test
   SOURCES test/cost_test.cpp test/colregs_test.cpp test/decision_test.cpp test/rules_test.cpp
+          test/prediction_speed_test.cpp
   LIBS pelorus_sbmpc_core)
 
 # Obstacle manager core -> SB-MPC core (both in this project's plugins/ folders).

@@ -50,6 +50,10 @@ plugins:
         type: bool
         default: true
         description: "own-ship prediction: advance analytically once converged (README bound)"
+      - name: own_quasi_steady
+        type: bool
+        default: true
+        description: "LOS own-ship prediction: cross-track convergence advanced kinematically once the fast states follow the command (README bound)"
       - name: course_offsets_deg
         type: double[]
         default: [-90, -75, -60, -45, -30, -15, 0, 15, 30, 45, 60, 75, 90]

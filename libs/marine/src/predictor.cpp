@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 #include "pelorus/marine/angles.hpp"
 #include "rotation.hpp"
@@ -103,7 +104,36 @@ struct RefSample {
   double speed = 0.0;   // u_d
   double steady_course = 0.0;
   bool at_equilibrium = false;  // the guidance itself is settled (LOS cross-track)
+  // LOS on a leg (not finished): the geometry the quasi-steady phase needs.
+  bool on_leg = false;
+  std::uint32_t leg = 0;
+  double path_course = 0.0;  // alpha_k
+  double cross_track = 0.0;  // e
 };
+
+// The LOS quasi-steady phase: the command it belongs to (a leg and a speed).
+struct Quasi {
+  bool on = false;
+  std::uint32_t leg = 0;
+  double u_c = 0.0, u = 0.0;
+};
+
+// True if the fast states follow the present LOS command as they do in the quasi-steady
+// phase: surge at u_eq, the course over ground on the command (a residual sway and crab
+// filter, which decay together over ~100 s, shift only the heading), and the yaw rate at
+// the rate the command turns with the present motion,
+//   d/dt atan(-e / lookahead) = -lookahead / (lookahead^2 + e^2) * e_dot.
+inline bool near_quasi(const SteadyStateConfig& ss, const VesselState& s, double c, double sn,
+                       const RefSample& r, double chi_c, double u_eq, double lookahead) {
+  if (!r.on_leg || !(s.u > 0.0) || std::abs(s.u - u_eq) > ss.surge_mps ||
+      std::abs(s.v) > ss.quasi_sway_mps)
+    return false;
+  const double vn = s.u * c - s.v * sn, ve = s.u * sn + s.v * c;
+  if (std::abs(angle_diff(std::atan2(ve, vn), chi_c)) > ss.quasi_course_rad) return false;
+  const double e_dot = -vn * std::sin(r.path_course) + ve * std::cos(r.path_course);
+  const double rate = -lookahead / (lookahead * lookahead + r.cross_track * r.cross_track) * e_dot;
+  return std::abs(s.r - rate) <= ss.quasi_yaw_rate_radps;
+}
 
 // The frozen equilibrium of the steady-state path.
 struct Frozen {
@@ -137,10 +167,11 @@ inline bool near_equilibrium(const SteadyStateConfig& ss, const Autopilot& ap, c
 // One loop for both guidance modes; `ref` fills a RefSample for the state.
 // kConstantRef: the reference does not depend on the state (course hold), so once
 // settled the rest of the horizon is the straight line.
+// lookahead > 0: LOS guidance with that lookahead distance (quasi-steady phase allowed).
 template <bool kConstantRef, class Ref>
 std::size_t run(const VesselModel& model, Autopilot ap, const VesselState& initial, double chi_m,
                 double u_m, const PredictionConfig& cfg, std::span<PredictionSample> out,
-                Ref&& ref) {
+                double lookahead, Ref&& ref) {
   const Steps st = steps_for(cfg);
   const std::size_t cap = std::min(prediction_sample_count(cfg), out.size());
   if (cap == 0) return 0;
@@ -158,7 +189,9 @@ std::size_t run(const VesselModel& model, Autopilot ap, const VesselState& initi
   const bool no_current = cfg.current.north_mps == 0.0 && cfg.current.east_mps == 0.0;
   const bool fused = no_current && ap.model() == model;
   const bool steady_ok = cfg.steady.enabled && !cfg.zero_order_hold && no_current && !integrators;
+  const bool quasi_ok = !kConstantRef && steady_ok && cfg.steady.quasi_steady && lookahead > 0.0;
   Frozen fz;
+  Quasi qs;
   for (long i = 1; i <= st.total && k < cap; ++i) {
     RefSample r;
     ref(s, r);
@@ -186,6 +219,7 @@ std::size_t run(const VesselModel& model, Autopilot ap, const VesselState& initi
         fz.u = u_eq;
         fz.c = std::cos(fz.course);
         fz.sn = std::sin(fz.course);
+        qs.on = false;
         s.heading = fz.course;
         s.u = u_eq;
         s.v = 0.0;
@@ -206,9 +240,35 @@ std::size_t run(const VesselModel& model, Autopilot ap, const VesselState& initi
         }
       }
     }
+    if (quasi_ok && !fz.on) {
+      const double u_eq = std::clamp(u_c, model.min_surge_speed(), model.max_surge_speed());
+      if (qs.on && !(r.on_leg && r.leg == qs.leg && std::abs(u_c - qs.u_c) <= 1e-9)) {
+        // Next leg or end of the path: the command jumps, so integrate again from the
+        // (fast-settled) state.
+        qs.on = false;
+      }
+      if (!qs.on && u_eq != 0.0 && near_quasi(cfg.steady, s, c, sn, r, chi_c, u_eq, lookahead)) {
+        qs.on = true;
+        qs.leg = r.leg;
+        qs.u_c = u_c;
+        qs.u = u_eq;
+        s.u = u_eq;
+        s.v = 0.0;
+        s.r = 0.0;
+        ap.set_crab(0.0);
+      }
+    }
     if (fz.on) {
       s.north += fz.u * fz.c * cfg.dt;
       s.east += fz.u * fz.sn * cfg.dt;
+    } else if (qs.on) {
+      // The heading is on the command held over the step (the fast loop settles within
+      // ~1 s of a command change that is small here: the command turns slowly).
+      s.heading = wrap_to_pi(chi_c);
+      c = std::cos(s.heading);
+      sn = std::sin(s.heading);
+      s.north += qs.u * c * cfg.dt;
+      s.east += qs.u * sn * cfg.dt;
     } else if (cfg.zero_order_hold) {
       const Tau tau = ap.compute(s, chi_c, u_c, cfg.dt);
       model.step(s, tau, cfg.dt, cfg.current);
@@ -264,7 +324,7 @@ std::size_t predict_own_ship(const VesselModel& model, const Autopilot& autopilo
   const double e_star = has_eq ? guidance.params().lookahead_m * std::tan(course_offset_rad) : 0.0;
   const double e_tol = cfg.steady.cross_track_m;
   return run<false>(model, autopilot, initial, course_offset_rad, speed_factor, cfg, out,
-                    [&](const VesselState& s, RefSample& o) {
+                    guidance.params().lookahead_m, [&](const VesselState& s, RefSample& o) {
                       const Reference r = guidance.evaluate(ls, s.north, s.east);
                       o.course = r.course;
                       o.speed = r.speed;
@@ -275,6 +335,10 @@ std::size_t predict_own_ship(const VesselModel& model, const Autopilot& autopilo
                       } else {
                         o.steady_course = r.path_course;
                         o.at_equilibrium = has_eq && std::abs(r.cross_track - e_star) <= e_tol;
+                        o.on_leg = true;
+                        o.leg = r.leg;
+                        o.path_course = r.path_course;
+                        o.cross_track = r.cross_track;
                       }
                     });
 }
@@ -284,7 +348,7 @@ std::size_t predict_own_ship_course_hold(const VesselModel& model, const Autopil
                                          double speed_d, double course_offset_rad,
                                          double speed_factor, const PredictionConfig& cfg,
                                          std::span<PredictionSample> out) {
-  return run<true>(model, autopilot, initial, course_offset_rad, speed_factor, cfg, out,
+  return run<true>(model, autopilot, initial, course_offset_rad, speed_factor, cfg, out, 0.0,
                    [&](const VesselState&, RefSample& o) {
                      o.course = course_d;
                      o.speed = speed_d;

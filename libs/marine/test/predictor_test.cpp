@@ -148,6 +148,66 @@ TEST(marine_Predictor, SteadyStatePathWithinBoundOfFullIntegration) {
   }
 }
 
+// LOS quasi-steady phase against the same prediction without it, on one straight leg
+// (position error) and on a zig-zag path (leg switches). Away from switches the error is
+// the heading lag the kinematic phase leaves out; at a switch the ship reaches the
+// switching point a few decimetres earlier or later, which can move the switch by one
+// guidance step (2.5 s) -- the same sensitivity the integration has to its own start state.
+TEST(marine_Predictor, QuasiSteadyPhaseWithinBoundOfIntegration) {
+  for (const char* name : {"telemetron", "munkholmen2", "osd1"}) {
+    const VesselParams p = load_vessel_params(test::vessel_file(name));
+    const VesselModel m(p);
+    const Autopilot ap(p);
+    PredictionConfig ref;
+    ref.dt = 2.5;
+    ref.steady.enabled = true;
+    PredictionConfig fast = ref;
+    fast.steady.quasi_steady = true;
+    std::vector<PredictionSample> a(prediction_sample_count(ref)), b(a.size());
+    double worst_leg = 0.0, worst_switch = 0.0, worst_speed = 0.0;
+    int engaged = 0, runs = 0;
+    for (int zigzag = 0; zigzag < 2; ++zigzag)
+      for (double frac : {0.3, 0.5, 0.7, 1.0}) {
+        const double u = frac * m.max_surge_speed();
+        const LosGuidance g =
+            zigzag ? LosGuidance({{0, 0, u}, {1500, 0, u}, {1500, 1500, u}, {3000, 1500, u}})
+                   : LosGuidance({{0, 0, u}, {20000, 0, u}});
+        for (double e0 : {0.0, 10.0, -60.0}) {
+          VesselState s0;
+          s0.u = u;
+          s0.east = e0;
+          for (int k = -6; k <= 6; ++k)
+            for (double um : {1.0, 0.5}) {
+              const double chi_m = deg2rad(15.0 * k);
+              predict_own_ship(m, ap, s0, g, chi_m, um, ref, a);
+              predict_own_ship(m, ap, s0, g, chi_m, um, fast, b);
+              bool on = false;
+              for (std::size_t i = 0; i < a.size(); ++i) {
+                ASSERT_EQ(a[i].t, b[i].t);
+                const double d = std::hypot(a[i].north - b[i].north, a[i].east - b[i].east);
+                (zigzag ? worst_switch : worst_leg) =
+                    std::max(zigzag ? worst_switch : worst_leg, d);
+                if (!zigzag) worst_speed = std::max(worst_speed, std::abs(a[i].speed - b[i].speed));
+                // Engaged: no sway in the fast prediction where the integration still has it.
+                on |= std::abs(angle_diff(a[i].course, a[i].heading)) > 1e-3 &&
+                      std::abs(angle_diff(b[i].course, b[i].heading)) < 1e-9;
+              }
+              engaged += on;
+              ++runs;
+            }
+        }
+      }
+    std::printf(
+        "%s: quasi-steady vs integration: one leg worst %.2f m (speed %.3f m/s), "
+        "with leg switches %.2f m; engaged in %d of %d runs\n",
+        name, worst_leg, worst_speed, worst_switch, engaged, runs);
+    EXPECT_LT(worst_leg, 20.0) << name;
+    EXPECT_LT(worst_speed, 0.05) << name;
+    EXPECT_LT(worst_switch, 50.0) << name;
+    EXPECT_GT(engaged, runs / 4) << name;
+  }
+}
+
 TEST(marine_Predictor, SteadyStatePathIsExactOnTheEquilibrium) {
   // Already on the equilibrium of the command: the fast path gives the straight line
   // at constant speed, as the full integration does (up to rounding).

@@ -1,6 +1,6 @@
 // bench_sbmpc: SB-MPC decision time vs number of obstacles (9 branches each) and
 // the cost per unit of work, with the own-ship prediction alone as the in-run
-// baseline. `bench_sbmpc --decisions N OBST BRANCHES [hold|los] [steady|full]` instead
+// baseline. `bench_sbmpc --decisions N OBST BRANCHES [hold|los] [steady|noquasi|full]` instead
 // runs N plain decisions for instruction counting under callgrind (bench/callgrind.sh).
 #include <benchmark/benchmark.h>
 
@@ -68,6 +68,7 @@ void BM_Decision(benchmark::State& st) {
   p.branches = branches;
   p.threads = int(st.range(2));
   p.own_steady_state = st.range(4) != 0;
+  p.own_quasi_steady = st.range(4) == 2;
   sbmpc::Sbmpc mpc(p, marine::telemetron_params());
   const auto in = make_input(n, st.range(3) != 0);
   for (auto _ : st) {
@@ -79,20 +80,26 @@ void BM_Decision(benchmark::State& st) {
       units, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
   st.counters["units"] = units;
 }
-// los 0: course hold (the targets), 1: LOS waypoint guidance; steady 0: baseline in
-// the same run with the full own-ship integration (no steady-state path).
+// los 0: course hold, 1: LOS waypoint guidance (what scenario runs use); steady 2: the
+// defaults (steady-state path + LOS quasi-steady phase), 1: steady-state path only (the
+// LOS baseline in the same run), 0: full own-ship integration.
 BENCHMARK(BM_Decision)
     ->ArgNames({"obstacles", "branches", "threads", "los", "steady"})
-    ->Args({1, 9, 1, 0, 1})
-    ->Args({5, 9, 1, 0, 1})
-    ->Args({10, 9, 1, 0, 1})
-    ->Args({20, 9, 1, 0, 1})
-    ->Args({50, 9, 1, 0, 1})
-    ->Args({5, 1, 1, 0, 1})
-    ->Args({10, 9, 2, 0, 1})
+    ->Args({1, 9, 1, 0, 2})
+    ->Args({5, 9, 1, 0, 2})
+    ->Args({10, 9, 1, 0, 2})
+    ->Args({20, 9, 1, 0, 2})
+    ->Args({50, 9, 1, 0, 2})
+    ->Args({5, 1, 1, 0, 2})
+    ->Args({10, 9, 2, 0, 2})
     ->Args({10, 9, 1, 0, 0})
+    ->Args({10, 9, 1, 1, 2})
     ->Args({10, 9, 1, 1, 1})
     ->Args({10, 9, 1, 1, 0})
+    ->Args({10, 1, 1, 1, 2})
+    ->Args({10, 1, 1, 1, 1})
+    ->Args({5, 1, 1, 1, 2})
+    ->Args({5, 1, 1, 1, 1})
     ->Unit(benchmark::kMicrosecond)
     ->Repetitions(5)
     ->ReportAggregatesOnly(true);
@@ -131,13 +138,14 @@ BENCHMARK(BM_OwnShipPredictionOnly)
 }  // namespace
 
 int main(int argc, char** argv) {
-  // --decisions N OBSTACLES BRANCHES [hold|los] [steady|full]
+  // --decisions N OBSTACLES BRANCHES [hold|los] [steady|noquasi|full]
   if (argc >= 5 && std::strcmp(argv[1], "--decisions") == 0) {
     const int reps = std::atoi(argv[2]);
     sbmpc::Params p;
     p.branches = std::atoi(argv[4]);
     const bool los = argc > 5 && std::strcmp(argv[5], "los") == 0;
     p.own_steady_state = !(argc > 6 && std::strcmp(argv[6], "full") == 0);
+    p.own_quasi_steady = !(argc > 6 && std::strcmp(argv[6], "steady") != 0);
     sbmpc::Sbmpc mpc(p, marine::telemetron_params());
     const auto in = make_input(std::atoi(argv[3]), los);
     int sum = 0;

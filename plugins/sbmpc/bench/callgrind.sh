@@ -3,12 +3,14 @@
 # (repeatable on a loaded machine, unlike wall time). Needs valgrind
 # (apt-get install valgrind) and a build with PELORUS_BUILD_BENCHMARKS=ON.
 #
-#   plugins/sbmpc/bench/callgrind.sh BUILD_DIR [OBSTACLES BRANCHES [hold|los [steady|full]]]
+#   plugins/sbmpc/bench/callgrind.sh BUILD_DIR [OBSTACLES BRANCHES [hold|los [steady|noquasi|full]]]
 #
-# Defaults: 5 obstacles x 1 branch, course hold, steady-state path on (the issue-6
-# target: < 6 M). Prints the total per decision and the own-ship predictor's share.
+# Defaults: 5 obstacles x 1 branch, course hold, the planner's defaults (steady: the
+# steady-state path and the LOS quasi-steady phase; noquasi: the steady-state path only;
+# full: everything integrated). Prints the total per decision and the own-ship
+# predictor's share.
 set -eu
-build=${1:?usage: callgrind.sh BUILD_DIR [OBSTACLES BRANCHES [hold|los [steady|full]]]}
+build=${1:?usage: callgrind.sh BUILD_DIR [OBSTACLES BRANCHES [hold|los [steady|noquasi|full]]]}
 obstacles=${2:-5}
 branches=${3:-1}
 guidance=${4:-hold}

@@ -54,6 +54,9 @@ class SbmpcNode : public Node {
         .param_double("own_dt_s", d.own_dt_s, 0.01, 60, "s", "own-ship integration step")
         .param_bool("own_steady_state", d.own_steady_state,
                     "own-ship prediction: advance analytically once converged (README bound)")
+        .param_bool("own_quasi_steady", d.own_quasi_steady,
+                    "LOS own-ship prediction: cross-track convergence advanced kinematically "
+                    "once the fast states follow the command (README bound)")
         .param_array("course_offsets_deg", to_deg(d.course_offsets_rad), -180, 180, "deg",
                      "chi_m grid, positive = starboard")
         .param_array("speed_factors", d.speed_factors, 0, 2, "", "u_m grid")
@@ -140,6 +143,7 @@ class SbmpcNode : public Node {
     p.horizon_s = param_double("horizon_s");
     p.own_dt_s = param_double("own_dt_s");
     p.own_steady_state = param_bool("own_steady_state");
+    p.own_quasi_steady = param_bool("own_quasi_steady");
     p.course_offsets_rad.clear();
     for (double v : param_array("course_offsets_deg")) p.course_offsets_rad.push_back(v * kDeg);
     p.speed_factors = param_array("speed_factors");

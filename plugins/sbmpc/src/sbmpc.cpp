@@ -103,6 +103,7 @@ Sbmpc::Sbmpc(const Params& params, const marine::VesselParams& vessel)
   pcfg_.horizon = p_.horizon_s;
   pcfg_.output_interval = p_.sample_time_s;
   pcfg_.steady.enabled = p_.own_steady_state;
+  pcfg_.steady.quasi_steady = p_.own_quasi_steady;
   n_ = marine::prediction_sample_count(pcfg_);
   // The grid order is the tie-break order's fallback only; see choose below.
   for (double u : p_.speed_factors)
@@ -233,6 +234,9 @@ void Sbmpc::evaluate(size_t k) {
     const Pre& o = pre_[i];
     const double inf = std::numeric_limits<double>::infinity();
     Acc a{0, 0, 0, 0, inf, inf, 0};
+    // Closest approaches are tracked squared (sqrt is monotonic and correctly rounded, so
+    // the root of the minimum is the minimum of the roots) and rooted once at the end.
+    double cpa_all_sq = inf, cpa_nom_sq = inf;
     const int nom_b = o.nb == 9 ? 4 : 0;
     // Rule 17(a)(i): while standing on, the obstacle's give-way is expected, so it adds
     // nothing to keeping course and speed (and kappa_so to everything else, below).
@@ -265,13 +269,13 @@ void Sbmpc::evaluate(size_t k) {
         if (l2 > 0) s = std::clamp(-(r0n * dn + r0e * de) / l2, 0.0, 1.0);
         const double mn = r0n + s * dn, me = r0e + s * de;
         const double dmin_sq = mn * mn + me * me;
-        const double dmin = std::sqrt(dmin_sq);
-        if (dmin < a.cpa_all) a.cpa_all = dmin;
-        if (b == nom_b && dmin < a.cpa_nom) {
-          a.cpa_nom = dmin;
+        if (dmin_sq < cpa_all_sq) cpa_all_sq = dmin_sq;
+        if (b == nom_b && dmin_sq < cpa_nom_sq) {
+          cpa_nom_sq = dmin_sq;
           a.tcpa_nom = (double(j - 1) + s) * ts;
         }
         if (dmin_sq <= o.d_safe_sq) {
+          const double dmin = std::sqrt(dmin_sq);
           const double risk = collision_risk(p_, dmin, (double(j - 1) + s) * ts, o.d_safe);
           // Mean relative velocity over the interval = chord / T_s.
           // A stand-on vessel's collision cost is waived only for keeping course and speed
@@ -297,6 +301,8 @@ void Sbmpc::evaluate(size_t k) {
         d0sq = d1sq;
       }
     }
+    a.cpa_all = std::sqrt(cpa_all_sq);
+    a.cpa_nom = std::sqrt(cpa_nom_sq);
     // Stand-on term is constant over time, so it adds after the max.
     const bool manoeuvre = beh_[k].chi != 0.0 || beh_[k].u != 1.0;
     if (o.stand_on && manoeuvre) {

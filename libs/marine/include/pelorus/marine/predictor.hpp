@@ -49,6 +49,18 @@ struct SteadyStateConfig {
   double yaw_rate_radps = 2e-3;  ///< |r|
   double heading_rad = 5e-3;     ///< |psi - steady course|
   double cross_track_m = 0.5;    ///< LOS: |e - lookahead tan(chi_m)|
+  /// LOS quasi-steady phase (needs `enabled`): once surge, sway, yaw rate and the crab
+  /// filter have settled on the present command but the cross-track error is still
+  /// converging to its offset line (time constant lookahead / (U cos^2 chi_m), 30-120 s),
+  /// the fast states are put at their equilibrium (u = u_eq, v = r = 0, crab 0) and the
+  /// heading follows the guidance command chi_d + chi_m kinematically, one guidance step
+  /// at a time (the command is held over the step as in the integration), until the leg
+  /// changes, the path ends or the offset line is reached (then the steady path above).
+  /// Entry: |u - u_eq| <= `surge_mps` and the tolerances below.
+  bool quasi_steady = false;
+  double quasi_yaw_rate_radps = 0.01;  ///< |r - rate of the command along the path|
+  double quasi_course_rad = 0.05;      ///< |course over ground - chi_c|
+  double quasi_sway_mps = 0.5;         ///< |v| (residual sway of the crab compensation)
 };
 
 struct PredictionConfig {

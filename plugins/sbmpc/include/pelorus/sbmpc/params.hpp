@@ -23,6 +23,11 @@ struct Params {
   /// marine::SteadyStateConfig; position error bound in the README). false: full
   /// integration of every behaviour over the whole horizon.
   bool own_steady_state = true;
+  /// With LOS guidance (and own_steady_state): libs/marine's quasi-steady phase, the
+  /// cross-track convergence to the offset line advanced kinematically once surge, course
+  /// and yaw rate follow the command (README "Speed": bound on positions and decisions).
+  /// false: integrated until the steady-state path takes over.
+  bool own_quasi_steady = true;
   /// chi_m^k, radians, positive = starboard (NED)
   std::vector<double> course_offsets_rad = {
       -90 * kDeg, -75 * kDeg, -60 * kDeg, -45 * kDeg, -30 * kDeg, -15 * kDeg, 0.0,
