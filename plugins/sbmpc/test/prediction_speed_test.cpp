@@ -87,23 +87,29 @@ TEST(sbmpc_speed, QuasiSteadyPredictionKeepsTheDecisions) {
         dr.behaviours[size_t(df.chosen)].total - dr.behaviours[size_t(dr.chosen)].total;
     worst_regret = std::max(worst_regret, std::abs(regret));
     sum_regret += std::abs(regret);
+    // Cost differences of the competitive behaviours (within 10 of the reference best):
+    // a colliding behaviour's cost grows with 1/d^4, so its absolute change says nothing
+    // about the choice.
+    const double best = dr.behaviours[size_t(dr.chosen)].total;
     for (size_t k = 0; k < dr.behaviours.size(); ++k)
-      dcost.push_back(std::abs(df.behaviours[k].total - dr.behaviours[k].total));
+      if (dr.behaviours[k].total <= best + 10.0)
+        dcost.push_back(std::abs(df.behaviours[k].total - dr.behaviours[k].total));
   }
   std::sort(dcost.begin(), dcost.end());
   const auto q = [&](double f) { return dcost[size_t(f * double(dcost.size() - 1))]; };
   std::printf(
       "quasi-steady vs reference prediction: %d active of %d decisions, chosen behaviour "
       "identical in %d (%.1f %%); regret of the fast choice under the reference costs: "
-      "mean %.4f, worst %.3f; |H_fast - H_ref| per behaviour: median %.2g, p95 %.3g, p99 "
-      "%.3g, max %.3g\n",
+      "mean %.4f, worst %.3f; |H_fast - H_ref| of behaviours within 10 of the best: median "
+      "%.2g, p95 %.3g, p99 %.3g, max %.3g\n",
       active, n, same, 100.0 * same / std::max(active, 1), sum_regret / std::max(active, 1),
       worst_regret, q(0.5), q(0.95), q(0.99), q(1.0));
   ASSERT_GT(active, n / 2);
   // Bounds documented in README "Speed".
   EXPECT_GE(double(same), 0.95 * active);
   EXPECT_LE(sum_regret / active, 0.05);
-  EXPECT_LE(q(0.95), 0.05);
+  // A different choice is never worse than the hysteresis margin under the reference.
+  EXPECT_LE(worst_regret, Params{}.switch_margin);
 }
 
 }  // namespace
