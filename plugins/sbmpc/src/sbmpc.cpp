@@ -244,6 +244,10 @@ void Sbmpc::evaluate(size_t k) {
     // without this, a vessel that crossed ahead from port and is now on our starboard bow
     // satisfied Johansen's "SB and CR" predicate and a port turn was bought to shed kappa.
     const double w_rule = o.stand_on || o.passed0 ? 0.0 : 1.0;
+    // A jump needs the range beyond d_close + one step.
+    double step_skip_sq[9];
+    for (int b = 0; b < o.nb; ++b)
+      step_skip_sq[b] = (p_.d_close_m + o.step[b]) * (p_.d_close_m + o.step[b]);
     for (int b = 0; b < o.nb; ++b) {
       const double vn = o.vn[b], ve = o.ve[b];
       double r0n = o.n0 - on[0], r0e = o.e0 - oe[0];
@@ -255,7 +259,23 @@ void Sbmpc::evaluate(size_t k) {
         const double r1e = o.e0 + ve * t - oe[j];
         const double d1sq = r1n * r1n + r1e * r1e;
         if (cull && d1sq > dclose2 && d0sq > dclose2) {
-          // Both ends outside d_close and the chord too short to reach d_safe_i.
+          // Both ends outside d_close and the chord too short to reach d_safe_i. The range
+          // changes by at most o.step[b] per sample, so the next m samples are outside
+          // d_close too and their intervals would be skipped here as well: jump over them
+          // (the first interval evaluated again is the same as without the jump).
+          if (d1sq > step_skip_sq[b]) {
+            const double x = (std::sqrt(d1sq) - p_.d_close_m) / o.step[b];
+            size_t m = static_cast<size_t>(x);
+            if (double(m) >= x && m > 0) --m;
+            if (m > 0) {
+              j = std::min(j + m, n_ - 1);
+              const double tj = double(j) * ts;
+              r0n = o.n0 + vn * tj - on[j];
+              r0e = o.e0 + ve * tj - oe[j];
+              d0sq = r0n * r0n + r0e * r0e;
+              continue;
+            }
+          }
           r0n = r1n;
           r0e = r1e;
           d0sq = d1sq;
@@ -284,7 +304,8 @@ void Sbmpc::evaluate(size_t k) {
           c = o.l * (keep ? o.w_coll : 1.0) * collision_cost(p_, l2 * inv_ts2) * risk;
         }
         double mu = 0, tau = 0;
-        if (d1sq < dclose2) {
+        // With w_rule = 0 both terms are 0 whatever the predicates say.
+        if (w_rule > 0.0 && d1sq < dclose2) {
           const OwnKinematics own{odn[j], ode[j], osp[j]};
           const Relative rel{r1n, r1e, vn, ve, o.sp[b]};
           const EncounterFlags f = encounter_flags_fast(th_, own, rel, std::sqrt(d1sq));
@@ -531,6 +552,7 @@ const Decision& Sbmpc::decide(const DecisionInput& in) {
     for (int b = 0; b < pr.nb; ++b) {
       const double chord = (pr.sp[b] + u_own_max) * p_.sample_time_s;
       pr.cull_ok[b] = chord * chord <= 4.0 * (p_.d_close_m * p_.d_close_m - pr.d_safe_sq);
+      pr.step[b] = chord * (1.0 + 1e-9);  // rounding margin: only ever skips less
     }
 
   // Every obstacle's closest approach when both keep their present motion: obstacle on

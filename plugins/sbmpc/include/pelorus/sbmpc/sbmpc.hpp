@@ -152,6 +152,8 @@ class Sbmpc {
     bool sb0, stand_on, so_candidate, passed0, cull_ok[9];
     int nb;
     double vn[9], ve[9], sp[9];
+    // Largest change of the own-to-obstacle range over one T_s: (|v_i| + max own speed) T_s.
+    double step[9];
   };
   struct Acc {  // per (behaviour, obstacle) result
     double total, coll, colregs, trans;
