@@ -103,6 +103,7 @@ Sbmpc::Sbmpc(const Params& params, const marine::VesselParams& vessel)
   pcfg_.horizon = p_.horizon_s;
   pcfg_.output_interval = p_.sample_time_s;
   pcfg_.steady.enabled = p_.own_steady_state;
+  pcfg_.steady.quasi_steady = p_.own_quasi_steady;
   n_ = marine::prediction_sample_count(pcfg_);
   // The grid order is the tie-break order's fallback only; see choose below.
   for (double u : p_.speed_factors)
@@ -233,6 +234,9 @@ void Sbmpc::evaluate(size_t k) {
     const Pre& o = pre_[i];
     const double inf = std::numeric_limits<double>::infinity();
     Acc a{0, 0, 0, 0, inf, inf, 0};
+    // Closest approaches are tracked squared (sqrt is monotonic and correctly rounded, so
+    // the root of the minimum is the minimum of the roots) and rooted once at the end.
+    double cpa_all_sq = inf, cpa_nom_sq = inf;
     const int nom_b = o.nb == 9 ? 4 : 0;
     // Rule 17(a)(i): while standing on, the obstacle's give-way is expected, so it adds
     // nothing to keeping course and speed (and kappa_so to everything else, below).
@@ -240,6 +244,10 @@ void Sbmpc::evaluate(size_t k) {
     // without this, a vessel that crossed ahead from port and is now on our starboard bow
     // satisfied Johansen's "SB and CR" predicate and a port turn was bought to shed kappa.
     const double w_rule = o.stand_on || o.passed0 ? 0.0 : 1.0;
+    // A jump needs the range beyond d_close + one step.
+    double step_skip_sq[9];
+    for (int b = 0; b < o.nb; ++b)
+      step_skip_sq[b] = (p_.d_close_m + o.step[b]) * (p_.d_close_m + o.step[b]);
     for (int b = 0; b < o.nb; ++b) {
       const double vn = o.vn[b], ve = o.ve[b];
       double r0n = o.n0 - on[0], r0e = o.e0 - oe[0];
@@ -251,7 +259,23 @@ void Sbmpc::evaluate(size_t k) {
         const double r1e = o.e0 + ve * t - oe[j];
         const double d1sq = r1n * r1n + r1e * r1e;
         if (cull && d1sq > dclose2 && d0sq > dclose2) {
-          // Both ends outside d_close and the chord too short to reach d_safe_i.
+          // Both ends outside d_close and the chord too short to reach d_safe_i. The range
+          // changes by at most o.step[b] per sample, so the next m samples are outside
+          // d_close too and their intervals would be skipped here as well: jump over them
+          // (the first interval evaluated again is the same as without the jump).
+          if (d1sq > step_skip_sq[b]) {
+            const double x = (std::sqrt(d1sq) - p_.d_close_m) / o.step[b];
+            size_t m = static_cast<size_t>(x);
+            if (double(m) >= x && m > 0) --m;
+            if (m > 0) {
+              j = std::min(j + m, n_ - 1);
+              const double tj = double(j) * ts;
+              r0n = o.n0 + vn * tj - on[j];
+              r0e = o.e0 + ve * tj - oe[j];
+              d0sq = r0n * r0n + r0e * r0e;
+              continue;
+            }
+          }
           r0n = r1n;
           r0e = r1e;
           d0sq = d1sq;
@@ -265,13 +289,13 @@ void Sbmpc::evaluate(size_t k) {
         if (l2 > 0) s = std::clamp(-(r0n * dn + r0e * de) / l2, 0.0, 1.0);
         const double mn = r0n + s * dn, me = r0e + s * de;
         const double dmin_sq = mn * mn + me * me;
-        const double dmin = std::sqrt(dmin_sq);
-        if (dmin < a.cpa_all) a.cpa_all = dmin;
-        if (b == nom_b && dmin < a.cpa_nom) {
-          a.cpa_nom = dmin;
+        if (dmin_sq < cpa_all_sq) cpa_all_sq = dmin_sq;
+        if (b == nom_b && dmin_sq < cpa_nom_sq) {
+          cpa_nom_sq = dmin_sq;
           a.tcpa_nom = (double(j - 1) + s) * ts;
         }
         if (dmin_sq <= o.d_safe_sq) {
+          const double dmin = std::sqrt(dmin_sq);
           const double risk = collision_risk(p_, dmin, (double(j - 1) + s) * ts, o.d_safe);
           // Mean relative velocity over the interval = chord / T_s.
           // A stand-on vessel's collision cost is waived only for keeping course and speed
@@ -280,7 +304,8 @@ void Sbmpc::evaluate(size_t k) {
           c = o.l * (keep ? o.w_coll : 1.0) * collision_cost(p_, l2 * inv_ts2) * risk;
         }
         double mu = 0, tau = 0;
-        if (d1sq < dclose2) {
+        // With w_rule = 0 both terms are 0 whatever the predicates say.
+        if (w_rule > 0.0 && d1sq < dclose2) {
           const OwnKinematics own{odn[j], ode[j], osp[j]};
           const Relative rel{r1n, r1e, vn, ve, o.sp[b]};
           const EncounterFlags f = encounter_flags_fast(th_, own, rel, std::sqrt(d1sq));
@@ -297,6 +322,8 @@ void Sbmpc::evaluate(size_t k) {
         d0sq = d1sq;
       }
     }
+    a.cpa_all = std::sqrt(cpa_all_sq);
+    a.cpa_nom = std::sqrt(cpa_nom_sq);
     // Stand-on term is constant over time, so it adds after the max.
     const bool manoeuvre = beh_[k].chi != 0.0 || beh_[k].u != 1.0;
     if (o.stand_on && manoeuvre) {
@@ -525,6 +552,7 @@ const Decision& Sbmpc::decide(const DecisionInput& in) {
     for (int b = 0; b < pr.nb; ++b) {
       const double chord = (pr.sp[b] + u_own_max) * p_.sample_time_s;
       pr.cull_ok[b] = chord * chord <= 4.0 * (p_.d_close_m * p_.d_close_m - pr.d_safe_sq);
+      pr.step[b] = chord * (1.0 + 1e-9);  // rounding margin: only ever skips less
     }
 
   // Every obstacle's closest approach when both keep their present motion: obstacle on
