@@ -75,11 +75,13 @@ Situation classify(const Params& p, const OwnKinematics& own, const Relative& re
   // would get a role, and one from port the Rule 17 surcharge on all our manoeuvres (with
   // d_close as the gate, Imazu 11 and 16 lost their COLREGs score that way).
   if (!fine_angle_risk(p, own, rel)) return Situation::kNone;
-  // Rule 13(c): in doubt whether a same-way vessel is overtaking, assume it is. Between
-  // the beam and the abaft-beam line the overtaking vessel cannot be sure, so the faster
-  // of the two overtakes (without this, a vessel at 112.4 deg on our course and faster
-  // would make us give way to it as crossing from starboard).
-  if (rel.speed > own.speed && along < 0) return Situation::kOvertaken;
+  // Rule 13(c): in doubt whether she is overtaking, a vessel assumes she is. That doubt is
+  // the overtaking vessel's: when we are the faster one abaft the other's beam we overtake.
+  // A faster vessel between our beam and the abaft-beam line is not overtaking by Rule
+  // 13(b) and we cannot count on its assuming it is, so by default it is crossing (from
+  // starboard we give way; standing on for it, the own ship met it at the Rule 17 point
+  // and turned to port for it on the generated dev suite).
+  if (p.overtaken_doubt_band && rel.speed > own.speed && along < 0) return Situation::kOvertaken;
   if (own.speed > rel.speed) {
     const double o_along = -(rel.v_n * rel.r_n + rel.v_e * rel.r_e) / rel.speed;
     if (o_along < 0) return Situation::kOvertaking;

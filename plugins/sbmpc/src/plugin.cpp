@@ -84,9 +84,15 @@ class SbmpcNode : public Node {
                       "stand_on_range_m and time to CPA <= this")
         .param_bool("stand_on_no_port", d.stand_on_no_port,
                     "Rule 17(c): no port alteration for a stand-on-role vessel on the port side")
+        .param_bool("overtaken_doubt_band", d.overtaken_doubt_band,
+                    "Rule 13(c) doubt band also for a faster vessel abaft our beam (it then "
+                    "overtakes us); false: it is crossing")
         .param_bool("course_change_first", d.course_change_first,
                     "give-way: replace speed-only / small / port actions by an available "
                     "readily apparent course change")
+        .param_bool("course_change_no_role", d.course_change_no_role,
+                    "course_change_first also for a vessel without a role that makes "
+                    "keeping course costly (to starboard), unless standing on")
         .param_double("switch_margin", d.switch_margin, 0, 1e6, "",
                       "hysteresis: keep the previous manoeuvre unless another is cheaper by more")
         .param_bool("commit", d.commit, "hold a chosen manoeuvre until the situation changes")
@@ -95,6 +101,11 @@ class SbmpcNode : public Node {
         .param_bool("action_required", d.action_required,
                     "inside the Rule 17 action point of a vessel not stood on: choose a plan "
                     "that passes it at d_safe if one exists")
+        .param_bool("best_aid", d.best_aid,
+                    "Rule 17(b): at an action point that no plan passes at d_safe, take the "
+                    "plan with the largest CPA")
+        .param_double("best_aid_margin_m", d.best_aid_margin_m, 0, 1e4, "m",
+                      "keep the cost-best plan when its CPA is within this of the largest")
         .param_bool("gate_obstacles_at_d_init", d.gate_obstacles_at_d_init,
                     "consider an obstacle only once it has been inside d_init")
         .param_double("k_p", d.k_p, 0, 1e6, "", "K_P")
@@ -163,11 +174,15 @@ class SbmpcNode : public Node {
     p.kappa_so = param_double("kappa_so");
     p.stand_on_tcpa_s = param_double("stand_on_tcpa_s");
     p.stand_on_no_port = param_bool("stand_on_no_port");
+    p.overtaken_doubt_band = param_bool("overtaken_doubt_band");
     p.course_change_first = param_bool("course_change_first");
+    p.course_change_no_role = param_bool("course_change_no_role");
     p.switch_margin = param_double("switch_margin");
     p.commit = param_bool("commit");
     p.emergency = param_bool("emergency");
     p.action_required = param_bool("action_required");
+    p.best_aid = param_bool("best_aid");
+    p.best_aid_margin_m = param_double("best_aid_margin_m");
     p.gate_obstacles_at_d_init = param_bool("gate_obstacles_at_d_init");
     p.k_p = param_double("k_p");
     p.k_dp = param_double("k_dp");

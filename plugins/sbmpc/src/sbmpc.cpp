@@ -94,6 +94,7 @@ void validate(const Params& p) {
   require(fin(p.min_age_s) && p.min_age_s >= 0, "min_age_s", "must be >= 0");
   require(fin(p.stand_on_tcpa_s) && p.stand_on_tcpa_s >= 0, "stand_on_tcpa_s", "must be >= 0");
   require(fin(p.switch_margin) && p.switch_margin >= 0, "switch_margin", "must be >= 0");
+  require(fin(p.best_aid_margin_m) && p.best_aid_margin_m >= 0, "best_aid_margin_m", "must be >= 0");
   require(p.threads >= 1 && p.threads <= 64, "threads", "must be in [1, 64]");
 }
 
@@ -709,18 +710,51 @@ size_t Sbmpc::choose(const OwnKinematics& own0) {
       give_way = starboard_rule = true;
     if (pr.s0 == Situation::kOvertaking) give_way = true;
   }
+  // A vessel with no role (a fine-angle one whose straight-line CPA is outside d_safe, so
+  // the classifier gives it none) can still make keeping course costly through its
+  // uncertainty branches; the action taken for it is a give-way action too (Rule 8(b):
+  // readily apparent; Rules 14-16 in open water: to starboard), unless we stand on for
+  // someone (then Rule 17 decides).
+  if (p_.course_change_no_role && nominal_ >= 0) {
+    bool standing = false, no_role_risk = false;
+    for (size_t i = 0; i < no; ++i) {
+      standing |= pre_[i].stand_on;
+      no_role_risk |= pre_[i].s0 == Situation::kNone && !pre_[i].passed0 &&
+                      acc_[size_t(nominal_) * no + i].coll > 0;
+    }
+    if (no_role_risk && !standing) give_way = starboard_rule = true;
+  }
+
+  // Single-vessel encounter: at most one obstacle that matters -- a role, or a cost or a
+  // CPA inside d_safe_i under keep-course. A second, irrelevant track (a false one from
+  // clutter, a vessel far abeam) must not lift the no-reversal filter.
+  size_t relevant = 0;
+  for (size_t i = 0; i < no; ++i)
+    relevant += pre_[i].s0 != Situation::kNone || pre_[i].cpa_nom0 < pre_[i].d_safe ||
+                (nominal_ >= 0 && acc_[size_t(nominal_) * no + i].total > 0);
+  const bool single = relevant <= 1;
 
   // ---- Rule 17(b) / 8(e): inside d_safe_i with the range closing -------------------
   if (p_.emergency) {
     bool emergency = false;
     for (const auto& pr : pre_) emergency |= pr.range0 < pr.d_safe && pr.range_rate0 < 0;
     if (emergency) {
-      double chi_max = -kPi;
-      for (const auto& b : beh_) chi_max = std::max(chi_max, b.chi);
+      // Hard over to starboard, or (single vessel, a manoeuvre to port already begun) hard
+      // over to that side: reversing the turn in the last moments swings the stern and
+      // bow across the other vessel's path (and is the side reversal the encounter must
+      // not have). Stopping keeps the same side restriction.
+      const int side = single && side_ != 0 ? side_ : 1;
+      double chi_hard = side > 0 ? -kPi : kPi;
+      for (const auto& b : beh_) chi_hard = side > 0 ? std::max(chi_hard, b.chi) : std::min(chi_hard, b.chi);
+      auto same_side = [&](double c) {
+        return !single || side_ == 0 || c == 0.0 || (c > 0) == (side_ > 0);
+      };
       int best = -1;
       double best_d = -std::numeric_limits<double>::infinity();
       for (size_t k = 0; k < nb; ++k) {
-        if (!std::isfinite(bc[k].total) || !(beh_[k].chi == chi_max || beh_[k].u == 0.0)) continue;
+        if (!std::isfinite(bc[k].total) ||
+            !(beh_[k].chi == chi_hard || (beh_[k].u == 0.0 && same_side(beh_[k].chi))))
+          continue;
         const double d = min_cpa_nom(k);
         if (best < 0 || d > best_d || (d == best_d && better(k, size_t(best)))) {
           best = static_cast<int>(k);
@@ -736,7 +770,6 @@ size_t Sbmpc::choose(const OwnKinematics& own0) {
   }
 
   // ---- filters: no side reversal against a single vessel; Rule 17(c) -----------------
-  const bool single = no == 1;
   bool port_ban = false;
   if (p_.stand_on_no_port)
     for (const auto& pr : pre_)
@@ -863,6 +896,34 @@ size_t Sbmpc::choose(const OwnKinematics& own0) {
       if (alt < 0) alt = argmin([&](size_t k) { return allowed(k) && passes(k); });
       // Safety over the side filters (17(c), no reversal) when only the other side clears.
       if (alt < 0) alt = argmin(passes);
+      // Rule 17(b): no plan of the grid passes at d_safe_i, so collision cannot be avoided
+      // by the give-way vessel's action alone nor by ours within the safety radius; take
+      // the action that best aids to avoid it: the largest nominal CPA to those vessels
+      // (side filters first, then without them), unless the cost-best plan is within
+      // best_aid_margin_m of it.
+      if (alt < 0 && p_.best_aid) {
+        auto req_cpa = [&](size_t k) {
+          double d = std::numeric_limits<double>::infinity();
+          for (size_t i : req) d = std::min(d, acc_[k * no + i].cpa_nom - pre_[i].d_safe);
+          return d;
+        };
+        auto widest = [&](auto ok) {
+          int w = -1;
+          double wd = -std::numeric_limits<double>::infinity();
+          for (size_t k = 0; k < nb; ++k) {
+            if (!std::isfinite(bc[k].total) || bc[k].grounding > 0 || !ok(k)) continue;
+            const double d = req_cpa(k);
+            if (w < 0 || d > wd || (d == wd && better(k, size_t(w)))) {
+              w = static_cast<int>(k);
+              wd = d;
+            }
+          }
+          return w;
+        };
+        int w = widest(allowed);
+        if (w < 0) w = widest([](size_t) { return true; });
+        if (w >= 0 && req_cpa(size_t(w)) > req_cpa(size_t(best)) + p_.best_aid_margin_m) alt = w;
+      }
       if (alt >= 0) {
         best = alt;
         out_.mode = DecisionMode::kRequired;

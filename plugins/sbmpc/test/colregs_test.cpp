@@ -159,19 +159,29 @@ TEST(sbmpc_colregs_classify, FineAngleRiskGateDsafeBothSidesStarboardAndPortNED)
 }
 
 // Rule 13(c) doubt band, obstacle side: a faster fine-angle vessel (8 m/s, converging
-// 20 deg) between our beam (90) and the abaft-beam line (112.5) is overtaking us; just
-// forward of the beam it is crossing.
-TEST(sbmpc_colregs_classify, DoubtBandFasterVesselAbaftBeamIsOvertakingStarboardAndPortNED) {
+// 20 deg) between our beam (90) and the abaft-beam line (112.5) is not overtaking by Rule
+// 13(b), and the doubt of 13(c) is the overtaking vessel's, so by default it is crossing
+// (from starboard: we give way); abaft 112.5 it overtakes us. With overtaken_doubt_band the
+// earlier reading (it overtakes us from 90 deg) is kept.
+TEST(sbmpc_colregs_classify, DoubtBandFasterVesselAbaftBeamIsCrossingStarboardAndPortNED) {
   const Params p;
   const double r = 200;  // straight-line CPA 86-136 m < d_safe
   EXPECT_EQ(classify(p, kOwnNorth, rel(90 - e, -20, 8, r)), Situation::kCrossingFromStarboard);
-  EXPECT_EQ(classify(p, kOwnNorth, rel(90 + e, -20, 8, r)), Situation::kOvertaken);
-  EXPECT_EQ(classify(p, kOwnNorth, rel(112.5 - e, -20, 8, r)), Situation::kOvertaken);
+  EXPECT_EQ(classify(p, kOwnNorth, rel(90 + e, -20, 8, r)), Situation::kCrossingFromStarboard);
+  EXPECT_EQ(classify(p, kOwnNorth, rel(112.5 - e, -20, 8, r)), Situation::kCrossingFromStarboard);
   EXPECT_EQ(classify(p, kOwnNorth, rel(112.5 + e, -20, 8, r)), Situation::kOvertaken);
   EXPECT_EQ(classify(p, kOwnNorth, rel(-90 + e, 20, 8, r)), Situation::kCrossingFromPort);
-  EXPECT_EQ(classify(p, kOwnNorth, rel(-90 - e, 20, 8, r)), Situation::kOvertaken);
-  EXPECT_EQ(classify(p, kOwnNorth, rel(-112.5 + e, 20, 8, r)), Situation::kOvertaken);
+  EXPECT_EQ(classify(p, kOwnNorth, rel(-90 - e, 20, 8, r)), Situation::kCrossingFromPort);
+  EXPECT_EQ(classify(p, kOwnNorth, rel(-112.5 + e, 20, 8, r)), Situation::kCrossingFromPort);
   EXPECT_EQ(classify(p, kOwnNorth, rel(-112.5 - e, 20, 8, r)), Situation::kOvertaken);
+  Params band = p;
+  band.overtaken_doubt_band = true;
+  EXPECT_EQ(classify(band, kOwnNorth, rel(90 - e, -20, 8, r)), Situation::kCrossingFromStarboard);
+  EXPECT_EQ(classify(band, kOwnNorth, rel(90 + e, -20, 8, r)), Situation::kOvertaken);
+  EXPECT_EQ(classify(band, kOwnNorth, rel(112.5 - e, -20, 8, r)), Situation::kOvertaken);
+  EXPECT_EQ(classify(band, kOwnNorth, rel(-90 + e, 20, 8, r)), Situation::kCrossingFromPort);
+  EXPECT_EQ(classify(band, kOwnNorth, rel(-90 - e, 20, 8, r)), Situation::kOvertaken);
+  EXPECT_EQ(classify(band, kOwnNorth, rel(-112.5 + e, 20, 8, r)), Situation::kOvertaken);
 }
 
 // Rule 13(c) doubt band, own side: we are faster and between the slower vessel's beam and
@@ -220,10 +230,14 @@ TEST(sbmpc_colregs_classify, OvertakenFromAbaftTheBeam) {
   EXPECT_EQ(classify(p, kOwnNorth, rel(112.5 + e, 0, 8)), Situation::kOvertaken);
   // From 112.5 - e, passing 924 m abeam: no risk, no role.
   EXPECT_EQ(classify(p, kOwnNorth, rel(112.5 - e, 0, 8)), Situation::kNone);
-  // At 150 m (CPA 139 m) it is in the Rule 13(c) doubt band: overtaking us, not crossing
-  // from starboard (which would make us give way to it).
-  EXPECT_EQ(classify(p, kOwnNorth, rel(112.5 - e, 0, 8, 150)), Situation::kOvertaken);
-  EXPECT_EQ(classify(p, kOwnNorth, rel(-112.5 + e, 0, 8, 150)), Situation::kOvertaken);
+  // At 150 m (CPA 139 m), forward of the abaft-beam line: crossing (Rule 13(b)); it
+  // overtakes us there only with overtaken_doubt_band.
+  EXPECT_EQ(classify(p, kOwnNorth, rel(112.5 - e, 0, 8, 150)), Situation::kCrossingFromStarboard);
+  EXPECT_EQ(classify(p, kOwnNorth, rel(-112.5 + e, 0, 8, 150)), Situation::kCrossingFromPort);
+  Params band = p;
+  band.overtaken_doubt_band = true;
+  EXPECT_EQ(classify(band, kOwnNorth, rel(112.5 - e, 0, 8, 150)), Situation::kOvertaken);
+  EXPECT_EQ(classify(band, kOwnNorth, rel(-112.5 + e, 0, 8, 150)), Situation::kOvertaken);
   // 15 m/s so that the range still closes at a 68.4 deg course difference
   EXPECT_EQ(classify(p, kOwnNorth, rel(180, 68.5 - e, 15)), Situation::kOvertaken);
   EXPECT_NE(classify(p, kOwnNorth, rel(180, 68.5 + e, 15)), Situation::kOvertaken);

@@ -467,6 +467,10 @@ TEST(sbmpc_action_required, SlowConvergingOvertakerIsPassedAtDsafeNED) {
     for (bool on : {true, false}) {
       Params p;
       p.action_required = on;
+      // The control arm without the action point also goes without the last-moment
+      // escalation inside d_safe, which since it keeps to the side already taken partly
+      // rescues the case (167 m instead of < 148 m).
+      p.emergency = on;
       Sbmpc mpc(p, vessel());
       test::Target t;
       t.n = -1400;
@@ -478,7 +482,9 @@ TEST(sbmpc_action_required, SlowConvergingOvertakerIsPassedAtDsafeNED) {
     }
     const double d_safe = Params{}.d_safe_m;
     EXPECT_GE(min_on, 0.97 * d_safe) << lateral;
-    if (lateral == 250.0) EXPECT_LT(min_off, 0.8 * d_safe) << "the case no longer needs the rule";
+    if (lateral == 250.0) {
+      EXPECT_LT(min_off, 0.8 * d_safe) << "the case no longer needs the rule";
+    }
   }
 }
 

@@ -85,8 +85,9 @@ bool passed(const Params& p, const OwnKinematics& own, const Relative& rel);
 /// apart and outside d_safe -> none (passed); overtaken; overtaking; head-on;
 /// obstacle abaft abaft_beam -> none; courses differ > phi_cr -> crossing (side by
 /// the sign of the relative bearing); fine angle (courses within phi_cr): without
-/// fine_angle_risk() none, else Rule 13(c) doubt (the faster vessel abaft the other's
-/// beam overtakes), else crossing. See README "Situation at t0".
+/// fine_angle_risk() none, else Rule 13(c) doubt (we, faster, abaft the other's beam
+/// overtake; a faster vessel abaft our beam overtakes us only with
+/// Params::overtaken_doubt_band), else crossing. See README "Situation at t0".
 Situation classify(const Params& p, const OwnKinematics& own, const Relative& rel);
 
 /// Risk of collision for a fine-angle vessel: straight-line CPA (both ships at their

@@ -74,6 +74,12 @@ struct Params {
   /// Rule 17(c): while an obstacle on our port side has a stand-on role (crossing from
   /// port, overtaking us) and is inside d_close, port course offsets are not chosen.
   bool stand_on_no_port = true;
+  /// Rule 13(c) is the doubt of the vessel that may be overtaking. With this false (the
+  /// default) a faster fine-angle vessel between our beam and 22.5 deg abaft it (with risk)
+  /// is crossing (from starboard: we give way; from port: we stand on), as Rule 13(b)
+  /// defines overtaking; true restores the earlier reading that makes it overtaking us
+  /// (we stand on). Our own doubt band (we are faster, abaft its beam) is always overtaking.
+  bool overtaken_doubt_band = false;
 
   // --- decision layer on top of argmin H (Pelorus extension, see README) ----------------
   /// Rules 8/14/15/16: with a give-way role present (head-on, crossing from starboard,
@@ -85,6 +91,10 @@ struct Params {
   /// branch of every considered obstacle >= d_safe_i. If none is available, a speed-only
   /// action is at least a halving of speed.
   bool course_change_first = true;
+  /// course_change_first also when the manoeuvre is made for a vessel without a role (no
+  /// straight-line risk, but a collision cost under keep-course from its uncertainty
+  /// branches), to starboard, as long as no stand-on role is in force.
+  bool course_change_no_role = true;
   /// Hysteresis: the previous manoeuvre is kept unless another behaviour is cheaper by more
   /// than this (about the effort of a first 30 deg starboard alteration, 0.55).
   double switch_margin = 0.5;
@@ -101,6 +111,11 @@ struct Params {
   /// stand_on_tcpa_s, range closing -- the chosen plan must pass it at >= d_safe_i when any
   /// plan does.
   bool action_required = true;
+  /// Rule 17(b) inside action_required: when no plan of the grid passes a vessel at its
+  /// action point at d_safe_i, the plan with the largest nominal-branch CPA to it is taken
+  /// (unless the cost-best plan is within best_aid_margin_m of that CPA).
+  bool best_aid = true;
+  double best_aid_margin_m = 10.0;
   /// Rule 17/obstacle gating: an obstacle is considered only after it has been inside
   /// d_init (until it is beyond d_init + d_init_hysteresis again), so a track first seen far
   /// away never triggers a manoeuvre there.
