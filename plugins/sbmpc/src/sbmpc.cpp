@@ -94,7 +94,8 @@ void validate(const Params& p) {
   require(fin(p.min_age_s) && p.min_age_s >= 0, "min_age_s", "must be >= 0");
   require(fin(p.stand_on_tcpa_s) && p.stand_on_tcpa_s >= 0, "stand_on_tcpa_s", "must be >= 0");
   require(fin(p.switch_margin) && p.switch_margin >= 0, "switch_margin", "must be >= 0");
-  require(fin(p.best_aid_margin_m) && p.best_aid_margin_m >= 0, "best_aid_margin_m", "must be >= 0");
+  require(fin(p.best_aid_margin_m) && p.best_aid_margin_m >= 0, "best_aid_margin_m",
+          "must be >= 0");
   require(p.threads >= 1 && p.threads <= 64, "threads", "must be in [1, 64]");
 }
 
@@ -745,7 +746,8 @@ size_t Sbmpc::choose(const OwnKinematics& own0) {
       // not have). Stopping keeps the same side restriction.
       const int side = single && side_ != 0 ? side_ : 1;
       double chi_hard = side > 0 ? -kPi : kPi;
-      for (const auto& b : beh_) chi_hard = side > 0 ? std::max(chi_hard, b.chi) : std::min(chi_hard, b.chi);
+      for (const auto& b : beh_)
+        chi_hard = side > 0 ? std::max(chi_hard, b.chi) : std::min(chi_hard, b.chi);
       auto same_side = [&](double c) {
         return !single || side_ == 0 || c == 0.0 || (c > 0) == (side_ > 0);
       };

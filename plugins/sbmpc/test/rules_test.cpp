@@ -490,3 +490,116 @@ TEST(sbmpc_action_required, SlowConvergingOvertakerIsPassedAtDsafeNED) {
 
 }  // namespace
 }  // namespace pelorus::sbmpc
+
+namespace pelorus::sbmpc {
+namespace {
+
+// ---- course change first for a vessel without a role -------------------------------------
+// A fine-angle vessel on the starboard bow (course 294 deg, 5 m/s, 66 deg off ours) whose
+// straight-line CPA is 260 m (outside d_safe: no role), but whose uncertainty branches make
+// keeping course costly. With speed changes cheap, argmin H slows down; the rule makes the
+// action a full-speed starboard course change of >= 30 deg, as for a crossing vessel.
+TEST(sbmpc_giveway, NoRoleVesselGetsStarboardCourseChangeNED) {
+  // Collision point (1000, 0) after 200 s, start shifted 260 m across the relative motion
+  // w = (-2.97, -4.57) m/s, towards its stern side.
+  const double vn = 5 * std::cos(294 * kDeg), ve = 5 * std::sin(294 * kDeg);
+  const double wn = vn - 5, we = ve, w = std::hypot(wn, we);
+  const double n0 = 1000 - vn * 200 - 260 * we / w, e0 = -ve * 200 + 260 * wn / w;
+  for (bool rule : {true, false}) {
+    Params p = speed_cheap();
+    p.course_change_no_role = rule;
+    p.sigma_chi_max_rad = 0.2;
+    Sbmpc mpc(p, vessel());
+    DecisionInput in = own_north();
+    in.obstacles = {obst(1, n0, e0, 5, 294)};
+    in.obstacles[0].sigma_course_rad = 0.2;
+    const Decision& d = mpc.decide(in);
+    ASSERT_TRUE(d.active);
+    ASSERT_EQ(diag(d, 1).situation, Situation::kNone) << "the vessel must have no role";
+    const int nom = [&] {
+      for (size_t k = 0; k < d.behaviours.size(); ++k)
+        if (d.behaviours[k].course_offset_rad == 0.0 && d.behaviours[k].speed_factor == 1.0)
+          return static_cast<int>(k);
+      return -1;
+    }();
+    ASSERT_GE(nom, 0);
+    ASSERT_GT(d.behaviours[size_t(nom)].collision, 0.0) << "keeping course must be costly";
+    if (rule) {
+      EXPECT_EQ(d.mode, DecisionMode::kCourseChange);
+      EXPECT_GE(d.course_offset_rad, p.min_apparent_offset_rad - 1e-9);
+      EXPECT_EQ(d.speed_factor, 1.0);
+    } else {
+      EXPECT_EQ(d.course_offset_rad, 0.0);
+      EXPECT_LT(d.speed_factor, 1.0);
+    }
+  }
+}
+
+// ---- Rule 17(b): best aid when no plan passes at d_safe -----------------------------------
+// A vessel overtaking us from 250 m astern that holds on: (a) 30 m to starboard, 10 m/s,
+// parallel; (b) 30 m to port, 15 m/s, converging 10 deg to starboard. The stand-on point has
+// passed and no plan of the grid passes it at d_safe_i. argmin H takes a plan with a smaller
+// CPA (in (b) it keeps course: 35 m); the rule takes the one with the largest CPA: away from
+// it, to port in (a), to starboard in (b) (17(c) forbids port there).
+TEST(sbmpc_action_required, NoPlanPassesTakesLargestCpaNED) {
+  struct Case {
+    double e, speed, course_deg;
+    int side;
+  };
+  for (const Case& c : {Case{30, 10, 0, -1}, Case{-30, 15, 10, 1}}) {
+    double cpa_on = 0, cpa_off = 0;
+    for (bool on : {true, false}) {
+      Params p;
+      p.best_aid = on;
+      Sbmpc mpc(p, vessel());
+      DecisionInput in = own_north();
+      in.obstacles = {obst(1, -250, c.e, c.speed, c.course_deg)};
+      const Decision& d = mpc.decide(in);
+      ASSERT_TRUE(d.active);
+      ASSERT_NE(d.mode, DecisionMode::kEmergency);
+      ASSERT_LT(diag(d, 1).cpa_m, Params{}.d_safe_m) << "a plan passes: not the 17(b) case";
+      (on ? cpa_on : cpa_off) = diag(d, 1).cpa_m;
+      if (on) {
+        EXPECT_EQ(d.mode, DecisionMode::kRequired) << c.e;
+        EXPECT_EQ(d.course_offset_rad > 0 ? 1 : -1, c.side) << c.e;
+      }
+    }
+    EXPECT_GT(cpa_on, cpa_off + Params{}.best_aid_margin_m) << c.e;
+  }
+}
+
+// ---- emergency keeps the side already taken ----------------------------------------------
+// Single vessel overtaking us on the starboard quarter: at its action point no plan passes
+// and the own ship turns away to port (17(b), test above). When it is then inside d_safe
+// and closing, the escalation continues to port (hard over to port, or a stop with a port
+// or zero offset); the hard-starboard swing across its path would be the side reversal.
+// Without the earlier port turn the same geometry escalates to starboard or stops.
+TEST(sbmpc_emergency, KeepsTheSideAlreadyTakenInASingleVesselEncounterNED) {
+  for (bool turned : {true, false}) {
+    Sbmpc mpc(Params{}, vessel());
+    DecisionInput in = own_north();
+    if (turned) {
+      in.obstacles = {obst(1, -250, 30, 10, 0)};
+      ASSERT_LT(mpc.decide(in).course_offset_rad, 0.0) << "precondition: a port turn first";
+    }
+    in.obstacles = {obst(1, -120, 60, 12, 0)};
+    const Decision& d = mpc.decide(in);
+    ASSERT_EQ(d.mode, DecisionMode::kEmergency);
+    double chi_min = 0, chi_max = 0;
+    for (double o : Params{}.course_offsets_rad) {
+      chi_min = std::min(chi_min, o);
+      chi_max = std::max(chi_max, o);
+    }
+    if (turned) {
+      EXPECT_TRUE(d.course_offset_rad == chi_min ||
+                  (d.speed_factor == 0.0 && d.course_offset_rad <= 0))
+          << d.course_offset_rad << " " << d.speed_factor;
+    } else {
+      EXPECT_TRUE(d.course_offset_rad == chi_max || d.speed_factor == 0.0)
+          << d.course_offset_rad << " " << d.speed_factor;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace pelorus::sbmpc
