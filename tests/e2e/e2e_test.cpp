@@ -124,6 +124,20 @@ TEST(E2eGroundTruth, CrossingFromStarboardGivesWayToStarboardOrSlows_NED) {
   EXPECT_TRUE(o.first_side == "starboard" || o.first_side == "speed") << describe(o);
 }
 
+TEST(E2eGroundTruth, FasterVesselJustAbaftStarboardBeamIsGivenWayNotStoodOn_NED) {
+  // 8.5 deg abaft our starboard beam, 44 deg converging, faster: crossing by Rule 13(b), so
+  // the own ship gives way early (speed or starboard, never the late port turn it made
+  // while it took the vessel for an overtaking one and stood on).
+  auto o = run("ground-truth.yaml", "decisions/crossing_abaft_beam.yaml");
+  ASSERT_EQ(o.code, 0) << describe(o);
+  ASSERT_EQ(o.closest.size(), 1u) << describe(o);
+  EXPECT_GE(min_of(o.closest), kDsafe) << describe(o);
+  EXPECT_TRUE(o.first_side == "starboard" || o.first_side == "speed") << describe(o);
+  EXPECT_GE(o.first_time, 0) << describe(o);
+  EXPECT_LT(o.first_time, 400) << "gave way late (stand-on until the Rule 17 point?) "
+                               << describe(o);
+}
+
 TEST(E2eGroundTruth, OvertakingPassesClear) {
   auto o = run("ground-truth.yaml", "basic/overtaking.yaml");
   ASSERT_EQ(o.code, 0) << describe(o);
