@@ -193,10 +193,18 @@ plugins:
         type: bool
         default: true
         description: "Rule 17(c): no port alteration for a stand-on-role vessel on the port side"
+      - name: overtaken_doubt_band
+        type: bool
+        default: false
+        description: "Rule 13(c) doubt band also for a faster vessel abaft our beam (it then overtakes us); false: it is crossing"
       - name: course_change_first
         type: bool
         default: true
         description: "give-way: replace speed-only / small / port actions by an available readily apparent course change"
+      - name: course_change_no_role
+        type: bool
+        default: true
+        description: course_change_first also for a vessel without a role that makes keeping course costly (to starboard), unless standing on
       - name: switch_margin
         type: double
         default: 0.5
@@ -215,6 +223,17 @@ plugins:
         type: bool
         default: true
         description: "inside the Rule 17 action point of a vessel not stood on: choose a plan that passes it at d_safe if one exists"
+      - name: best_aid
+        type: bool
+        default: true
+        description: "Rule 17(b): at an action point that no plan passes at d_safe, take the plan with the largest CPA"
+      - name: best_aid_margin_m
+        type: double
+        default: 10
+        min: 0
+        max: 10000
+        unit: m
+        description: keep the cost-best plan when its CPA is within this of the largest
       - name: gate_obstacles_at_d_init
         type: bool
         default: true
