@@ -18,6 +18,9 @@ missing=()
 for p in "${PKGS[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
+# Debian's nodejs comes without npm (the Signal K end-to-end test installs its server with it);
+# a nodejs from elsewhere may bring its own npm, which a Debian npm package would conflict with.
+command -v npm >/dev/null || missing+=(npm)
 if ((${#missing[@]})); then
   echo "setup-deps: installing ${missing[*]}" >&2
   SUDO=""
