@@ -203,8 +203,9 @@ Decoded decode(std::string_view text, const std::string& self_context) {
     j = json::parse(text.begin(), text.end());
   } catch (const json::parse_error& e) {
     d.kind = Decoded::Kind::kMalformed;
-    d.error =
-        "malformed JSON at byte " + std::to_string(e.byte) + " of " + std::to_string(text.size());
+    // nlohmann counts the bytes read including the offending one; report its 0-based offset.
+    d.error = "malformed JSON at byte offset " + std::to_string(e.byte ? e.byte - 1 : 0) + " of " +
+              std::to_string(text.size());
     return d;
   }
   if (!j.is_object()) {

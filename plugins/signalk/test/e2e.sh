@@ -22,7 +22,7 @@ if [[ ! -f "$stamp" || "$(cat "$stamp")" != "$want" || ! -d "$SIGNALK_NPM_DIR/no
   cp "$here/npm/package.json" "$lock" "$SIGNALK_NPM_DIR/"
   start=$SECONDS
   # --ignore-scripts: no native builds (serial ports, ...); the server runs without them.
-  (cd "$SIGNALK_NPM_DIR" && npm ci --no-audit --no-fund --ignore-scripts --loglevel=error)
+  (cd "$SIGNALK_NPM_DIR" && npm ci --prefer-offline --no-audit --no-fund --ignore-scripts --loglevel=error)
   echo "npm ci took $((SECONDS - start)) s"
   echo "$want" > "$stamp"
 fi

@@ -92,12 +92,12 @@ TEST(SignalkDelta, OwnShipOnlyValidFieldsAndNothingIfNothingValid) {
 
 TEST(SignalkDelta, WallClockTimestamps) {
   EXPECT_EQ(iso8601(0), "1970-01-01T00:00:00.000Z");
-  EXPECT_EQ(iso8601(1797521400123456789LL), "2026-12-17T17:30:00.123Z");
+  EXPECT_EQ(iso8601(1797528600123456789LL), "2026-12-17T17:30:00.123Z");
   auto o = options();
   o.timestamps = true;
   pel_nav_state_t n{};
   n.valid = PEL_NAV_VALID_HEADING;
-  auto d = encode_own_ship(n, 1797521400123456789LL, o);
+  auto d = encode_own_ship(n, 1797528600123456789LL, o);
   EXPECT_EQ((*d)["updates"][0]["timestamp"], "2026-12-17T17:30:00.123Z");
   EXPECT_EQ((*d)["updates"][0]["$source"], "pelorus");
 }
@@ -217,9 +217,9 @@ TEST(SignalkDecode, HelloAndSelfContext) {
 TEST(SignalkDecode, MalformedJsonNamesTheByte) {
   Decoded d = decode(R"({"updates": [ {"values": [}]})", "");
   ASSERT_EQ(d.kind, Decoded::Kind::kMalformed);
-  EXPECT_NE(d.error.find("byte 26"), std::string::npos) << d.error;
+  EXPECT_NE(d.error.find("byte offset 26 of 29"), std::string::npos) << d.error;
   EXPECT_EQ(decode("", "").kind, Decoded::Kind::kMalformed);
-  EXPECT_NE(decode("{\"updates\":[", "").error.find("byte 12"), std::string::npos);
+  EXPECT_NE(decode("{\"updates\":[", "").error.find("byte offset 12 of 12"), std::string::npos);
   EXPECT_EQ(decode("[1,2]", "").kind, Decoded::Kind::kMalformed);
   EXPECT_EQ(decode("\xff\xfe", "").kind, Decoded::Kind::kMalformed);
 }
@@ -400,7 +400,7 @@ TEST(SignalkClient, RefusedUpgradeIsLoggedWithUrlAndStatus) {
   TestServer srv(401);
   ClientOptions o;
   o.url = srv.url();
-  o.token = "bad";
+  o.token = "t0ken-x7q";
   o.backoff_min_s = 0.05;
   StreamClient c(o);
   c.start();
@@ -411,7 +411,7 @@ TEST(SignalkClient, RefusedUpgradeIsLoggedWithUrlAndStatus) {
   EXPECT_NE(log[0].text.find(srv.url()), std::string::npos) << log[0].text;
   EXPECT_NE(log[0].text.find("HTTP 401"), std::string::npos) << log[0].text;
   EXPECT_NE(log[0].text.find("access token"), std::string::npos) << log[0].text;
-  for (const auto& l : log) EXPECT_EQ(l.text.find("bad"), std::string::npos) << l.text;
+  for (const auto& l : log) EXPECT_EQ(l.text.find("t0ken-x7q"), std::string::npos) << l.text;
   EXPECT_EQ(c.stats().connects, 0u);
 }
 
