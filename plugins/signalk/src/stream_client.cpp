@@ -5,6 +5,7 @@
 // clang-format on
 
 #include <algorithm>
+#include <atomic>
 #include <boost/asio.hpp>
 #include <boost/beast/core.hpp>
 #include <boost/beast/http.hpp>
@@ -75,7 +76,8 @@ struct StreamClient::Impl {
   std::thread thread;
   uint64_t generation = 0;  // bumps per connection attempt: stale handlers see a mismatch
   double backoff_s = 0;
-  bool writing = false, stopping = false, closed = false;
+  bool writing = false, stopping = false;
+  std::atomic<bool> kicked{false};
   std::string current_write;
   std::string last_error;
   uint64_t same_error = 0;
@@ -311,8 +313,12 @@ void StreamClient::send(std::string text) {
     }
     i.queue.push_back(std::move(text));
   }
-  if (i.thread.joinable()) {
-    asio::post(i.io, [&i] { i.pump(i.generation); });
+  // One wake-up of the I/O thread per burst, not per message: the pump drains the queue.
+  if (i.thread.joinable() && !i.kicked.exchange(true)) {
+    asio::post(i.io, [&i] {
+      i.kicked = false;
+      i.pump(i.generation);
+    });
   }
 }
 
