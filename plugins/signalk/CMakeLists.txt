@@ -32,3 +32,7 @@ if(PELORUS_BUILD_TESTS)
   set_tests_properties(signalk_e2e PROPERTIES
     SKIP_RETURN_CODE 77 TIMEOUT 600 RESOURCE_LOCK signalk_npm)
 endif()
+
+pel_add_gtest(signalk_node_test
+  SOURCES test/signalk_node_test.cpp
+  LIBS pelorus_nmea0183 pelorus::sdk Boost::headers Threads::Threads ${CMAKE_DL_LIBS})

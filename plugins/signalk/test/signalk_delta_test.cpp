@@ -17,6 +17,7 @@
 
 #include "delta.hpp"
 #include "stream_client.hpp"
+#include "test_server.hpp"
 
 using namespace pelorus::signalk;
 namespace asio = boost::asio;
@@ -296,88 +297,11 @@ TEST(SignalkUrl, ParsesAndRefuses) {
 
 // ---- the client against an in-process server
 
-namespace {
-
-// Accepts one connection at a time on 127.0.0.1:<ephemeral>; answers the upgrade with
-// `status` (101 = accept) and records the Authorization header and every text message.
-struct TestServer {
-  asio::io_context io;
-  tcp::acceptor acc{io, tcp::endpoint(asio::ip::make_address("127.0.0.1"), 0)};
-  std::thread th;
-  std::mutex m;
-  std::vector<std::string> messages;
-  std::string authorization;
-  int status = 101;
-  std::atomic<bool> done{false};
-  std::string hello;
-
-  explicit TestServer(int st, std::string hello_text = "")
-      : status(st), hello(std::move(hello_text)) {
-    th = std::thread([this] {
-      while (!done) {
-        beast::error_code ec;
-        tcp::socket s(io);
-        acc.accept(s, ec);
-        if (ec || done) break;
-        beast::flat_buffer buf;
-        http::request<http::string_body> req;
-        http::read(s, buf, req, ec);
-        if (ec) continue;
-        {
-          std::lock_guard<std::mutex> l(m);
-          authorization = std::string(req[http::field::authorization]);
-        }
-        if (status != 101) {
-          http::response<http::string_body> res{static_cast<http::status>(status), req.version()};
-          res.body() = "no";
-          res.prepare_payload();
-          http::write(s, res, ec);
-          continue;
-        }
-        websocket::stream<tcp::socket> ws(std::move(s));
-        ws.accept(req, ec);
-        if (ec) continue;
-        if (!hello.empty()) ws.write(asio::buffer(hello), ec);
-        for (;;) {
-          beast::flat_buffer b;
-          ws.read(b, ec);
-          if (ec) break;
-          std::lock_guard<std::mutex> l(m);
-          messages.push_back(beast::buffers_to_string(b.data()));
-        }
-      }
-    });
-  }
-  ~TestServer() {
-    done = true;
-    beast::error_code ec;
-    // Wake the accept with a throwaway connection.
-    tcp::socket s(io);
-    s.connect(acc.local_endpoint(), ec);
-    th.join();
-  }
-  std::string url() const {
-    return "ws://127.0.0.1:" + std::to_string(acc.local_endpoint().port()) + "/signalk/v1/stream";
-  }
-  size_t count() {
-    std::lock_guard<std::mutex> l(m);
-    return messages.size();
-  }
-};
-
-template <class F>
-bool eventually(F f) {
-  for (int i = 0; i < 500; ++i) {
-    if (f()) return true;
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
-  return f();
-}
-
-}  // namespace
+using signalk_test::eventually;
+using signalk_test::TestServer;
 
 TEST(SignalkClient, DeliversInOrderWithTheToken) {
-  TestServer srv(101, R"({"name":"test","roles":["main"],"self":"vessels.self"})");
+  TestServer srv(101, {R"({"name":"test","roles":["main"],"self":"vessels.self"})"});
   ClientOptions o;
   o.url = srv.url();
   o.token = "secret-token";
