@@ -262,16 +262,6 @@ bool PluginRegistry::load_file(const std::string& path) {
 
 namespace {
 
-// Copies what the plugin compiled (struct_size bytes, at most the host's
-// struct) and leaves the rest at its default.
-template <class T>
-T grown_copy(const T* from) {
-  T to{};
-  std::memcpy(&to, from, std::min<size_t>(from->struct_size, sizeof(T)));
-  to.struct_size = sizeof(T);
-  return to;
-}
-
 // A descriptor array read with its stride. Empty with `why` set if it is unusable.
 template <class T, class At>
 std::vector<T> read_array(const T* first, uint32_t count, At at, const char* what,

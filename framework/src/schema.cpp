@@ -33,17 +33,6 @@ const TypeInfo* type_info(FieldType t) {
 constexpr uint32_t kMaxStructSize = 1u << 20;  // as validate_message's bound on struct_size
 constexpr uint32_t kMaxFields = 4096;
 
-// Copies what the producer compiled (struct_size bytes, at most the host's
-// struct) and leaves the rest at its default, as the loader does for the
-// other descriptors.
-template <class T>
-T grown_copy(const T* from) {
-  T to{};
-  std::memcpy(&to, from, std::min<size_t>(from->struct_size, sizeof(T)));
-  to.struct_size = sizeof(T);
-  return to;
-}
-
 std::string str(const char* s) {
   return s ? std::string(s) : std::string();
 }

@@ -15,13 +15,26 @@
 
 #include <pelorus/abi/schema.h>
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <deque>
 #include <string>
 #include <vector>
 
 namespace pelorus::host {
+
+/// A descriptor as the host reads every growable ABI struct: the bytes its producer
+/// compiled (struct_size, at most the host's struct), the host's newer fields left at
+/// their defaults. Used for plugin, port, parameter, command, schema and field descriptors.
+template <class T>
+T grown_copy(const T* from) {
+  T to{};
+  std::memcpy(&to, from, std::min<size_t>(from->struct_size, sizeof(T)));
+  to.struct_size = sizeof(T);
+  return to;
+}
 
 enum class FieldType { F64, F32, I64, U64, I32, U32, I16, U16, I8, U8, Chars };
 
