@@ -22,7 +22,12 @@ target_link_libraries(pelorus_ipda_eval PUBLIC pelorus_ipda_core PRIVATE yaml-cp
 target_compile_options(pelorus_ipda_eval PRIVATE ${PELORUS_WARNINGS})
 
 add_executable(ipda_replay tools/ipda_replay.cpp)
-target_link_libraries(ipda_replay PRIVATE pelorus_ipda_eval)
+target_link_libraries(ipda_replay PRIVATE pelorus_ipda_eval
+  $<TARGET_NAME_IF_EXISTS:pelorus_jipda_core>)
+target_compile_definitions(ipda_replay PRIVATE
+  $<$<TARGET_EXISTS:pelorus_jipda_core>:PELORUS_HAVE_JIPDA=1>)
+target_include_directories(ipda_replay PRIVATE
+  $<$<TARGET_EXISTS:pelorus_jipda_core>:${CMAKE_CURRENT_SOURCE_DIR}/../jipda/include>)
 target_compile_options(ipda_replay PRIVATE ${PELORUS_WARNINGS})
 
 # IMO MSC.192(79) accuracy sweep (tool, not a test): IPDA core + plot-level 4G model.
@@ -51,7 +56,7 @@ endif()
 # --- tests ----------------------------------------------------------------------
 if(PELORUS_BUILD_TESTS)
   pel_add_gtest(ipda_core_test
-    SOURCES test/test_models.cpp test/test_tracker.cpp test/test_evaluation.cpp
+    SOURCES test/test_models.cpp test/test_tracker.cpp test/test_evaluation.cpp test/test_imm.cpp
             test/test_online.cpp
     LIBS pelorus_ipda_eval)
   pel_add_gtest(ipda_realdata_test

@@ -3,13 +3,20 @@
 // of `pelorus track-eval`, which goes through the host and the plugin.
 //
 //   ipda_replay DIR [--params FILE] [--set name=value ...] [--tracks-out FILE]
+//   ipda_replay DIR [--params FILE] [--set ...] --cv [--cv-free a,b] [--jipda]   (leave-one-scenario-out, the
+//   same search and JSON as `pelorus track-eval DIR --cv [--tracker jipda]`)
 #include <cstdio>
 #include <fstream>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "pelorus/ipda/autoferry.hpp"
+#include "pelorus/ipda/cross_validation.hpp"
 #include "pelorus/ipda/eval_config.hpp"
+#ifdef PELORUS_HAVE_JIPDA
+#include "pelorus/jipda/tracker.hpp"
+#endif
 
 using namespace pelorus::ipda;
 
@@ -21,11 +28,20 @@ int main(int argc, char** argv) {
   }
   std::string dir = argv[1], params_path, tracks_out;
   std::vector<std::string> sets;
+  bool cv = false, use_jipda = false;
+  std::string cv_free;
   for (int i = 2; i < argc; ++i) {
     const std::string a = argv[i];
-    if ((a == "--params" || a == "--set" || a == "--tracks-out") && i + 1 < argc) {
+    if (a == "--cv") {
+      cv = true;
+    } else if (a == "--jipda") {
+      use_jipda = true;
+    } else if ((a == "--params" || a == "--set" || a == "--tracks-out" || a == "--cv-free") &&
+               i + 1 < argc) {
       const std::string v = argv[++i];
-      if (a == "--params")
+      if (a == "--cv-free")
+        cv_free = v;
+      else if (a == "--params")
         params_path = v;
       else if (a == "--set")
         sets.push_back(v);
@@ -52,6 +68,36 @@ int main(int argc, char** argv) {
   if (dirs.empty()) {
     std::fprintf(stderr, "%s: no scenario folders\n", dir.c_str());
     return 2;
+  }
+  if (cv) {
+    TrackerFactory make;
+    if (use_jipda) {
+#ifdef PELORUS_HAVE_JIPDA
+      make = [](const TrackerParams& p) -> std::unique_ptr<Tracker> {
+        return std::make_unique<pelorus::jipda::Tracker>(p);
+      };
+#else
+      std::fprintf(stderr, "--jipda: built without plugins/jipda\n");
+      return 2;
+#endif
+    }
+    std::vector<AutoferryScenario> scenarios(dirs.size());
+    for (size_t i = 0; i < dirs.size(); ++i) {
+      if (!load_autoferry_scenario(dirs[i], &scenarios[i], &err, cfg.sensor_id)) {
+        std::fprintf(stderr, "%s\n", err.c_str());
+        return 1;
+      }
+    }
+    std::vector<SearchDim> dims = default_search_space(cfg.tracker);
+    if (!cv_free.empty() && !select_search_space(cv_free, cfg.tracker, &dims, &err)) {
+      std::fprintf(stderr, "%s\n", err.c_str());
+      return 2;
+    }
+    const Candidate start{cfg.tracker, cfg.noise};
+    std::printf("%s\n", autoferry_cv_json(scenarios, start, dims, SearchOptions{}, cfg.scoring,
+                                          make)
+                            .c_str());
+    return 0;
   }
   std::ofstream tout;
   if (!tracks_out.empty()) tout.open(tracks_out);

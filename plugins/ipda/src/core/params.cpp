@@ -28,6 +28,20 @@ const std::vector<Entry>& entries() {
       {{"process_noise", ParamType::kDouble, "0.0025", 0.0, 100.0, "m^2/s^4",
         "q of the NCV model (Table II: (0.05 m/s^2)^2)", nullptr},
        {&P::process_noise}},
+      {{"motion_model", ParamType::kString, "ncv", 0, 0, "",
+        "ncv: one NCV model with process_noise; imm: interacting multiple model of two NCV "
+        "models, q = process_noise (steady) and imm_process_noise_high (manoeuvring), mixed "
+        "every scan",
+        "ncv|imm"},
+       {nullptr, nullptr, &P::motion_model}},
+      {{"imm_process_noise_high", ParamType::kDouble, "0.5", 0.0, 100.0, "m^2/s^4",
+        "with motion_model imm: q of the manoeuvring mode", nullptr},
+       {&P::imm_process_noise_high}},
+      {{"imm_switch_probability", ParamType::kDouble, "0.05", 0.0, 0.5, "",
+        "with motion_model imm: probability of changing mode per markov_interval_s (both "
+        "ways)",
+        nullptr},
+       {&P::imm_switch_probability}},
       {{"sigma_range_m", ParamType::kDouble, "20.0", 0.01, 1000.0, "m",
         "1-sigma range noise (Table II: 20 m)", nullptr},
        {&P::sigma_range_m}},

@@ -1,5 +1,7 @@
 #include "pelorus/ipda/tracker.hpp"
 
+#include "pelorus/tracking/imm.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -101,6 +103,7 @@ Tracker::Tracker(const TrackerParams& params) : params_(params) {
                     ? gate_threshold_2dof(params_.init_exclusion_probability)
                     : 0.0;
   H_ = position_matrix();
+  imm_ = params_.motion_model == "imm";
   // The prior enters as prior_scans pseudo track-scans at the configured P_D,
   // forgotten like the data, so it steers the start and not the long run.
   pd_visible_ = params_.detection_probability_prior_scans;
@@ -168,8 +171,72 @@ double Tracker::clutter_at(const Plot& plot, int64_t stamp_ns) const {
   return lambda;
 }
 
+void Tracker::imm_predict(Track& t, double dt) const {
+  const double s = tracking::imm_switch_over(params_.imm_switch_probability, dt,
+                                             params_.markov_interval_s);
+  std::array<double, kModes> c{};
+  std::array<Vec4, kModes> x0;
+  std::array<Mat4, kModes> P0;
+  tracking::imm_mix<kModes>(t.mu, tracking::imm_transition_2(s), t.xm, t.Pm, &c, &x0, &P0);
+  const Mat4 F = ncv_transition(dt);
+  const double q[kModes] = {params_.process_noise, params_.imm_process_noise_high};
+  for (int m = 0; m < kModes; ++m) {
+    t.xm[m] = F * x0[m];
+    t.Pm[m] = F * P0[m] * F.transpose() + ncv_process_noise(dt, q[m]);
+  }
+  t.mu = c;
+  tracking::moment_match<kModes>(t.mu, t.xm, t.Pm, &t.x, &t.P);
+}
+
+void Tracker::imm_update(Track& t, const std::vector<Gated>& gated, double b0,
+                         const std::vector<double>& b) const {
+  // Joint posterior of (mode m, association k): the association marginals b times
+  // P(m | k) = mu_m l_{m,k} / sum_m' mu_m' l_{m',k} (P(m | no plot) = mu_m). This is the
+  // IMM-PDA for the parallel IPDA and, since a joint event's likelihood factorises per track,
+  // also exact for JIPDA's marginals.
+  std::array<double, kModes> mu_post{};
+  for (int m = 0; m < kModes; ++m) {
+    const Vec4 xp = t.xm[m];
+    const Mat4 Pp = t.Pm[m];
+    const double w0 = b0 * t.mu[m];
+    double wsum = w0;
+    Vec4 xacc = w0 * xp;
+    Mat4 Pacc = w0 * Pp;
+    // Components: the prediction (no plot) and each plot's Kalman update in this mode.
+    thread_local std::vector<std::pair<double, Vec4>> comps;
+    comps.clear();
+    comps.emplace_back(w0, xp);
+    for (size_t k = 0; k < gated.size(); ++k) {
+      const Gated& g = gated[k];
+      const double w = g.ratio > 0.0 ? b[k] * t.mu[m] * g.mode_ratio[m] / g.ratio : 0.0;
+      if (!(w > 0.0)) continue;
+      const Mat42 W = Pp * H_.transpose() * g.mode_S_inv[m];
+      const Vec4 xi = xp + W * g.mode_nu[m];
+      comps.emplace_back(w, xi);
+      wsum += w;
+      xacc += w * xi;
+      Pacc += w * (Pp - W * H_ * Pp);
+    }
+    mu_post[m] = wsum;
+    if (!(wsum > 1e-300)) continue;  // mode ruled out: keep its prediction
+    const Vec4 xm = xacc / wsum;
+    for (const auto& [w, xi] : comps) Pacc += w * (xi - xm) * (xi - xm).transpose();
+    t.xm[m] = xm;
+    const Mat4 Pm = Pacc / wsum;
+    t.Pm[m] = 0.5 * (Pm + Pm.transpose());
+  }
+  double total = 0.0;
+  for (double v : mu_post) total += v;
+  if (total > 0.0) {
+    for (int m = 0; m < kModes; ++m) t.mu[m] = mu_post[m] / total;
+  }
+  tracking::moment_match<kModes>(t.mu, t.xm, t.Pm, &t.x, &t.P);
+}
+
 void Tracker::predict(Track& t, double dt) const {
-  if (dt > 0.0) {
+  if (dt > 0.0 && imm_) {
+    imm_predict(t, dt);
+  } else if (dt > 0.0) {
     const Mat4 F = ncv_transition(dt);
     t.x = F * t.x;
     t.P = F * t.P * F.transpose() + ncv_process_noise(dt, params_.process_noise);
@@ -199,6 +266,7 @@ TrackEstimate Tracker::estimate(const Track& t, TrackStatus status) const {
   e.visibility = e.existence > 0.0 ? t.p_visible / e.existence : 0.0;
   e.first_stamp_ns = t.first_ns;
   e.last_update_ns = t.last_update_ns;
+  e.manoeuvre_probability = imm_ ? t.mu[1] : 0.0;
   return e;
 }
 
@@ -243,6 +311,17 @@ void Tracker::apply_posterior(Track& t, const std::vector<Gated>& gated, double 
     pd_visible_ += t.p_visible;
   }
   if (!update_state) return;
+  if (imm_) {
+    double beta_meas = 0.0;
+    for (size_t k = 0; k < gated.size(); ++k) {
+      beta_meas += b[k];
+      (*ctx.explained)[gated[k].plot] +=
+          t.confirmed ? b[k] : b[k] * (t.p_visible + t.p_invisible);
+    }
+    imm_update(t, gated, b0, b);
+    if (beta_meas >= 0.5) t.last_update_ns = ctx.now;
+    return;
+  }
   const Mat4 P = t.P;
   const Vec4 x = t.x;
   Vec4 xm = b0 * x;
@@ -318,7 +397,10 @@ ScanResult Tracker::process(const Scan& scan) {
         lost_, [&](const Lost& l) { return static_cast<double>(now - l.deleted_ns) > window_ns; });
     if (dt > 0.0) {
       const Mat4 F = ncv_transition(dt);
-      const Mat4 Q = ncv_process_noise(dt, params_.process_noise);
+      // With the IMM a lost track may be turning: predict it with the wider mode.
+      const double q = imm_ ? std::max(params_.process_noise, params_.imm_process_noise_high)
+                            : params_.process_noise;
+      const Mat4 Q = ncv_process_noise(dt, q);
       for (Lost& l : lost_) {
         l.track.x = F * l.track.x;
         l.track.P = F * l.track.P * F.transpose() + Q;
@@ -369,7 +451,23 @@ ScanResult Tracker::process(const Scan& scan) {
         if (!(d2 <= gamma_)) return;
         const double l =
             std::exp(-0.5 * d2) / (2.0 * std::numbers::pi * std::sqrt(S.determinant()));
-        gated.push_back({i, pd * l, nu, S_inv});
+        if (!imm_) {
+          gated.push_back({i, pd * l, nu, S_inv});
+          return;
+        }
+        // IMM: gate on the mixture's moment-matched prediction, weigh with the mode-mixed
+        // likelihood sum_m mu_m l_m.
+        Gated g{i, 0.0, nu, S_inv};
+        for (int m = 0; m < kModes; ++m) {
+          const Mat2 Sm = H_ * t.Pm[m] * H_.transpose() + measurement_cov(zhat, p);
+          const Vec2 num(p.north - t.xm[m](0), p.east - t.xm[m](2));
+          g.mode_S_inv[m] = Sm.inverse();
+          g.mode_nu[m] = num;
+          g.mode_ratio[m] = pd * std::exp(-0.5 * num.dot(g.mode_S_inv[m] * num)) /
+                            (2.0 * std::numbers::pi * std::sqrt(Sm.determinant()));
+          g.ratio += t.mu[m] * g.mode_ratio[m];
+        }
+        gated.push_back(g);
       });
       std::sort(gated.begin(), gated.end(),
                 [](const Gated& a, const Gated& b) { return a.plot < b.plot; });
@@ -381,9 +479,15 @@ ScanResult Tracker::process(const Scan& scan) {
       const double V = std::numbers::pi * gamma_ * std::sqrt(S0.determinant());
       const double m = static_cast<double>(gated.size());
       const double lam = std::max((m - pd * pg * t.p_visible) / V, 1e-12);
-      for (Gated& g : gated) g.ratio /= lam;
+      for (Gated& g : gated) {
+        g.ratio /= lam;
+        for (double& r : g.mode_ratio) r /= lam;
+      }
     } else {
-      for (Gated& g : gated) g.ratio /= lambda[g.plot];
+      for (Gated& g : gated) {
+        g.ratio /= lambda[g.plot];
+        for (double& r : g.mode_ratio) r /= lambda[g.plot];
+      }
     }
     for (const Gated& g : gated) in_gate[g.plot] = 1;
   }
@@ -551,6 +655,12 @@ ScanResult Tracker::process(const Scan& scan) {
       t.P(0, 2) = t.P(2, 0) = R(0, 1);
       t.P(2, 2) = R(1, 1);
       t.P(1, 1) = t.P(3, 3) = vvar;
+      if (imm_) {
+        // Both modes start at the plot; the symmetric chain's stationary split.
+        t.xm.fill(t.x);
+        t.Pm.fill(t.P);
+        t.mu.fill(1.0 / kModes);
+      }
       double r0 = params_.initial_existence;
       if (params_.birth_density > 0.0) {
         const double b = params_.birth_density;

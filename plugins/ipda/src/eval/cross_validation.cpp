@@ -31,6 +31,8 @@ const std::vector<SearchDim>& known_dims() {
       {"initial_existence", 0.01, 0.5, true},
       {"max_speed_mps", 1.0, 15.0, false},
       {"reinit_existence", 0.01, 0.9, true},
+      {"imm_process_noise_high", 0.1, 10.0, true},
+      {"imm_switch_probability", 0.005, 0.5, true},
   };
   return k;
 }
@@ -40,6 +42,14 @@ const SearchDim* find_dim(const std::string& name) {
     if (d.name == name) return &d;
   }
   return nullptr;
+}
+
+// With the IMM, process_noise is the steady mode's q and the two modes' ranges do not overlap,
+// so the search cannot spend samples on the mirror image of a set (modes swapped) nor on two
+// equal modes (the NCV, searched on its own).
+SearchDim for_model(const SearchDim& d, const TrackerParams& p) {
+  if (p.motion_model == "imm" && d.name == "process_noise") return {d.name, 1e-3, 1.0, true};
+  return d;
 }
 
 // Unit-cube coordinate of a value and back.
@@ -110,14 +120,14 @@ std::vector<SearchDim> default_search_space(const TrackerParams& p) {
     if (n == "clutter_density" && (p.clutter_model != "parametric" || p.clutter_map)) continue;
     if (n.rfind("visibility_", 0) == 0 && !p.visibility_model) continue;
     if (n == "reinit_existence" && !(p.reinit_window_s > 0.0)) continue;
-    out.push_back(d);
+    if (n.rfind("imm_", 0) == 0 && p.motion_model != "imm") continue;
+    out.push_back(for_model(d, p));
   }
   return out;
 }
 
 bool select_search_space(const std::string& names, const TrackerParams& p,
                          std::vector<SearchDim>* out, std::string* error) {
-  (void)p;
   out->clear();
   size_t start = 0;
   while (start <= names.size()) {
@@ -133,7 +143,7 @@ bool select_search_space(const std::string& names, const TrackerParams& p,
       *error = "--cv-free: unknown search parameter '" + n + "' (known: " + known + ")";
       return false;
     }
-    out->push_back(*d);
+    out->push_back(for_model(*d, p));
   }
   if (out->empty()) {
     *error = "--cv-free: no parameter named";

@@ -17,7 +17,13 @@ namespace pelorus::ipda {
 // edge; the tracker converts to radians once at construction.
 struct TrackerParams {
   // Motion model (paper eq. (1), Table II).
-  double process_noise = 0.0025;  // q = (0.05 m/s^2)^2
+  double process_noise = 0.0025;  // q = (0.05 m/s^2)^2; with the IMM: the steady mode's q
+  // "ncv": one model. "imm": two NCV models (q = process_noise, imm_process_noise_high) with a
+  // symmetric Markov switch, mixed every scan; a target that turns needs the high q only
+  // while it turns, so the steady mode can keep a low q for GOSPA.
+  std::string motion_model = "ncv";
+  double imm_process_noise_high = 0.5;
+  double imm_switch_probability = 0.05;  // per markov_interval_s
   // Measurement model (paper Sec. II-B: polar noise converted to NED).
   double sigma_range_m = 20.0;
   double sigma_bearing_deg = 2.3;

@@ -51,6 +51,7 @@ struct TrackEstimate {
   Mat4 P = Mat4::Identity();
   double existence = 0.0;
   double visibility = 1.0;  // P(visible | exists)
+  double manoeuvre_probability = 0.0;  // IMM: P(manoeuvring mode); 0 with one model
   int64_t first_stamp_ns = 0;
   int64_t last_update_ns = 0;  // last scan whose plots explained the track
 };
@@ -89,11 +90,17 @@ class Tracker {
   // The association step is the one place where trackers of this family differ
   // (plugins/jipda overrides it); prediction, gating, the existence chain,
   // initiation, merging, the clutter map and the online P_D are shared.
+  // IMM (motion_model imm): mode 0 steady (process_noise), mode 1 manoeuvring.
+  static constexpr int kModes = 2;
   struct Track {
     uint64_t id;
     bool confirmed = false;
-    Vec4 x;
+    Vec4 x;  // with the IMM: the moment-matched mixture of the modes
     Mat4 P;
+    // IMM only: per-mode state and mode probability (sum 1).
+    std::array<Vec4, kModes> xm;
+    std::array<Mat4, kModes> Pm;
+    std::array<double, kModes> mu{};
     double p_visible;    // P(exists and visible)
     double p_invisible;  // P(exists and invisible)
     int64_t first_ns;
@@ -104,9 +111,13 @@ class Tracker {
   };
   struct Gated {
     uint32_t plot;
-    double ratio;  // P_D l_i / lambda_i
+    double ratio;  // P_D l_i / lambda_i (IMM: l_i mixed over the predicted mode probabilities)
     Vec2 nu;
     Mat2 S_inv;
+    // IMM only: per mode, P_D l_{m,i} / lambda_i, innovation and S^-1.
+    std::array<double, kModes> mode_ratio{};
+    std::array<Vec2, kModes> mode_nu;
+    std::array<Mat2, kModes> mode_S_inv;
   };
 
   // What the association step needs besides the tracks and their gates.
@@ -137,6 +148,12 @@ class Tracker {
   Mat2 polar_cov(const Vec2& at, const Plot& plot, double sigma_r, double sigma_b) const;
   double clutter_at(const Plot& plot, int64_t stamp_ns) const;
   void predict(Track& t, double dt) const;
+  // IMM mixing and per-mode prediction over dt; leaves t.x, t.P the moment-matched prediction.
+  void imm_predict(Track& t, double dt) const;
+  // IMM update of the modes from the association weights (conditional on existence).
+  void imm_update(Track& t, const std::vector<Gated>& gated, double b0,
+                  const std::vector<double>& b) const;
+  bool imm_ = false;
   TrackEstimate estimate(const Track& t, TrackStatus status) const;
 
   TrackerParams params_;
