@@ -22,7 +22,24 @@ plugins:
         min: 0
         max: 100
         unit: m^2/s^4
-        description: "q of the NCV model (Table II: (0.05 m/s^2)^2)"
+        description: "q of the NCV model (Table II: (0.05 m/s^2)^2); with motion_model imm the steady mode's q"
+      - name: motion_model
+        type: string
+        default: ncv
+        description: "ncv: one NCV model with process_noise; imm: interacting multiple model of two NCV models, q = process_noise (steady) and imm_process_noise_high (manoeuvring), mixed every scan (one of ncv|imm)"
+      - name: imm_process_noise_high
+        type: double
+        default: 0.5
+        min: 0
+        max: 100
+        unit: m^2/s^4
+        description: "with motion_model imm: q of the manoeuvring mode"
+      - name: imm_switch_probability
+        type: double
+        default: 0.05
+        min: 0
+        max: 0.5
+        description: "with motion_model imm: probability of changing mode per markov_interval_s (both ways)"
       - name: sigma_range_m
         type: double
         default: 20

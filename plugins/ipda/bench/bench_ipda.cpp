@@ -95,7 +95,8 @@ TrackerParams bench_params(double clutter_density, int max_tracks) {
   return p;
 }
 
-enum class Mode { kFixed, kOnline, kNonparametric };
+// kImm: the Autoferry mode (online P_D, non-parametric clutter) with motion_model imm.
+enum class Mode { kFixed, kOnline, kNonparametric, kImm };
 
 void run_scans(benchmark::State& state, int targets, int plots, bool initiation,
                Mode mode = Mode::kFixed, bool jipda = false, bool pairs = false) {
@@ -112,6 +113,7 @@ void run_scans(benchmark::State& state, int targets, int plots, bool initiation,
     } else {
       params.clutter_model = "nonparametric";
     }
+    if (mode == Mode::kImm) params.motion_model = "imm";
   }
   std::unique_ptr<Tracker> core;
 #ifdef PELORUS_HAVE_JIPDA
@@ -196,7 +198,7 @@ BENCHMARK(BM_Capacity100x1000)
     ->Apply([](benchmark::internal::Benchmark* b) {
       for (int layout = 0; layout < 2; ++layout)
         for (int tracker = 0; tracker < kTrackers; ++tracker)
-          for (int mode = 0; mode < 3; ++mode) b->Args({mode, tracker, layout});
+          for (int mode = 0; mode < 4; ++mode) b->Args({mode, tracker, layout});
     })
     ->Unit(benchmark::kMillisecond);
 
@@ -215,7 +217,7 @@ class RatioReporter : public benchmark::ConsoleReporter {
   }
   void Finalize() override {
     ConsoleReporter::Finalize();
-    const char* modes[] = {"fixed", "online", "nonparametric"};
+    const char* modes[] = {"fixed", "online", "nonparametric", "nonparam+imm"};
     const char* trackers[] = {"ipda", "jipda"};
     const char* layouts[] = {"grid", "pairs"};
     auto key = [](int m, int t, int l) {
@@ -229,7 +231,7 @@ class RatioReporter : public benchmark::ConsoleReporter {
         "run):\n");
     for (int l = 0; l < 2; ++l) {
       for (int t = 0; t < 2; ++t) {
-        for (int m = 0; m < 3; ++m) {
+        for (int m = 0; m < 4; ++m) {
           auto it = cpu_ms_.find(key(m, t, l));
           if (it == cpu_ms_.end()) continue;
           std::printf("  %-5s %-5s %-14s %8.3f ms  x%.2f  %s\n", trackers[t], layouts[l], modes[m],

@@ -3,8 +3,9 @@
 // of `pelorus track-eval`, which goes through the host and the plugin.
 //
 //   ipda_replay DIR [--params FILE] [--set name=value ...] [--tracks-out FILE]
-//   ipda_replay DIR [--params FILE] [--set ...] --cv [--cv-free a,b] [--jipda]   (leave-one-scenario-out, the
-//   same search and JSON as `pelorus track-eval DIR --cv [--tracker jipda]`)
+//   ipda_replay DIR [--params FILE] [--set ...] --cv [--cv-free a,b] [--jipda]
+//   (leave-one-scenario-out, the same search and JSON as `pelorus track-eval DIR --cv [--tracker
+//   jipda]`)
 #include <cstdio>
 #include <fstream>
 #include <memory>
@@ -94,9 +95,9 @@ int main(int argc, char** argv) {
       return 2;
     }
     const Candidate start{cfg.tracker, cfg.noise};
-    std::printf("%s\n", autoferry_cv_json(scenarios, start, dims, SearchOptions{}, cfg.scoring,
-                                          make)
-                            .c_str());
+    std::printf(
+        "%s\n",
+        autoferry_cv_json(scenarios, start, dims, SearchOptions{}, cfg.scoring, make).c_str());
     return 0;
   }
   std::ofstream tout;

@@ -26,7 +26,8 @@ const std::vector<Entry>& entries() {
   using P = TrackerParams;
   static const std::vector<Entry> kEntries = {
       {{"process_noise", ParamType::kDouble, "0.0025", 0.0, 100.0, "m^2/s^4",
-        "q of the NCV model (Table II: (0.05 m/s^2)^2)", nullptr},
+        "q of the NCV model (Table II: (0.05 m/s^2)^2); with motion_model imm the steady mode's q",
+        nullptr},
        {&P::process_noise}},
       {{"motion_model", ParamType::kString, "ncv", 0, 0, "",
         "ncv: one NCV model with process_noise; imm: interacting multiple model of two NCV "

@@ -1,13 +1,13 @@
 #include "pelorus/ipda/tracker.hpp"
 
-#include "pelorus/tracking/imm.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
 #include <stdexcept>
 #include <unordered_map>
+
+#include "pelorus/tracking/imm.hpp"
 
 namespace pelorus::ipda {
 namespace {
@@ -172,8 +172,8 @@ double Tracker::clutter_at(const Plot& plot, int64_t stamp_ns) const {
 }
 
 void Tracker::imm_predict(Track& t, double dt) const {
-  const double s = tracking::imm_switch_over(params_.imm_switch_probability, dt,
-                                             params_.markov_interval_s);
+  const double s =
+      tracking::imm_switch_over(params_.imm_switch_probability, dt, params_.markov_interval_s);
   std::array<double, kModes> c{};
   std::array<Vec4, kModes> x0;
   std::array<Mat4, kModes> P0;
@@ -315,8 +315,7 @@ void Tracker::apply_posterior(Track& t, const std::vector<Gated>& gated, double 
     double beta_meas = 0.0;
     for (size_t k = 0; k < gated.size(); ++k) {
       beta_meas += b[k];
-      (*ctx.explained)[gated[k].plot] +=
-          t.confirmed ? b[k] : b[k] * (t.p_visible + t.p_invisible);
+      (*ctx.explained)[gated[k].plot] += t.confirmed ? b[k] : b[k] * (t.p_visible + t.p_invisible);
     }
     imm_update(t, gated, b0, b);
     if (beta_meas >= 0.5) t.last_update_ns = ctx.now;

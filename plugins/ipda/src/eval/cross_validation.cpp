@@ -48,7 +48,7 @@ const SearchDim* find_dim(const std::string& name) {
 // so the search cannot spend samples on the mirror image of a set (modes swapped) nor on two
 // equal modes (the NCV, searched on its own).
 SearchDim for_model(const SearchDim& d, const TrackerParams& p) {
-  if (p.motion_model == "imm" && d.name == "process_noise") return {d.name, 1e-3, 1.0, true};
+  if (p.motion_model == "imm" && d.name == "process_noise") return {d.name, 1e-4, 0.1, true};
   return d;
 }
 
@@ -121,6 +121,9 @@ std::vector<SearchDim> default_search_space(const TrackerParams& p) {
     if (n.rfind("visibility_", 0) == 0 && !p.visibility_model) continue;
     if (n == "reinit_existence" && !(p.reinit_window_s > 0.0)) continue;
     if (n.rfind("imm_", 0) == 0 && p.motion_model != "imm") continue;
+    // Fixed by default (0.05 per markov_interval_s): searched too, it lost leave-one-out
+    // (plugins/ipda/README.md); --cv-free can still name it.
+    if (n == "imm_switch_probability") continue;
     out.push_back(for_model(d, p));
   }
   return out;

@@ -50,7 +50,7 @@ struct TrackEstimate {
   Vec4 x = Vec4::Zero();  // (p_N, v_N, p_E, v_E)
   Mat4 P = Mat4::Identity();
   double existence = 0.0;
-  double visibility = 1.0;  // P(visible | exists)
+  double visibility = 1.0;             // P(visible | exists)
   double manoeuvre_probability = 0.0;  // IMM: P(manoeuvring mode); 0 with one model
   int64_t first_stamp_ns = 0;
   int64_t last_update_ns = 0;  // last scan whose plots explained the track
