@@ -241,33 +241,41 @@ TEST(JipdaCrossing, KeepsBothTracksWhereParallelIpdasShareThePlots) {
 }
 
 TEST(JipdaTracker, SeparatedTargetsGiveExactlyTheIpdaResult) {
-  TrackerParams p = base_params();
-  p.detection_probability_online = true;
-  p.visibility_model = true;
-  // No births beside a confirmed track: a target's outlying plot would start a
-  // duplicate whose gate shares plots with the target's track (a joint cluster).
-  p.init_exclusion_probability = 0.999999;
-  pelorus::ipda::Tracker ipda(p);
-  Tracker jipda(p);
-  std::mt19937 rng(3);
-  std::normal_distribution<double> noise(0.0, 2.0);
-  std::uniform_real_distribution<double> clutter(-5000.0, 5000.0);
-  for (int k = 0; k < 30; ++k) {
-    const double t = 2.8 * k;
-    std::vector<Plot> plots = {plot_at(500 + noise(rng), 3 * t + noise(rng)),
-                               plot_at(-500 + noise(rng), -3 * t + noise(rng))};
-    for (int c = 0; c < 3; ++c) plots.push_back(plot_at(clutter(rng), clutter(rng)));
-    const ScanResult a = ipda.process(scan_at(t, plots));
-    const ScanResult b = jipda.process(scan_at(t, plots));
-    ASSERT_EQ(jipda.last_stats().joint_clusters, 0u) << "t = " << t;
-    ASSERT_EQ(a.confirmed.size(), b.confirmed.size());
-    ASSERT_EQ(a.preliminary.size(), b.preliminary.size());
-    for (size_t i = 0; i < a.confirmed.size(); ++i) {
-      EXPECT_EQ(a.confirmed[i].id, b.confirmed[i].id);
-      EXPECT_EQ(a.confirmed[i].x, b.confirmed[i].x);
-      EXPECT_EQ(a.confirmed[i].existence, b.confirmed[i].existence);
+  // Also with the IMM (motion_model imm): the mode update takes the association marginals, so
+  // a lone track's JIPDA marginals being IPDA's makes the whole IMM state identical too.
+  for (const char* motion : {"ncv", "imm"}) {
+    SCOPED_TRACE(motion);
+    TrackerParams p = base_params();
+    p.detection_probability_online = true;
+    p.visibility_model = true;
+    p.motion_model = motion;
+    // No births beside a confirmed track: a target's outlying plot would start a
+    // duplicate whose gate shares plots with the target's track (a joint cluster).
+    p.init_exclusion_probability = 0.999999;
+    pelorus::ipda::Tracker ipda(p);
+    Tracker jipda(p);
+    std::mt19937 rng(3);
+    std::normal_distribution<double> noise(0.0, 2.0);
+    std::uniform_real_distribution<double> clutter(-5000.0, 5000.0);
+    for (int k = 0; k < 30; ++k) {
+      const double t = 2.8 * k;
+      std::vector<Plot> plots = {plot_at(500 + noise(rng), 3 * t + noise(rng)),
+                                 plot_at(-500 + noise(rng), -3 * t + noise(rng))};
+      for (int c = 0; c < 3; ++c) plots.push_back(plot_at(clutter(rng), clutter(rng)));
+      const ScanResult a = ipda.process(scan_at(t, plots));
+      const ScanResult b = jipda.process(scan_at(t, plots));
+      ASSERT_EQ(jipda.last_stats().joint_clusters, 0u) << "t = " << t;
+      ASSERT_EQ(a.confirmed.size(), b.confirmed.size());
+      ASSERT_EQ(a.preliminary.size(), b.preliminary.size());
+      for (size_t i = 0; i < a.confirmed.size(); ++i) {
+        EXPECT_EQ(a.confirmed[i].id, b.confirmed[i].id);
+        EXPECT_EQ(a.confirmed[i].x, b.confirmed[i].x);
+        EXPECT_EQ(a.confirmed[i].existence, b.confirmed[i].existence);
+        EXPECT_EQ(a.confirmed[i].P, b.confirmed[i].P);
+        EXPECT_EQ(a.confirmed[i].manoeuvre_probability, b.confirmed[i].manoeuvre_probability);
+      }
+      EXPECT_EQ(ipda.detection_probability(), jipda.detection_probability());
     }
-    EXPECT_EQ(ipda.detection_probability(), jipda.detection_probability());
   }
 }
 
