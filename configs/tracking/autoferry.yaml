@@ -15,6 +15,7 @@
 # measurement noise is the radar's declared error model (source section), read from each plot.
 tracker:
   process_noise: 0.527682          # search: (0.73 m/s^2)^2, manoeuvring leisure craft + antenna offset
+  motion_model: ncv                # one NCV model: the IMM of two (eq. 13) lost leave-one-out
   use_plot_sigmas: true            # sigma_range/bearing of each plot (the source's error model)
   sigma_cartesian_m: 0.0
   detection_probability: 0.9       # prior of the online estimate
