@@ -1,8 +1,14 @@
 # SB-MPC collision avoidance (paper Section III): framework-independent core + plugin.
-add_library(pelorus_sbmpc_core STATIC src/colregs.cpp src/cost.cpp src/sbmpc.cpp)
+add_library(pelorus_sbmpc_core STATIC src/colregs.cpp src/cost.cpp src/sbmpc.cpp
+                                      src/cost_kernel.cpp src/cost_kernel_avx.cpp)
 target_include_directories(pelorus_sbmpc_core PUBLIC include)
 target_link_libraries(pelorus_sbmpc_core PUBLIC pelorus::marine Threads::Threads)
 target_compile_options(pelorus_sbmpc_core PRIVATE ${PELORUS_WARNINGS})
+# The cost-kernel variants are bit-identical to the scalar loop only without contracted
+# multiply-adds (a build with FMA enabled would otherwise contract them differently).
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  target_compile_options(pelorus_sbmpc_core PRIVATE -ffp-contract=off)
+endif()
 
 pel_add_plugin(sbmpc
   SOURCES src/plugin.cpp
@@ -11,7 +17,7 @@ pel_add_plugin(sbmpc
 
 pel_add_gtest(sbmpc_test
   SOURCES test/cost_test.cpp test/colregs_test.cpp test/decision_test.cpp test/rules_test.cpp
-          test/prediction_speed_test.cpp
+          test/prediction_speed_test.cpp test/kernel_test.cpp
   LIBS pelorus_sbmpc_core)
 
 # Obstacle manager core -> SB-MPC core (both in this project's plugins/ folders).

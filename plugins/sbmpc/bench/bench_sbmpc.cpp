@@ -1,7 +1,8 @@
 // bench_sbmpc: SB-MPC decision time vs number of obstacles (9 branches each) and
 // the cost per unit of work, with the own-ship prediction alone as the in-run
-// baseline. `bench_sbmpc --decisions N OBST BRANCHES [hold|los] [steady|noquasi|full]` instead
-// runs N plain decisions for instruction counting under callgrind (bench/callgrind.sh).
+// baseline. `bench_sbmpc --decisions N OBST BRANCHES [hold|los] [steady|noquasi|full]
+// [auto|reference|portable|sse2|avx]` instead runs N plain decisions for instruction counting
+// under callgrind (bench/callgrind.sh).
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
@@ -70,6 +71,8 @@ void BM_Decision(benchmark::State& st) {
   p.own_steady_state = st.range(4) != 0;
   p.own_quasi_steady = st.range(4) == 2;
   sbmpc::Sbmpc mpc(p, marine::telemetron_params());
+  // kernel 0: the scalar reference loop (the baseline in the same run), 1: the default.
+  if (st.range(5) == 0) mpc.set_cost_kernel(sbmpc::CostKernel::kReference);
   const auto in = make_input(n, st.range(3) != 0);
   for (auto _ : st) {
     mpc.reset();
@@ -82,24 +85,28 @@ void BM_Decision(benchmark::State& st) {
 }
 // los 0: course hold, 1: LOS waypoint guidance (what scenario runs use); steady 2: the
 // defaults (steady-state path + LOS quasi-steady phase), 1: steady-state path only (the
-// LOS baseline in the same run), 0: full own-ship integration.
+// LOS baseline in the same run), 0: full own-ship integration; kernel 1: the cost kernel
+// (CostKernel::kAuto), 0: the scalar reference loop.
 BENCHMARK(BM_Decision)
-    ->ArgNames({"obstacles", "branches", "threads", "los", "steady"})
-    ->Args({1, 9, 1, 0, 2})
-    ->Args({5, 9, 1, 0, 2})
-    ->Args({10, 9, 1, 0, 2})
-    ->Args({20, 9, 1, 0, 2})
-    ->Args({50, 9, 1, 0, 2})
-    ->Args({5, 1, 1, 0, 2})
-    ->Args({10, 9, 2, 0, 2})
-    ->Args({10, 9, 1, 0, 0})
-    ->Args({10, 9, 1, 1, 2})
-    ->Args({10, 9, 1, 1, 1})
-    ->Args({10, 9, 1, 1, 0})
-    ->Args({10, 1, 1, 1, 2})
-    ->Args({10, 1, 1, 1, 1})
-    ->Args({5, 1, 1, 1, 2})
-    ->Args({5, 1, 1, 1, 1})
+    ->ArgNames({"obstacles", "branches", "threads", "los", "steady", "kernel"})
+    ->Args({1, 9, 1, 0, 2, 1})
+    ->Args({5, 9, 1, 0, 2, 1})
+    ->Args({10, 9, 1, 0, 2, 1})
+    ->Args({20, 9, 1, 0, 2, 1})
+    ->Args({50, 9, 1, 0, 2, 1})
+    ->Args({5, 1, 1, 0, 2, 1})
+    ->Args({10, 9, 2, 0, 2, 1})
+    ->Args({10, 9, 1, 0, 0, 1})
+    ->Args({10, 9, 1, 1, 2, 1})
+    ->Args({10, 9, 1, 1, 2, 0})
+    ->Args({10, 9, 2, 1, 2, 1})
+    ->Args({10, 9, 1, 1, 1, 1})
+    ->Args({10, 9, 1, 1, 0, 1})
+    ->Args({10, 1, 1, 1, 2, 1})
+    ->Args({10, 1, 1, 1, 1, 1})
+    ->Args({5, 1, 1, 1, 2, 1})
+    ->Args({5, 1, 1, 1, 2, 0})
+    ->Args({5, 1, 1, 1, 1, 1})
     ->Unit(benchmark::kMicrosecond)
     ->Repetitions(5)
     ->ReportAggregatesOnly(true);
@@ -138,7 +145,7 @@ BENCHMARK(BM_OwnShipPredictionOnly)
 }  // namespace
 
 int main(int argc, char** argv) {
-  // --decisions N OBSTACLES BRANCHES [hold|los] [steady|noquasi|full]
+  // --decisions N OBSTACLES BRANCHES [hold|los] [steady|noquasi|full] [auto|reference|...]
   if (argc >= 5 && std::strcmp(argv[1], "--decisions") == 0) {
     const int reps = std::atoi(argv[2]);
     sbmpc::Params p;
@@ -147,6 +154,18 @@ int main(int argc, char** argv) {
     p.own_steady_state = !(argc > 6 && std::strcmp(argv[6], "full") == 0);
     p.own_quasi_steady = !(argc > 6 && std::strcmp(argv[6], "steady") != 0);
     sbmpc::Sbmpc mpc(p, marine::telemetron_params());
+    if (argc > 7) {
+      const char* k = argv[7];
+      const sbmpc::CostKernel ck = std::strcmp(k, "reference") == 0  ? sbmpc::CostKernel::kReference
+                                   : std::strcmp(k, "portable") == 0 ? sbmpc::CostKernel::kPortable
+                                   : std::strcmp(k, "sse2") == 0     ? sbmpc::CostKernel::kSse2
+                                   : std::strcmp(k, "avx") == 0      ? sbmpc::CostKernel::kAvx
+                                                                     : sbmpc::CostKernel::kAuto;
+      if (!mpc.set_cost_kernel(ck)) {
+        std::fprintf(stderr, "cost kernel %s not available here\n", k);
+        return 2;
+      }
+    }
     const auto in = make_input(std::atoi(argv[3]), los);
     int sum = 0;
     for (int i = 0; i < reps; ++i) {

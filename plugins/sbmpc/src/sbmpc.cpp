@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "pelorus/marine/angles.hpp"
+#include "pelorus/sbmpc/cost_kernel.hpp"
 
 namespace pelorus::sbmpc {
 namespace {
@@ -17,6 +18,27 @@ void require(bool ok, const char* field, const char* what) {
 }
 bool fin(double v) {
   return std::isfinite(v);
+}
+
+// Bounding boxes of samples 4w .. 4w+4 (clipped) of one trajectory, per box block w
+// (cost_kernel.hpp); out holds 4 arrays of `stride`.
+void block_boxes(const double* n, const double* e, size_t count, double* out, size_t stride) {
+  const size_t nblk = kernel::box_blocks(count);
+  for (size_t w = 0; w < nblk; ++w) {
+    const size_t a = kernel::kBoxIntervals * w;
+    const size_t b = std::min(a + kernel::kBoxIntervals, count - 1);
+    double lo_n = n[a], hi_n = n[a], lo_e = e[a], hi_e = e[a];
+    for (size_t j = a + 1; j <= b; ++j) {
+      lo_n = std::min(lo_n, n[j]);
+      hi_n = std::max(hi_n, n[j]);
+      lo_e = std::min(lo_e, e[j]);
+      hi_e = std::max(hi_e, e[j]);
+    }
+    out[w] = lo_n;
+    out[stride + w] = hi_n;
+    out[2 * stride + w] = lo_e;
+    out[3 * stride + w] = hi_e;
+  }
 }
 
 }  // namespace
@@ -114,10 +136,42 @@ Sbmpc::Sbmpc(const Params& params, const marine::VesselParams& vessel)
       beh_.push_back({c, u});
     }
   const size_t nb = beh_.size();
-  for (auto* v : {&on_, &oe_, &ovn_, &ove_, &odn_, &ode_, &osp_}) v->assign(nb * n_, 0.0);
+  // Padded: the cost kernel reads whole lanes past a behaviour's last sample.
+  for (auto* v : {&on_, &oe_, &ovn_, &ove_, &odn_, &ode_, &osp_})
+    v->assign(nb * n_ + kernel::kPad, 0.0);
   scratch_.resize(nb * n_);
+  boxstride_ = kernel::box_stride(n_);
+  obox_.assign(4 * nb * boxstride_, 0.0);
   gcost_.assign(nb, 0.0);
   fcost_.assign(nb, 0.0);
+  set_cost_kernel(CostKernel::kAuto);
+}
+
+bool Sbmpc::set_cost_kernel(CostKernel k) {
+  if (k == CostKernel::kAuto)
+    k = kernel::have_avx()    ? CostKernel::kAvx
+        : kernel::have_sse2() ? CostKernel::kSse2
+                              : CostKernel::kPortable;
+  switch (k) {
+    case CostKernel::kReference:
+      kfn_ = nullptr;
+      break;
+    case CostKernel::kPortable:
+      kfn_ = kernel::obstacle_cost_scalar;
+      break;
+    case CostKernel::kSse2:
+      if (!kernel::have_sse2()) return false;
+      kfn_ = kernel::obstacle_cost_sse2;
+      break;
+    case CostKernel::kAvx:
+      if (!kernel::have_avx()) return false;
+      kfn_ = kernel::obstacle_cost_avx;
+      break;
+    default:
+      return false;
+  }
+  kernel_ = k;
+  return true;
 }
 
 void Sbmpc::sort_diag() {
@@ -204,6 +258,7 @@ void Sbmpc::predict(size_t k, const DecisionInput& in) {
       ode_[base + j] = sh;
     }
   }
+  if (kfn_) block_boxes(&on_[base], &oe_[base], n_, &obox_[4 * k * boxstride_], boxstride_);
   // Effort and grounding depend only on the behaviour.
   fcost_[k] = effort_cost(p_, beh_[k].chi, beh_[k].u, chi_last_, u_last_);
   double g = 0;
@@ -219,7 +274,106 @@ void Sbmpc::predict(size_t k, const DecisionInput& in) {
   gcost_[k] = g;
 }
 
+namespace {
+
+// Collision term of one interval inside d_safe_i for the cost kernel: the same
+// expression as in evaluate_reference, with lw = l_i * (keep ? w_coll : 1).
+struct CollisionCtx {
+  const Params* p;
+  double lw, inv_ts2, ts, d_safe;
+};
+void add_collision(void* ctx, kernel::BranchAcc& acc, size_t j, double s, double l2, double dmin_sq,
+                   double mu, double tau) {
+  const CollisionCtx& cx = *static_cast<const CollisionCtx*>(ctx);
+  const double dmin = std::sqrt(dmin_sq);
+  const double risk = collision_risk(*cx.p, dmin, (double(j - 1) + s) * cx.ts, cx.d_safe);
+  const double c = cx.lw * collision_cost(*cx.p, l2 * cx.inv_ts2) * risk;
+  const double h = c + mu + tau;
+  if (h > acc.total) acc.total = h;
+  if (c > acc.coll) acc.coll = c;
+}
+
+}  // namespace
+
+// The cost loop of evaluate_reference, one call of the kernel per (obstacle, branch).
 void Sbmpc::evaluate(size_t k) {
+  if (!kfn_) {
+    evaluate_reference(k);
+    return;
+  }
+  const size_t base = k * n_;
+  const double ts = p_.sample_time_s;
+  const double chi = beh_[k].chi;
+  const size_t no = pre_.size();
+  const bool keep = int(k) == nominal_;
+  const double inf = std::numeric_limits<double>::infinity();
+  kernel::ObstacleIn in{};
+  in.on = &on_[base];
+  in.oe = &oe_[base];
+  in.odn = &odn_[base];
+  in.ode = &ode_[base];
+  in.osp = &osp_[base];
+  const double* ob = &obox_[4 * k * boxstride_];
+  in.olo_n = ob;
+  in.ohi_n = ob + boxstride_;
+  in.olo_e = ob + 2 * boxstride_;
+  in.ohi_e = ob + 3 * boxstride_;
+  in.n = n_;
+  in.dclose2 = p_.d_close_m * p_.d_close_m;
+  in.ts = ts;
+  // Boxes farther apart than d_close + 1 cm: every sample beyond d_close even after the
+  // rounding of the relative position and its square (~1e-10 m at these ranges).
+  in.box_thr = (p_.d_close_m + 0.01) * (p_.d_close_m + 0.01);
+  in.cos_ah = th_.cos_ah;
+  in.cos_abaft = th_.cos_abaft;
+  in.collision = add_collision;
+  for (size_t i = 0; i < no; ++i) {
+    const Pre& o = pre_[i];
+    kernel::BranchAcc acc{0, 0, 0, 0, inf, inf, 0};
+    // As in evaluate_reference: no COLREGs obligation while standing on or once passed.
+    const double w_rule = o.stand_on || o.passed0 ? 0.0 : 1.0;
+    CollisionCtx cx{&p_, o.l * (keep ? o.w_coll : 1.0), 1.0 / (ts * ts), ts, o.d_safe};
+    in.ctx = &cx;
+    in.d_safe_sq = o.d_safe_sq;
+    in.branch = &kbr_[9 * i];
+    in.branches = o.nb;
+    in.nominal = o.nb == 9 ? 4 : 0;
+    in.rules = w_rule > 0.0;
+    in.mu = w_rule * p_.kappa;
+    in.tau = w_rule * p_.kappa_tc;
+    // transition() reduced to the side of the obstacle at the sample.
+    switch (o.s0) {
+      case Situation::kOvertaking:
+      case Situation::kOvertaken:
+        in.trans_mode = o.sb0 ? kernel::kPort : kernel::kStarboard;
+        break;
+      case Situation::kCrossingFromStarboard:
+        in.trans_mode = chi < chi_last_ ? kernel::kStarboard : kernel::kNever;
+        break;
+      case Situation::kHeadOn:
+        in.trans_mode = !o.sb0 ? kernel::kStarboard : kernel::kNever;
+        break;
+      default:
+        in.trans_mode = kernel::kNever;
+    }
+    kfn_(in, acc);
+    Acc a{acc.total,
+          acc.coll,
+          acc.colregs,
+          acc.trans,
+          std::sqrt(acc.cpa_all_sq),
+          std::sqrt(acc.cpa_nom_sq),
+          acc.tcpa_nom};
+    const bool manoeuvre = beh_[k].chi != 0.0 || beh_[k].u != 1.0;
+    if (o.stand_on && manoeuvre) {
+      a.total += o.mu_so;
+      a.colregs = std::max(a.colregs, o.mu_so);
+    }
+    acc_[k * no + i] = a;
+  }
+}
+
+void Sbmpc::evaluate_reference(size_t k) {
   const size_t base = k * n_;
   const double* on = &on_[base];
   const double* oe = &oe_[base];
@@ -556,6 +710,51 @@ const Decision& Sbmpc::decide(const DecisionInput& in) {
       pr.cull_ok[b] = chord * chord <= 4.0 * (p_.d_close_m * p_.d_close_m - pr.d_safe_sq);
       pr.step[b] = chord * (1.0 + 1e-9);  // rounding margin: only ever skips less
     }
+  // Obstacle positions along each branch, as evaluate_reference computes them per sample.
+  if (kfn_) {
+    bstride_ = n_ + kernel::kPad;
+    const size_t need = pre_.size() * 9 * bstride_;
+    if (bn_.size() < need) {
+      bn_.resize(need, 0.0);
+      be_.resize(need, 0.0);
+    }
+    if (bbox_.size() < pre_.size() * 9 * 4 * boxstride_)
+      bbox_.resize(pre_.size() * 9 * 4 * boxstride_, 0.0);
+    if (kbr_.size() < pre_.size() * 9) kbr_.resize(pre_.size() * 9);
+    for (size_t i = 0; i < pre_.size(); ++i) {
+      const Pre& pr = pre_[i];
+      for (int b = 0; b < pr.nb; ++b) {
+        double* bn = &bn_[(9 * i + size_t(b)) * bstride_];
+        double* be = &be_[(9 * i + size_t(b)) * bstride_];
+        bn[0] = pr.n0;
+        be[0] = pr.e0;
+        for (size_t j = 1; j < n_; ++j) {
+          const double t = double(j) * p_.sample_time_s;
+          bn[j] = pr.n0 + pr.vn[b] * t;
+          be[j] = pr.e0 + pr.ve[b] * t;
+        }
+        for (size_t j = n_; j < bstride_; ++j) bn[j] = be[j] = 0.0;
+        double* bb = &bbox_[4 * (9 * i + size_t(b)) * boxstride_];
+        block_boxes(bn, be, n_, bb, boxstride_);
+        kernel::Branch& kb = kbr_[9 * i + size_t(b)];
+        kb.bn = bn;
+        kb.be = be;
+        kb.lo_n = bb;
+        kb.hi_n = bb + boxstride_;
+        kb.lo_e = bb + 2 * boxstride_;
+        kb.hi_e = bb + 3 * boxstride_;
+        kb.vn = pr.vn[b];
+        kb.ve = pr.ve[b];
+        kb.sp = pr.sp[b];
+        // The thresholds as encounter_flags_fast computes them.
+        kb.ho_thr = -th_.cos_ho * pr.sp[b];
+        kb.cr_thr = th_.cos_cr * pr.sp[b];
+        kb.ot_thr = th_.cos_ot * pr.sp[b];
+        kb.moving = pr.sp[b] > th_.min_speed;
+        kb.cull = pr.cull_ok[b];
+      }
+    }
+  }
 
   // Every obstacle's closest approach when both keep their present motion: obstacle on
   // its nominal branch, own ship on behaviour (0, 1), predicted first.

@@ -35,9 +35,15 @@
 #include "pelorus/marine/predictor.hpp"
 #include "pelorus/sbmpc/colregs.hpp"
 #include "pelorus/sbmpc/cost.hpp"
+#include "pelorus/sbmpc/cost_kernel.hpp"
 #include "pelorus/sbmpc/params.hpp"
 
 namespace pelorus::sbmpc {
+
+/// How the cost loop is evaluated. Every variant gives bit-identical decisions (tested);
+/// they differ in speed only. kAuto: the widest the CPU has (AVX, else SSE2 on x86-64,
+/// else portable). kReference: the plain scalar loop the others are checked against.
+enum class CostKernel : uint32_t { kAuto = 0, kReference = 1, kPortable = 2, kSse2 = 3, kAvx = 4 };
 
 /// An obstacle as the obstacle manager delivers it.
 struct ObstacleInput {
@@ -139,6 +145,10 @@ class Sbmpc {
   int nominal_index() const { return nominal_; }
   size_t behaviour_count() const { return beh_.size(); }
   size_t sample_count() const { return n_; }
+  /// Selects the cost-loop variant (benchmarks, tests); false if this build or CPU lacks it
+  /// (then the present one stays).
+  bool set_cost_kernel(CostKernel k);
+  CostKernel cost_kernel() const { return kernel_; }
 
  private:
   struct Beh {
@@ -164,6 +174,7 @@ class Sbmpc {
 
   void predict(size_t k, const DecisionInput& in);
   void evaluate(size_t k);
+  void evaluate_reference(size_t k);
   void run_all(const DecisionInput& in);
   void sort_diag();
   size_t choose(const OwnKinematics& own0);
@@ -184,6 +195,18 @@ class Sbmpc {
   std::vector<double> on_, oe_, ovn_, ove_, odn_, ode_, osp_;
   std::vector<marine::PredictionSample> scratch_;  // per behaviour, n_ each
   std::vector<Pre> pre_;
+  // Obstacle positions per (obstacle, branch), shared by all behaviours: sample j of
+  // branch b of obstacle i at [(9 i + b) * bstride_ + j] (kernel path only).
+  std::vector<double> bn_, be_;
+  size_t bstride_ = 0;
+  // Bounding boxes per block of kernel::kBoxIntervals intervals (kernel path only): own
+  // ship per behaviour at [(4 k + c) * boxstride_ + w], obstacle per (obstacle, branch) at
+  // [(4 (9 i + b) + c) * boxstride_ + w]; c = min north, max north, min east, max east.
+  std::vector<double> obox_, bbox_;
+  size_t boxstride_ = 0;
+  CostKernel kernel_ = CostKernel::kReference;
+  void (*kfn_)(const kernel::ObstacleIn&, kernel::BranchAcc&) = nullptr;
+  std::vector<kernel::Branch> kbr_;  // per (obstacle, branch): [9 i + b]
   std::vector<ObstacleInput> young_;
   std::vector<Acc> acc_;  // beh_.size() * obstacles
   std::vector<double> gcost_, fcost_;
