@@ -1,6 +1,6 @@
 # SB-MPC collision avoidance (paper Section III): framework-independent core + plugin.
 add_library(pelorus_sbmpc_core STATIC src/colregs.cpp src/cost.cpp src/sbmpc.cpp
-                                      src/cost_kernel.cpp src/cost_kernel_avx.cpp)
+                                      src/cost_kernel.cpp src/cost_kernel_avx2.cpp)
 target_include_directories(pelorus_sbmpc_core PUBLIC include)
 target_link_libraries(pelorus_sbmpc_core PUBLIC pelorus::marine Threads::Threads)
 target_compile_options(pelorus_sbmpc_core PRIVATE ${PELORUS_WARNINGS})

@@ -1,7 +1,7 @@
 // bench_sbmpc: SB-MPC decision time vs number of obstacles (9 branches each) and
 // the cost per unit of work, with the own-ship prediction alone as the in-run
 // baseline. `bench_sbmpc --decisions N OBST BRANCHES [hold|los] [steady|noquasi|full]
-// [auto|reference|portable|sse2|avx]` instead runs N plain decisions for instruction counting
+// [auto|reference|portable|sse2|avx2]` instead runs N plain decisions for instruction counting
 // under callgrind (bench/callgrind.sh).
 #include <benchmark/benchmark.h>
 
@@ -159,7 +159,7 @@ int main(int argc, char** argv) {
       const sbmpc::CostKernel ck = std::strcmp(k, "reference") == 0  ? sbmpc::CostKernel::kReference
                                    : std::strcmp(k, "portable") == 0 ? sbmpc::CostKernel::kPortable
                                    : std::strcmp(k, "sse2") == 0     ? sbmpc::CostKernel::kSse2
-                                   : std::strcmp(k, "avx") == 0      ? sbmpc::CostKernel::kAvx
+                                   : std::strcmp(k, "avx2") == 0     ? sbmpc::CostKernel::kAvx2
                                                                      : sbmpc::CostKernel::kAuto;
       if (!mpc.set_cost_kernel(ck)) {
         std::fprintf(stderr, "cost kernel %s not available here\n", k);

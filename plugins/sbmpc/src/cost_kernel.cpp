@@ -1,5 +1,5 @@
 // Portable (one lane) and SSE2 (two lanes, every x86-64) variants of the cost kernel;
-// the AVX one is in cost_kernel_avx.cpp. See cost_kernel.hpp.
+// the AVX2 one is in cost_kernel_avx2.cpp. See cost_kernel.hpp.
 #include "pelorus/sbmpc/cost_kernel.hpp"
 
 #if defined(__x86_64__) && defined(__SSE2__)

@@ -149,7 +149,7 @@ Sbmpc::Sbmpc(const Params& params, const marine::VesselParams& vessel)
 
 bool Sbmpc::set_cost_kernel(CostKernel k) {
   if (k == CostKernel::kAuto)
-    k = kernel::have_avx()    ? CostKernel::kAvx
+    k = kernel::have_avx2()    ? CostKernel::kAvx2
         : kernel::have_sse2() ? CostKernel::kSse2
                               : CostKernel::kPortable;
   switch (k) {
@@ -163,9 +163,9 @@ bool Sbmpc::set_cost_kernel(CostKernel k) {
       if (!kernel::have_sse2()) return false;
       kfn_ = kernel::obstacle_cost_sse2;
       break;
-    case CostKernel::kAvx:
-      if (!kernel::have_avx()) return false;
-      kfn_ = kernel::obstacle_cost_avx;
+    case CostKernel::kAvx2:
+      if (!kernel::have_avx2()) return false;
+      kfn_ = kernel::obstacle_cost_avx2;
       break;
     default:
       return false;

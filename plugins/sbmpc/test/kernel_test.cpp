@@ -1,4 +1,4 @@
-// The cost-kernel variants (CostKernel: portable, SSE2, AVX) against the scalar reference
+// The cost-kernel variants (CostKernel: portable, SSE2, AVX2) against the scalar reference
 // loop: every decision field bit for bit, on randomised encounters that reach every term
 // (collision inside d_safe_i, COLREGs, transitional, stand-on), with and without the skip
 // test (a d_close that makes it inexact is turned off), 9 and 1 branches, LOS and course
@@ -99,7 +99,7 @@ TEST(sbmpc_kernel, EveryVariantGivesTheReferenceDecision) {
   variants[2].threads = 2;
   variants[3].d_close_m = 200;  // chord too long for the skip test: every interval evaluated
   std::vector<CostKernel> kernels;
-  for (CostKernel k : {CostKernel::kPortable, CostKernel::kSse2, CostKernel::kAvx})
+  for (CostKernel k : {CostKernel::kPortable, CostKernel::kSse2, CostKernel::kAvx2})
     if (Sbmpc(Params{}, vp).set_cost_kernel(k)) kernels.push_back(k);
   ASSERT_FALSE(kernels.empty());
   std::mt19937_64 rng(20261217);

@@ -1,12 +1,12 @@
 // The inner loop of the SB-MPC cost (Sbmpc::evaluate) for one (behaviour, obstacle): interval CPAs,
 // the COLREGs predicates and the transitional indicator over all T_s intervals of the horizon,
-// several intervals per instruction (SSE2, AVX) or one (portable build). Every lane performs the
+// several intervals per instruction (SSE2, AVX2) or one (portable build). Every lane performs the
 // same IEEE operations in the same order as the scalar reference loop (no FMA, no reciprocal
 // approximations), so every variant gives bit-identical costs and CPAs; sbmpc_kernel tests check
 // that against the reference.
 //
 // Internal to the SB-MPC core (Sbmpc holds its buffers). Plain data and constants only:
-// the AVX variant is compiled for another instruction set, and a shared inline function
+// the AVX2 variant is compiled for another instruction set, and a shared inline function
 // compiled there could be the copy the linker keeps for every caller.
 #pragma once
 
@@ -81,8 +81,8 @@ inline constexpr size_t box_stride(size_t n) {
 /// 0 for the terms, +inf for the CPAs).
 void obstacle_cost_scalar(const ObstacleIn& in, BranchAcc& acc);
 void obstacle_cost_sse2(const ObstacleIn& in, BranchAcc& acc);  // x86-64 only
-void obstacle_cost_avx(const ObstacleIn& in, BranchAcc& acc);   // x86-64 with AVX only
+void obstacle_cost_avx2(const ObstacleIn& in, BranchAcc& acc);  // x86-64 with AVX2 only
 bool have_sse2();
-bool have_avx();
+bool have_avx2();
 
 }  // namespace pelorus::sbmpc::kernel

@@ -41,9 +41,9 @@
 namespace pelorus::sbmpc {
 
 /// How the cost loop is evaluated. Every variant gives bit-identical decisions (tested);
-/// they differ in speed only. kAuto: the widest the CPU has (AVX, else SSE2 on x86-64,
+/// they differ in speed only. kAuto: the widest the CPU has (AVX2, else SSE2 on x86-64,
 /// else portable). kReference: the plain scalar loop the others are checked against.
-enum class CostKernel : uint32_t { kAuto = 0, kReference = 1, kPortable = 2, kSse2 = 3, kAvx = 4 };
+enum class CostKernel : uint32_t { kAuto = 0, kReference = 1, kPortable = 2, kSse2 = 3, kAvx2 = 4 };
 
 /// An obstacle as the obstacle manager delivers it.
 struct ObstacleInput {

@@ -1,5 +1,5 @@
-// AVX variant of the cost kernel (four lanes), compiled for AVX inside this file only and
-// chosen at run time (have_avx); see cost_kernel.hpp. AVX without FMA: a fused
+// AVX2 variant of the cost kernel (four lanes), compiled for AVX2 inside this file only and
+// chosen at run time (have_avx2); see cost_kernel.hpp. AVX2 without FMA: a fused
 // multiply-add would round differently from the other variants.
 #include "pelorus/sbmpc/cost_kernel.hpp"
 
@@ -10,7 +10,7 @@ namespace pelorus::sbmpc::kernel {
 namespace {
 
 #pragma GCC push_options
-#pragma GCC target("avx,no-fma")
+#pragma GCC target("avx2,no-fma")
 
 struct V4 {
   static constexpr size_t kWidth = 4;
@@ -41,7 +41,7 @@ struct V4 {
 
 #include "cost_kernel.inc"
 
-void avx_entry(const ObstacleIn& in, BranchAcc& acc) {
+void avx2_entry(const ObstacleIn& in, BranchAcc& acc) {
   obstacle_cost_impl<V4>(in, acc);
 }
 
@@ -49,13 +49,13 @@ void avx_entry(const ObstacleIn& in, BranchAcc& acc) {
 
 }  // namespace
 
-void obstacle_cost_avx(const ObstacleIn& in, BranchAcc& acc) {
-  avx_entry(in, acc);
+void obstacle_cost_avx2(const ObstacleIn& in, BranchAcc& acc) {
+  avx2_entry(in, acc);
 }
 
-bool have_avx() {
+bool have_avx2() {
   __builtin_cpu_init();
-  return __builtin_cpu_supports("avx");
+  return __builtin_cpu_supports("avx2");
 }
 
 }  // namespace pelorus::sbmpc::kernel
@@ -63,10 +63,10 @@ bool have_avx() {
 #else
 
 namespace pelorus::sbmpc::kernel {
-void obstacle_cost_avx(const ObstacleIn& in, BranchAcc& acc) {
+void obstacle_cost_avx2(const ObstacleIn& in, BranchAcc& acc) {
   obstacle_cost_sse2(in, acc);
 }
-bool have_avx() {
+bool have_avx2() {
   return false;
 }
 }  // namespace pelorus::sbmpc::kernel
