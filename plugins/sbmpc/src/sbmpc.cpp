@@ -149,7 +149,7 @@ Sbmpc::Sbmpc(const Params& params, const marine::VesselParams& vessel)
 
 bool Sbmpc::set_cost_kernel(CostKernel k) {
   if (k == CostKernel::kAuto)
-    k = kernel::have_avx2()    ? CostKernel::kAvx2
+    k = kernel::have_avx2()   ? CostKernel::kAvx2
         : kernel::have_sse2() ? CostKernel::kSse2
                               : CostKernel::kPortable;
   switch (k) {
