@@ -51,20 +51,20 @@ endif()
 # --- tests ----------------------------------------------------------------------
 if(PELORUS_BUILD_TESTS)
   pel_add_gtest(ipda_core_test
-    SOURCES test/test_models.cpp test/test_tracker.cpp test/test_evaluation.cpp
-            test/test_online.cpp
+    SOURCES test/models_test.cpp test/tracker_test.cpp test/evaluation_test.cpp
+            test/online_test.cpp
     LIBS pelorus_ipda_eval)
   pel_add_gtest(ipda_realdata_test
-    SOURCES test/test_realdata.cpp
+    SOURCES test/realdata_test.cpp
     LIBS pelorus_ipda_eval)
   if(TARGET pelorus_ipda)
-    pel_add_gtest(ipda_plugin_test SOURCES test/test_plugin.cpp LIBS pelorus_ipda_eval)
+    pel_add_gtest(ipda_plugin_test SOURCES test/plugin_test.cpp LIBS pelorus_ipda_eval)
     target_compile_definitions(ipda_plugin_test PRIVATE
       IPDA_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/../../configs/tracking/autoferry.yaml")
   endif()
   # pelorus_radar_sim (plugins/radar_simrad) is defined later in the glob order; the name is
   # resolved at generate time.
-  pel_add_gtest(ipda_sim_test SOURCES test/test_sim.cpp LIBS pelorus_ipda_eval pelorus_radar_sim)
+  pel_add_gtest(ipda_sim_test SOURCES test/sim_test.cpp LIBS pelorus_ipda_eval pelorus_radar_sim)
   target_compile_definitions(ipda_sim_test PRIVATE
     IPDA_SIM_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/../../configs/tracking/simrad4g-sim.yaml")
   target_compile_definitions(ipda_realdata_test PRIVATE

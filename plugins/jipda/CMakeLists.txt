@@ -9,14 +9,14 @@ target_compile_options(pelorus_jipda_core PRIVATE ${PELORUS_WARNINGS})
 
 if(COMMAND pel_add_plugin)
   pel_add_plugin(jipda
-    SOURCES src/plugin/jipda_plugin.cpp
+    SOURCES src/plugin/plugin.cpp
     MANIFEST ${CMAKE_CURRENT_SOURCE_DIR}/jipda.plugin.yaml
     LIBS pelorus_jipda_core)
 endif()
 
 if(PELORUS_BUILD_TESTS)
-  pel_add_gtest(jipda_core_test SOURCES test/test_jipda.cpp LIBS pelorus_jipda_core)
-  pel_add_gtest(jipda_e2e_test SOURCES test/test_e2e.cpp LIBS pelorus_jipda_core)
+  pel_add_gtest(jipda_core_test SOURCES test/jipda_test.cpp LIBS pelorus_jipda_core)
+  pel_add_gtest(jipda_e2e_test SOURCES test/e2e_test.cpp LIBS pelorus_jipda_core)
   if(TARGET pelorus_jipda)
     add_dependencies(jipda_e2e_test pelorus pelorus_jipda pelorus_ipda)
   endif()
