@@ -37,7 +37,6 @@ target_compile_definitions(pelorus PRIVATE
 
 # Installation: ABI + SDK headers, the binary, plugins and a CMake package so a
 # third party can find_package(Pelorus) and build a plugin out of tree.
-include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 install(DIRECTORY include/pelorus/abi include/pelorus/sdk DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/pelorus)
 set_target_properties(pelorus_abi PROPERTIES EXPORT_NAME abi)

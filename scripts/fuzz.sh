@@ -44,9 +44,9 @@ if [[ -x "$host" && ! -s "$work/seed_mcap/head.mcap" ]]; then
     --log-level error >/dev/null 2>&1 || true
 fi
 targets=(
-  "plugins/radar_simrad/radar_fuzz_datagram $build/plugins/radar_simrad/fuzz_corpus/datagram 20000"
-  "plugins/radar_simrad/radar_fuzz_capture $build/plugins/radar_simrad/fuzz_corpus/capture 70000"
-  "plugins/radar_simrad/radar_fuzz_halo $build/plugins/radar_simrad/fuzz_corpus/halo 34000"
+  "libs/radar_simrad/radar_fuzz_datagram $build/libs/radar_simrad/fuzz_corpus/datagram 20000"
+  "libs/radar_simrad/radar_fuzz_capture $build/libs/radar_simrad/fuzz_corpus/capture 70000"
+  "libs/radar_simrad/radar_fuzz_halo $build/libs/radar_simrad/fuzz_corpus/halo 34000"
   "framework/host_fuzz_graph $work/seed_graph 8192"
   "framework/host_fuzz_mcap $work/seed_mcap 65536"
   "libs/scenario/scenario_fuzz $work/seed_scenario 16384"

@@ -1,7 +1,12 @@
-// A third-party plugin written with the Pelorus SDK alone: it watches the own
-// ship's NavState and publishes a GuidanceReference that holds the course it
-// first saw at a configured speed ("course keeper").
+// A third-party plugin written with the installed Pelorus SDK and libs/marine
+// (pelorus::marine): it watches the own ship's NavState and publishes a
+// GuidanceReference that holds the course it first saw at a configured speed
+// ("course keeper"), never above the vessel's nominal maximum speed.
+#include <pelorus/marine/angles.hpp>
+#include <pelorus/marine/vessel_params.hpp>
 #include <pelorus/sdk/kinds.hpp>
+
+#include <algorithm>
 
 namespace {
 
@@ -16,10 +21,13 @@ class CourseKeeper : public pelorus::Guidance {
         .param_double("speed_mps", 5.0, 0.0, 30.0, "m/s", "speed to hold");
   }
   using Guidance::Guidance;
-  void configure() override { speed_ = param_double("speed_mps"); }
+  void configure() override {
+    // The built-in Telemetron set stands in for the vessel a real plugin would read from a file.
+    speed_ = std::min(param_double("speed_mps"), pelorus::marine::telemetron_params().max_speed_mps);
+  }
   void on_nav(const pel_nav_state_t& nav) override {
     if (!have_) {
-      course_ = nav.heading_rad;
+      course_ = pelorus::marine::wrap_to_pi(nav.heading_rad);
       have_ = true;
       log_info("holding course " + std::to_string(course_) + " rad");
     }

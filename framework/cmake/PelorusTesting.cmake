@@ -67,3 +67,21 @@ function(pel_add_gtest name)
     PROPERTIES ENVIRONMENT "PELORUS_BIN=$<TARGET_FILE:pelorus>")
   add_dependencies(${name} pelorus pelorus_all_plugins)
 endfunction()
+
+# pel_install_lib(<target>... HEADERS <dir>...)
+# Installs framework-independent libraries of libs/ with their headers and adds them to the
+# exported package (find_package(Pelorus) -> pelorus::<name>, the target name without
+# "pelorus_"), so that out-of-tree plugins link the same models the in-tree ones use.
+# A HEADERS folder include/pelorus/<x> is installed as <prefix>/include/pelorus/<x>.
+function(pel_install_lib)
+  cmake_parse_arguments(L "" "" "HEADERS" ${ARGN})
+  foreach(t IN LISTS L_UNPARSED_ARGUMENTS)
+    string(REGEX REPLACE "^pelorus_" "" _export ${t})
+    set_target_properties(${t} PROPERTIES EXPORT_NAME ${_export})
+    install(TARGETS ${t} EXPORT PelorusTargets
+            ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  endforeach()
+  foreach(h IN LISTS L_HEADERS)
+    install(DIRECTORY ${h} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/pelorus)
+  endforeach()
+endfunction()

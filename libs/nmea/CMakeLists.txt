@@ -6,9 +6,12 @@ add_library(pelorus_nmea0183 STATIC
   src/nav.cpp
   src/ais.cpp
   src/stream.cpp)
-target_include_directories(pelorus_nmea0183 PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+add_library(pelorus::nmea0183 ALIAS pelorus_nmea0183)
+target_include_directories(pelorus_nmea0183 PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_options(pelorus_nmea0183 PRIVATE ${PELORUS_WARNINGS})
 target_compile_features(pelorus_nmea0183 PUBLIC cxx_std_20)
+pel_install_lib(pelorus_nmea0183 HEADERS ${CMAKE_CURRENT_SOURCE_DIR}/include/pelorus/nmea)
 
 if(PELORUS_BUILD_TESTS)
   # Plain executables + add_test rather than pel_add_gtest: these tests need

@@ -9,9 +9,12 @@ add_library(pelorus_scenario STATIC
   src/land_csv.cpp
   src/generator.cpp)
 add_library(pelorus::scenario ALIAS pelorus_scenario)
-target_include_directories(pelorus_scenario PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(pelorus_scenario PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(pelorus_scenario PRIVATE yaml-cpp fmt::fmt)
 target_compile_options(pelorus_scenario PRIVATE ${PELORUS_WARNINGS})
+target_compile_features(pelorus_scenario PUBLIC cxx_std_20)
+pel_install_lib(pelorus_scenario HEADERS ${CMAKE_CURRENT_SOURCE_DIR}/include/pelorus/scenario)
 
 # Converts a scenario of either format to the Pelorus format (used to produce
 # scenarios/imazu/*.yaml from the colav-simulator suite).

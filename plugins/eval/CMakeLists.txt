@@ -55,10 +55,13 @@ if(PELORUS_BUILD_TESTS)
   add_dependencies(eval_trondheim_e2e_test pelorus_eval)
   target_compile_definitions(eval_trondheim_e2e_test PRIVATE
     EVAL_PELORUS_BIN="$<TARGET_FILE:pelorus>")
-  pel_add_gtest(eval_faults_test SOURCES test/faults_test.cpp LIBS pelorus_eval_core)
-  add_dependencies(eval_faults_test pelorus_eval)
-  target_compile_definitions(eval_faults_test PRIVATE EVAL_PELORUS_BIN="$<TARGET_FILE:pelorus>"
-    EVAL_TEST_PLUGIN_DIR="${CMAKE_BINARY_DIR}/test-plugins")
-  add_dependencies(eval_faults_test pelorus_test_nodes)  # the stubborn node
+  # The stubborn node is a test plugin of tests/framework, which a partial build
+  # (PELORUS_COMPONENTS) leaves out.
+  if(NOT PELORUS_COMPONENTS)
+    pel_add_gtest(eval_faults_test SOURCES test/faults_test.cpp LIBS pelorus_eval_core)
+    add_dependencies(eval_faults_test pelorus_eval pelorus_test_nodes)
+    target_compile_definitions(eval_faults_test PRIVATE EVAL_PELORUS_BIN="$<TARGET_FILE:pelorus>"
+      EVAL_TEST_PLUGIN_DIR="${CMAKE_BINARY_DIR}/test-plugins")
+  endif()
   pel_add_gtest(eval_report_browser_test SOURCES test/browser_test.cpp LIBS pelorus_eval_core)
 endif()

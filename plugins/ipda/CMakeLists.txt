@@ -28,7 +28,7 @@ target_compile_options(ipda_replay PRIVATE ${PELORUS_WARNINGS})
 # IMO MSC.192(79) accuracy sweep (tool, not a test): IPDA core + plot-level 4G model.
 add_executable(ipda_imo_accuracy tools/ipda_imo_accuracy.cpp)
 target_include_directories(ipda_imo_accuracy PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/test)
-target_link_libraries(ipda_imo_accuracy PRIVATE pelorus_ipda_eval pelorus_radar_sim)
+target_link_libraries(ipda_imo_accuracy PRIVATE pelorus_ipda_eval pelorus::radar_sim)
 target_compile_options(ipda_imo_accuracy PRIVATE ${PELORUS_WARNINGS})
 target_compile_definitions(ipda_imo_accuracy PRIVATE
   IPDA_SIM_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/../../configs/tracking/simrad4g-sim.yaml")
@@ -62,9 +62,8 @@ if(PELORUS_BUILD_TESTS)
     target_compile_definitions(ipda_plugin_test PRIVATE
       IPDA_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/../../configs/tracking/autoferry.yaml")
   endif()
-  # pelorus_radar_sim (plugins/radar_simrad) is defined later in the glob order; the name is
-  # resolved at generate time.
-  pel_add_gtest(ipda_sim_test SOURCES test/sim_test.cpp LIBS pelorus_ipda_eval pelorus_radar_sim)
+  # The simulated 4G radar is libs/radar_simrad's plot-level model.
+  pel_add_gtest(ipda_sim_test SOURCES test/sim_test.cpp LIBS pelorus_ipda_eval pelorus::radar_sim)
   target_compile_definitions(ipda_sim_test PRIVATE
     IPDA_SIM_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/../../configs/tracking/simrad4g-sim.yaml")
   target_compile_definitions(ipda_realdata_test PRIVATE
@@ -76,7 +75,7 @@ endif()
 if(PELORUS_BUILD_BENCHMARKS)
   add_executable(bench_ipda bench/bench_ipda.cpp bench/bench_capacity.cpp)
   target_include_directories(bench_ipda PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/test)
-  target_link_libraries(bench_ipda PRIVATE pelorus_ipda_eval pelorus_radar_sim benchmark::benchmark
+  target_link_libraries(bench_ipda PRIVATE pelorus_ipda_eval pelorus::radar_sim benchmark::benchmark
                                            $<TARGET_NAME_IF_EXISTS:pelorus_jipda_core>)
   target_compile_definitions(bench_ipda PRIVATE $<$<TARGET_EXISTS:pelorus_jipda_core>:PELORUS_HAVE_JIPDA=1>)
   target_include_directories(bench_ipda PRIVATE

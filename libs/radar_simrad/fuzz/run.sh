@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Builds the radar_simrad fuzz targets (datagram, capture, HALO) with clang/libFuzzer and runs
 # each for a third of SECONDS.
-#   plugins/radar_simrad/fuzz/run.sh SECONDS [BUILD_DIR]
+#   libs/radar_simrad/fuzz/run.sh SECONDS [BUILD_DIR]
 # The corpora are seeded from the real captures (data) at build time. Exit status is
 # non-zero if a target crashes (the reproducer is left in BUILD_DIR/radar_fuzz/artifacts).
 set -euo pipefail
@@ -19,11 +19,11 @@ mkdir -p "$work/artifacts" "$work/corpus_datagram" "$work/corpus_capture" "$work
 half=$(( (secs + 2) / 3 ))
 status=0
 run() {  # target seed_dir work_corpus max_len
-  "$build/plugins/radar_simrad/$1" "$3" "$2" -max_total_time="$half" -max_len="$4" \
+  "$build/libs/radar_simrad/$1" "$3" "$2" -max_total_time="$half" -max_len="$4" \
     -rss_limit_mb=2048 -timeout=10 -print_final_stats=1 -artifact_prefix="$work/artifacts/$1-" \
     || status=1
 }
-run radar_fuzz_datagram "$build/plugins/radar_simrad/fuzz_corpus/datagram" "$work/corpus_datagram" 20000
-run radar_fuzz_capture "$build/plugins/radar_simrad/fuzz_corpus/capture" "$work/corpus_capture" 70000
-run radar_fuzz_halo "$build/plugins/radar_simrad/fuzz_corpus/halo" "$work/corpus_halo" 34000
+run radar_fuzz_datagram "$build/libs/radar_simrad/fuzz_corpus/datagram" "$work/corpus_datagram" 20000
+run radar_fuzz_capture "$build/libs/radar_simrad/fuzz_corpus/capture" "$work/corpus_capture" 70000
+run radar_fuzz_halo "$build/libs/radar_simrad/fuzz_corpus/halo" "$work/corpus_halo" 34000
 exit $status
