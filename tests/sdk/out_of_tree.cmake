@@ -1,5 +1,6 @@
 # Installs Pelorus into a scratch prefix, builds examples/hello_plugin against
-# it with find_package(Pelorus), then runs a graph with the plugin in it.
+# it with find_package(Pelorus COMPONENTS marine) (SDK + the installed pelorus::marine),
+# then runs a graph with the plugin in it.
 file(REMOVE_RECURSE ${WORK_DIR})
 set(prefix ${WORK_DIR}/prefix)
 execute_process(COMMAND ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix} --component Unspecified
