@@ -19,6 +19,7 @@ if [[ ${#names[@]} -eq 0 ]]; then
   for d in "$root"/plugins/*/CMakeLists.txt; do names+=("$(basename "$(dirname "$d")")"); done
 fi
 work=${PELORUS_COMPONENTS_DIR:-$(mktemp -d /tmp/pelorus-components.XXXXXX)}
+mkdir -p "$work"
 [[ $keep -eq 1 || -n ${PELORUS_COMPONENTS_DIR:-} ]] || trap 'rm -rf "$work"' EXIT
 status=0
 for n in "${names[@]}"; do
