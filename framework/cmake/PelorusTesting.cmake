@@ -3,7 +3,8 @@ include_guard(GLOBAL)
 include(GoogleTest OPTIONAL)
 
 # pel_add_plugin(<name> SOURCES ... [MANIFEST file] [LIBS ...])
-# MANIFEST is the generated <name>.plugin.yaml (scripts/manifests.sh), checked by a test.
+# MANIFEST is the generated <name>.plugin.yaml (scripts/manifests.sh), checked by a test;
+# by default the <name>.plugin.yaml beside the calling CMakeLists.txt, when there is one.
 # Builds plugins/<name> as a MODULE library "pelorus_<name>.so" into build/plugins,
 # with hidden visibility so only pel_plugin_entry is exported. OUTPUT_DIR puts
 # test-only plugins elsewhere so users never see them.
@@ -11,6 +12,9 @@ function(pel_add_plugin name)
   cmake_parse_arguments(P "" "MANIFEST;OUTPUT_DIR" "SOURCES;LIBS" ${ARGN})
   if(NOT P_OUTPUT_DIR)
     set(P_OUTPUT_DIR "${PELORUS_PLUGIN_OUTPUT_DIR}")
+  endif()
+  if(NOT P_MANIFEST AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${name}.plugin.yaml")
+    set(P_MANIFEST "${CMAKE_CURRENT_SOURCE_DIR}/${name}.plugin.yaml")
   endif()
   set(target pelorus_${name})
   add_library(${target} MODULE ${P_SOURCES})
@@ -68,20 +72,38 @@ function(pel_add_gtest name)
   add_dependencies(${name} pelorus pelorus_all_plugins)
 endfunction()
 
-# pel_install_lib(<target>... HEADERS <dir>...)
-# Installs framework-independent libraries of libs/ with their headers and adds them to the
-# exported package (find_package(Pelorus) -> pelorus::<name>, the target name without
-# "pelorus_"), so that out-of-tree plugins link the same models the in-tree ones use.
-# A HEADERS folder include/pelorus/<x> is installed as <prefix>/include/pelorus/<x>.
-function(pel_install_lib)
-  cmake_parse_arguments(L "" "" "HEADERS" ${ARGN})
-  foreach(t IN LISTS L_UNPARSED_ARGUMENTS)
-    string(REGEX REPLACE "^pelorus_" "" _export ${t})
-    set_target_properties(${t} PROPERTIES EXPORT_NAME ${_export})
-    install(TARGETS ${t} EXPORT PelorusTargets
+# pel_add_library(<target> [INTERFACE] [INSTALL] [SOURCES ...] [INCLUDE <dir>] [PUBLIC ...] [PRIVATE ...])
+# A library of the tree (static; INTERFACE for header-only) built with our warnings. INCLUDE is its
+# public include folder, in the build tree and, installed, <prefix>/include. INSTALL puts it and
+# the headers below INCLUDE into the exported package as pelorus::<target without "pelorus_">
+# (also the in-tree alias), so that out-of-tree plugins link the models the in-tree ones use.
+function(pel_add_library target)
+  cmake_parse_arguments(L "INTERFACE;INSTALL" "INCLUDE" "SOURCES;PUBLIC;PRIVATE" ${ARGN})
+  string(REGEX REPLACE "^pelorus_" "" _short ${target})
+  if(L_INTERFACE)
+    add_library(${target} INTERFACE)
+    set(_scope INTERFACE)
+  else()
+    add_library(${target} STATIC ${L_SOURCES})
+    target_compile_options(${target} PRIVATE ${PELORUS_WARNINGS})
+    set(_scope PUBLIC)
+  endif()
+  if(L_INCLUDE)
+    get_filename_component(_inc "${L_INCLUDE}" ABSOLUTE BASE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
+    target_include_directories(${target} ${_scope}
+      $<BUILD_INTERFACE:${_inc}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  endif()
+  target_link_libraries(${target} ${_scope} ${L_PUBLIC})
+  if(L_PRIVATE)
+    target_link_libraries(${target} PRIVATE ${L_PRIVATE})
+  endif()
+  if(L_INSTALL)
+    add_library(pelorus::${_short} ALIAS ${target})
+    set_target_properties(${target} PROPERTIES EXPORT_NAME ${_short})
+    install(TARGETS ${target} EXPORT PelorusTargets
             ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-  endforeach()
-  foreach(h IN LISTS L_HEADERS)
-    install(DIRECTORY ${h} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/pelorus)
-  endforeach()
+    if(L_INCLUDE)
+      install(DIRECTORY ${_inc}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+    endif()
+  endif()
 endfunction()

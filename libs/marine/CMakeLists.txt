@@ -1,24 +1,15 @@
 # pelorus::marine — 3-DOF vessel model, autopilot, LOS guidance, own-ship predictor.
 # Framework independent: depends only on yaml-cpp (parameter files).
-add_library(pelorus_marine STATIC
-  src/vessel_params.cpp
-  src/vessel_model.cpp
-  src/autopilot.cpp
-  src/los_guidance.cpp
-  src/predictor.cpp)
-add_library(pelorus::marine ALIAS pelorus_marine)
-target_include_directories(pelorus_marine PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(pelorus_marine PRIVATE yaml-cpp)
+pel_add_library(pelorus_marine INSTALL INCLUDE include PRIVATE yaml-cpp
+  SOURCES src/vessel_params.cpp src/vessel_model.cpp src/autopilot.cpp src/los_guidance.cpp
+          src/predictor.cpp)
 # -fno-semantic-interposition: with -fPIC, GCC may not inline our own global functions
 # (they could be interposed in a shared object), which defeats the unity build below.
-target_compile_options(pelorus_marine PRIVATE ${PELORUS_WARNINGS} -fno-semantic-interposition
-                                              $<$<NOT:$<CONFIG:Debug>>:-O3>)
+target_compile_options(pelorus_marine PRIVATE -fno-semantic-interposition $<$<NOT:$<CONFIG:Debug>>:-O3>)
 target_compile_features(pelorus_marine PUBLIC cxx_std_20)
 # One translation unit so the model, autopilot law and predictor inline into the
 # prediction loop (SB-MPC runs it ~25k steps per decision); no LTO needed.
 set_target_properties(pelorus_marine PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
-pel_install_lib(pelorus_marine HEADERS ${CMAKE_CURRENT_SOURCE_DIR}/include/pelorus/marine)
 
 pel_add_gtest(marine_tests
   SOURCES

@@ -1,17 +1,8 @@
 # pelorus_nmea0183 (the plugin module owns the name pelorus_nmea): NMEA 0183 framing/parsing/encoding and AIS decoding.
 # Framework-independent: links nothing of Pelorus.
-add_library(pelorus_nmea0183 STATIC
-  src/json.cpp
-  src/sentence.cpp
-  src/nav.cpp
-  src/ais.cpp
-  src/stream.cpp)
-add_library(pelorus::nmea0183 ALIAS pelorus_nmea0183)
-target_include_directories(pelorus_nmea0183 PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_compile_options(pelorus_nmea0183 PRIVATE ${PELORUS_WARNINGS})
+pel_add_library(pelorus_nmea0183 INSTALL INCLUDE include
+  SOURCES src/json.cpp src/sentence.cpp src/nav.cpp src/ais.cpp src/stream.cpp)
 target_compile_features(pelorus_nmea0183 PUBLIC cxx_std_20)
-pel_install_lib(pelorus_nmea0183 HEADERS ${CMAKE_CURRENT_SOURCE_DIR}/include/pelorus/nmea)
 
 if(PELORUS_BUILD_TESTS)
   # Plain executables + add_test rather than pel_add_gtest: these tests need

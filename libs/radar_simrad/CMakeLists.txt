@@ -5,27 +5,13 @@
 #   pelorus::radar_plots     plot extraction (CFAR, clustering, NED conversion), guard/exclusion zones
 #   pelorus::radar_sim       spoke-level simulator and plot-level radar model
 set(_rs ${CMAKE_CURRENT_SOURCE_DIR})
-set(_rs_inc $<BUILD_INTERFACE:${_rs}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-
-add_library(pelorus_navico STATIC src/navico.cpp src/halo.cpp)
-target_include_directories(pelorus_navico PUBLIC ${_rs_inc})
+pel_add_library(pelorus_navico INSTALL INCLUDE include SOURCES src/navico.cpp src/halo.cpp)
 target_compile_features(pelorus_navico PUBLIC cxx_std_20)
-
-add_library(pelorus_navico_capture STATIC src/capture.cpp src/stream.cpp src/radar_info.cpp)
-target_link_libraries(pelorus_navico_capture PUBLIC pelorus_navico ZLIB::ZLIB)
-
-add_library(pelorus_radar_plots STATIC src/plot_extractor.cpp src/geometry.cpp src/zones.cpp)
-target_link_libraries(pelorus_radar_plots PUBLIC pelorus_navico PRIVATE yaml-cpp)
-
-add_library(pelorus_radar_sim STATIC src/radar_sim.cpp)
-target_link_libraries(pelorus_radar_sim PUBLIC pelorus_radar_plots pelorus_navico)
-
-foreach(_t navico navico_capture radar_plots radar_sim)
-  add_library(pelorus::${_t} ALIAS pelorus_${_t})
-  target_compile_options(pelorus_${_t} PRIVATE ${PELORUS_WARNINGS})
-endforeach()
-pel_install_lib(pelorus_navico pelorus_navico_capture pelorus_radar_plots pelorus_radar_sim
-                HEADERS ${_rs}/include/pelorus/radar_simrad)
+pel_add_library(pelorus_navico_capture INSTALL PUBLIC pelorus_navico ZLIB::ZLIB
+  SOURCES src/capture.cpp src/stream.cpp src/radar_info.cpp)
+pel_add_library(pelorus_radar_plots INSTALL PUBLIC pelorus_navico PRIVATE yaml-cpp
+  SOURCES src/plot_extractor.cpp src/geometry.cpp src/zones.cpp)
+pel_add_library(pelorus_radar_sim INSTALL PUBLIC pelorus_radar_plots pelorus_navico SOURCES src/radar_sim.cpp)
 
 add_executable(radar_info_tool tools/radar_info_main.cpp)
 target_link_libraries(radar_info_tool PRIVATE pelorus_navico_capture)

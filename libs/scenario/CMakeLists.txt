@@ -1,20 +1,9 @@
 # pelorus::scenario: scenario files (Pelorus format + colav-simulator import),
 # framework-independent.
-add_library(pelorus_scenario STATIC
-  src/geometry.cpp
-  src/yaml_reader.cpp
-  src/loader.cpp
-  src/colav_simulator.cpp
-  src/writer.cpp
-  src/land_csv.cpp
-  src/generator.cpp)
-add_library(pelorus::scenario ALIAS pelorus_scenario)
-target_include_directories(pelorus_scenario PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(pelorus_scenario PRIVATE yaml-cpp fmt::fmt)
-target_compile_options(pelorus_scenario PRIVATE ${PELORUS_WARNINGS})
+pel_add_library(pelorus_scenario INSTALL INCLUDE include PRIVATE yaml-cpp fmt::fmt
+  SOURCES src/geometry.cpp src/yaml_reader.cpp src/loader.cpp src/colav_simulator.cpp
+          src/writer.cpp src/land_csv.cpp src/generator.cpp)
 target_compile_features(pelorus_scenario PUBLIC cxx_std_20)
-pel_install_lib(pelorus_scenario HEADERS ${CMAKE_CURRENT_SOURCE_DIR}/include/pelorus/scenario)
 
 # Converts a scenario of either format to the Pelorus format (used to produce
 # scenarios/imazu/*.yaml from the colav-simulator suite).

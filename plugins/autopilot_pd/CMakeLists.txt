@@ -1,13 +1,10 @@
 # plugins/autopilot_pd: PD course / feedback-linearising speed autopilot node on
 # pelorus::marine (the same law SB-MPC's own-ship prediction uses).
-add_library(pelorus_autopilot_pd_core STATIC src/autopilot_pd_core.cpp)
-target_include_directories(pelorus_autopilot_pd_core PUBLIC src)
-target_link_libraries(pelorus_autopilot_pd_core PUBLIC pelorus::marine pelorus::abi)
-target_compile_options(pelorus_autopilot_pd_core PRIVATE ${PELORUS_WARNINGS})
+pel_add_library(pelorus_autopilot_pd_core SOURCES src/autopilot_pd_core.cpp INCLUDE src
+  PUBLIC pelorus::marine pelorus::abi)
 
 pel_add_plugin(autopilot_pd
   SOURCES src/plugin.cpp
-  MANIFEST ${CMAKE_CURRENT_SOURCE_DIR}/autopilot_pd.plugin.yaml
   LIBS pelorus_autopilot_pd_core)
 
 pel_add_gtest(autopilot_pd_tests

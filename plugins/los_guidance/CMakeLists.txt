@@ -1,7 +1,6 @@
 # plugins/los_guidance: LOS waypoint guidance node on pelorus::marine's LOS law.
 pel_add_plugin(los_guidance
   SOURCES src/plugin.cpp
-  MANIFEST ${CMAKE_CURRENT_SOURCE_DIR}/los_guidance.plugin.yaml
   LIBS pelorus::marine pelorus::scenario yaml-cpp)
 
 if(PELORUS_BUILD_TESTS)

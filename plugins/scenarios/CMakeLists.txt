@@ -2,14 +2,11 @@
 # No graph nodes. The generator itself is in libs/scenario (pelorus::scenario,
 # generator.hpp) so that tests and other tools use it without the host; this
 # folder is the command line and the check against the own ship's vessel model.
-add_library(pelorus_scenarios_core STATIC src/command.cpp)
-target_include_directories(pelorus_scenarios_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(pelorus_scenarios_core PUBLIC pelorus::scenario pelorus::marine)
-target_compile_options(pelorus_scenarios_core PRIVATE ${PELORUS_WARNINGS})
+pel_add_library(pelorus_scenarios_core SOURCES src/command.cpp INCLUDE src
+  PUBLIC pelorus::scenario pelorus::marine)
 
 pel_add_plugin(scenarios
   SOURCES src/plugin.cpp
-  MANIFEST ${CMAKE_CURRENT_SOURCE_DIR}/scenarios.plugin.yaml
   LIBS pelorus_scenarios_core)
 
 if(PELORUS_BUILD_TESTS)

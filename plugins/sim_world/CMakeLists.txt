@@ -1,14 +1,11 @@
 # plugins/sim_world: the simulated world (own ship + other vessels) as a
 # simulator node. The World class is a framework-independent static library so
 # tests and tools can drive it without a host.
-add_library(pelorus_sim_world_core STATIC src/world.cpp src/perturb.cpp)
-target_include_directories(pelorus_sim_world_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(pelorus_sim_world_core PUBLIC pelorus::scenario pelorus::marine)
-target_compile_options(pelorus_sim_world_core PRIVATE ${PELORUS_WARNINGS})
+pel_add_library(pelorus_sim_world_core SOURCES src/world.cpp src/perturb.cpp INCLUDE src
+  PUBLIC pelorus::scenario pelorus::marine)
 
 pel_add_plugin(sim_world
   SOURCES src/plugin.cpp
-  MANIFEST ${CMAKE_CURRENT_SOURCE_DIR}/sim_world.plugin.yaml
   LIBS pelorus_sim_world_core)
 
 if(PELORUS_BUILD_TESTS)
