@@ -60,6 +60,8 @@ function(pel_add_gtest name)
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE GTest::gtest GTest::gtest_main ${T_LIBS})
   target_compile_options(${name} PRIVATE ${PELORUS_WARNINGS})
+  # tests/support: helpers shared by tests (process.hpp: run the host, scratch folders, files).
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
   target_compile_definitions(${name} PRIVATE
     PELORUS_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     PELORUS_DATA_DIR="${PELORUS_DATA_DIR}"

@@ -43,24 +43,18 @@ if(PELORUS_BUILD_TESTS)
   # Needs the host and the simulation plugins (the pel_add_gtest dependencies).
   pel_add_gtest(eval_e2e_test SOURCES test/e2e_test.cpp LIBS pelorus_eval_core)
   add_dependencies(eval_e2e_test pelorus_eval)
-  # pel_add_gtest's two-variable ENVIRONMENT list loses PELORUS_BIN when passed
-  # through gtest_discover_tests, so the binary's path is also compiled in.
-  target_compile_definitions(eval_e2e_test PRIVATE EVAL_PELORUS_BIN="$<TARGET_FILE:pelorus>")
   # --shard, merge and (as root, with slurm-wlm + munge) a single-node Slurm cluster.
   pel_add_gtest(eval_shard_test SOURCES test/shard_test.cpp LIBS pelorus_eval_core)
   add_dependencies(eval_shard_test pelorus_eval)
-  target_compile_definitions(eval_shard_test PRIVATE EVAL_PELORUS_BIN="$<TARGET_FILE:pelorus>")
   # One Trondheimsfjord scenario (real coastline) through the host and configs/ground-truth.yaml.
   pel_add_gtest(eval_trondheim_e2e_test SOURCES test/trondheim_e2e_test.cpp LIBS pelorus_eval_core)
   add_dependencies(eval_trondheim_e2e_test pelorus_eval)
-  target_compile_definitions(eval_trondheim_e2e_test PRIVATE
-    EVAL_PELORUS_BIN="$<TARGET_FILE:pelorus>")
   # The stubborn node is a test plugin of tests/framework, which a partial build
   # (PELORUS_COMPONENTS) leaves out.
   if(NOT PELORUS_COMPONENTS)
     pel_add_gtest(eval_faults_test SOURCES test/faults_test.cpp LIBS pelorus_eval_core)
     add_dependencies(eval_faults_test pelorus_eval pelorus_test_nodes)
-    target_compile_definitions(eval_faults_test PRIVATE EVAL_PELORUS_BIN="$<TARGET_FILE:pelorus>"
+    target_compile_definitions(eval_faults_test PRIVATE
       EVAL_TEST_PLUGIN_DIR="${CMAKE_BINARY_DIR}/test-plugins")
   endif()
   pel_add_gtest(eval_report_browser_test SOURCES test/browser_test.cpp LIBS pelorus_eval_core)

@@ -4,9 +4,6 @@
 set(_rs ${CMAKE_CURRENT_SOURCE_DIR})
 
 pel_add_gtest(radar_halo_e2e_test SOURCES test/halo_e2e_test.cpp)
-if(TARGET radar_halo_e2e_test)
-  target_include_directories(radar_halo_e2e_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
-endif()
 
 # ---- the plugin module ------------------------------------------------------------------
 pel_add_plugin(radar_simrad

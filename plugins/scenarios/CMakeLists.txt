@@ -14,5 +14,4 @@ if(PELORUS_BUILD_TESTS)
   pel_add_gtest(scenarios_command_test SOURCES test/command_test.cpp
                 LIBS pelorus_scenarios_core)
   add_dependencies(scenarios_command_test pelorus_scenarios)
-  target_compile_definitions(scenarios_command_test PRIVATE SCEN_PELORUS_BIN="$<TARGET_FILE:pelorus>")
 endif()

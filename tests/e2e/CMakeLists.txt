@@ -2,5 +2,3 @@
 # no collision, distance kept, rule-compliant first manoeuvre.
 pel_add_gtest(e2e_closed_loop_test SOURCES e2e_test.cpp)
 pel_add_gtest(e2e_distributed_test SOURCES distributed_test.cpp)
-target_include_directories(e2e_closed_loop_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
-target_include_directories(e2e_distributed_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)

@@ -43,7 +43,6 @@ if(PELORUS_CLANGXX AND EXISTS /usr/lib/llvm-14/include/c++/v1)
 endif()
 
 pel_add_gtest(framework_test SOURCES framework_test.cpp)
-target_include_directories(framework_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 
 # A file-based transport so that distributed runs are tested without a middleware.
 pel_add_plugin(test_spool_transport SOURCES plugins/spool_transport.cpp OUTPUT_DIR ${CMAKE_BINARY_DIR}/test-plugins)

@@ -8,4 +8,3 @@ set_tests_properties(sdk_out_of_tree_example PROPERTIES TIMEOUT 300)
 # examples/custom_message built against the installed SDK, run, recorded and exported.
 pel_add_gtest(sdk_custom_message_test SOURCES custom_message_test.cpp
   LIBS nlohmann_json::nlohmann_json)
-target_include_directories(sdk_custom_message_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)

@@ -17,10 +17,11 @@
 
 namespace pelorus_test {
 
-/// The pelorus binary under test (PELORUS_BIN, set by CTest, or the build tree's).
+/// The pelorus binary under test (PELORUS_BIN, set by CTest, or the build tree's: the
+/// environment pel_add_gtest() gives may not reach every discovered test).
 inline std::string bin() {
   const char* b = std::getenv("PELORUS_BIN");
-  return b ? b : std::string(PELORUS_BINARY_DIR) + "/bin/pelorus";
+  return b && *b ? b : std::string(PELORUS_BINARY_DIR) + "/bin/pelorus";
 }
 
 /// Runs `cmd` with /bin/sh, stderr merged into the returned output.

@@ -13,7 +13,6 @@ add_custom_target(pelorus_npm_packages DEPENDS ${PELORUS_NPM_DIR}/unpacked.stamp
 
 pel_add_gtest(viewers_test SOURCES viewers_test.cpp LIBS pelorus_host nlohmann_json::nlohmann_json)
 if(TARGET viewers_test)
-  target_include_directories(viewers_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
   target_compile_definitions(viewers_test PRIVATE PELORUS_NPM_MODULES="${PELORUS_NPM_DIR}/node_modules")
   add_dependencies(viewers_test pelorus_npm_packages)
 endif()

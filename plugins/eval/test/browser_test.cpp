@@ -11,6 +11,7 @@
 #include "pelorus/eval/process.hpp"
 #include "pelorus/eval/recording.hpp"
 #include "pelorus/eval/report.hpp"
+#include "process.hpp"
 
 namespace pelorus::eval {
 namespace {
@@ -23,12 +24,7 @@ std::string find_chromium() {
   return "";
 }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream f(p);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
+using pelorus_test::slurp;
 
 TEST(eval_report_browser, RendersWithoutConsoleErrors) {
   std::string chromium = find_chromium();

@@ -16,25 +16,20 @@
 #include "pelorus/eval/metrics.hpp"
 #include "pelorus/eval/png.hpp"
 #include "pelorus/eval/process.hpp"
+#include "process.hpp"
 
 namespace pelorus::eval {
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream f(p);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
+using pelorus_test::slurp;
 
 TEST(eval_end_to_end, TwoBasicEncountersWithGroundTruth) {
   fs::path src = PELORUS_SOURCE_DIR;
   fs::path graph = src / "configs" / "ground-truth.yaml";
   if (!fs::exists(graph)) FAIL() << graph << " does not exist";
-  const char* bin = std::getenv("PELORUS_BIN");
-  if (!bin || !*bin) bin = EVAL_PELORUS_BIN;
+  const std::string bin = pelorus_test::bin();
   ASSERT_TRUE(fs::exists(bin)) << bin;
   fs::path out = fs::temp_directory_path() / "eval_e2e_test";
   fs::remove_all(out);
@@ -118,8 +113,7 @@ TEST(eval_end_to_end, TrackLossDuringTheHeadOnAvoidance) {
   fs::path src = PELORUS_SOURCE_DIR;
   fs::path graph = src / "configs" / "plots.yaml";
   if (!fs::exists(graph)) FAIL() << graph << " does not exist";
-  const char* bin = std::getenv("PELORUS_BIN");
-  if (!bin || !*bin) bin = EVAL_PELORUS_BIN;
+  const std::string bin = pelorus_test::bin();
   fs::path out = fs::temp_directory_path() / ("eval_e2e_trackloss_" + std::to_string(::getpid()));
   fs::remove_all(out);
   fs::create_directories(out);
@@ -171,8 +165,7 @@ TEST(eval_end_to_end, FortySecondTrackLossMidAvoidanceKeepsHalfDsafe) {
   fs::path src = PELORUS_SOURCE_DIR;
   fs::path graph = src / "configs" / "plots.yaml";
   if (!fs::exists(graph)) FAIL() << graph << " does not exist";
-  const char* bin = std::getenv("PELORUS_BIN");
-  if (!bin || !*bin) bin = EVAL_PELORUS_BIN;
+  const std::string bin = pelorus_test::bin();
   fs::path out = fs::temp_directory_path() / ("eval_e2e_trackloss40_" + std::to_string(::getpid()));
   fs::remove_all(out);
   fs::create_directories(out);
@@ -221,8 +214,7 @@ TEST_P(eval_colav_simulator, EveryBundledFileRunsUnchanged) {
   fs::path src = PELORUS_SOURCE_DIR;
   fs::path data = PELORUS_DATA_DIR;
   fs::path graph = src / "configs" / GetParam();
-  const char* bin = std::getenv("PELORUS_BIN");
-  if (!bin || !*bin) bin = EVAL_PELORUS_BIN;
+  const std::string bin = pelorus_test::bin();
   ASSERT_TRUE(fs::exists(bin)) << bin;
   size_t files = 0;
   for (const char* set : {"imazu/imazu_cases", "imazu/basic_encounters"})
@@ -272,8 +264,7 @@ INSTANTIATE_TEST_SUITE_P(ShippedGraphs, eval_colav_simulator,
 // node and the reason), not with a consequence such as a missing topic.
 TEST(eval_end_to_end, FailedRunReportsItsFirstErrorLine) {
   fs::path src = PELORUS_SOURCE_DIR;
-  const char* bin = std::getenv("PELORUS_BIN");
-  if (!bin || !*bin) bin = EVAL_PELORUS_BIN;
+  const std::string bin = pelorus_test::bin();
   fs::path out = fs::temp_directory_path() / ("eval_failed_run_" + std::to_string(::getpid()));
   fs::remove_all(out);
   std::vector<std::string> argv = {bin,
@@ -308,8 +299,7 @@ TEST(eval_end_to_end, CampaignOverGeneratedEncounters) {
   fs::path src = PELORUS_SOURCE_DIR;
   fs::path graph = src / "configs" / "ground-truth.yaml";
   if (!fs::exists(graph)) FAIL() << graph << " does not exist";
-  const char* bin = std::getenv("PELORUS_BIN");
-  if (!bin || !*bin) bin = EVAL_PELORUS_BIN;
+  const std::string bin = pelorus_test::bin();
   fs::path out = fs::temp_directory_path() / "eval_e2e_campaign";
   fs::remove_all(out);
   fs::create_directories(out);

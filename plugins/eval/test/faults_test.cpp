@@ -16,23 +16,16 @@
 #include <thread>
 
 #include "pelorus/eval/json.hpp"
+#include "process.hpp"
 
 namespace pelorus::eval {
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream f(p);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
+using pelorus_test::slurp;
 
-std::string bin() {
-  const char* b = std::getenv("PELORUS_BIN");
-  return b && *b ? b : EVAL_PELORUS_BIN;
-}
+using pelorus_test::bin;
 
 pid_t start(const std::vector<std::string>& args, const fs::path& log) {
   pid_t pid = fork();

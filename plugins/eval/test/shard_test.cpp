@@ -18,18 +18,14 @@
 
 #include "pelorus/eval/process.hpp"
 #include "pelorus/eval/suite.hpp"
+#include "process.hpp"
 
 namespace pelorus::eval {
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream f(p, std::ios::binary);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
+using pelorus_test::slurp;
 
 // The file without its wall-time lines (the only thing that may differ).
 std::string without_wall_times(const fs::path& p) {
@@ -147,10 +143,7 @@ class eval_campaign : public ::testing::Test {
   static fs::path root() {
     return fs::temp_directory_path() / ("eval_shard_test." + std::to_string(getpid()));
   }
-  static std::string bin() {
-    const char* b = std::getenv("PELORUS_BIN");
-    return b && *b ? b : EVAL_PELORUS_BIN;
-  }
+  static std::string bin() { return pelorus_test::bin(); }
   static std::vector<std::string> eval_args(const fs::path& out) {
     fs::path src = PELORUS_SOURCE_DIR;
     return {bin(),

@@ -13,18 +13,14 @@
 #include "pelorus/eval/json.hpp"
 #include "pelorus/eval/metrics.hpp"
 #include "pelorus/eval/process.hpp"
+#include "process.hpp"
 
 namespace pelorus::eval {
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream f(p);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
+using pelorus_test::slurp;
 
 TEST(eval_trondheim, HeadOnAtMunkholmenWithGroundTruthNeitherGroundsNorCollides) {
   const fs::path src = PELORUS_SOURCE_DIR;
@@ -32,8 +28,7 @@ TEST(eval_trondheim, HeadOnAtMunkholmenWithGroundTruthNeitherGroundsNorCollides)
   const fs::path scenario = src / "scenarios" / "trondheim" / "trd04_headon_munkholmen.yaml";
   ASSERT_TRUE(fs::exists(graph)) << graph;
   ASSERT_TRUE(fs::exists(scenario)) << scenario;
-  const char* bin = std::getenv("PELORUS_BIN");
-  if (!bin || !*bin) bin = EVAL_PELORUS_BIN;
+  const std::string bin = pelorus_test::bin();
   ASSERT_TRUE(fs::exists(bin)) << bin;
   const fs::path out = fs::temp_directory_path() / "eval_trondheim_e2e_test";
   fs::remove_all(out);

@@ -12,6 +12,7 @@
 
 #include "pelorus/marine/autopilot.hpp"
 #include "pelorus/marine/vessel_params.hpp"
+#include "process.hpp"
 
 namespace fs = std::filesystem;
 using pelorus::testing::FakeHost;
@@ -192,32 +193,20 @@ namespace {
 
 const std::string kGraph = kSrc + "/plugins/los_guidance/test/data/mission_graph.yaml";
 
-std::string pelorus_bin() {
-  // PELORUS_BIN is meant to come from the test environment; fall back to the
-  // build tree's binary (gtest_discover_tests currently drops the second
-  // ENVIRONMENT entry).
-  const char* b = std::getenv("PELORUS_BIN");
-  if (b && *b) return b;
-  return std::string(PELORUS_BINARY_DIR) + "/bin/pelorus";
-}
+using pelorus_test::bin;
 
 bool have_host_and_autopilot() {
-  const std::string bin = pelorus_bin();
-  return !bin.empty() && fs::exists(bin) &&
+  const std::string exe = bin();
+  return !exe.empty() && fs::exists(exe) &&
          fs::exists(fs::path(PELORUS_PLUGIN_DIR) / "pelorus_autopilot_pd.so") &&
          fs::exists(kTelemetron);
 }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream f(p, std::ios::binary);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
+using pelorus_test::slurp;
 
 // Runs the graph; returns the exit code. Output goes to `log`.
 int run_graph(const fs::path& dir, const std::string& extra) {
-  const std::string cmd = "'" + pelorus_bin() + "' run '" + kGraph + "' --record '" +
+  const std::string cmd = "'" + bin() + "' run '" + kGraph + "' --record '" +
                           (dir / "run.mcap").string() + "' " + extra + " > '" +
                           (dir / "log.txt").string() + "' 2>&1";
   const int rc = std::system(cmd.c_str());
@@ -225,7 +214,7 @@ int run_graph(const fs::path& dir, const std::string& extra) {
 }
 
 int export_csv(const fs::path& dir, const std::string& topic, const fs::path& out) {
-  const std::string cmd = "'" + pelorus_bin() + "' export '" + (dir / "run.mcap").string() +
+  const std::string cmd = "'" + bin() + "' export '" + (dir / "run.mcap").string() +
                           "' --topic " + topic + " --format csv --out '" + out.string() +
                           "' > /dev/null 2>&1";
   const int rc = std::system(cmd.c_str());

@@ -15,22 +15,15 @@
 #include <sstream>
 
 #include "pelorus/scenario/loader.hpp"
+#include "process.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-std::string bin() {
-  const char* b = std::getenv("PELORUS_BIN");
-  return (b && *b) ? b : SCEN_PELORUS_BIN;
-}
+using pelorus_test::bin;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream f(p, std::ios::binary);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
+using pelorus_test::slurp;
 
 // Runs the host from the source tree (the default vessel path is relative to
 // it); returns the exit code and the combined output.
