@@ -2,11 +2,10 @@
 // (pelorus::marine): it watches the own ship's NavState and publishes a
 // GuidanceReference that holds the course it first saw at a configured speed
 // ("course keeper"), never above the vessel's nominal maximum speed.
+#include <algorithm>
 #include <pelorus/marine/angles.hpp>
 #include <pelorus/marine/vessel_params.hpp>
 #include <pelorus/sdk/kinds.hpp>
-
-#include <algorithm>
 
 namespace {
 
@@ -23,7 +22,8 @@ class CourseKeeper : public pelorus::Guidance {
   using Guidance::Guidance;
   void configure() override {
     // The built-in Telemetron set stands in for the vessel a real plugin would read from a file.
-    speed_ = std::min(param_double("speed_mps"), pelorus::marine::telemetron_params().max_speed_mps);
+    speed_ =
+        std::min(param_double("speed_mps"), pelorus::marine::telemetron_params().max_speed_mps);
   }
   void on_nav(const pel_nav_state_t& nav) override {
     if (!have_) {

@@ -89,6 +89,15 @@ areas:
     points: [[500, 500], [500, 600], [600, 600], [600, 500], [500, 500]]
 )";
 
+// kGood with its first `from` replaced by `to`.
+std::string good_with(const std::string& from, const std::string& to) {
+  std::string t = kGood;
+  const size_t at = t.find(from);
+  EXPECT_NE(at, std::string::npos) << "kGood has no '" << from << "'";
+  if (at != std::string::npos) t.replace(at, from.size(), to);
+  return t;
+}
+
 }  // namespace
 
 TEST_F(scenario_Loader, ReadsAndConvertsAGoodFile) {
@@ -148,27 +157,19 @@ TEST_F(scenario_Loader, WriterRoundTrips) {
 TEST_F(scenario_Loader, RejectsUnknownKey) {
   expect_error("schema: pelorus.scenario/1\nduration_s: 10\nspeeed: 3\n", 3,
                "unknown key 'speeed'");
-  std::string t = kGood;
-  t.replace(t.find("    length_m: 12"), 16, "    lenght_m: 12");
-  expect_error(t, 17, "unknown key 'lenght_m'");
+  expect_error(good_with("    length_m: 12", "    lenght_m: 12"), 17, "unknown key 'lenght_m'");
 }
 
 TEST_F(scenario_Loader, RejectsNaNAndInfinity) {
-  std::string t = kGood;
-  t.replace(t.find("{north_m: 0, east_m: 3000}"), 26, "{north_m: .nan, east_m: 3000}");
-  expect_error(t, 13, "not a finite number");
-  t = kGood;
-  t.replace(t.find("duration_s: 600"), 15, "duration_s: .inf");
-  expect_error(t, 4, "not a finite number");
+  expect_error(good_with("{north_m: 0, east_m: 3000}", "{north_m: .nan, east_m: 3000}"), 13,
+               "not a finite number");
+  expect_error(good_with("duration_s: 600", "duration_s: .inf"), 4, "not a finite number");
 }
 
 TEST_F(scenario_Loader, RejectsNegativeLength) {
-  std::string t = kGood;
-  t.replace(t.find("length_m: 14"), 12, "length_m: -14");
-  expect_error(t, 22, "must not be negative");
-  t = kGood;
-  t.replace(t.find("width_m: 3\n  waypoints"), 10, "width_m: 0");
-  expect_error(t, 10, "must be positive");
+  expect_error(good_with("length_m: 14", "length_m: -14"), 22, "must not be negative");
+  expect_error(good_with("width_m: 3\n  waypoints", "width_m: 0\n  waypoints"), 10,
+               "must be positive");
 }
 
 TEST_F(scenario_Loader, RejectsEmptyWaypointList) {
@@ -178,10 +179,9 @@ TEST_F(scenario_Loader, RejectsEmptyWaypointList) {
   t.replace(a, b - a, "  waypoints: []\n");
   expect_error(t, 11, "empty waypoint list");
   // A vessel route needs waypoints too.
-  t = kGood;
-  t.replace(t.find("{type: non_cooperating, wrong_way_turn: true, turn_deg: 20}"), 59,
-            "{type: waypoints, waypoints: []}");
-  expect_error(t, 20, "empty waypoint list");
+  expect_error(good_with("{type: non_cooperating, wrong_way_turn: true, turn_deg: 20}",
+                         "{type: waypoints, waypoints: []}"),
+               20, "empty waypoint list");
 }
 
 TEST_F(scenario_Loader, RejectsSelfCrossingPolygon) {
@@ -197,38 +197,25 @@ TEST_F(scenario_Loader, RejectsOtherProblemsWithPositions) {
   expect_error("name: x\nduration_s: 10\n", 1, "unknown scenario format");
   // An unclosed flow sequence is only detected at the end of the input (line 3).
   expect_error("schema: pelorus.scenario/1\nduration_s: [1\n", 3, "malformed YAML");
-  std::string t = kGood;
-  t.replace(t.find("vessel: boat.yaml"), 17, "vessel: nothere.yaml");
-  expect_error(t, 8, "not found");
-  t = kGood;
-  t.replace(t.find("type: scheduled"), 15, "type: zigzag");
-  expect_error(t, 27, "unknown behaviour type");
-  t = kGood;
-  t.replace(t.find("{t_s: 200"), 9, "{t_s: 50");
-  expect_error(t, 30, "must increase");
-  t = kGood;
-  t.replace(t.find("name: Munkholmen II"), 19, "name: OSD");
-  expect_error(t, 21, "duplicate vessel name");
+  expect_error(good_with("vessel: boat.yaml", "vessel: nothere.yaml"), 8, "not found");
+  expect_error(good_with("type: scheduled", "type: zigzag"), 27, "unknown behaviour type");
+  expect_error(good_with("{t_s: 200", "{t_s: 50"), 30, "must increase");
+  expect_error(good_with("name: Munkholmen II", "name: OSD"), 21, "duplicate vessel name");
   // Duplicate keys would silently drop a value in yaml-cpp.
   expect_error("schema: pelorus.scenario/1\nduration_s: 10\nduration_s: 20\n", 3, "duplicate key");
   // Lat/lon without an origin.
-  t = kGood;
-  t.replace(t.find("origin: {lat_deg: 63.44, lon_deg: 10.40}\n"), 41, "");
-  expect_error(t, 13, "needs 'origin'");
+  expect_error(good_with("origin: {lat_deg: 63.44, lon_deg: 10.40}\n", ""), 13, "needs 'origin'");
 }
 
 TEST_F(scenario_Loader, RejectsDegenerateGeometry) {
-  std::string t = kGood;
-  t.replace(t.find("{north_m: 0, east_m: 3000}"), 26, "{north_m: 0, east_m: 0}");
-  expect_error(t, 13, "zero-length leg");
-  t = kGood;
-  t.replace(t.find("[[500, 500], [500, 600], [600, 600], [600, 500], [500, 500]]"), 60,
-            "[[500, 500], [500, 600], [500, 600], [600, 500]]");
-  expect_error(t, 37, "repeats vertex 1 at 2");
-  t = kGood;
-  t.replace(t.find("[[500, 500], [500, 600], [600, 600], [600, 500], [500, 500]]"), 60,
-            "[[500, 500], [500, 600], [500, 700]]");
-  expect_error(t, 37, "zero area");
+  expect_error(good_with("{north_m: 0, east_m: 3000}", "{north_m: 0, east_m: 0}"), 13,
+               "zero-length leg");
+  expect_error(good_with("[[500, 500], [500, 600], [600, 600], [600, 500], [500, 500]]",
+                         "[[500, 500], [500, 600], [500, 600], [600, 500]]"),
+               37, "repeats vertex 1 at 2");
+  expect_error(good_with("[[500, 500], [500, 600], [600, 600], [600, 500], [500, 500]]",
+                         "[[500, 500], [500, 600], [500, 700]]"),
+               37, "zero area");
 }
 
 TEST(scenario_Scenario, ClampOwnSpeedsReportsOnce) {

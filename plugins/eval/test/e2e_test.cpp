@@ -169,26 +169,13 @@ TEST(eval_end_to_end, FortySecondTrackLossMidAvoidanceKeepsHalfDsafe) {
   fs::path out = fs::temp_directory_path() / ("eval_e2e_trackloss40_" + std::to_string(::getpid()));
   fs::remove_all(out);
   fs::create_directories(out);
-  std::vector<std::string> argv = {bin,
-                                   "eval",
-                                   (src / "scenarios/imazu/imazu01.yaml").string(),
-                                   "--graph",
-                                   graph.string(),
-                                   "--seeds",
-                                   "2",
-                                   "--jobs",
-                                   "2",
-                                   "--duration",
-                                   "720",
-                                   "--no-report",
-                                   "--no-png",
-                                   "--discard-recordings",
-                                   "--track-loss",
-                                   "1:600:40",
+  std::vector<std::string> argv = {bin, "eval", (src / "scenarios/imazu/imazu01.yaml").string(),
+                                   "--graph", graph.string(), "--seeds", "2", "--jobs", "2",
+                                   "--duration", "720", "--no-report", "--no-png",
+                                   "--discard-recordings", "--track-loss", "1:600:40",
                                    // The realistic world (the default): the loss falls in
                                    // the avoidance, which starts at 565-575 s in seeds 1-2.
-                                   "--out",
-                                   out.string()};
+                                   "--out", out.string()};
   fs::path log = out / "eval.log";
   int rc = run_process(argv, log.string());
   ASSERT_EQ(rc, 0) << slurp(log);

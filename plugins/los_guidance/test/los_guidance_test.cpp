@@ -214,9 +214,8 @@ int run_graph(const fs::path& dir, const std::string& extra) {
 }
 
 int export_csv(const fs::path& dir, const std::string& topic, const fs::path& out) {
-  const std::string cmd = "'" + bin() + "' export '" + (dir / "run.mcap").string() +
-                          "' --topic " + topic + " --format csv --out '" + out.string() +
-                          "' > /dev/null 2>&1";
+  const std::string cmd = "'" + bin() + "' export '" + (dir / "run.mcap").string() + "' --topic " +
+                          topic + " --format csv --out '" + out.string() + "' > /dev/null 2>&1";
   const int rc = std::system(cmd.c_str());
   return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
 }
