@@ -1,6 +1,4 @@
 // GOSPA, optimal assignment, the pairing metrics and the JSON reader.
-#include "pelorus/ipda/evaluation.hpp"
-
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -8,6 +6,7 @@
 #include <numeric>
 #include <random>
 
+#include "pelorus/ipda/evaluation.hpp"
 #include "pelorus/ipda/json.hpp"
 
 using namespace pelorus::ipda;
