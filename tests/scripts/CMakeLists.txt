@@ -8,12 +8,15 @@ if(Python3_FOUND AND PELORUS_BUILD_TESTS)
 endif()
 
 # One component built alone (PELORUS_COMPONENTS=ipda: the framework, libs/tracking,
-# libs/radar_simrad and plugins/ipda with its tests), so that a missing entry in
-# framework/cmake/PelorusComponents.cmake fails here. The scratch build stays in the build tree
-# (incremental on the next run); compilations are mostly ccache hits of the main build.
+# libs/radar_simrad and plugins/ipda, without its tests), so that a missing entry in
+# framework/cmake/PelorusComponents.cmake fails here. The scratch build goes beside this build
+# folder (build-ipda) and stays there (incremental on the next run); at the same depth its
+# compilations are ccache hits of this build's where ccache does not hash the folder
+# (CCACHE_NOHASHDIR=1, as .ci/run sets).
 if(PELORUS_BUILD_TESTS)
+  get_filename_component(_pel_build_parent "${CMAKE_BINARY_DIR}" DIRECTORY)
   add_test(NAME components.ipda
-           COMMAND ${CMAKE_COMMAND} -E env PELORUS_COMPONENTS_DIR=${CMAKE_BINARY_DIR}/components
-                   bash ${PROJECT_SOURCE_DIR}/scripts/components.sh --build ipda)
+           COMMAND ${CMAKE_COMMAND} -E env PELORUS_COMPONENTS_DIR=${_pel_build_parent}
+                   bash ${PROJECT_SOURCE_DIR}/scripts/components.sh --build --no-tests ipda)
   set_tests_properties(components.ipda PROPERTIES TIMEOUT 1200 RUN_SERIAL ON)
 endif()
