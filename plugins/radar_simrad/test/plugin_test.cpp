@@ -556,47 +556,72 @@ TEST_F(radar_loopback, HaloDriverFeedsTheRadarHeadingAndNavigation) {
   EXPECT_NE(bad.last_error().find("HALO only"), std::string::npos) << bad.last_error();
 }
 
-TEST_F(radar_loopback, HaloSimulatorSendsToHaloDriverOverTheWire) {
-  FakeHost sim("org.pelorus.radar_simrad.simulator");
-  sim.set("radar_type", "HALO");
-  sim.set("send_udp", "true");
-  sim.set("publish", "false");
-  sim.set("udp_interface", "127.0.0.1");
-  sim.set("udp_data_group", "236.6.9.51:16859");
-  sim.set("udp_report_group", "236.6.9.51:16861");
-  sim.set("range_m", 5655.0);
-  FakeHost drv("org.pelorus.radar_simrad.driver");
-  drv.set("interface", "127.0.0.1");
-  drv.set("radar_type", "HALO");
-  drv.set("data_group", "236.6.9.51:16859");
-  drv.set("report_group", "236.6.9.51:16861");
-  drv.set("command_group", "236.6.9.52:16860");
-  ASSERT_EQ(sim.create_and_configure(), PEL_OK) << sim.last_error();
-  ASSERT_EQ(drv.create_and_configure(), PEL_OK) << drv.last_error();
-  ASSERT_EQ(sim.activate(), PEL_OK);
-  ASSERT_EQ(drv.activate(), PEL_OK) << drv.last_error();
-  pel_nav_state_t nav{};
-  nav.header.struct_size = sizeof nav;
-  nav.valid = PEL_NAV_VALID_POSITION | PEL_NAV_VALID_HEADING;
+namespace {
+
+// A simulator sending over UDP on 127.0.0.1 and a driver listening to the same groups.
+struct WireRig {
+  FakeHost sim{"org.pelorus.radar_simrad.simulator"};
+  FakeHost drv{"org.pelorus.radar_simrad.driver"};
+  WireRig(const std::string& radar_type, const std::string& data, const std::string& report,
+          const std::string& command) {
+    sim.set("radar_type", radar_type);
+    sim.set("send_udp", "true");
+    sim.set("publish", "false");
+    sim.set("udp_interface", "127.0.0.1");
+    sim.set("udp_data_group", data);
+    sim.set("udp_report_group", report);
+    sim.set("range_m", 5655.0);
+    drv.set("interface", "127.0.0.1");
+    drv.set("radar_type", radar_type);
+    drv.set("data_group", data);
+    drv.set("report_group", report);
+    drv.set("command_group", command);
+  }
+  // Configures and activates both, gives the simulator one vessel `v` (own ship at the origin),
+  // runs both for 3 s of graph time at 100 Hz, then lets the driver drain its sockets.
+  void run(const pel_vessel_truth_t& v) {
+    ASSERT_EQ(sim.create_and_configure(), PEL_OK) << sim.last_error();
+    ASSERT_EQ(drv.create_and_configure(), PEL_OK) << drv.last_error();
+    ASSERT_EQ(sim.activate(), PEL_OK);
+    ASSERT_EQ(drv.activate(), PEL_OK) << drv.last_error();
+    pel_nav_state_t nav{};
+    nav.header.struct_size = sizeof nav;
+    nav.valid = PEL_NAV_VALID_POSITION | PEL_NAV_VALID_HEADING;
+    pel_ground_truth_t gt{};
+    gt.header.struct_size = sizeof gt;
+    gt.vessels = {&v, 1, sizeof v};
+    ASSERT_EQ(sim.input(0, &nav), PEL_OK);
+    ASSERT_EQ(sim.input(1, &gt), PEL_OK);
+    for (int64_t k = 1; k <= 300; ++k) {
+      ASSERT_EQ(sim.step(k * 10'000'000), PEL_OK) << sim.last_error();
+      ASSERT_EQ(drv.step(k * 10'000'000), PEL_OK) << drv.last_error();
+    }
+    for (int i = 0; i < 100; ++i) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+      ASSERT_EQ(drv.step(3'000'000'000 + i), PEL_OK);
+    }
+  }
+};
+
+pel_vessel_truth_t vessel_at(double north_m, double east_m) {
   pel_vessel_truth_t v{};
   v.id = 1;
-  v.north_m = 2000;
+  v.north_m = north_m;
+  v.east_m = east_m;
   v.length_m = 20;
   v.width_m = 6;
+  return v;
+}
+
+}  // namespace
+
+TEST_F(radar_loopback, HaloSimulatorSendsToHaloDriverOverTheWire) {
+  WireRig rig("HALO", "236.6.9.51:16859", "236.6.9.51:16861", "236.6.9.52:16860");
+  pel_vessel_truth_t v = vessel_at(2000, 0);
   v.v_north_mps = -5;  // approaching
-  pel_ground_truth_t gt{};
-  gt.header.struct_size = sizeof gt;
-  gt.vessels = {&v, 1, sizeof v};
-  ASSERT_EQ(sim.input(0, &nav), PEL_OK);
-  ASSERT_EQ(sim.input(1, &gt), PEL_OK);
-  for (int64_t k = 1; k <= 300; ++k) {
-    ASSERT_EQ(sim.step(k * 10'000'000), PEL_OK) << sim.last_error();
-    ASSERT_EQ(drv.step(k * 10'000'000), PEL_OK) << drv.last_error();
-  }
-  for (int i = 0; i < 100; ++i) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    ASSERT_EQ(drv.step(3'000'000'000 + i), PEL_OK);
-  }
+  rig.run(v);
+  if (HasFatalFailure()) return;
+  FakeHost& drv = rig.drv;
   size_t spokes = 0, flagged = 0, marked = 0;
   bool seen_flag = false, lost_flag = false;
   for (auto& p : drv.published) {
@@ -625,45 +650,11 @@ TEST_F(radar_loopback, HaloSimulatorSendsToHaloDriverOverTheWire) {
 }
 
 TEST_F(radar_loopback, SimulatorSendsToDriverOverTheWire) {
-  FakeHost sim("org.pelorus.radar_simrad.simulator");
-  sim.set("send_udp", "true");
-  sim.set("publish", "false");
-  sim.set("udp_interface", "127.0.0.1");
-  sim.set("udp_data_group", "236.6.7.8:16778");
-  sim.set("udp_report_group", "236.6.7.9:16779");
-  sim.set("range_m", 5655.0);
-  FakeHost drv("org.pelorus.radar_simrad.driver");
-  drv.set("interface", "127.0.0.1");
-  drv.set("data_group", "236.6.7.8:16778");
-  drv.set("report_group", "236.6.7.9:16779");
-  drv.set("command_group", "236.6.7.10:16780");
-  ASSERT_EQ(sim.create_and_configure(), PEL_OK) << sim.last_error();
-  ASSERT_EQ(drv.create_and_configure(), PEL_OK) << drv.last_error();
-  ASSERT_EQ(sim.activate(), PEL_OK);
-  ASSERT_EQ(drv.activate(), PEL_OK) << drv.last_error();
-  pel_nav_state_t nav{};
-  nav.header.struct_size = sizeof nav;
-  nav.valid = PEL_NAV_VALID_POSITION | PEL_NAV_VALID_HEADING;
-  pel_vessel_truth_t v{};
-  v.id = 1;
-  v.north_m = 2000;
-  v.east_m = 1000;
-  v.length_m = 20;
-  v.width_m = 6;
-  pel_ground_truth_t gt{};
-  gt.header.struct_size = sizeof gt;
-  gt.vessels = {&v, 1, sizeof v};
-  ASSERT_EQ(sim.input(0, &nav), PEL_OK);
-  ASSERT_EQ(sim.input(1, &gt), PEL_OK);
+  WireRig rig("4G", "236.6.7.8:16778", "236.6.7.9:16779", "236.6.7.10:16780");
+  rig.run(vessel_at(2000, 1000));
+  if (HasFatalFailure()) return;
+  FakeHost& drv = rig.drv;
   size_t spokes = 0;
-  for (int64_t k = 1; k <= 300; ++k) {  // 3 s of graph time at 100 Hz
-    ASSERT_EQ(sim.step(k * 10'000'000), PEL_OK) << sim.last_error();
-    ASSERT_EQ(drv.step(k * 10'000'000), PEL_OK) << drv.last_error();
-  }
-  for (int i = 0; i < 100; ++i) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    ASSERT_EQ(drv.step(3'000'000'000 + i), PEL_OK);
-  }
   const pel_radar_status_t* st = nullptr;
   for (auto& p : drv.published) {
     if (p.port == 0)
