@@ -403,9 +403,13 @@ std::string format_time(const UtcTime& t) {
   return buf;
 }
 
-std::string format_lat(double lat_deg, int decimals, char& hemisphere) {
-  hemisphere = lat_deg < 0 ? 'S' : 'N';
-  double a = std::fabs(lat_deg);
+namespace {
+// ddmm.mmm (deg_digits = 2, latitude) or dddmm.mmm (3, longitude) with the minutes rounded to
+// `decimals`, carrying into the degrees at 60'.
+std::string format_deg_min(double value_deg, int decimals, int deg_digits, char positive,
+                           char negative, char& hemisphere) {
+  hemisphere = value_deg < 0 ? negative : positive;
+  double a = std::fabs(value_deg);
   int deg = static_cast<int>(a);
   double min = (a - deg) * 60.0;
   double scale = std::pow(10.0, decimals);
@@ -415,24 +419,17 @@ std::string format_lat(double lat_deg, int decimals, char& hemisphere) {
     ++deg;
   }
   char buf[64];
-  std::snprintf(buf, sizeof buf, "%02d%0*.*f", deg, decimals + 3, decimals, min);
+  std::snprintf(buf, sizeof buf, "%0*d%0*.*f", deg_digits, deg, decimals + 3, decimals, min);
   return buf;
+}
+}  // namespace
+
+std::string format_lat(double lat_deg, int decimals, char& hemisphere) {
+  return format_deg_min(lat_deg, decimals, 2, 'N', 'S', hemisphere);
 }
 
 std::string format_lon(double lon_deg, int decimals, char& hemisphere) {
-  hemisphere = lon_deg < 0 ? 'W' : 'E';
-  double a = std::fabs(lon_deg);
-  int deg = static_cast<int>(a);
-  double min = (a - deg) * 60.0;
-  double scale = std::pow(10.0, decimals);
-  min = std::round(min * scale) / scale;
-  if (min >= 60.0) {
-    min -= 60.0;
-    ++deg;
-  }
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%03d%0*.*f", deg, decimals + 3, decimals, min);
-  return buf;
+  return format_deg_min(lon_deg, decimals, 3, 'E', 'W', hemisphere);
 }
 
 std::string encode(const Ttm& t) {
