@@ -31,7 +31,7 @@ else()
 endif()
 
 pel_add_plugin(eval
-  SOURCES src/eval_plugin.cpp
+  SOURCES src/plugin.cpp
   MANIFEST ${CMAKE_CURRENT_SOURCE_DIR}/eval.plugin.yaml
   LIBS pelorus_eval_core)
 

@@ -34,9 +34,9 @@ target_compile_definitions(ipda_imo_accuracy PRIVATE
   IPDA_SIM_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/../../configs/tracking/simrad4g-sim.yaml")
 
 # --- plugin library (tracker, autoferry source, track scorer, track-eval) ------
-if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/src/plugin/ipda_plugin.cpp" AND COMMAND pel_add_plugin)
+if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/src/plugin/plugin.cpp" AND COMMAND pel_add_plugin)
   pel_add_plugin(ipda
-    SOURCES src/plugin/ipda_plugin.cpp
+    SOURCES src/plugin/plugin.cpp
     MANIFEST ${CMAKE_CURRENT_SOURCE_DIR}/ipda.plugin.yaml
     LIBS pelorus_ipda_eval yaml-cpp $<TARGET_NAME_IF_EXISTS:pelorus_jipda_core>)
   # track-eval --cv also runs the JIPDA core (plugins/jipda, defined later in the glob order)
