@@ -102,6 +102,12 @@ class Reader {
     if (v.size() != 1) fail(i, "expected a single character");
     return v[0];
   }
+  // A status field: true for 'A' (valid), false for 'V' or empty, anything else an error.
+  bool status_valid(size_t i) {
+    auto st = ch(i);
+    if (st && *st != 'A' && *st != 'V') fail(i, "status is not A or V");
+    return st && *st == 'A';
+  }
   void require(size_t n) {
     if (s_.fields.size() < n && !error) {
       error = Rejection{RejectReason::kMissingField, s_.talker + s_.formatter + " has " +
@@ -177,9 +183,7 @@ NavParse parse_nav(const Sentence& s) {
     r.require(9);
     Rmc m;
     m.time = r.time(0);
-    auto st = r.ch(1);
-    if (st && *st != 'A' && *st != 'V') r.fail(1, "status is not A or V");
-    m.valid = st && *st == 'A';
+    m.valid = r.status_valid(1);
     m.lat_deg = r.latlon(2, true);
     m.lon_deg = r.latlon(4, false);
     m.sog_kn = r.num_range(6, 0, 1e4);
@@ -211,10 +215,9 @@ NavParse parse_nav(const Sentence& s) {
     g.lat_deg = r.latlon(0, true);
     g.lon_deg = r.latlon(2, false);
     g.time = r.time(4);
-    auto st = r.ch(5);
-    if (st && *st != 'A' && *st != 'V') r.fail(5, "status is not A or V");
+    const bool status_ok = r.status_valid(5);
     g.mode = r.ch(6);
-    g.valid = st && *st == 'A' && g.mode != 'N';
+    g.valid = status_ok && g.mode != 'N';
     return finish(r, g);
   }
   if (f == "VTG") {
@@ -255,9 +258,7 @@ NavParse parse_nav(const Sentence& s) {
     r.require(2);
     Rot t;
     t.rate_deg_per_min = r.num(0);
-    auto st = r.ch(1);
-    if (st && *st != 'A' && *st != 'V') r.fail(1, "status is not A or V");
-    t.valid = st && *st == 'A';
+    t.valid = r.status_valid(1);
     return finish(r, t);
   }
   if (f == "HDG") {
