@@ -1,13 +1,7 @@
 # pelorus_nmea0183 (the plugin module owns the name pelorus_nmea): NMEA 0183 framing/parsing/encoding and AIS decoding.
 # Framework-independent: links nothing of Pelorus.
-add_library(pelorus_nmea0183 STATIC
-  src/json.cpp
-  src/sentence.cpp
-  src/nav.cpp
-  src/ais.cpp
-  src/stream.cpp)
-target_include_directories(pelorus_nmea0183 PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_compile_options(pelorus_nmea0183 PRIVATE ${PELORUS_WARNINGS})
+pel_add_library(pelorus_nmea0183 INSTALL INCLUDE include
+  SOURCES src/json.cpp src/sentence.cpp src/nav.cpp src/ais.cpp src/stream.cpp)
 target_compile_features(pelorus_nmea0183 PUBLIC cxx_std_20)
 
 if(PELORUS_BUILD_TESTS)

@@ -33,15 +33,15 @@ target_compile_options(ipda_replay PRIVATE ${PELORUS_WARNINGS})
 # IMO MSC.192(79) accuracy sweep (tool, not a test): IPDA core + plot-level 4G model.
 add_executable(ipda_imo_accuracy tools/ipda_imo_accuracy.cpp)
 target_include_directories(ipda_imo_accuracy PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/test)
-target_link_libraries(ipda_imo_accuracy PRIVATE pelorus_ipda_eval pelorus_radar_sim)
+target_link_libraries(ipda_imo_accuracy PRIVATE pelorus_ipda_eval pelorus::radar_sim)
 target_compile_options(ipda_imo_accuracy PRIVATE ${PELORUS_WARNINGS})
 target_compile_definitions(ipda_imo_accuracy PRIVATE
   IPDA_SIM_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/../../configs/tracking/simrad4g-sim.yaml")
 
 # --- plugin library (tracker, autoferry source, track scorer, track-eval) ------
-if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/src/plugin/ipda_plugin.cpp" AND COMMAND pel_add_plugin)
+if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/src/plugin/plugin.cpp" AND COMMAND pel_add_plugin)
   pel_add_plugin(ipda
-    SOURCES src/plugin/ipda_plugin.cpp
+    SOURCES src/plugin/plugin.cpp
     MANIFEST ${CMAKE_CURRENT_SOURCE_DIR}/ipda.plugin.yaml
     LIBS pelorus_ipda_eval yaml-cpp $<TARGET_NAME_IF_EXISTS:pelorus_jipda_core>)
   # track-eval --cv also runs the JIPDA core (plugins/jipda, defined later in the glob order)
@@ -56,20 +56,19 @@ endif()
 # --- tests ----------------------------------------------------------------------
 if(PELORUS_BUILD_TESTS)
   pel_add_gtest(ipda_core_test
-    SOURCES test/test_models.cpp test/test_tracker.cpp test/test_evaluation.cpp test/test_imm.cpp
-            test/test_online.cpp
+    SOURCES test/models_test.cpp test/tracker_test.cpp test/evaluation_test.cpp test/imm_test.cpp
+            test/online_test.cpp
     LIBS pelorus_ipda_eval)
   pel_add_gtest(ipda_realdata_test
-    SOURCES test/test_realdata.cpp
+    SOURCES test/realdata_test.cpp
     LIBS pelorus_ipda_eval)
   if(TARGET pelorus_ipda)
-    pel_add_gtest(ipda_plugin_test SOURCES test/test_plugin.cpp LIBS pelorus_ipda_eval)
+    pel_add_gtest(ipda_plugin_test SOURCES test/plugin_test.cpp LIBS pelorus_ipda_eval)
     target_compile_definitions(ipda_plugin_test PRIVATE
       IPDA_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/../../configs/tracking/autoferry.yaml")
   endif()
-  # pelorus_radar_sim (plugins/radar_simrad) is defined later in the glob order; the name is
-  # resolved at generate time.
-  pel_add_gtest(ipda_sim_test SOURCES test/test_sim.cpp LIBS pelorus_ipda_eval pelorus_radar_sim)
+  # The simulated 4G radar is libs/radar_simrad's plot-level model.
+  pel_add_gtest(ipda_sim_test SOURCES test/sim_test.cpp LIBS pelorus_ipda_eval pelorus::radar_sim)
   target_compile_definitions(ipda_sim_test PRIVATE
     IPDA_SIM_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/../../configs/tracking/simrad4g-sim.yaml")
   target_compile_definitions(ipda_realdata_test PRIVATE
@@ -81,7 +80,7 @@ endif()
 if(PELORUS_BUILD_BENCHMARKS)
   add_executable(bench_ipda bench/bench_ipda.cpp bench/bench_capacity.cpp)
   target_include_directories(bench_ipda PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/test)
-  target_link_libraries(bench_ipda PRIVATE pelorus_ipda_eval pelorus_radar_sim benchmark::benchmark
+  target_link_libraries(bench_ipda PRIVATE pelorus_ipda_eval pelorus::radar_sim benchmark::benchmark
                                            $<TARGET_NAME_IF_EXISTS:pelorus_jipda_core>)
   target_compile_definitions(bench_ipda PRIVATE $<$<TARGET_EXISTS:pelorus_jipda_core>:PELORUS_HAVE_JIPDA=1>)
   target_include_directories(bench_ipda PRIVATE

@@ -102,6 +102,12 @@ class Reader {
     if (v.size() != 1) fail(i, "expected a single character");
     return v[0];
   }
+  // A status field: true for 'A' (valid), false for 'V' or empty, anything else an error.
+  bool status_valid(size_t i) {
+    auto st = ch(i);
+    if (st && *st != 'A' && *st != 'V') fail(i, "status is not A or V");
+    return st && *st == 'A';
+  }
   void require(size_t n) {
     if (s_.fields.size() < n && !error) {
       error = Rejection{RejectReason::kMissingField, s_.talker + s_.formatter + " has " +
@@ -177,9 +183,7 @@ NavParse parse_nav(const Sentence& s) {
     r.require(9);
     Rmc m;
     m.time = r.time(0);
-    auto st = r.ch(1);
-    if (st && *st != 'A' && *st != 'V') r.fail(1, "status is not A or V");
-    m.valid = st && *st == 'A';
+    m.valid = r.status_valid(1);
     m.lat_deg = r.latlon(2, true);
     m.lon_deg = r.latlon(4, false);
     m.sog_kn = r.num_range(6, 0, 1e4);
@@ -211,10 +215,9 @@ NavParse parse_nav(const Sentence& s) {
     g.lat_deg = r.latlon(0, true);
     g.lon_deg = r.latlon(2, false);
     g.time = r.time(4);
-    auto st = r.ch(5);
-    if (st && *st != 'A' && *st != 'V') r.fail(5, "status is not A or V");
+    const bool status_ok = r.status_valid(5);
     g.mode = r.ch(6);
-    g.valid = st && *st == 'A' && g.mode != 'N';
+    g.valid = status_ok && g.mode != 'N';
     return finish(r, g);
   }
   if (f == "VTG") {
@@ -255,9 +258,7 @@ NavParse parse_nav(const Sentence& s) {
     r.require(2);
     Rot t;
     t.rate_deg_per_min = r.num(0);
-    auto st = r.ch(1);
-    if (st && *st != 'A' && *st != 'V') r.fail(1, "status is not A or V");
-    t.valid = st && *st == 'A';
+    t.valid = r.status_valid(1);
     return finish(r, t);
   }
   if (f == "HDG") {
@@ -403,9 +404,13 @@ std::string format_time(const UtcTime& t) {
   return buf;
 }
 
-std::string format_lat(double lat_deg, int decimals, char& hemisphere) {
-  hemisphere = lat_deg < 0 ? 'S' : 'N';
-  double a = std::fabs(lat_deg);
+namespace {
+// ddmm.mmm (deg_digits = 2, latitude) or dddmm.mmm (3, longitude) with the minutes rounded to
+// `decimals`, carrying into the degrees at 60'.
+std::string format_deg_min(double value_deg, int decimals, int deg_digits, char positive,
+                           char negative, char& hemisphere) {
+  hemisphere = value_deg < 0 ? negative : positive;
+  double a = std::fabs(value_deg);
   int deg = static_cast<int>(a);
   double min = (a - deg) * 60.0;
   double scale = std::pow(10.0, decimals);
@@ -415,24 +420,17 @@ std::string format_lat(double lat_deg, int decimals, char& hemisphere) {
     ++deg;
   }
   char buf[64];
-  std::snprintf(buf, sizeof buf, "%02d%0*.*f", deg, decimals + 3, decimals, min);
+  std::snprintf(buf, sizeof buf, "%0*d%0*.*f", deg_digits, deg, decimals + 3, decimals, min);
   return buf;
+}
+}  // namespace
+
+std::string format_lat(double lat_deg, int decimals, char& hemisphere) {
+  return format_deg_min(lat_deg, decimals, 2, 'N', 'S', hemisphere);
 }
 
 std::string format_lon(double lon_deg, int decimals, char& hemisphere) {
-  hemisphere = lon_deg < 0 ? 'W' : 'E';
-  double a = std::fabs(lon_deg);
-  int deg = static_cast<int>(a);
-  double min = (a - deg) * 60.0;
-  double scale = std::pow(10.0, decimals);
-  min = std::round(min * scale) / scale;
-  if (min >= 60.0) {
-    min -= 60.0;
-    ++deg;
-  }
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%03d%0*.*f", deg, decimals + 3, decimals, min);
-  return buf;
+  return format_deg_min(lon_deg, decimals, 3, 'E', 'W', hemisphere);
 }
 
 std::string encode(const Ttm& t) {
