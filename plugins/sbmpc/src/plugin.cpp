@@ -85,6 +85,12 @@ class SbmpcNode : public Node {
         .param_double("stand_on_tcpa_s", d.stand_on_tcpa_s, 0, 3600, "s",
                       "Rule 17(a)(ii): stand-on ends when CPA < d_safe, range <= "
                       "stand_on_range_m and time to CPA <= this")
+        .param_bool("stand_on_time_to_dsafe", d.stand_on_time_to_dsafe,
+                    "Rule 17(a)(ii) / action point: time until the range falls below d_safe "
+                    "(false: time to CPA)")
+        .param_double("give_way_action_tcpa_s", d.give_way_action_tcpa_s, 0, 3600, "s",
+                      "action point for a head-on / crossing-from-starboard vessel: time "
+                      "limit instead of stand_on_tcpa_s (Rule 16)")
         .param_bool("stand_on_no_port", d.stand_on_no_port,
                     "Rule 17(c): no port alteration for a stand-on-role vessel on the port side")
         .param_bool("overtaken_doubt_band", d.overtaken_doubt_band,
@@ -96,6 +102,9 @@ class SbmpcNode : public Node {
         .param_bool("course_change_no_role", d.course_change_no_role,
                     "course_change_first also for a vessel without a role that makes "
                     "keeping course costly (to starboard), unless standing on")
+        .param_bool("course_change_slow", d.course_change_slow,
+                    "course_change_first: before a speed-only action, try the readily "
+                    "apparent course change with the speed reduced to >= 0.5")
         .param_double("switch_margin", d.switch_margin, 0, 1e6, "",
                       "hysteresis: keep the previous manoeuvre unless another is cheaper by more")
         .param_bool("commit", d.commit, "hold a chosen manoeuvre until the situation changes")
@@ -177,10 +186,13 @@ class SbmpcNode : public Node {
     p.stand_on_collision_weight = param_double("stand_on_collision_weight");
     p.kappa_so = param_double("kappa_so");
     p.stand_on_tcpa_s = param_double("stand_on_tcpa_s");
+    p.stand_on_time_to_dsafe = param_bool("stand_on_time_to_dsafe");
+    p.give_way_action_tcpa_s = param_double("give_way_action_tcpa_s");
     p.stand_on_no_port = param_bool("stand_on_no_port");
     p.overtaken_doubt_band = param_bool("overtaken_doubt_band");
     p.course_change_first = param_bool("course_change_first");
     p.course_change_no_role = param_bool("course_change_no_role");
+    p.course_change_slow = param_bool("course_change_slow");
     p.switch_margin = param_double("switch_margin");
     p.commit = param_bool("commit");
     p.emergency = param_bool("emergency");

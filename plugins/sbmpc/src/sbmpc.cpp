@@ -115,6 +115,8 @@ void validate(const Params& p) {
           "sigma_chi_max", "must be in [0, 90) deg");
   require(fin(p.min_age_s) && p.min_age_s >= 0, "min_age_s", "must be >= 0");
   require(fin(p.stand_on_tcpa_s) && p.stand_on_tcpa_s >= 0, "stand_on_tcpa_s", "must be >= 0");
+  require(fin(p.give_way_action_tcpa_s) && p.give_way_action_tcpa_s >= 0, "give_way_action_tcpa_s",
+          "must be >= 0");
   require(fin(p.switch_margin) && p.switch_margin >= 0, "switch_margin", "must be >= 0");
   require(fin(p.best_aid_margin_m) && p.best_aid_margin_m >= 0, "best_aid_margin_m",
           "must be >= 0");
@@ -767,6 +769,8 @@ const Decision& Sbmpc::decide(const DecisionInput& in) {
   for (auto& pr : pre_) {
     pr.cpa_nom0 = std::numeric_limits<double>::infinity();
     pr.tcpa_nom0 = 0;
+    pr.tin_nom0 = pr.range0 <= pr.d_safe ? 0.0 : std::numeric_limits<double>::infinity();
+    pr.t_act0 = 0;
     if (!nominal_done_) continue;
     const size_t base = size_t(nominal_) * n_;
     const int nom = pr.nb == 9 ? 4 : 0;
@@ -780,9 +784,20 @@ const Decision& Sbmpc::decide(const DecisionInput& in) {
         pr.cpa_nom0 = c.d;
         pr.tcpa_nom0 = (double(j - 1) + c.s) * p_.sample_time_s;
       }
+      if (!std::isfinite(pr.tin_nom0) && c.d < pr.d_safe) {
+        // Smallest s in [0, c.s] with |r0 + s (r1 - r0)| = d_safe_i (r0 is outside).
+        const double dn = r1n - r0n, de = r1e - r0e;
+        const double a = dn * dn + de * de, b = 2 * (r0n * dn + r0e * de);
+        const double cc = r0n * r0n + r0e * r0e - pr.d_safe_sq;
+        double si = 0;
+        if (a > 0 && cc > 0)
+          si = std::clamp((-b - std::sqrt(std::max(0.0, b * b - 4 * a * cc))) / (2 * a), 0.0, c.s);
+        pr.tin_nom0 = (double(j - 1) + si) * p_.sample_time_s;
+      }
       r0n = r1n;
       r0e = r1e;
     }
+    pr.t_act0 = p_.stand_on_time_to_dsafe ? pr.tin_nom0 : pr.tcpa_nom0;
     const bool give_way_role = pr.s0 == Situation::kHeadOn ||
                                pr.s0 == Situation::kCrossingFromStarboard ||
                                pr.s0 == Situation::kOvertaking;
@@ -798,10 +813,10 @@ const Decision& Sbmpc::decide(const DecisionInput& in) {
   // (Rule 17 does not forbid what another rule requires).
   for (auto& pr : pre_) {
     if (pr.so_candidate) {
-      const bool insufficient =
-          nominal_done_ ? (pr.range0 <= p_.stand_on_range_m && pr.cpa_nom0 < pr.d_safe &&
-                           pr.tcpa_nom0 <= p_.stand_on_tcpa_s)
-                        : pr.range0 <= p_.stand_on_range_m;
+      const bool insufficient = nominal_done_
+                                    ? (pr.range0 <= p_.stand_on_range_m &&
+                                       pr.cpa_nom0 < pr.d_safe && pr.t_act0 <= p_.stand_on_tcpa_s)
+                                    : pr.range0 <= p_.stand_on_range_m;
       if (insufficient) {
         pr.stand_on = false;
         so_ended_.insert(pr.id);
@@ -1082,6 +1097,19 @@ size_t Sbmpc::choose(const OwnKinematics& own0) {
       // uncertainty branch, but one that clears its expected motion is still the readily
       // apparent action the rules ask for (a halving of speed is not).
       if (alt < 0) alt = argmin([&](size_t k) { return apparent(k) && clear(k, false); });
+      // A faster vessel from near or abaft the starboard beam: no full-speed course change
+      // clears it, but the same course change with a large speed reduction lets it pass
+      // ahead and is still readily apparent (Rule 8(b), (e)); only when that is not
+      // available either is the action speed alone.
+      if (alt < 0 && p_.course_change_slow) {
+        auto apparent_slow = [&](size_t k) {
+          const double ck = beh_[k].chi, uk = beh_[k].u;
+          return allowed(k) && uk < 1.0 && uk >= 0.5 &&
+                 std::abs(ck) >= p_.min_apparent_offset_rad - 1e-9 && (!starboard_rule || ck > 0);
+        };
+        alt = argmin([&](size_t k) { return apparent_slow(k) && clear(k); });
+        if (alt < 0) alt = argmin([&](size_t k) { return apparent_slow(k) && clear(k, false); });
+      }
       if (alt >= 0) {
         best = alt;
         out_.mode = DecisionMode::kCourseChange;
@@ -1102,8 +1130,15 @@ size_t Sbmpc::choose(const OwnKinematics& own0) {
     std::vector<size_t> req;
     for (size_t i = 0; i < no; ++i) {
       const Pre& pr = pre_[i];
+      // Give way by turning to starboard: early and substantial action (Rule 16), so a
+      // longer time limit than the stand-on vessel's Rule 17(a)(ii) point.
+      const bool starboard_give_way =
+          pr.s0 == Situation::kHeadOn || pr.s0 == Situation::kCrossingFromStarboard;
+      const double t_limit = starboard_give_way
+                                 ? std::max(p_.stand_on_tcpa_s, p_.give_way_action_tcpa_s)
+                                 : p_.stand_on_tcpa_s;
       if (!pr.stand_on && nominal_done_ && pr.range_rate0 < 0 && pr.range0 <= p_.stand_on_range_m &&
-          pr.cpa_nom0 < pr.d_safe && pr.tcpa_nom0 <= p_.stand_on_tcpa_s)
+          pr.cpa_nom0 < pr.d_safe && pr.t_act0 <= t_limit)
         req.push_back(i);
       // After the vessels a manoeuvre was held for are passed, the return to the path must
       // not bring one back inside d_safe (else return and re-avoid alternate).
@@ -1120,7 +1155,18 @@ size_t Sbmpc::choose(const OwnKinematics& own0) {
       // To starboard (or by speed) when a starboard-rule vessel is present and such a plan
       // passes.
       int alt = -1;
-      if (starboard_rule)
+      // The give-way action is a readily apparent course change to starboard (Rules 8(b),
+      // 14-16): at full speed, then with the speed reduced, before a speed-only plan.
+      if (starboard_rule && give_way && p_.course_change_first) {
+        auto apparent_sb = [&](size_t k, bool full) {
+          return allowed(k) && passes(k) && beh_[k].chi >= p_.min_apparent_offset_rad - 1e-9 &&
+                 (full ? beh_[k].u == 1.0 : beh_[k].u >= 0.5);
+        };
+        alt = argmin([&](size_t k) { return apparent_sb(k, true); });
+        if (alt < 0 && p_.course_change_slow)
+          alt = argmin([&](size_t k) { return apparent_sb(k, false); });
+      }
+      if (alt < 0 && starboard_rule)
         alt = argmin([&](size_t k) { return allowed(k) && passes(k) && beh_[k].chi >= 0.0; });
       if (alt < 0) alt = argmin([&](size_t k) { return allowed(k) && passes(k); });
       // Safety over the side filters (17(c), no reversal) when only the other side clears.

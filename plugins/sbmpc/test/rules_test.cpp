@@ -55,7 +55,8 @@ ObstacleInput port_crosser(double x, double u, uint64_t id = 1) {
 
 // ---- Rule 17(a)(ii) point: CPA < d_safe_i, range <= 1000 m, time to CPA <= 90 s ----------
 TEST(sbmpc_rule17, StandOnEndsOnlyWhenTimeToCpaIsShortNED) {
-  const Params p;
+  Params p;
+  p.stand_on_time_to_dsafe = false;  // the time-to-CPA definition (see TimeToDsafe below)
   for (double x : {460.0, 440.0}) {  // t_cpa 92 s / 88 s, range 650 / 622 m
     Sbmpc mpc(p, vessel());
     DecisionInput in = own_north();
@@ -597,6 +598,87 @@ TEST(sbmpc_emergency, KeepsTheSideAlreadyTakenInASingleVesselEncounterNED) {
     } else {
       EXPECT_TRUE(d.course_offset_rad == chi_max || d.speed_factor == 0.0)
           << d.course_offset_rad << " " << d.speed_factor;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace pelorus::sbmpc
+
+namespace pelorus::sbmpc {
+namespace {
+
+// ---- Rule 17(a)(ii) point by the time until the range falls below d_safe_i ---------------
+// Crossing from port at 5 m/s, relative speed 7.07 m/s, so the range reaches d_safe_i
+// (190.2 m) 26.9 s before the CPA: time to d_safe 93 s at x = 600 (stand on), 87 s at
+// x = 570 (act); by the time to CPA (120 s / 114 s) both would still stand on.
+TEST(sbmpc_rule17, StandOnEndsByTimeToDsafeNED) {
+  for (bool rule : {true, false}) {
+    for (double x : {600.0, 570.0}) {
+      Params p;
+      p.stand_on_time_to_dsafe = rule;
+      Sbmpc mpc(p, vessel());
+      DecisionInput in = own_north();
+      in.obstacles = {port_crosser(x, 5)};
+      const Decision& d = mpc.decide(in);
+      ASSERT_TRUE(d.active);
+      ASSERT_EQ(diag(d, 1).situation, Situation::kCrossingFromPort);
+      const bool standing = !rule || x > 585;
+      EXPECT_EQ(diag(d, 1).stand_on, standing) << x << " rule " << rule;
+      if (!standing) EXPECT_GE(d.course_offset_rad, 0.0) << "17(c)";
+    }
+  }
+}
+
+// A vessel overtaking 1 m/s faster, 50 m to starboard, 260 m astern: its CPA (50 m) is 260 s
+// away, but it is inside d_safe_i in 77 s. By the time to CPA we would stand on until it is
+// ~90 m away; by the time to d_safe the stand-on ends now.
+TEST(sbmpc_rule17, SlowOvertakerEndsStandOnBeforeItIsInsideDsafeNED) {
+  for (bool rule : {true, false}) {
+    Params p;
+    p.stand_on_time_to_dsafe = rule;
+    Sbmpc mpc(p, vessel());
+    DecisionInput in = own_north();
+    in.obstacles = {obst(1, -260, 50, 6, 0)};
+    const Decision& d = mpc.decide(in);
+    ASSERT_TRUE(d.active);
+    ASSERT_EQ(diag(d, 1).situation, Situation::kOvertaken);
+    EXPECT_EQ(diag(d, 1).stand_on, !rule);
+    if (rule) {
+      EXPECT_TRUE(d.course_offset_rad != 0.0 || d.speed_factor != 1.0);
+    } else {
+      EXPECT_EQ(d.course_offset_rad, 0.0);
+      EXPECT_EQ(d.speed_factor, 1.0);
+    }
+  }
+}
+
+// ---- give-way: course change with reduced speed before speed only -------------------------
+// A faster vessel (8 m/s) 1500 m away, 5 deg abaft our starboard beam, converging 46.5 deg
+// (fine angle, doubt band: crossing from starboard), on a collision course. No full-speed
+// course change clears it; argmin H halves the speed. The rule takes a starboard course
+// change of >= 30 deg with the speed reduced instead.
+TEST(sbmpc_giveway, FasterVesselFromAbaftBeamGetsStarboardTurnWithSpeedReductionNED) {
+  const double T = 257.4, n0 = -130, e0 = 1494;
+  const double vn = (5 * T - n0) / T, ve = -e0 / T;
+  const double course = std::atan2(ve, vn) / kDeg, speed = std::hypot(vn, ve);
+  for (bool rule : {true, false}) {
+    Params p;
+    p.course_change_slow = rule;
+    Sbmpc mpc(p, vessel());
+    DecisionInput in = own_north();
+    in.obstacles = {obst(1, n0, e0, speed, course)};
+    const Decision& d = mpc.decide(in);
+    ASSERT_TRUE(d.active);
+    ASSERT_EQ(diag(d, 1).situation, Situation::kCrossingFromStarboard);
+    std::printf("rule %d: chi %.0f u %.2f mode %s\n", rule, d.course_offset_rad / kDeg,
+                d.speed_factor, to_string(d.mode));
+    if (rule) {
+      EXPECT_GE(d.course_offset_rad, p.min_apparent_offset_rad - 1e-9);
+      EXPECT_GE(d.speed_factor, 0.5);
+    } else {
+      EXPECT_EQ(d.course_offset_rad, 0.0);
+      EXPECT_LE(d.speed_factor, 0.5);
     }
   }
 }

@@ -76,6 +76,18 @@ struct Params {
   /// nominal branch, own ship: behaviour (0, 1)), the predicted CPA is inside d_safe_i,
   /// the range is at most stand_on_range_m AND the time to that CPA is at most this.
   double stand_on_tcpa_s = 90.0;
+  /// The time of the Rule 17(a)(ii) / action point is the time until the range first falls
+  /// below d_safe_i (not the time to the CPA). For a slowly overtaking vessel the two differ
+  /// by minutes (d_safe_i / closing speed): judged by the CPA the point came when it was
+  /// already inside d_safe_i. false: time to CPA (the earlier definition).
+  bool stand_on_time_to_dsafe = true;
+  /// Rules 8(a), 16 (early and substantial action): for a vessel we give way to by turning
+  /// to starboard (head-on, crossing from starboard), the action point of action_required
+  /// uses this time limit instead of stand_on_tcpa_s (same range limit and CPA test). A
+  /// slowly closing give-way encounter has a collision cost below the effort of any course
+  /// change, so without it the first action came inside d_safe, too late for a starboard
+  /// turn to clear.
+  double give_way_action_tcpa_s = 300.0;
   /// Rule 17(c): while an obstacle on our port side has a stand-on role (crossing from
   /// port, overtaking us) and is inside d_close, port course offsets are not chosen.
   bool stand_on_no_port = true;
@@ -100,6 +112,11 @@ struct Params {
   /// straight-line risk, but a collision cost under keep-course from its uncertainty
   /// branches), to starboard, as long as no stand-on role is in force.
   bool course_change_no_role = true;
+  /// course_change_first: when no full-speed course change is available, the same readily
+  /// apparent course change (>= min_apparent_offset) with the speed reduced to >= 0.5 is
+  /// tried before a speed-only action (Rules 8(b), 8(e), 15: a faster vessel from near or
+  /// abaft the starboard beam).
+  bool course_change_slow = true;
   /// Hysteresis: the previous manoeuvre is kept unless another behaviour is cheaper by more
   /// than this (about the effort of a first 30 deg starboard alteration, 0.55).
   double switch_margin = 0.5;

@@ -158,6 +158,8 @@ class Sbmpc {
     uint64_t id;
     double l, w_coll, d_safe, d_safe_sq, n0, e0, mu_so, range0, range_rate0;
     double cpa_nom0, tcpa_nom0;  // nominal branch vs behaviour (0, 1)
+    double tin_nom0;             // same: first time inside d_safe_i (inf if never)
+    double t_act0;               // time used for the action points (tin or tcpa)
     Situation s0;
     bool sb0, stand_on, so_candidate, passed0, cull_ok[9];
     int nb;
