@@ -138,6 +138,18 @@ TEST(E2eGroundTruth, FasterVesselJustAbaftStarboardBeamIsGivenWayNotStoodOn_NED)
                                << describe(o);
 }
 
+TEST(E2eGroundTruth, SlowlyClosingCrossingFromStarboardIsGivenWayEarlyToStarboard_NED) {
+  // Similar speeds, 43 deg converging, straight-line CPA ~155 m: the collision cost stays
+  // below any course change's effort, and at the old 90 s action point (~250 m) only a port
+  // turn still passed. The give-way action point (Rule 16) makes it a starboard action
+  // while one still clears.
+  auto o = run("ground-truth.yaml", "decisions/slow_converging_crossing.yaml");
+  ASSERT_EQ(o.code, 0) << describe(o);
+  ASSERT_EQ(o.closest.size(), 1u) << describe(o);
+  EXPECT_GE(min_of(o.closest), kDsafe) << describe(o);
+  EXPECT_EQ(o.first_side, "starboard") << describe(o);
+}
+
 TEST(E2eGroundTruth, OvertakingPassesClear) {
   auto o = run("ground-truth.yaml", "basic/overtaking.yaml");
   ASSERT_EQ(o.code, 0) << describe(o);

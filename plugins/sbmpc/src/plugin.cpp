@@ -91,6 +91,9 @@ class SbmpcNode : public Node {
         .param_double("give_way_action_tcpa_s", d.give_way_action_tcpa_s, 0, 3600, "s",
                       "action point for a head-on / crossing-from-starboard vessel: time "
                       "limit instead of stand_on_tcpa_s (Rule 16)")
+        .param_double("successor_gate_m", d.successor_gate_m, 0, 1e4, "m",
+                      "a new track this close to a lost/gone one continues its encounter "
+                      "(role, commitment, single-vessel filter); 0 = off")
         .param_bool("stand_on_no_port", d.stand_on_no_port,
                     "Rule 17(c): no port alteration for a stand-on-role vessel on the port side")
         .param_bool("overtaken_doubt_band", d.overtaken_doubt_band,
@@ -188,6 +191,7 @@ class SbmpcNode : public Node {
     p.stand_on_tcpa_s = param_double("stand_on_tcpa_s");
     p.stand_on_time_to_dsafe = param_bool("stand_on_time_to_dsafe");
     p.give_way_action_tcpa_s = param_double("give_way_action_tcpa_s");
+    p.successor_gate_m = param_double("successor_gate_m");
     p.stand_on_no_port = param_bool("stand_on_no_port");
     p.overtaken_doubt_band = param_bool("overtaken_doubt_band");
     p.course_change_first = param_bool("course_change_first");

@@ -115,6 +115,7 @@ void validate(const Params& p) {
           "sigma_chi_max", "must be in [0, 90) deg");
   require(fin(p.min_age_s) && p.min_age_s >= 0, "min_age_s", "must be >= 0");
   require(fin(p.stand_on_tcpa_s) && p.stand_on_tcpa_s >= 0, "stand_on_tcpa_s", "must be >= 0");
+  require(fin(p.successor_gate_m) && p.successor_gate_m >= 0, "successor_gate_m", "must be >= 0");
   require(fin(p.give_way_action_tcpa_s) && p.give_way_action_tcpa_s >= 0, "give_way_action_tcpa_s",
           "must be >= 0");
   require(fin(p.switch_margin) && p.switch_margin >= 0, "switch_margin", "must be >= 0");
@@ -221,6 +222,8 @@ void Sbmpc::reset() {
   chi_last_ = 0;
   u_last_ = 1;
   active_ = false;
+  seen_.clear();
+  superseded_.clear();
 }
 
 void Sbmpc::predict(size_t k, const DecisionInput& in) {
@@ -577,6 +580,40 @@ const Decision& Sbmpc::decide(const DecisionInput& in) {
     obs.swap(near);
   }
 
+  // ---- track continuity: a new id where a considered track was lost is the same vessel
+  // (the radar tracker re-initiates a track after missed scans; the old one is kept lost
+  // by the obstacle manager). Without this the new id released the commitment, got a
+  // fresh role and lifted the single-vessel no-reversal filter.
+  superseded_.clear();
+  if (p_.successor_gate_m > 0 && !seen_.empty()) {
+    for (const auto& o : obs) {
+      if (!(o.age_s >= p_.min_age_s) || seen_.count(o.id)) continue;
+      uint64_t pred = 0;
+      bool found = false;
+      double best = p_.successor_gate_m;
+      for (const auto& [id, sn] : seen_) {
+        const ObstacleInput* now = nullptr;
+        for (const auto& q : obs)
+          if (q.id == id) now = &q;
+        if (now && !(now->loss_factor < 1.0)) continue;  // still tracked: another vessel
+        const double d = now ? std::hypot(o.north_m - now->north_m, o.east_m - now->east_m)
+                             : std::hypot(o.north_m - sn.n, o.east_m - sn.e);
+        if (d < best) {
+          best = d;
+          pred = id;
+          found = true;
+        }
+      }
+      if (!found) continue;
+      superseded_.insert(pred);
+      if (auto it = latched_.find(pred); it != latched_.end() && !latched_.count(o.id))
+        latched_[o.id] = it->second;
+      if (so_ended_.count(pred)) so_ended_.insert(o.id);
+      if (commit_ids_.count(pred)) commit_ids_.insert(o.id);
+      if (commit_watch_.count(pred)) commit_watch_.insert(o.id);
+    }
+  }
+
   // ---- activation: the closest of ALL obstacles, with hysteresis -------------------
   double r_min = std::numeric_limits<double>::infinity();
   for (const auto& o : obs)
@@ -640,6 +677,9 @@ const Decision& Sbmpc::decide(const DecisionInput& in) {
     }
     pre_.push_back(pr);
   }
+
+  seen_.clear();
+  for (const auto& pr : pre_) seen_[pr.id] = {pr.n0, pr.e0};
 
   // Obstacles not in the optimisation (beyond d_init, or too young) are still reported.
   auto unconsidered = [&](const auto& o) {
@@ -973,8 +1013,9 @@ size_t Sbmpc::choose(const OwnKinematics& own0) {
   // clutter, a vessel far abeam) must not lift the no-reversal filter.
   size_t relevant = 0;
   for (size_t i = 0; i < no; ++i)
-    relevant += pre_[i].s0 != Situation::kNone || pre_[i].cpa_nom0 < pre_[i].d_safe ||
-                (nominal_ >= 0 && acc_[size_t(nominal_) * no + i].total > 0);
+    relevant += !superseded_.count(pre_[i].id) &&
+                (pre_[i].s0 != Situation::kNone || pre_[i].cpa_nom0 < pre_[i].d_safe ||
+                 (nominal_ >= 0 && acc_[size_t(nominal_) * no + i].total > 0));
   const bool single = relevant <= 1;
 
   // ---- Rule 17(b) / 8(e): inside d_safe_i with the range closing -------------------
@@ -1048,7 +1089,13 @@ size_t Sbmpc::choose(const OwnKinematics& own0) {
   if (p_.commit && committed_ && commit_k_ >= 0) {
     const size_t ck = size_t(commit_k_);
     bool release = !std::isfinite(bc[ck].total) || bc[ck].grounding > 0;
-    for (const auto& pr : pre_) release |= !commit_ids_.count(pr.id);  // new vessel
+    // A new vessel releases it if it matters: a role, a CPA inside d_safe_i or a cost
+    // under keep-course or under the committed plan (a false track far abeam does not).
+    for (size_t i = 0; i < no; ++i)
+      release |= !commit_ids_.count(pre_[i].id) &&
+                 (pre_[i].s0 != Situation::kNone || pre_[i].cpa_nom0 < pre_[i].d_safe ||
+                  (nominal_ >= 0 && acc_[size_t(nominal_) * no + i].total > 0) ||
+                  acc_[ck * no + i].total > 0);
     for (size_t i = 0; i < no; ++i)
       release |= acc_[ck * no + i].cpa_nom < pre_[i].d_safe;  // the plan no longer clears
     bool all_passed = true;

@@ -683,5 +683,42 @@ TEST(sbmpc_giveway, FasterVesselFromAbaftBeamGetsStarboardTurnWithSpeedReduction
   }
 }
 
+// ---- track continuity: a re-initiated track is the same vessel ----------------------------
+// Head-on vessel 1500 m ahead: the own ship commits to a starboard manoeuvre. Next decision
+// the track is lost (l_i 0.5) and a new id starts 30 m from it: with the successor gate the
+// commitment is held and the new id keeps the head-on role; without it the new id is a new
+// vessel that releases the commitment.
+TEST(sbmpc_stability, SuccessorTrackKeepsCommitmentAndRoleNED) {
+  for (bool rule : {true, false}) {
+    Params p;
+    p.successor_gate_m = rule ? 200.0 : 0.0;
+    Sbmpc mpc(p, vessel());
+    DecisionInput in = own_north();
+    in.obstacles = {obst(1, 1500, 20, 5, 180)};
+    const Decision& d0 = mpc.decide(in);
+    ASSERT_TRUE(d0.active);
+    ASSERT_EQ(diag(d0, 1).situation, Situation::kHeadOn);
+    ASSERT_GT(d0.course_offset_rad, 0.0) << "must start a starboard manoeuvre";
+    const double chi0 = d0.course_offset_rad, u0 = d0.speed_factor;
+    // 5 s later: both vessels moved 25 m towards each other.
+    in.own.north = 25;
+    ObstacleInput lost = obst(1, 1475, 20, 5, 180);
+    lost.loss_factor = 0.5;
+    ObstacleInput fresh = obst(2, 1470, 45, 5.3, 183);
+    fresh.age_s = 20;
+    in.obstacles = {lost, fresh};
+    const Decision& d1 = mpc.decide(in);
+    ASSERT_TRUE(d1.active);
+    if (rule) {
+      EXPECT_EQ(d1.mode, DecisionMode::kCommitted);
+      EXPECT_EQ(d1.course_offset_rad, chi0);
+      EXPECT_EQ(d1.speed_factor, u0);
+      EXPECT_EQ(diag(d1, 2).situation, Situation::kHeadOn);
+    } else {
+      EXPECT_NE(d1.mode, DecisionMode::kCommitted);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace pelorus::sbmpc

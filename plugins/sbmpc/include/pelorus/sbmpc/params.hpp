@@ -88,6 +88,12 @@ struct Params {
   /// change, so without it the first action came inside d_safe, too late for a starboard
   /// turn to clear.
   double give_way_action_tcpa_s = 300.0;
+  /// Track continuity: a track considered for the first time within this distance of one
+  /// that was considered at the last decision and is now lost (l_i < 1) or gone is the
+  /// same vessel under a new id (a radar track re-initiated after a miss). It inherits the
+  /// encounter state of the old id (latched role, Rule 17 point passed, commitment), and
+  /// the pair counts as one vessel for the single-vessel filter. 0 = off.
+  double successor_gate_m = 200.0;
   /// Rule 17(c): while an obstacle on our port side has a stand-on role (crossing from
   /// port, overtaking us) and is inside d_close, port course offsets are not chosen.
   bool stand_on_no_port = true;

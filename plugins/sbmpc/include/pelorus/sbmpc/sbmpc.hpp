@@ -227,6 +227,13 @@ class Sbmpc {
   bool committed_ = false;
   int commit_k_ = -1;
   std::set<uint64_t> commit_ids_, commit_watch_;
+  // Track continuity (Params::successor_gate_m): the obstacles considered at the last
+  // decision, and the ids continued by a successor track at this one.
+  struct Seen {
+    double n, e;
+  };
+  std::map<uint64_t, Seen> seen_;
+  std::set<uint64_t> superseded_;
   // Side of the first course offset of the encounter (+1 starboard, -1 port, 0 none);
   // reset when the planner becomes inactive.
   int side_ = 0;
