@@ -193,6 +193,28 @@ plugins:
         max: 3600
         unit: s
         description: "Rule 17(a)(ii): stand-on ends when CPA < d_safe, range <= stand_on_range_m and time to CPA <= this"
+      - name: stand_on_time_to_dsafe
+        type: bool
+        default: true
+        description: "Rule 17(a)(ii) / action point: time until the range falls below d_safe (false: time to CPA)"
+      - name: give_way_action_tcpa_s
+        type: double
+        default: 300
+        min: 0
+        max: 3600
+        unit: s
+        description: "action point for a head-on / crossing-from-starboard vessel: time limit instead of stand_on_tcpa_s (Rule 16)"
+      - name: successor_gate_m
+        type: double
+        default: 200
+        min: 0
+        max: 10000
+        unit: m
+        description: a new track this close to a lost/gone one continues its encounter (role, commitment, single-vessel filter); 0 = off
+      - name: return_direct
+        type: bool
+        default: true
+        description: after every vessel of a manoeuvre is passed, return to (0, 1) in one step when that is clear and costs nothing
       - name: stand_on_no_port
         type: bool
         default: true
@@ -209,6 +231,10 @@ plugins:
         type: bool
         default: true
         description: course_change_first also for a vessel without a role that makes keeping course costly (to starboard), unless standing on
+      - name: course_change_slow
+        type: bool
+        default: true
+        description: "course_change_first: before a speed-only action, try the readily apparent course change with the speed reduced to >= 0.5"
       - name: switch_margin
         type: double
         default: 0.5

@@ -94,6 +94,9 @@ class SbmpcNode : public Node {
         .param_double("successor_gate_m", d.successor_gate_m, 0, 1e4, "m",
                       "a new track this close to a lost/gone one continues its encounter "
                       "(role, commitment, single-vessel filter); 0 = off")
+        .param_bool("return_direct", d.return_direct,
+                    "after every vessel of a manoeuvre is passed, return to (0, 1) in one "
+                    "step when that is clear and costs nothing")
         .param_bool("stand_on_no_port", d.stand_on_no_port,
                     "Rule 17(c): no port alteration for a stand-on-role vessel on the port side")
         .param_bool("overtaken_doubt_band", d.overtaken_doubt_band,
@@ -192,6 +195,7 @@ class SbmpcNode : public Node {
     p.stand_on_time_to_dsafe = param_bool("stand_on_time_to_dsafe");
     p.give_way_action_tcpa_s = param_double("give_way_action_tcpa_s");
     p.successor_gate_m = param_double("successor_gate_m");
+    p.return_direct = param_bool("return_direct");
     p.stand_on_no_port = param_bool("stand_on_no_port");
     p.overtaken_doubt_band = param_bool("overtaken_doubt_band");
     p.course_change_first = param_bool("course_change_first");

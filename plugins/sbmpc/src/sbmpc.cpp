@@ -1113,6 +1113,20 @@ size_t Sbmpc::choose(const OwnKinematics& own0) {
     committed_ = false;
   }
 
+  // ---- return to the path in one step -------------------------------------------------
+  // Once every vessel the manoeuvre was held for is passed, the effort on course changes
+  // (K_DCHI) made argmin H step back 75 -> 30 -> 15 -> 0 deg over three decisions, three
+  // switches the autopilot cannot even follow; when keeping course and speed is clear of
+  // every obstacle (every branch) and of land and costs nothing for any obstacle, return.
+  if (passed_release && p_.return_direct && nominal_ >= 0 && clear(size_t(nominal_))) {
+    bool costless = true;
+    for (size_t i = 0; i < no; ++i) costless &= acc_[size_t(nominal_) * no + i].total == 0.0;
+    if (costless) {
+      out_.mode = DecisionMode::kCost;
+      return size_t(nominal_);
+    }
+  }
+
   int best = argmin(allowed);
   if (best < 0) best = argmin([](size_t) { return true; });
   if (best < 0) return nominal_ >= 0 ? size_t(nominal_) : 0;

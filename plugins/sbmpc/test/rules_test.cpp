@@ -136,8 +136,10 @@ TEST(sbmpc_rule17, OvertakenClosedLoopKeepsCourseAndSpeedWhileFar) {
   t.course = 0;
   const test::RunResult r = test::run_closed_loop(mpc, {t}, 600);
   ASSERT_GT(r.t_first_manoeuvre, 0.0);
-  // Range at first manoeuvre = 1400 - 3 t; the stand-on point is t_cpa <= 90 s (270 m).
-  EXPECT_LE(1400 - 3 * r.t_first_manoeuvre, 300.0);
+  // Range at first manoeuvre = 1400 - 3 t; the stand-on point is 90 s before the range
+  // falls below d_safe_i (190.2 m), i.e. at 190 + 270 = 460 m (plus one decision step).
+  EXPECT_LE(1400 - 3 * r.t_first_manoeuvre, 480.0);
+  EXPECT_GE(1400 - 3 * r.t_first_manoeuvre, 400.0) << "acted before the Rule 17 point";
   EXPECT_GE(r.min_dist, Params{}.d_safe_m / 2);
 }
 
@@ -625,7 +627,9 @@ TEST(sbmpc_rule17, StandOnEndsByTimeToDsafeNED) {
       ASSERT_EQ(diag(d, 1).situation, Situation::kCrossingFromPort);
       const bool standing = !rule || x > 585;
       EXPECT_EQ(diag(d, 1).stand_on, standing) << x << " rule " << rule;
-      if (!standing) EXPECT_GE(d.course_offset_rad, 0.0) << "17(c)";
+      if (!standing) {
+        EXPECT_GE(d.course_offset_rad, 0.0) << "17(c)";
+      }
     }
   }
 }
@@ -654,23 +658,23 @@ TEST(sbmpc_rule17, SlowOvertakerEndsStandOnBeforeItIsInsideDsafeNED) {
 }
 
 // ---- give-way: course change with reduced speed before speed only -------------------------
-// A faster vessel (8 m/s) 1500 m away, 5 deg abaft our starboard beam, converging 46.5 deg
-// (fine angle, doubt band: crossing from starboard), on a collision course. No full-speed
-// course change clears it; argmin H halves the speed. The rule takes a starboard course
-// change of >= 30 deg with the speed reduced instead.
+// The generated dev case cr_gw_097 at its first decision inside d_init, rotated to an own
+// course of north (own ship 5.78 m/s): a faster vessel (9.72 m/s) 1846 m away just abaft
+// the starboard beam (90.7 deg), converging 53.7 deg, straight-line CPA ~560 m (no role) but
+// keep-course costly through its branches. No full-speed course change clears it; argmin H
+// halves the speed. The rule takes a starboard course change of >= 30 deg with the speed
+// reduced instead.
 TEST(sbmpc_giveway, FasterVesselFromAbaftBeamGetsStarboardTurnWithSpeedReductionNED) {
-  const double T = 257.4, n0 = -130, e0 = 1494;
-  const double vn = (5 * T - n0) / T, ve = -e0 / T;
-  const double course = std::atan2(ve, vn) / kDeg, speed = std::hypot(vn, ve);
+  const double n0 = 1846 * std::cos(90.7 * kDeg), e0 = 1846 * std::sin(90.7 * kDeg);
+  const double course = 306.3, speed = 9.72;
   for (bool rule : {true, false}) {
     Params p;
     p.course_change_slow = rule;
     Sbmpc mpc(p, vessel());
-    DecisionInput in = own_north();
+    DecisionInput in = own_north(5.78);
     in.obstacles = {obst(1, n0, e0, speed, course)};
     const Decision& d = mpc.decide(in);
     ASSERT_TRUE(d.active);
-    ASSERT_EQ(diag(d, 1).situation, Situation::kCrossingFromStarboard);
     std::printf("rule %d: chi %.0f u %.2f mode %s\n", rule, d.course_offset_rad / kDeg,
                 d.speed_factor, to_string(d.mode));
     if (rule) {
@@ -716,6 +720,32 @@ TEST(sbmpc_stability, SuccessorTrackKeepsCommitmentAndRoleNED) {
       EXPECT_EQ(diag(d1, 2).situation, Situation::kHeadOn);
     } else {
       EXPECT_NE(d1.mode, DecisionMode::kCommitted);
+    }
+  }
+}
+
+// ---- return to the path in one step once passed -------------------------------------------
+// Head-on vessel: the own ship commits to a starboard manoeuvre; next decision the vessel is
+// 400 m astern and opening (passed). With return_direct the command is (0, 1) at once;
+// without it the course-change effort makes argmin H return in steps (an offset between).
+TEST(sbmpc_stability, ReturnsToPathInOneStepOncePassedNED) {
+  for (bool rule : {true, false}) {
+    Params p;
+    p.return_direct = rule;
+    Sbmpc mpc(p, vessel());
+    DecisionInput in = own_north();
+    in.obstacles = {obst(1, 1500, 20, 5, 180)};
+    const Decision& d0 = mpc.decide(in);
+    ASSERT_TRUE(d0.active);
+    ASSERT_GT(d0.course_offset_rad, 0.0);
+    in.obstacles = {obst(1, -400, 150, 5, 180)};
+    const Decision& d1 = mpc.decide(in);
+    ASSERT_TRUE(d1.active);
+    if (rule) {
+      EXPECT_EQ(d1.course_offset_rad, 0.0);
+      EXPECT_EQ(d1.speed_factor, 1.0);
+    } else {
+      EXPECT_GT(d1.course_offset_rad, 0.0) << "the stepwise return the rule replaces";
     }
   }
 }

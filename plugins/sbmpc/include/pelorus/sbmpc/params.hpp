@@ -94,6 +94,11 @@ struct Params {
   /// encounter state of the old id (latched role, Rule 17 point passed, commitment), and
   /// the pair counts as one vessel for the single-vessel filter. 0 = off.
   double successor_gate_m = 200.0;
+  /// After a commitment is released because every vessel it was held for is passed, return
+  /// to (0, 1) at once when that is clear of every obstacle (every branch) and of land and
+  /// costs nothing for any obstacle (instead of the stepwise return the course-change effort
+  /// gives).
+  bool return_direct = true;
   /// Rule 17(c): while an obstacle on our port side has a stand-on role (crossing from
   /// port, overtaking us) and is inside d_close, port course offsets are not chosen.
   bool stand_on_no_port = true;
