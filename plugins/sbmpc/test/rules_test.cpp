@@ -659,11 +659,11 @@ TEST(sbmpc_rule17, SlowOvertakerEndsStandOnBeforeItIsInsideDsafeNED) {
 
 // ---- give-way: course change with reduced speed before speed only -------------------------
 // The generated dev case cr_gw_097 at its first decision inside d_init, rotated to an own
-// course of north (own ship 5.78 m/s): a faster vessel (9.72 m/s) 1846 m away just abaft
-// the starboard beam (90.7 deg), converging 53.7 deg, straight-line CPA ~560 m (no role) but
-// keep-course costly through its branches. No full-speed course change clears it; argmin H
-// halves the speed. The rule takes a starboard course change of >= 30 deg with the speed
-// reduced instead.
+// course of north (own ship 5.78 m/s on an LOS path, as scenario runs predict): a faster vessel
+// (9.72 m/s) 1846 m away just abaft the starboard beam (90.7 deg), converging 53.7 deg,
+// straight-line CPA ~560 m (no role) but keep-course costly through its branches. No full-speed
+// course change clears it; argmin H halves the speed. The rule takes a starboard course change of
+// >= 30 deg with the speed reduced instead.
 TEST(sbmpc_giveway, FasterVesselFromAbaftBeamGetsStarboardTurnWithSpeedReductionNED) {
   const double n0 = 1846 * std::cos(90.7 * kDeg), e0 = 1846 * std::sin(90.7 * kDeg);
   const double course = 306.3, speed = 9.72;
@@ -672,6 +672,8 @@ TEST(sbmpc_giveway, FasterVesselFromAbaftBeamGetsStarboardTurnWithSpeedReduction
     p.course_change_slow = rule;
     Sbmpc mpc(p, vessel());
     DecisionInput in = own_north(5.78);
+    const marine::LosGuidance path({{0, 0, 5.78}, {6000, 0, 5.78}}, marine::LosParams{});
+    in.los = &path;
     in.obstacles = {obst(1, n0, e0, speed, course)};
     const Decision& d = mpc.decide(in);
     ASSERT_TRUE(d.active);
