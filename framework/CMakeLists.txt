@@ -14,14 +14,29 @@ target_compile_features(pelorus_sdk INTERFACE cxx_std_17)
 # Every plugin target adds itself here so tests can depend on "all plugins".
 add_custom_target(pelorus_all_plugins)
 
+# The recording reader of the SDK (pelorus/sdk/recording.hpp): the host's MCAP reader and
+# message serialisation in a small static library, so that plugins and tools read
+# recordings with the very code that wrote them. Linked into plugins (position independent)
+# with hidden symbols, so that a plugin's copy never binds to the host's or another's.
+set(PELORUS_RECORDING_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/mcap.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/src/schema.cpp ${CMAKE_CURRENT_SOURCE_DIR}/src/recording_reader.cpp)
+add_library(pelorus_recording STATIC ${PELORUS_RECORDING_SOURCES})
+add_library(pelorus::recording ALIAS pelorus_recording)
+target_include_directories(pelorus_recording PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(pelorus_recording PUBLIC pelorus_sdk PRIVATE PkgConfig::ZSTD PkgConfig::LZ4)
+target_compile_options(pelorus_recording PRIVATE ${PELORUS_WARNINGS})
+set_target_properties(pelorus_recording PROPERTIES POSITION_INDEPENDENT_CODE ON
+  CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON EXPORT_NAME recording)
+
 file(GLOB PELORUS_HOST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+list(REMOVE_ITEM PELORUS_HOST_SOURCES ${PELORUS_RECORDING_SOURCES})
 add_library(pelorus_host STATIC ${PELORUS_HOST_SOURCES})
 add_library(pelorus::host ALIAS pelorus_host)
 target_include_directories(pelorus_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                                ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_compile_definitions(pelorus_host PUBLIC BOOST_DLL_USE_STD_FS
   PELORUS_VERSION="${PROJECT_VERSION}")
-target_link_libraries(pelorus_host PUBLIC pelorus_sdk yaml-cpp spdlog::spdlog fmt::fmt Boost::boost
+target_link_libraries(pelorus_host PUBLIC pelorus_sdk pelorus_recording yaml-cpp spdlog::spdlog fmt::fmt Boost::boost
                                           ${CMAKE_DL_LIBS} Threads::Threads)
 target_link_libraries(pelorus_host PRIVATE PkgConfig::ZSTD PkgConfig::LZ4 nlohmann_json::nlohmann_json)
 target_compile_options(pelorus_host PRIVATE ${PELORUS_WARNINGS})
@@ -41,7 +56,8 @@ include(CMakePackageConfigHelpers)
 install(DIRECTORY include/pelorus/abi include/pelorus/sdk DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/pelorus)
 set_target_properties(pelorus_abi PROPERTIES EXPORT_NAME abi)
 set_target_properties(pelorus_sdk PROPERTIES EXPORT_NAME sdk)
-install(TARGETS pelorus_abi pelorus_sdk EXPORT PelorusTargets)
+install(TARGETS pelorus_abi pelorus_sdk pelorus_recording EXPORT PelorusTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS pelorus RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(EXPORT PelorusTargets NAMESPACE pelorus:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/Pelorus)
 configure_package_config_file(cmake/PelorusConfig.cmake.in
@@ -57,7 +73,8 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/PelorusConfig.cmake
 # ---- fuzzing (clang + libFuzzer; off by default; see scripts/fuzz.sh) -------------------------
 if(PELORUS_FUZZ)
   foreach(t graph mcap)
-    add_executable(host_fuzz_${t} fuzz/fuzz_${t}.cpp ${PELORUS_HOST_SOURCES})
+    add_executable(host_fuzz_${t} fuzz/fuzz_${t}.cpp ${PELORUS_HOST_SOURCES}
+                   ${PELORUS_RECORDING_SOURCES})
     target_include_directories(host_fuzz_${t} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include
                                                       ${CMAKE_CURRENT_SOURCE_DIR}/src)
     target_compile_definitions(host_fuzz_${t} PRIVATE PELORUS_VERSION="${PROJECT_VERSION}"

@@ -15,6 +15,7 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <set>
 #include <sstream>
@@ -354,32 +355,9 @@ int cmd_run(int argc, char** argv, bool validate_only) {
   return run_graph(graph, opt);
 }
 
+// A JSON string literal; bytes that are not UTF-8 become U+FFFD so that a line stays JSON.
 std::string json_str(const std::string& s) {
-  std::string o = "\"";
-  for (char ch : s) {
-    switch (ch) {
-      case '"':
-        o += "\\\"";
-        break;
-      case '\\':
-        o += "\\\\";
-        break;
-      case '\n':
-        o += "\\n";
-        break;
-      case '\t':
-        o += "\\t";
-        break;
-      default:
-        if (static_cast<unsigned char>(ch) < 0x20) {
-          char b[8];
-          std::snprintf(b, sizeof b, "\\u%04x", ch);
-          o += b;
-        } else
-          o += ch;
-    }
-  }
-  return o + "\"";
+  return nlohmann::json(s).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
 }
 
 int cmd_plugins(int argc, char** argv) {
@@ -580,237 +558,298 @@ int export_views(const std::string& file, const std::string& to, const std::stri
   return export_foxglove(file, out, recover, o, c);
 }
 
-int cmd_export(int argc, char** argv) {
+struct ExportArgs {
   std::string file, topic, format = "csv", out_path, to, to_path, origin, compression = "zstd";
   bool list = false, recover = false;
+};
+
+void print_export_usage() {
+  std::cout << "usage: pelorus export RECORDING (--list | --topic /node/port [--format "
+               "csv|jsonl] [--out FILE]) [--recover]\n"
+               "  --list     topics and message counts; on an unfinished or damaged "
+               "recording\n"
+               "             also what is missing\n"
+               "  --recover  export what is readable from an unfinished or damaged "
+               "recording\n"
+               "       pelorus export RECORDING --to foxglove OUT.mcap [--origin LAT,LON] "
+               "[--compression none|lz4|zstd] [--recover]\n"
+               "  --to foxglove  Foxglove views (3D scene, map fixes, radar, log, decisions) "
+               "as JSON\n"
+               "             channels with Foxglove schemas; --origin: WGS-84 degrees of the "
+               "graph\n"
+               "             origin where the navigation has no latitude/longitude\n";
+}
+
+// Fills `a`; returns -1 to go on, else the exit code (0 after --help).
+int parse_export_args(int argc, char** argv, ExportArgs& a) {
   for (int i = 0; i < argc; ++i) {
-    std::string a = argv[i];
-    if (a == "--to") {  // --to foxglove OUT.mcap
-      if (!take(i, argc, argv, to) || !take(i, argc, argv, to_path)) return kExitUsage;
-    } else if (a == "--origin") {
-      if (!take(i, argc, argv, origin)) return kExitUsage;
-    } else if (a == "--compression") {
-      if (!take(i, argc, argv, compression)) return kExitUsage;
-    } else if (a == "--topic") {
-      if (!take(i, argc, argv, topic)) return kExitUsage;
-    } else if (a == "--format") {
-      if (!take(i, argc, argv, format)) return kExitUsage;
-    } else if (a == "--out") {
-      if (!take(i, argc, argv, out_path)) return kExitUsage;
-    } else if (a == "--list")
-      list = true;
-    else if (a == "--recover")
-      recover = true;
-    else if (a == "--help" || a == "-h") {
-      std::cout << "usage: pelorus export RECORDING (--list | --topic /node/port [--format "
-                   "csv|jsonl] [--out FILE]) [--recover]\n"
-                   "  --list     topics and message counts; on an unfinished or damaged "
-                   "recording\n"
-                   "             also what is missing\n"
-                   "  --recover  export what is readable from an unfinished or damaged "
-                   "recording\n"
-                   "       pelorus export RECORDING --to foxglove OUT.mcap [--origin LAT,LON] "
-                   "[--compression none|lz4|zstd] [--recover]\n"
-                   "  --to foxglove  Foxglove views (3D scene, map fixes, radar, log, decisions) "
-                   "as JSON\n"
-                   "             channels with Foxglove schemas; --origin: WGS-84 degrees of the "
-                   "graph\n"
-                   "             origin where the navigation has no latitude/longitude\n";
+    std::string arg = argv[i];
+    if (arg == "--to") {  // --to foxglove OUT.mcap
+      if (!take(i, argc, argv, a.to) || !take(i, argc, argv, a.to_path)) return kExitUsage;
+    } else if (arg == "--origin") {
+      if (!take(i, argc, argv, a.origin)) return kExitUsage;
+    } else if (arg == "--compression") {
+      if (!take(i, argc, argv, a.compression)) return kExitUsage;
+    } else if (arg == "--topic") {
+      if (!take(i, argc, argv, a.topic)) return kExitUsage;
+    } else if (arg == "--format") {
+      if (!take(i, argc, argv, a.format)) return kExitUsage;
+    } else if (arg == "--out") {
+      if (!take(i, argc, argv, a.out_path)) return kExitUsage;
+    } else if (arg == "--list")
+      a.list = true;
+    else if (arg == "--recover")
+      a.recover = true;
+    else if (arg == "--help" || arg == "-h") {
+      print_export_usage();
       return 0;
-    } else if (file.empty())
-      file = a;
+    } else if (a.file.empty())
+      a.file = arg;
     else {
-      std::cerr << "error: unexpected argument '" << a << "'\n";
+      std::cerr << "error: unexpected argument '" << arg << "'\n";
       return kExitUsage;
     }
   }
-  if (!to.empty()) return export_views(file, to, to_path, origin, compression, recover);
-  if (file.empty() || (!list && topic.empty()) || (format != "csv" && format != "jsonl")) {
+  return -1;
+}
+
+// Writes the messages of one topic as CSV or JSON lines; what it cannot decode is
+// counted by reason (reported once, on stderr).
+class TopicExporter {
+ public:
+  TopicExporter(const McapReader& r, const ExportArgs& a, std::ostream& out)
+      : r_(r), a_(a), out_(out) {}
+
+  void message(const McapMessage& m) {
+    auto chit = r_.channels().find(m.channel);
+    if (chit == r_.channels().end()) {
+      skipped_["message names channel " + std::to_string(m.channel) +
+               ", which no Channel record defines"]++;
+      return;
+    }
+    const auto& ch = chit->second;
+    if (ch.topic != a_.topic) return;
+    found_ = true;
+    if (ch.encoding == "json") {  // host events such as /_pelorus/links: already JSON
+      out_ << std::string(reinterpret_cast<const char*>(m.data), m.size) << "\n";
+      return;
+    }
+    const Schema* s = schema_of(ch);
+    if (!s) return;
+    MessageBuffer buf;
+    std::string e;
+    if (!deserialise(*s, m.data, m.size, buf, &e)) {
+      if (skipped_["malformed messages"]++ < 5)
+        spdlog::warn("message {} at {} ns skipped: {}", m.sequence, m.log_time, e);
+      return;
+    }
+    const auto* base = static_cast<const uint8_t*>(buf.view());
+    if (a_.format == "jsonl")
+      jsonl(*s, m, base);
+    else
+      csv(*s, m, base);
+  }
+
+  bool found() const { return found_; }
+  void report_skipped() const {
+    for (const auto& [why, k] : skipped_)
+      std::cerr << "warning: " << k << " skipped: " << why << "\n";
+  }
+
+ private:
+  // The layout of a channel's messages: the host's, or for a type no plugin told
+  // this host about, the one the recording stores. nullptr (counted) if neither.
+  const Schema* schema_of(const McapChannel& ch) {
+    auto scit = r_.schemas().find(ch.schema_id);
+    if (scit == r_.schemas().end()) {
+      skipped_["channel " + ch.topic + " names schema " + std::to_string(ch.schema_id) +
+               ", which no Schema record defines"]++;
+      return nullptr;
+    }
+    std::string sname = scit->second.name;
+    sname = sname.substr(0, sname.rfind('/'));
+    if (const Schema* s = find_schema(sname)) return s;
+    auto [it, fresh] = recorded_.try_emplace(ch.schema_id);
+    std::string why;
+    if (fresh && (!parse_schema_description(scit->second.data, it->second, &why) ||
+                  it->second.name != sname)) {
+      std::cerr << "warning: schema '" << scit->second.name << "' of " << ch.topic
+                << ": its stored layout is unreadable: "
+                << (why.empty() ? "it names another schema" : why) << "\n";
+      it->second.name.clear();
+    }
+    if (it->second.name.empty()) {
+      skipped_["schema '" + scit->second.name + "' is unknown to this host"]++;
+      return nullptr;
+    }
+    return &it->second;
+  }
+
+  void jsonl(const Schema& s, const McapMessage& m, const uint8_t* base) {
+    out_ << "{\"log_time_ns\": " << m.log_time;
+    for (const auto& f : s.fields) out_ << ", \"" << f.name << "\": " << field_value(f, base, true);
+    for (const auto& sp : s.spans) {
+      pel_span_t span;
+      std::memcpy(&span, base + sp.offset, sizeof span);
+      if (sp.item_fields.empty()) {
+        out_ << ", \"" << sp.name << "_count\": " << span.count;
+        continue;
+      }
+      out_ << ", \"" << sp.name << "\": [";
+      for (uint32_t i = 0; i < span.count; ++i) {
+        const auto* item = static_cast<const uint8_t*>(span.data) + size_t(i) * span.stride;
+        out_ << (i ? ", " : "") << "{";
+        for (size_t k = 0; k < sp.item_fields.size(); ++k)
+          out_ << (k ? ", " : "") << "\"" << sp.item_fields[k].name
+               << "\": " << field_value(sp.item_fields[k], item, true);
+        out_ << "}";
+      }
+      out_ << "]";
+    }
+    out_ << "}\n";
+  }
+
+  // One row per message, or per item of the first span that has fields.
+  void csv(const Schema& s, const McapMessage& m, const uint8_t* base) {
+    const SpanInfo* sp = nullptr;
+    for (const auto& x : s.spans)
+      if (!x.item_fields.empty()) {
+        sp = &x;
+        break;
+      }
+    if (!header_done_) {
+      out_ << "log_time_ns";
+      for (const auto& f : s.fields) out_ << "," << f.name;
+      if (sp)
+        for (const auto& f : sp->item_fields) out_ << "," << sp->name << "." << f.name;
+      out_ << "\n";
+      header_done_ = true;
+    }
+    std::string prefix = std::to_string(m.log_time);
+    for (const auto& f : s.fields) prefix += "," + field_value(f, base, false);
+    if (!sp) {
+      out_ << prefix << "\n";
+      return;
+    }
+    pel_span_t span;
+    std::memcpy(&span, base + sp->offset, sizeof span);
+    for (uint32_t i = 0; i < span.count; ++i) {
+      const auto* item = static_cast<const uint8_t*>(span.data) + size_t(i) * span.stride;
+      out_ << prefix;
+      for (const auto& f : sp->item_fields) out_ << "," << field_value(f, item, false);
+      out_ << "\n";
+    }
+  }
+
+  const McapReader& r_;
+  const ExportArgs& a_;
+  std::ostream& out_;
+  std::map<std::string, size_t> skipped_;  // reason -> count
+  std::map<uint16_t, Schema> recorded_;    // schema id -> layout read from the recording
+  bool header_done_ = false;
+  bool found_ = false;
+};
+
+// `export --list`: topics, counts and what the pass found about the file's integrity.
+int print_export_list(const McapReader& r, const std::map<uint16_t, size_t>& counts) {
+  const McapIntegrity& integrity = r.integrity();
+  for (const auto& [id, ch] : r.channels()) {
+    std::string sname = r.schemas().count(ch.schema_id) ? r.schemas().at(ch.schema_id).name : "?";
+    auto n = counts.find(id);
+    std::cout << ch.topic << "  " << sname << "  " << (n == counts.end() ? 0 : n->second)
+              << " messages\n";
+  }
+  if (integrity.orphan_messages)
+    std::cout << "(" << integrity.orphan_messages
+              << " messages name a channel that no Channel record defines)\n";
+  if (!integrity.missing.empty())
+    std::cout << "incomplete: " << integrity.missing << "; the counts above are the messages "
+              << "before byte " << integrity.end_of_data << "\n";
+  else if (!integrity.crc_checked)
+    std::cout << "complete (no data CRC recorded: written by an older host)\n";
+  else
+    std::cout << "complete, data CRC verified"
+              << (integrity.summary_checked ? ", summary CRC verified" : "") << "\n";
+  if (integrity.chunks)
+    std::cout << integrity.chunks << " chunks (" << integrity.compression << ")\n";
+  std::cout.flush();
+  if (!std::cout) {
+    std::cerr << "error: writing the list failed: " << std::strerror(errno ? errno : EIO) << "\n";
+    return kExitRuntime;
+  }
+  return kExitOk;
+}
+
+// Opens the recording and checks it before anything is written: a CRC mismatch
+// shows only at the end of the data. Returns -1 to go on, else the exit code.
+int open_for_export(const ExportArgs& a, McapReader& r) {
+  std::string err;
+  if (!r.open(a.file, &err)) {
+    std::cerr << "error: " << err << "\n";
+    return kExitRuntime;
+  }
+  r.set_recover(a.recover || a.list);
+  if (!r.verify(&err)) {
+    std::cerr << "error: " << a.file << ": " << err << "\n";
+    return kExitRuntime;
+  }
+  if (!r.integrity().missing.empty() && !a.list)
+    std::cerr << "warning: " << a.file << ": " << r.integrity().missing << "; exporting the "
+              << "messages before byte " << r.integrity().end_of_data << "\n";
+  return -1;
+}
+
+int cmd_export(int argc, char** argv) {
+  ExportArgs a;
+  if (int rc = parse_export_args(argc, argv, a); rc >= 0) return rc;
+  if (!a.to.empty())
+    return export_views(a.file, a.to, a.to_path, a.origin, a.compression, a.recover);
+  if (a.file.empty() || (!a.list && a.topic.empty()) ||
+      (a.format != "csv" && a.format != "jsonl")) {
     std::cerr << "error: usage: pelorus export RECORDING --topic NAME [--format csv|jsonl]\n";
     return kExitUsage;
   }
   // Warnings go to stderr: stdout carries the CSV/JSONL.
   setup_logging("warn");
   McapReader r;
-  std::string err;
-  if (!r.open(file, &err)) {
-    std::cerr << "error: " << err << "\n";
-    return kExitRuntime;
-  }
-  // Verify before writing anything: a CRC mismatch shows only at the end of the data.
-  r.set_recover(recover || list);
-  if (!r.verify(&err)) {
-    std::cerr << "error: " << file << ": " << err << "\n";
-    return kExitRuntime;
-  }
-  const McapIntegrity integrity = r.integrity();
-  if (!integrity.missing.empty() && !list)
-    std::cerr << "warning: " << file << ": " << integrity.missing << "; exporting the "
-              << "messages before byte " << integrity.end_of_data << "\n";
+  if (int rc = open_for_export(a, r); rc >= 0) return rc;
   std::ofstream fout;
-  if (!out_path.empty()) {
+  if (!a.out_path.empty()) {
     errno = 0;
-    fout.open(out_path, std::ios::binary | std::ios::trunc);
+    fout.open(a.out_path, std::ios::binary | std::ios::trunc);
     if (!fout) {
-      std::cerr << "error: cannot open '" << out_path
+      std::cerr << "error: cannot open '" << a.out_path
                 << "' for writing: " << std::strerror(errno ? errno : ENOENT) << "\n";
       return kExitRuntime;
     }
   }
-  std::ostream& out = out_path.empty() ? std::cout : fout;
-  std::map<std::string, size_t> skipped;  // reason -> count (reported once, on stderr)
-  bool header_done = false;
-  bool found = false;
+  std::ostream& out = a.out_path.empty() ? std::cout : fout;
   std::map<uint16_t, size_t> counts;
-  std::map<uint16_t, Schema> recorded;  // schema id -> layout read from the recording
-  bool ok = r.for_each(
+  TopicExporter exporter(r, a, out);
+  std::string err;
+  const bool ok = r.for_each(
       [&](const McapMessage& m) {
         counts[m.channel]++;
-        if (list) return;
-        auto chit = r.channels().find(m.channel);
-        if (chit == r.channels().end()) {
-          skipped["message names channel " + std::to_string(m.channel) +
-                  ", which no Channel record defines"]++;
-          return;
-        }
-        const auto& ch = chit->second;
-        if (ch.topic != topic) return;
-        found = true;
-        if (ch.encoding == "json") {  // host events such as /_pelorus/links: already JSON
-          out << std::string(reinterpret_cast<const char*>(m.data), m.size) << "\n";
-          return;
-        }
-        auto scit = r.schemas().find(ch.schema_id);
-        if (scit == r.schemas().end()) {
-          skipped["channel " + ch.topic + " names schema " + std::to_string(ch.schema_id) +
-                  ", which no Schema record defines"]++;
-          return;
-        }
-        std::string sname = scit->second.name;
-        sname = sname.substr(0, sname.rfind('/'));
-        // A type no plugin told this host about is read from the layout the recording stores.
-        const Schema* s = find_schema(sname);
-        if (!s) {
-          auto [it, fresh] = recorded.try_emplace(ch.schema_id);
-          std::string why;
-          if (fresh && (!parse_schema_description(scit->second.data, it->second, &why) ||
-                        it->second.name != sname)) {
-            std::cerr << "warning: schema '" << scit->second.name << "' of " << ch.topic
-                      << ": its stored layout is unreadable: "
-                      << (why.empty() ? "it names another schema" : why) << "\n";
-            it->second.name.clear();
-          }
-          if (it->second.name.empty()) {
-            skipped["schema '" + scit->second.name + "' is unknown to this host"]++;
-            return;
-          }
-          s = &it->second;
-        }
-        MessageBuffer buf;
-        std::string e;
-        if (!deserialise(*s, m.data, m.size, buf, &e)) {
-          if (skipped["malformed messages"]++ < 5)
-            spdlog::warn("message {} at {} ns skipped: {}", m.sequence, m.log_time, e);
-          return;
-        }
-        const auto* base = static_cast<const uint8_t*>(buf.view());
-        if (format == "jsonl") {
-          out << "{\"log_time_ns\": " << m.log_time;
-          for (const auto& f : s->fields)
-            out << ", \"" << f.name << "\": " << field_value(f, base, true);
-          for (const auto& sp : s->spans) {
-            pel_span_t span;
-            std::memcpy(&span, base + sp.offset, sizeof span);
-            if (sp.item_fields.empty()) {
-              out << ", \"" << sp.name << "_count\": " << span.count;
-              continue;
-            }
-            out << ", \"" << sp.name << "\": [";
-            for (uint32_t i = 0; i < span.count; ++i) {
-              const auto* item = static_cast<const uint8_t*>(span.data) + size_t(i) * span.stride;
-              out << (i ? ", " : "") << "{";
-              for (size_t k = 0; k < sp.item_fields.size(); ++k)
-                out << (k ? ", " : "") << "\"" << sp.item_fields[k].name
-                    << "\": " << field_value(sp.item_fields[k], item, true);
-              out << "}";
-            }
-            out << "]";
-          }
-          out << "}\n";
-          return;
-        }
-        // CSV: one row per message, or per item of the first span that has fields.
-        const SpanInfo* sp = nullptr;
-        for (const auto& x : s->spans)
-          if (!x.item_fields.empty()) {
-            sp = &x;
-            break;
-          }
-        if (!header_done) {
-          out << "log_time_ns";
-          for (const auto& f : s->fields) out << "," << f.name;
-          if (sp)
-            for (const auto& f : sp->item_fields) out << "," << sp->name << "." << f.name;
-          out << "\n";
-          header_done = true;
-        }
-        std::string prefix = std::to_string(m.log_time);
-        for (const auto& f : s->fields) prefix += "," + field_value(f, base, false);
-        if (!sp) {
-          out << prefix << "\n";
-          return;
-        }
-        pel_span_t span;
-        std::memcpy(&span, base + sp->offset, sizeof span);
-        for (uint32_t i = 0; i < span.count; ++i) {
-          const auto* item = static_cast<const uint8_t*>(span.data) + size_t(i) * span.stride;
-          out << prefix;
-          for (const auto& f : sp->item_fields) out << "," << field_value(f, item, false);
-          out << "\n";
-        }
+        if (!a.list) exporter.message(m);
       },
       &err);
   if (!ok) {
-    std::cerr << "error: " << file << ": " << err << "\n";
+    std::cerr << "error: " << a.file << ": " << err << "\n";
     return kExitRuntime;
   }
-  for (const auto& [why, k] : skipped) std::cerr << "warning: " << k << " skipped: " << why << "\n";
-  if (list) {
-    for (const auto& [id, ch] : r.channels()) {
-      std::string sname = r.schemas().count(ch.schema_id) ? r.schemas().at(ch.schema_id).name : "?";
-      std::cout << ch.topic << "  " << sname << "  " << counts[id] << " messages\n";
-    }
-    if (integrity.orphan_messages)
-      std::cout << "(" << integrity.orphan_messages
-                << " messages name a channel that no Channel record defines)\n";
-    if (!integrity.missing.empty())
-      std::cout << "incomplete: " << integrity.missing << "; the counts above are the messages "
-                << "before byte " << integrity.end_of_data << "\n";
-    else if (!integrity.crc_checked)
-      std::cout << "complete (no data CRC recorded: written by an older host)\n";
-    else
-      std::cout << "complete, data CRC verified"
-                << (integrity.summary_checked ? ", summary CRC verified" : "") << "\n";
-    if (integrity.chunks)
-      std::cout << integrity.chunks << " chunks (" << integrity.compression << ")\n";
-    std::cout.flush();
-    if (!std::cout) {
-      std::cerr << "error: writing the list failed: " << std::strerror(errno ? errno : EIO) << "\n";
-      return kExitRuntime;
-    }
-    return kExitOk;
-  }
+  exporter.report_skipped();
+  if (a.list) return print_export_list(r, counts);
   // Nothing is lost silently: a full disk or a closed pipe fails the export.
   errno = 0;
   out.flush();
   if (fout.is_open()) fout.close();
   if (!out) {  // a failed close sets the file stream's failbit too
-    std::cerr << "error: writing " << (out_path.empty() ? std::string("stdout") : out_path)
+    std::cerr << "error: writing " << (a.out_path.empty() ? std::string("stdout") : a.out_path)
               << " failed: " << std::strerror(errno ? errno : EIO) << "\n";
     return kExitRuntime;
   }
-  if (!found) {
-    std::cerr << "error: no topic '" << topic << "' in " << file << " (see --list)\n";
+  if (!exporter.found()) {
+    std::cerr << "error: no topic '" << a.topic << "' in " << a.file << " (see --list)\n";
     return kExitUsage;
   }
   return kExitOk;

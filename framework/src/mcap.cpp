@@ -525,257 +525,324 @@ bool McapReader::open_memory(std::vector<uint8_t> bytes, std::string* error) {
   return true;
 }
 
+// One pass of for_each: the cursor over the file, what has been seen so far and
+// how damage is reported. Each record kind is read by a part of its own.
+struct McapReader::Pass {
+  McapReader& r;
+  const std::function<void(const McapMessage&)>& fn;
+  std::string* error;
+  Cursor c;
+  bool data_end = false;
+  bool data_crc_done = false;  // checked from the Footer before the pass
+  uint64_t record_at = 0;      // file byte of the record being read
+  static constexpr const char* kUnfinished =
+      " (no DataEnd/Footer: the recording did not finish; `pelorus export --list` shows what "
+      "is readable, `--recover` exports it)";
+
+  Pass(McapReader& reader, const std::function<void(const McapMessage&)>& f, std::string* e)
+      : r(reader),
+        fn(f),
+        error(e),
+        c{reader.bytes_.data() + 8, reader.bytes_.data() + reader.bytes_.size()} {}
+
+  const uint8_t* base() const { return r.bytes_.data(); }
+
+  // Damage at the record being read: fatal unless recovering, when it ends the
+  // pass and says what is missing.
+  bool damaged(const std::string& what) {
+    c.p = base() + record_at;
+    r.integrity_.end_of_data = record_at;
+    if (r.recover_) {
+      r.integrity_.missing = what;
+      return true;
+    }
+    if (error) *error = what;
+    return false;
+  }
+
+  static std::string crc_text(uint32_t stored, uint32_t computed) {
+    char b[96];
+    std::snprintf(b, sizeof b, " (stored %08x, computed %08x)", stored, computed);
+    return b;
+  }
+
+  // A complete file names its DataEnd from the Footer: check the data section CRC
+  // before anything is delivered or decompressed, so that damage anywhere is reported
+  // as such (recovery reads on up to the damage instead). False on a mismatch.
+  bool check_data_crc_first() {
+    const auto& bytes = r.bytes_;
+    if (r.recover_ || bytes.size() < 8 + 13 + 29 + 8 ||
+        std::memcmp(bytes.data() + bytes.size() - 8, kMagic, 8) != 0)
+      return true;
+    const size_t foot = bytes.size() - 8 - 29;
+    Cursor f{bytes.data() + foot, bytes.data() + bytes.size() - 8};
+    const uint64_t op = f.get(1), len = f.get(8), summary_start = f.get(8);
+    const bool plausible = summary_start == 0 || (summary_start >= 8 + 13 && summary_start <= foot);
+    const uint64_t de = !plausible ? 0 : summary_start ? summary_start - 13 : foot - 13;
+    if (!f.ok || !plausible || op != OP_FOOTER || len != 20 || de < 8 || de + 13 > foot ||
+        bytes[de] != OP_DATA_END)
+      return true;
+    Cursor d{bytes.data() + de + 1, bytes.data() + de + 13};
+    const uint64_t dlen = d.get(8);
+    const uint32_t stored = uint32_t(d.get(4));
+    if (!d.ok || dlen != 4 || stored == 0) return true;
+    const uint32_t computed = crc32_update(0, bytes.data(), size_t(de));
+    if (computed != stored) {
+      r.integrity_.end_of_data = de;
+      if (error)
+        *error = "data section CRC mismatch" + crc_text(stored, computed) +
+                 ": the file is damaged somewhere before byte " + std::to_string(de);
+      return false;
+    }
+    data_crc_done = true;
+    return true;
+  }
+
+  // Records that may appear both in the data section and inside a chunk. `chunk_at`
+  // is the offset of the record in its chunk's records (UINT64_MAX outside a chunk).
+  void content(uint8_t op, Cursor& rc, uint64_t chunk_at) {
+    switch (op) {
+      case OP_SCHEMA: {
+        McapSchemaRec s;
+        s.id = uint16_t(rc.get(2));
+        s.name = rc.str();
+        s.encoding = rc.str();
+        s.data = rc.str();
+        if (rc.ok) r.schemas_[s.id] = s;
+        break;
+      }
+      case OP_CHANNEL: {
+        McapChannel ch;
+        ch.id = uint16_t(rc.get(2));
+        ch.schema_id = uint16_t(rc.get(2));
+        ch.topic = rc.str();
+        ch.encoding = rc.str();
+        ch.metadata = rc.map();
+        if (rc.ok) r.channels_[ch.id] = ch;
+        break;
+      }
+      case OP_MESSAGE: {
+        McapMessage m;
+        m.channel = uint16_t(rc.get(2));
+        m.sequence = uint32_t(rc.get(4));
+        m.log_time = rc.get(8);
+        m.publish_time = rc.get(8);
+        m.data = rc.p;
+        m.size = size_t(rc.end - rc.p);
+        m.file_offset = record_at;
+        m.chunk_offset = chunk_at;
+        if (rc.ok && !r.channels_.count(m.channel)) r.integrity_.orphan_messages++;
+        if (rc.ok) fn(m);
+        break;
+      }
+      default:
+        break;
+    }
+  }
+
+  // Decompresses (or points at) a chunk's records and checks their size and CRC.
+  // Returns the records; nullptr for a chunk that is skipped (a malformed head, which
+  // the caller reports from rc.ok) or damaged (`stop` set, `result` says how).
+  const uint8_t* chunk_records(Cursor& rc, std::unique_ptr<uint8_t[]>& owned, uint64_t& usize,
+                               std::string& comp, uint64_t& clen, bool& stop, bool& result) {
+    rc.get(8);  // message start and end time: the messages carry their own
+    rc.get(8);
+    usize = rc.get(8);
+    const uint32_t ucrc = uint32_t(rc.get(4));
+    comp = rc.str();
+    clen = rc.get(8);
+    if (!rc.ok || uint64_t(rc.end - rc.p) < clen) return nullptr;
+    stop = true;
+    const std::string where = "chunk at byte " + std::to_string(record_at);
+    if (usize > kMaxChunkBytes) {
+      result = damaged(where + " claims " + std::to_string(usize) +
+                       " uncompressed bytes (more than this host accepts)");
+      return nullptr;
+    }
+    if (comp == "zstd") {  // a frame that states its size must agree before we allocate
+      const unsigned long long fs = ZSTD_getFrameContentSize(rc.p, size_t(clen));
+      if (fs != ZSTD_CONTENTSIZE_UNKNOWN && fs != usize) {
+        result = damaged(where + ": its zstd frame holds " +
+                         (fs == ZSTD_CONTENTSIZE_ERROR ? std::string("no valid size")
+                                                       : std::to_string(fs) + " bytes") +
+                         ", the chunk claims " + std::to_string(usize));
+        return nullptr;
+      }
+    }
+    const uint8_t* data = rc.p;
+    if (!comp.empty()) {
+      // Not value-initialised: a hostile size costs address space, not memory.
+      owned.reset(new uint8_t[usize ? usize : 1]);
+      std::string e;
+      if (!decompress(comp, rc.p, size_t(clen), owned.get(), size_t(usize), &e)) {
+        result = damaged(where + " cannot be decompressed: " + e);
+        return nullptr;
+      }
+      data = owned.get();
+    } else if (usize != clen) {
+      result = damaged(where + ": uncompressed size " + std::to_string(usize) +
+                       " differs from its " + std::to_string(clen) + " stored bytes");
+      return nullptr;
+    }
+    if (ucrc != 0) {
+      const uint32_t computed = crc32_update(0, data, size_t(usize));
+      if (computed != ucrc) {
+        result =
+            damaged(where + ": CRC mismatch" + crc_text(ucrc, computed) + ": the chunk is damaged");
+        return nullptr;
+      }
+    }
+    stop = false;
+    return data;
+  }
+
+  // A Chunk: its records, delivered in order. Returns false to end the pass
+  // (`result` then says whether the pass succeeded).
+  bool chunk(Cursor& rc, bool& result) {
+    std::unique_ptr<uint8_t[]> owned;
+    uint64_t usize = 0, clen = 0;
+    std::string comp;
+    bool stop = false;
+    const uint8_t* data = chunk_records(rc, owned, usize, comp, clen, stop, result);
+    if (!data) return !stop;
+    const std::string name = comp.empty() ? "none" : comp;
+    auto& integ = r.integrity_;
+    if (integ.compression.empty())
+      integ.compression = name;
+    else if (integ.compression != name)
+      integ.compression = "mixed";
+    integ.chunks++;
+    const std::string where = "chunk at byte " + std::to_string(record_at);
+    Cursor in{data, data + usize};
+    while (in.p < in.end) {
+      const uint64_t rat = uint64_t(in.p - data);
+      uint8_t iop = uint8_t(in.get(1));
+      uint64_t ilen = in.get(8);
+      if (!in.ok || uint64_t(in.end - in.p) < ilen) {
+        result = damaged(where + ": truncated record at byte " + std::to_string(rat) +
+                         " of its records");
+        return false;
+      }
+      Cursor ir{in.p, in.p + ilen};
+      content(iop, ir, rat);
+      if (!ir.ok) {
+        result = damaged(where + ": malformed record at byte " + std::to_string(rat) +
+                         " of its records (opcode " + std::to_string(iop) + ")");
+        return false;
+      }
+      in.p += ilen;
+    }
+    rc.p += clen;
+    return true;
+  }
+
+  // DataEnd: the data section CRC (unless checked before the pass). False on a mismatch.
+  bool data_end_record(Cursor& rc, bool& result) {
+    const uint32_t stored = uint32_t(rc.get(4));
+    if (!rc.ok) return true;
+    data_end = true;
+    if (stored == 0) return true;
+    const uint32_t computed = data_crc_done ? stored : crc32_update(0, base(), size_t(record_at));
+    if (computed != stored) {
+      result = damaged("data section CRC mismatch" + crc_text(stored, computed) +
+                       ": the file is damaged somewhere before byte " + std::to_string(record_at));
+      return false;
+    }
+    r.integrity_.crc_checked = true;
+    return true;
+  }
+
+  // Footer: the end of the pass; checks the summary section CRC.
+  bool footer(Cursor& rc) {
+    auto& integ = r.integrity_;
+    integ.complete = data_end;
+    integ.end_of_data = record_at;
+    if (!data_end) return damaged("the file has a Footer but no DataEnd record");
+    const uint64_t summary_start = rc.get(8);
+    rc.get(8);
+    const uint32_t stored = uint32_t(rc.get(4));
+    if (!rc.ok || stored == 0 || summary_start == 0) return true;
+    // Covers the summary section and the Footer up to its CRC field.
+    const uint64_t end = record_at + 1 + 8 + 16;
+    const uint32_t computed = summary_start <= record_at ? crc32_update(0, base() + summary_start,
+                                                                        size_t(end - summary_start))
+                                                         : ~stored;
+    if (computed != stored) {
+      integ.complete = false;
+      return damaged("summary section CRC mismatch" + crc_text(stored, computed) +
+                     ": the file is damaged between byte " + std::to_string(summary_start) +
+                     " and its Footer");
+    }
+    integ.summary_checked = true;
+    return true;
+  }
+
+  // One top-level record at c.p. Returns false to end the pass (`result` says how).
+  bool record(bool& result) {
+    record_at = uint64_t(c.p - base());
+    if (c.end - c.p == 8 && std::memcmp(c.p, kMagic, 8) == 0) {
+      r.integrity_.complete = data_end;
+      r.integrity_.end_of_data = record_at;
+      result = data_end || damaged("the file has no DataEnd record before its closing magic");
+      return false;
+    }
+    const uint8_t op = uint8_t(c.get(1));
+    const uint64_t len = c.get(8);
+    if (!c.ok || uint64_t(c.end - c.p) < len) {
+      result = damaged("truncated record at byte " + std::to_string(record_at) + " of " +
+                       std::to_string(r.bytes_.size()) + kUnfinished);
+      return false;
+    }
+    Cursor rc{c.p, c.p + len};
+    switch (op) {
+      case OP_SCHEMA:
+      case OP_CHANNEL:
+      case OP_MESSAGE:
+        // The summary section repeats the definitions; messages never appear there.
+        if (!data_end || op != OP_MESSAGE) content(op, rc, UINT64_MAX);
+        break;
+      case OP_METADATA: {
+        std::string name = rc.str();
+        auto m = rc.map();
+        if (rc.ok) r.metadata_[name] = m;
+        break;
+      }
+      case OP_CHUNK:
+        if (!chunk(rc, result)) return false;
+        break;
+      case OP_DATA_END:
+        if (!data_end_record(rc, result)) return false;
+        break;
+      case OP_FOOTER:
+        result = footer(rc);
+        return false;
+      default:
+        break;
+    }
+    if (!rc.ok) {
+      result = damaged("malformed record at byte " + std::to_string(record_at) + " (opcode " +
+                       std::to_string(op) + ")");
+      return false;
+    }
+    c.p += len;
+    return true;
+  }
+};
+
 bool McapReader::for_each(const std::function<void(const McapMessage&)>& fn, std::string* error) {
   integrity_ = McapIntegrity{};
   if (bytes_.size() < 8) {
     if (error) *error = "not an open MCAP file";
     return false;
   }
-  // A complete file names its DataEnd from the Footer: check the data section CRC
-  // before anything is delivered or decompressed, so that damage anywhere is reported
-  // as such (recovery reads on up to the damage instead).
-  bool data_crc_done = false;
-  if (!recover_ && bytes_.size() >= 8 + 13 + 29 + 8 &&
-      std::memcmp(bytes_.data() + bytes_.size() - 8, kMagic, 8) == 0) {
-    const size_t foot = bytes_.size() - 8 - 29;
-    Cursor f{bytes_.data() + foot, bytes_.data() + bytes_.size() - 8};
-    const uint64_t op = f.get(1), len = f.get(8), summary_start = f.get(8);
-    const bool plausible = summary_start == 0 || (summary_start >= 8 + 13 && summary_start <= foot);
-    const uint64_t de = !plausible ? 0 : summary_start ? summary_start - 13 : foot - 13;
-    if (f.ok && plausible && op == OP_FOOTER && len == 20 && de >= 8 && de + 13 <= foot &&
-        bytes_[de] == OP_DATA_END) {
-      Cursor d{bytes_.data() + de + 1, bytes_.data() + de + 13};
-      const uint64_t dlen = d.get(8);
-      const uint32_t stored = uint32_t(d.get(4));
-      if (d.ok && dlen == 4 && stored != 0) {
-        const uint32_t computed = crc32_update(0, bytes_.data(), size_t(de));
-        if (computed != stored) {
-          char b[96];
-          std::snprintf(b, sizeof b, " (stored %08x, computed %08x)", stored, computed);
-          integrity_.end_of_data = de;
-          if (error)
-            *error = "data section CRC mismatch" + std::string(b) +
-                     ": the file is damaged somewhere before byte " + std::to_string(de);
-          return false;
-        }
-        data_crc_done = true;
-      }
-    }
-  }
-  Cursor c{bytes_.data() + 8, bytes_.data() + bytes_.size()};
-  bool data_end = false;
-  // Damage: fatal unless recovering, when it ends the pass and says what is missing.
-  auto damaged = [&](const std::string& what) {
-    integrity_.end_of_data = uint64_t(c.p - bytes_.data());
-    if (recover_) {
-      integrity_.missing = what;
-      return true;
-    }
-    if (error) *error = what;
-    return false;
-  };
-  const std::string unfinished =
-      " (no DataEnd/Footer: the recording did not finish; `pelorus export --list` shows what "
-      "is readable, `--recover` exports it)";
-  // Records that may appear both in the data section and inside a chunk.
-  auto content = [&](uint8_t op, Cursor& r) {
-    switch (op) {
-      case OP_SCHEMA: {
-        McapSchemaRec s;
-        s.id = uint16_t(r.get(2));
-        s.name = r.str();
-        s.encoding = r.str();
-        s.data = r.str();
-        if (r.ok) schemas_[s.id] = s;
-        break;
-      }
-      case OP_CHANNEL: {
-        McapChannel ch;
-        ch.id = uint16_t(r.get(2));
-        ch.schema_id = uint16_t(r.get(2));
-        ch.topic = r.str();
-        ch.encoding = r.str();
-        ch.metadata = r.map();
-        if (r.ok) channels_[ch.id] = ch;
-        break;
-      }
-      case OP_MESSAGE: {
-        McapMessage m;
-        m.channel = uint16_t(r.get(2));
-        m.sequence = uint32_t(r.get(4));
-        m.log_time = r.get(8);
-        m.publish_time = r.get(8);
-        m.data = r.p;
-        m.size = size_t(r.end - r.p);
-        if (r.ok && !channels_.count(m.channel)) integrity_.orphan_messages++;
-        if (r.ok) fn(m);
-        break;
-      }
-      default:
-        break;
-    }
-  };
-  while (c.p < c.end) {
-    const uint64_t at = uint64_t(c.p - bytes_.data());
-    if (c.end - c.p == 8 && std::memcmp(c.p, kMagic, 8) == 0) {
-      integrity_.complete = data_end;
-      integrity_.end_of_data = at;
-      if (!data_end) return damaged("the file has no DataEnd record before its closing magic");
-      return true;
-    }
-    uint8_t op = uint8_t(c.get(1));
-    uint64_t len = c.get(8);
-    if (!c.ok || uint64_t(c.end - c.p) < len) {
-      c.p = bytes_.data() + at;
-      return damaged("truncated record at byte " + std::to_string(at) + " of " +
-                     std::to_string(bytes_.size()) + unfinished);
-    }
-    Cursor r{c.p, c.p + len};
-    switch (op) {
-      case OP_SCHEMA:
-      case OP_CHANNEL:
-      case OP_MESSAGE:
-        // The summary section repeats the definitions; messages never appear there.
-        if (!data_end || op != OP_MESSAGE) content(op, r);
-        break;
-      case OP_METADATA: {
-        std::string name = r.str();
-        auto m = r.map();
-        if (r.ok) metadata_[name] = m;
-        break;
-      }
-      case OP_CHUNK: {
-        r.get(8);  // message start and end time: the messages carry their own
-        r.get(8);
-        const uint64_t usize = r.get(8);
-        const uint32_t ucrc = uint32_t(r.get(4));
-        std::string comp = r.str();
-        const uint64_t clen = r.get(8);
-        if (!r.ok || uint64_t(r.end - r.p) < clen) break;  // malformed, below
-        const std::string where = "chunk at byte " + std::to_string(at);
-        if (usize > kMaxChunkBytes) {
-          c.p = bytes_.data() + at;
-          return damaged(where + " claims " + std::to_string(usize) +
-                         " uncompressed bytes (more than this host accepts)");
-        }
-        if (comp == "zstd") {  // a frame that states its size must agree before we allocate
-          const unsigned long long fs = ZSTD_getFrameContentSize(r.p, size_t(clen));
-          if (fs != ZSTD_CONTENTSIZE_UNKNOWN && fs != usize) {
-            c.p = bytes_.data() + at;
-            return damaged(where + ": its zstd frame holds " +
-                           (fs == ZSTD_CONTENTSIZE_ERROR ? std::string("no valid size")
-                                                         : std::to_string(fs) + " bytes") +
-                           ", the chunk claims " + std::to_string(usize));
-          }
-        }
-        // Not value-initialised: a hostile size costs address space, not memory.
-        std::unique_ptr<uint8_t[]> owned;
-        const uint8_t* data = r.p;
-        if (!comp.empty()) {
-          owned.reset(new uint8_t[usize ? usize : 1]);
-          std::string e;
-          if (!decompress(comp, r.p, size_t(clen), owned.get(), size_t(usize), &e)) {
-            c.p = bytes_.data() + at;
-            return damaged(where + " cannot be decompressed: " + e);
-          }
-          data = owned.get();
-        } else if (usize != clen) {
-          c.p = bytes_.data() + at;
-          return damaged(where + ": uncompressed size " + std::to_string(usize) +
-                         " differs from its " + std::to_string(clen) + " stored bytes");
-        }
-        if (ucrc != 0) {
-          const uint32_t computed = crc32_update(0, data, size_t(usize));
-          if (computed != ucrc) {
-            char b[96];
-            std::snprintf(b, sizeof b, " (stored %08x, computed %08x)", ucrc, computed);
-            c.p = bytes_.data() + at;
-            return damaged(where + ": CRC mismatch" + std::string(b) + ": the chunk is damaged");
-          }
-        }
-        const std::string name = comp.empty() ? "none" : comp;
-        if (integrity_.compression.empty())
-          integrity_.compression = name;
-        else if (integrity_.compression != name)
-          integrity_.compression = "mixed";
-        integrity_.chunks++;
-        Cursor in{data, data + usize};
-        while (in.p < in.end) {
-          const uint64_t rat = uint64_t(in.p - data);
-          uint8_t iop = uint8_t(in.get(1));
-          uint64_t ilen = in.get(8);
-          if (!in.ok || uint64_t(in.end - in.p) < ilen) {
-            c.p = bytes_.data() + at;
-            return damaged(where + ": truncated record at byte " + std::to_string(rat) +
-                           " of its records");
-          }
-          Cursor ir{in.p, in.p + ilen};
-          content(iop, ir);
-          if (!ir.ok) {
-            c.p = bytes_.data() + at;
-            return damaged(where + ": malformed record at byte " + std::to_string(rat) +
-                           " of its records (opcode " + std::to_string(iop) + ")");
-          }
-          in.p += ilen;
-        }
-        r.p += clen;
-        break;
-      }
-      case OP_DATA_END: {
-        uint32_t stored = uint32_t(r.get(4));
-        if (!r.ok) break;
-        data_end = true;
-        if (stored != 0) {
-          uint32_t computed = data_crc_done ? stored : crc32_update(0, bytes_.data(), size_t(at));
-          if (computed != stored) {
-            char b[96];
-            std::snprintf(b, sizeof b, " (stored %08x, computed %08x)", stored, computed);
-            c.p = bytes_.data() + at;
-            return damaged("data section CRC mismatch" + std::string(b) +
-                           ": the file is damaged somewhere before byte " + std::to_string(at));
-          }
-          integrity_.crc_checked = true;
-        }
-        break;
-      }
-      case OP_FOOTER: {
-        integrity_.complete = data_end;
-        integrity_.end_of_data = at;
-        if (!data_end) return damaged("the file has a Footer but no DataEnd record");
-        const uint64_t summary_start = r.get(8);
-        r.get(8);
-        const uint32_t stored = uint32_t(r.get(4));
-        if (r.ok && stored != 0 && summary_start != 0) {
-          // Covers the summary section and the Footer up to its CRC field.
-          const uint64_t end = at + 1 + 8 + 16;
-          uint32_t computed = summary_start <= at ? crc32_update(0, bytes_.data() + summary_start,
-                                                                 size_t(end - summary_start))
-                                                  : ~stored;
-          if (computed != stored) {
-            char b[96];
-            std::snprintf(b, sizeof b, " (stored %08x, computed %08x)", stored, computed);
-            c.p = bytes_.data() + at;
-            integrity_.complete = false;
-            return damaged("summary section CRC mismatch" + std::string(b) +
-                           ": the file is damaged between byte " + std::to_string(summary_start) +
-                           " and its Footer");
-          }
-          integrity_.summary_checked = true;
-        }
-        return true;
-      }
-      default:
-        break;
-    }
-    if (!r.ok) {
-      c.p = bytes_.data() + at;
-      return damaged("malformed record at byte " + std::to_string(at) + " (opcode " +
-                     std::to_string(op) + ")");
-    }
-    c.p += len;
-  }
-  return damaged("the file ends at byte " + std::to_string(bytes_.size()) + " without a Footer" +
-                 unfinished);
+  Pass pass(*this, fn, error);
+  if (!pass.check_data_crc_first()) return false;
+  bool result = true;
+  while (pass.c.p < pass.c.end)
+    if (!pass.record(result)) return result;
+  pass.record_at = bytes_.size();
+  return pass.damaged("the file ends at byte " + std::to_string(bytes_.size()) +
+                      " without a Footer" + Pass::kUnfinished);
 }
 
 }  // namespace pelorus::host

@@ -129,6 +129,8 @@ struct McapMessage {
   uint64_t publish_time;
   const uint8_t* data;
   size_t size;
+  uint64_t file_offset = 0;            // file byte of the Message record, or of its Chunk
+  uint64_t chunk_offset = UINT64_MAX;  // byte of the record in its chunk's records; none: max
 };
 
 /// What a pass over a file found about its integrity.
@@ -168,6 +170,7 @@ class McapReader {
   }
 
  private:
+  struct Pass;  // one for_each pass (mcap.cpp)
   std::vector<uint8_t> bytes_;
   std::string path_;
   bool recover_ = false;

@@ -1,5 +1,5 @@
 # plugins/eval: scenario-suite evaluation (`pelorus eval`), HTML report and
-# closed-loop replay (`pelorus replay`). The metrics, the recording reader and
+# closed-loop replay (`pelorus replay`). The metrics, the recording conversion and
 # the report writer live in a static library so that tests use them without
 # the host.
 add_library(pelorus_eval_core STATIC
@@ -14,7 +14,8 @@ add_library(pelorus_eval_core STATIC
   src/slurm.cpp
   src/suite.cpp)
 target_include_directories(pelorus_eval_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(pelorus_eval_core PUBLIC pelorus::scenario Threads::Threads)
+target_link_libraries(pelorus_eval_core PUBLIC pelorus::scenario pelorus::recording Threads::Threads
+                                        PRIVATE nlohmann_json::nlohmann_json)
 target_compile_options(pelorus_eval_core PRIVATE ${PELORUS_WARNINGS})
 
 # PNG copies of the plots: librsvg + cairo (Debian librsvg2-dev libcairo2-dev), optional.

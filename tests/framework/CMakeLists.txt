@@ -63,3 +63,29 @@ endforeach()
 pel_add_gtest(framework_schema_test SOURCES schema_test.cpp LIBS pelorus::host nlohmann_json::nlohmann_json)
 target_include_directories(framework_schema_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/support
   ${PROJECT_SOURCE_DIR}/framework/src)
+
+# The SDK's typed recording reader on recordings of the test plugins. Needs only the host
+# and the test plugins (not every plugin, as pel_add_gtest's tests do).
+if(PELORUS_BUILD_TESTS)
+  add_executable(framework_recording_reader_test recording_reader_test.cpp)
+  target_link_libraries(framework_recording_reader_test PRIVATE pelorus::recording GTest::gtest
+                                                                GTest::gtest_main)
+  target_compile_options(framework_recording_reader_test PRIVATE ${PELORUS_WARNINGS})
+  target_include_directories(framework_recording_reader_test PRIVATE
+    ${PROJECT_SOURCE_DIR}/tests/support)
+  target_compile_definitions(framework_recording_reader_test PRIVATE
+    PELORUS_SOURCE_DIR="${CMAKE_SOURCE_DIR}" PELORUS_BINARY_DIR="${CMAKE_BINARY_DIR}"
+    PELORUS_TEST_PLUGIN_DIR="${CMAKE_BINARY_DIR}/test-plugins")
+  add_dependencies(framework_recording_reader_test pelorus pelorus_test_nodes)
+  gtest_discover_tests(framework_recording_reader_test DISCOVERY_MODE PRE_TEST
+    PROPERTIES ENVIRONMENT "PELORUS_BIN=$<TARGET_FILE:pelorus>")
+endif()
+
+# No function in the framework longer than 120 lines (issue 17): named parts instead.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_FOUND AND PELORUS_BUILD_TESTS)
+  add_test(NAME framework_function_size
+           COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/function_size.py 120
+                   ${PROJECT_SOURCE_DIR}/framework/src ${PROJECT_SOURCE_DIR}/framework/apps
+                   ${PROJECT_SOURCE_DIR}/framework/include)
+endif()

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <nlohmann/json.hpp>
 
 namespace pelorus::eval {
 
@@ -26,223 +27,6 @@ const char* type_name(Json::Type t) {
   }
   return "?";
 }
-
-class Parser {
- public:
-  explicit Parser(const std::string& t) : t_(t) {}
-
-  Json document() {
-    Json v = value(0);
-    ws();
-    if (p_ != t_.size()) fail("trailing characters after the JSON value");
-    return v;
-  }
-
- private:
-  [[noreturn]] void fail(const std::string& why) const { throw JsonError(why, p_); }
-
-  void ws() {
-    while (p_ < t_.size() && (t_[p_] == ' ' || t_[p_] == '\t' || t_[p_] == '\n' || t_[p_] == '\r'))
-      ++p_;
-  }
-
-  bool literal(const char* word) {
-    size_t n = std::strlen(word);
-    if (t_.compare(p_, n, word) == 0) {
-      p_ += n;
-      return true;
-    }
-    return false;
-  }
-
-  Json value(int depth) {
-    // Recordings never nest deeply; the bound keeps hostile input from
-    // exhausting the stack.
-    if (depth > 64) fail("nesting deeper than 64 levels");
-    ws();
-    if (p_ >= t_.size()) fail("unexpected end of input");
-    char c = t_[p_];
-    if (c == '{') return object(depth);
-    if (c == '[') return array(depth);
-    if (c == '"') return Json(string());
-    if (literal("true")) return Json(true);
-    if (literal("false")) return Json(false);
-    if (literal("null")) return Json(nullptr);
-    if (c == '-' || (c >= '0' && c <= '9')) return number();
-    fail(std::string("unexpected character '") + c + "'");
-  }
-
-  Json object(int depth) {
-    Json o = Json::object();
-    ++p_;
-    ws();
-    if (p_ < t_.size() && t_[p_] == '}') {
-      ++p_;
-      return o;
-    }
-    for (;;) {
-      ws();
-      if (p_ >= t_.size() || t_[p_] != '"') fail("expected a string key");
-      std::string k = string();
-      ws();
-      if (p_ >= t_.size() || t_[p_] != ':') fail("expected ':' after key");
-      ++p_;
-      o.set(k, value(depth + 1));
-      ws();
-      if (p_ >= t_.size()) fail("unterminated object");
-      if (t_[p_] == ',') {
-        ++p_;
-        continue;
-      }
-      if (t_[p_] == '}') {
-        ++p_;
-        return o;
-      }
-      fail("expected ',' or '}' in object");
-    }
-  }
-
-  Json array(int depth) {
-    Json a = Json::array();
-    ++p_;
-    ws();
-    if (p_ < t_.size() && t_[p_] == ']') {
-      ++p_;
-      return a;
-    }
-    for (;;) {
-      a.push(value(depth + 1));
-      ws();
-      if (p_ >= t_.size()) fail("unterminated array");
-      if (t_[p_] == ',') {
-        ++p_;
-        continue;
-      }
-      if (t_[p_] == ']') {
-        ++p_;
-        return a;
-      }
-      fail("expected ',' or ']' in array");
-    }
-  }
-
-  Json number() {
-    size_t start = p_;
-    if (t_[p_] == '-') ++p_;
-    auto digits = [&] {
-      size_t s = p_;
-      while (p_ < t_.size() && t_[p_] >= '0' && t_[p_] <= '9') ++p_;
-      return p_ > s;
-    };
-    if (!digits()) fail("malformed number");
-    if (p_ < t_.size() && t_[p_] == '.') {
-      ++p_;
-      if (!digits()) fail("malformed number (digits expected after '.')");
-    }
-    if (p_ < t_.size() && (t_[p_] == 'e' || t_[p_] == 'E')) {
-      ++p_;
-      if (p_ < t_.size() && (t_[p_] == '+' || t_[p_] == '-')) ++p_;
-      if (!digits()) fail("malformed exponent");
-    }
-    std::string s = t_.substr(start, p_ - start);
-    return Json(std::strtod(s.c_str(), nullptr));
-  }
-
-  static void utf8(std::string& out, uint32_t cp) {
-    if (cp < 0x80) {
-      out += char(cp);
-    } else if (cp < 0x800) {
-      out += char(0xC0 | (cp >> 6));
-      out += char(0x80 | (cp & 0x3F));
-    } else if (cp < 0x10000) {
-      out += char(0xE0 | (cp >> 12));
-      out += char(0x80 | ((cp >> 6) & 0x3F));
-      out += char(0x80 | (cp & 0x3F));
-    } else {
-      out += char(0xF0 | (cp >> 18));
-      out += char(0x80 | ((cp >> 12) & 0x3F));
-      out += char(0x80 | ((cp >> 6) & 0x3F));
-      out += char(0x80 | (cp & 0x3F));
-    }
-  }
-
-  uint32_t hex4() {
-    if (p_ + 4 > t_.size()) fail("truncated \\u escape");
-    uint32_t v = 0;
-    for (int i = 0; i < 4; ++i) {
-      char c = t_[p_++];
-      v <<= 4;
-      if (c >= '0' && c <= '9')
-        v |= uint32_t(c - '0');
-      else if (c >= 'a' && c <= 'f')
-        v |= uint32_t(c - 'a' + 10);
-      else if (c >= 'A' && c <= 'F')
-        v |= uint32_t(c - 'A' + 10);
-      else
-        fail("bad hex digit in \\u escape");
-    }
-    return v;
-  }
-
-  std::string string() {
-    ++p_;  // opening quote
-    std::string out;
-    for (;;) {
-      if (p_ >= t_.size()) fail("unterminated string");
-      char c = t_[p_++];
-      if (c == '"') return out;
-      if (static_cast<unsigned char>(c) < 0x20) fail("control character in string");
-      if (c != '\\') {
-        out += c;
-        continue;
-      }
-      if (p_ >= t_.size()) fail("unterminated escape");
-      char e = t_[p_++];
-      switch (e) {
-        case '"':
-          out += '"';
-          break;
-        case '\\':
-          out += '\\';
-          break;
-        case '/':
-          out += '/';
-          break;
-        case 'b':
-          out += '\b';
-          break;
-        case 'f':
-          out += '\f';
-          break;
-        case 'n':
-          out += '\n';
-          break;
-        case 'r':
-          out += '\r';
-          break;
-        case 't':
-          out += '\t';
-          break;
-        case 'u': {
-          uint32_t cp = hex4();
-          if (cp >= 0xD800 && cp < 0xDC00 && p_ + 1 < t_.size() && t_[p_] == '\\' &&
-              t_[p_ + 1] == 'u') {
-            p_ += 2;
-            uint32_t lo = hex4();
-            cp = 0x10000 + ((cp - 0xD800) << 10) + (lo - 0xDC00);
-          }
-          utf8(out, cp);
-          break;
-        }
-        default:
-          fail(std::string("bad escape '\\") + e + "'");
-      }
-    }
-  }
-
-  const std::string& t_;
-  size_t p_ = 0;
-};
 
 void expect(Json::Type have, Json::Type want) {
   if (have != want)
@@ -305,35 +89,8 @@ Json& Json::set(const std::string& key, Json v) {
 }
 
 std::string json_quote(const std::string& s) {
-  std::string o = "\"";
-  for (char ch : s) {
-    switch (ch) {
-      case '"':
-        o += "\\\"";
-        break;
-      case '\\':
-        o += "\\\\";
-        break;
-      case '\n':
-        o += "\\n";
-        break;
-      case '\r':
-        o += "\\r";
-        break;
-      case '\t':
-        o += "\\t";
-        break;
-      default:
-        if (static_cast<unsigned char>(ch) < 0x20) {
-          char b[8];
-          std::snprintf(b, sizeof b, "\\u%04x", ch);
-          o += b;
-        } else {
-          o += ch;
-        }
-    }
-  }
-  return o + "\"";
+  // Bytes that are not UTF-8 become U+FFFD: the output stays valid JSON.
+  return nlohmann::json(s).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
 }
 
 void Json::dump_to(std::string& out, int indent, int level) const {
@@ -398,8 +155,56 @@ std::string Json::dump(int indent) const {
   return out;
 }
 
+namespace {
+
+// Recordings and campaign files never nest deeply; the bound keeps hostile input
+// from exhausting the stack in from_library().
+constexpr int kMaxDepth = 64;
+
+Json from_library(const nlohmann::ordered_json& v) {
+  switch (v.type()) {
+    case nlohmann::json::value_t::boolean:
+      return Json(v.get<bool>());
+    case nlohmann::json::value_t::number_integer:
+      return Json(v.get<int64_t>());
+    case nlohmann::json::value_t::number_unsigned:
+      return Json(v.get<uint64_t>());
+    case nlohmann::json::value_t::number_float:
+      return Json(v.get<double>());
+    case nlohmann::json::value_t::string:
+      return Json(v.get<std::string>());
+    case nlohmann::json::value_t::array: {
+      Json a = Json::array();
+      for (const auto& x : v) a.push(from_library(x));
+      return a;
+    }
+    case nlohmann::json::value_t::object: {
+      Json o = Json::object();
+      for (const auto& [k, x] : v.items()) o.set(k, from_library(x));
+      return o;
+    }
+    default:
+      return Json();
+  }
+}
+
+}  // namespace
+
 Json Json::parse(const std::string& text) {
-  return Parser(text).document();
+  nlohmann::ordered_json v;
+  try {
+    v = nlohmann::ordered_json::parse(
+        text, [](int depth, nlohmann::ordered_json::parse_event_t, nlohmann::ordered_json&) {
+          if (depth > kMaxDepth) throw std::length_error("nesting deeper than 64 levels");
+          return true;
+        });
+  } catch (const nlohmann::json::parse_error& e) {
+    // e.byte counts from 1 and names the byte where the library stopped reading.
+    throw JsonError(e.what(), e.byte ? e.byte - 1 : 0);
+  } catch (const std::length_error& e) {
+    throw JsonError(e.what(), 0);
+  }
+  return from_library(v);
 }
 
 }  // namespace pelorus::eval

@@ -472,7 +472,7 @@ Json analyse_run(const std::string& exe, const std::string& out_dir, const RunId
     return j;
   }
   try {
-    RunRecording rec = load_recording(exe, (dir / id.recording).string(), topics, log);
+    RunRecording rec = load_recording((dir / id.recording).string(), topics);
     auto trs = trajectories(rec.frames, rec.vessels);
     RunMetrics m =
         compute_metrics(trs, rec.colav, rec.guidance, path_of_scenario(id.scenario), params);

@@ -27,7 +27,8 @@ TEST(eval_json, ReportsErrorOffset) {
     Json::parse(R"({"a": 1, "b": tru})");
     FAIL() << "accepted malformed JSON";
   } catch (const JsonError& e) {
-    EXPECT_EQ(e.offset(), 14u);  // the start of the bad literal
+    // nlohmann-json names the byte where it stopped reading: the '}' that ends "tru".
+    EXPECT_EQ(e.offset(), 17u);
   }
   EXPECT_THROW(Json::parse("[1, 2"), JsonError);
   EXPECT_THROW(Json::parse("{\"a\": 1} x"), JsonError);

@@ -1,4 +1,4 @@
-// Export-line parsing, plots and suite bookkeeping without the host.
+// Message conversion, plots and suite bookkeeping without the host.
 #include "pelorus/eval/recording.hpp"
 
 #include <gtest/gtest.h>
@@ -8,6 +8,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <pelorus/sdk/messages.hpp>
 #include <sstream>
 
 #include "pelorus/eval/png.hpp"
@@ -30,58 +31,85 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string truth_line(double t, double own_n, double obs_n) {
-  char b[1024];
-  std::snprintf(
-      b, sizeof b,
-      R"({"log_time_ns": %.0f, "header.stamp_ns": %.0f, "vessels": [)"
-      R"({"id": 0, "flags": 1, "north_m": %g, "east_m": 0, "heading_rad": 0, "course_rad": 0,)"
-      R"( "speed_mps": 5, "v_north_mps": 5, "v_east_mps": 0, "yaw_rate_radps": 0,)"
-      R"( "length_m": 10, "width_m": 3, "name": "own"},)"
-      R"({"id": 1, "flags": 0, "north_m": %g, "east_m": 50, "heading_rad": 3.14159, "course_rad": 3.14159,)"
-      R"( "speed_mps": 5, "v_north_mps": -5, "v_east_mps": 0, "yaw_rate_radps": 0,)"
-      R"( "length_m": 20, "width_m": 5, "name": "ferry"}]})",
-      t * 1e9, t * 1e9, own_n, obs_n);
-  return b;
+pel_vessel_truth_t vessel(uint32_t id, uint32_t flags, double north, double east, double heading,
+                          double v_north, double length, double width, const char* name) {
+  pel_vessel_truth_t v{};
+  v.id = id;
+  v.flags = flags;
+  v.north_m = north;
+  v.east_m = east;
+  v.heading_rad = heading;
+  v.course_rad = heading;
+  v.speed_mps = 5;
+  v.v_north_mps = v_north;
+  v.length_m = length;
+  v.width_m = width;
+  std::snprintf(v.name, sizeof v.name, "%s", name);
+  return v;
+}
+
+int64_t ns(double t) {
+  return int64_t(t * 1e9);
 }
 
 RunRecording synthetic() {
   RunRecording r;
   for (int i = 0; i <= 100; ++i) {
     double t = i;
-    add_truth_line(Json::parse(truth_line(t, 5 * t, 1000 - 5 * t)), r);
-    add_guidance_line(
-        Json::parse("{\"header.stamp_ns\": " + std::to_string(int64_t(t * 1e9)) +
-                    ", \"course_rad\": 0, \"speed_mps\": 5, \"cross_track_m\": 0, \"leg\": 0,"
-                    " \"finished\": 0}"),
-        r);
-    add_colav_line(
-        Json::parse("{\"header.stamp_ns\": " + std::to_string(int64_t(t * 1e9)) +
-                    ", \"mode\": 0, \"active\": 1, \"course_offset_rad\": " +
-                    (i >= 20 ? "0.5" : "0") + ", \"speed_factor\": 1, \"behaviour\": 3}"),
-        r);
-    if (i % 5 == 0)
-      add_diagnostics_line(
-          Json::parse("{\"header.stamp_ns\": " + std::to_string(int64_t(t * 1e9)) +
-                      ", \"chosen\": 1, \"active\": 1, \"behaviours\": [{\"course_offset_rad\": 0,"
-                      " \"speed_factor\": 1, \"total\": 10}, {\"course_offset_rad\": 0.5,"
-                      " \"speed_factor\": 1, \"total\": 2}, {\"course_offset_rad\": -0.5,"
-                      " \"speed_factor\": 0.5, \"total\": null}]}"),
-          r);
+    std::vector<pel_vessel_truth_t> vs = {
+        vessel(0, PEL_VESSEL_OWN_SHIP, 5 * t, 0, 0, 5, 10, 3, "own"),
+        vessel(1, 0, 1000 - 5 * t, 50, 3.14159, -5, 20, 5, "ferry")};
+    auto truth = pelorus::make_message<pel_ground_truth_t>(ns(t));
+    truth.vessels = pelorus::make_span(vs);
+    add_truth(truth, r);
+    auto g = pelorus::make_message<pel_guidance_reference_t>(ns(t));
+    g.speed_mps = 5;
+    add_guidance(g, r);
+    auto c = pelorus::make_message<pel_colav_command_t>(ns(t));
+    c.active = 1;
+    c.course_offset_rad = i >= 20 ? 0.5 : 0;
+    c.speed_factor = 1;
+    c.behaviour = 3;
+    add_colav(c, r);
+    if (i % 5 == 0) {
+      std::vector<pel_colav_behaviour_cost_t> b(3);
+      b[0].speed_factor = 1;
+      b[0].total = 10;
+      b[1].course_offset_rad = 0.5;
+      b[1].speed_factor = 1;
+      b[1].total = 2;
+      b[2].course_offset_rad = -0.5;
+      b[2].speed_factor = 0.5;
+      b[2].total = INFINITY;  // not finite: kept visible as NaN
+      auto d = pelorus::make_message<pel_colav_diagnostics_t>(ns(t));
+      d.chosen = 1;
+      d.active = 1;
+      d.behaviours = pelorus::make_span(b);
+      add_diagnostics(d, r);
+    }
   }
   // Track 7 confirmed for 12 scans (labelled in the plot), track 8 only once.
-  for (int k = 0; k < 12; ++k)
-    add_tracks_line(Json::parse("{\"header.stamp_ns\": " + std::to_string(k * 1000000000LL) +
-                                ", \"scan\": 1, \"tracks\": [{\"id\": 7, \"status\": 1,"
-                                " \"state\": [990, 50, -5, 0]}" +
-                                (k == 0 ? ", {\"id\": 8, \"status\": 1, \"state\": [0, 9, 0, 0]}"
-                                        : std::string()) +
-                                "]}"),
-                    r);
+  for (int k = 0; k < 12; ++k) {
+    std::vector<pel_track_t> tr(k == 0 ? 2 : 1);
+    tr[0].id = 7;
+    tr[0].status = PEL_TRACK_CONFIRMED;
+    tr[0].state[0] = 990;
+    tr[0].state[1] = 50;
+    tr[0].state[2] = -5;
+    if (k == 0) {
+      tr[1].id = 8;
+      tr[1].status = PEL_TRACK_CONFIRMED;
+      tr[1].state[1] = 9;
+    }
+    auto m = pelorus::make_message<pel_tracks_t>(k * 1000000000LL);
+    m.scan = 1;
+    m.tracks = pelorus::make_span(tr);
+    add_tracks(m, r);
+  }
   return r;
 }
 
-TEST(eval_recording, ParsesExportLines) {
+TEST(eval_recording, ConvertsMessages) {
   RunRecording r = synthetic();
   ASSERT_EQ(r.frames.size(), 101u);
   ASSERT_EQ(r.vessels.size(), 2u);
@@ -92,21 +120,20 @@ TEST(eval_recording, ParsesExportLines) {
   EXPECT_DOUBLE_EQ(r.frames[10].t_s, 10);
   EXPECT_DOUBLE_EQ(r.colav[20].course_offset_rad, 0.5);
   ASSERT_EQ(r.diagnostics.size(), 21u);
-  EXPECT_TRUE(std::isnan(r.diagnostics[0].total[2]));  // null kept visible as NaN
+  EXPECT_TRUE(std::isnan(r.diagnostics[0].total[2]));  // non-finite kept visible as NaN
   ASSERT_EQ(r.tracks.size(), 13u);
   EXPECT_EQ(r.tracks[0].id, 7u);
   EXPECT_DOUBLE_EQ(r.tracks[0].north_m, 990);
+  EXPECT_EQ(r.track_messages, 12u);
 }
 
-TEST(eval_recording, MissingFieldIsNamed) {
-  RunRecording r;
+TEST(eval_recording, MissingFileIsNamed) {
   try {
-    add_colav_line(Json::parse(R"({"header.stamp_ns": 1, "speed_factor": 1})"), r);
-    FAIL() << "accepted a command without course_offset_rad";
+    load_recording("/nonexistent/run.mcap", Topics{});
+    FAIL() << "read a file that does not exist";
   } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("course_offset_rad"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/run.mcap"), std::string::npos) << e.what();
   }
-  EXPECT_THROW(add_truth_line(Json::parse(R"({"header.stamp_ns": 1})"), r), std::runtime_error);
 }
 
 TEST(eval_report, PlotsContainTheData) {

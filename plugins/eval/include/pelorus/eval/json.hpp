@@ -1,12 +1,13 @@
-// A small JSON value, parser and writer for the evaluation tool.
+// The JSON value of the evaluation tool's files (runs/*.json, summary.json,
+// campaign.json, plan.json, shard lists).
 //
-// `pelorus eval` reads the host's `export --format jsonl` output (one object
-// per recorded message) and writes per-run and summary JSON files. The project
-// has no JSON dependency, and the needs are modest (objects, arrays, numbers,
-// strings, booleans, null), so this is a strict RFC 8259 parser that reports
-// the byte offset of the first error, and a writer that keeps the key order of
-// insertion (objects are vectors of pairs) so that output files are stable and
-// diff-friendly. Non-finite numbers are written as null.
+// Parsing and string escaping are Debian's nlohmann-json (a JsonError names the
+// byte where it stopped reading; nesting is bounded at 64 levels). The writer is
+// kept here for two properties the campaign files depend on: keys stay in
+// insertion order (objects are vectors of pairs) so that output files are
+// stable and diff-friendly, and numbers are written as they always were
+// (integers without a fraction, others with %.10g; non-finite numbers as null),
+// so that results stay byte-identical across versions.
 #pragma once
 
 #include <cstdint>
