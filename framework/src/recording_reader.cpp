@@ -19,9 +19,16 @@ namespace {
 struct Subscription {
   host::Schema schema;  // as the subscriber compiled it
   std::string topic;    // explicit choice, or empty: by schema
+  std::string port;     // where several channels carry the schema: the one on this port
   RecordingReader::RawCallback fn;
   int channel = -1;  // the channel it reads, once a message arrived
+  int chosen = -1;   // by schema: the channel chosen among the defined ones
 };
+
+// "/node/port" -> "port".
+std::string port_of(const std::string& topic) {
+  return topic.substr(topic.rfind('/') + 1);
+}
 
 // Why `rec` (a layout stored in the recording) cannot be read as `want`, or "".
 // A producer of a newer minor may append fields and grow span items; the fields
@@ -130,12 +137,9 @@ struct RecordingReader::Impl {
                        " (at byte " + std::to_string(at) + ")");
       } else if (ch.schema != s.schema.name) {
         continue;
-      } else if (s.channel >= 0 || others_with(ch, s.schema.name) != "") {
-        fail(RecordingError::kNoOffset,
-             "several channels carry " + s.schema.name + " (" + ch.topic +
-                 (s.channel >= 0 ? ", " + channels[channel_index.at(uint16_t(s.channel))].topic
-                                 : others_with(ch, s.schema.name)) +
-                 "): name the one to read");
+      } else {
+        if (s.chosen < 0) s.chosen = choose(s);
+        if (s.chosen != ch.id) continue;
       }
       check_layout(ch, s, at);
       s.channel = ch.id;
@@ -144,16 +148,28 @@ struct RecordingReader::Impl {
     return out;
   }
 
-  // Topics of the other defined channels that carry `schema` (", /a, /b"), "" if none.
-  std::string others_with(const RecordedChannel& ch, const std::string& schema) const {
-    std::string out;
+  // The one defined channel carrying the subscription's schema (narrowed to its
+  // port where several do); throws naming them if there is no single one.
+  int choose(const Subscription& s) const {
+    std::vector<const host::McapChannel*> all, on_port;
     for (const auto& [id, c] : mcap.channels()) {
-      if (id == ch.id || c.encoding != "pelorus-c") continue;
-      auto s = mcap.schemas().find(c.schema_id);
-      if (s == mcap.schemas().end()) continue;
-      if (s->second.name.substr(0, s->second.name.rfind('/')) == schema) out += ", " + c.topic;
+      if (c.encoding != "pelorus-c") continue;
+      auto d = mcap.schemas().find(c.schema_id);
+      if (d == mcap.schemas().end()) continue;
+      if (d->second.name.substr(0, d->second.name.rfind('/')) != s.schema.name) continue;
+      all.push_back(&c);
+      if (port_of(c.topic) == s.port) on_port.push_back(&c);
     }
-    return out.empty() ? out : out.substr(2);
+    if (all.size() == 1) return all[0]->id;
+    if (on_port.size() == 1) return on_port[0]->id;
+    std::string topics;
+    for (const auto* c : all) topics += (topics.empty() ? "" : ", ") + c->topic;
+    fail(
+        RecordingError::kNoOffset,
+        "several channels carry " + s.schema.name + " (" + topics + ")" +
+            (s.port.empty() ? ""
+                            : ", " + std::to_string(on_port.size()) + " on port '" + s.port + "'") +
+            ": name the one to read");
   }
 
   void deliver(const host::McapMessage& m) {
@@ -195,11 +211,13 @@ RecordingReader::RecordingReader(RecordingReader&&) noexcept = default;
 RecordingReader& RecordingReader::operator=(RecordingReader&&) noexcept = default;
 
 size_t RecordingReader::subscribe_schema(const pel_schema_descriptor_t* descriptor,
-                                         const std::string& topic, RawCallback fn) {
+                                         const std::string& topic, RawCallback fn,
+                                         const std::string& port) {
   Subscription s;
   const std::string why = host::schema_from_descriptor(descriptor, s.schema);
   if (!why.empty()) throw RecordingError(impl_->path, RecordingError::kNoOffset, why);
   s.topic = topic;
+  s.port = port;
   s.fn = std::move(fn);
   impl_->subs.push_back(std::move(s));
   return impl_->subs.size() - 1;
@@ -210,7 +228,7 @@ void RecordingReader::read() {
   r.channels.clear();
   r.channel_index.clear();
   r.takes.clear();
-  for (auto& s : r.subs) s.channel = -1;
+  for (auto& s : r.subs) s.channel = s.chosen = -1;
   std::string why;
   if (!r.mcap.for_each([&](const host::McapMessage& m) { r.deliver(m); }, &why))
     r.fail(r.mcap.integrity().end_of_data, why);

@@ -108,6 +108,8 @@ void add_tracks(const pel_tracks_t& m, RunRecording& r) {
 RunRecording load_recording(const std::string& recording, const Topics& topics) {
   RunRecording r;
   RecordingReader rec(recording);
+  // Where several channels carry a schema, the port of the role that publishes it
+  // (sdk/kinds.hpp) says which: a tracker's "tracks", not its "preliminary".
   // An exception from a callback (a bad value) ends the pass; name the message.
   auto at = [&](const MessageInfo& i, auto fn) {
     try {
@@ -119,7 +121,7 @@ RunRecording load_recording(const std::string& recording, const Topics& topics) 
   };
   const size_t truth = rec.subscribe<pel_ground_truth_t>(
       [&](const pel_ground_truth_t& m, const MessageInfo& i) { at(i, [&] { add_truth(m, r); }); },
-      topics.truth);
+      topics.truth, "truth");
   struct Optional {
     size_t index;
     const std::string& topic;
@@ -127,16 +129,18 @@ RunRecording load_recording(const std::string& recording, const Topics& topics) 
   };
   const Optional optional[] = {
       {rec.subscribe<pel_colav_command_t>(
-           [&](const auto& m, const MessageInfo&) { add_colav(m, r); }, topics.colav),
+           [&](const auto& m, const MessageInfo&) { add_colav(m, r); }, topics.colav, "colav"),
        topics.colav, PEL_SCHEMA_COLAV_COMMAND},
       {rec.subscribe<pel_guidance_reference_t>(
-           [&](const auto& m, const MessageInfo&) { add_guidance(m, r); }, topics.guidance),
+           [&](const auto& m, const MessageInfo&) { add_guidance(m, r); }, topics.guidance,
+           "guidance"),
        topics.guidance, PEL_SCHEMA_GUIDANCE_REFERENCE},
       {rec.subscribe<pel_colav_diagnostics_t>(
-           [&](const auto& m, const MessageInfo&) { add_diagnostics(m, r); }, topics.diagnostics),
+           [&](const auto& m, const MessageInfo&) { add_diagnostics(m, r); }, topics.diagnostics,
+           "diagnostics"),
        topics.diagnostics, PEL_SCHEMA_COLAV_DIAGNOSTICS},
       {rec.subscribe<pel_tracks_t>([&](const auto& m, const MessageInfo&) { add_tracks(m, r); },
-                                   topics.tracks),
+                                   topics.tracks, "tracks"),
        topics.tracks, PEL_SCHEMA_TRACKS}};
   rec.read();
   if (!rec.selected(truth) || r.frames.empty())

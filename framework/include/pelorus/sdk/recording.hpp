@@ -10,8 +10,9 @@
 //
 // Channels are chosen by what they carry, not by what a graph called them:
 // `subscribe<pel_tracks_t>(fn)` takes the one channel whose schema is
-// pelorus.msg.Tracks, whatever node published it; a topic ("/tracker/tracks")
-// overrides that where a recording holds several. One read() is one pass over
+// pelorus.msg.Tracks, whatever node published it; where a recording holds
+// several, a role's standard port name ("tracks", not "preliminary") or a topic
+// ("/tracker/tracks") says which. One read() is one pass over
 // the file for every subscription.
 //
 //   pelorus::RecordingReader rec("out/run.mcap");
@@ -82,19 +83,22 @@ class RecordingReader {
 
   /// Delivers every message of type T as fn(const T&, const MessageInfo&): from
   /// `topic` if given (its schema must be T's), else from the one channel whose
-  /// schema is T's (two such channels: read() throws, naming both). Returns the
-  /// subscription's index for selected().
+  /// schema is T's. Where several carry it, `port` (a role's standard port name,
+  /// sdk/kinds.hpp: "tracks" of a tracker) picks the one published on that port;
+  /// still several: read() throws, naming them. Returns the index for selected().
   template <class T, class Fn>
-  size_t subscribe(Fn fn, const std::string& topic = {}) {
-    return subscribe_schema(MessageTraits<T>::descriptor(), topic,
-                            [fn = std::move(fn)](const void* m, const MessageInfo& info) {
-                              fn(*static_cast<const T*>(m), info);
-                            });
+  size_t subscribe(Fn fn, const std::string& topic = {}, const std::string& port = {}) {
+    return subscribe_schema(
+        MessageTraits<T>::descriptor(), topic,
+        [fn = std::move(fn)](const void* m, const MessageInfo& info) {
+          fn(*static_cast<const T*>(m), info);
+        },
+        port);
   }
   /// The same for a schema given by its descriptor (the message is a struct of
   /// descriptor->size bytes whose spans point into the reader's buffer).
   size_t subscribe_schema(const pel_schema_descriptor_t* descriptor, const std::string& topic,
-                          RawCallback fn);
+                          RawCallback fn, const std::string& port = {});
 
   /// One pass over the file, delivering messages in file order. A recording that
   /// has no channel for a subscription is not an error: see selected().
