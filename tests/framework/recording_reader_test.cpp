@@ -92,14 +92,14 @@ TEST(RecordingReader, ReadsBackWhatThePluginsPublished) {
   for (size_t k = 0; k < relayed.size(); ++k) EXPECT_DOUBLE_EQ(relayed[k], double(k + 1) + 100);
   EXPECT_TRUE(std::is_sorted(stamps.begin(), stamps.end()));
   // Every channel is listed with its schema and message count.
-  bool links = false;
+  size_t nav_channels = 0;
   for (const auto& ch : rec.channels()) {
     if (ch.topic == "/source/tracks") {
       EXPECT_EQ(ch.messages, scans.size());
     }
-    links |= ch.encoding == "json";
+    nav_channels += ch.schema == PEL_SCHEMA_NAV_STATE;
   }
-  EXPECT_TRUE(links) << "the host's link events are a channel too";
+  EXPECT_EQ(nav_channels, 2u);  // /source/out, /relay/out
 }
 
 TEST(RecordingReader, ChoosesBySchemaAndRefusesAnAmbiguousChoice) {
