@@ -448,6 +448,8 @@ int cmd_plugins(int argc, char** argv) {
         std::cout << " (required)";
       if (pd.flags & (PEL_PARAM_HAS_MIN | PEL_PARAM_HAS_MAX))
         std::cout << " in [" << pd.min << ", " << pd.max << "]";
+      for (uint32_t c = 0; c < pd.choice_count; ++c)
+        std::cout << (c ? " | " : " one of ") << pd.choices[c];
       if (pd.unit && *pd.unit) std::cout << " " << pd.unit;
       if (pd.description && *pd.description) std::cout << "  — " << pd.description;
       std::cout << "\n";

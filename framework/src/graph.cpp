@@ -738,9 +738,20 @@ struct ParamCheck {
       if ((pd.flags & PEL_PARAM_REQUIRED) && !is_transport && !fs::exists(p, pec))
         ok = fail(": '" + s + "' not found" + (pec ? " (" + pec.message() + ")" : ""));
     }
+    if (pd.type == PEL_PARAM_STRING && pd.choice_count > 0) ok = ok && choice_ok(s);
     n.strings.push_back(std::make_shared<const std::string>(s));
     out.s = n.strings.back()->c_str();
     return ok;
+  }
+
+  // An enumerated string (ABI 1.2 choices): one of the declared values, named in the error.
+  bool choice_ok(const std::string& s) {
+    std::string allowed;
+    for (uint32_t i = 0; i < pd.choice_count; ++i) {
+      if (s == pd.choices[i]) return true;
+      allowed += std::string(i ? ", " : "") + pd.choices[i];
+    }
+    return fail(" = '" + s + "' is not one of: " + allowed);
   }
 
   bool array(const YAML::Node& val, ResolvedNode& n, pel_param_value_t& out) {

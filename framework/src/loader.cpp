@@ -301,6 +301,15 @@ void PluginRegistry::index_plugins(LoadedLibrary& lib) {
           if ((*ports)[a].id == (*ports)[b].id)
             why = std::string("ports '") + (*ports)[a].name + "' and '" + (*ports)[b].name +
                   "' have the same stable id " + std::to_string((*ports)[a].id);
+    for (const auto& pd : h.params) {
+      if (pd.choice_count == 0) continue;
+      bool ok = pd.type == PEL_PARAM_STRING && pd.choices;
+      for (uint32_t c = 0; ok && c < pd.choice_count; ++c) ok = pd.choices[c] != nullptr;
+      if (!ok)
+        why = std::string("parameter '") + (pd.name ? pd.name : "?") +
+              "': " + std::to_string(pd.choice_count) + " choices declared but " +
+              (pd.type == PEL_PARAM_STRING ? "not all given" : "the type is not string");
+    }
     if (!why.empty()) {
       errors_.push_back({lib.path, "plugin '" + std::string(d->id) + "': " + why});
       continue;

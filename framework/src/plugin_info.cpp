@@ -48,6 +48,10 @@ nlohmann::ordered_json param_json(const pel_param_descriptor_t& p) {
   j["required"] = (p.flags & PEL_PARAM_REQUIRED) != 0;
   if (p.flags & PEL_PARAM_HAS_MIN) j["min"] = p.min;
   if (p.flags & PEL_PARAM_HAS_MAX) j["max"] = p.max;
+  if (p.choice_count > 0) {
+    j["choices"] = nlohmann::ordered_json::array();
+    for (uint32_t i = 0; i < p.choice_count; ++i) j["choices"].push_back(p.choices[i]);
+  }
   j["unit"] = str(p.unit);
   j["description"] = str(p.description);
   return j;
@@ -117,6 +121,11 @@ void emit_param(YAML::Emitter& y, const pel_param_descriptor_t& p) {
   if (p.flags & PEL_PARAM_REQUIRED) y << YAML::Key << "required" << YAML::Value << true;
   if (p.flags & PEL_PARAM_HAS_MIN) y << YAML::Key << "min" << YAML::Value << number(p.min);
   if (p.flags & PEL_PARAM_HAS_MAX) y << YAML::Key << "max" << YAML::Value << number(p.max);
+  if (p.choice_count > 0) {
+    y << YAML::Key << "choices" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+    for (uint32_t i = 0; i < p.choice_count; ++i) y << p.choices[i];
+    y << YAML::EndSeq;
+  }
   if (p.unit && *p.unit) y << YAML::Key << "unit" << YAML::Value << p.unit;
   if (p.description && *p.description)
     y << YAML::Key << "description" << YAML::Value << p.description;

@@ -19,6 +19,11 @@ target_compile_definitions(pelorus_test_old_abi PRIVATE PEL_TEST_OLD_ABI)
 pel_add_c_test_plugin(pelorus_test_raw_rogue plugins/raw_rogue.c ${CMAKE_BINARY_DIR}/test-plugins)
 # Descriptors of another minor (larger ports, shorter parameters).
 pel_add_c_test_plugin(pelorus_test_grown_abi plugins/grown_abi.c ${CMAKE_BINARY_DIR}/test-plugins-abi)
+# Choice parameters (ABI 1.2) of a newer and an older layout; one library with a broken list.
+pel_add_c_test_plugin(pelorus_test_choice plugins/choice_abi.c ${CMAKE_BINARY_DIR}/test-plugins-choice)
+pel_add_c_test_plugin(pelorus_test_bad_choice plugins/choice_abi.c
+  ${CMAKE_BINARY_DIR}/test-plugins-badchoice)
+target_compile_definitions(pelorus_test_bad_choice PRIVATE PEL_TEST_BAD_CHOICES)
 
 add_executable(abi_c_compile abi_c_compile.c)
 target_link_libraries(abi_c_compile PRIVATE pelorus::abi)
@@ -63,3 +68,10 @@ endforeach()
 pel_add_gtest(framework_schema_test SOURCES schema_test.cpp LIBS pelorus::host nlohmann_json::nlohmann_json)
 target_include_directories(framework_schema_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/support
   ${PROJECT_SOURCE_DIR}/framework/src)
+
+# The SDK's declarative style (port handles, bound/optional/choice parameters) via FakeHost.
+pel_add_gtest(sdk_bind_test SOURCES sdk_bind_test.cpp LIBS pelorus::sdk ${CMAKE_DL_LIBS})
+if(TARGET sdk_bind_test)
+  target_compile_definitions(sdk_bind_test PRIVATE TEST_NODES_SO="$<TARGET_FILE:pelorus_test_nodes>")
+  add_dependencies(sdk_bind_test pelorus_test_nodes)
+endif()

@@ -12,6 +12,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
@@ -408,6 +409,8 @@ TEST(FrameworkAbi, GrowableDescriptorsAreReadByTheirOwnSizeBothWays) {
   EXPECT_EQ(p["outputs"][1]["schema"], "pelorus.msg.NavState/1");
   ASSERT_EQ(p["params"].size(), 2u) << list.out;
   EXPECT_EQ(p["params"][1]["name"], "label") << list.out;
+  // Garbage lies after the old layout: a host reading past it would find choices there.
+  EXPECT_FALSE(p["params"][1].contains("choices")) << list.out;
   auto d = tmpdir("grown");
   auto g = write(d, "g.yaml",
                  "nodes:\n  grown: {plugin: org.pelorus.test.grown, rate_hz: 10}\n"
@@ -419,6 +422,54 @@ TEST(FrameworkAbi, GrowableDescriptorsAreReadByTheirOwnSizeBothWays) {
   EXPECT_NE(r.out.find("grown: init path " + dir + "/pelorus_test_grown_abi.so"), std::string::npos)
       << r.out;
   EXPECT_EQ(slurp(d + "/s.txt").substr(0, 2), "3 ") << "three messages on the second output";
+}
+
+TEST(FrameworkAbi, ChoiceParametersAreListedAndCheckedWhereDeclared) {
+  // A 1.2 plugin with parameter descriptors of a newer minor declares `mode` in {fast, slow};
+  // a 1.1 plugin's descriptors end before the choices and its `mode` takes any string.
+  const std::string dir = std::string(PELORUS_BINARY_DIR) + "/test-plugins-choice";
+  auto list = sh(bin() + " plugins --json --path " + dir);
+  ASSERT_EQ(list.code, 0) << list.out;
+  auto j = nlohmann::json::parse(list.out, nullptr, false);
+  ASSERT_FALSE(j.is_discarded()) << list.out;
+  std::map<std::string, nlohmann::json> by_id;
+  for (const auto& e : j["plugins"]) by_id[e["id"].get<std::string>()] = e;
+  ASSERT_TRUE(by_id.count("org.pelorus.test.choice") && by_id.count("org.pelorus.test.choice11"))
+      << list.out;
+  const auto& p12 = by_id["org.pelorus.test.choice"]["params"];
+  const auto& p11 = by_id["org.pelorus.test.choice11"]["params"];
+  ASSERT_EQ(p12.size(), 2u) << list.out;
+  ASSERT_EQ(p11.size(), 2u) << list.out;
+  EXPECT_EQ(p12[0]["choices"], nlohmann::json::array({"fast", "slow"})) << list.out;
+  EXPECT_EQ(p12[1]["name"], "other") << "found with the plugin's stride";
+  EXPECT_FALSE(p12[1].contains("choices")) << list.out;
+  EXPECT_FALSE(p11[0].contains("choices")) << list.out;
+  EXPECT_EQ(p11[1]["name"], "other");
+
+  auto d = tmpdir("choice");
+  auto bad = write(d, "bad.yaml",
+                   "nodes:\n  a: {plugin: org.pelorus.test.choice, params: {mode: medium}}\n"
+                   "  b: {plugin: org.pelorus.test.choice11, params: {mode: medium}}\n");
+  auto v = sh(bin() + " validate " + bad + " --plugin-path " + dir);
+  EXPECT_EQ(v.code, 2) << v.out;
+  EXPECT_NE(v.out.find(bad + ":2:"), std::string::npos) << v.out;
+  EXPECT_NE(v.out.find("node 'a': parameter 'mode' = 'medium' is not one of: fast, slow"),
+            std::string::npos)
+      << v.out;
+  EXPECT_EQ(v.out.find("node 'b'"), std::string::npos) << "1.1 strings are not choices\n" << v.out;
+  auto good = write(d, "good.yaml",
+                    "nodes:\n  a: {plugin: org.pelorus.test.choice, params: {mode: fast}}\n");
+  auto ok = sh(bin() + " validate " + good + " --plugin-path " + dir);
+  EXPECT_EQ(ok.code, 0) << ok.out;
+
+  // Choices declared without their list: the library is refused, naming the parameter.
+  auto broken =
+      sh(bin() + " plugins --path " + std::string(PELORUS_BINARY_DIR) + "/test-plugins-badchoice");
+  EXPECT_EQ(broken.code, 3) << broken.out;
+  EXPECT_NE(broken.out.find("pelorus_test_bad_choice.so"), std::string::npos) << broken.out;
+  EXPECT_NE(broken.out.find("parameter 'mode': 2 choices declared but not all given"),
+            std::string::npos)
+      << broken.out;
 }
 
 TEST(FrameworkAbi, PluginBuiltWithClangAndLibcxxExchangesMessages) {

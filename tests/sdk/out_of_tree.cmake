@@ -36,4 +36,17 @@ list(LENGTH rows n)
 if(NOT n EQUAL 7)
   message(FATAL_ERROR "expected 7 guidance messages at 4.5 m/s, got ${n}:\n${csv}")
 endif()
+# The example's choice parameter: the host refuses a value outside it, naming the allowed ones.
+file(WRITE ${WORK_DIR}/bad.yaml "nodes:
+  src: {plugin: org.pelorus.test.counter, rate_hz: 2}
+  keeper: {plugin: com.example.course_keeper, params: {hold: sideways}}
+connections:
+  - {from: src.out, to: keeper.nav}
+")
+execute_process(COMMAND ${prefix}/bin/pelorus validate ${WORK_DIR}/bad.yaml
+                        --plugin-path ${WORK_DIR}/build --plugin-path ${BUILD_DIR}/test-plugins
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(rc EQUAL 0 OR NOT "${out}${err}" MATCHES "bad.yaml:3:[0-9]+: node 'keeper': parameter 'hold' = 'sideways' is not one of: heading, course")
+  message(FATAL_ERROR "validate should refuse hold: sideways (${rc}):\n${out}\n${err}")
+endif()
 message(STATUS "out-of-tree plugin built with find_package(Pelorus) and run: ${n} messages")

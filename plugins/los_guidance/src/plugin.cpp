@@ -11,7 +11,7 @@
 #include <cmath>
 #include <cstring>
 #include <optional>
-#include <pelorus/sdk/plugin.hpp>
+#include <pelorus/sdk/kinds.hpp>
 
 #include "pelorus/marine/los_guidance.hpp"
 #include "pelorus/scenario/loader.hpp"
@@ -63,35 +63,45 @@ std::vector<marine::Waypoint> parse_waypoints(const std::string& text) {
 
 }  // namespace
 
-class LosGuidanceNode : public Node {
+struct Params {
+  std::string scenario;                  // empty: none
+  std::optional<std::string> waypoints;  // YAML list
+  double lookahead_m = 145.0;
+  double switch_radius_m = 20.0;
+  bool switch_on_pass = true;
+  double max_speed_mps = 0.0;
+};
+
+class LosGuidanceNode : public Guidance {
  public:
   static PluginSpec spec() {
-    return PluginSpec("org.pelorus.los_guidance", PEL_KIND_GUIDANCE)
+    return base_spec("org.pelorus.los_guidance")
         .name("LOS guidance")
         .vendor("Pelorus")
         .version("0.1.0")
         .description(
             "Lookahead line-of-sight waypoint following (desired course and speed per leg)")
-        .input<pel_nav_state_t>("nav", PEL_PORT_REQUIRED, "own-ship position")
-        .output<pel_guidance_reference_t>("guidance", "chi_d, u_d, cross-track error, active leg")
-        .param_path("scenario", false,
-                    "take the own ship's waypoints and speeds from this scenario")
-        .param_yaml("waypoints", "", false,
-                    "list of {north, east, speed} [m, m, m/s] if no scenario")
-        .param_double("lookahead_m", 145.0, 1.0, 1e5, "m", "LOS lookahead distance Delta")
-        .param_double("switch_radius_m", 20.0, 0.0, 1e5, "m",
-                      "waypoint acceptance (switching) radius")
-        .param_bool("switch_on_pass", true, "also switch once past the waypoint along the track")
-        .param_double(
-            "max_speed_mps", 0.0, 0.0, 1e3, "m/s",
-            "clamp the mission speeds to this (0 = no clamp), e.g. the vessel's top speed");
+        .describe("nav", "own-ship position")
+        .describe("guidance", "chi_d, u_d, cross-track error, active leg")
+        .path("scenario", &Params::scenario, false,
+              "take the own ship's waypoints and speeds from this scenario")
+        .yaml("waypoints", &Params::waypoints, false,
+              "list of {north, east, speed} [m, m, m/s] if no scenario")
+        .param("lookahead_m", &Params::lookahead_m, 1.0, 1e5, "m", "LOS lookahead distance Delta")
+        .param("switch_radius_m", &Params::switch_radius_m, 0.0, 1e5, "m",
+               "waypoint acceptance (switching) radius")
+        .param("switch_on_pass", &Params::switch_on_pass,
+               "also switch once past the waypoint along the track")
+        .param("max_speed_mps", &Params::max_speed_mps, 0.0, 1e3, "m/s",
+               "clamp the mission speeds to this (0 = no clamp), e.g. the vessel's top speed");
   }
-  using Node::Node;
+  using Guidance::Guidance;
 
   void configure() override {
-    const std::string scen = param_string("scenario");
-    const std::string wps_text = param_string("waypoints");
-    const bool have_wps = !wps_text.empty() && wps_text != "~" && wps_text != "null";
+    const Params p = params<Params>();
+    const std::string& scen = p.scenario;
+    const bool have_wps =
+        p.waypoints && !p.waypoints->empty() && *p.waypoints != "~" && *p.waypoints != "null";
     if (scen.empty() == !have_wps)
       throw ConfigError("give exactly one of 'scenario' and 'waypoints'");
     std::vector<marine::Waypoint> wps;
@@ -102,13 +112,12 @@ class LosGuidanceNode : public Node {
       } catch (const scenario::ScenarioError& e) {
         throw ConfigError(e.what());
       }
-      if (const double vmax = param_double("max_speed_mps");
-          vmax > 0.0 && scenario::clamp_own_speeds(s, vmax))
+      if (const double vmax = p.max_speed_mps; vmax > 0.0 && scenario::clamp_own_speeds(s, vmax))
         log_warn(s.warnings.back());
       for (const auto& w : s.own_mission) wps.push_back({w.north_m, w.east_m, w.speed_mps});
     } else {
-      wps = parse_waypoints(wps_text);
-      if (const double vmax = param_double("max_speed_mps"); vmax > 0.0) {
+      wps = parse_waypoints(*p.waypoints);
+      if (const double vmax = p.max_speed_mps; vmax > 0.0) {
         bool clamped = false;
         for (auto& w : wps)
           if (w.speed > vmax) {
@@ -118,22 +127,21 @@ class LosGuidanceNode : public Node {
         if (clamped) log_warn("mission speeds clamped to max_speed_mps");
       }
     }
-    marine::LosParams p;
-    p.lookahead_m = param_double("lookahead_m");
-    p.acceptance_radius_m = param_double("switch_radius_m");
-    p.switch_on_pass = param_bool("switch_on_pass");
+    marine::LosParams lp;
+    lp.lookahead_m = p.lookahead_m;
+    lp.acceptance_radius_m = p.switch_radius_m;
+    lp.switch_on_pass = p.switch_on_pass;
     try {
-      los_.emplace(std::move(wps), p);
+      los_.emplace(std::move(wps), lp);
     } catch (const std::exception& e) {
       throw ConfigError(std::string("invalid mission: ") + e.what());
     }
   }
 
-  void on_input(uint32_t port, const void* message) override {
-    if (port != 0 || message == nullptr) return;
+  void on_nav(const pel_nav_state_t& message) override {
+    // A sender built with an older, shorter NavState: read only what it sent.
     pel_nav_state_t n{};
-    const auto* hdr = static_cast<const pel_header_t*>(message);
-    std::memcpy(&n, message, std::min<size_t>(sizeof n, hdr->struct_size));
+    std::memcpy(&n, &message, std::min<size_t>(sizeof n, message.header.struct_size));
     if (!(n.valid & PEL_NAV_VALID_POSITION) || !std::isfinite(n.north_m) ||
         !std::isfinite(n.east_m))
       return;  // no usable position: keep the previous one
@@ -154,7 +162,7 @@ class LosGuidanceNode : public Node {
       reported_finish_ = true;
       log_info("last waypoint reached");
     }
-    publish(0, m);
+    publish(out::guidance, m);
   }
 
  private:

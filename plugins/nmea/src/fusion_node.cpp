@@ -8,7 +8,13 @@ namespace pelorus::nmea_plugin {
 
 class AisFusion : public Node {
  public:
+  static constexpr Input<pel_tracks_t> radar{
+      "tracks", 0, "radar tracker output (optional: AIS-only without it)"};
+  static constexpr Input<pel_ais_targets_t> ais{"ais", PEL_PORT_REQUIRED, "AIS target table"};
+  static constexpr Output<pel_tracks_t> fused{"tracks",
+                                              "radar tracks with length_m + AIS-only tracks"};
   static PluginSpec spec() {
+    using P = FusionParams;
     return PluginSpec("org.pelorus.nmea.ais_fusion", PEL_KIND_SENSOR_PROCESSING)
         .name("AIS / radar track fusion")
         .vendor("Pelorus")
@@ -19,46 +25,35 @@ class AisFusion : public Node {
             "nearest first), fills length_m from AIS dimensions and appends unassociated AIS "
             "targets as confirmed tracks (id 0x4149530000000000 + MMSI). Output feeds the "
             "obstacle manager like any tracker.")
-        .input<pel_tracks_t>("tracks", 0, "radar tracker output (optional: AIS-only without it)")
-        .input<pel_ais_targets_t>("ais", PEL_PORT_REQUIRED, "AIS target table")
-        .output<pel_tracks_t>("tracks", "radar tracks with length_m + AIS-only tracks")
-        .param_double("gate_chi2", 13.8, 0.1, 1000, "",
-                      "position gate on the Mahalanobis distance^2 (2 dof)")
-        .param_double("ais_sigma_m", 10.0, 0.1, 1000, "m", "AIS position standard deviation")
-        .param_double("velocity_gate_mps", 3.0, 0.01, 100, "m/s", "max velocity difference")
-        .param_double("max_ais_age_s", 60.0, 0.1, 3600, "s", "ignore older AIS reports")
-        .param_double("max_prediction_s", 30.0, 0.0, 3600, "s", "cap of the latency prediction")
-        .param_double("ais_velocity_sigma_mps", 0.5, 0.01, 100, "m/s",
-                      "velocity sigma of AIS-only tracks")
-        .param_bool("add_ais_only", true,
-                    "publish unassociated AIS targets as tracks (without a tracks input, give the "
-                    "node a rate_hz and it publishes AIS-only tracks at that rate)");
+        .input(radar, &AisFusion::on_radar)
+        .input(ais, &AisFusion::on_ais)
+        .output(fused)
+        .param("gate_chi2", &P::gate_chi2, 0.1, 1000, "",
+               "position gate on the Mahalanobis distance^2 (2 dof)")
+        .param("ais_sigma_m", &P::ais_sigma_m, 0.1, 1000, "m", "AIS position standard deviation")
+        .param("velocity_gate_mps", &P::velocity_gate_mps, 0.01, 100, "m/s",
+               "max velocity difference")
+        .param("max_ais_age_s", &P::max_ais_age_s, 0.1, 3600, "s", "ignore older AIS reports")
+        .param("max_prediction_s", &P::max_prediction_s, 0.0, 3600, "s",
+               "cap of the latency prediction")
+        .param("ais_velocity_sigma_mps", &P::ais_velocity_sigma_mps, 0.01, 100, "m/s",
+               "velocity sigma of AIS-only tracks")
+        .param("add_ais_only", &P::add_ais_only,
+               "publish unassociated AIS targets as tracks (without a tracks input, give the "
+               "node a rate_hz and it publishes AIS-only tracks at that rate)");
   }
   using Node::Node;
 
-  void configure() override {
-    p_.gate_chi2 = param_double("gate_chi2");
-    p_.ais_sigma_m = param_double("ais_sigma_m");
-    p_.velocity_gate_mps = param_double("velocity_gate_mps");
-    p_.max_ais_age_s = param_double("max_ais_age_s");
-    p_.max_prediction_s = param_double("max_prediction_s");
-    p_.ais_velocity_sigma_mps = param_double("ais_velocity_sigma_mps");
-    p_.add_ais_only = param_bool("add_ais_only");
-  }
+  void configure() override { p_ = params<FusionParams>(); }
 
-  void on_input(uint32_t port, const void* msg) override {
-    if (port == 1) {
-      ais_ =
-          Span<pel_ais_target_t>(static_cast<const pel_ais_targets_t*>(msg)->targets).to_vector();
-      return;
-    }
-    const auto& in = *static_cast<const pel_tracks_t*>(msg);
+  void on_ais(const pel_ais_targets_t& m) { ais_ = Span<pel_ais_target_t>(m.targets).to_vector(); }
+  void on_radar(const pel_tracks_t& in) {
     emit(Span<pel_track_t>(in.tracks).to_vector(), in.header.stamp_ns, in.scan);
   }
 
   // Only used when no tracker is connected: AIS alone as the obstacle source.
   void step(int64_t now_ns) override {
-    if (input_connected(0)) return;
+    if (input_connected(radar)) return;
     emit({}, now_ns, scan_++);
   }
 
@@ -81,7 +76,7 @@ class AisFusion : public Node {
     }
     last_ais_ = std::move(now_ais);
     m.tracks = make_span(r.tracks);
-    publish(0, m);
+    publish(fused, m);
   }
 
   FusionParams p_;

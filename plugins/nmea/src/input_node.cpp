@@ -10,9 +10,29 @@ namespace pelorus::nmea_plugin {
 
 using namespace pelorus::nmea;
 
+// What the node does with the lines; the source itself is configured by SourceConfig.
+struct Options {
+  double origin_lat_deg = 0.0;
+  double origin_lon_deg = 0.0;
+  bool stop_at_end = true;
+  bool require_checksum = true;
+  bool use_magnetic_heading = false;
+  double magnetic_variation_deg = 0.0;
+  double nav_max_age_s = 5.0;
+  double ais_max_age_s = 360.0;
+  bool ais_fix_time_from_second = false;
+  int64_t log_rejections = 20;
+};
+
 class NmeaInput : public Node {
  public:
+  static constexpr Output<pel_nav_state_t> nav{"nav",
+                                               "own ship, NED of (origin_lat_deg, origin_lon_deg)"};
+  static constexpr Output<pel_ais_targets_t> ais{"ais",
+                                                 "AIS targets with a position, ordered by MMSI"};
   static PluginSpec spec() {
+    using S = SourceConfig;
+    using O = Options;
     return PluginSpec("org.pelorus.nmea.input", PEL_KIND_HARDWARE_DRIVER)
         .name("NMEA 0183 / AIS input")
         .vendor("Pelorus")
@@ -21,85 +41,77 @@ class NmeaInput : public Node {
             "Receives NMEA 0183 (GGA, RMC, VTG, HDT, THS, ROT, HDG/HDM) and AIS (!AIVDM) over "
             "UDP, TCP, serial, a log file or a pcap capture; publishes own-ship NavState in the "
             "NED frame of the origin and the AIS target table. Run it periodically (rate_hz).")
-        .output<pel_nav_state_t>("nav", "own ship, NED of (origin_lat_deg, origin_lon_deg)")
-        .output<pel_ais_targets_t>("ais", "AIS targets with a position, ordered by MMSI")
-        .required_double("origin_lat_deg", -90, 90, "deg", "graph origin latitude (WGS-84)")
-        .required_double("origin_lon_deg", -180, 180, "deg", "graph origin longitude (WGS-84)")
-        .param_string("source", "udp", "udp | tcp | serial | file | pcap")
-        .param_string("host", "0.0.0.0", "udp: local bind address; tcp: server to connect to")
-        .param_int("port", 10110, 0, 65535,
-                   "udp: local port; tcp: server port; pcap: UDP destination port (0 = any)")
-        .param_string("multicast_group", "", "udp: join this IPv4 multicast group")
-        .param_string("interface", "", "udp multicast: local interface address (empty = any)")
-        .param_string("device", "", "serial: device path, e.g. /dev/ttyUSB0")
-        .param_int("baud", 4800, 4800, 115200, "serial: 4800 (NMEA) or 38400 (AIS) ...")
-        .param_path("path", false, "file or pcap: the recording to replay")
-        .param_string(
-            "tcp_init", "",
-            "tcp: text sent after connecting, e.g. ?WATCH={\"enable\":true,\"nmea\":true} "
-            "for gpsd")
-        .param_double("reconnect_s", 2.0, 0.1, 3600, "s", "tcp: retry interval")
-        .param_string("replay", "timestamps",
-                      "file/pcap pacing: timestamps (recorded time x speed), rate (lines_per_s), "
-                      "all (as fast as possible)")
-        .param_double("speed", 1.0, 0.001, 1e6, "", "replay speed factor for replay=timestamps")
-        .param_double("lines_per_s", 10.0, 0.001, 1e7, "1/s", "replay=rate line rate")
-        .param_bool("loop", false, "file/pcap: start over at the end")
-        .param_bool("stop_at_end", true, "file/pcap: ask the host to stop after the last line")
-        .param_bool("require_checksum", true, "reject sentences without *hh")
-        .param_bool("use_magnetic_heading", false,
-                    "use HDG/HDM (+variation) when no HDT/THS heading is fresh")
-        .param_double("magnetic_variation_deg", 0.0, -180, 180, "deg",
-                      "variation (east +) when neither HDG nor RMC gives one")
-        .param_double("nav_max_age_s", 5.0, 0.01, 3600, "s",
-                      "a nav component older than this loses its valid bit")
-        .param_double("ais_max_age_s", 360.0, 1, 86400, "s", "drop AIS targets not heard for this")
-        .param_bool("ais_fix_time_from_second", false,
-                    "wall clock only: date AIS positions by their UTC-second field instead of "
-                    "the arrival time")
-        .param_int("log_rejections", 20, 0, 1000000,
-                   "log the first N rejected lines at warn level (all are counted)");
+        .output(nav)
+        .output(ais)
+        .required("origin_lat_deg", &O::origin_lat_deg, -90, 90, "deg",
+                  "graph origin latitude (WGS-84)")
+        .required("origin_lon_deg", &O::origin_lon_deg, -180, 180, "deg",
+                  "graph origin longitude (WGS-84)")
+        .choice("source", &S::kind, {"udp", "tcp", "serial", "file", "pcap"},
+                "udp | tcp | serial | file | pcap")
+        .param("host", &S::host, "udp: local bind address; tcp: server to connect to")
+        .param("port", &S::port, 0, 65535, "",
+               "udp: local port; tcp: server port; pcap: UDP destination port (0 = any)")
+        .param("multicast_group", &S::multicast_group, "udp: join this IPv4 multicast group")
+        .param("interface", &S::interface_addr,
+               "udp multicast: local interface address (empty = any)")
+        .param("device", &S::device, "serial: device path, e.g. /dev/ttyUSB0")
+        .param("baud", &S::baud, 4800, 115200, "", "serial: 4800 (NMEA) or 38400 (AIS) ...")
+        .path("path", &S::path, false, "file or pcap: the recording to replay")
+        .param("tcp_init", &S::tcp_init,
+               "tcp: text sent after connecting, e.g. ?WATCH={\"enable\":true,\"nmea\":true} "
+               "for gpsd")
+        .param("reconnect_s", &S::reconnect_s, 0.1, 3600, "s", "tcp: retry interval")
+        .choice("replay", &S::replay, {"timestamps", "rate", "all"},
+                "file/pcap pacing: timestamps (recorded time x speed), rate (lines_per_s), "
+                "all (as fast as possible)")
+        .param("speed", &S::speed, 0.001, 1e6, "", "replay speed factor for replay=timestamps")
+        .param("lines_per_s", &S::lines_per_s, 0.001, 1e7, "1/s", "replay=rate line rate")
+        .param("loop", &S::loop, "file/pcap: start over at the end")
+        .param("stop_at_end", &O::stop_at_end,
+               "file/pcap: ask the host to stop after the last line")
+        .param("require_checksum", &O::require_checksum, "reject sentences without *hh")
+        .param("use_magnetic_heading", &O::use_magnetic_heading,
+               "use HDG/HDM (+variation) when no HDT/THS heading is fresh")
+        .param("magnetic_variation_deg", &O::magnetic_variation_deg, -180, 180, "deg",
+               "variation (east +) when neither HDG nor RMC gives one")
+        .param("nav_max_age_s", &O::nav_max_age_s, 0.01, 3600, "s",
+               "a nav component older than this loses its valid bit")
+        .param("ais_max_age_s", &O::ais_max_age_s, 1, 86400, "s",
+               "drop AIS targets not heard for this")
+        .param("ais_fix_time_from_second", &O::ais_fix_time_from_second,
+               "wall clock only: date AIS positions by their UTC-second field instead of "
+               "the arrival time")
+        .param("log_rejections", &O::log_rejections, 0, 1000000, "",
+               "log the first N rejected lines at warn level (all are counted)");
   }
   using Node::Node;
 
   void configure() override {
-    SourceConfig c;
-    c.kind = param_string("source");
-    c.host = param_string("host");
-    c.port = static_cast<int>(param_int("port"));
-    c.multicast_group = param_string("multicast_group");
-    c.interface_addr = param_string("interface");
-    c.device = param_string("device");
-    c.baud = static_cast<int>(param_int("baud"));
-    c.path = param_string("path");
-    c.tcp_init = param_string("tcp_init");
+    SourceConfig c = params<SourceConfig>();
+    const Options o = params<Options>();
     if (!c.tcp_init.empty() && c.tcp_init.back() != '\n') c.tcp_init += "\n";
-    c.reconnect_s = param_double("reconnect_s");
-    c.replay = param_string("replay");
-    c.speed = param_double("speed");
-    c.lines_per_s = param_double("lines_per_s");
-    c.loop = param_bool("loop");
     if (c.kind == "udp" && c.host.empty()) c.host = "0.0.0.0";
     try {
       source_ = make_source(c);
     } catch (const std::exception& e) {
       throw ConfigError(node_name() + ": " + e.what());
     }
-    stop_at_end_ = param_bool("stop_at_end");
+    stop_at_end_ = o.stop_at_end;
     ParseOptions po;
-    po.require_checksum = param_bool("require_checksum");
+    po.require_checksum = o.require_checksum;
     decoder_ = std::make_unique<StreamDecoder>(po);
-    LocalFrame frame(param_double("origin_lat_deg"), param_double("origin_lon_deg"));
+    LocalFrame frame(o.origin_lat_deg, o.origin_lon_deg);
     NavOptions no;
-    no.use_magnetic_heading = param_bool("use_magnetic_heading");
-    no.magnetic_variation_deg = param_double("magnetic_variation_deg");
-    no.max_age_s = param_double("nav_max_age_s");
+    no.use_magnetic_heading = o.use_magnetic_heading;
+    no.magnetic_variation_deg = o.magnetic_variation_deg;
+    no.max_age_s = o.nav_max_age_s;
     own_ = std::make_unique<OwnShip>(frame, no);
     AisOptions ao;
-    ao.max_age_s = param_double("ais_max_age_s");
-    ao.fix_time_from_second = param_bool("ais_fix_time_from_second");
+    ao.max_age_s = o.ais_max_age_s;
+    ao.fix_time_from_second = o.ais_fix_time_from_second;
     ais_ = std::make_unique<AisTable>(frame, ao);
-    log_rejections_ = param_int("log_rejections");
+    log_rejections_ = o.log_rejections;
   }
 
   void activate() override {
@@ -131,13 +143,13 @@ class NmeaInput : public Node {
     }
     if (nav_changed) {
       pel_nav_state_t m = own_->state(now_ns);
-      publish(0, m);
+      publish(nav, m);
     }
     if (ais_changed) {
       targets_ = ais_->snapshot(now_ns);
       auto m = make_message<pel_ais_targets_t>(now_ns);
       m.targets = make_span(targets_);
-      publish(1, m);
+      publish(ais, m);
     }
     if (finished_ && stop_at_end_ && !stop_requested_) {
       stop_requested_ = true;

@@ -19,9 +19,31 @@ namespace pelorus::nmea_plugin {
 
 using namespace pelorus::nmea;
 
+struct OutputConfig {
+  double origin_lat_deg = 0.0;
+  double origin_lon_deg = 0.0;
+  std::string udp_host;
+  int udp_port = 10110;
+  int multicast_ttl = 1;
+  std::string file;
+  std::string talker = "RA";
+  bool send_ttm = true;
+  bool send_tll = true;
+  bool send_osd = true;
+  bool include_preliminary = false;
+  double min_existence = 0.0;
+  bool utc_time = true;
+};
+
 class NmeaOutput : public Node {
  public:
+  static constexpr Input<pel_tracks_t> tracks{"tracks", PEL_PORT_REQUIRED,
+                                              "tracker output (NED of the origin)"};
+  static constexpr Input<pel_nav_state_t> nav{"nav", 0,
+                                              "own ship; without it, distances/bearings are from "
+                                              "the origin and CPA assumes a stationary own ship"};
   static PluginSpec spec() {
+    using C = OutputConfig;
     return PluginSpec("org.pelorus.nmea.output", PEL_KIND_HARDWARE_DRIVER)
         .name("NMEA 0183 ARPA output")
         .vendor("Pelorus")
@@ -31,46 +53,49 @@ class NmeaOutput : public Node {
             "a track ends) plus OSD for the own ship, on each Tracks message, to UDP and/or a "
             "file. Target numbers 1..99 are assigned per track id and reused only after a track "
             "ends.")
-        .input<pel_tracks_t>("tracks", PEL_PORT_REQUIRED, "tracker output (NED of the origin)")
-        .input<pel_nav_state_t>("nav", 0,
-                                "own ship; without it, distances/bearings are from the origin "
-                                "and CPA assumes a stationary own ship")
-        .required_double("origin_lat_deg", -90, 90, "deg", "graph origin latitude (WGS-84)")
-        .required_double("origin_lon_deg", -180, 180, "deg", "graph origin longitude (WGS-84)")
-        .param_string("udp_host", "",
-                      "destination address (unicast, broadcast or multicast); "
-                      "empty = no UDP")
-        .param_int("udp_port", 10110, 1, 65535, "destination port")
-        .param_int("multicast_ttl", 1, 0, 255, "TTL for multicast destinations")
-        .param_path("file", false, "append sentences to this file (empty = none)")
-        .param_string("talker", "RA", "two-letter talker of the sentences")
-        .param_bool("send_ttm", true, "send TTM")
-        .param_bool("send_tll", true, "send TLL")
-        .param_bool("send_osd", true, "send OSD (needs nav)")
-        .param_bool("include_preliminary", false, "also send preliminary tracks (status Q)")
-        .param_double("min_existence", 0.0, 0.0, 1.0, "", "skip tracks below this existence")
-        .param_bool("utc_time", true,
-                    "fill the UTC field from the graph clock's time of day (meaningful with the "
-                    "wall clock)");
+        .input(tracks, &NmeaOutput::on_tracks)
+        .input(nav, &NmeaOutput::on_nav)
+        .required("origin_lat_deg", &C::origin_lat_deg, -90, 90, "deg",
+                  "graph origin latitude (WGS-84)")
+        .required("origin_lon_deg", &C::origin_lon_deg, -180, 180, "deg",
+                  "graph origin longitude (WGS-84)")
+        .param("udp_host", &C::udp_host,
+               "destination address (unicast, broadcast or multicast); "
+               "empty = no UDP")
+        .param("udp_port", &C::udp_port, 1, 65535, "", "destination port")
+        .param("multicast_ttl", &C::multicast_ttl, 0, 255, "", "TTL for multicast destinations")
+        .path("file", &C::file, false, "append sentences to this file (empty = none)")
+        .param("talker", &C::talker, "two-letter talker of the sentences")
+        .param("send_ttm", &C::send_ttm, "send TTM")
+        .param("send_tll", &C::send_tll, "send TLL")
+        .param("send_osd", &C::send_osd, "send OSD (needs nav)")
+        .param("include_preliminary", &C::include_preliminary,
+               "also send preliminary tracks (status Q)")
+        .param("min_existence", &C::min_existence, 0.0, 1.0, "", "skip tracks below this existence")
+        .param("utc_time", &C::utc_time,
+               "fill the UTC field from the graph clock's time of day (meaningful with the "
+               "wall clock)");
   }
   using Node::Node;
 
   void configure() override {
-    frame_ = LocalFrame(param_double("origin_lat_deg"), param_double("origin_lon_deg"));
-    host_ = param_string("udp_host");
-    port_ = static_cast<int>(param_int("udp_port"));
-    file_ = param_string("file");
-    talker_ = param_string("talker");
+    const OutputConfig c = params<OutputConfig>();
+    frame_ = LocalFrame(c.origin_lat_deg, c.origin_lon_deg);
+    host_ = c.udp_host;
+    port_ = c.udp_port;
+    ttl_ = c.multicast_ttl;
+    file_ = c.file;
+    talker_ = c.talker;
     if (talker_.size() != 2 || !std::isupper(static_cast<unsigned char>(talker_[0])) ||
         !std::isupper(static_cast<unsigned char>(talker_[1]))) {
       throw ConfigError(node_name() + ": talker '" + talker_ + "' must be two capital letters");
     }
-    send_ttm_ = param_bool("send_ttm");
-    send_tll_ = param_bool("send_tll");
-    send_osd_ = param_bool("send_osd");
-    preliminary_ = param_bool("include_preliminary");
-    min_existence_ = param_double("min_existence");
-    utc_ = param_bool("utc_time");
+    send_ttm_ = c.send_ttm;
+    send_tll_ = c.send_tll;
+    send_osd_ = c.send_osd;
+    preliminary_ = c.include_preliminary;
+    min_existence_ = c.min_existence;
+    utc_ = c.utc_time;
     if (host_.empty() && file_.empty()) {
       throw ConfigError(node_name() + ": set udp_host and/or file, otherwise nothing is sent");
     }
@@ -85,8 +110,7 @@ class NmeaOutput : public Node {
       if (fd_ < 0) throw Error(std::string("udp socket: ") + std::strerror(errno));
       int one = 1;
       ::setsockopt(fd_, SOL_SOCKET, SO_BROADCAST, &one, sizeof one);
-      int ttl = static_cast<int>(param_int("multicast_ttl"));
-      ::setsockopt(fd_, IPPROTO_IP, IP_MULTICAST_TTL, &ttl, sizeof ttl);
+      ::setsockopt(fd_, IPPROTO_IP, IP_MULTICAST_TTL, &ttl_, sizeof ttl_);
       dest_.sin_family = AF_INET;
       dest_.sin_port = htons(static_cast<uint16_t>(port_));
     }
@@ -96,14 +120,13 @@ class NmeaOutput : public Node {
     }
   }
 
-  void on_input(uint32_t port, const void* msg) override {
-    if (port == 1) {
-      nav_ = *static_cast<const pel_nav_state_t*>(msg);
-      have_nav_ = true;
-      return;
-    }
-    const auto& tracks = *static_cast<const pel_tracks_t*>(msg);
-    int64_t stamp = tracks.header.stamp_ns;
+  void on_nav(const pel_nav_state_t& n) {
+    nav_ = n;
+    have_nav_ = true;
+  }
+
+  void on_tracks(const pel_tracks_t& msg) {
+    int64_t stamp = msg.header.stamp_ns;
     std::optional<UtcTime> t;
     if (utc_) {
       int64_t ms = (stamp / 1000000) % 86400000;
@@ -122,7 +145,7 @@ class NmeaOutput : public Node {
       own_ve = nav_.speed_mps * std::sin(nav_.course_rad);
     }
     std::string batch;
-    for (const pel_track_t& tr : Span<pel_track_t>(tracks.tracks)) {
+    for (const pel_track_t& tr : Span<pel_track_t>(msg.tracks)) {
       bool terminated = tr.status == PEL_TRACK_TERMINATED;
       if (!terminated) {
         if (tr.status == PEL_TRACK_PRELIMINARY && !preliminary_) continue;
@@ -253,6 +276,7 @@ class NmeaOutput : public Node {
   LocalFrame frame_;
   std::string host_, file_, talker_;
   int port_ = 10110;
+  int ttl_ = 1;
   bool send_ttm_ = true, send_tll_ = true, send_osd_ = true, preliminary_ = false, utc_ = true;
   double min_existence_ = 0;
   int fd_ = -1;

@@ -1,11 +1,13 @@
 // Small plugins that exercise the host: a periodic source, a triggered relay,
 // a sink that reports what it saw, a node that fails on purpose, and a node
 // with one parameter of every type. Built only for the framework tests.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <csignal>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <pelorus/sdk/plugin.hpp>
 #include <thread>
 
@@ -189,6 +191,59 @@ class Params : public pelorus::Node {
   using Node::Node;
 };
 
+// The SDK's declarative style: typed port handles, parameters bound to a config
+// struct, an optional parameter and a choice. Each input is answered on `out` with
+// north = in.north * gain (at most `limit` if set), east = 1 for mode `scale`.
+class Bound : public pelorus::Node {
+ public:
+  enum class Mode { kCopy, kScale };
+  struct Config {
+    double gain = 2.0;
+    std::optional<double> limit;
+    Mode mode = Mode::kCopy;
+    std::string label = "x";
+    std::optional<bool> flag;
+    int64_t count = 3;
+    std::vector<double> weights{1.0, 2.0};
+  };
+  static constexpr pelorus::Input<pel_nav_state_t> in{"in", PEL_PORT_REQUIRED, "state"};
+  static constexpr pelorus::Output<pel_nav_state_t> unused{"unused", "never published"};
+  static constexpr pelorus::Output<pel_nav_state_t> out{"out", "scaled state"};
+  static pelorus::PluginSpec spec() {
+    return pelorus::PluginSpec(PEL_TEST_ID_PREFIX "bound", PEL_KIND_OTHER)
+        .input(in, &Bound::on_state)
+        .output(unused)
+        .output(out)
+        .param("gain", &Config::gain, 0.0, 10.0, "", "a bounded number")
+        .param("limit", &Config::limit, 0.0, 100.0, "m", "a bound on north (absent: none)")
+        .choice("mode", &Config::mode, {{"copy", Mode::kCopy}, {"scale", Mode::kScale}},
+                "what to do")
+        .choice("label", &Config::label, {"x", "y"}, "a string of two")
+        .param("flag", &Config::flag, "a switch that may be absent")
+        .param("count", &Config::count, 1, 5, "", "a bounded integer")
+        .param("weights", &Config::weights, 0.0, 100.0, "", "numbers");
+  }
+  using Node::Node;
+  void configure() override {
+    cfg_ = params<Config>();
+    log_info("gain " + std::to_string(cfg_.gain) + " limit " +
+             (cfg_.limit ? std::to_string(*cfg_.limit) : "absent") + " mode " +
+             (cfg_.mode == Mode::kScale ? "scale" : "copy") + " label " + cfg_.label + " flag " +
+             (cfg_.flag ? (*cfg_.flag ? "true" : "false") : "absent") + " count " +
+             std::to_string(cfg_.count) + " weights " + std::to_string(cfg_.weights.size()));
+  }
+  void on_state(const pel_nav_state_t& m) {
+    pel_nav_state_t r = m;
+    r.north_m = m.north_m * cfg_.gain;
+    if (cfg_.limit) r.north_m = std::min(r.north_m, *cfg_.limit);
+    r.east_m = cfg_.mode == Mode::kScale ? 1.0 : 0.0;
+    publish(out, r);
+  }
+
+ private:
+  Config cfg_;
+};
+
 }  // namespace
 
 PEL_REGISTER_NODE(Counter);
@@ -196,4 +251,5 @@ PEL_REGISTER_NODE(Relay);
 PEL_REGISTER_NODE(Sink);
 PEL_REGISTER_NODE(Faulty);
 PEL_REGISTER_NODE(Params);
+PEL_REGISTER_NODE(Bound);
 PEL_PLUGIN_LIBRARY();

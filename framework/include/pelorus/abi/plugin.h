@@ -92,6 +92,12 @@ typedef struct pel_param_descriptor {
   double max;       /* inclusive, if HAS_MAX */
   const char* unit; /* "m", "s", "rad", "deg" (converted by the plugin), "" */
   const char* description;
+  /* Since 1.2. A STRING parameter with choice_count > 0 takes only one of these
+   * values (an enumeration); the host refuses any other value, naming the allowed
+   * ones. A host of 1.1 does not read these fields: the plugin checks too. */
+  const char* const* choices;
+  uint32_t choice_count;
+  uint32_t reserved3;
 } pel_param_descriptor_t;
 
 typedef struct pel_plugin_descriptor {

@@ -1,29 +1,51 @@
 // SPDX-License-Identifier: Apache-2.0
 // Pelorus C++ SDK: write a plugin in C++ without touching the C ABI.
 //
-// Derive a class from pelorus::Node, give it a static `spec()` describing its
-// ports and parameters, register it with PEL_REGISTER_NODE(Class) in one of the
-// plugin's own .cpp files, and put PEL_PLUGIN_LIBRARY() in exactly one .cpp.
-// The SDK generates the C tables of pelorus/abi/plugin.h, and every call from
-// the host goes through a trampoline that catches all exceptions, so nothing
-// but status codes and C strings ever crosses the library boundary.
+// Derive a class from pelorus::Node (or a role base of kinds.hpp), give it a
+// static `spec()` describing its ports and parameters, register it with
+// PEL_REGISTER_NODE(Class) in one of the plugin's own .cpp files, and put
+// PEL_PLUGIN_LIBRARY() in exactly one .cpp. The SDK generates the C tables of
+// pelorus/abi/plugin.h, and every call from the host goes through a trampoline
+// that catches all exceptions, so nothing but status codes and C strings ever
+// crosses the library boundary.
+//
+// Each port is declared once, as a typed handle (its name, flags and text);
+// the spec lists it with the member function that reads it, and publish()
+// takes the output handle, so a message of the wrong type does not compile and
+// no port index is written by hand. Parameters are bound to the members of a
+// config struct whose default member initialisers are the defaults; a
+// std::optional member is a parameter that may be absent, choice() an
+// enumeration the host checks (`pelorus validate`):
 //
 //   class Echo : public pelorus::Node {
 //    public:
+//     struct Config {
+//       double gain = 1.0;
+//       std::optional<double> limit;  // absent: no limit
+//       Mode mode = Mode::kCopy;
+//     };
+//     static constexpr pelorus::Input<pel_nav_state_t> in{"in", PEL_PORT_REQUIRED, "state"};
+//     static constexpr pelorus::Output<pel_nav_state_t> out{"out", "scaled state"};
 //     static pelorus::PluginSpec spec() {
 //       return pelorus::PluginSpec("org.example.echo", PEL_KIND_OTHER)
-//           .input<pel_nav_state_t>("in", PEL_PORT_REQUIRED)
-//           .output<pel_nav_state_t>("out")
-//           .param_double("gain", 1.0, 0.0, 10.0, "", "scale");
+//           .input(in, &Echo::on_state)
+//           .output(out)
+//           .param("gain", &Config::gain, 0.0, 10.0, "", "scale")
+//           .param("limit", &Config::limit, 0.0, 1e3, "m/s", "clamp the speed (absent: none)")
+//           .choice("mode", &Config::mode, {{"copy", Mode::kCopy}, {"scale", Mode::kScale}},
+//                   "what to do");
 //     }
 //     using Node::Node;
-//     void on_input(uint32_t, const void* msg) override {
-//       auto m = *static_cast<const pel_nav_state_t*>(msg);
-//       publish(0, m);
-//     }
+//     void configure() override { cfg_ = params<Config>(); }
+//     void on_state(const pel_nav_state_t& m) { publish(out, m); }
+//    private:
+//     Config cfg_;
 //   };
 //   PEL_REGISTER_NODE(Echo);
 //   PEL_PLUGIN_LIBRARY();
+//
+// The older spellings (param_double(...), publish(0, ...), on_input(port, msg))
+// still work, so plugins convert one at a time.
 //
 // Registrations must live in the plugin module's own object files: objects
 // pulled from a static library are dropped by the linker when nothing refers
@@ -38,11 +60,15 @@
 #include <deque>
 #include <exception>
 #include <functional>
+#include <initializer_list>
 #include <memory>
+#include <optional>
 #include <pelorus/sdk/messages.hpp>
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 #define PEL_SDK_HIDDEN __attribute__((visibility("hidden")))
@@ -63,6 +89,54 @@ class Error : public std::runtime_error {
 class ConfigError : public Error {
  public:
   explicit ConfigError(const std::string& what) : Error(what, PEL_ERR_CONFIG) {}
+};
+
+class Node;
+
+namespace sdk_detail {
+struct NodeAccess;
+// A port's stable id is a hash of its name (FNV-1a, 32 bits): it survives
+// adding and reordering ports; the host refuses a library where two collide.
+constexpr uint32_t port_id(const char* name) {
+  uint32_t h = 2166136261u;
+  for (; *name; ++name) h = (h ^ static_cast<unsigned char>(*name)) * 16777619u;
+  return h;
+}
+// One address per config struct type, to find its bindings without RTTI.
+template <class C>
+const void* type_key() {
+  static const char key = 0;
+  return &key;
+}
+template <class T>
+struct is_optional : std::false_type {};
+template <class T>
+struct is_optional<std::optional<T>> : std::true_type {};
+template <class T>
+struct unwrap {
+  using type = T;
+};
+template <class T>
+struct unwrap<std::optional<T>> {
+  using type = T;
+};
+}  // namespace sdk_detail
+
+/// An input port of message type M, declared once (usually a static constexpr member).
+template <class M>
+struct Input {
+  const char* name;
+  uint32_t flags = 0;  // PEL_PORT_*
+  const char* description = "";
+  constexpr uint32_t id() const { return sdk_detail::port_id(name); }
+};
+
+/// An output port of message type M; publish(handle, message) checks the type.
+template <class M>
+struct Output {
+  const char* name;
+  const char* description = "";
+  constexpr uint32_t id() const { return sdk_detail::port_id(name); }
 };
 
 /// Builder for a plugin descriptor. Owns every string it hands out.
@@ -106,6 +180,44 @@ class PluginSpec {
     outputs_.push_back(port(std::move(name), d->name, d->version, 0u, std::move(description)));
     return *this;
   }
+  /// A declared input; messages on it go to Node::on_input(index, message).
+  template <class M>
+  PluginSpec& input(const Input<M>& p) {
+    return input<M>(p.name, p.flags, p.description);
+  }
+  /// A declared input whose messages go to `handler` of the plugin class N.
+  template <class M, class N>
+  PluginSpec& input(const Input<M>& p, void (N::*handler)(const M&)) {
+    static_assert(std::is_base_of_v<Node, N>, "the handler must be a member of the plugin");
+    input(p);
+    handlers_.resize(inputs_.size());
+    handlers_.back() = [handler](Node& n, const void* m) {
+      (static_cast<N&>(n).*handler)(*static_cast<const M*>(m));
+    };
+    return *this;
+  }
+  template <class M>
+  PluginSpec& output(const Output<M>& p) {
+    return output<M>(p.name, p.description);
+  }
+  /// Replaces the description of a port declared before (e.g. by a role base of kinds.hpp)
+  /// with what this plugin does with it.
+  PluginSpec& describe(const std::string& port, std::string description) {
+    bool found = false;
+    for (auto* ports : {&inputs_, &outputs_})
+      for (auto& p : *ports)
+        if (port == p.name) {
+          p.description = keep(description);
+          found = true;
+        }
+    if (!found) throw Error("describe(): no port '" + port + "' in " + desc_.id);
+    return *this;
+  }
+  /// Index of a declared port in this spec, or -1.
+  int input_index(uint32_t id) const { return index_of(inputs_, id); }
+  int output_index(uint32_t id) const { return index_of(outputs_, id); }
+  const char* input_name(uint32_t i) const { return i < inputs_.size() ? inputs_[i].name : ""; }
+
   /// The message types of the ports that the host does not have built in (PEL_MESSAGE).
   const std::vector<const pel_schema_descriptor_t*>& declared_schemas() const { return schemas_; }
   /// Port with a schema the SDK has no traits for (third-party message types).
@@ -165,6 +277,123 @@ class PluginSpec {
                      std::move(unit), std::move(description), true);
   }
 
+  // ---- parameters bound to a config struct ---------------------------------
+  // The default is the member's initial value in a default-constructed C; a
+  // std::optional member has none (absent unless the graph sets it). Node::params<C>()
+  // returns a C with every bound parameter read.
+
+  /// bool, int, double, std::string or std::vector<double> member (or std::optional of one).
+  template <class C, class T>
+  PluginSpec& param(std::string name, T C::*member, std::string description) {
+    return bind(std::move(name), member, 0u, 0.0, 0.0, "", std::move(description));
+  }
+  /// A number or number-array member with an inclusive range and a unit.
+  template <class C, class T>
+  PluginSpec& param(std::string name, T C::*member, double min, double max, std::string unit,
+                    std::string description) {
+    using V = typename sdk_detail::unwrap<T>::type;
+    static_assert(std::is_arithmetic_v<V> || std::is_same_v<V, std::vector<double>>,
+                  "a range applies to numbers and number arrays");
+    return bind(std::move(name), member, PEL_PARAM_HAS_MIN | PEL_PARAM_HAS_MAX, min, max,
+                std::move(unit), std::move(description));
+  }
+  /// A number the graph must give (no default), with an inclusive range and a unit.
+  template <class C, class T>
+  PluginSpec& required(std::string name, T C::*member, double min, double max, std::string unit,
+                       std::string description) {
+    static_assert(std::is_arithmetic_v<T>, "required() binds a number");
+    return bind(std::move(name), member, PEL_PARAM_REQUIRED | PEL_PARAM_HAS_MIN | PEL_PARAM_HAS_MAX,
+                min, max, std::move(unit), std::move(description));
+  }
+  /// A std::string (or std::optional<std::string>) member holding a file path; relative
+  /// values are resolved against the YAML file that sets them. `required`: the graph must
+  /// give it; otherwise a std::string member defaults to "" (none).
+  template <class C, class T>
+  PluginSpec& path(std::string name, T C::*member, bool required, std::string description) {
+    return text_param(std::move(name), member, PEL_PARAM_PATH, required, std::move(description));
+  }
+  /// A std::string member holding a YAML subtree as text (lists, maps); empty or a
+  /// std::optional member without a value when the graph does not set it.
+  template <class C, class T>
+  PluginSpec& yaml(std::string name, T C::*member, bool required, std::string description) {
+    return text_param(std::move(name), member, PEL_PARAM_YAML, required, std::move(description));
+  }
+  /// An enumerated string: the member (an enum, or std::optional of one) takes the value
+  /// paired with the string the graph gives; any other string is refused by the host
+  /// (`pelorus validate`) and by the SDK, naming the allowed ones.
+  template <class C, class E>
+  PluginSpec& choice(
+      std::string name, E C::*member,
+      std::initializer_list<std::pair<const char*, typename sdk_detail::unwrap<E>::type>> values,
+      std::string description) {
+    using V = typename sdk_detail::unwrap<E>::type;
+    std::vector<std::pair<std::string, V>> table;
+    for (const auto& v : values) table.emplace_back(v.first, v.second);
+    std::string def;
+    if constexpr (!sdk_detail::is_optional<E>::value) {
+      const V d = C{}.*member;
+      for (const auto& v : table)
+        if (v.second == d) def = quote(v.first);
+      if (def.empty()) throw Error("choice '" + name + "': the default is not in the list");
+    }
+    std::vector<std::string> names;
+    for (const auto& v : table) names.push_back(v.first);
+    add_param(name, PEL_PARAM_STRING, def, 0, 0, 0, "", std::move(description));
+    set_choices(names);
+    bindings_.push_back(
+        {sdk_detail::type_key<C>(), [name, member, table, names](const Node& n, void* c) {
+           auto& dst = static_cast<C*>(c)->*member;
+           auto text = read_text(n, name);
+           if (!text) {
+             if constexpr (sdk_detail::is_optional<E>::value) dst.reset();
+             return;
+           }
+           for (const auto& v : table)
+             if (v.first == *text) {
+               dst = v.second;
+               return;
+             }
+           throw_not_a_choice(name, *text, names);
+         }});
+    return *this;
+  }
+  /// An enumerated std::string member: one of `values`.
+  template <class C>
+  PluginSpec& choice(std::string name, std::string C::*member,
+                     std::initializer_list<const char*> values, std::string description) {
+    std::vector<std::string> names(values.begin(), values.end());
+    const std::string d = C{}.*member;
+    if (std::find(names.begin(), names.end(), d) == names.end())
+      throw Error("choice '" + name + "': the default is not in the list");
+    add_param(name, PEL_PARAM_STRING, quote(d), 0, 0, 0, "", std::move(description));
+    set_choices(names);
+    bindings_.push_back({sdk_detail::type_key<C>(), [name, member, names](const Node& n, void* c) {
+                           auto text = read_text(n, name);
+                           if (!text) return;
+                           if (std::find(names.begin(), names.end(), *text) == names.end())
+                             throw_not_a_choice(name, *text, names);
+                           static_cast<C*>(c)->*member = *text;
+                         }});
+    return *this;
+  }
+  /// An enumerated string read with Node::param_string (no config struct).
+  PluginSpec& param_choice(std::string name, std::string def,
+                           std::initializer_list<const char*> values, std::string description) {
+    add_param(std::move(name), PEL_PARAM_STRING, quote(def), 0, 0, 0, "", std::move(description));
+    set_choices(std::vector<std::string>(values.begin(), values.end()));
+    return *this;
+  }
+
+  /// Reads every parameter bound to members of C into `out` (used by Node::params<C>()).
+  void read_bound(const Node& node, const void* key, void* out) const {
+    for (const auto& b : bindings_)
+      if (b.key == key) b.read(node, out);
+  }
+  /// The input handler of input `index` (set with input(handle, &Class::fn)), or null.
+  const std::function<void(Node&, const void*)>* handler(uint32_t index) const {
+    return index < handlers_.size() && handlers_[index] ? &handlers_[index] : nullptr;
+  }
+
   /// The C descriptor; pointers stay valid as long as this object lives.
   const pel_plugin_descriptor_t* descriptor() {
     desc_.inputs = inputs_.empty() ? nullptr : inputs_.data();
@@ -182,12 +411,121 @@ class PluginSpec {
     strings_->push_back(std::move(s));
     return strings_->back().c_str();
   }
-  // A port's stable id is a hash of its name (FNV-1a, 32 bits): it survives
-  // adding and reordering ports; the host refuses a library where two collide.
-  static uint32_t port_id(const std::string& name) {
-    uint32_t h = 2166136261u;
-    for (unsigned char c : name) h = (h ^ c) * 16777619u;
-    return h;
+  static uint32_t port_id(const std::string& name) { return sdk_detail::port_id(name.c_str()); }
+  static int index_of(const std::vector<pel_port_descriptor_t>& ports, uint32_t id) {
+    for (size_t i = 0; i < ports.size(); ++i)
+      if (ports[i].id == id) return int(i);
+    return -1;
+  }
+
+  struct Binding {
+    const void* key;  // sdk_detail::type_key<C>()
+    std::function<void(const Node&, void*)> read;
+  };
+  // Defined after Node (they call it).
+  static std::optional<std::string> read_text(const Node& n, const std::string& name);
+  static pel_param_value_t read_value(const Node& n, const std::string& name);
+  [[noreturn]] static void throw_not_a_choice(const std::string& name, const std::string& value,
+                                              const std::vector<std::string>& allowed) {
+    std::string list;
+    for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+    throw ConfigError("parameter '" + name + "' = '" + value + "' is not one of: " + list);
+  }
+  void set_choices(const std::vector<std::string>& names) {
+    choices_->emplace_back();
+    for (const auto& c : names) choices_->back().push_back(keep(c));
+    params_.back().choices = choices_->back().data();
+    params_.back().choice_count = static_cast<uint32_t>(names.size());
+  }
+
+  template <class V>
+  static constexpr pel_param_type_t type_of() {
+    if constexpr (std::is_same_v<V, bool>)
+      return PEL_PARAM_BOOL;
+    else if constexpr (std::is_integral_v<V>)
+      return PEL_PARAM_INT;
+    else if constexpr (std::is_floating_point_v<V>)
+      return PEL_PARAM_DOUBLE;
+    else if constexpr (std::is_same_v<V, std::string>)
+      return PEL_PARAM_STRING;
+    else {
+      static_assert(std::is_same_v<V, std::vector<double>>,
+                    "bound parameters are bool, integers, double, std::string or "
+                    "std::vector<double> (or std::optional of one)");
+      return PEL_PARAM_DOUBLE_ARRAY;
+    }
+  }
+  template <class V>
+  static std::string yaml_of(const V& v) {
+    if constexpr (std::is_same_v<V, bool>)
+      return v ? "true" : "false";
+    else if constexpr (std::is_integral_v<V>)
+      return std::to_string(v);
+    else if constexpr (std::is_floating_point_v<V>)
+      return num(double(v));
+    else if constexpr (std::is_same_v<V, std::string>)
+      return quote(v);
+    else {
+      std::string y = "[";
+      for (size_t i = 0; i < v.size(); ++i) y += (i ? ", " : "") + num(v[i]);
+      return y + "]";
+    }
+  }
+  template <class V>
+  static V from_value(const pel_param_value_t& v) {
+    if constexpr (std::is_same_v<V, bool>)
+      return v.i != 0;
+    else if constexpr (std::is_integral_v<V>)
+      return static_cast<V>(v.i);
+    else if constexpr (std::is_floating_point_v<V>)
+      return static_cast<V>(v.d);
+    else if constexpr (std::is_same_v<V, std::string>)
+      return v.s ? std::string(v.s) : std::string();
+    else
+      return std::vector<double>(v.array, v.array + v.array_count);
+  }
+
+  template <class C, class T>
+  PluginSpec& bind(std::string name, T C::*member, uint32_t flags, double min, double max,
+                   std::string unit, std::string description) {
+    using V = typename sdk_detail::unwrap<T>::type;
+    constexpr bool optional = sdk_detail::is_optional<T>::value;
+    const bool required = (flags & PEL_PARAM_REQUIRED) != 0;
+    std::string def;
+    if constexpr (!optional) def = yaml_of<V>(C{}.*member);
+    add_param(name, type_of<V>(), def, flags, min, max, std::move(unit), std::move(description),
+              optional || required);
+    bindings_.push_back({sdk_detail::type_key<C>(), [name, member](const Node& n, void* c) {
+                           const pel_param_value_t v = read_value(n, name);
+                           auto& dst = static_cast<C*>(c)->*member;
+                           if (v.is_set)
+                             dst = from_value<V>(v);
+                           else if constexpr (optional)
+                             dst.reset();
+                         }});
+    return *this;
+  }
+  template <class C, class T>
+  PluginSpec& text_param(std::string name, T C::*member, pel_param_type_t type, bool required,
+                         std::string description) {
+    constexpr bool optional = sdk_detail::is_optional<T>::value;
+    static_assert(std::is_same_v<typename sdk_detail::unwrap<T>::type, std::string>,
+                  "path and yaml parameters bind std::string members");
+    // As param_path / param_yaml: an optional path defaults to "" unless it is std::optional.
+    const std::string def = required || optional || type == PEL_PARAM_YAML ? "" : "\"\"";
+    add_param(name, type, def, required ? PEL_PARAM_REQUIRED : 0, 0, 0, "", std::move(description),
+              required);
+    bindings_.push_back({sdk_detail::type_key<C>(), [name, member](const Node& n, void* c) {
+                           auto text = read_text(n, name);
+                           auto& dst = static_cast<C*>(c)->*member;
+                           if (text)
+                             dst = *text;
+                           else if constexpr (optional)
+                             dst.reset();
+                           else
+                             dst.clear();
+                         }});
+    return *this;
   }
   template <class M>
   const pel_schema_descriptor_t* uses() {
@@ -244,6 +582,10 @@ class PluginSpec {
   std::vector<pel_port_descriptor_t> outputs_;
   std::vector<pel_param_descriptor_t> params_;
   std::vector<const pel_schema_descriptor_t*> schemas_;
+  std::vector<std::function<void(Node&, const void*)>> handlers_;  // by input index
+  std::vector<Binding> bindings_;
+  std::shared_ptr<std::deque<std::vector<const char*>>> choices_ =
+      std::make_shared<std::deque<std::vector<const char*>>>();
   // Shared so that copies of a spec (the builder returns by reference and is
   // copied into place) keep every descriptor pointer valid.
   std::shared_ptr<std::deque<std::string>> strings_ = std::make_shared<std::deque<std::string>>();
@@ -308,7 +650,29 @@ class Node {
   void log_warn(const std::string& m) const { log(PEL_LOG_WARN, m); }
   void log_error(const std::string& m) const { log(PEL_LOG_ERROR, m); }
 
-  /// Publish on output `port`; the host copies before returning.
+  /// Publish on a declared output; the host copies before returning.
+  template <class M>
+  void publish(const Output<M>& port, const M& message) const {
+    publish(output_index(port), message);
+  }
+  /// Non-zero if the declared input is connected in the graph.
+  template <class M>
+  bool input_connected(const Input<M>& port) const {
+    return input_connected(input_index(port));
+  }
+  /// Every parameter bound to a member of C in spec() (PluginSpec::param/path/yaml/choice),
+  /// read from the host into a C whose other members keep their initial values.
+  template <class C>
+  C params() const {
+    C c{};
+    if (!spec_) throw Error("params<C>(): the node was not created by the SDK's factory");
+    spec_->read_bound(*this, sdk_detail::type_key<C>(), &c);
+    return c;
+  }
+  /// The spec this instance was created from (null if it was constructed directly).
+  const PluginSpec* plugin_spec() const { return spec_; }
+
+  /// Publish on output `port` (index in spec order); the host copies before returning.
   template <class M>
   void publish(uint32_t port, const M& message) const {
     static_assert(std::is_trivially_copyable_v<M>, "ABI messages are POD");
@@ -347,8 +711,42 @@ class Node {
     if (!v.is_set) throw ConfigError("parameter '" + name + "' is required");
     return v;
   }
+  template <class P>
+  uint32_t index_in(const P& port, bool input) const {
+    if (!spec_) throw Error("port handles need a node created by the SDK's factory");
+    const int i = input ? spec_->input_index(port.id()) : spec_->output_index(port.id());
+    if (i < 0)
+      throw Error(std::string(input ? "input '" : "output '") + port.name +
+                  "' is not declared in the spec of " + spec_->id());
+    return uint32_t(i);
+  }
+  template <class M>
+  uint32_t output_index(const Output<M>& p) const {
+    return index_in(p, false);
+  }
+  template <class M>
+  uint32_t input_index(const Input<M>& p) const {
+    return index_in(p, true);
+  }
+  friend struct sdk_detail::NodeAccess;
   const pel_host_t* host_;
+  const PluginSpec* spec_ = nullptr;
 };
+
+inline pel_param_value_t PluginSpec::read_value(const Node& n, const std::string& name) {
+  return n.param(name);
+}
+inline std::optional<std::string> PluginSpec::read_text(const Node& n, const std::string& name) {
+  const pel_param_value_t v = n.param(name);
+  if (!v.is_set || !v.s) return std::nullopt;
+  return std::string(v.s);
+}
+
+namespace sdk_detail {
+struct NodeAccess {
+  static void set_spec(Node& n, const PluginSpec* s) { n.spec_ = s; }
+};
+}  // namespace sdk_detail
 
 /// C++ face of the tool host given to commands.
 class ToolHost {
@@ -434,7 +832,13 @@ inline pel_status_t tr_activate(const pel_plugin_t* s) {
   return guarded(s, [](Node& n) { n.activate(); });
 }
 inline pel_status_t tr_on_input(const pel_plugin_t* s, uint32_t port, const void* msg) {
-  return guarded(s, [&](Node& n) { n.on_input(port, msg); });
+  return guarded(s, [&](Node& n) {
+    const auto* h = n.plugin_spec() ? n.plugin_spec()->handler(port) : nullptr;
+    if (h)
+      (*h)(n, msg);
+    else
+      n.on_input(port, msg);
+  });
 }
 inline pel_status_t tr_step(const pel_plugin_t* s, int64_t now) {
   return guarded(s, [&](Node& n) { n.step(now); });
@@ -482,6 +886,7 @@ PEL_SDK_HIDDEN inline const pel_plugin_t* f_create(const pel_plugin_factory_t*, 
       if (std::strcmp(spec_of(r).id(), id) != 0) continue;
       auto inst = std::make_unique<Instance>();
       inst->node = r.create(host);
+      NodeAccess::set_spec(*inst->node, &spec_of(r));
       inst->table.struct_size = sizeof(pel_plugin_t);
       inst->table.plugin_data = inst.get();
       inst->table.configure = tr_configure;
