@@ -8,6 +8,16 @@
 namespace pelorus::dds {
 namespace {
 
+// The parameters as the graph gives them; Config is what the transport takes.
+struct Params {
+  int64_t domain_id = 0;
+  TransportKind transport = TransportKind::Default;
+  std::string peers;
+  std::string interface;
+  std::string participant_name;
+  double participant_lease_s = 10.0;
+};
+
 class DdsNode : public Node {
  public:
   static PluginSpec spec() {
@@ -17,19 +27,24 @@ class DdsNode : public Node {
         .version("0.1.0")
         .description(
             "Carries connections between processes of one graph over DDS topics (Fast DDS).")
-        .param_int("domain_id", 0, 0, 232,
-                   "DDS domain id; participants of other domains never meet")
-        .param_string("transport", "default",
-                      "udp (UDPv4 only), shm (shared memory only, one host), default (Fast DDS "
-                      "builtins: shared memory and UDPv4)")
-        .param_string("peers", "",
-                      "comma-separated IPv4 unicast discovery peers, e.g. \"10.0.0.1,10.0.0.2\"; "
-                      "empty = multicast discovery only")
-        .param_string("interface", "", "IPv4 address of the only interface to use; empty = all")
-        .param_string("participant_name", "", "DDS participant name; empty = pelorus-<node name>")
-        .param_double("participant_lease_s", 10.0, 1.0, 3600.0, "s",
-                      "a remote participant not heard of for this long is dropped (its "
-                      "endpoints unmatch); it announces itself every lease/10");
+        .param("domain_id", &Params::domain_id, 0, 232, "",
+               "DDS domain id; participants of other domains never meet")
+        .choice("transport", &Params::transport,
+                {{"udp", TransportKind::Udp},
+                 {"shm", TransportKind::Shm},
+                 {"default", TransportKind::Default}},
+                "udp (UDPv4 only), shm (shared memory only, one host), default (Fast DDS "
+                "builtins: shared memory and UDPv4)")
+        .param("peers", &Params::peers,
+               "comma-separated IPv4 unicast discovery peers, e.g. \"10.0.0.1,10.0.0.2\"; "
+               "empty = multicast discovery only")
+        .param("interface", &Params::interface,
+               "IPv4 address of the only interface to use; empty = all")
+        .param("participant_name", &Params::participant_name,
+               "DDS participant name; empty = pelorus-<node name>")
+        .param("participant_lease_s", &Params::participant_lease_s, 1.0, 3600.0, "s",
+               "a remote participant not heard of for this long is dropped (its "
+               "endpoints unmatch); it announces itself every lease/10");
   }
 
   explicit DdsNode(const pel_host_t* host)
@@ -37,22 +52,22 @@ class DdsNode : public Node {
         transport_(Config{}, [this](pel_log_level_t l, const std::string& m) { log(l, m); }) {}
 
   void configure() override {
+    const Params p = params<Params>();
     Config c;
-    int64_t domain = param_int("domain_id");
-    if (domain < 0 || domain > 232)
-      throw ConfigError("parameter 'domain_id': " + std::to_string(domain) +
+    if (p.domain_id < 0 || p.domain_id > 232)
+      throw ConfigError("parameter 'domain_id': " + std::to_string(p.domain_id) +
                         " is outside 0..232 (the range DDS maps to UDP ports)");
-    c.domain_id = static_cast<int>(domain);
-    c.transport = parse_transport_kind(param_string("transport"));
-    c.peers = parse_peers(param_string("peers"));
-    c.interface = param_string("interface");
+    c.domain_id = static_cast<int>(p.domain_id);
+    c.transport = p.transport;
+    c.peers = parse_peers(p.peers);
+    c.interface = p.interface;
     check_interface(c.interface);
     if (c.transport == TransportKind::Shm && (!c.peers.empty() || !c.interface.empty()))
       throw ConfigError(
           "parameters 'peers' and 'interface' apply to UDP; transport 'shm' does not use them");
-    c.participant_name = param_string("participant_name");
+    c.participant_name = p.participant_name;
     if (c.participant_name.empty()) c.participant_name = "pelorus-" + node_name();
-    c.participant_lease_s = param_double("participant_lease_s");
+    c.participant_lease_s = p.participant_lease_s;
     if (!(c.participant_lease_s >= 1.0 && c.participant_lease_s <= 3600.0))
       throw ConfigError("parameter 'participant_lease_s' must be within 1..3600 s");
     transport_.set_config(std::move(c));

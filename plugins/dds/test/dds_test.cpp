@@ -243,7 +243,7 @@ TEST(dds_Params, InvalidValuesGiveClearErrors) {
   const Case cases[] = {
       {"domain_id", "233", "domain_id"},
       {"domain_id", "-1", "domain_id"},
-      {"transport", "\"tcp\"", "'tcp' is not one of udp, shm, default"},
+      {"transport", "\"tcp\"", "parameter 'transport' = 'tcp' is not one of: udp, shm, default"},
       {"peers", "\"10.0.0.1,,10.0.0.2\"", "entry 1 is empty"},
       {"peers", "\"10.0.0.1, host.example\"", "entry 1 'host.example' is not a dotted-quad"},
       {"peers", "\"239.255.0.1\"", "multicast"},

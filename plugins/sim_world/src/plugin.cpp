@@ -20,9 +20,36 @@
 
 namespace pelorus::sim_world {
 
+// The node's parameters; configure() turns them into a WorldConfig (degrees to radians).
+struct Params {
+  std::string scenario;
+  double dt = 0.05;
+  bool nav_noise = true;
+  std::string own_vessel, default_own_vessel, vessel_dir, summary_out;
+  bool stop_at_end = true;
+  int64_t perturb_seed = 0;
+  bool perturb_geometry = true;
+  double perturb_cross_track_m = 40.0;
+  double perturb_timing_s = 10.0;
+  double perturb_course_deg = 5.0;
+  double perturb_speed_frac = 0.10;
+  double perturb_own_heading_deg = 5.0;
+  double model_mismatch_frac = 0.0;
+  double current_max_mps = 0.0;
+  bool default_nav_noise = false;
+};
+
 class SimWorldNode : public Node {
  public:
+  static constexpr Input<pel_actuator_command_t> actuator{
+      "actuator", 0, "forces on the own ship (held; zero until the first one)"};
+  static constexpr Output<pel_nav_state_t> nav{"nav",
+                                               "own-ship navigation solution (noisy if nav_noise)"};
+  static constexpr Output<pel_ground_truth_t> truth{
+      "truth", "true state of every vessel, own ship id 0 first"};
+
   static PluginSpec spec() {
+    using P = Params;
     return PluginSpec("org.pelorus.sim_world", PEL_KIND_SIMULATOR)
         .name("Simulated world")
         .vendor("Pelorus")
@@ -30,54 +57,55 @@ class SimWorldNode : public Node {
         .description(
             "Own ship (3-DOF marine model) driven by actuator forces, other vessels per scenario "
             "behaviour, ocean current, seeded navigation noise; publishes nav and ground truth")
-        .input<pel_actuator_command_t>("actuator", 0,
-                                       "forces on the own ship (held; zero until the first one)")
-        .output<pel_nav_state_t>("nav", "own-ship navigation solution (noisy if nav_noise)")
-        .output<pel_ground_truth_t>("truth", "true state of every vessel, own ship id 0 first")
-        .param_path("scenario", true, "scenario file (pelorus.scenario/1 or colav-simulator YAML)")
-        .param_double("dt", 0.05, 0.001, 1.0, "s", "integration substep, independent of rate_hz")
-        .param_bool("nav_noise", true, "add the scenario's environment.nav_noise to nav")
-        .param_path("own_vessel", false,
-                    "vessel parameter file for the own ship; overrides the scenario's")
-        .param_path("default_own_vessel", false,
-                    "vessel parameter file for the own ship of scenarios that name none "
-                    "(colav-simulator files); the scenario's own choice wins")
-        .param_path("vessel_dir", false,
-                    "folder of vessel files for colav-simulator model names (configs/vessels)")
-        .param_path("summary_out", false, "write the end-of-run summary as JSON here")
-        .param_bool("stop_at_end", true, "request_stop when the scenario duration is reached")
-        .param_int("perturb_seed", 0, 0, 2147483647,
-                   "seed k > 0 varies the world within the bounds below (configs/default.yaml: "
-                   "${seed}, the run seed); 0 = the nominal scenario")
-        .param_bool("perturb_geometry", true,
-                    "with perturb_seed > 0: vary the other vessels and the own start heading")
-        .param_double("perturb_cross_track_m", 40.0, 0.0, 10000.0, "m",
-                      "bound of each vessel's shift across its course")
-        .param_double("perturb_timing_s", 10.0, 0.0, 3600.0, "s",
-                      "bound of the change of the time each vessel reaches its nominal CPA point")
-        .param_double("perturb_course_deg", 5.0, 0.0, 90.0, "deg",
-                      "bound of the rotation of each vessel's plan about its nominal CPA point")
-        .param_double("perturb_speed_frac", 0.10, 0.0, 0.9, "",
-                      "bound of the relative change of each vessel's speeds")
-        .param_double("perturb_own_heading_deg", 5.0, 0.0, 180.0, "deg",
-                      "bound of the own ship's start heading (and course) offset")
-        .param_double("model_mismatch_frac", 0.0, 0.0, 0.9, "",
-                      "with perturb_seed > 0: bound of the relative change of the simulated "
-                      "own hull's mass/inertia, damping and thrust (realistic world: 0.15)")
-        .param_double("current_max_mps", 0.0, 0.0, 10.0, "m/s",
-                      "with perturb_seed > 0: an added current of random direction and a "
-                      "strength uniform up to this (realistic world: 0.3)")
-        .param_bool("default_nav_noise", false,
-                    "scenarios without environment.nav_noise get the paper's Seapath 330+ "
-                    "accuracy (0.1 m, 0.1 deg heading, 0.02 m/s, 0.05 deg/s, 0.2 deg course)");
+        .input(actuator, &SimWorldNode::on_actuator)
+        .output(nav)
+        .output(truth)
+        .path("scenario", &P::scenario, true,
+              "scenario file (pelorus.scenario/1 or colav-simulator YAML)")
+        .param("dt", &P::dt, 0.001, 1.0, "s", "integration substep, independent of rate_hz")
+        .param("nav_noise", &P::nav_noise, "add the scenario's environment.nav_noise to nav")
+        .path("own_vessel", &P::own_vessel, false,
+              "vessel parameter file for the own ship; overrides the scenario's")
+        .path("default_own_vessel", &P::default_own_vessel, false,
+              "vessel parameter file for the own ship of scenarios that name none "
+              "(colav-simulator files); the scenario's own choice wins")
+        .path("vessel_dir", &P::vessel_dir, false,
+              "folder of vessel files for colav-simulator model names (configs/vessels)")
+        .path("summary_out", &P::summary_out, false, "write the end-of-run summary as JSON here")
+        .param("stop_at_end", &P::stop_at_end, "request_stop when the scenario duration is reached")
+        .param("perturb_seed", &P::perturb_seed, 0, 2147483647, "",
+               "seed k > 0 varies the world within the bounds below (configs/default.yaml: "
+               "${seed}, the run seed); 0 = the nominal scenario")
+        .param("perturb_geometry", &P::perturb_geometry,
+               "with perturb_seed > 0: vary the other vessels and the own start heading")
+        .param("perturb_cross_track_m", &P::perturb_cross_track_m, 0.0, 10000.0, "m",
+               "bound of each vessel's shift across its course")
+        .param("perturb_timing_s", &P::perturb_timing_s, 0.0, 3600.0, "s",
+               "bound of the change of the time each vessel reaches its nominal CPA point")
+        .param("perturb_course_deg", &P::perturb_course_deg, 0.0, 90.0, "deg",
+               "bound of the rotation of each vessel's plan about its nominal CPA point")
+        .param("perturb_speed_frac", &P::perturb_speed_frac, 0.0, 0.9, "",
+               "bound of the relative change of each vessel's speeds")
+        .param("perturb_own_heading_deg", &P::perturb_own_heading_deg, 0.0, 180.0, "deg",
+               "bound of the own ship's start heading (and course) offset")
+        .param("model_mismatch_frac", &P::model_mismatch_frac, 0.0, 0.9, "",
+               "with perturb_seed > 0: bound of the relative change of the simulated "
+               "own hull's mass/inertia, damping and thrust (realistic world: 0.15)")
+        .param("current_max_mps", &P::current_max_mps, 0.0, 10.0, "m/s",
+               "with perturb_seed > 0: an added current of random direction and a "
+               "strength uniform up to this (realistic world: 0.3)")
+        .param("default_nav_noise", &P::default_nav_noise,
+               "scenarios without environment.nav_noise get the paper's Seapath 330+ "
+               "accuracy (0.1 m, 0.1 deg heading, 0.02 m/s, 0.05 deg/s, 0.2 deg course)");
   }
   using Node::Node;
 
   void configure() override {
-    const std::string path = param_string("scenario");
+    const Params p = params<Params>();
+    const std::string& path = p.scenario;
     if (path.empty()) throw ConfigError("parameter 'scenario' is required");
     scenario::LoadOptions opt;
-    opt.vessel_dir = param_string("vessel_dir");
+    opt.vessel_dir = p.vessel_dir;
     scenario::Scenario s;
     try {
       s = scenario::load_scenario(path, opt);
@@ -85,29 +113,29 @@ class SimWorldNode : public Node {
       throw ConfigError(e.what());
     }
     WorldConfig cfg;
-    cfg.dt = param_double("dt");
-    cfg.nav_noise = param_bool("nav_noise");
+    cfg.dt = p.dt;
+    cfg.nav_noise = p.nav_noise;
     cfg.seed = seed();
-    cfg.own_vessel_file = param_string("own_vessel");
-    cfg.default_own_vessel_file = param_string("default_own_vessel");
+    cfg.own_vessel_file = p.own_vessel;
+    cfg.default_own_vessel_file = p.default_own_vessel;
     constexpr double kDeg = marine::deg2rad(1.0);
-    cfg.perturb.seed = uint64_t(param_int("perturb_seed"));
-    cfg.perturb.geometry = param_bool("perturb_geometry");
-    cfg.perturb.bounds.cross_track_m = param_double("perturb_cross_track_m");
-    cfg.perturb.bounds.timing_s = param_double("perturb_timing_s");
-    cfg.perturb.bounds.course_rad = param_double("perturb_course_deg") * kDeg;
-    cfg.perturb.bounds.speed_frac = param_double("perturb_speed_frac");
-    cfg.perturb.bounds.own_heading_rad = param_double("perturb_own_heading_deg") * kDeg;
-    cfg.perturb.bounds.mismatch_frac = param_double("model_mismatch_frac");
-    cfg.perturb.bounds.current_max_mps = param_double("current_max_mps");
-    cfg.default_nav_noise = param_bool("default_nav_noise");
+    cfg.perturb.seed = uint64_t(p.perturb_seed);
+    cfg.perturb.geometry = p.perturb_geometry;
+    cfg.perturb.bounds.cross_track_m = p.perturb_cross_track_m;
+    cfg.perturb.bounds.timing_s = p.perturb_timing_s;
+    cfg.perturb.bounds.course_rad = p.perturb_course_deg * kDeg;
+    cfg.perturb.bounds.speed_frac = p.perturb_speed_frac;
+    cfg.perturb.bounds.own_heading_rad = p.perturb_own_heading_deg * kDeg;
+    cfg.perturb.bounds.mismatch_frac = p.model_mismatch_frac;
+    cfg.perturb.bounds.current_max_mps = p.current_max_mps;
+    cfg.default_nav_noise = p.default_nav_noise;
     try {
       world_ = std::make_unique<World>(std::move(s), cfg);
     } catch (const std::exception& e) {
       throw ConfigError(path + ": " + e.what());
     }
-    summary_out_ = param_string("summary_out");
-    stop_at_end_ = param_bool("stop_at_end");
+    summary_out_ = p.summary_out;
+    stop_at_end_ = p.stop_at_end;
   }
 
   void activate() override {
@@ -121,12 +149,10 @@ class SimWorldNode : public Node {
       log_info("perturbed world, seed " + std::to_string(d.seed) + ": " + d.to_json(""));
   }
 
-  void on_input(uint32_t port, const void* message) override {
-    if (port != 0 || message == nullptr) return;
+  void on_actuator(const pel_actuator_command_t& message) {
     // Copy no more than both sides know (an older producer sends a shorter struct).
     pel_actuator_command_t cmd{};
-    const auto* hdr = static_cast<const pel_header_t*>(message);
-    std::memcpy(&cmd, message, std::min<size_t>(sizeof cmd, hdr->struct_size));
+    std::memcpy(&cmd, &message, std::min<size_t>(sizeof cmd, message.header.struct_size));
     if (!std::isfinite(cmd.surge_force_n) || !std::isfinite(cmd.sway_force_n) ||
         !std::isfinite(cmd.yaw_moment_nm)) {
       // Keep sailing on the previous command rather than poisoning the state.
@@ -181,7 +207,7 @@ class SimWorldNode : public Node {
       m.lat_rad = n.lat;
       m.lon_rad = n.lon;
     }
-    publish(0, m);
+    publish(nav, m);
   }
 
   void publish_truth(int64_t now_ns) {
@@ -206,7 +232,7 @@ class SimWorldNode : public Node {
     }
     auto m = make_message<pel_ground_truth_t>(now_ns);
     m.vessels = make_span(items_);
-    publish(1, m);
+    publish(truth, m);
   }
 
   std::unique_ptr<World> world_;
