@@ -97,6 +97,15 @@ TEST(SdkBind, GivenValuesReachThePluginAndTheHandlerPublishesOnItsHandle) {
   EXPECT_EQ(got[1].second.east_m, 1.0);
 }
 
+TEST(SdkBind, TheSdkRefusesANumberOutOfRange) {
+  pelorus::testing::FakeHost h(TEST_NODES_SO, "org.pelorus.test.bound");
+  h.set("limit", "-0.5");
+  ASSERT_EQ(h.create_and_configure(), PEL_ERR_CONFIG);
+  EXPECT_NE(h.last_error().find("parameter 'limit' = -0.5 is out of range [0, 100]"),
+            std::string::npos)
+      << h.last_error();
+}
+
 TEST(SdkBind, TheSdkRefusesAValueOutsideTheChoicesNamingThem) {
   // FakeHost, like a 1.1 host, does not check choices: the plugin must.
   for (auto [name, value, allowed] :

@@ -495,14 +495,24 @@ class PluginSpec {
     if constexpr (!optional) def = yaml_of<V>(C{}.*member);
     add_param(name, type_of<V>(), def, flags, min, max, std::move(unit), std::move(description),
               optional || required);
-    bindings_.push_back({sdk_detail::type_key<C>(), [name, member](const Node& n, void* c) {
-                           const pel_param_value_t v = read_value(n, name);
-                           auto& dst = static_cast<C*>(c)->*member;
-                           if (v.is_set)
-                             dst = from_value<V>(v);
-                           else if constexpr (optional)
-                             dst.reset();
-                         }});
+    const bool ranged = (flags & PEL_PARAM_HAS_MIN) != 0;
+    bindings_.push_back(
+        {sdk_detail::type_key<C>(), [name, member, ranged, min, max](const Node& n, void* c) {
+           const pel_param_value_t v = read_value(n, name);
+           auto& dst = static_cast<C*>(c)->*member;
+           if (!v.is_set) {
+             if constexpr (optional) dst.reset();
+             return;
+           }
+           V value = from_value<V>(v);
+           // The host checks ranges too; this is for hosts that hand over unchecked values
+           // (FakeHost in unit tests).
+           if constexpr (std::is_arithmetic_v<V> && !std::is_same_v<V, bool>)
+             if (ranged && (double(value) < min || double(value) > max))
+               throw ConfigError("parameter '" + name + "' = " + num(double(value)) +
+                                 " is out of range [" + num(min) + ", " + num(max) + "]");
+           dst = std::move(value);
+         }});
     return *this;
   }
   template <class C, class T>
