@@ -104,7 +104,7 @@ constexpr uint32_t port_id(const char* name) {
 }
 // One address per config struct type, to find its bindings without RTTI.
 template <class C>
-const void* type_key() {
+PEL_SDK_HIDDEN const void* type_key() {
   static const char key = 0;
   return &key;
 }
