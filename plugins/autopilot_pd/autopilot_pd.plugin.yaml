@@ -22,59 +22,49 @@ plugins:
         description: vessel parameter YAML (configs/vessels/*.yaml)
       - name: kp_u
         type: double
-        default: -1
-        min: -1
+        min: 0
         max: 100
         unit: 1/s
-        description: speed loop gain; -1 = value of the vessel file
+        description: speed loop gain; absent = value of the vessel file
       - name: ki_u
         type: double
-        default: -1
-        min: -1
+        min: 0
         max: 100
         unit: 1/s^2
-        description: speed integral gain (anti-windup); -1 = vessel file
+        description: speed integral gain (anti-windup); absent = vessel file
       - name: kp_psi
         type: double
-        default: -1
-        min: -1
+        min: 0
         max: 1000
         unit: 1/s^2
-        description: heading loop gain; -1 = vessel file
+        description: heading loop gain; absent = vessel file
       - name: kd_psi
         type: double
-        default: -1
-        min: -1
+        min: 0
         max: 100
         unit: s
-        description: yaw-rate damping time constant; -1 = vessel file
+        description: yaw-rate damping time constant; absent = vessel file
       - name: ki_psi
         type: double
-        default: -1
-        min: -1
+        min: 0
         max: 100
         unit: 1/s^3
-        description: heading integral gain (anti-windup); -1 = vessel file
+        description: heading integral gain (anti-windup); absent = vessel file
       - name: yaw_rate_max_deg_s
         type: double
-        default: -1
-        min: -1
+        min: 0
         max: 180
         unit: deg/s
-        description: turn-rate limit of the heading loop, 0 = none; -1 = vessel file
+        description: turn-rate limit of the heading loop, 0 = none; absent = vessel file
       - name: crab_compensation
-        type: int
-        default: -1
-        min: -1
-        max: 1
-        description: "course-to-heading crab-angle compensation: 1 on, 0 off, -1 = vessel file"
+        type: bool
+        description: course-to-heading crab-angle compensation; absent = vessel file
       - name: crab_filter_time_s
         type: double
-        default: -1
-        min: -1
+        min: 0
         max: 1000
         unit: s
-        description: low-pass time constant of the crab angle; -1 = vessel file
+        description: low-pass time constant of the crab angle; absent = vessel file
       - name: colav_timeout_s
         type: double
         default: 15

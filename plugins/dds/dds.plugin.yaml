@@ -23,6 +23,7 @@ plugins:
       - name: transport
         type: string
         default: default
+        choices: [udp, shm, default]
         description: "udp (UDPv4 only), shm (shared memory only, one host), default (Fast DDS builtins: shared memory and UDPv4)"
       - name: peers
         type: string

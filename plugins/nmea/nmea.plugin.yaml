@@ -89,6 +89,7 @@ plugins:
       - name: source
         type: string
         default: udp
+        choices: [udp, tcp, serial, file, pcap]
         description: udp | tcp | serial | file | pcap
       - name: host
         type: string
@@ -136,6 +137,7 @@ plugins:
       - name: replay
         type: string
         default: timestamps
+        choices: [timestamps, rate, all]
         description: "file/pcap pacing: timestamps (recorded time x speed), rate (lines_per_s), all (as fast as possible)"
       - name: speed
         type: double

@@ -4,8 +4,11 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <pelorus/sdk/plugin.hpp>
 #include <pelorus/sdk/testing.hpp>
 #include <string>
+#include <tuple>
+#include <vector>
 
 namespace {
 
