@@ -305,14 +305,14 @@ TEST(FrameworkAbi, OtherMajorVersionIsRefusedNamingFileAndVersions) {
       sh(bin() + " plugins --path " + std::string(PELORUS_BINARY_DIR) + "/test-plugins-badabi");
   EXPECT_EQ(r.code, 3) << r.out;
   EXPECT_NE(r.out.find("pelorus_test_bad_abi.so"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("plugin ABI 2.0 is incompatible with host ABI 1.1"), std::string::npos)
+  EXPECT_NE(r.out.find("plugin ABI 2.0 is incompatible with host ABI 1.2"), std::string::npos)
       << r.out;
   // A library built before 1.0 (0.1: factories without `self`) is refused too, not called.
   auto old =
       sh(bin() + " plugins --path " + std::string(PELORUS_BINARY_DIR) + "/test-plugins-oldabi");
   EXPECT_EQ(old.code, 3) << old.out;
   EXPECT_NE(
-      old.out.find("pelorus_test_old_abi.so: plugin ABI 0.1 is incompatible with host ABI 1.1"),
+      old.out.find("pelorus_test_old_abi.so: plugin ABI 0.1 is incompatible with host ABI 1.2"),
       std::string::npos)
       << old.out;
   // A graph needing a plugin from a refused library exits with the load-error code.
@@ -500,7 +500,7 @@ TEST(FrameworkAbi, PluginBuiltWithClangAndLibcxxExchangesMessages) {
 TEST(FrameworkCli, VersionAndHelp) {
   auto v = sh(bin() + " --version");
   EXPECT_EQ(v.code, 0);
-  EXPECT_NE(v.out.find("ABI 1.1"), std::string::npos) << v.out;
+  EXPECT_NE(v.out.find("ABI 1.2"), std::string::npos) << v.out;
   auto h = sh(bin() + " run --help");
   EXPECT_EQ(h.code, 0);
   EXPECT_NE(h.out.find("--duration"), std::string::npos);

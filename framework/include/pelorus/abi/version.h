@@ -11,7 +11,7 @@
 #include <stdint.h>
 
 #define PEL_ABI_VERSION_MAJOR 1u
-#define PEL_ABI_VERSION_MINOR 1u
+#define PEL_ABI_VERSION_MINOR 2u
 #define PEL_ABI_VERSION_PATCH 0u
 
 #ifdef __cplusplus
