@@ -29,9 +29,9 @@ static const pel_port_descriptor_t k_outputs[] = {
      0u, "one valid NavState per step"}};
 static const pel_param_descriptor_t k_params[] = {
     {sizeof(pel_param_descriptor_t), PEL_PARAM_STRING, "mode", 0u, 0u, "\"foreign_port\"", 0.0, 0.0,
-     "", "foreign_port | null_message | short_message | borrowed_host | good"},
+     "", "foreign_port | null_message | short_message | borrowed_host | good", 0, 0u, 0u},
     {sizeof(pel_param_descriptor_t), PEL_PARAM_INT, "stop_after", PEL_PARAM_HAS_MIN, 0u, "20", 1.0,
-     0.0, "", "request stop after this many steps"}};
+     0.0, "", "request stop after this many steps", 0, 0u, 0u}};
 static const pel_plugin_descriptor_t k_desc = {sizeof(pel_plugin_descriptor_t),
                                                ROGUE_ID,
                                                PEL_KIND_OTHER,
