@@ -1,8 +1,8 @@
 // Capture reader: synthetic pcap/pcapng images (fragmented UDP, cooked link layer, damage).
+#include "pelorus/radar_simrad/capture.hpp"
+
 #include <gtest/gtest.h>
 #include <zlib.h>
-
-#include "pelorus/radar_simrad/capture.hpp"
 
 using namespace pelorus::radar_simrad;
 

@@ -1,6 +1,8 @@
 // Navico HALO: the bundled real capture decoded (golden values), the HALO codec (frames, 8-bit
 // lines, reports, heading/navigation/speed packets, commands, every reject reason), Doppler
 // classes through the plot extractor, guard/exclusion zones, and the simulator's HALO mode.
+#include "pelorus/radar_simrad/halo.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -8,7 +10,6 @@
 #include <stdexcept>
 
 #include "pelorus/radar_simrad/capture.hpp"
-#include "pelorus/radar_simrad/halo.hpp"
 #include "pelorus/radar_simrad/navico.hpp"
 #include "pelorus/radar_simrad/plot_extractor.hpp"
 #include "pelorus/radar_simrad/radar_info.hpp"

@@ -1,4 +1,6 @@
 // GOSPA, optimal assignment, the pairing metrics and the JSON reader.
+#include "pelorus/ipda/evaluation.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -6,7 +8,6 @@
 #include <numeric>
 #include <random>
 
-#include "pelorus/ipda/evaluation.hpp"
 #include "pelorus/ipda/json.hpp"
 
 using namespace pelorus::ipda;

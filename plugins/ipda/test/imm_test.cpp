@@ -2,6 +2,8 @@
 // libs/tracking/imm.hpp, and the tracker with two NCV modes -- it must reduce to the NCV
 // tracker when both modes are the same model, keep mode probabilities a distribution, and move
 // probability to the manoeuvring mode while the target turns.
+#include "pelorus/tracking/imm.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,7 +11,6 @@
 #include <random>
 
 #include "pelorus/ipda/tracker.hpp"
-#include "pelorus/tracking/imm.hpp"
 
 using namespace pelorus::ipda;
 namespace tr = pelorus::tracking;

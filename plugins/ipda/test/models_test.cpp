@@ -1,12 +1,12 @@
 // NCV matrices against the paper's eq. (1) and the converted polar covariance
 // against a Monte-Carlo estimate.
+#include "pelorus/ipda/models.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
 #include <random>
-
-#include "pelorus/ipda/models.hpp"
 
 using namespace pelorus::ipda;
 

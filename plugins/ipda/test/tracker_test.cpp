@@ -1,6 +1,8 @@
 // Behaviour of the IPDA tracker core: existence against the closed-form
 // equations, P_C / P_T track logic, new IDs, bad input, spatial index,
 // clutter map, visibility model and merging.
+#include "pelorus/ipda/tracker.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,8 +11,6 @@
 #include <random>
 #include <set>
 #include <tuple>
-
-#include "pelorus/ipda/tracker.hpp"
 
 using namespace pelorus::ipda;
 
