@@ -25,6 +25,9 @@ add_library(pelorus::recording ALIAS pelorus_recording)
 target_include_directories(pelorus_recording PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(pelorus_recording PUBLIC pelorus_sdk PRIVATE PkgConfig::ZSTD PkgConfig::LZ4)
 target_compile_options(pelorus_recording PRIVATE ${PELORUS_WARNINGS})
+if(PELORUS_SANITIZE)  # see pel_add_library: consumers of the installed archive need the runtimes
+  target_link_options(pelorus_recording INTERFACE -fsanitize=address,undefined)
+endif()
 set_target_properties(pelorus_recording PROPERTIES POSITION_INDEPENDENT_CODE ON
   CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON EXPORT_NAME recording)
 

@@ -102,6 +102,11 @@ function(pel_add_library target)
   if(L_INSTALL)
     add_library(pelorus::${_short} ALIAS ${target})
     set_target_properties(${target} PROPERTIES EXPORT_NAME ${_short})
+    if(PELORUS_SANITIZE AND NOT L_INTERFACE)
+      # An installed static library built with the sanitizers calls their runtimes, so
+      # whatever links it (an out-of-tree plugin too) must link them as well.
+      target_link_options(${target} INTERFACE -fsanitize=address,undefined)
+    endif()
     install(TARGETS ${target} EXPORT PelorusTargets
             ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
     if(L_INCLUDE)
