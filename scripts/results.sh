@@ -13,6 +13,7 @@
 #   paper-radar  the paper's three field runs x 10 seeds, full radar chain
 #   trondheim    the Trondheimsfjord set (land), full radar chain
 # Results go to out/results/<campaign>/; PELORUS_JOBS sets the parallel runs (default nproc).
+# Campaigns not named keep their section in docs/results.md (each names its own commit).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bin=${PELORUS_BIN:-build/bin/pelorus}

@@ -8,7 +8,9 @@ README.md; tests pass their own copy).
 
 Every figure comes from a campaign's campaign.json (the eval's own statistics, 95 % Wilson
 intervals) or summary.json (per-run fields); nothing is typed by hand. Campaigns missing from
-RESULTS_DIR are listed as not measured.
+RESULTS_DIR keep the section (and README row) they had in OUT.md / the README, which names
+its own command and commit, so one campaign can be re-measured without re-running the others;
+a campaign measured nowhere is listed as not measured.
 """
 import json
 import statistics
@@ -114,6 +116,7 @@ def main():
         print(__doc__, file=sys.stderr)
         return 2
     root, out = Path(args[0]), Path(args[1])
+    previous = previous_sections(out)
     lines = [
         "# Measured results",
         "",
@@ -130,7 +133,10 @@ def main():
         lines.append(f"## {TITLES[c]}")
         lines.append("")
         if not (d / "campaign.json").exists():
-            lines += ["not measured in this revision (`scripts/results.sh " + c + "`)", ""]
+            if c in previous:
+                lines += previous[c]
+            else:
+                lines += ["not measured in this revision (`scripts/results.sh " + c + "`)", ""]
             continue
         camp = json.loads((d / "campaign.json").read_text())
         runs = json.loads((d / "summary.json").read_text())
@@ -166,6 +172,33 @@ def main():
     return 0
 
 
+def previous_sections(out):
+    """The body of each measured campaign's section in an existing OUT.md, by campaign."""
+    if not out.exists():
+        return {}
+    by_title = {f"## {t}": c for c, t in TITLES.items()}
+    sections, current = {}, None
+    for line in out.read_text().splitlines():
+        if line.startswith("## "):
+            current = by_title.get(line)
+            if current is not None:
+                sections[current] = []
+            continue
+        if current is not None:
+            sections[current].append(line)
+    # Drop blank lines at both ends (the caller writes the one after the heading), then end
+    # each body with exactly one.
+    kept = {}
+    for c, body in sections.items():
+        while body and not body[0].strip():
+            body.pop(0)
+        while body and not body[-1].strip():
+            body.pop()
+        if body and not body[0].startswith("not measured"):
+            kept[c] = body + [""]
+    return kept
+
+
 BEGIN, END = "<!-- results:begin (scripts/results_table.py) -->", "<!-- results:end -->"
 
 
@@ -174,6 +207,11 @@ def update_readme(readme, root):
     text = readme.read_text()
     if BEGIN not in text or END not in text:
         return
+    old_rows = {}
+    for line in text[text.index(BEGIN) : text.index(END)].splitlines():
+        for c, t in TITLES.items():
+            if line.startswith(f"| {t} |"):
+                old_rows[c] = line
     rows = [
         "| campaign (realistic world) | runs | hull contact | grounding | < d_safe/2 | < d_safe | wrong first side | stand-on broken | switches p50 / p95 / max | false tracks per hour | commit |",
         "|---|---|---|---|---|---|---|---|---|---|---|",
@@ -181,6 +219,8 @@ def update_readme(readme, root):
     for c in ORDER:
         d = root / c
         if not (d / "campaign.json").exists():
+            if c in old_rows:
+                rows.append(old_rows[c])
             continue
         camp = json.loads((d / "campaign.json").read_text())
         runs = json.loads((d / "summary.json").read_text())

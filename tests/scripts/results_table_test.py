@@ -65,6 +65,16 @@ class ResultsTable(unittest.TestCase):
         self.readme.write_text(
             "before\n<!-- results:begin (scripts/results_table.py) -->\nold\n<!-- results:end -->\nafter\n")
         self.out = self.root / "docs" / "results.md"
+        self.out.parent.mkdir(parents=True)
+        # A previous revision measured imazu-gt (kept) and test-gt (replaced).
+        self.out.write_text(
+            "# Measured results\n\n## Imazu 1-22 x 10 perturbed seeds, ground-truth obstacles\n\n"
+            "`pelorus eval imazu` at commit old9999: kept body\n\n"
+            "## Generated test suite, ground-truth obstacles (held out)\n\nstale test-gt body\n")
+        self.readme.write_text(
+            "before\n<!-- results:begin (scripts/results_table.py) -->\nold\n"
+            "| Imazu 1-22 x 10 perturbed seeds, ground-truth obstacles | 220 | old row |\n"
+            "<!-- results:end -->\nafter\n")
         p = subprocess.run([sys.executable, SCRIPT, str(self.root / "results"), str(self.out),
                             "--readme", str(self.readme)], capture_output=True, text=True)
         self.assertEqual(p.returncode, 0, p.stderr)
@@ -88,7 +98,15 @@ class ResultsTable(unittest.TestCase):
         self.assertIn("closest: cr_1 0.37", self.md)
 
     def test_missing_campaigns_are_named(self):
-        self.assertIn("not measured in this revision (`scripts/results.sh imazu-gt`)", self.md)
+        self.assertIn("not measured in this revision (`scripts/results.sh paper-radar`)", self.md)
+
+    def test_campaigns_not_rerun_keep_their_previous_section(self):
+        self.assertIn("## Imazu 1-22 x 10 perturbed seeds, ground-truth obstacles\n\n"
+                      "`pelorus eval imazu` at commit old9999: kept body\n\n## ", self.md)
+        self.assertNotIn("stale test-gt body", self.md)
+        self.assertNotIn("not measured in this revision (`scripts/results.sh imazu-gt`)", self.md)
+        self.assertIn("| Imazu 1-22 x 10 perturbed seeds, ground-truth obstacles | 220 | old row |",
+                      self.readme.read_text())
 
     def test_readme_block_is_replaced_and_the_rest_kept(self):
         text = self.readme.read_text()
