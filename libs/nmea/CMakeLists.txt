@@ -1,7 +1,8 @@
 # pelorus_nmea0183 (the plugin module owns the name pelorus_nmea): NMEA 0183 framing/parsing/encoding and AIS decoding.
 # Framework-independent: links nothing of Pelorus.
 pel_add_library(pelorus_nmea0183 INSTALL INCLUDE include
-  SOURCES src/json.cpp src/sentence.cpp src/nav.cpp src/ais.cpp src/stream.cpp)
+  PUBLIC nlohmann_json::nlohmann_json
+  SOURCES src/sentence.cpp src/nav.cpp src/ais.cpp src/stream.cpp)
 target_compile_features(pelorus_nmea0183 PUBLIC cxx_std_20)
 
 if(PELORUS_BUILD_TESTS)

@@ -15,15 +15,15 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   split.feed(bytes, lines);
   if (auto tail = split.finish()) lines.push_back(*tail);
   for (const auto& l : lines) {
-    for (const auto& e : dec.feed_line(l.text)) (void)e.to_json().dump();
+    for (const auto& e : dec.feed_line(l.text)) (void)dump_line(e.to_json());
   }
-  for (const auto& e : dec.finish()) (void)e.to_json().dump();
+  for (const auto& e : dec.finish()) (void)dump_line(e.to_json());
   // The raw payload decoder directly too, with every fill value.
   for (int fill = 0; fill <= 5; ++fill) {
     auto d = decode_ais_payload(bytes.substr(0, 200), fill);
     if (d.message) {
       (void)summarize(*d.message);
-      (void)d.message->dump();
+      (void)dump_line(*d.message);
     }
   }
   return 0;

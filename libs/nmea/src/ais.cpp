@@ -217,27 +217,23 @@ class Out {
  public:
   Out(Json& j, const Bits& b) : j_(j), b_(b) {}
   void u(const char* name, size_t start, size_t len) {
-    j_.set(name, Json::integer(static_cast<int64_t>(b_.u(start, len))));
+    j_[name] = static_cast<int64_t>(b_.u(start, len));
   }
-  void s(const char* name, size_t start, size_t len) {
-    j_.set(name, Json::integer(b_.s(start, len)));
-  }
-  void flag(const char* name, size_t start) { j_.set(name, Json::boolean(b_.b(start))); }
+  void s(const char* name, size_t start, size_t len) { j_[name] = b_.s(start, len); }
+  void flag(const char* name, size_t start) { j_[name] = b_.b(start); }
   void scaled_u(const char* name, size_t start, size_t len, double div) {
-    j_.set(name, Json::number(static_cast<double>(b_.u(start, len)) / div));
+    j_[name] = static_cast<double>(b_.u(start, len)) / div;
   }
   void scaled_s(const char* name, size_t start, size_t len, double div) {
-    j_.set(name, Json::number(static_cast<double>(b_.s(start, len)) / div));
+    j_[name] = static_cast<double>(b_.s(start, len)) / div;
   }
   void name(const char* key, size_t start, size_t nchars) {
-    j_.set(key, Json::string(trim_text(b_.text(start, nchars))));
+    j_[key] = trim_text(b_.text(start, nchars));
   }
-  void raw_text(const char* key, size_t start, size_t nchars) {
-    j_.set(key, Json::string(b_.text(start, nchars)));
-  }
-  void str(const char* key, std::string v) { j_.set(key, Json::string(std::move(v))); }
-  void set(const char* key, Json v) { j_.set(key, std::move(v)); }
-  void integer(const char* key, int64_t v) { j_.set(key, Json::integer(v)); }
+  void raw_text(const char* key, size_t start, size_t nchars) { j_[key] = b_.text(start, nchars); }
+  void str(const char* key, std::string v) { j_[key] = std::move(v); }
+  void set(const char* key, Json v) { j_[key] = std::move(v); }
+  void integer(const char* key, int64_t v) { j_[key] = v; }
   uint64_t get(size_t start, size_t len) const { return b_.u(start, len); }
 
  private:
@@ -292,7 +288,7 @@ void type_1_2_3(Out& o, const Bits& b, int type) {
   // ROT_AIS = 4.733 * sqrt(ROT_sensor deg/min); -128 means "no turn information".
   if (rot != -128) {
     double r = static_cast<double>(rot) / 4.733;
-    turn = Json::number(rot < 0 ? -(r * r) : r * r);
+    turn = Json(rot < 0 ? -(r * r) : r * r);
   }
   o.set("turn", std::move(turn));
   o.scaled_u("speed", 50, 10, 10.0);
@@ -679,7 +675,7 @@ void type_27(Out& o) {
   o.u("course", 85, 9);
   // Bit 94 is the position-latency flag (0 = current GNSS fix, < 5 s old);
   // gpsd-style "gnss" is true for a current GNSS position.
-  o.set("gnss", Json::boolean(o.get(94, 1) == 0));
+  o.set("gnss", Json(o.get(94, 1) == 0));
   o.u("spare", 95, 1);
 }
 
@@ -781,11 +777,11 @@ AisDecode decode_ais_payload(std::string_view payload, int fill_bits) {
     return out;
   }
   Json j = Json::object();
-  j.set("class", Json::string("AIS"));
-  j.set("type", Json::integer(type));
-  j.set("repeat", Json::integer(static_cast<int64_t>(b.u(6, 2))));
-  j.set("mmsi", Json::integer(static_cast<int64_t>(b.u(8, 30))));
-  j.set("scaled", Json::boolean(true));
+  j["class"] = "AIS";
+  j["type"] = type;
+  j["repeat"] = static_cast<int64_t>(b.u(6, 2));
+  j["mmsi"] = static_cast<int64_t>(b.u(8, 30));
+  j["scaled"] = true;
   Out o(j, b);
   switch (type) {
     case 1:
@@ -888,26 +884,26 @@ std::string iso_time(int64_t unix_s) {
 }  // namespace
 
 void add_tag_block_fields(const TagBlock& tb, Json& m) {
-  if (tb.time_text) m.set("tagblock_T", Json::string(*tb.time_text));
-  if (tb.quality) m.set("tagblock_q", Json::string(*tb.quality));
-  if (tb.station) m.set("tagblock_station", Json::string(*tb.station));
-  if (tb.destination) m.set("tagblock_destination", Json::string(*tb.destination));
-  if (tb.line_count) m.set("tagblock_line_count", Json::integer(*tb.line_count));
-  if (tb.relative_time) m.set("tagblock_relative_time", Json::integer(*tb.relative_time));
-  if (tb.text) m.set("tagblock_text", Json::string(*tb.text));
+  if (tb.time_text) m["tagblock_T"] = *tb.time_text;
+  if (tb.quality) m["tagblock_q"] = *tb.quality;
+  if (tb.station) m["tagblock_station"] = *tb.station;
+  if (tb.destination) m["tagblock_destination"] = *tb.destination;
+  if (tb.line_count) m["tagblock_line_count"] = *tb.line_count;
+  if (tb.relative_time) m["tagblock_relative_time"] = *tb.relative_time;
+  if (tb.text) m["tagblock_text"] = *tb.text;
   if (tb.group) {
     Json g = Json::object();
-    g.set("sentence", Json::integer(tb.group->sentence));
-    g.set("groupsize", Json::integer(tb.group->size));
-    g.set("id", Json::integer(tb.group->id));
-    m.set("tagblock_group", std::move(g));
+    g["sentence"] = tb.group->sentence;
+    g["groupsize"] = tb.group->size;
+    g["id"] = tb.group->id;
+    m["tagblock_group"] = std::move(g);
   }
   if (tb.unix_time_s) {
     std::string iso = iso_time(*tb.unix_time_s);
-    m.set("tagblock_timestamp", Json::string(iso));
+    m["tagblock_timestamp"] = iso;
     // The receiver time stands in for a message time unless the message
     // carries its own (base station reports 4/11).
-    if (!m.find("timestamp")) m.set("timestamp", Json::string(iso));
+    if (!member(m, "timestamp")) m["timestamp"] = iso;
   }
 }
 
@@ -953,7 +949,7 @@ AisAssembler::Result AisAssembler::add(const Sentence& s) {
       r.rejections.push_back(*d.rejection);
       return r;
     }
-    if (s.formatter == "VDO") d.message->set("own_ship", Json::boolean(true));
+    if (s.formatter == "VDO") (*d.message)["own_ship"] = true;
     if (tb) add_tag_block_fields(*tb, *d.message);
     r.message = std::move(d.message);
     return r;
@@ -1031,9 +1027,9 @@ std::vector<Rejection> AisAssembler::flush() {
 AisSummary summarize(const Json& m) {
   AisSummary s;
   auto num = [&](const char* k) -> std::optional<double> {
-    const Json* v = m.find(k);
+    const Json* v = member(m, k);
     if (!v || !v->is_number()) return std::nullopt;
-    return v->as_double();
+    return v->get<double>();
   };
   s.type = static_cast<int>(num("type").value_or(0));
   s.mmsi = static_cast<uint32_t>(num("mmsi").value_or(0));
@@ -1079,9 +1075,9 @@ AisSummary summarize(const Json& m) {
       s.to_starboard_m = d;
     }
   }
-  const Json* name = m.find(s.type == 21 ? "name" : "shipname");
-  if (name && name->kind() == Json::Kind::kString && !name->as_string().empty())
-    s.name = name->as_string();
+  const Json* name = member(m, s.type == 21 ? "name" : "shipname");
+  if (name && name->is_string() && !name->get_ref<const std::string&>().empty())
+    s.name = name->get<std::string>();
   return s;
 }
 

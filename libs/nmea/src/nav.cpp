@@ -281,7 +281,7 @@ NavParse parse_nav(const Sentence& s) {
 namespace {
 
 void put_opt(Json& j, const char* key, const std::optional<double>& v) {
-  if (v) j.set(key, Json::number(*v));
+  if (v) j[key] = *v;
 }
 
 std::string time_string(const UtcTime& t) {
@@ -294,55 +294,55 @@ std::string time_string(const UtcTime& t) {
 
 Json nav_to_json(const Sentence& s, const NavSentence& n) {
   Json j = Json::object();
-  j.set("class", Json::string(s.formatter));
-  j.set("talker", Json::string(s.talker));
+  j["class"] = s.formatter;
+  j["talker"] = s.talker;
   std::visit(
       [&](const auto& v) {
         using T = std::decay_t<decltype(v)>;
         if constexpr (std::is_same_v<T, Gga>) {
-          if (v.time) j.set("time", Json::string(time_string(*v.time)));
+          if (v.time) j["time"] = time_string(*v.time);
           put_opt(j, "lat", v.lat_deg);
           put_opt(j, "lon", v.lon_deg);
-          j.set("quality", Json::integer(v.quality));
-          if (v.satellites) j.set("satellites", Json::integer(*v.satellites));
+          j["quality"] = v.quality;
+          if (v.satellites) j["satellites"] = *v.satellites;
           put_opt(j, "hdop", v.hdop);
           put_opt(j, "alt", v.altitude_m);
           put_opt(j, "geoid_sep", v.geoid_separation_m);
         } else if constexpr (std::is_same_v<T, Rmc>) {
-          if (v.time) j.set("time", Json::string(time_string(*v.time)));
+          if (v.time) j["time"] = time_string(*v.time);
           if (v.date) {
             char buf[16];
             std::snprintf(buf, sizeof buf, "%04d-%02d-%02d", v.date->year, v.date->month,
                           v.date->day);
-            j.set("date", Json::string(buf));
+            j["date"] = buf;
           }
-          j.set("valid", Json::boolean(v.valid));
+          j["valid"] = v.valid;
           put_opt(j, "lat", v.lat_deg);
           put_opt(j, "lon", v.lon_deg);
           put_opt(j, "speed", v.sog_kn);
           put_opt(j, "course", v.cog_true_deg);
           put_opt(j, "magvar", v.magnetic_variation_deg);
-          if (v.mode) j.set("mode", Json::string(std::string(1, *v.mode)));
+          if (v.mode) j["mode"] = std::string(1, *v.mode);
         } else if constexpr (std::is_same_v<T, Gll>) {
-          if (v.time) j.set("time", Json::string(time_string(*v.time)));
-          j.set("valid", Json::boolean(v.valid));
+          if (v.time) j["time"] = time_string(*v.time);
+          j["valid"] = v.valid;
           put_opt(j, "lat", v.lat_deg);
           put_opt(j, "lon", v.lon_deg);
-          if (v.mode) j.set("mode", Json::string(std::string(1, *v.mode)));
+          if (v.mode) j["mode"] = std::string(1, *v.mode);
         } else if constexpr (std::is_same_v<T, Vtg>) {
           put_opt(j, "course", v.cog_true_deg);
           put_opt(j, "course_magnetic", v.cog_magnetic_deg);
           put_opt(j, "speed", v.sog_kn);
           put_opt(j, "speed_kmh", v.sog_kmh);
-          if (v.mode) j.set("mode", Json::string(std::string(1, *v.mode)));
+          if (v.mode) j["mode"] = std::string(1, *v.mode);
         } else if constexpr (std::is_same_v<T, Hdt>) {
           put_opt(j, "heading", v.heading_true_deg);
         } else if constexpr (std::is_same_v<T, Ths>) {
           put_opt(j, "heading", v.heading_true_deg);
-          j.set("mode", Json::string(std::string(1, v.mode)));
+          j["mode"] = std::string(1, v.mode);
         } else if constexpr (std::is_same_v<T, Rot>) {
           put_opt(j, "rot", v.rate_deg_per_min);
-          j.set("valid", Json::boolean(v.valid));
+          j["valid"] = v.valid;
         } else if constexpr (std::is_same_v<T, Hdg>) {
           put_opt(j, "heading_magnetic", v.heading_magnetic_deg);
           put_opt(j, "deviation", v.deviation_deg);

@@ -10,22 +10,22 @@ Json DecodedEvent::to_json() const {
       return nav_to_json(*sentence, *nav);
     case Kind::kOther: {
       Json j = Json::object();
-      j.set("class", Json::string("NMEA"));
-      j.set("talker", Json::string(sentence->talker));
-      j.set("sentence", Json::string(sentence->formatter));
+      j["class"] = "NMEA";
+      j["talker"] = sentence->talker;
+      j["sentence"] = sentence->formatter;
       Json f = Json::array();
-      for (const auto& v : sentence->fields) f.push(Json::string(v));
-      j.set("fields", std::move(f));
+      for (const auto& v : sentence->fields) f.push_back(v);
+      j["fields"] = std::move(f);
       return j;
     }
     case Kind::kRejected: {
       Json j = Json::object();
-      j.set("class", Json::string("ERROR"));
-      j.set("line", Json::integer(static_cast<int64_t>(line)));
-      j.set("reason", Json::string(reject_reason_name(rejection->reason)));
-      j.set("detail", Json::string(rejection->detail));
+      j["class"] = "ERROR";
+      j["line"] = static_cast<int64_t>(line);
+      j["reason"] = reject_reason_name(rejection->reason);
+      j["detail"] = rejection->detail;
       // Non-printable bytes are escaped by the JSON writer; keep the evidence.
-      j.set("input", Json::string(raw));
+      j["input"] = raw;
       return j;
     }
   }

@@ -51,25 +51,17 @@ void expect_same(const Json& want, const Json* got, const std::string& where) {
   if (want.is_number()) {
     ASSERT_TRUE(got->is_number()) << where << " got " << got->dump();
     // The golden values went through float32, ours are double.
-    double w = want.as_double(), g = got->as_double();
+    double w = want.get<double>(), g = got->get<double>();
     EXPECT_NEAR(g, w, 2e-6 * std::max(1.0, std::fabs(w))) << where;
     return;
   }
-  ASSERT_EQ(static_cast<int>(got->kind()), static_cast<int>(want.kind()))
-      << where << " want " << want.dump() << " got " << got->dump();
-  switch (want.kind()) {
-    case Json::Kind::kString:
-      EXPECT_EQ(got->as_string(), want.as_string()) << where;
-      break;
-    case Json::Kind::kBool:
-      EXPECT_EQ(got->as_bool(), want.as_bool()) << where;
-      break;
-    case Json::Kind::kObject:
-      for (const auto& m : want.members())
-        expect_same(m.value, got->find(m.key), where + "." + m.key);
-      break;
-    default:
-      break;
+  ASSERT_EQ(got->type(), want.type()) << where << " want " << want.dump() << " got " << got->dump();
+  if (want.is_string() || want.is_boolean()) {
+    EXPECT_EQ(*got, want) << where;
+  }
+  if (want.is_object()) {
+    for (const auto& m : want.items())
+      expect_same(m.value(), member(*got, m.key()), where + "." + m.key());
   }
 }
 
@@ -81,21 +73,20 @@ void compare_golden(const char* nmea_file, const char* json_file, size_t expecte
   std::vector<Json> decoded;
   for (const auto& l : lines) {
     for (auto& e : dec.feed_line(l)) {
-      ASSERT_EQ(e.kind, DecodedEvent::Kind::kAis) << l << " -> " << e.to_json().dump();
+      ASSERT_EQ(e.kind, DecodedEvent::Kind::kAis) << l << " -> " << dump_line(e.to_json());
       decoded.push_back(*e.ais);
     }
   }
   ASSERT_EQ(decoded.size(), golden.size());
   for (size_t i = 0; i < golden.size(); ++i) {
-    Json want;
-    std::string err;
-    ASSERT_TRUE(json_parse(golden[i], want, err)) << json_file << ":" << i + 1 << ": " << err;
-    std::string where = std::string(json_file) + ":" + std::to_string(i + 1) + " type " +
-                        std::to_string(want.find("type")->as_int());
+    const Json want = Json::parse(golden[i]);
+    const int type = want.at("type").get<int>();
+    std::string where =
+        std::string(json_file) + ":" + std::to_string(i + 1) + " type " + std::to_string(type);
     size_t checked = 0;
-    for (const auto& m : want.members()) {
-      if (not_compared(static_cast<int>(want.find("type")->as_int()), m.key)) continue;
-      expect_same(m.value, decoded[i].find(m.key), where + " ." + m.key);
+    for (const auto& m : want.items()) {
+      if (not_compared(type, m.key())) continue;
+      expect_same(m.value(), member(decoded[i], m.key()), where + " ." + m.key());
       ++checked;
     }
     EXPECT_GE(checked, 4u) << where;
@@ -124,11 +115,9 @@ TEST(NmeaAisGolden, WholeCorpusWithoutCrashAndEveryLineAccounted) {
       ++events;
       if (e.kind == DecodedEvent::Kind::kAis) {
         ++ais;
-        types.insert(static_cast<int>(e.ais->find("type")->as_int()));
-        // Every decoded message serialises to JSON that parses back.
-        Json back;
-        std::string err;
-        EXPECT_TRUE(json_parse(e.to_json().dump(), back, err)) << err;
+        types.insert(e.ais->at("type").get<int>());
+        // Every decoded message serialises to JSON that parses back to the same value.
+        EXPECT_EQ(Json::parse(dump_line(e.to_json())), e.to_json());
       } else if (e.kind == DecodedEvent::Kind::kRejected) {
         ++rejected;
         EXPECT_FALSE(e.rejection->detail.empty());
@@ -194,7 +183,7 @@ TEST(NmeaAis, BadArmouringFillAndShortPayload) {
   // A valid one for contrast.
   auto ok = decode_ais_payload("15N1u<PP1FJuvSRHOE6QIwwh0HQ6", 0);
   ASSERT_TRUE(ok.message);
-  EXPECT_EQ(ok.message->find("mmsi")->as_int(), 367033650);
+  EXPECT_EQ(ok.message->at("mmsi").get<int64_t>(), 367033650);
 }
 
 TEST(NmeaAis, SummaryMapsSentinelsToAbsent) {

@@ -1,6 +1,9 @@
 // Framing, checksum, tag blocks and malformed-input handling.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
+#include "pelorus/nmea/json.hpp"
 #include "pelorus/nmea/sentence.hpp"
 #include "pelorus/nmea/stream.hpp"
 
@@ -121,7 +124,29 @@ TEST(NmeaStream, CountsPerReasonAndKeepsLineNumbers) {
   EXPECT_EQ(st.rejected_by_reason.at("bad_checksum"), 2u);
   EXPECT_EQ(st.rejected_by_reason.at("missing_checksum"), 1u);
   auto j = bad[0].to_json();
-  EXPECT_EQ(j.find("reason")->as_string(), "bad_checksum");
+  EXPECT_EQ(j.at("reason"), "bad_checksum");
+}
+
+// A rejected line keeps its raw bytes as evidence: control characters are
+// escaped and bytes that are not UTF-8 replaced, so the line is still JSON.
+TEST(NmeaStream, RejectedRawBytesStayValidJson) {
+  StreamDecoder d;
+  const std::string raw = std::string("$GPHDT,1\t2\"\\") + '\x01' + '\xff' + ",T*00";
+  auto r = d.feed_line(raw);
+  ASSERT_EQ(r.size(), 1u);
+  const std::string line = dump_line(r[0].to_json());
+  EXPECT_NE(line.find("\\t2\\\"\\\\\\u0001"), std::string::npos) << line;
+  const Json back = Json::parse(line);
+  EXPECT_EQ(back.at("input").get<std::string>(),
+            raw.substr(0, raw.find('\xff')) + "\xef\xbf\xbd,T*00");
+}
+
+// NaN has no JSON form: it is written as null, never as an invalid token.
+TEST(NmeaJson, NonFiniteNumbersAreNull) {
+  Json j;
+  j["a"] = std::nan("");
+  j["b"] = 1.0;
+  EXPECT_EQ(dump_line(j), R"({"a":null,"b":1.0})");
 }
 
 TEST(NmeaStream, InvalidFieldOfKnownSentenceIsRejected) {

@@ -64,9 +64,8 @@ int decode_command(const ToolHost&, const std::vector<std::string>& args) {
     for (const auto& e : events) {
       if (errors_only && e.kind != DecodedEvent::Kind::kRejected) continue;
       Json j = e.to_json();
-      if (e.kind == DecodedEvent::Kind::kAis) j.set("device", Json::string(device));
-      out.clear();
-      j.dump_to(out);
+      if (e.kind == DecodedEvent::Kind::kAis) j["device"] = device;
+      out = dump_line(j);
       out.push_back('\n');
       std::fwrite(out.data(), 1, out.size(), stdout);
     }

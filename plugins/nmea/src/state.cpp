@@ -118,7 +118,7 @@ pel_nav_state_t OwnShip::state(int64_t now) const {
 bool AisTable::update(const Json& message, int64_t now) {
   AisSummary s = summarize(message);
   if (s.mmsi == 0) return false;
-  if (message.find("own_ship")) return false;  // VDO: our own transponder
+  if (nmea::member(message, "own_ship")) return false;  // VDO: our own transponder
   Entry& e = targets_[s.mmsi];
   pel_ais_target_t& t = e.t;
   t.mmsi = s.mmsi;
@@ -138,12 +138,12 @@ bool AisTable::update(const Json& message, int64_t now) {
   e.has_position = true;
   t.report_stamp_ns = now;
   if (opts_.fix_time_from_second) {
-    const Json* sec = message.find("second");
-    if (sec && sec->is_number() && sec->as_int() >= 0 && sec->as_int() < 60) {
+    const Json* sec = nmea::member(message, "second");
+    if (sec && sec->is_number() && sec->get<int64_t>() >= 0 && sec->get<int64_t>() < 60) {
       // The fix is at most 59 s old: the last instant before `now` whose UTC
       // second matches.
       int64_t now_s = now / 1000000000LL;
-      int64_t lag_s = ((now_s % 60) - sec->as_int() + 60) % 60;
+      int64_t lag_s = ((now_s % 60) - sec->get<int64_t>() + 60) % 60;
       t.report_stamp_ns = (now_s - lag_s) * 1000000000LL;
     }
   }

@@ -253,14 +253,9 @@ TEST(NmeaPluginOutput, PynmeaReadsOurTtmTllOsd) {
   // 2 x (TTM + TLL) + OSD, then TTM + TLL (lost) + OSD.
   ASSERT_EQ(lines.size(), 8u) << py;
   std::vector<Json> msgs;
-  for (const auto& l : lines) {
-    Json j;
-    std::string err;
-    ASSERT_TRUE(json_parse(l, j, err)) << err << ": " << l;
-    msgs.push_back(j);
-  }
-  auto num = [](const Json& j, const char* k) { return std::stod(j.find(k)->as_string()); };
-  auto str = [](const Json& j, const char* k) { return j.find(k)->as_string(); };
+  for (const auto& l : lines) msgs.push_back(Json::parse(l));
+  auto num = [](const Json& j, const char* k) { return std::stod(j.at(k).get<std::string>()); };
+  auto str = [](const Json& j, const char* k) { return j.at(k).get<std::string>(); };
   // TTM of track 11 relative to the own ship at (100, 0).
   const Json& ttm = msgs[0];
   EXPECT_EQ(str(ttm, "type"), "TTM");
@@ -288,8 +283,8 @@ TEST(NmeaPluginOutput, PynmeaReadsOurTtmTllOsd) {
   LocalFrame f(63.43, 10.39);
   double lat = 0, lon = 0;
   f.to_latlon(1100.0, 1000.0, lat, lon);
-  EXPECT_NEAR(tll.find("latitude")->as_double(), lat, 2e-6);
-  EXPECT_NEAR(tll.find("longitude")->as_double(), lon, 2e-6);
+  EXPECT_NEAR(tll.at("latitude").get<double>(), lat, 2e-6);
+  EXPECT_NEAR(tll.at("longitude").get<double>(), lon, 2e-6);
   EXPECT_EQ(str(tll, "target_status"), "T");
   EXPECT_EQ(str(msgs[2], "type"), "TTM");
   EXPECT_EQ(str(msgs[2], "target_number"), "2");  // the preliminary track was skipped
@@ -408,11 +403,9 @@ TEST(NmeaPluginCommand, DecodeGoldenFileAndRejectLines) {
   auto lines = lines_of(out);
   ASSERT_EQ(lines.size(), 26u);
   for (const auto& l : lines) {
-    Json j;
-    std::string err;
-    ASSERT_TRUE(json_parse(l, j, err)) << err;
-    EXPECT_EQ(j.find("class")->as_string(), "AIS");
-    EXPECT_TRUE(j.find("mmsi"));
+    const Json j = Json::parse(l);
+    EXPECT_EQ(j.at("class"), "AIS");
+    EXPECT_TRUE(j.contains("mmsi"));
   }
   fs::path bad = temp_dir() / "mixed.nmea";
   write_file(bad, "$GPHDT,12.0,T*00\n" + finish_sentence("$GPHDT,12.0,T") + "garbage\n");
@@ -420,16 +413,12 @@ TEST(NmeaPluginCommand, DecodeGoldenFileAndRejectLines) {
   EXPECT_EQ(status, 3);
   lines = lines_of(out);
   ASSERT_EQ(lines.size(), 3u) << out;
-  Json j0, j1, j2;
-  std::string err;
-  ASSERT_TRUE(json_parse(lines[0], j0, err));
-  ASSERT_TRUE(json_parse(lines[1], j1, err));
-  ASSERT_TRUE(json_parse(lines[2], j2, err));
-  EXPECT_EQ(j0.find("reason")->as_string(), "bad_checksum");
-  EXPECT_EQ(j1.find("class")->as_string(), "HDT");
-  EXPECT_DOUBLE_EQ(j1.find("heading")->as_double(), 12.0);
-  EXPECT_EQ(j2.find("reason")->as_string(), "no_start_delimiter");
-  EXPECT_EQ(j2.find("line")->as_int(), 3);
+  const Json j0 = Json::parse(lines[0]), j1 = Json::parse(lines[1]), j2 = Json::parse(lines[2]);
+  EXPECT_EQ(j0.at("reason"), "bad_checksum");
+  EXPECT_EQ(j1.at("class"), "HDT");
+  EXPECT_DOUBLE_EQ(j1.at("heading").get<double>(), 12.0);
+  EXPECT_EQ(j2.at("reason"), "no_start_delimiter");
+  EXPECT_EQ(j2.at("line"), 3);
 }
 
 TEST(NmeaPluginAisTable, FixTimeFromUtcSecondAndStaleTargetsDropped) {
