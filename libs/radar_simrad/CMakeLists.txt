@@ -8,6 +8,7 @@ set(_rs ${CMAKE_CURRENT_SOURCE_DIR})
 pel_add_library(pelorus_navico INSTALL INCLUDE include SOURCES src/navico.cpp src/halo.cpp)
 target_compile_features(pelorus_navico PUBLIC cxx_std_20)
 pel_add_library(pelorus_navico_capture INSTALL PUBLIC pelorus_navico ZLIB::ZLIB
+  PRIVATE nlohmann_json::nlohmann_json
   SOURCES src/capture.cpp src/stream.cpp src/radar_info.cpp)
 pel_add_library(pelorus_radar_plots INSTALL PUBLIC pelorus_navico PRIVATE yaml-cpp
   SOURCES src/plot_extractor.cpp src/geometry.cpp src/zones.cpp)

@@ -3,56 +3,24 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <nlohmann/json.hpp>
 #include <set>
 
 namespace pelorus::radar_simrad {
 namespace {
 
-class Json {
- public:
-  void open(const char* k = nullptr) { key(k), s_ += '{', first_ = true; }
-  void close() { s_ += '}', first_ = false; }
-  void open_array(const char* k) { key(k), s_ += '[', first_ = true; }
-  void close_array() { s_ += ']', first_ = false; }
-  void str(const char* k, const std::string& v) { key(k), quote(v); }
-  void num(const char* k, double v, int prec = 6) {
-    key(k);
-    if (!std::isfinite(v)) {
-      s_ += "null";
-      return;
-    }
-    char b[64];
-    std::snprintf(b, sizeof b, "%.*g", prec, v);
-    s_ += b;
-  }
-  void integer(const char* k, uint64_t v) { key(k), s_ += std::to_string(v); }
-  void boolean(const char* k, bool v) { key(k), s_ += v ? "true" : "false"; }
-  void null(const char* k) { key(k), s_ += "null"; }
-  const std::string& text() const { return s_; }
+using Json = nlohmann::ordered_json;
 
- private:
-  void key(const char* k) {
-    if (!first_) s_ += ',';
-    first_ = false;
-    if (k) quote(k), s_ += ':';
-  }
-  void quote(const std::string& v) {
-    s_ += '"';
-    for (unsigned char c : v) {
-      if (c == '"' || c == '\\')
-        s_ += '\\', s_ += char(c);
-      else if (c < 0x20) {
-        char b[8];
-        std::snprintf(b, sizeof b, "\\u%04x", c);
-        s_ += b;
-      } else
-        s_ += char(c);
-    }
-    s_ += '"';
-  }
-  std::string s_;
-  bool first_ = true;
-};
+// Rounds to `digits` significant digits: radar-info reports measured figures
+// (periods, headings, durations) to the precision they carry, and the JSON
+// writer prints the shortest form of the rounded value.
+double sig(double v, int digits = 6) {
+  if (!std::isfinite(v)) return v;  // written as null
+  char b[64];
+  std::snprintf(b, sizeof b, "%.*g", digits, v);
+  return std::strtod(b, nullptr);
+}
 
 template <class T>
 void merge(std::optional<T>& dst, const std::optional<T>& src) {
@@ -79,46 +47,40 @@ void merge_report(Report& d, const Report& s) {
 }
 
 void settings_json(Json& j, const Report& r) {
-  if (r.power) j.str("status", power_state_name(*r.power));
-  if (r.range_dm) j.num("range_m", *r.range_dm / 10.0, 8);
-  if (r.mode) j.integer("mode", *r.mode);
-  if (r.gain) j.integer("gain", *r.gain);
-  if (r.gain_auto) j.boolean("gain_auto", *r.gain_auto);
-  if (r.sea) j.integer("sea", *r.sea);
-  if (r.sea_auto) j.integer("sea_auto", *r.sea_auto);
-  if (r.rain) j.integer("rain", *r.rain);
-  if (r.halo_sea) j.integer("halo_sea", *r.halo_sea);
-  if (r.halo_sea_auto) j.num("halo_sea_auto", *r.halo_sea_auto);
-  if (r.scan_speed) j.integer("scan_speed", *r.scan_speed);
-  if (r.doppler_mode) j.str("doppler", doppler_mode_name(doppler_mode_from_code(*r.doppler_mode)));
-  if (r.doppler_speed_cms) j.num("doppler_speed_threshold_mps", *r.doppler_speed_cms / 100.0);
+  if (r.power) j["status"] = power_state_name(*r.power);
+  if (r.range_dm) j["range_m"] = sig(*r.range_dm / 10.0, 8);
+  if (r.mode) j["mode"] = *r.mode;
+  if (r.gain) j["gain"] = *r.gain;
+  if (r.gain_auto) j["gain_auto"] = *r.gain_auto;
+  if (r.sea) j["sea"] = *r.sea;
+  if (r.sea_auto) j["sea_auto"] = *r.sea_auto;
+  if (r.rain) j["rain"] = *r.rain;
+  if (r.halo_sea) j["halo_sea"] = *r.halo_sea;
+  if (r.halo_sea_auto) j["halo_sea_auto"] = sig(*r.halo_sea_auto);
+  if (r.scan_speed) j["scan_speed"] = *r.scan_speed;
+  if (r.doppler_mode) j["doppler"] = doppler_mode_name(doppler_mode_from_code(*r.doppler_mode));
+  if (r.doppler_speed_cms) j["doppler_speed_threshold_mps"] = sig(*r.doppler_speed_cms / 100.0);
 }
 
-void sectors_json(Json& j, const char* k, const std::array<Report::Sector, 4>& z) {
-  j.open_array(k);
+Json sectors_json(const std::array<Report::Sector, 4>& z) {
+  Json a = Json::array();
   for (const auto& s : z) {
-    j.open(nullptr);
-    j.boolean("enabled", s.enabled);
-    j.num("start_deg", s.start_ddeg / 10.0);
-    j.num("end_deg", s.end_ddeg / 10.0);
-    j.close();
+    a.push_back({{"enabled", s.enabled},
+                 {"start_deg", sig(s.start_ddeg / 10.0)},
+                 {"end_deg", sig(s.end_ddeg / 10.0)}});
   }
-  j.close_array();
+  return a;
 }
 
-void channel_json(Json& j, const char* k, const ChannelAddresses& a) {
-  j.open(k);
-  j.str("data", a.data.str());
-  j.str("send", a.send.str());
-  j.str("report", a.report.str());
-  j.close();
+Json channel_json(const ChannelAddresses& a) {
+  return {{"data", a.data.str()}, {"send", a.send.str()}, {"report", a.report.str()}};
 }
 
-void rejects_json(Json& j, const char* k, const RejectCounters& r) {
-  j.open(k);
-  j.integer("total", r.total());
-  for (size_t i = 0; i < kRejectCount; ++i) j.integer(reject_name(Reject(i)), r.n[i]);
-  j.close();
+Json rejects_json(const RejectCounters& r) {
+  Json j;
+  j["total"] = r.total();
+  for (size_t i = 0; i < kRejectCount; ++i) j[reject_name(Reject(i))] = r.n[i];
+  return j;
 }
 
 }  // namespace
@@ -265,165 +227,137 @@ int radar_info_exit_code(const RadarInfo& info) {
 
 std::string radar_info_json(const RadarInfo& info) {
   Json j;
-  j.open();
-  j.str("file", info.file);
-  j.boolean("supported", info.supported);
-  if (!info.error.empty())
-    j.str("error", info.error);
-  else
-    j.null("error");
-  j.str("radar_type", radar_type_name(info.radar_type));
-  j.str("header_variant", info.header_variant == HeaderVariant::kAuto
-                              ? std::string("none")
-                              : header_variant_name(info.header_variant));
+  j["file"] = info.file;
+  j["supported"] = info.supported;
+  j["error"] = info.error.empty() ? Json(nullptr) : Json(info.error);
+  j["radar_type"] = radar_type_name(info.radar_type);
+  j["header_variant"] = info.header_variant == HeaderVariant::kAuto
+                            ? std::string("none")
+                            : header_variant_name(info.header_variant);
 
-  j.open("capture");
-  j.str("format", info.format);
-  j.boolean("gzip", info.compressed);
-  j.integer("link_type", info.link_type);
-  j.integer("packets", info.capture.packets);
-  j.integer("udp_datagrams", info.capture.udp_datagrams);
-  j.integer("ip_fragments", info.capture.fragments);
-  j.integer("reassembled", info.capture.reassembled);
-  j.integer("reassembly_dropped", info.capture.reassembly_dropped);
-  j.integer("truncated", info.capture.truncated);
-  j.integer("non_ipv4", info.capture.non_ipv4);
-  j.integer("non_udp", info.capture.non_udp);
-  j.num("duration_s", info.duration_s, 5);
-  j.close();
+  Json& cap = j["capture"];
+  cap["format"] = info.format;
+  cap["gzip"] = info.compressed;
+  cap["link_type"] = info.link_type;
+  cap["packets"] = info.capture.packets;
+  cap["udp_datagrams"] = info.capture.udp_datagrams;
+  cap["ip_fragments"] = info.capture.fragments;
+  cap["reassembled"] = info.capture.reassembled;
+  cap["reassembly_dropped"] = info.capture.reassembly_dropped;
+  cap["truncated"] = info.capture.truncated;
+  cap["non_ipv4"] = info.capture.non_ipv4;
+  cap["non_udp"] = info.capture.non_udp;
+  cap["duration_s"] = sig(info.duration_s, 5);
 
   const StreamCounters& c = info.stream;
-  j.open("datagrams");
-  j.integer("spoke", c.spoke_datagrams);
-  j.integer("report", c.report_datagrams);
-  j.integer("command", c.command_datagrams);
-  j.integer("beacon", c.beacon_datagrams);
-  j.integer("other_navico", c.other_navico);
-  j.integer("other", c.other);
-  j.close();
+  j["datagrams"] = {{"spoke", c.spoke_datagrams},     {"report", c.report_datagrams},
+                    {"command", c.command_datagrams}, {"beacon", c.beacon_datagrams},
+                    {"other_navico", c.other_navico}, {"other", c.other}};
 
-  j.integer("spokes", c.spokes);
-  j.open("spokes_by_channel");
-  j.integer("A", info.spokes_a);
-  j.integer("B", info.spokes_b);
-  j.close();
-  j.integer("spokes_per_revolution", kSpokesPerRev);
-  j.integer("spokes_per_revolution_measured", info.spokes_per_revolution_measured);
-  j.integer("sample_bits", info.sample_bits);
-  j.integer("samples_per_spoke", kSamplesPerSpoke);
-  j.integer("revolutions_complete", info.revolutions_complete);
-  j.num("rotation_period_s", info.rotation_period_s, 4);
-  j.num("rotation_period_mean_s", info.rotation_period_mean_s, 4);
-  j.integer("revolution_starts", info.revolution_starts);
-  j.open_array("range_settings_m");
-  for (uint32_t r : info.range_settings_m) j.integer(nullptr, r);
-  j.close_array();
-  j.integer("range_changes", info.range_changes);
+  j["spokes"] = c.spokes;
+  j["spokes_by_channel"] = {{"A", info.spokes_a}, {"B", info.spokes_b}};
+  j["spokes_per_revolution"] = kSpokesPerRev;
+  j["spokes_per_revolution_measured"] = info.spokes_per_revolution_measured;
+  j["sample_bits"] = info.sample_bits;
+  j["samples_per_spoke"] = kSamplesPerSpoke;
+  j["revolutions_complete"] = info.revolutions_complete;
+  j["rotation_period_s"] = sig(info.rotation_period_s, 4);
+  j["rotation_period_mean_s"] = sig(info.rotation_period_mean_s, 4);
+  j["revolution_starts"] = info.revolution_starts;
+  j["range_settings_m"] = Json::array();
+  for (uint32_t r : info.range_settings_m) j["range_settings_m"].push_back(r);
+  j["range_changes"] = info.range_changes;
 
-  j.open("heading");
+  Json& hd = j["heading"];
   if (info.heading_raw) {
     char b[16];
     std::snprintf(b, sizeof b, "0x%04X", *info.heading_raw);
-    j.str("raw", b);
-    j.boolean("valid", info.heading_valid);
-    j.boolean("true_heading", info.heading_true);
-    if (info.heading_valid)
-      j.num("deg", (*info.heading_raw & 0x0FFF) * 360.0 / 4096.0, 5);
-    else
-      j.null("deg");
-    j.integer("distinct_values", info.heading_distinct);
+    hd["raw"] = b;
+    hd["valid"] = info.heading_valid;
+    hd["true_heading"] = info.heading_true;
+    hd["deg"] = info.heading_valid ? Json(sig((*info.heading_raw & 0x0FFF) * 360.0 / 4096.0, 5))
+                                   : Json(nullptr);
+    hd["distinct_values"] = info.heading_distinct;
   } else {
-    j.null("raw");
-    j.boolean("valid", false);
+    hd["raw"] = nullptr;
+    hd["valid"] = false;
   }
-  j.close();
 
-  j.open("channels");
+  Json& ch = j["channels"];
   for (int k = 0; k < 2; ++k) {
-    j.open(k == 0 ? "A" : "B");
-    j.integer("spokes", k == 0 ? info.spokes_a : info.spokes_b);
-    j.integer("revolutions_complete", info.revolutions_by_channel[k]);
-    j.num("rotation_period_s", info.period_by_channel[k], 4);
-    j.integer("reports", info.reports_by_channel[k]);
-    settings_json(j, info.last_by_channel[k]);
-    j.close();
+    Json& o = ch[k == 0 ? "A" : "B"];
+    o["spokes"] = k == 0 ? info.spokes_a : info.spokes_b;
+    o["revolutions_complete"] = info.revolutions_by_channel[k];
+    o["rotation_period_s"] = sig(info.period_by_channel[k], 4);
+    o["reports"] = info.reports_by_channel[k];
+    settings_json(o, info.last_by_channel[k]);
   }
-  j.close();
 
   if (info.radar_type == RadarType::kHalo) {
-    j.open("halo");
-    j.str("evidence", info.halo_evidence);
-    j.open("doppler");
+    Json& halo = j["halo"];
+    halo["evidence"] = info.halo_evidence;
+    Json& dop = halo["doppler"];
     for (int k = 0; k < 2; ++k) {
-      j.open(k == 0 ? "A" : "B");
+      Json& o = dop[k == 0 ? "A" : "B"];
       const Report& rc = info.last_by_channel[k];
-      j.str("mode", rc.doppler_mode ? doppler_mode_name(doppler_mode_from_code(*rc.doppler_mode))
-                                    : "unknown");
-      if (rc.doppler_speed_cms)
-        j.num("speed_threshold_mps", *rc.doppler_speed_cms / 100.0);
-      else
-        j.null("speed_threshold_mps");
-      j.integer("spokes_with_doppler", info.spokes_with_doppler[k]);
-      j.integer("approaching_samples", info.doppler_approaching[k]);
-      j.integer("receding_samples", info.doppler_receding[k]);
-      j.close();
+      o["mode"] =
+          rc.doppler_mode ? doppler_mode_name(doppler_mode_from_code(*rc.doppler_mode)) : "unknown";
+      o["speed_threshold_mps"] =
+          rc.doppler_speed_cms ? Json(sig(*rc.doppler_speed_cms / 100.0)) : Json(nullptr);
+      o["spokes_with_doppler"] = info.spokes_with_doppler[k];
+      o["approaching_samples"] = info.doppler_approaching[k];
+      o["receding_samples"] = info.doppler_receding[k];
     }
-    j.close();
-    if (info.last.no_transmit) sectors_json(j, "no_transmit_sectors", *info.last.no_transmit);
-    j.open("nav_packets");
-    j.integer("heading", info.stream.halo_heading);
-    j.integer("navigation", info.stream.halo_navigation);
-    j.integer("speed", info.stream.halo_speed);
+    if (info.last.no_transmit) halo["no_transmit_sectors"] = sectors_json(*info.last.no_transmit);
+    Json& nav = halo["nav_packets"];
+    nav["heading"] = info.stream.halo_heading;
+    nav["navigation"] = info.stream.halo_navigation;
+    nav["speed"] = info.stream.halo_speed;
     if (info.last_heading_packet) {
-      j.integer("last_heading_raw", uint16_t(info.last_heading_packet->heading_raw));
-      j.integer("last_epoch_ms", info.last_heading_packet->epoch_ms);
+      nav["last_heading_raw"] = uint16_t(info.last_heading_packet->heading_raw);
+      nav["last_epoch_ms"] = info.last_heading_packet->epoch_ms;
     }
     if (info.last_navigation_packet) {
-      j.num("last_cog_deg", info.last_navigation_packet->cog_deg(), 5);
-      j.num("last_sog_mps", info.last_navigation_packet->sog_mps(), 5);
+      nav["last_cog_deg"] = sig(info.last_navigation_packet->cog_deg(), 5);
+      nav["last_sog_mps"] = sig(info.last_navigation_packet->sog_mps(), 5);
     }
-    j.close();
-    j.close();
   }
 
-  j.open("reports");
-  j.open("types");
-  for (auto& [k, v] : info.report_types) j.integer(k.c_str(), v);
-  j.close();
+  Json& rep = j["reports"];
+  rep["types"] = Json::object();
+  for (auto& [k, v] : info.report_types) rep["types"][k] = v;
   const Report& r = info.last;
   // The settings every channel reports, then what only the radar as a whole reports.
-  settings_json(j, r);
-  if (r.interference_rejection) j.integer("interference_rejection", *r.interference_rejection);
-  if (r.target_expansion) j.integer("target_expansion", *r.target_expansion);
-  if (r.target_boost) j.integer("target_boost", *r.target_boost);
-  if (r.radar_type_code) j.integer("radar_type_code", *r.radar_type_code);
-  if (r.operating_hours) j.integer("operating_hours", *r.operating_hours);
-  if (r.firmware_date) j.str("firmware_date", *r.firmware_date);
-  if (r.firmware_time) j.str("firmware_time", *r.firmware_time);
-  if (r.bearing_alignment_ddeg) j.num("bearing_alignment_deg", *r.bearing_alignment_ddeg / 10.0);
-  if (r.antenna_height_mm) j.num("antenna_height_m", *r.antenna_height_mm / 1000.0);
-  if (r.sea_state) j.integer("sea_state", *r.sea_state);
-  if (r.name) j.str("name", *r.name);
-  if (r.serial) j.str("serial", *r.serial);
-  j.close();
+  settings_json(rep, r);
+  if (r.interference_rejection) rep["interference_rejection"] = *r.interference_rejection;
+  if (r.target_expansion) rep["target_expansion"] = *r.target_expansion;
+  if (r.target_boost) rep["target_boost"] = *r.target_boost;
+  if (r.radar_type_code) rep["radar_type_code"] = *r.radar_type_code;
+  if (r.operating_hours) rep["operating_hours"] = *r.operating_hours;
+  if (r.firmware_date) rep["firmware_date"] = *r.firmware_date;
+  if (r.firmware_time) rep["firmware_time"] = *r.firmware_time;
+  if (r.bearing_alignment_ddeg)
+    rep["bearing_alignment_deg"] = sig(*r.bearing_alignment_ddeg / 10.0);
+  if (r.antenna_height_mm) rep["antenna_height_m"] = sig(*r.antenna_height_mm / 1000.0);
+  if (r.sea_state) rep["sea_state"] = *r.sea_state;
+  if (r.name) rep["name"] = *r.name;
+  if (r.serial) rep["serial"] = *r.serial;
 
-  j.open("beacons");
-  j.integer("count", info.beacons);
+  Json& bc = j["beacons"];
+  bc["count"] = info.beacons;
   if (info.beacon) {
-    j.str("serial", info.beacon->serial);
-    j.str("radar", info.beacon->radar.str());
-    j.integer("length", info.beacon->length);
-    channel_json(j, "A", info.beacon->a);
-    if (info.beacon->b) channel_json(j, "B", *info.beacon->b);
+    bc["serial"] = info.beacon->serial;
+    bc["radar"] = info.beacon->radar.str();
+    bc["length"] = info.beacon->length;
+    bc["A"] = channel_json(info.beacon->a);
+    if (info.beacon->b) bc["B"] = channel_json(*info.beacon->b);
   }
-  j.close();
 
-  j.open("rejected");
-  rejects_json(j, "datagrams", c.rejected_datagrams);
-  rejects_json(j, "spokes", c.rejected_spokes);
-  j.close();
-  j.close();
-  return j.text();
+  j["rejected"] = {{"datagrams", rejects_json(c.rejected_datagrams)},
+                   {"spokes", rejects_json(c.rejected_spokes)}};
+  // Capture files carry names and strings from the radar: bytes that are not
+  // UTF-8 are replaced rather than making the report fail.
+  return j.dump(-1, ' ', false, Json::error_handler_t::replace);
 }
 
 }  // namespace pelorus::radar_simrad
