@@ -2,7 +2,7 @@
 # simulator node. The World class is a framework-independent static library so
 # tests and tools can drive it without a host.
 pel_add_library(pelorus_sim_world_core SOURCES src/world.cpp src/perturb.cpp INCLUDE src
-  PUBLIC pelorus::scenario pelorus::marine)
+  PUBLIC pelorus::scenario pelorus::marine nlohmann_json::nlohmann_json)
 
 pel_add_plugin(sim_world
   SOURCES src/plugin.cpp

@@ -41,13 +41,6 @@ Vec rot(Vec v, double a) {
   return {c * v.n - s * v.e, s * v.n + c * v.e};
 }
 
-std::string num(double v) {
-  std::ostringstream os;
-  os.precision(10);
-  os << v;
-  return os.str();
-}
-
 // The direction the vessel sails at the start: towards its first route point (routes copied
 // from colav-simulator start with a course that can differ from the route by ~20 deg, and
 // the route is what it follows), else its start course.
@@ -237,28 +230,29 @@ PerturbDraw perturb(sc::Scenario& s, marine::VesselParams& own, const PerturbCon
   return d;
 }
 
-std::string PerturbDraw::to_json(const std::string& in) const {
+nlohmann::ordered_json PerturbDraw::to_json() const {
   constexpr double deg = 180.0 / marine::kPi;
-  std::ostringstream os;
-  os << "{\n" << in << "  \"seed\": " << seed << ",\n";
-  os << in << "  \"own_heading_deg\": " << num(own_heading_rad * deg) << ",\n";
-  os << in << "  \"mass_frac\": " << num(mass_frac) << ", \"damping_frac\": " << num(damping_frac)
-     << ", \"thrust_frac\": " << num(thrust_frac) << ",\n";
-  os << in << "  \"current_added_north_mps\": " << num(current_north_mps)
-     << ", \"current_added_east_mps\": " << num(current_east_mps) << ",\n";
-  os << in << "  \"vessels\": [";
+  nlohmann::ordered_json o;
+  o["seed"] = seed;
+  o["own_heading_deg"] = own_heading_rad * deg;
+  o["mass_frac"] = mass_frac;
+  o["damping_frac"] = damping_frac;
+  o["thrust_frac"] = thrust_frac;
+  o["current_added_north_mps"] = current_north_mps;
+  o["current_added_east_mps"] = current_east_mps;
+  o["vessels"] = nlohmann::ordered_json::array();
   for (size_t i = 0; i < vessels.size(); ++i) {
     const VesselDraw& v = vessels[i];
-    os << (i ? "," : "") << "\n"
-       << in << "    {\"id\": " << i + 1 << ", \"course_deg\": " << num(v.course_rad * deg)
-       << ", \"speed_frac\": " << num(v.speed_frac)
-       << ", \"cross_track_m\": " << num(v.cross_track_m) << ", \"timing_s\": " << num(v.timing_s)
-       << ", \"pivot_north_m\": " << num(v.pivot_north_m)
-       << ", \"pivot_east_m\": " << num(v.pivot_east_m) << ", \"pivot_t_s\": " << num(v.pivot_t_s)
-       << "}";
+    o["vessels"].push_back({{"id", i + 1},
+                            {"course_deg", v.course_rad * deg},
+                            {"speed_frac", v.speed_frac},
+                            {"cross_track_m", v.cross_track_m},
+                            {"timing_s", v.timing_s},
+                            {"pivot_north_m", v.pivot_north_m},
+                            {"pivot_east_m", v.pivot_east_m},
+                            {"pivot_t_s", v.pivot_t_s}});
   }
-  os << (vessels.empty() ? "" : "\n" + in + "  ") << "]\n" << in << "}";
-  return os.str();
+  return o;
 }
 
 }  // namespace pelorus::sim_world

@@ -16,6 +16,7 @@
 #pragma once
 
 #include <cstdint>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -52,7 +53,7 @@ struct PerturbDraw {
   double own_heading_rad = 0.0;
   double mass_frac = 0.0, damping_frac = 0.0, thrust_frac = 0.0;
   double current_north_mps = 0.0, current_east_mps = 0.0;  // added to the scenario's current
-  std::string to_json(const std::string& indent) const;
+  nlohmann::ordered_json to_json() const;
 };
 
 /// Applies seed `cfg.seed` to the scenario (vessels, own start, current) and to the own

@@ -146,7 +146,7 @@ class SimWorldNode : public Node {
     for (const std::string& w : world_->warnings()) log_warn(w);
     const PerturbDraw& d = world_->perturbation();
     if (d.seed != 0)
-      log_info("perturbed world, seed " + std::to_string(d.seed) + ": " + d.to_json(""));
+      log_info("perturbed world, seed " + std::to_string(d.seed) + ": " + d.to_json().dump());
   }
 
   void on_actuator(const pel_actuator_command_t& message) {

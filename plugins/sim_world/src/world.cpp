@@ -45,42 +45,6 @@ marine::VesselParams load_params(const std::string& file, const std::string& who
   }
 }
 
-std::string json_escape(const std::string& s) {
-  std::string o;
-  for (char c : s) {
-    switch (c) {
-      case '"':
-        o += "\\\"";
-        break;
-      case '\\':
-        o += "\\\\";
-        break;
-      case '\n':
-        o += "\\n";
-        break;
-      case '\t':
-        o += "\\t";
-        break;
-      default:
-        if (static_cast<unsigned char>(c) < 0x20) {
-          char buf[8];
-          std::snprintf(buf, sizeof buf, "\\u%04x", c);
-          o += buf;
-        } else {
-          o += c;
-        }
-    }
-  }
-  return o;
-}
-
-std::string num(double v) {
-  std::ostringstream os;
-  os.precision(10);
-  os << v;
-  return os.str();
-}
-
 }  // namespace
 
 World::World(sc::Scenario s, const WorldConfig& cfg)
@@ -443,27 +407,27 @@ std::string Summary::to_text() const {
 }
 
 std::string Summary::to_json() const {
-  std::ostringstream os;
-  os << "{\n  \"scenario\": \"" << json_escape(scenario) << "\",\n";
-  os << "  \"duration_s\": " << num(duration_s) << ",\n";
-  os << "  \"distance_sailed_m\": " << num(distance_sailed_m) << ",\n";
-  os << "  \"vessels\": [";
-  for (size_t i = 0; i < encounters.size(); ++i) {
-    const Encounter& e = encounters[i];
-    os << (i ? "," : "") << "\n    {\"id\": " << e.id << ", \"name\": \"" << json_escape(e.name)
-       << "\", \"closest_approach_m\": "
-       << (e.closest_m > 1e299 ? std::string("null") : num(e.closest_m))
-       << ", \"t_closest_s\": " << num(e.t_closest_s) << "}";
+  nlohmann::ordered_json o;
+  o["scenario"] = scenario;
+  o["duration_s"] = duration_s;
+  o["distance_sailed_m"] = distance_sailed_m;
+  o["vessels"] = nlohmann::ordered_json::array();
+  for (const Encounter& e : encounters) {
+    // No closest approach yet (the distance is still the initial "infinity").
+    o["vessels"].push_back(
+        {{"id", e.id},
+         {"name", e.name},
+         {"closest_approach_m", e.closest_m > 1e299 ? nlohmann::ordered_json(nullptr)
+                                                    : nlohmann::ordered_json(e.closest_m)},
+         {"t_closest_s", e.t_closest_s}});
   }
-  os << (encounters.empty() ? "" : "\n  ") << "],\n  \"area_entries\": [";
-  for (size_t i = 0; i < area_entries.size(); ++i)
-    os << (i ? ", " : "") << "{\"area\": \"" << json_escape(area_entries[i].area)
-       << "\", \"t_s\": " << num(area_entries[i].t_s) << "}";
-  os << "],\n  \"warnings\": [";
-  for (size_t i = 0; i < warnings.size(); ++i)
-    os << (i ? ", " : "") << "\"" << json_escape(warnings[i]) << "\"";
-  os << "],\n  \"perturbation\": " << perturbation.to_json("  ") << "\n}\n";
-  return os.str();
+  o["area_entries"] = nlohmann::ordered_json::array();
+  for (const AreaEntry& a : area_entries)
+    o["area_entries"].push_back({{"area", a.area}, {"t_s", a.t_s}});
+  o["warnings"] = warnings;
+  o["perturbation"] = perturbation.to_json();
+  // Names come from scenario files: a byte that is not UTF-8 is replaced, not fatal.
+  return o.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n";
 }
 
 }  // namespace pelorus::sim_world
