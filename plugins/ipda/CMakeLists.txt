@@ -18,7 +18,7 @@ add_library(pelorus_ipda_eval STATIC
   src/eval/eval_config.cpp
   src/eval/cross_validation.cpp)
 target_include_directories(pelorus_ipda_eval PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(pelorus_ipda_eval PUBLIC pelorus_ipda_core PRIVATE yaml-cpp)
+target_link_libraries(pelorus_ipda_eval PUBLIC pelorus_ipda_core nlohmann_json::nlohmann_json PRIVATE yaml-cpp)
 target_compile_options(pelorus_ipda_eval PRIVATE ${PELORUS_WARNINGS})
 
 add_executable(ipda_replay tools/ipda_replay.cpp)

@@ -26,6 +26,7 @@ plugins:
       - name: motion_model
         type: string
         default: ncv
+        choices: [ncv, imm]
         description: "ncv: one NCV model with process_noise; imm: interacting multiple model of two NCV models, q = process_noise (steady) and imm_process_noise_high (manoeuvring), mixed every scan (one of ncv|imm)"
       - name: imm_process_noise_high
         type: double
@@ -103,6 +104,7 @@ plugins:
       - name: clutter_model
         type: string
         default: parametric
+        choices: [parametric, nonparametric]
         description: "parametric: clutter_density (and clutter map); nonparametric: m_k/V_k estimate per track (one of parametric|nonparametric)"
       - name: clutter_density
         type: double
@@ -132,6 +134,7 @@ plugins:
       - name: clutter_map_geometry
         type: string
         default: ned
+        choices: [ned, polar]
         description: "ned: square cells fixed in the graph frame; polar: range x bearing cells around the plot's antenna (sea clutter) (one of ned|polar)"
       - name: clutter_map_prior_density
         type: double

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <random>
 
@@ -142,14 +143,25 @@ TEST(ipda_evaluation, JsonReaderReportsTheByte) {
       json::parse(R"([{"a": [1, 2.5e3, -4], "b": "x\"y", "c": null, "d": true}])", &v, &err))
       << err;
   ASSERT_TRUE(v.is_array());
-  const json::Value* a = v.arr[0].find("a");
-  ASSERT_NE(a, nullptr);
-  EXPECT_DOUBLE_EQ(a->arr[1].num, 2500.0);
-  EXPECT_EQ(v.arr[0].find("b")->str, "x\"y");
+  EXPECT_DOUBLE_EQ(v[0]["a"][1].get<double>(), 2500.0);
+  EXPECT_EQ(v[0]["b"].get<std::string>(), "x\"y");
   EXPECT_FALSE(json::parse("[1, 2,, 3]", &v, &err));
-  EXPECT_NE(err.find("byte 6"), std::string::npos) << err;
+  EXPECT_NE(err.find("byte 7"), std::string::npos) << err;
   EXPECT_FALSE(json::parse("{\"a\": 1", &v, &err));
   EXPECT_FALSE(json::parse("[1] x", &v, &err));
-  EXPECT_NE(err.find("trailing"), std::string::npos);
+  EXPECT_NE(err.find("byte 5"), std::string::npos) << err;
   EXPECT_FALSE(json::parse("[1e]", &v, &err));
+}
+
+// Results are JSON for every input: a NaN or infinite figure is written as null.
+TEST(ipda_evaluation, ResultJsonWritesNonFiniteAsNull) {
+  EvalResult r;
+  r.gospa_mean = std::nan("");
+  r.rms_position_m = std::numeric_limits<double>::infinity();
+  json::Value v;
+  std::string err;
+  ASSERT_TRUE(json::parse(eval_result_json(r, 0.25), &v, &err)) << err;
+  EXPECT_TRUE(v.at("gospa_mean").is_null());
+  EXPECT_TRUE(v.at("rms_position_m").is_null());
+  EXPECT_DOUBLE_EQ(v.at("ms_per_scan").get<double>(), 0.25);
 }

@@ -37,8 +37,8 @@ int run(const std::string& args, std::string* out) {
 }
 
 double number(const json::Value& v, const char* key) {
-  const json::Value* x = v.find(key);
-  return x && x->is_number() ? x->num : -1e300;
+  auto x = v.find(key);
+  return x != v.end() && x->is_number() ? x->get<double>() : -1e300;
 }
 
 const std::string kScenario = std::string(PELORUS_DATA_DIR) + "/autoferry-sensor-fusion/scenario4";
@@ -61,7 +61,7 @@ TEST(ipda_plugin, TrackEvalThroughTheHostMatchesTheDirectReplay) {
   for (const char* k :
        {"gospa_mean", "track_breaks", "false_tracks", "confirmed_tracks", "true_targets",
         "time_to_confirm_s", "rms_position_m", "scans", "ms_per_scan", "coverage"}) {
-    EXPECT_NE(v.find(k), nullptr) << k;
+    EXPECT_TRUE(v.contains(k)) << k;
   }
   EvalConfig cfg;
   ASSERT_TRUE(load_eval_config(IPDA_CONFIG, true, &cfg, &err)) << err;
@@ -83,8 +83,8 @@ TEST(ipda_plugin, TrackEvalThroughTheHostMatchesTheDirectReplay) {
     ASSERT_TRUE(json::parse(line, &a, &err)) << err;
     ASSERT_TRUE(json::parse(direct.tracks_lines[i], &b, &err)) << err;
     EXPECT_NEAR(number(a, "time"), sc.scans[i].time_s, 1e-5);
-    const auto& ta = a.find("tracks")->arr;
-    const auto& tb = b.find("tracks")->arr;
+    const json::Value& ta = a.at("tracks");
+    const json::Value& tb = b.at("tracks");
     ASSERT_EQ(ta.size(), tb.size()) << "scan " << i;
     for (size_t k = 0; k < ta.size(); ++k) {
       EXPECT_EQ(number(ta[k], "id"), number(tb[k], "id"));

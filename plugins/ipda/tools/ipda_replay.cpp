@@ -113,17 +113,20 @@ int main(int argc, char** argv) {
     const ReplayResult r =
         replay_autoferry(sc, cfg.tracker, cfg.noise, cfg.scoring, tout.is_open());
     for (const auto& l : r.tracks_lines) tout << l << "\n";
-    std::printf("{\"scenario\": \"%s\", \"result\": %s}\n", sc.name.c_str(),
-                eval_result_json(r.eval, r.ms_per_scan).c_str());
+    const nlohmann::ordered_json line = {{"scenario", sc.name},
+                                         {"result", eval_result_value(r.eval, r.ms_per_scan)}};
+    std::printf("%s\n", line.dump().c_str());
     g += r.eval.gospa_mean;
     cov += r.eval.coverage;
     breaks += r.eval.track_breaks;
     fals += r.eval.false_tracks;
   }
   const double n = static_cast<double>(dirs.size());
-  std::printf(
-      "{\"summary\": {\"gospa_mean\": %.4f, \"coverage\": %.4f, \"false_tracks\": %zu, "
-      "\"track_breaks\": %zu}}\n",
-      g / n, cov / n, fals, breaks);
+  const nlohmann::ordered_json summary = {{"summary",
+                                           {{"gospa_mean", g / n},
+                                            {"coverage", cov / n},
+                                            {"false_tracks", fals},
+                                            {"track_breaks", breaks}}}};
+  std::printf("%s\n", summary.dump().c_str());
   return 0;
 }

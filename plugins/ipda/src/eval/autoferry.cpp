@@ -27,9 +27,14 @@ std::string find_file(const std::string& dir, const std::string& suffix) {
 }
 
 bool number_at(const json::Value* v, double* out) {
-  if (!v || !v->is_number() || !std::isfinite(v->num)) return false;
-  *out = v->num;
-  return true;
+  return v && json::finite_number(*v, out);
+}
+
+// The member `key` of `v`, or nullptr if `v` is not an object or has no such key.
+const json::Value* member(const json::Value& v, const char* key) {
+  if (!v.is_object()) return nullptr;
+  auto it = v.find(key);
+  return it == v.end() ? nullptr : &*it;
 }
 
 struct Sample {
@@ -65,7 +70,7 @@ bool load_autoferry_scenario(const std::string& dir, AutoferryScenario* out, std
     *error = det_path + ": top level is not an array";
     return false;
   }
-  if (!gt.is_array() || gt.arr.size() != det.arr.size()) {
+  if (!gt.is_array() || gt.size() != det.size()) {
     *error = gt_path + ": not an array of the same length as " + det_path;
     return false;
   }
@@ -76,17 +81,17 @@ bool load_autoferry_scenario(const std::string& dir, AutoferryScenario* out, std
   // Ground truth of every entry, for velocities.
   std::map<int, std::vector<Sample>> tracks;
   auto truth_of = [&](size_t i, std::vector<TruthPoint>* pts) -> bool {
-    const json::Value& list = gt.arr[i];
+    const json::Value& list = gt[i];
     if (!list.is_array()) {
       *error = gt_path + ": entry " + std::to_string(i) + " is not a list";
       return false;
     }
-    for (const json::Value& t : list.arr) {
+    for (const json::Value& t : list) {
       double id = 0, tt = 0, n = 0, e = 0;
-      const json::Value* pos = t.find("position");
-      if (!number_at(t.find("targetID"), &id) || !number_at(t.find("time"), &tt) || !pos ||
-          !pos->is_array() || pos->arr.size() < 2 || !number_at(&pos->arr[0], &n) ||
-          !number_at(&pos->arr[1], &e)) {
+      const json::Value* pos = member(t, "position");
+      if (!number_at(member(t, "targetID"), &id) || !number_at(member(t, "time"), &tt) || !pos ||
+          !pos->is_array() || pos->size() < 2 || !number_at(&(*pos)[0], &n) ||
+          !number_at(&(*pos)[1], &e)) {
         *error = gt_path + ": entry " + std::to_string(i) +
                  ": target needs numeric targetID, time, position[N,E]";
         return false;
@@ -103,11 +108,11 @@ bool load_autoferry_scenario(const std::string& dir, AutoferryScenario* out, std
     return true;
   };
 
-  for (size_t i = 0; i < det.arr.size(); ++i) {
-    const json::Value& d = det.arr[i];
+  for (size_t i = 0; i < det.size(); ++i) {
+    const json::Value& d = det[i];
     const std::string where = det_path + ": entry " + std::to_string(i);
     double sid = 0;
-    if (!number_at(d.find("sensorID"), &sid)) {
+    if (!number_at(member(d, "sensorID"), &sid)) {
       *error = where + ": no numeric sensorID";
       return false;
     }
@@ -116,42 +121,42 @@ bool load_autoferry_scenario(const std::string& dir, AutoferryScenario* out, std
       continue;
     }
     AutoferryScan s;
-    const json::Value* own = d.find("ownshipPosition");
-    if (!number_at(d.find("time"), &s.time_s) || !own || !own->is_array() || own->arr.size() < 2 ||
-        !number_at(&own->arr[0], &s.own_north) || !number_at(&own->arr[1], &s.own_east)) {
+    const json::Value* own = member(d, "ownshipPosition");
+    if (!number_at(member(d, "time"), &s.time_s) || !own || !own->is_array() || own->size() < 2 ||
+        !number_at(&(*own)[0], &s.own_north) || !number_at(&(*own)[1], &s.own_east)) {
       *error = where + ": needs numeric time and ownshipPosition[N,E]";
       return false;
     }
-    const json::Value* m = d.find("measurement");
+    const json::Value* m = member(d, "measurement");
     if (!m || !m->is_array()) {
       *error = where + ": measurement is not an array";
       return false;
     }
     // 2xM [[north...], [east...]]; a single detection is stored as [n, e]
     // (MATLAB squeezes 2x1), no detection as [] or [[], []].
-    if (m->arr.size() == 2 && m->arr[0].is_number()) {
+    if (m->size() == 2 && (*m)[0].is_number()) {
       double n = 0, e = 0;
-      if (!number_at(&m->arr[0], &n) || !number_at(&m->arr[1], &e)) {
+      if (!number_at(&(*m)[0], &n) || !number_at(&(*m)[1], &e)) {
         *error = where + ": measurement is not numeric";
         return false;
       }
       s.plots.emplace_back(n + s.own_north, e + s.own_east);
-    } else if (m->arr.size() == 2) {
-      const json::Value& ns = m->arr[0];
-      const json::Value& es = m->arr[1];
-      if (!ns.is_array() || !es.is_array() || ns.arr.size() != es.arr.size()) {
+    } else if (m->size() == 2) {
+      const json::Value& ns = (*m)[0];
+      const json::Value& es = (*m)[1];
+      if (!ns.is_array() || !es.is_array() || ns.size() != es.size()) {
         *error = where + ": measurement rows differ in length";
         return false;
       }
-      for (size_t k = 0; k < ns.arr.size(); ++k) {
+      for (size_t k = 0; k < ns.size(); ++k) {
         double n = 0, e = 0;
-        if (!number_at(&ns.arr[k], &n) || !number_at(&es.arr[k], &e)) {
+        if (!number_at(&ns[k], &n) || !number_at(&es[k], &e)) {
           *error = where + ": measurement column " + std::to_string(k) + " is not numeric";
           return false;
         }
         s.plots.emplace_back(n + s.own_north, e + s.own_east);
       }
-    } else if (!m->arr.empty()) {
+    } else if (!m->empty()) {
       *error = where + ": measurement is neither 2xM nor [n, e]";
       return false;
     }
@@ -210,28 +215,19 @@ Scan make_tracker_scan(const AutoferryScan& s, const PlotNoise& noise) {
 }
 
 std::string tracks_out_line(double time_s, const std::vector<OutputTrack>& tracks) {
-  std::string o = "{\"time\": ";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.6f", time_s);
-  o += buf;
-  o += ", \"tracks\": [";
-  for (size_t i = 0; i < tracks.size(); ++i) {
-    const auto& t = tracks[i];
-    if (i) o += ", ";
-    o += "{\"id\": " + std::to_string(t.id) + ", \"north\": ";
-    json::append_number(o, t.north, 10);
-    o += ", \"east\": ";
-    json::append_number(o, t.east, 10);
-    o += ", \"vn\": ";
-    json::append_number(o, t.v_north, 8);
-    o += ", \"ve\": ";
-    json::append_number(o, t.v_east, 8);
-    o += ", \"existence\": ";
-    json::append_number(o, t.existence, 8);
-    o += "}";
+  nlohmann::ordered_json o;
+  // Microsecond resolution, as the recorder's timestamps.
+  o["time"] = std::round(time_s * 1e6) / 1e6;
+  o["tracks"] = nlohmann::ordered_json::array();
+  for (const auto& t : tracks) {
+    o["tracks"].push_back({{"id", t.id},
+                           {"north", t.north},
+                           {"east", t.east},
+                           {"vn", t.v_north},
+                           {"ve", t.v_east},
+                           {"existence", t.existence}});
   }
-  o += "]}";
-  return o;
+  return o.dump();
 }
 
 ReplayResult replay_autoferry(const AutoferryScenario& sc, const TrackerParams& params,

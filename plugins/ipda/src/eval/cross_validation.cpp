@@ -7,8 +7,6 @@
 #include <random>
 #include <stdexcept>
 
-#include "pelorus/ipda/json.hpp"
-
 namespace pelorus::ipda {
 namespace {
 
@@ -63,13 +61,8 @@ double from_unit(const SearchDim& d, double u) {
   return d.lo + u * (d.hi - d.lo);
 }
 
-void append_result(std::string& o, const char* key, const EvalResult& r) {
-  json::append_string(o, key);
-  o += ": " + eval_result_json(r, 0.0);
-}
-
 // Summary over scenarios, with the same aggregation as track-eval.
-std::string summary_json(const std::vector<EvalResult>& rs) {
+nlohmann::ordered_json summary_value(const std::vector<EvalResult>& rs) {
   double g = 0, g2 = 0, cov = 0, f = 0, b = 0, conf = 0;
   for (const EvalResult& r : rs) {
     g += r.gospa_mean;
@@ -80,32 +73,19 @@ std::string summary_json(const std::vector<EvalResult>& rs) {
     conf += static_cast<double>(r.confirmed_tracks);
   }
   const double n = rs.empty() ? 1.0 : static_cast<double>(rs.size());
-  std::string o = "{";
-  auto put = [&](const char* k, double v, bool comma = true) {
-    json::append_string(o, k);
-    o += ": ";
-    json::append_number(o, v, 6);
-    if (comma) o += ", ";
-  };
-  put("gospa_mean", g / n);
-  put("gospa_rms", g2 / n);
-  put("coverage", cov / n);
-  put("false_tracks", f);
-  put("track_breaks", b);
-  put("confirmed_tracks", conf);
-  put("objective", tuning_objective(rs), false);
-  return o + "}";
+  return {{"gospa_mean", g / n},
+          {"gospa_rms", g2 / n},
+          {"coverage", cov / n},
+          {"false_tracks", f},
+          {"track_breaks", b},
+          {"confirmed_tracks", conf},
+          {"objective", tuning_objective(rs)}};
 }
 
-std::string params_json(const Candidate& c, const std::vector<SearchDim>& dims) {
-  std::string o = "{";
-  for (size_t i = 0; i < dims.size(); ++i) {
-    if (i) o += ", ";
-    json::append_string(o, dims[i].name);
-    o += ": ";
-    json::append_number(o, get_dimension(c, dims[i].name), 6);
-  }
-  return o + "}";
+nlohmann::ordered_json params_value(const Candidate& c, const std::vector<SearchDim>& dims) {
+  nlohmann::ordered_json o = nlohmann::ordered_json::object();
+  for (const SearchDim& d : dims) o[d.name] = get_dimension(c, d.name);
+  return o;
 }
 
 }  // namespace
@@ -322,42 +302,34 @@ std::string autoferry_cv_json(const std::vector<AutoferryScenario>& scenarios,
     given_rs.push_back(eval(given, s));
   }
 
-  std::string o = "{\"cv\": \"leave-one-scenario-out\", \"search\": {\"free\": [";
-  for (size_t i = 0; i < dims.size(); ++i) {
-    if (i) o += ", ";
-    json::append_string(o, dims[i].name);
+  nlohmann::ordered_json free = nlohmann::ordered_json::array();
+  for (const SearchDim& d : dims) free.push_back(d.name);
+  nlohmann::ordered_json o;
+  o["cv"] = "leave-one-scenario-out";
+  o["search"] = {{"free", free},
+                 {"random_samples", opt.random_samples},
+                 {"local_evaluations", opt.local_evaluations},
+                 {"seed", opt.seed},
+                 {"objective",
+                  "mean gospa_mean + 20 (1 - mean coverage) + 0.5 false_tracks/scenario + "
+                  "2 track_breaks/scenario"}};
+  o["held_out"] = summary_value(held);
+  o["in_sample"] = summary_value(in_sample);
+  o["in_sample_params"] = params_value(full.best, dims);
+  o["start"] = summary_value(start_rs);
+  o["config"] = summary_value(given_rs);
+  o["folds"] = nlohmann::ordered_json::array();
+  for (const CvFold& f : folds) {
+    nlohmann::ordered_json tuned_on = nlohmann::ordered_json::array();
+    for (size_t k : f.tuned_on) tuned_on.push_back(scenarios[k].name);
+    o["folds"].push_back({{"held_out", scenarios[f.held_out].name},
+                          {"tuned_on", tuned_on},
+                          {"tuning_objective", f.search.objective},
+                          {"evaluations", f.search.evaluations},
+                          {"params", params_value(f.search.best, dims)},
+                          {"result", eval_result_value(f.held_out_result, 0.0)}});
   }
-  o += "], \"random_samples\": " + std::to_string(opt.random_samples) +
-       ", \"local_evaluations\": " + std::to_string(opt.local_evaluations) +
-       ", \"seed\": " + std::to_string(opt.seed) + ", \"objective\": ";
-  json::append_string(o,
-                      "mean gospa_mean + 20 (1 - mean coverage) + 0.5 false_tracks/scenario + "
-                      "2 track_breaks/scenario");
-  o += "}, \"held_out\": " + summary_json(held);
-  o += ", \"in_sample\": " + summary_json(in_sample);
-  o += ", \"in_sample_params\": " + params_json(full.best, dims);
-  o += ", \"start\": " + summary_json(start_rs);
-  o += ", \"config\": " + summary_json(given_rs);
-  o += ", \"folds\": [";
-  for (size_t i = 0; i < folds.size(); ++i) {
-    const CvFold& f = folds[i];
-    if (i) o += ", ";
-    o += "{\"held_out\": ";
-    json::append_string(o, scenarios[f.held_out].name);
-    o += ", \"tuned_on\": [";
-    for (size_t k = 0; k < f.tuned_on.size(); ++k) {
-      if (k) o += ", ";
-      json::append_string(o, scenarios[f.tuned_on[k]].name);
-    }
-    o += "], \"tuning_objective\": ";
-    json::append_number(o, f.search.objective, 6);
-    o += ", \"evaluations\": " + std::to_string(f.search.evaluations);
-    o += ", \"params\": " + params_json(f.search.best, dims) + ", ";
-    append_result(o, "result", f.held_out_result);
-    o += "}";
-  }
-  o += "]}";
-  return o;
+  return o.dump();
 }
 
 }  // namespace pelorus::ipda

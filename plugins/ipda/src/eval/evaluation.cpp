@@ -4,8 +4,6 @@
 #include <cmath>
 #include <limits>
 
-#include "pelorus/ipda/json.hpp"
-
 namespace pelorus::ipda {
 
 std::vector<int> hungarian(const std::vector<std::vector<double>>& cost) {
@@ -193,47 +191,36 @@ EvalResult Evaluator::finish() const {
   return r;
 }
 
-std::string eval_result_json(const EvalResult& r, double ms_per_scan) {
-  std::string o = "{";
-  auto num = [&](const char* k, double v, bool comma = true) {
-    json::append_string(o, k);
-    o += ": ";
-    json::append_number(o, v, 8);
-    if (comma) o += ", ";
-  };
-  num("gospa_mean", r.gospa_mean);
-  num("gospa_rms", r.gospa_rms);
-  num("track_breaks", static_cast<double>(r.track_breaks));
-  num("false_tracks", static_cast<double>(r.false_tracks));
-  num("confirmed_tracks", static_cast<double>(r.confirmed_tracks));
-  num("true_targets", static_cast<double>(r.true_targets));
-  num("tracks_per_target", r.tracks_per_target);
-  num("time_to_confirm_s", r.time_to_confirm_s);
-  num("targets_never_tracked", static_cast<double>(r.targets_never_tracked));
-  num("rms_position_m", r.rms_position_m);
-  num("rms_velocity_mps", r.rms_velocity_mps);
-  num("coverage", r.coverage);
-  num("scans", static_cast<double>(r.scans));
-  num("ms_per_scan", ms_per_scan);
-  o += "\"targets\": [";
-  for (size_t i = 0; i < r.targets.size(); ++i) {
-    const auto& t = r.targets[i];
-    if (i) o += ", ";
-    o += "{";
-    num("id", t.id);
-    num("scans", static_cast<double>(t.scans));
-    num("paired", static_cast<double>(t.paired));
-    num("breaks", static_cast<double>(t.breaks));
-    num("time_to_confirm_s", t.time_to_confirm_s);
-    o += "\"track_ids\": [";
-    for (size_t k = 0; k < t.track_ids.size(); ++k) {
-      if (k) o += ", ";
-      o += std::to_string(t.track_ids[k]);
-    }
-    o += "]}";
+nlohmann::ordered_json eval_result_value(const EvalResult& r, double ms_per_scan) {
+  nlohmann::ordered_json o;
+  o["gospa_mean"] = r.gospa_mean;
+  o["gospa_rms"] = r.gospa_rms;
+  o["track_breaks"] = r.track_breaks;
+  o["false_tracks"] = r.false_tracks;
+  o["confirmed_tracks"] = r.confirmed_tracks;
+  o["true_targets"] = r.true_targets;
+  o["tracks_per_target"] = r.tracks_per_target;
+  o["time_to_confirm_s"] = r.time_to_confirm_s;
+  o["targets_never_tracked"] = r.targets_never_tracked;
+  o["rms_position_m"] = r.rms_position_m;
+  o["rms_velocity_mps"] = r.rms_velocity_mps;
+  o["coverage"] = r.coverage;
+  o["scans"] = r.scans;
+  o["ms_per_scan"] = ms_per_scan;
+  o["targets"] = nlohmann::ordered_json::array();
+  for (const auto& t : r.targets) {
+    o["targets"].push_back({{"id", t.id},
+                            {"scans", t.scans},
+                            {"paired", t.paired},
+                            {"breaks", t.breaks},
+                            {"time_to_confirm_s", t.time_to_confirm_s},
+                            {"track_ids", t.track_ids}});
   }
-  o += "]}";
   return o;
+}
+
+std::string eval_result_json(const EvalResult& r, double ms_per_scan) {
+  return eval_result_value(r, ms_per_scan).dump();
 }
 
 }  // namespace pelorus::ipda

@@ -68,8 +68,18 @@ using IpdaNode = TrackerNode<IpdaTraits>;
 
 // ---------------------------------------------------------------------------
 // org.pelorus.ipda.autoferry_source: one RadarPlots message per radar scan.
+struct SourceConfig {
+  std::string dataset_dir;
+  double sigma_range_m = 5.0;
+  double sigma_bearing_deg = 1.5;
+  int64_t sensor_id = 2;
+};
+
 class AutoferrySource : public Node {
  public:
+  static constexpr Output<pel_radar_plots_t> plots{"plots", "stamp = scan time as unix ns"};
+  static constexpr Output<pel_nav_state_t> nav{"nav", "own-ship position at each scan"};
+
   static PluginSpec spec() {
     return PluginSpec(kSourceId, PEL_KIND_OTHER)
         .name("Autoferry radar replay")
@@ -79,24 +89,27 @@ class AutoferrySource : public Node {
             "Replays the radar detections (sensorID 2) of an Autoferry sensor-fusion scenario "
             "folder as RadarPlots, one scan per step, in the dataset's Piren NED frame; stops "
             "the run after the last scan")
-        .output<pel_radar_plots_t>("plots", "stamp = scan time as unix ns")
-        .output<pel_nav_state_t>("nav", "own-ship position at each scan")
-        .param_path("dataset_dir", true, "scenario folder with *_detections.json")
-        .param_double("sigma_range_m", 5.0, 0.01, 1000.0, "m", "declared range noise of plots")
-        .param_double("sigma_bearing_deg", 1.5, 0.001, 45.0, "deg",
-                      "declared bearing noise of plots")
-        .param_int("sensor_id", 2, 0, 100, "sensorID to replay (2 = radar)");
+        .output(plots)
+        .output(nav)
+        .path("dataset_dir", &SourceConfig::dataset_dir, true,
+              "scenario folder with *_detections.json")
+        .param("sigma_range_m", &SourceConfig::sigma_range_m, 0.01, 1000.0, "m",
+               "declared range noise of plots")
+        .param("sigma_bearing_deg", &SourceConfig::sigma_bearing_deg, 0.001, 45.0, "deg",
+               "declared bearing noise of plots")
+        .param("sensor_id", &SourceConfig::sensor_id, 0, 100, "", "sensorID to replay (2 = radar)");
   }
   using Node::Node;
 
   void configure() override {
+    const SourceConfig c = params<SourceConfig>();
     std::string err;
-    const std::string dir = param_string("dataset_dir");
-    if (!load_autoferry_scenario(dir, &scenario_, &err, static_cast<int>(param_int("sensor_id"))))
+    if (!load_autoferry_scenario(c.dataset_dir, &scenario_, &err, static_cast<int>(c.sensor_id)))
       throw ConfigError(err);
-    noise_.sigma_range_m = param_double("sigma_range_m");
-    noise_.sigma_bearing_rad = param_double("sigma_bearing_deg") * std::numbers::pi / 180.0;
-    log_info("loaded " + std::to_string(scenario_.scans.size()) + " radar scans from " + dir);
+    noise_.sigma_range_m = c.sigma_range_m;
+    noise_.sigma_bearing_rad = c.sigma_bearing_deg * std::numbers::pi / 180.0;
+    log_info("loaded " + std::to_string(scenario_.scans.size()) + " radar scans from " +
+             c.dataset_dir);
   }
 
   void step(int64_t) override {
@@ -107,11 +120,11 @@ class AutoferrySource : public Node {
     }
     const AutoferryScan& s = scenario_.scans[next_];
     const int64_t stamp = unix_to_ns(s.time_s);
-    auto nav = make_message<pel_nav_state_t>(stamp);
-    nav.valid = PEL_NAV_VALID_POSITION;
-    nav.north_m = s.own_north;
-    nav.east_m = s.own_east;
-    publish(1, nav);
+    auto own = make_message<pel_nav_state_t>(stamp);
+    own.valid = PEL_NAV_VALID_POSITION;
+    own.north_m = s.own_north;
+    own.east_m = s.own_east;
+    publish(nav, own);
 
     plots_.clear();
     for (const Vec2& z : s.plots) {
@@ -145,7 +158,7 @@ class AutoferrySource : public Node {
     ++next_;
     g_source_publish_time = std::chrono::steady_clock::now();
     g_source_published = true;
-    publish(0, msg);
+    publish(plots, msg);
   }
 
  private:
@@ -158,8 +171,19 @@ class AutoferrySource : public Node {
 
 // ---------------------------------------------------------------------------
 // org.pelorus.ipda.track_scorer: scores Tracks against the dataset's truth.
+struct ScorerConfig {
+  std::string dataset_dir, result_file, tracks_out;
+  double gospa_c = 20.0;
+  double gospa_p = 2.0;
+  double gospa_alpha = 2.0;
+  double pair_distance_m = 20.0;
+  int64_t sensor_id = 2;
+};
+
 class TrackScorer : public Node {
  public:
+  static constexpr Input<pel_tracks_t> tracks{"tracks", PEL_PORT_REQUIRED, "tracker output"};
+
   static PluginSpec spec() {
     return PluginSpec(kScorerId, PEL_KIND_EVALUATION)
         .name("Autoferry track scorer")
@@ -169,54 +193,57 @@ class TrackScorer : public Node {
             "Scores the CONFIRMED entries of Tracks against the GNSS ground truth of an "
             "Autoferry scenario, per radar scan (GOSPA, coverage, breaks, false tracks, ...); "
             "writes the result JSON at deactivate")
-        .input<pel_tracks_t>("tracks", PEL_PORT_REQUIRED, "tracker output")
-        .param_path("dataset_dir", true, "scenario folder with *_groundTruth.json")
-        .param_path("result_file", false, "JSON result written at deactivate (optional)")
-        .param_path("tracks_out", false, "JSON lines, one per scan, of confirmed tracks (optional)")
-        .param_double("gospa_c", 20.0, 1e-3, 1e6, "m", "GOSPA cut-off c")
-        .param_double("gospa_p", 2.0, 1.0, 10.0, "", "GOSPA order p")
-        .param_double("gospa_alpha", 2.0, 1e-3, 2.0, "", "GOSPA alpha")
-        .param_double("pair_distance_m", 20.0, 1e-3, 1e6, "m",
-                      "track-target pairing distance (coverage, breaks, false tracks)")
-        .param_int("sensor_id", 2, 0, 100, "sensorID whose scans are scored");
+        .input(tracks, &TrackScorer::on_tracks)
+        .path("dataset_dir", &ScorerConfig::dataset_dir, true,
+              "scenario folder with *_groundTruth.json")
+        .path("result_file", &ScorerConfig::result_file, false,
+              "JSON result written at deactivate (optional)")
+        .path("tracks_out", &ScorerConfig::tracks_out, false,
+              "JSON lines, one per scan, of confirmed tracks (optional)")
+        .param("gospa_c", &ScorerConfig::gospa_c, 1e-3, 1e6, "m", "GOSPA cut-off c")
+        .param("gospa_p", &ScorerConfig::gospa_p, 1.0, 10.0, "", "GOSPA order p")
+        .param("gospa_alpha", &ScorerConfig::gospa_alpha, 1e-3, 2.0, "", "GOSPA alpha")
+        .param("pair_distance_m", &ScorerConfig::pair_distance_m, 1e-3, 1e6, "m",
+               "track-target pairing distance (coverage, breaks, false tracks)")
+        .param("sensor_id", &ScorerConfig::sensor_id, 0, 100, "",
+               "sensorID whose scans are scored");
   }
   using Node::Node;
 
   void configure() override {
+    const ScorerConfig c = params<ScorerConfig>();
     std::string err;
-    if (!load_autoferry_scenario(param_string("dataset_dir"), &scenario_, &err,
-                                 static_cast<int>(param_int("sensor_id"))))
+    if (!load_autoferry_scenario(c.dataset_dir, &scenario_, &err, static_cast<int>(c.sensor_id)))
       throw ConfigError(err);
     for (size_t i = 0; i < scenario_.scans.size(); ++i)
       index_[unix_to_ns(scenario_.scans[i].time_s)] = i;
     per_scan_.assign(scenario_.scans.size(), {});
-    eval_.gospa_c = param_double("gospa_c");
-    eval_.gospa_p = param_double("gospa_p");
-    eval_.gospa_alpha = param_double("gospa_alpha");
-    eval_.pair_distance_m = param_double("pair_distance_m");
-    result_file_ = param_string("result_file");
-    tracks_out_ = param_string("tracks_out");
+    eval_.gospa_c = c.gospa_c;
+    eval_.gospa_p = c.gospa_p;
+    eval_.gospa_alpha = c.gospa_alpha;
+    eval_.pair_distance_m = c.pair_distance_m;
+    result_file_ = c.result_file;
+    tracks_out_ = c.tracks_out;
   }
 
-  void on_input(uint32_t, const void* message) override {
+  void on_tracks(const pel_tracks_t& m) {
     const auto now = std::chrono::steady_clock::now();
-    const auto* msg = static_cast<const pel_tracks_t*>(message);
     if (g_source_published) {
       busy_s_ += std::chrono::duration<double>(now - g_source_publish_time).count();
       ++timed_;
     }
     // Match to the scan by stamp (within 1 ms, in case a tracker re-stamps).
-    auto it = index_.lower_bound(msg->header.stamp_ns - 1000000);
-    if (it == index_.end() || std::llabs(it->first - msg->header.stamp_ns) > 1000000) {
-      log_warn("Tracks with stamp " + std::to_string(msg->header.stamp_ns) +
+    auto it = index_.lower_bound(m.header.stamp_ns - 1000000);
+    if (it == index_.end() || std::llabs(it->first - m.header.stamp_ns) > 1000000) {
+      log_warn("Tracks with stamp " + std::to_string(m.header.stamp_ns) +
                " ns match no radar scan of the dataset; ignored");
       return;
     }
     auto& out = per_scan_[it->second];
     out.clear();
-    const Span<pel_track_t> tracks(msg->tracks);
-    for (uint32_t i = 0; i < tracks.size(); ++i) {
-      const pel_track_t t = tracks[i];
+    const Span<pel_track_t> list(m.tracks);
+    for (uint32_t i = 0; i < list.size(); ++i) {
+      const pel_track_t t = list[i];
       if (t.status != PEL_TRACK_CONFIRMED) continue;
       if (!std::isfinite(t.state[0]) || !std::isfinite(t.state[1])) {
         log_warn("track " + std::to_string(t.id) + " has a non-finite position; not scored");
@@ -243,10 +270,11 @@ class TrackScorer : public Node {
     }
     const EvalResult r = ev.finish();
     const double ms = timed_ ? 1e3 * busy_s_ / static_cast<double>(timed_) : 0.0;
-    std::string json = eval_result_json(r, ms);
+    nlohmann::ordered_json result = eval_result_value(r, ms);
     // Annotate how many scans got an answer at all (a tracker that stays
     // silent for a scan scores as if it had no tracks then).
-    json.insert(json.size() - 1, ", \"scans_answered\": " + std::to_string(received_));
+    result["scans_answered"] = received_;
+    const std::string json = result.dump();
     log_info("scored " + std::to_string(r.scans) + " scans: GOSPA mean " + num_text(r.gospa_mean));
     if (!result_file_.empty()) {
       std::ofstream f(result_file_);
@@ -286,13 +314,9 @@ constexpr const char* kUsage =
     "  --cv-samples N, --cv-local N, --cv-seed N: random samples, coordinate-search\n"
     "       evaluations (default 300 each) and seed (default 1) of the search\n";
 
+// A JSON string is a YAML double-quoted scalar, escapes included.
 std::string yaml_quote(const std::string& s) {
-  std::string q = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') q += '\\';
-    q += c;
-  }
-  return q + "\"";
+  return nlohmann::json(s).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
 }
 
 std::string default_config_path() {
@@ -530,28 +554,31 @@ int track_eval(const ToolHost& host, const std::vector<std::string>& args) {
   }
   if (!keep_graph) std::filesystem::remove_all(work, ec);
 
-  if (results.size() == 1) {
-    std::string o = results[0].second;
-    o.insert(
-        o.size() - 1, ", \"scenario\": " +
-                          [&] {
-                            std::string s;
-                            json::append_string(s, results[0].first);
-                            return s;
-                          }() +
-                          ", \"tracker\": " + yaml_quote(tracker));
-    std::printf("%s\n", o.c_str());
+  // Each scenario's result object, as the scorer wrote it (keys in its order).
+  std::vector<std::pair<std::string, nlohmann::ordered_json>> parsed;
+  for (const auto& [name, text] : results) {
+    try {
+      parsed.emplace_back(name, nlohmann::ordered_json::parse(text));
+    } catch (const nlohmann::json::parse_error& e) {
+      std::fprintf(stderr, "track-eval: %s: result is not JSON (byte %zu): %s\n", name.c_str(),
+                   e.byte, e.what());
+      return 1;
+    }
+  }
+  if (parsed.size() == 1) {
+    nlohmann::ordered_json o = parsed[0].second;
+    o["scenario"] = parsed[0].first;
+    o["tracker"] = tracker;
+    std::printf("%s\n", o.dump().c_str());
     return 0;
   }
   // Several scenarios: summary over them plus each scenario's object.
   double gospa = 0, gospa_rms = 0, coverage = 0, ttc = 0, rms = 0, ms = 0;
   double breaks = 0, falses = 0, confirmed = 0, targets = 0, scans = 0;
-  for (const auto& [name, text] : results) {
-    json::Value v;
-    json::parse(text, &v, &err);
-    auto get = [&](const char* k) {
-      const json::Value* x = v.find(k);
-      return x && x->is_number() ? x->num : 0.0;
+  for (const auto& [name, v] : parsed) {
+    auto get = [&v](const char* k) {
+      auto it = v.find(k);
+      return it != v.end() && it->is_number() ? it->get<double>() : 0.0;
     };
     gospa += get("gospa_mean");
     gospa_rms += get("gospa_rms");
@@ -565,37 +592,26 @@ int track_eval(const ToolHost& host, const std::vector<std::string>& args) {
     targets += get("true_targets");
     scans += get("scans");
   }
-  const double n = static_cast<double>(results.size());
-  std::string o = "{";
-  auto put = [&](const char* k, double x) {
-    json::append_string(o, k);
-    o += ": ";
-    json::append_number(o, x, 8);
-    o += ", ";
-  };
-  put("gospa_mean", gospa / n);
-  put("gospa_rms", gospa_rms / n);
-  put("track_breaks", breaks);
-  put("false_tracks", falses);
-  put("confirmed_tracks", confirmed);
-  put("true_targets", targets);
-  put("time_to_confirm_s", ttc / n);
-  put("rms_position_m", rms / n);
-  put("coverage", coverage / n);
-  put("scans", scans);
-  put("ms_per_scan", scans > 0 ? ms / scans : 0.0);
-  o += "\"tracker\": " + yaml_quote(tracker) + ", \"aggregation\": ";
-  json::append_string(o,
-                      "means over scenarios of gospa_mean, gospa_rms, coverage, time_to_confirm_s, "
-                      "rms_position_m; sums of counts");
-  o += ", \"scenarios\": {";
-  for (size_t i = 0; i < results.size(); ++i) {
-    if (i) o += ", ";
-    json::append_string(o, results[i].first);
-    o += ": " + results[i].second;
-  }
-  o += "}}";
-  std::printf("%s\n", o.c_str());
+  const double n = static_cast<double>(parsed.size());
+  nlohmann::ordered_json o;
+  o["gospa_mean"] = gospa / n;
+  o["gospa_rms"] = gospa_rms / n;
+  o["track_breaks"] = breaks;
+  o["false_tracks"] = falses;
+  o["confirmed_tracks"] = confirmed;
+  o["true_targets"] = targets;
+  o["time_to_confirm_s"] = ttc / n;
+  o["rms_position_m"] = rms / n;
+  o["coverage"] = coverage / n;
+  o["scans"] = scans;
+  o["ms_per_scan"] = scans > 0 ? ms / scans : 0.0;
+  o["tracker"] = tracker;
+  o["aggregation"] =
+      "means over scenarios of gospa_mean, gospa_rms, coverage, time_to_confirm_s, "
+      "rms_position_m; sums of counts";
+  o["scenarios"] = nlohmann::ordered_json::object();
+  for (const auto& [name, v] : parsed) o["scenarios"][name] = v;
+  std::printf("%s\n", o.dump().c_str());
   return 0;
 }
 

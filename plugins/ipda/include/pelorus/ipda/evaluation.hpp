@@ -18,6 +18,7 @@
 
 #include <cstdint>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -106,7 +107,9 @@ class Evaluator {
   size_t target_scans_ = 0, paired_scans_ = 0;
 };
 
-// The result as one JSON object (keys as documented in the README).
+// The result as one JSON object (keys as documented in the README); non-finite
+// numbers are written as null.
+nlohmann::ordered_json eval_result_value(const EvalResult& r, double ms_per_scan);
 std::string eval_result_json(const EvalResult& r, double ms_per_scan);
 
 }  // namespace pelorus::ipda

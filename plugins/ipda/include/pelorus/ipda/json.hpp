@@ -1,35 +1,19 @@
-// Minimal JSON reader for the dataset files and result files of track-eval.
+// JSON input of track-eval (the Autoferry dataset files and the scorer's
+// result files), read with nlohmann-json.
 //
-// The project has no JSON dependency and the autoferry files are plain
-// arrays of objects of numbers; this DOM reader (RFC 8259 subset: no \u
-// surrogate pairs beyond the BMP) is enough and reports the byte offset of
-// any syntax error, which a generic YAML parser would not.
+// A thin layer over nlohmann::json that turns its exceptions into the
+// "error names the file and the byte" messages the loaders report. Output is
+// written with nlohmann::ordered_json directly (keys in a stable order,
+// non-finite numbers as null).
 #pragma once
 
-#include <cstdint>
-#include <map>
-#include <memory>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <string_view>
-#include <vector>
 
 namespace pelorus::ipda::json {
 
-struct Value {
-  enum class Type { kNull, kBool, kNumber, kString, kArray, kObject };
-  Type type = Type::kNull;
-  bool b = false;
-  double num = 0.0;
-  std::string str;
-  std::vector<Value> arr;
-  std::map<std::string, Value> obj;
-
-  bool is_number() const { return type == Type::kNumber; }
-  bool is_array() const { return type == Type::kArray; }
-  bool is_object() const { return type == Type::kObject; }
-  // nullptr if this is not an object or has no such key.
-  const Value* find(const std::string& key) const;
-};
+using Value = nlohmann::json;
 
 // Parses `text`. On error returns false and writes "byte N: reason" to *error.
 bool parse(std::string_view text, Value* out, std::string* error);
@@ -37,9 +21,7 @@ bool parse(std::string_view text, Value* out, std::string* error);
 // Reads and parses a file; errors name the file and byte.
 bool parse_file(const std::string& path, Value* out, std::string* error);
 
-// Appends `s` as a JSON string literal.
-void append_string(std::string& out, std::string_view s);
-// Appends a number with enough digits to round-trip; non-finite becomes null.
-void append_number(std::string& out, double v, int precision = 10);
+// The number at `v`, if `v` is a finite number.
+bool finite_number(const Value& v, double* out);
 
 }  // namespace pelorus::ipda::json

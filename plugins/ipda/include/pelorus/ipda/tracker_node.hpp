@@ -10,7 +10,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
-#include <pelorus/sdk/plugin.hpp>
+#include <pelorus/sdk/kinds.hpp>
 #include <string>
 #include <vector>
 
@@ -48,21 +48,60 @@ inline pel_track_t to_abi(const TrackEstimate& e) {
   return t;
 }
 
+// The '|'-separated allowed values of a string parameter of the table.
+inline std::vector<std::string> tracker_param_choices(const char* choices) {
+  std::vector<std::string> out;
+  const std::string c = choices ? choices : "";
+  for (size_t start = 0; start <= c.size();) {
+    size_t end = c.find('|', start);
+    if (end == std::string::npos) end = c.size();
+    out.push_back(c.substr(start, end - start));
+    start = end + 1;
+  }
+  return out;
+}
+
+// A string parameter of the table as a choice. PluginSpec::param_choice takes the values
+// as an initializer list; the table's lists are short.
+inline void add_choice(PluginSpec& s, const ParamInfo& p) {
+  const std::vector<std::string> c = tracker_param_choices(p.choices);
+  const std::string what = std::string(p.description) + " (one of " + p.choices + ")";
+  switch (c.size()) {
+    case 2:
+      s.param_choice(p.name, p.default_text, {c[0].c_str(), c[1].c_str()}, what);
+      return;
+    case 3:
+      s.param_choice(p.name, p.default_text, {c[0].c_str(), c[1].c_str(), c[2].c_str()}, what);
+      return;
+    default:
+      throw Error(std::string("tracker parameter '") + p.name + "': 2 or 3 choices expected");
+  }
+}
+
+// The node's own parameters (the tracker's come from tracker_param_table()).
+struct TrackerNodeConfig {
+  bool sensor_from_nav = false;
+  int64_t max_logged_rejections = 20;
+};
+
 template <class Traits>
-class TrackerNode : public Node {
+class TrackerNode : public pelorus::Tracker {
  public:
+  static constexpr Output<pel_tracks_t> preliminary{"preliminary", "preliminary tracks (debug)"};
+
   static PluginSpec spec() {
-    PluginSpec s(Traits::kId, PEL_KIND_TRACKER);
+    PluginSpec s = base_spec(Traits::kId);
     s.name(Traits::kName);
     s.vendor("Pelorus").version("1.0.0");
     s.description(Traits::kDescription);
-    s.input<pel_radar_plots_t>("plots", PEL_PORT_REQUIRED,
-                               "radar plots of one scan (trigger this node on it)")
-        .input<pel_nav_state_t>("nav", 0, "own ship; used as antenna position if sensor_from_nav")
-        .output<pel_tracks_t>("tracks",
-                              "confirmed tracks, plus one TERMINATED entry per confirmed track "
-                              "that ended in this scan")
-        .output<pel_tracks_t>("preliminary", "preliminary tracks (debug)");
+    s.describe("plots", "radar plots of one scan (trigger this node on it)")
+        .describe("nav", "own ship; used as antenna position if sensor_from_nav")
+        .describe("tracks",
+                  "confirmed tracks, plus one TERMINATED entry per confirmed track "
+                  "that ended in this scan")
+        .output(preliminary);
+    // The table is the tracker's one definition of its parameters (also read by the
+    // tracking YAML loader), so they are declared from it rather than bound one by one.
     for (const ParamInfo& p : tracker_param_table()) {
       switch (p.type) {
         case ParamType::kDouble:
@@ -77,19 +116,18 @@ class TrackerNode : public Node {
           s.param_bool(p.name, std::string(p.default_text) == "true", p.description);
           break;
         case ParamType::kString:
-          s.param_string(p.name, p.default_text,
-                         std::string(p.description) + " (one of " + p.choices + ")");
+          add_choice(s, p);
           break;
       }
     }
-    s.param_bool("sensor_from_nav", false,
-                 "replace each plot's antenna position by the latest NavState position");
-    s.param_int("max_logged_rejections", 20, 0, 1000000,
-                "rejection messages logged per scan before they are only counted");
+    s.param("sensor_from_nav", &TrackerNodeConfig::sensor_from_nav,
+            "replace each plot's antenna position by the latest NavState position");
+    s.param("max_logged_rejections", &TrackerNodeConfig::max_logged_rejections, 0, 1000000, "",
+            "rejection messages logged per scan before they are only counted");
     Traits::extra_params(s);
     return s;
   }
-  using Node::Node;
+  using pelorus::Tracker::Tracker;
 
   void configure() override {
     TrackerParams p;
@@ -115,26 +153,25 @@ class TrackerNode : public Node {
     const std::string err = validate_tracker_params(p);
     if (!err.empty()) throw ConfigError(err);
     tracker_ = Traits::make(p, *this);
-    sensor_from_nav_ = param_bool("sensor_from_nav");
-    max_logged_ = static_cast<size_t>(param_int("max_logged_rejections"));
+    const TrackerNodeConfig c = params<TrackerNodeConfig>();
+    sensor_from_nav_ = c.sensor_from_nav;
+    max_logged_ = static_cast<size_t>(c.max_logged_rejections);
   }
 
-  void on_input(uint32_t port, const void* message) override {
-    if (port == 1) {
-      const auto* nav = static_cast<const pel_nav_state_t*>(message);
-      if ((nav->valid & PEL_NAV_VALID_POSITION) && std::isfinite(nav->north_m) &&
-          std::isfinite(nav->east_m)) {
-        nav_north_ = nav->north_m;
-        nav_east_ = nav->east_m;
-        have_nav_ = true;
-      }
-      return;
+  void on_nav(const pel_nav_state_t& nav) override {
+    if ((nav.valid & PEL_NAV_VALID_POSITION) && std::isfinite(nav.north_m) &&
+        std::isfinite(nav.east_m)) {
+      nav_north_ = nav.north_m;
+      nav_east_ = nav.east_m;
+      have_nav_ = true;
     }
-    const auto* msg = static_cast<const pel_radar_plots_t*>(message);
-    pending_.stamp_ns = msg->header.stamp_ns;
-    pending_scan_ = msg->scan;
+  }
+
+  void on_plots(const pel_radar_plots_t& msg) override {
+    pending_.stamp_ns = msg.header.stamp_ns;
+    pending_scan_ = msg.scan;
     pending_.plots.clear();
-    const Span<pel_radar_plot_t> plots(msg->plots);
+    const Span<pel_radar_plot_t> plots(msg.plots);
     pending_.plots.reserve(plots.size());
     for (uint32_t i = 0; i < plots.size(); ++i) {
       const pel_radar_plot_t rp = plots[i];
@@ -173,17 +210,17 @@ class TrackerNode : public Node {
     auto msg = make_message<pel_tracks_t>(pending_.stamp_ns);
     msg.scan = pending_scan_;
     msg.tracks = make_span(out_);
-    publish(0, msg);
+    publish(out::tracks, msg);
     prelim_.clear();
     for (const auto& t : r.preliminary) prelim_.push_back(to_abi(t));
     auto pm = make_message<pel_tracks_t>(pending_.stamp_ns);
     pm.scan = pending_scan_;
     pm.tracks = make_span(prelim_);
-    publish(1, pm);
+    publish(preliminary, pm);
   }
 
  private:
-  std::unique_ptr<Tracker> tracker_;
+  std::unique_ptr<ipda::Tracker> tracker_;
   Scan pending_;
   uint32_t pending_scan_ = 0;
   bool have_pending_ = false;
