@@ -9,7 +9,8 @@
 #include <cmath>
 #include <memory>
 #include <optional>
-#include <pelorus/sdk/plugin.hpp>
+#include <pelorus/sdk/kinds.hpp>
+#include <string>
 #include <vector>
 
 #include "pelorus/marine/angles.hpp"
@@ -20,222 +21,187 @@
 namespace pelorus::sbmpc {
 namespace {
 
-enum InPort : uint32_t { kNav = 0, kObstacles = 1, kGuidance = 2 };
-enum OutPort : uint32_t { kColav = 0, kDiag = 1 };
-
 std::vector<double> to_deg(const std::vector<double>& r) {
   std::vector<double> d;
   for (double v : r) d.push_back(v / kDeg);
   return d;
 }
 
-class SbmpcNode : public Node {
+// The parameters that are not members of the core's Params: angles the graph gives in
+// degrees (the core works in radians; defaults are the core's) and the node's own settings.
+// Every other parameter is bound to its Params member directly.
+struct NodeConfig {
+  std::string scenario, vessel;
+  std::vector<double> course_offsets_deg = to_deg(Params{}.course_offsets_rad);
+  double phi_ah_deg = Params{}.phi_ah_rad / kDeg;
+  double phi_ot_deg = Params{}.phi_ot_rad / kDeg;
+  double phi_ho_deg = Params{}.phi_ho_rad / kDeg;
+  double phi_cr_deg = Params{}.phi_cr_rad / kDeg;
+  double abaft_beam_deg = Params{}.abaft_beam_rad / kDeg;
+  double min_apparent_offset_deg = Params{}.min_apparent_offset_rad / kDeg;
+  double chi_br1_deg = Params{}.chi_br1_rad / kDeg;
+  double chi_br2_deg = Params{}.chi_br2_rad / kDeg;
+  double sigma_chi_max_deg = Params{}.sigma_chi_max_rad / kDeg;
+  double los_lookahead_m = 145.0;
+  double los_acceptance_radius_m = 20.0;
+  double stale_timeout_s = 10.0;
+  double fallback_hold_s = 10.0;
+  bool report_compute_time = false;
+};
+
+class SbmpcNode : public CollisionAvoidance {
  public:
   static PluginSpec spec() {
-    const Params d;
-    return PluginSpec("org.pelorus.sbmpc", PEL_KIND_COLLISION_AVOIDANCE)
+    return base_spec("org.pelorus.sbmpc")
         .name("SB-MPC collision avoidance (Kufoalor et al. 2019, Sec. III)")
         .vendor("Pelorus")
         .version("0.1.0")
         .description(
             "Scenario-based MPC: 13 course offsets x 3 speed factors over 300 s, obstacle "
             "uncertainty branches, COLREGs, transitional, effort and grounding costs")
-        .input<pel_nav_state_t>("nav", PEL_PORT_REQUIRED, "own ship")
-        .input<pel_obstacles_t>("obstacles", PEL_PORT_REQUIRED, "obstacle manager output")
-        .input<pel_guidance_reference_t>("guidance", 0, "chi_d, u_d and the active leg (optional)")
-        .output<pel_colav_command_t>("colav", "PEL_COLAV_OFFSETS: chi_m, u_m")
-        .output<pel_colav_diagnostics_t>("diagnostics", "cost of every behaviour, per obstacle")
-        .param_path("scenario", false,
-                    "scenario file: own-ship waypoints (LOS prediction) and land/no-go polygons")
-        .param_path("vessel", false,
-                    "vessel parameter file; default: the scenario's own ship, else Telemetron")
-        .param_double("sample_time_s", d.sample_time_s, 0.1, 60, "s", "T_s")
-        .param_double("horizon_s", d.horizon_s, 1, 3600, "s", "T")
-        .param_double("own_dt_s", d.own_dt_s, 0.01, 60, "s", "own-ship integration step")
-        .param_bool("own_steady_state", d.own_steady_state,
-                    "own-ship prediction: advance analytically once converged (README bound)")
-        .param_bool("own_quasi_steady", d.own_quasi_steady,
-                    "LOS own-ship prediction: cross-track convergence advanced kinematically "
-                    "once the fast states follow the command (README bound)")
-        .param_array("course_offsets_deg", to_deg(d.course_offsets_rad), -180, 180, "deg",
-                     "chi_m grid, positive = starboard")
-        .param_array("speed_factors", d.speed_factors, 0, 2, "", "u_m grid")
-        .param_double("d_init_m", d.d_init_m, 1, 1e5, "m", "activation range")
-        .param_double("d_init_hysteresis_m", d.d_init_hysteresis_m, 0, 1e5, "m",
-                      "deactivate beyond d_init + this")
-        .param_double("d_close_m", d.d_close_m, 1, 1e5, "m", "COLREGs/transitional range")
-        .param_double("d_safe_m", d.d_safe_m, 1, 1e5, "m", "safety distance (+ L_i/2)")
-        .param_double("k_coll", d.k_coll, 0, 1e6, "", "K_coll")
-        .param_double("p", d.p, 0, 10, "", "time exponent of the risk")
-        .param_double("q", d.q, 0, 20, "", "distance exponent of the risk")
-        .param_double("risk_time_floor_s", d.risk_time_floor_s, 0.01, 600, "s", "t floor")
-        .param_double("kappa", d.kappa, 0, 1e6, "", "COLREGs weight")
-        .param_double("kappa_tc", d.kappa_tc, 0, 1e6, "", "transitional weight")
-        .param_double("phi_ah_deg", d.phi_ah_rad / kDeg, 0.1, 179.9, "deg", "ahead sector")
-        .param_double("phi_ot_deg", d.phi_ot_rad / kDeg, 0.1, 179.9, "deg", "overtaking angle")
-        .param_double("phi_ho_deg", d.phi_ho_rad / kDeg, 0.1, 179.9, "deg", "head-on angle")
-        .param_double("phi_cr_deg", d.phi_cr_rad / kDeg, 0.1, 179.9, "deg", "crossing angle")
-        .param_double("abaft_beam_deg", d.abaft_beam_rad / kDeg, 0.1, 179.9, "deg",
-                      "Rule 13 sector")
-        .param_double("stand_on_range_m", d.stand_on_range_m, 0, 1e5, "m",
-                      "stand-on (Rule 17) extension while farther than this (0 = off)")
-        .param_double("stand_on_collision_weight", d.stand_on_collision_weight, 0, 1, "",
-                      "collision-cost weight of a give-way obstacle while standing on")
-        .param_double("kappa_so", d.kappa_so, 0, 1e6, "", "cost of manoeuvring while standing on")
-        .param_double("stand_on_tcpa_s", d.stand_on_tcpa_s, 0, 3600, "s",
-                      "Rule 17(a)(ii): stand-on ends when CPA < d_safe, range <= "
-                      "stand_on_range_m and time to CPA <= this")
-        .param_bool("stand_on_time_to_dsafe", d.stand_on_time_to_dsafe,
-                    "Rule 17(a)(ii) / action point: time until the range falls below d_safe "
-                    "(false: time to CPA)")
-        .param_double("give_way_action_tcpa_s", d.give_way_action_tcpa_s, 0, 3600, "s",
-                      "action point for a head-on / crossing-from-starboard vessel: time "
-                      "limit instead of stand_on_tcpa_s (Rule 16)")
-        .param_double("successor_gate_m", d.successor_gate_m, 0, 1e4, "m",
-                      "a new track this close to a lost/gone one continues its encounter "
-                      "(role, commitment, single-vessel filter); 0 = off")
-        .param_bool("return_direct", d.return_direct,
-                    "after every vessel of a manoeuvre is passed, return to (0, 1) in one "
-                    "step when that is clear and costs nothing")
-        .param_bool("stand_on_no_port", d.stand_on_no_port,
-                    "Rule 17(c): no port alteration for a stand-on-role vessel on the port side")
-        .param_bool("overtaken_doubt_band", d.overtaken_doubt_band,
-                    "Rule 13(c) doubt band also for a faster vessel abaft our beam (it then "
-                    "overtakes us); false: it is crossing")
-        .param_bool("course_change_first", d.course_change_first,
-                    "give-way: replace speed-only / small / port actions by an available "
-                    "readily apparent course change")
-        .param_bool("course_change_no_role", d.course_change_no_role,
-                    "course_change_first also for a vessel without a role that makes "
-                    "keeping course costly (to starboard), unless standing on")
-        .param_bool("course_change_slow", d.course_change_slow,
-                    "course_change_first: before a speed-only action, try the readily "
-                    "apparent course change with the speed reduced to >= 0.5")
-        .param_double("switch_margin", d.switch_margin, 0, 1e6, "",
-                      "hysteresis: keep the previous manoeuvre unless another is cheaper by more")
-        .param_bool("commit", d.commit, "hold a chosen manoeuvre until the situation changes")
-        .param_bool("emergency", d.emergency,
-                    "inside d_safe with the range closing: hard starboard and/or stop")
-        .param_bool("action_required", d.action_required,
-                    "inside the Rule 17 action point of a vessel not stood on: choose a plan "
-                    "that passes it at d_safe if one exists")
-        .param_bool("best_aid", d.best_aid,
-                    "Rule 17(b): at an action point that no plan passes at d_safe, take the "
-                    "plan with the largest CPA")
-        .param_double("best_aid_margin_m", d.best_aid_margin_m, 0, 1e4, "m",
-                      "keep the cost-best plan when its CPA is within this of the largest")
-        .param_bool("gate_obstacles_at_d_init", d.gate_obstacles_at_d_init,
-                    "consider an obstacle only once it has been inside d_init")
-        .param_double("k_p", d.k_p, 0, 1e6, "", "K_P")
-        .param_double("k_dp", d.k_dp, 0, 1e6, "", "K_DP")
-        .param_double("k_chi_sb", d.k_chi_sb, 0, 1e6, "", "K_CHI starboard")
-        .param_double("k_chi_p", d.k_chi_p, 0, 1e6, "", "K_CHI port")
-        .param_double("k_dchi_sb", d.k_dchi_sb, 0, 1e6, "", "K_DCHI to starboard")
-        .param_double("k_dchi_p", d.k_dchi_p, 0, 1e6, "", "K_DCHI to port")
-        .param_double("k_apparent", d.k_apparent, 0, 1e6, "",
-                      "extra cost of a first alteration smaller than min_apparent_offset")
-        .param_double("min_apparent_offset_deg", d.min_apparent_offset_rad / kDeg, 0, 90, "deg",
-                      "smallest readily apparent first alteration (Rule 8)")
-        .param_double("k_ground", d.k_ground, 0, 1e9, "", "grounding weight G")
-        .param_double("d_ground_m", d.d_ground_m, 0.1, 1e5, "m", "land safety distance")
-        .param_double("q_ground", d.q_ground, 0, 20, "", "grounding distance exponent")
-        .param_int("branches", d.branches, 1, 9, "obstacle branches: 9 (U x Psi) or 1")
-        .param_double("u_br1_mps", d.u_br1_mps, 0, 20, "m/s", "slower branch offset")
-        .param_double("u_br2_mps", d.u_br2_mps, 0, 20, "m/s", "faster branch offset")
-        .param_double("chi_br1_deg", d.chi_br1_rad / kDeg, 0, 89, "deg", "port branch offset")
-        .param_double("chi_br2_deg", d.chi_br2_rad / kDeg, 0, 89, "deg", "starboard branch offset")
-        .param_double("sigma_u_max_mps", d.sigma_u_max_mps, 0, 20, "m/s", "sigma_u limit")
-        .param_double("sigma_chi_max_deg", d.sigma_chi_max_rad / kDeg, 0, 89, "deg",
-                      "sigma_chi limit")
-        .param_double("min_age_s", d.min_age_s, 0, 3600, "s",
-                      "obstacles with younger source tracks are ignored (false-track guard)")
-        .param_int("threads", d.threads, 1, 64, "behaviours in parallel (bit-identical)")
-        .param_double("los_lookahead_m", 145.0, 1, 1e5, "m", "LOS lookahead in the prediction")
-        .param_double("los_acceptance_radius_m", 20.0, 0, 1e5, "m", "waypoint switching radius")
-        .param_double("stale_timeout_s", 10.0, 0.1, 3600, "s",
-                      "nav/obstacles older than this count as missing")
-        .param_double("fallback_hold_s", 10.0, 0, 3600, "s",
-                      "hold the last command this long before commanding stop")
-        .param_bool("report_compute_time", false,
-                    "fill diagnostics.compute_time_s with the wall time of each decision "
-                    "(off by default: it would make simulated recordings differ run to run)");
+        .describe("guidance", "chi_d, u_d and the active leg (optional)")
+        .describe("colav", "PEL_COLAV_OFFSETS: chi_m, u_m")
+        .describe("diagnostics", "cost of every behaviour, per obstacle")
+        .path("scenario", &NodeConfig::scenario, false,
+              "scenario file: own-ship waypoints (LOS prediction) and land/no-go polygons")
+        .path("vessel", &NodeConfig::vessel, false,
+              "vessel parameter file; default: the scenario's own ship, else Telemetron")
+        .param("sample_time_s", &Params::sample_time_s, 0.1, 60, "s", "T_s")
+        .param("horizon_s", &Params::horizon_s, 1, 3600, "s", "T")
+        .param("own_dt_s", &Params::own_dt_s, 0.01, 60, "s", "own-ship integration step")
+        .param("own_steady_state", &Params::own_steady_state,
+               "own-ship prediction: advance analytically once converged (README bound)")
+        .param("own_quasi_steady", &Params::own_quasi_steady,
+               "LOS own-ship prediction: cross-track convergence advanced kinematically "
+               "once the fast states follow the command (README bound)")
+        .param("course_offsets_deg", &NodeConfig::course_offsets_deg, -180, 180, "deg",
+               "chi_m grid, positive = starboard")
+        .param("speed_factors", &Params::speed_factors, 0, 2, "", "u_m grid")
+        .param("d_init_m", &Params::d_init_m, 1, 1e5, "m", "activation range")
+        .param("d_init_hysteresis_m", &Params::d_init_hysteresis_m, 0, 1e5, "m",
+               "deactivate beyond d_init + this")
+        .param("d_close_m", &Params::d_close_m, 1, 1e5, "m", "COLREGs/transitional range")
+        .param("d_safe_m", &Params::d_safe_m, 1, 1e5, "m", "safety distance (+ L_i/2)")
+        .param("k_coll", &Params::k_coll, 0, 1e6, "", "K_coll")
+        .param("p", &Params::p, 0, 10, "", "time exponent of the risk")
+        .param("q", &Params::q, 0, 20, "", "distance exponent of the risk")
+        .param("risk_time_floor_s", &Params::risk_time_floor_s, 0.01, 600, "s", "t floor")
+        .param("kappa", &Params::kappa, 0, 1e6, "", "COLREGs weight")
+        .param("kappa_tc", &Params::kappa_tc, 0, 1e6, "", "transitional weight")
+        .param("phi_ah_deg", &NodeConfig::phi_ah_deg, 0.1, 179.9, "deg", "ahead sector")
+        .param("phi_ot_deg", &NodeConfig::phi_ot_deg, 0.1, 179.9, "deg", "overtaking angle")
+        .param("phi_ho_deg", &NodeConfig::phi_ho_deg, 0.1, 179.9, "deg", "head-on angle")
+        .param("phi_cr_deg", &NodeConfig::phi_cr_deg, 0.1, 179.9, "deg", "crossing angle")
+        .param("abaft_beam_deg", &NodeConfig::abaft_beam_deg, 0.1, 179.9, "deg", "Rule 13 sector")
+        .param("stand_on_range_m", &Params::stand_on_range_m, 0, 1e5, "m",
+               "stand-on (Rule 17) extension while farther than this (0 = off)")
+        .param("stand_on_collision_weight", &Params::stand_on_collision_weight, 0, 1, "",
+               "collision-cost weight of a give-way obstacle while standing on")
+        .param("kappa_so", &Params::kappa_so, 0, 1e6, "", "cost of manoeuvring while standing on")
+        .param("stand_on_tcpa_s", &Params::stand_on_tcpa_s, 0, 3600, "s",
+               "Rule 17(a)(ii): stand-on ends when CPA < d_safe, range <= "
+               "stand_on_range_m and time to CPA <= this")
+        .param("stand_on_time_to_dsafe", &Params::stand_on_time_to_dsafe,
+               "Rule 17(a)(ii) / action point: time until the range falls below d_safe "
+               "(false: time to CPA)")
+        .param("give_way_action_tcpa_s", &Params::give_way_action_tcpa_s, 0, 3600, "s",
+               "action point for a head-on / crossing-from-starboard vessel: time "
+               "limit instead of stand_on_tcpa_s (Rule 16)")
+        .param("successor_gate_m", &Params::successor_gate_m, 0, 1e4, "m",
+               "a new track this close to a lost/gone one continues its encounter "
+               "(role, commitment, single-vessel filter); 0 = off")
+        .param("return_direct", &Params::return_direct,
+               "after every vessel of a manoeuvre is passed, return to (0, 1) in one "
+               "step when that is clear and costs nothing")
+        .param("stand_on_no_port", &Params::stand_on_no_port,
+               "Rule 17(c): no port alteration for a stand-on-role vessel on the port side")
+        .param("overtaken_doubt_band", &Params::overtaken_doubt_band,
+               "Rule 13(c) doubt band also for a faster vessel abaft our beam (it then "
+               "overtakes us); false: it is crossing")
+        .param("course_change_first", &Params::course_change_first,
+               "give-way: replace speed-only / small / port actions by an available "
+               "readily apparent course change")
+        .param("course_change_no_role", &Params::course_change_no_role,
+               "course_change_first also for a vessel without a role that makes "
+               "keeping course costly (to starboard), unless standing on")
+        .param("course_change_slow", &Params::course_change_slow,
+               "course_change_first: before a speed-only action, try the readily "
+               "apparent course change with the speed reduced to >= 0.5")
+        .param("switch_margin", &Params::switch_margin, 0, 1e6, "",
+               "hysteresis: keep the previous manoeuvre unless another is cheaper by more")
+        .param("commit", &Params::commit, "hold a chosen manoeuvre until the situation changes")
+        .param("emergency", &Params::emergency,
+               "inside d_safe with the range closing: hard starboard and/or stop")
+        .param("action_required", &Params::action_required,
+               "inside the Rule 17 action point of a vessel not stood on: choose a plan "
+               "that passes it at d_safe if one exists")
+        .param("best_aid", &Params::best_aid,
+               "Rule 17(b): at an action point that no plan passes at d_safe, take the "
+               "plan with the largest CPA")
+        .param("best_aid_margin_m", &Params::best_aid_margin_m, 0, 1e4, "m",
+               "keep the cost-best plan when its CPA is within this of the largest")
+        .param("gate_obstacles_at_d_init", &Params::gate_obstacles_at_d_init,
+               "consider an obstacle only once it has been inside d_init")
+        .param("k_p", &Params::k_p, 0, 1e6, "", "K_P")
+        .param("k_dp", &Params::k_dp, 0, 1e6, "", "K_DP")
+        .param("k_chi_sb", &Params::k_chi_sb, 0, 1e6, "", "K_CHI starboard")
+        .param("k_chi_p", &Params::k_chi_p, 0, 1e6, "", "K_CHI port")
+        .param("k_dchi_sb", &Params::k_dchi_sb, 0, 1e6, "", "K_DCHI to starboard")
+        .param("k_dchi_p", &Params::k_dchi_p, 0, 1e6, "", "K_DCHI to port")
+        .param("k_apparent", &Params::k_apparent, 0, 1e6, "",
+               "extra cost of a first alteration smaller than min_apparent_offset")
+        .param("min_apparent_offset_deg", &NodeConfig::min_apparent_offset_deg, 0, 90, "deg",
+               "smallest readily apparent first alteration (Rule 8)")
+        .param("k_ground", &Params::k_ground, 0, 1e9, "", "grounding weight G")
+        .param("d_ground_m", &Params::d_ground_m, 0.1, 1e5, "m", "land safety distance")
+        .param("q_ground", &Params::q_ground, 0, 20, "", "grounding distance exponent")
+        .param("branches", &Params::branches, 1, 9, "", "obstacle branches: 9 (U x Psi) or 1")
+        .param("u_br1_mps", &Params::u_br1_mps, 0, 20, "m/s", "slower branch offset")
+        .param("u_br2_mps", &Params::u_br2_mps, 0, 20, "m/s", "faster branch offset")
+        .param("chi_br1_deg", &NodeConfig::chi_br1_deg, 0, 89, "deg", "port branch offset")
+        .param("chi_br2_deg", &NodeConfig::chi_br2_deg, 0, 89, "deg", "starboard branch offset")
+        .param("sigma_u_max_mps", &Params::sigma_u_max_mps, 0, 20, "m/s", "sigma_u limit")
+        .param("sigma_chi_max_deg", &NodeConfig::sigma_chi_max_deg, 0, 89, "deg", "sigma_chi limit")
+        .param("min_age_s", &Params::min_age_s, 0, 3600, "s",
+               "obstacles with younger source tracks are ignored (false-track guard)")
+        .param("threads", &Params::threads, 1, 64, "", "behaviours in parallel (bit-identical)")
+        .param("los_lookahead_m", &NodeConfig::los_lookahead_m, 1, 1e5, "m",
+               "LOS lookahead in the prediction")
+        .param("los_acceptance_radius_m", &NodeConfig::los_acceptance_radius_m, 0, 1e5, "m",
+               "waypoint switching radius")
+        .param("stale_timeout_s", &NodeConfig::stale_timeout_s, 0.1, 3600, "s",
+               "nav/obstacles older than this count as missing")
+        .param("fallback_hold_s", &NodeConfig::fallback_hold_s, 0, 3600, "s",
+               "hold the last command this long before commanding stop")
+        .param("report_compute_time", &NodeConfig::report_compute_time,
+               "fill diagnostics.compute_time_s with the wall time of each decision "
+               "(off by default: it would make simulated recordings differ run to run)");
   }
 
-  using Node::Node;
+  using CollisionAvoidance::CollisionAvoidance;
 
   void configure() override {
-    Params p;
-    p.sample_time_s = param_double("sample_time_s");
-    p.horizon_s = param_double("horizon_s");
-    p.own_dt_s = param_double("own_dt_s");
-    p.own_steady_state = param_bool("own_steady_state");
-    p.own_quasi_steady = param_bool("own_quasi_steady");
+    Params p = params<Params>();
+    const NodeConfig c = params<NodeConfig>();
     p.course_offsets_rad.clear();
-    for (double v : param_array("course_offsets_deg")) p.course_offsets_rad.push_back(v * kDeg);
-    p.speed_factors = param_array("speed_factors");
-    p.d_init_m = param_double("d_init_m");
-    p.d_init_hysteresis_m = param_double("d_init_hysteresis_m");
-    p.d_close_m = param_double("d_close_m");
-    p.d_safe_m = param_double("d_safe_m");
-    p.k_coll = param_double("k_coll");
-    p.p = param_double("p");
-    p.q = param_double("q");
-    p.risk_time_floor_s = param_double("risk_time_floor_s");
-    p.kappa = param_double("kappa");
-    p.kappa_tc = param_double("kappa_tc");
-    p.phi_ah_rad = param_double("phi_ah_deg") * kDeg;
-    p.phi_ot_rad = param_double("phi_ot_deg") * kDeg;
-    p.phi_ho_rad = param_double("phi_ho_deg") * kDeg;
-    p.phi_cr_rad = param_double("phi_cr_deg") * kDeg;
-    p.abaft_beam_rad = param_double("abaft_beam_deg") * kDeg;
-    p.stand_on_range_m = param_double("stand_on_range_m");
-    p.stand_on_collision_weight = param_double("stand_on_collision_weight");
-    p.kappa_so = param_double("kappa_so");
-    p.stand_on_tcpa_s = param_double("stand_on_tcpa_s");
-    p.stand_on_time_to_dsafe = param_bool("stand_on_time_to_dsafe");
-    p.give_way_action_tcpa_s = param_double("give_way_action_tcpa_s");
-    p.successor_gate_m = param_double("successor_gate_m");
-    p.return_direct = param_bool("return_direct");
-    p.stand_on_no_port = param_bool("stand_on_no_port");
-    p.overtaken_doubt_band = param_bool("overtaken_doubt_band");
-    p.course_change_first = param_bool("course_change_first");
-    p.course_change_no_role = param_bool("course_change_no_role");
-    p.course_change_slow = param_bool("course_change_slow");
-    p.switch_margin = param_double("switch_margin");
-    p.commit = param_bool("commit");
-    p.emergency = param_bool("emergency");
-    p.action_required = param_bool("action_required");
-    p.best_aid = param_bool("best_aid");
-    p.best_aid_margin_m = param_double("best_aid_margin_m");
-    p.gate_obstacles_at_d_init = param_bool("gate_obstacles_at_d_init");
-    p.k_p = param_double("k_p");
-    p.k_dp = param_double("k_dp");
-    p.k_chi_sb = param_double("k_chi_sb");
-    p.k_chi_p = param_double("k_chi_p");
-    p.k_dchi_sb = param_double("k_dchi_sb");
-    p.k_dchi_p = param_double("k_dchi_p");
-    p.k_apparent = param_double("k_apparent");
-    p.min_apparent_offset_rad = param_double("min_apparent_offset_deg") * kDeg;
-    p.k_ground = param_double("k_ground");
-    p.d_ground_m = param_double("d_ground_m");
-    p.q_ground = param_double("q_ground");
-    p.branches = static_cast<int>(param_int("branches"));
-    p.u_br1_mps = param_double("u_br1_mps");
-    p.u_br2_mps = param_double("u_br2_mps");
-    p.chi_br1_rad = param_double("chi_br1_deg") * kDeg;
-    p.chi_br2_rad = param_double("chi_br2_deg") * kDeg;
-    p.sigma_u_max_mps = param_double("sigma_u_max_mps");
-    p.sigma_chi_max_rad = param_double("sigma_chi_max_deg") * kDeg;
-    p.min_age_s = param_double("min_age_s");
-    p.threads = static_cast<int>(param_int("threads"));
-    stale_ns_ = int64_t(param_double("stale_timeout_s") * 1e9);
-    hold_ns_ = int64_t(param_double("fallback_hold_s") * 1e9);
-    report_compute_time_ = param_bool("report_compute_time");
+    for (double v : c.course_offsets_deg) p.course_offsets_rad.push_back(v * kDeg);
+    p.phi_ah_rad = c.phi_ah_deg * kDeg;
+    p.phi_ot_rad = c.phi_ot_deg * kDeg;
+    p.phi_ho_rad = c.phi_ho_deg * kDeg;
+    p.phi_cr_rad = c.phi_cr_deg * kDeg;
+    p.abaft_beam_rad = c.abaft_beam_deg * kDeg;
+    p.min_apparent_offset_rad = c.min_apparent_offset_deg * kDeg;
+    p.chi_br1_rad = c.chi_br1_deg * kDeg;
+    p.chi_br2_rad = c.chi_br2_deg * kDeg;
+    p.sigma_chi_max_rad = c.sigma_chi_max_deg * kDeg;
+    stale_ns_ = int64_t(c.stale_timeout_s * 1e9);
+    hold_ns_ = int64_t(c.fallback_hold_s * 1e9);
+    report_compute_time_ = c.report_compute_time;
 
     marine::VesselParams vessel = marine::telemetron_params();
     std::vector<std::vector<std::array<double, 2>>> polys;
-    const std::string scen = param_string("scenario");
-    const std::string vfile = param_string("vessel");
+    const std::string& scen = c.scenario;
+    const std::string& vfile = c.vessel;
     try {
       if (!scen.empty()) {
         const scenario::Scenario s = scenario::load_scenario(scen);
@@ -248,8 +214,8 @@ class SbmpcNode : public Node {
           wps.push_back({w.north_m, w.east_m, sp});
         }
         marine::LosParams lp;
-        lp.lookahead_m = param_double("los_lookahead_m");
-        lp.acceptance_radius_m = param_double("los_acceptance_radius_m");
+        lp.lookahead_m = c.los_lookahead_m;
+        lp.acceptance_radius_m = c.los_acceptance_radius_m;
         if (!wps.empty()) los_.emplace(wps, lp);
         for (const auto& a : s.areas) {
           std::vector<std::array<double, 2>> v;
@@ -270,33 +236,28 @@ class SbmpcNode : public Node {
              (los_ ? std::to_string(los_->waypoints().size()) + " waypoints" : "course hold"));
   }
 
-  void on_input(uint32_t port, const void* msg) override {
-    if (port == kNav) {
-      nav_ = *static_cast<const pel_nav_state_t*>(msg);
-    } else if (port == kObstacles) {
-      const auto& m = *static_cast<const pel_obstacles_t*>(msg);
-      Span<pel_obstacle_t> span(m.obstacles);
-      obstacles_.clear();
-      for (uint32_t i = 0; i < span.size(); ++i) {
-        const pel_obstacle_t o = span[i];
-        ObstacleInput in;
-        in.id = o.id;
-        in.north_m = o.north_m;
-        in.east_m = o.east_m;
-        in.speed_mps = o.speed_mps;
-        in.course_rad = o.course_rad;
-        in.sigma_speed_mps = o.sigma_speed_mps;
-        in.sigma_course_rad = o.sigma_course_rad;
-        in.length_m = o.length_m;
-        in.loss_factor = o.loss_factor;
-        in.age_s = o.age_s;
-        obstacles_.push_back(in);
-      }
-      obstacles_stamp_ = m.header.stamp_ns;
-      have_obstacles_ = true;
-    } else if (port == kGuidance) {
-      guidance_ = *static_cast<const pel_guidance_reference_t*>(msg);
+  void on_nav(const pel_nav_state_t& n) override { nav_ = n; }
+  void on_guidance(const pel_guidance_reference_t& g) override { guidance_ = g; }
+  void on_obstacles(const pel_obstacles_t& m) override {
+    Span<pel_obstacle_t> span(m.obstacles);
+    obstacles_.clear();
+    for (uint32_t i = 0; i < span.size(); ++i) {
+      const pel_obstacle_t o = span[i];
+      ObstacleInput in;
+      in.id = o.id;
+      in.north_m = o.north_m;
+      in.east_m = o.east_m;
+      in.speed_mps = o.speed_mps;
+      in.course_rad = o.course_rad;
+      in.sigma_speed_mps = o.sigma_speed_mps;
+      in.sigma_course_rad = o.sigma_course_rad;
+      in.length_m = o.length_m;
+      in.loss_factor = o.loss_factor;
+      in.age_s = o.age_s;
+      obstacles_.push_back(in);
     }
+    obstacles_stamp_ = m.header.stamp_ns;
+    have_obstacles_ = true;
   }
 
   void step(int64_t now_ns) override {
@@ -364,7 +325,7 @@ class SbmpcNode : public Node {
     cmd.course_offset_rad = d.course_offset_rad;
     cmd.speed_factor = d.speed_factor;
     cmd.behaviour = d.chosen;
-    publish(kColav, cmd);
+    publish(out::colav, cmd);
     last_cmd_ = cmd;
     last_ok_ns_ = now_ns;
     stopped_ = false;
@@ -403,7 +364,7 @@ class SbmpcNode : public Node {
     diag.compute_time_s = report_compute_time_ ? dt_s : 0.0;
     diag.behaviours = make_span(beh_);
     diag.obstacles = make_span(od_);
-    publish(kDiag, diag);
+    publish(out::diagnostics, diag);
   }
 
   void fallback(int64_t now_ns, const std::string& why) {
@@ -427,11 +388,11 @@ class SbmpcNode : public Node {
       // Never active: nothing to avoid as far as we know; pass guidance through.
       log_warn("sbmpc fallback (" + why + "): no avoidance active, nominal command");
     }
-    publish(kColav, cmd);
+    publish(out::colav, cmd);
     auto diag = make_message<pel_colav_diagnostics_t>(now_ns);
     diag.chosen = -1;
     diag.active = cmd.active;
-    publish(kDiag, diag);
+    publish(out::diagnostics, diag);
   }
 
   std::unique_ptr<Sbmpc> core_;
