@@ -6,39 +6,60 @@
 #include <cstdlib>
 #include <pelorus/sdk/plugin.hpp>
 #include <string>
+#include <type_traits>
 
 #include "stream_client.hpp"
 
 namespace pelorus::signalk {
 
-inline PluginSpec& connection_params(PluginSpec& s, const std::string& default_url) {
+// The connection parameters of both nodes. A node's config struct derives from it and sets
+// its own default url in its constructor.
+struct Connection {
+  std::string url;
+  std::string token;
+  std::string token_env = "SIGNALK_TOKEN";
+  int64_t queue_max = 1000;
+  double reconnect_min_s = 0.5;
+  double reconnect_max_s = 30.0;
+  double connect_timeout_s = 5.0;
+};
+
+// Binds the Connection members of the node's config struct C (defaults from C{}).
+template <class C>
+PluginSpec& connection_params(PluginSpec& s) {
+  static_assert(std::is_base_of_v<Connection, C>, "C derives from Connection");
+  using Text = std::string C::*;
+  using Int = int64_t C::*;
+  using Real = double C::*;
   return s
-      .param_string("url", default_url,
-                    "the server's WebSocket stream, ws://HOST:PORT/signalk/v1/stream[?query]")
-      .param_string("token", "",
-                    "access token, sent as 'Authorization: Bearer <token>' (empty: token_env, "
-                    "then none)")
-      .param_string("token_env", "SIGNALK_TOKEN",
-                    "environment variable read for the token when 'token' is empty")
-      .param_int("queue_max", 1000, 1, 1000000,
-                 "bounded queue (messages); when full the oldest is dropped and counted")
-      .param_double("reconnect_min_s", 0.5, 0.01, 3600, "s", "first retry delay (doubles)")
-      .param_double("reconnect_max_s", 30.0, 0.01, 3600, "s", "longest retry delay")
-      .param_double("connect_timeout_s", 5.0, 0.1, 600, "s", "TCP connect + upgrade timeout");
+      .param("url", Text(&C::url),
+             "the server's WebSocket stream, ws://HOST:PORT/signalk/v1/stream[?query]")
+      .param("token", Text(&C::token),
+             "access token, sent as 'Authorization: Bearer <token>' (empty: token_env, then none)")
+      .param("token_env", Text(&C::token_env),
+             "environment variable read for the token when 'token' is empty")
+      .param("queue_max", Int(&C::queue_max), 1, 1000000, "",
+             "bounded queue (messages); when full the oldest is dropped and counted")
+      .param("reconnect_min_s", Real(&C::reconnect_min_s), 0.01, 3600, "s",
+             "first retry delay (doubles)")
+      .param("reconnect_max_s", Real(&C::reconnect_max_s), 0.01, 3600, "s", "longest retry delay")
+      .param("connect_timeout_s", Real(&C::connect_timeout_s), 0.1, 600, "s",
+             "TCP connect + upgrade timeout");
 }
 
-inline ClientOptions connection_options(const Node& n, const std::string& node, bool receive) {
+inline ClientOptions connection_options(const Connection& c, const std::string& node,
+                                        bool receive) {
   ClientOptions o;
-  o.url = n.param_string("url");
-  o.token = n.param_string("token");
+  o.url = c.url;
+  o.token = c.token;
   if (o.token.empty()) {
-    const std::string env = n.param_string("token_env");
-    if (const char* v = env.empty() ? nullptr : std::getenv(env.c_str())) o.token = v;
+    if (const char* v = c.token_env.empty() ? nullptr : std::getenv(c.token_env.c_str()))
+      o.token = v;
   }
-  o.queue_max = static_cast<size_t>(n.param_int("queue_max"));
-  o.backoff_min_s = n.param_double("reconnect_min_s");
-  o.backoff_max_s = n.param_double("reconnect_max_s");
-  o.connect_timeout_s = n.param_double("connect_timeout_s");
+  o.queue_max = static_cast<size_t>(c.queue_max);
+  o.backoff_min_s = c.reconnect_min_s;
+  o.backoff_max_s = c.reconnect_max_s;
+  o.connect_timeout_s = c.connect_timeout_s;
   if (o.backoff_max_s < o.backoff_min_s)
     throw ConfigError(node + ": reconnect_max_s must be >= reconnect_min_s");
   o.receive = receive;

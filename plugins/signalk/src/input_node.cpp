@@ -8,8 +8,18 @@
 
 namespace pelorus::signalk {
 
+struct InputConfig : Connection {
+  InputConfig() { url = "ws://localhost:3000/signalk/v1/stream?subscribe=self"; }
+  double origin_lat_deg = 0.0, origin_lon_deg = 0.0;
+  double nav_max_age_s = 5.0;
+  int64_t log_rejections = 20;
+};
+
 class SignalkInput : public Node {
  public:
+  static constexpr Output<pel_nav_state_t> nav{"nav",
+                                               "own ship, NED of (origin_lat_deg, origin_lon_deg)"};
+
   static PluginSpec spec() {
     PluginSpec s("org.pelorus.signalk.input", PEL_KIND_HARDWARE_DRIVER);
     s.name("Signal K navigation input")
@@ -20,24 +30,27 @@ class SignalkInput : public Node {
             "NavState (navigation.position, courseOverGroundTrue, speedOverGround, headingTrue, "
             "rateOfTurn) in the NED frame of the origin, like org.pelorus.nmea.input. Run it "
             "periodically (rate_hz); publishes when something new arrived.")
-        .output<pel_nav_state_t>("nav", "own ship, NED of (origin_lat_deg, origin_lon_deg)")
-        .required_double("origin_lat_deg", -90, 90, "deg", "graph origin latitude (WGS-84)")
-        .required_double("origin_lon_deg", -180, 180, "deg", "graph origin longitude (WGS-84)");
-    connection_params(s, "ws://localhost:3000/signalk/v1/stream?subscribe=self")
-        .param_double("nav_max_age_s", 5.0, 0.01, 3600, "s",
-                      "a nav component older than this loses its valid bit")
-        .param_int("log_rejections", 20, 0, 1000000,
-                   "log the first N malformed messages / rejected values (all are counted)");
+        .output(nav)
+        .required("origin_lat_deg", &InputConfig::origin_lat_deg, -90, 90, "deg",
+                  "graph origin latitude (WGS-84)")
+        .required("origin_lon_deg", &InputConfig::origin_lon_deg, -180, 180, "deg",
+                  "graph origin longitude (WGS-84)");
+    connection_params<InputConfig>(s)
+        .param("nav_max_age_s", &InputConfig::nav_max_age_s, 0.01, 3600, "s",
+               "a nav component older than this loses its valid bit")
+        .param("log_rejections", &InputConfig::log_rejections, 0, 1000000, "",
+               "log the first N malformed messages / rejected values (all are counted)");
     return s;
   }
   using Node::Node;
 
   void configure() override {
-    frame_ = nmea::LocalFrame(param_double("origin_lat_deg"), param_double("origin_lon_deg"));
-    max_age_ns_ = static_cast<int64_t>(param_double("nav_max_age_s") * 1e9);
-    log_rejections_ = param_int("log_rejections");
+    const InputConfig c = params<InputConfig>();
+    frame_ = nmea::LocalFrame(c.origin_lat_deg, c.origin_lon_deg);
+    max_age_ns_ = static_cast<int64_t>(c.nav_max_age_s * 1e9);
+    log_rejections_ = c.log_rejections;
     try {
-      client_ = std::make_unique<StreamClient>(connection_options(*this, node_name(), true));
+      client_ = std::make_unique<StreamClient>(connection_options(c, node_name(), true));
     } catch (const std::exception& e) {
       throw ConfigError(node_name() + ": " + e.what());
     }
@@ -78,7 +91,7 @@ class SignalkInput : public Node {
     const uint32_t valid = state(now).valid;
     if (changed || valid != last_valid_) {
       last_valid_ = valid;
-      if (valid) publish(0, state(now));
+      if (valid) publish(nav, state(now));
     }
   }
 
