@@ -158,6 +158,7 @@ plugins:
       - name: channel
         type: string
         default: any
+        choices: [A, B, any, split]
         description: "A, B, any (both on `spokes`) or split (A on `spokes`, B on `spokes_b`: dual range as two streams)"
       - name: header_variant
         type: string
@@ -203,6 +204,7 @@ plugins:
       - name: detector
         type: string
         default: ca_cfar
+        choices: [ca_cfar, os_cfar, threshold]
         description: ca_cfar, os_cfar or threshold
       - name: threshold_level
         type: int
@@ -316,6 +318,7 @@ plugins:
       - name: doppler_keep
         type: string
         default: all
+        choices: [all, moving, static]
         description: "HALO Doppler: all, moving (drop static plots) or static (drop moving)"
       - name: doppler_min_fraction
         type: double
@@ -566,10 +569,12 @@ plugins:
       - name: radar_type
         type: string
         default: 4G
+        choices: [4G, HALO]
         description: "4G, or HALO: HALO spoke frames (header, range form) with Doppler marks"
       - name: doppler
         type: string
         default: both
+        choices: [off, both, approaching]
         description: "HALO only: off, both (approaching 15 / receding 14) or approaching"
       - name: doppler_speed_mps
         type: double

@@ -357,34 +357,36 @@ bool UdpSocket::send(const Endpoint& to, const uint8_t* data, size_t n) {
 }
 
 PluginSpec& add_robustness_params(PluginSpec& spec) {
+  using R = Robustness;
   return spec
-      .param_string("track_loss", "",
-                    "track loss: no returns of target ID (GroundTruth id, 0 = all) for "
-                    "DURATION_S from START_S (sim time): 'ID:START_S:DURATION_S[,...]'")
-      .param_double("false_plots_per_scan", 0.0, 0.0, 1000.0, "",
-                    "mean new spurious earth-fixed echoes per scan (Poisson); 0 = off")
-      .param_int("false_plot_scans", 1, 1, 10000,
-                 "scans each spurious echo persists at its position (> 1 can form false tracks)")
-      .param_double("false_plot_min_range_m", 200.0, 0.0, 200000.0, "m",
-                    "spurious echoes lie beyond this range from the own ship")
-      .param_double("false_plot_max_range_m", 0.0, 0.0, 200000.0, "m",
-                    "... and within this range (0 = the radar's range)");
+      .param("track_loss", &R::track_loss,
+             "track loss: no returns of target ID (GroundTruth id, 0 = all) for "
+             "DURATION_S from START_S (sim time): 'ID:START_S:DURATION_S[,...]'")
+      .param("false_plots_per_scan", &R::false_plots_per_scan, 0.0, 1000.0, "",
+             "mean new spurious earth-fixed echoes per scan (Poisson); 0 = off")
+      .param("false_plot_scans", &R::false_plot_scans, 1, 10000, "",
+             "scans each spurious echo persists at its position (> 1 can form false tracks)")
+      .param("false_plot_min_range_m", &R::false_plot_min_range_m, 0.0, 200000.0, "m",
+             "spurious echoes lie beyond this range from the own ship")
+      .param("false_plot_max_range_m", &R::false_plot_max_range_m, 0.0, 200000.0, "m",
+             "... and within this range (0 = the radar's range)");
 }
 
 std::vector<TrackLoss> track_loss_param(const Node& node) {
   try {
-    return parse_track_loss(node.param_string("track_loss"));
+    return parse_track_loss(node.params<Robustness>().track_loss);
   } catch (const std::invalid_argument& e) {
     throw ConfigError(std::string("parameter 'track_loss': ") + e.what());
   }
 }
 
 FalseEchoConfig false_plots_param(const Node& node) {
+  const Robustness r = node.params<Robustness>();
   FalseEchoConfig c;
-  c.per_scan = node.param_double("false_plots_per_scan");
-  c.scans = uint32_t(node.param_int("false_plot_scans"));
-  c.min_range_m = node.param_double("false_plot_min_range_m");
-  c.max_range_m = node.param_double("false_plot_max_range_m");
+  c.per_scan = r.false_plots_per_scan;
+  c.scans = uint32_t(r.false_plot_scans);
+  c.min_range_m = r.false_plot_min_range_m;
+  c.max_range_m = r.false_plot_max_range_m;
   if (c.max_range_m > 0 && c.max_range_m <= c.min_range_m)
     throw ConfigError(
         "parameter 'false_plot_max_range_m' must exceed 'false_plot_min_range_m' "

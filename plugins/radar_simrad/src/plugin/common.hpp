@@ -69,7 +69,15 @@ HeaderVariant parse_variant(const std::string& text, const std::string& param);
 std::vector<Polygon> load_land(const std::string& scenario, const std::string& land_yaml);
 
 // The robustness knobs both radar simulators share (track loss, persistent false plots): their
-// parameters, and reading them back. Throws ConfigError naming the parameter.
+// parameters, bound to this struct, and reading them back. Throws ConfigError naming the
+// parameter.
+struct Robustness {
+  std::string track_loss;
+  double false_plots_per_scan = 0.0;
+  int64_t false_plot_scans = 1;
+  double false_plot_min_range_m = 200.0;
+  double false_plot_max_range_m = 0.0;
+};
 PluginSpec& add_robustness_params(PluginSpec& spec);
 std::vector<TrackLoss> track_loss_param(const Node& node);
 FalseEchoConfig false_plots_param(const Node& node);

@@ -11,9 +11,45 @@ namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
+using Detector = ExtractorConfig::Detector;
+using DopplerKeep = ExtractorConfig::DopplerKeep;
+
+struct ExtractorParams {
+  Detector detector = Detector::kCaCfar;
+  int64_t threshold_level = 8;
+  double cfar_guard_m = 60.0;
+  double cfar_train_m = 200.0;
+  double cfar_offset_levels = 5.0;
+  double os_rank = 0.75;
+  double min_range_m = 40.0;
+  int64_t min_cells = 3;
+  double max_extent_range_m = 500.0;
+  double sigma_range_m = 20.0;
+  double sigma_bearing_deg = 2.3;
+  double cov_floor_m2 = 0.0;
+  bool use_radar_heading = false;
+  std::string scenario, land;
+  double land_margin_m = 30.0;
+  double land_margin_deg = 3.0;
+  double scan_period_s = 2.8;
+  bool doppler_split = false;
+  DopplerKeep doppler_keep = DopplerKeep::kAll;
+  double doppler_min_fraction = 0.3;
+  std::string guard_zones, exclusion_zones;
+};
+
 class ExtractorNode : public Node {
  public:
+  static constexpr Input<pel_radar_spokes_t> spokes{"spokes", PEL_PORT_REQUIRED, "radar video"};
+  static constexpr Input<pel_nav_state_t> nav{"nav", 0,
+                                              "own-ship pose at each spoke's time (else origin)"};
+  static constexpr Output<pel_radar_plots_t> plots{"plots",
+                                                   "plots of the last complete revolution"};
+  static constexpr Output<pel_radar_plots_t> guard{
+      "guard", "guard-zone alarm: the plots inside guard zones, each scan while any is inside"};
+
   static PluginSpec spec() {
+    using P = ExtractorParams;
     return PluginSpec("org.pelorus.radar_simrad.plot_extractor", PEL_KIND_SENSOR_PROCESSING)
         .name("Radar plot extraction")
         .vendor("Pelorus")
@@ -22,108 +58,99 @@ class ExtractorNode : public Node {
             "CFAR/threshold detection, main-bang and land masking, connected components across "
             "spokes, centroid plots with the paper's polar noise converted to NED. Publishes "
             "once per revolution (trigger: spokes).")
-        .input<pel_radar_spokes_t>("spokes", PEL_PORT_REQUIRED, "radar video")
-        .input<pel_nav_state_t>("nav", 0, "own-ship pose at each spoke's time (else origin)")
-        .output<pel_radar_plots_t>("plots", "plots of the last complete revolution")
-        .output<pel_radar_plots_t>("guard",
-                                   "guard-zone alarm: the plots inside guard zones, each scan "
-                                   "while any is inside")
-        .param_string("detector", "ca_cfar", "ca_cfar, os_cfar or threshold")
-        .param_int("threshold_level", 8, 1, 15, "4-bit level a cell must reach (also CFAR floor)")
-        .param_double("cfar_guard_m", 60.0, 0.0, 5000.0, "m", "guard window each side")
-        .param_double("cfar_train_m", 200.0, 1.0, 10000.0, "m", "training window each side")
-        .param_double("cfar_offset_levels", 5.0, 0.0, 15.0, "",
-                      "log-CFAR margin over the noise estimate")
-        .param_double("os_rank", 0.75, 0.0, 1.0, "", "OS-CFAR quantile")
-        .param_double("min_range_m", 40.0, 0.0, 5000.0, "m", "main-bang blanking")
-        .param_int("min_cells", 3, 1, 1000000, "smallest blob")
-        .param_double("max_extent_range_m", 500.0, 1.0, 1e6, "m", "longest blob along the beam")
-        .param_double("sigma_range_m", 20.0, 0.1, 1000.0, "m", "plot range noise (paper 20 m)")
-        .param_double("sigma_bearing_deg", 2.3, 0.01, 45.0, "deg", "plot bearing noise (paper 2.3)")
-        .param_double("cov_floor_m2", 0.0, 0.0, 1e6, "m^2",
-                      "added to the converted covariance diagonal")
-        .param_bool("use_radar_heading", false,
-                    "bearing from the spoke's heading field when valid (else nav heading + angle)")
-        .param_path("scenario", false, "scenario file: its land areas are masked")
-        .param_yaml("land", "", false, "extra land polygons to mask: [[[n, e], ...], ...]")
-        .param_double("land_margin_m", 30.0, 0.0, 10000.0, "m", "mask this close to land too")
-        .param_double("land_margin_deg", 3.0, 0.0, 30.0, "deg",
-                      "mask this far in bearing from land too (beam smear)")
-        .param_double("scan_period_s", 2.8, 0.1, 60.0, "s",
-                      "nominal revolution time (for the message)")
-        .param_bool("doppler_split", false,
-                    "HALO Doppler: never join Doppler-marked and unmarked cells into one plot")
-        .param_string("doppler_keep", "all",
-                      "HALO Doppler: all, moving (drop static plots) or static (drop moving)")
-        .param_double("doppler_min_fraction", 0.3, 0.0, 1.0, "",
-                      "share of a plot's cells that must be Doppler-marked for a moving class")
-        .param_yaml("guard_zones", "", false,
-                    "alarm sectors: [{name, range_m: [min, max], bearing_deg: [from, to], "
-                    "bearing: relative|true, acquire: bool}, ...]")
-        .param_yaml("exclusion_zones", "", false,
-                    "plots dropped inside: sectors as guard_zones, or {rect_ned: [n0, n1, e0, "
-                    "e1]} / {rect_ship: [x0, x1, y0, y1]} (m)");
+        .input(spokes, &ExtractorNode::on_spokes)
+        .input(nav, &ExtractorNode::on_nav)
+        .output(plots)
+        .output(guard)
+        .choice("detector", &P::detector,
+                {{"ca_cfar", Detector::kCaCfar},
+                 {"os_cfar", Detector::kOsCfar},
+                 {"threshold", Detector::kThreshold}},
+                "ca_cfar, os_cfar or threshold")
+        .param("threshold_level", &P::threshold_level, 1, 15, "",
+               "4-bit level a cell must reach (also CFAR floor)")
+        .param("cfar_guard_m", &P::cfar_guard_m, 0.0, 5000.0, "m", "guard window each side")
+        .param("cfar_train_m", &P::cfar_train_m, 1.0, 10000.0, "m", "training window each side")
+        .param("cfar_offset_levels", &P::cfar_offset_levels, 0.0, 15.0, "",
+               "log-CFAR margin over the noise estimate")
+        .param("os_rank", &P::os_rank, 0.0, 1.0, "", "OS-CFAR quantile")
+        .param("min_range_m", &P::min_range_m, 0.0, 5000.0, "m", "main-bang blanking")
+        .param("min_cells", &P::min_cells, 1, 1000000, "", "smallest blob")
+        .param("max_extent_range_m", &P::max_extent_range_m, 1.0, 1e6, "m",
+               "longest blob along the beam")
+        .param("sigma_range_m", &P::sigma_range_m, 0.1, 1000.0, "m",
+               "plot range noise (paper 20 m)")
+        .param("sigma_bearing_deg", &P::sigma_bearing_deg, 0.01, 45.0, "deg",
+               "plot bearing noise (paper 2.3)")
+        .param("cov_floor_m2", &P::cov_floor_m2, 0.0, 1e6, "m^2",
+               "added to the converted covariance diagonal")
+        .param("use_radar_heading", &P::use_radar_heading,
+               "bearing from the spoke's heading field when valid (else nav heading + angle)")
+        .path("scenario", &P::scenario, false, "scenario file: its land areas are masked")
+        .yaml("land", &P::land, false, "extra land polygons to mask: [[[n, e], ...], ...]")
+        .param("land_margin_m", &P::land_margin_m, 0.0, 10000.0, "m", "mask this close to land too")
+        .param("land_margin_deg", &P::land_margin_deg, 0.0, 30.0, "deg",
+               "mask this far in bearing from land too (beam smear)")
+        .param("scan_period_s", &P::scan_period_s, 0.1, 60.0, "s",
+               "nominal revolution time (for the message)")
+        .param("doppler_split", &P::doppler_split,
+               "HALO Doppler: never join Doppler-marked and unmarked cells into one plot")
+        .choice("doppler_keep", &P::doppler_keep,
+                {{"all", DopplerKeep::kAll},
+                 {"moving", DopplerKeep::kMoving},
+                 {"static", DopplerKeep::kStatic}},
+                "HALO Doppler: all, moving (drop static plots) or static (drop moving)")
+        .param("doppler_min_fraction", &P::doppler_min_fraction, 0.0, 1.0, "",
+               "share of a plot's cells that must be Doppler-marked for a moving class")
+        .yaml("guard_zones", &P::guard_zones, false,
+              "alarm sectors: [{name, range_m: [min, max], bearing_deg: [from, to], "
+              "bearing: relative|true, acquire: bool}, ...]")
+        .yaml("exclusion_zones", &P::exclusion_zones, false,
+              "plots dropped inside: sectors as guard_zones, or {rect_ned: [n0, n1, e0, "
+              "e1]} / {rect_ship: [x0, x1, y0, y1]} (m)");
   }
   using Node::Node;
 
   void configure() override {
+    const ExtractorParams p = params<ExtractorParams>();
     ExtractorConfig c;
-    const std::string d = param_string("detector");
-    if (d == "ca_cfar")
-      c.detector = ExtractorConfig::Detector::kCaCfar;
-    else if (d == "os_cfar")
-      c.detector = ExtractorConfig::Detector::kOsCfar;
-    else if (d == "threshold")
-      c.detector = ExtractorConfig::Detector::kThreshold;
-    else
-      throw ConfigError("parameter 'detector': '" + d + "' is not ca_cfar, os_cfar or threshold");
-    c.threshold = int(param_int("threshold_level")) * 17;
-    c.cfar_guard_m = param_double("cfar_guard_m");
-    c.cfar_train_m = param_double("cfar_train_m");
-    c.cfar_offset = param_double("cfar_offset_levels") * 17;
-    c.os_rank = param_double("os_rank");
-    c.min_range_m = param_double("min_range_m");
-    c.min_cells = uint32_t(param_int("min_cells"));
-    c.max_extent_range_m = param_double("max_extent_range_m");
-    c.sigma_range_m = param_double("sigma_range_m");
-    c.sigma_bearing_rad = param_double("sigma_bearing_deg") * kDeg;
-    c.cov_floor_m2 = param_double("cov_floor_m2");
-    c.land = load_land(param_string("scenario"), param_string("land"));
-    c.land_margin_m = param_double("land_margin_m");
-    c.land_margin_rad = param_double("land_margin_deg") * kDeg;
-    const std::string keep = param_string("doppler_keep");
-    if (keep == "all")
-      c.doppler_keep = ExtractorConfig::DopplerKeep::kAll;
-    else if (keep == "moving")
-      c.doppler_keep = ExtractorConfig::DopplerKeep::kMoving;
-    else if (keep == "static")
-      c.doppler_keep = ExtractorConfig::DopplerKeep::kStatic;
-    else
-      throw ConfigError("parameter 'doppler_keep': '" + keep + "' is not all, moving or static");
-    c.doppler_split = param_bool("doppler_split");
-    c.doppler_min_fraction = param_double("doppler_min_fraction");
+    c.detector = p.detector;
+    c.threshold = int(p.threshold_level) * 17;
+    c.cfar_guard_m = p.cfar_guard_m;
+    c.cfar_train_m = p.cfar_train_m;
+    c.cfar_offset = p.cfar_offset_levels * 17;
+    c.os_rank = p.os_rank;
+    c.min_range_m = p.min_range_m;
+    c.min_cells = uint32_t(p.min_cells);
+    c.max_extent_range_m = p.max_extent_range_m;
+    c.sigma_range_m = p.sigma_range_m;
+    c.sigma_bearing_rad = p.sigma_bearing_deg * kDeg;
+    c.cov_floor_m2 = p.cov_floor_m2;
+    c.land = load_land(p.scenario, p.land);
+    c.land_margin_m = p.land_margin_m;
+    c.land_margin_rad = p.land_margin_deg * kDeg;
+    c.doppler_keep = p.doppler_keep;
+    c.doppler_split = p.doppler_split;
+    c.doppler_min_fraction = p.doppler_min_fraction;
     try {
-      guard_ = parse_zones(param_string("guard_zones"), true);
+      guard_ = parse_zones(p.guard_zones, true);
     } catch (const std::exception& e) {
       throw ConfigError(std::string("parameter 'guard_zones': ") + e.what());
     }
     try {
-      exclusion_ = parse_zones(param_string("exclusion_zones"), false);
+      exclusion_ = parse_zones(p.exclusion_zones, false);
     } catch (const std::exception& e) {
       throw ConfigError(std::string("parameter 'exclusion_zones': ") + e.what());
     }
     alarm_.assign(guard_.size(), false);
-    use_radar_heading_ = param_bool("use_radar_heading");
-    period_ = param_double("scan_period_s");
+    use_radar_heading_ = p.use_radar_heading;
+    period_ = p.scan_period_s;
     ex_ = std::make_unique<PlotExtractor>(c);
   }
 
-  void on_input(uint32_t port, const void* msg) override {
-    if (port == 1) {
-      nav_.add(*static_cast<const pel_nav_state_t*>(msg));
-      return;
-    }
-    const auto& m = *static_cast<const pel_radar_spokes_t*>(msg);
+  void on_nav(const pel_nav_state_t& n) { nav_.add(n); }
+
+  void on_spokes(const pel_radar_spokes_t& m) {
     const uint32_t n_rev = m.spokes_per_revolution ? m.spokes_per_revolution : 2048;
     if (!revs_ || n_rev != n_rev_) {
       if (revs_) pending_.clear();
@@ -176,10 +203,10 @@ class ExtractorNode : public Node {
     // Publishing happens in step so that a triggered node publishes right after its input.
     for (auto& p : pending_) {
       auto m = plots_message(p.stamp, p.scan, period_, p.max_range, p.plots, storage_);
-      publish(0, m);
+      publish(plots, m);
       if (!p.guard.empty()) {
         auto g = plots_message(p.stamp, p.scan, period_, p.max_range, p.guard, storage_);
-        publish(1, g);
+        publish(guard, g);
       }
     }
     pending_.clear();

@@ -7,9 +7,26 @@
 namespace pelorus::radar_simrad {
 namespace {
 
+struct ReplayParams {
+  std::string file;
+  double speed = 1.0;
+  std::string channel = "any";
+  std::string header_variant = "auto";
+  std::string data_group_a, report_group_a, data_group_b, report_group_b;
+  bool loop = false;
+  bool stop_at_end = true;
+};
+
 class ReplayNode : public Node {
  public:
+  static constexpr Output<pel_radar_spokes_t> spokes{"spokes", "one message per spoke frame"};
+  static constexpr Output<pel_radar_status_t> status{"status",
+                                                     "from the recorded reports, on change"};
+  static constexpr Output<pel_radar_spokes_t> spokes_b{"spokes_b",
+                                                       "channel B frames when channel is 'split'"};
+
   static PluginSpec spec() {
+    using P = ReplayParams;
     return PluginSpec("org.pelorus.radar_simrad.pcap_replay", PEL_KIND_HARDWARE_DRIVER)
         .name("Navico radar pcap replay")
         .vendor("Pelorus")
@@ -17,43 +34,43 @@ class ReplayNode : public Node {
         .description(
             "Reads a .pcap/.pcapng(.gz) of a BR24/3G/4G/HALO radar and publishes its spokes and "
             "status at the recorded pace times `speed` (graph time). Requests a stop at the end.")
-        .output<pel_radar_spokes_t>("spokes", "one message per spoke frame")
-        .output<pel_radar_status_t>("status", "from the recorded reports, on change")
-        .output<pel_radar_spokes_t>("spokes_b", "channel B frames when channel is 'split'")
-        .param_path("file", true, "capture to play")
-        .param_double("speed", 1.0, 0.001, 1e6, "", "playback speed; 1 = as recorded")
-        .param_string("channel", "any",
-                      "A, B, any (both on `spokes`) or split (A on `spokes`, B on `spokes_b`: "
-                      "dual range as two streams)")
-        .param_string("header_variant", "auto", "spoke header layout: auto, br24 or 4g")
-        .param_string("data_group_a", "", "extra spoke group ip:port of channel A ('' = none)")
-        .param_string("report_group_a", "", "extra report group ip:port of channel A")
-        .param_string("data_group_b", "", "extra spoke group ip:port of channel B")
-        .param_string("report_group_b", "", "extra report group ip:port of channel B")
-        .param_bool("loop", false, "start over at the end instead of stopping")
-        .param_bool("stop_at_end", true, "request_stop when the capture is exhausted");
+        .output(spokes)
+        .output(status)
+        .output(spokes_b)
+        .path("file", &P::file, true, "capture to play")
+        .param("speed", &P::speed, 0.001, 1e6, "", "playback speed; 1 = as recorded")
+        .choice("channel", &P::channel, {"A", "B", "any", "split"},
+                "A, B, any (both on `spokes`) or split (A on `spokes`, B on `spokes_b`: "
+                "dual range as two streams)")
+        // Not a choice: parse_variant also takes the spellings BR24, 4G, gen3 and halo.
+        .param("header_variant", &P::header_variant, "spoke header layout: auto, br24 or 4g")
+        .param("data_group_a", &P::data_group_a,
+               "extra spoke group ip:port of channel A ('' = none)")
+        .param("report_group_a", &P::report_group_a, "extra report group ip:port of channel A")
+        .param("data_group_b", &P::data_group_b, "extra spoke group ip:port of channel B")
+        .param("report_group_b", &P::report_group_b, "extra report group ip:port of channel B")
+        .param("loop", &P::loop, "start over at the end instead of stopping")
+        .param("stop_at_end", &P::stop_at_end, "request_stop when the capture is exhausted");
   }
   using Node::Node;
 
   void configure() override {
-    file_ = param_string("file");
-    speed_ = param_double("speed");
-    const std::string ch = param_string("channel");
-    if (ch != "A" && ch != "B" && ch != "any" && ch != "split")
-      throw ConfigError("parameter 'channel': '" + ch + "' is not A, B, any or split");
-    channel_ = ch == "A" ? 0 : ch == "B" ? 1 : -1;
-    split_ = ch == "split";
-    variant_ = parse_variant(param_string("header_variant"), "header_variant");
+    const ReplayParams p = params<ReplayParams>();
+    file_ = p.file;
+    speed_ = p.speed;
+    channel_ = p.channel == "A" ? 0 : p.channel == "B" ? 1 : -1;
+    split_ = p.channel == "split";
+    variant_ = parse_variant(p.header_variant, "header_variant");
     // Groups no beacon in the capture announces (a HALO capture that starts after the beacon).
+    const std::string* data[2] = {&p.data_group_a, &p.data_group_b};
+    const std::string* report[2] = {&p.report_group_a, &p.report_group_b};
     for (int c = 0; c < 2; ++c) {
       const std::string sfx = c == 0 ? "_a" : "_b";
-      if (const std::string g = param_string("data_group" + sfx); !g.empty())
-        groups_.data[c] = parse_endpoint(g, "data_group" + sfx);
-      if (const std::string g = param_string("report_group" + sfx); !g.empty())
-        groups_.report[c] = parse_endpoint(g, "report_group" + sfx);
+      if (!data[c]->empty()) groups_.data[c] = parse_endpoint(*data[c], "data_group" + sfx);
+      if (!report[c]->empty()) groups_.report[c] = parse_endpoint(*report[c], "report_group" + sfx);
     }
-    loop_ = param_bool("loop");
-    stop_at_end_ = param_bool("stop_at_end");
+    loop_ = p.loop;
+    stop_at_end_ = p.stop_at_end;
     // Refuse unusable captures up front, with radar-info's diagnosis.
     RadarInfo info = analyse_capture(file_, variant_, groups_);
     if (!info.read_ok) throw ConfigError("parameter 'file': " + info.error);
@@ -125,7 +142,7 @@ class ReplayNode : public Node {
                      stream_->doppler_speed_cms(ch));
       }
       if (!builder_.empty())
-        publish(split_ && ch == Channel::kB ? 2 : 0,
+        publish(split_ && ch == Channel::kB ? spokes_b : spokes,
                 builder_.message(d.stamp_ns, stream_->radar_type(), revolution_[c]));
     };
     h.on_report = [this](const UdpDatagram& d, const Report& r, Channel ch) {
@@ -153,7 +170,7 @@ class ReplayNode : public Node {
       m.header.stamp_ns = d.stamp_ns;
       m.radar_type = uint32_t(stream_->radar_type());
       m.datagrams_rejected = uint32_t(stream_->counters().rejected_datagrams.total());
-      publish(1, m);
+      publish(status, m);
     };
     h.on_reject = [this](const UdpDatagram& d, Reject r, Role) {
       if (reject_logs_++ < 20)
