@@ -8,11 +8,7 @@
  *   them (garbage here) and takes any string.
  * Built with -DPEL_TEST_BAD_CHOICES, the first plugin declares two choices
  * but gives no list: the host must refuse the library. */
-#include <pelorus/abi/pelorus.h>
-#include <stddef.h>
-#include <stdio.h>
-#include <stdlib.h>
-#include <string.h>
+#include "raw_plugin.h"
 
 #define CHOICE_ID "org.pelorus.test.choice"
 #define CHOICE11_ID "org.pelorus.test.choice11"
@@ -66,26 +62,10 @@ static pel_status_t init(const char* path) {
   g_desc[1].params = (const pel_param_descriptor_t*)(const void*)g_params11;
   return PEL_OK;
 }
-static void deinit(void) {}
-static uint32_t count(const pel_plugin_factory_t* self) {
-  (void)self;
-  return 2u;
-}
-static const pel_plugin_descriptor_t* desc(const pel_plugin_factory_t* self, uint32_t i) {
-  (void)self;
-  return i < 2 ? &g_desc[i] : 0;
-}
-static const pel_plugin_t* create(const pel_plugin_factory_t* self, const char* id,
-                                  const pel_host_t* h, char* e, uint32_t n) {
-  (void)self;
-  (void)h;
-  snprintf(e, n, "%s: descriptors only, no instances", id);
-  return 0;
-}
-static const pel_plugin_factory_t factory = {sizeof(pel_plugin_factory_t), count, desc, create};
+static const raw_factory_t factory = RAW_FACTORY(g_desc, 2u, raw_no_instances);
 static const void* get_factory(const char* id) {
-  return strcmp(id, PEL_PLUGIN_FACTORY_ID) == 0 ? &factory : 0;
+  return strcmp(id, PEL_PLUGIN_FACTORY_ID) == 0 ? &factory.base : 0;
 }
 
 PEL_EXPORT const pel_plugin_entry_t pel_plugin_entry = {
-    sizeof(pel_plugin_entry_t), PEL_ABI_VERSION_INIT, init, deinit, get_factory};
+    sizeof(pel_plugin_entry_t), PEL_ABI_VERSION_INIT, init, raw_deinit, get_factory};

@@ -8,11 +8,7 @@
  * It also checks the host side of 1.0: init() gets the library's path, the
  * host log extension is there, an unknown extension id gives NULL, and
  * get_param() fills no more than the struct_size the caller says it has. */
-#include <pelorus/abi/pelorus.h>
-#include <stddef.h>
-#include <stdio.h>
-#include <stdlib.h>
-#include <string.h>
+#include "raw_plugin.h"
 
 #define GROWN_ID "org.pelorus.test.grown"
 
@@ -56,10 +52,8 @@ static pel_plugin_descriptor_t g_desc = {sizeof(pel_plugin_descriptor_t),
                                          0u};
 
 typedef struct grown {
-  pel_plugin_t self;
-  const pel_host_t* host;
+  raw_node_t node;
   int64_t count;
-  char error[160];
 } grown_t;
 
 static grown_t* of(const pel_plugin_t* p) {
@@ -68,16 +62,16 @@ static grown_t* of(const pel_plugin_t* p) {
 
 static pel_status_t g_configure(const pel_plugin_t* p) {
   grown_t* g = of(p);
-  const pel_host_t* h = g->host;
+  const pel_host_t* h = g->node.host;
   const pel_host_log_t* log = (const pel_host_log_t*)h->get_extension(h, PEL_HOST_EXT_LOG);
   pel_param_value_t v;
   char msg[700];
   if (!log || log->struct_size < sizeof(pel_host_log_t)) {
-    snprintf(g->error, sizeof g->error, "no %s extension", PEL_HOST_EXT_LOG);
+    snprintf(g->node.error, sizeof g->node.error, "no %s extension", PEL_HOST_EXT_LOG);
     return PEL_ERR_CONFIG;
   }
   if (h->get_extension(h, "pelorus.host.no-such-service/1") != 0) {
-    snprintf(g->error, sizeof g->error, "an unknown extension id gave a table");
+    snprintf(g->node.error, sizeof g->node.error, "an unknown extension id gave a table");
     return PEL_ERR_CONFIG;
   }
   /* An older caller's value struct: the host must not write past `i`. */
@@ -85,7 +79,7 @@ static pel_status_t g_configure(const pel_plugin_t* p) {
   v.struct_size = (uint32_t)offsetof(pel_param_value_t, d);
   if (h->get_param(h, "count", &v) != PEL_OK || v.i != 3 ||
       v.struct_size != offsetof(pel_param_value_t, d)) {
-    snprintf(g->error, sizeof g->error, "get_param with a short struct failed");
+    snprintf(g->node.error, sizeof g->node.error, "get_param with a short struct failed");
     return PEL_ERR_CONFIG;
   }
   {
@@ -93,23 +87,14 @@ static pel_status_t g_configure(const pel_plugin_t* p) {
     size_t k;
     for (k = 0; k < sizeof v - offsetof(pel_param_value_t, d); ++k)
       if (rest[k] != 0x5A) {
-        snprintf(g->error, sizeof g->error, "get_param wrote past the caller's struct_size");
+        snprintf(g->node.error, sizeof g->node.error,
+                 "get_param wrote past the caller's struct_size");
         return PEL_ERR_CONFIG;
       }
   }
   g->count = v.i;
   snprintf(msg, sizeof msg, "grown: init path %s", g_path);
   if (log->enabled(h, PEL_LOG_INFO)) log->log(h, PEL_LOG_INFO, msg);
-  return PEL_OK;
-}
-static pel_status_t g_activate(const pel_plugin_t* p) {
-  (void)p;
-  return PEL_OK;
-}
-static pel_status_t g_on_input(const pel_plugin_t* p, uint32_t port, const void* m) {
-  (void)p;
-  (void)port;
-  (void)m;
   return PEL_OK;
 }
 static pel_status_t g_step(const pel_plugin_t* p, int64_t now) {
@@ -120,27 +105,12 @@ static pel_status_t g_step(const pel_plugin_t* p, int64_t now) {
   m.header.stamp_ns = now;
   m.valid = PEL_NAV_VALID_POSITION;
   m.north_m = 1.0;
-  if (g->host->publish(g->host, 1u, &m) != PEL_OK) {
-    snprintf(g->error, sizeof g->error, "publish on output 1 refused");
+  if (g->node.host->publish(g->node.host, 1u, &m) != PEL_OK) {
+    snprintf(g->node.error, sizeof g->node.error, "publish on output 1 refused");
     return PEL_ERR_RUNTIME;
   }
-  if (--g->count <= 0) g->host->request_stop(g->host, "grown done");
+  if (--g->count <= 0) g->node.host->request_stop(g->node.host, "grown done");
   return PEL_OK;
-}
-static pel_status_t g_deactivate(const pel_plugin_t* p) {
-  (void)p;
-  return PEL_OK;
-}
-static void g_destroy(const pel_plugin_t* p) {
-  free(of(p));
-}
-static const char* g_last_error(const pel_plugin_t* p) {
-  return of(p)->error;
-}
-static const void* g_get_extension(const pel_plugin_t* p, const char* id) {
-  (void)p;
-  (void)id;
-  return 0;
 }
 
 static void put_param(unsigned i, const char* name, uint32_t type, const char* def) {
@@ -164,42 +134,16 @@ static pel_status_t init(const char* path) {
   g_desc.params = (const pel_param_descriptor_t*)(const void*)g_params;
   return PEL_OK;
 }
-static void deinit(void) {}
-static uint32_t count(const pel_plugin_factory_t* self) {
-  (void)self;
-  return 1u;
-}
-static const pel_plugin_descriptor_t* desc(const pel_plugin_factory_t* self, uint32_t i) {
-  (void)self;
-  return i == 0 ? &g_desc : 0;
-}
 static const pel_plugin_t* create(const pel_plugin_factory_t* self, const char* id,
                                   const pel_host_t* h, char* e, uint32_t n) {
-  grown_t* g;
+  raw_node_t* r = raw_node_create(sizeof(grown_t), GROWN_ID, id, h, e, n, g_configure, g_step);
   (void)self;
-  if (strcmp(id, GROWN_ID) != 0) {
-    snprintf(e, n, "unknown plugin id %s", id);
-    return 0;
-  }
-  g = (grown_t*)calloc(1, sizeof *g);
-  if (!g) return 0;
-  g->host = h;
-  g->self.struct_size = sizeof(pel_plugin_t);
-  g->self.plugin_data = g;
-  g->self.configure = g_configure;
-  g->self.activate = g_activate;
-  g->self.on_input = g_on_input;
-  g->self.step = g_step;
-  g->self.deactivate = g_deactivate;
-  g->self.destroy = g_destroy;
-  g->self.last_error = g_last_error;
-  g->self.get_extension = g_get_extension;
-  return &g->self;
+  return r ? &r->self : 0;
 }
-static const pel_plugin_factory_t factory = {sizeof(pel_plugin_factory_t), count, desc, create};
+static const raw_factory_t factory = RAW_FACTORY(&g_desc, 1u, create);
 static const void* get_factory(const char* id) {
-  return strcmp(id, PEL_PLUGIN_FACTORY_ID) == 0 ? &factory : 0;
+  return strcmp(id, PEL_PLUGIN_FACTORY_ID) == 0 ? &factory.base : 0;
 }
 
 PEL_EXPORT const pel_plugin_entry_t pel_plugin_entry = {
-    sizeof(pel_plugin_entry_t), PEL_ABI_VERSION_INIT, init, deinit, get_factory};
+    sizeof(pel_plugin_entry_t), PEL_ABI_VERSION_INIT, init, raw_deinit, get_factory};

@@ -5,20 +5,15 @@
  * let the error pass unseen (the node's on_error policy applies). Each step
  * also publishes one valid NavState on its own output 0, so that a run that
  * goes on can be seen to go on. */
-#include <pelorus/abi/pelorus.h>
-#include <stdio.h>
-#include <stdlib.h>
-#include <string.h>
+#include "raw_plugin.h"
 
 #define ROGUE_ID "org.pelorus.test.raw_rogue"
 
 typedef struct rogue {
-  pel_plugin_t self;
-  const pel_host_t* host;
+  raw_node_t node;
   char mode[32];
   int64_t steps;
   int64_t stop_after;
-  char error[128];
 } rogue_t;
 
 /* The host table of the first instance, for the "borrowed_host" mode. */
@@ -57,27 +52,17 @@ static pel_status_t r_configure(const pel_plugin_t* p) {
   pel_param_value_t v;
   memset(&v, 0, sizeof v);
   v.struct_size = sizeof v;
-  if (r->host->get_param(r->host, "mode", &v) != PEL_OK || !v.s) {
-    snprintf(r->error, sizeof r->error, "no mode");
+  if (r->node.host->get_param(r->node.host, "mode", &v) != PEL_OK || !v.s) {
+    snprintf(r->node.error, sizeof r->node.error, "no mode");
     return PEL_ERR_CONFIG;
   }
   snprintf(r->mode, sizeof r->mode, "%s", v.s);
-  if (r->host->get_param(r->host, "stop_after", &v) == PEL_OK) r->stop_after = v.i;
-  return PEL_OK;
-}
-static pel_status_t r_activate(const pel_plugin_t* p) {
-  (void)p;
-  return PEL_OK;
-}
-static pel_status_t r_on_input(const pel_plugin_t* p, uint32_t port, const void* m) {
-  (void)p;
-  (void)port;
-  (void)m;
+  if (r->node.host->get_param(r->node.host, "stop_after", &v) == PEL_OK) r->stop_after = v.i;
   return PEL_OK;
 }
 static pel_status_t r_step(const pel_plugin_t* p, int64_t now) {
   rogue_t* r = of(p);
-  const pel_host_t* h = r->host;
+  const pel_host_t* h = r->node.host;
   pel_nav_state_t m;
   memset(&m, 0, sizeof m);
   m.header.struct_size = sizeof m;
@@ -102,68 +87,25 @@ static pel_status_t r_step(const pel_plugin_t* p, int64_t now) {
   if (r->stop_after > 0 && r->steps >= r->stop_after) h->request_stop(h, "rogue done");
   return PEL_OK;
 }
-static pel_status_t r_deactivate(const pel_plugin_t* p) {
-  (void)p;
-  return PEL_OK;
-}
 static void r_destroy(const pel_plugin_t* p) {
   rogue_t* r = of(p);
-  if (g_first_host == r->host) g_first_host = 0;
+  if (g_first_host == r->node.host) g_first_host = 0;
   free(r);
-}
-static const char* r_last_error(const pel_plugin_t* p) {
-  return of(p)->error;
-}
-static const void* r_get_extension(const pel_plugin_t* p, const char* id) {
-  (void)p;
-  (void)id;
-  return 0;
-}
-
-static pel_status_t init(const char* path) {
-  (void)path;
-  return PEL_OK;
-}
-static void deinit(void) {}
-static uint32_t count(const pel_plugin_factory_t* self) {
-  (void)self;
-  return 1u;
-}
-static const pel_plugin_descriptor_t* desc(const pel_plugin_factory_t* self, uint32_t i) {
-  (void)self;
-  return i == 0 ? &k_desc : 0;
 }
 static const pel_plugin_t* create(const pel_plugin_factory_t* self, const char* id,
                                   const pel_host_t* h, char* e, uint32_t n) {
-  rogue_t* r;
+  raw_node_t* r = raw_node_create(sizeof(rogue_t), ROGUE_ID, id, h, e, n, r_configure, r_step);
   (void)self;
-  if (strcmp(id, ROGUE_ID) != 0) {
-    snprintf(e, n, "unknown plugin id %s", id);
-    return 0;
-  }
-  r = (rogue_t*)calloc(1, sizeof *r);
-  if (!r) {
-    snprintf(e, n, "out of memory");
-    return 0;
-  }
-  r->host = h;
-  r->self.struct_size = sizeof(pel_plugin_t);
-  r->self.plugin_data = r;
-  r->self.configure = r_configure;
-  r->self.activate = r_activate;
-  r->self.on_input = r_on_input;
-  r->self.step = r_step;
-  r->self.deactivate = r_deactivate;
+  if (!r) return 0;
   r->self.destroy = r_destroy;
-  r->self.last_error = r_last_error;
-  r->self.get_extension = r_get_extension;
   if (!g_first_host) g_first_host = h;
   return &r->self;
 }
-static const pel_plugin_factory_t factory = {sizeof(pel_plugin_factory_t), count, desc, create};
+static const raw_factory_t factory = RAW_FACTORY(&k_desc, 1u, create);
 static const void* get_factory(const char* id) {
-  return strcmp(id, PEL_PLUGIN_FACTORY_ID) == 0 ? &factory : 0;
+  return strcmp(id, PEL_PLUGIN_FACTORY_ID) == 0 ? &factory.base : 0;
 }
 
-PEL_EXPORT const pel_plugin_entry_t pel_plugin_entry = {
-    sizeof(pel_plugin_entry_t), PEL_ABI_VERSION_INIT, init, deinit, get_factory};
+PEL_EXPORT const pel_plugin_entry_t pel_plugin_entry = {sizeof(pel_plugin_entry_t),
+                                                        PEL_ABI_VERSION_INIT, raw_init_ignore_path,
+                                                        raw_deinit, get_factory};

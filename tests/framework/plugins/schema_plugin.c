@@ -17,11 +17,7 @@
  * Built with PEL_TEST_BAD_SCHEMA = 1..4, "org.pelorus.test.bad_schema"
  * declares org.pelorus.test.BadMsg/1 with one defect: 1 a field beyond the
  * struct, 2 an unknown field type, 3 a duplicate name, 4 overlapping fields. */
-#include <pelorus/abi/pelorus.h>
-#include <stddef.h>
-#include <stdio.h>
-#include <stdlib.h>
-#include <string.h>
+#include "raw_plugin.h"
 
 typedef struct test_item {
   double x;
@@ -152,24 +148,12 @@ static const pel_plugin_descriptor_t k_desc = {sizeof(pel_plugin_descriptor_t),
                                                0u};
 
 typedef struct source {
-  pel_plugin_t self;
-  const pel_host_t* host;
+  raw_node_t node;
   int64_t k;
-  char error[160];
 } source_t;
 
 static source_t* of(const pel_plugin_t* p) {
   return (source_t*)p->plugin_data;
-}
-static pel_status_t s_ok(const pel_plugin_t* p) {
-  (void)p;
-  return PEL_OK;
-}
-static pel_status_t s_on_input(const pel_plugin_t* p, uint32_t port, const void* m) {
-  (void)p;
-  (void)port;
-  (void)m;
-  return PEL_OK;
 }
 static pel_status_t s_step(const pel_plugin_t* p, int64_t now) {
   source_t* s = of(p);
@@ -199,60 +183,23 @@ static pel_status_t s_step(const pel_plugin_t* p, int64_t now) {
   o.header.stamp_ns = now;
   o.a = 1.5 * (double)k;
   o.b = -1000 * k;
-  if (s->host->publish(s->host, 0u, &f) != PEL_OK || s->host->publish(s->host, 1u, &o) != PEL_OK) {
-    snprintf(s->error, sizeof s->error, "publish refused");
+  if (s->node.host->publish(s->node.host, 0u, &f) != PEL_OK ||
+      s->node.host->publish(s->node.host, 1u, &o) != PEL_OK) {
+    snprintf(s->node.error, sizeof s->node.error, "publish refused");
     return PEL_ERR_RUNTIME;
   }
   return PEL_OK;
 }
-static void s_destroy(const pel_plugin_t* p) {
-  free(of(p));
-}
-static const char* s_last_error(const pel_plugin_t* p) {
-  return of(p)->error;
-}
-static const void* s_get_extension(const pel_plugin_t* p, const char* id) {
-  (void)p;
-  (void)id;
-  return 0;
-}
-
 static pel_status_t init(const char* path) {
   (void)path;
   make_old(OLD_NAME);
   return PEL_OK;
 }
-static void deinit(void) {}
-static uint32_t count(const pel_plugin_factory_t* self) {
-  (void)self;
-  return 1u;
-}
-static const pel_plugin_descriptor_t* desc(const pel_plugin_factory_t* self, uint32_t i) {
-  (void)self;
-  return i == 0 ? &k_desc : 0;
-}
 static const pel_plugin_t* create(const pel_plugin_factory_t* self, const char* id,
                                   const pel_host_t* h, char* e, uint32_t n) {
-  source_t* s;
+  raw_node_t* r = raw_node_create(sizeof(source_t), PLUGIN_ID, id, h, e, n, raw_ok, s_step);
   (void)self;
-  if (strcmp(id, PLUGIN_ID) != 0) {
-    snprintf(e, n, "unknown plugin id %s", id);
-    return 0;
-  }
-  s = (source_t*)calloc(1, sizeof *s);
-  if (!s) return 0;
-  s->host = h;
-  s->self.struct_size = sizeof(pel_plugin_t);
-  s->self.plugin_data = s;
-  s->self.configure = s_ok;
-  s->self.activate = s_ok;
-  s->self.on_input = s_on_input;
-  s->self.step = s_step;
-  s->self.deactivate = s_ok;
-  s->self.destroy = s_destroy;
-  s->self.last_error = s_last_error;
-  s->self.get_extension = s_get_extension;
-  return &s->self;
+  return r ? &r->self : 0;
 }
 static uint32_t schema_count(const pel_schema_factory_t* self) {
   (void)self;
@@ -264,13 +211,13 @@ static const pel_schema_descriptor_t* schema_at(const pel_schema_factory_t* self
   return i == 0 ? &k_future.base : i == 1 ? &g_old : 0;
 }
 
-static const pel_plugin_factory_t factory = {sizeof(pel_plugin_factory_t), count, desc, create};
+static const raw_factory_t factory = RAW_FACTORY(&k_desc, 1u, create);
 static const pel_schema_factory_t schemas = {sizeof(pel_schema_factory_t), schema_count, schema_at};
 static const void* get_factory(const char* id) {
-  if (strcmp(id, PEL_PLUGIN_FACTORY_ID) == 0) return &factory;
+  if (strcmp(id, PEL_PLUGIN_FACTORY_ID) == 0) return &factory.base;
   if (strcmp(id, PEL_SCHEMA_FACTORY_ID) == 0) return &schemas;
   return 0;
 }
 
 PEL_EXPORT const pel_plugin_entry_t pel_plugin_entry = {
-    sizeof(pel_plugin_entry_t), PEL_ABI_VERSION_INIT, init, deinit, get_factory};
+    sizeof(pel_plugin_entry_t), PEL_ABI_VERSION_INIT, init, raw_deinit, get_factory};
