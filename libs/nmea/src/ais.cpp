@@ -238,6 +238,13 @@ class Out {
   void str(const char* key, std::string v) { j_.set(key, Json::string(std::move(v))); }
   void set(const char* key, Json v) { j_.set(key, std::move(v)); }
   void integer(const char* key, int64_t v) { j_.set(key, Json::integer(v)); }
+  // A coded field and, under key + "_text", what the code means.
+  template <class Text>
+  void coded(const char* key, size_t start, size_t len, Text text) {
+    unsigned v = static_cast<unsigned>(b_.u(start, len));
+    integer(key, v);
+    str((std::string(key) + "_text").c_str(), text(v));
+  }
   uint64_t get(size_t start, size_t len) const { return b_.u(start, len); }
 
  private:
@@ -283,10 +290,33 @@ void position_common(Out& o, size_t lon_at, size_t lat_at) {
   o.scaled_s("lat", lat_at, 27, 600000.0);
 }
 
+// Speed, accuracy, position and course: one layout in types 1-3, 9, 18, 19.
+void motion(Out& o, size_t speed_at) {
+  o.scaled_u("speed", speed_at, 10, 10.0);
+  o.flag("accuracy", speed_at + 10);
+  position_common(o, speed_at + 11, speed_at + 39);
+  o.scaled_u("course", speed_at + 66, 12, 10.0);
+}
+
+// The communication state of 19 bits at `at`, ITDMA or SOTDMA by a selector.
+void comm_state(Out& o, bool itdma_selected, size_t at) {
+  if (itdma_selected) {
+    itdma(o, at);
+  } else {
+    sotdma(o, at);
+  }
+}
+
+// Reference point for the reported position (bow, stern, port, starboard).
+void dimensions(Out& o, size_t at) {
+  o.u("to_bow", at, 9);
+  o.u("to_stern", at + 9, 9);
+  o.u("to_port", at + 18, 6);
+  o.u("to_starboard", at + 24, 6);
+}
+
 void type_1_2_3(Out& o, const Bits& b, int type) {
-  unsigned status = static_cast<unsigned>(b.u(38, 4));
-  o.integer("status", status);
-  o.str("status_text", nav_status_text(status));
+  o.coded("status", 38, 4, nav_status_text);
   int64_t rot = b.s(42, 8);
   Json turn;
   // ROT_AIS = 4.733 * sqrt(ROT_sensor deg/min); -128 means "no turn information".
@@ -295,20 +325,13 @@ void type_1_2_3(Out& o, const Bits& b, int type) {
     turn = Json::number(rot < 0 ? -(r * r) : r * r);
   }
   o.set("turn", std::move(turn));
-  o.scaled_u("speed", 50, 10, 10.0);
-  o.flag("accuracy", 60);
-  position_common(o, 61, 89);
-  o.scaled_u("course", 116, 12, 10.0);
+  motion(o, 50);
   o.u("heading", 128, 9);
   o.u("second", 137, 6);
   o.u("maneuver", 143, 2);
   o.u("spare", 145, 3);
   o.flag("raim", 148);
-  if (type == 3) {
-    itdma(o, 149);
-  } else {
-    sotdma(o, 149);
-  }
+  comm_state(o, type == 3, 149);
 }
 
 void type_4_11(Out& o) {
@@ -320,9 +343,7 @@ void type_4_11(Out& o) {
   o.str("timestamp", ts);
   o.flag("accuracy", 78);
   position_common(o, 79, 107);
-  unsigned epfd = static_cast<unsigned>(o.get(134, 4));
-  o.integer("epfd", epfd);
-  o.str("epfd_text", epfd_text(epfd));
+  o.coded("epfd", 134, 4, epfd_text);
   o.u("transmission_ctl", 138, 1);
   o.u("spare", 139, 9);
   o.flag("raim", 148);
@@ -334,16 +355,9 @@ void type_5(Out& o) {
   o.str("imo", std::to_string(o.get(40, 30)));
   o.name("callsign", 70, 7);
   o.name("shipname", 112, 20);
-  unsigned st = static_cast<unsigned>(o.get(232, 8));
-  o.integer("shiptype", st);
-  o.str("shiptype_text", ship_type_text(st));
-  o.u("to_bow", 240, 9);
-  o.u("to_stern", 249, 9);
-  o.u("to_port", 258, 6);
-  o.u("to_starboard", 264, 6);
-  unsigned epfd = static_cast<unsigned>(o.get(270, 4));
-  o.integer("epfd", epfd);
-  o.str("epfd_text", epfd_text(epfd));
+  o.coded("shiptype", 232, 8, ship_type_text);
+  dimensions(o, 240);
+  o.coded("epfd", 270, 4, epfd_text);
   char eta[32];
   std::snprintf(eta, sizeof eta, "%02u-%02uT%02u:%02uZ", static_cast<unsigned>(o.get(274, 4)),
                 static_cast<unsigned>(o.get(278, 5)), static_cast<unsigned>(o.get(283, 5)),
@@ -403,10 +417,7 @@ void type_8(Out& o, const Bits& b) {
 
 void type_9(Out& o) {
   o.u("alt", 38, 12);
-  o.scaled_u("speed", 50, 10, 10.0);
-  o.flag("accuracy", 60);
-  position_common(o, 61, 89);
-  o.scaled_u("course", 116, 12, 10.0);
+  motion(o, 50);
   o.u("second", 128, 6);
   o.u("alt_sensor", 134, 1);
   o.u("spare", 135, 7);
@@ -414,11 +425,7 @@ void type_9(Out& o) {
   o.u("spare2", 143, 3);
   o.flag("assigned", 146);
   o.flag("raim", 147);
-  if (o.get(148, 1)) {
-    itdma(o, 149);
-  } else {
-    sotdma(o, 149);
-  }
+  comm_state(o, o.get(148, 1) != 0, 149);
 }
 
 void type_15(Out& o) {
@@ -465,14 +472,16 @@ void type_17(Out& o, const Bits& b) {
   binary_data(o, b, 80);
 }
 
-void type_18(Out& o) {
+// The first 139 bits of the class B position reports 18 and 19.
+void class_b_position(Out& o) {
   o.u("spare", 38, 8);
-  o.scaled_u("speed", 46, 10, 10.0);
-  o.flag("accuracy", 56);
-  position_common(o, 57, 85);
-  o.scaled_u("course", 112, 12, 10.0);
+  motion(o, 46);
   o.u("heading", 124, 9);
   o.u("second", 133, 6);
+}
+
+void type_18(Out& o) {
+  class_b_position(o);
   o.u("spare2", 139, 2);
   bool cs_unit = o.get(141, 1) != 0;
   o.flag("unit", 141);
@@ -486,33 +495,18 @@ void type_18(Out& o) {
   if (cs_unit) {
     // Carrier-sense units send a fixed fill pattern instead of a comm state.
     o.u("commstate_cs_fill", 149, 19);
-  } else if (o.get(148, 1)) {
-    itdma(o, 149);
   } else {
-    sotdma(o, 149);
+    comm_state(o, o.get(148, 1) != 0, 149);
   }
 }
 
 void type_19(Out& o) {
-  o.u("spare", 38, 8);
-  o.scaled_u("speed", 46, 10, 10.0);
-  o.flag("accuracy", 56);
-  position_common(o, 57, 85);
-  o.scaled_u("course", 112, 12, 10.0);
-  o.u("heading", 124, 9);
-  o.u("second", 133, 6);
+  class_b_position(o);
   o.u("regional", 139, 4);
   o.name("shipname", 143, 20);
-  unsigned st = static_cast<unsigned>(o.get(263, 8));
-  o.integer("shiptype", st);
-  o.str("shiptype_text", ship_type_text(st));
-  o.u("to_bow", 271, 9);
-  o.u("to_stern", 280, 9);
-  o.u("to_port", 289, 6);
-  o.u("to_starboard", 295, 6);
-  unsigned epfd = static_cast<unsigned>(o.get(301, 4));
-  o.integer("epfd", epfd);
-  o.str("epfd_text", epfd_text(epfd));
+  o.coded("shiptype", 263, 8, ship_type_text);
+  dimensions(o, 271);
+  o.coded("epfd", 301, 4, epfd_text);
   o.flag("raim", 305);
   o.u("dte", 306, 1);
   o.flag("assigned", 307);
@@ -533,21 +527,14 @@ void type_20(Out& o, const Bits& b) {
 }
 
 void type_21(Out& o, const Bits& b) {
-  unsigned at = static_cast<unsigned>(o.get(38, 5));
-  o.integer("aid_type", at);
-  o.str("aid_type_text", aid_type_text(at));
+  o.coded("aid_type", 38, 5, aid_type_text);
   std::string name = b.text(43, 20);
   if (b.size() > 272) name += b.text(272, (b.size() - 272) / 6);
   o.str("name", trim_text(name));
   o.flag("accuracy", 163);
   position_common(o, 164, 192);
-  o.u("to_bow", 219, 9);
-  o.u("to_stern", 228, 9);
-  o.u("to_port", 237, 6);
-  o.u("to_starboard", 243, 6);
-  unsigned epfd = static_cast<unsigned>(o.get(249, 4));
-  o.integer("epfd", epfd);
-  o.str("epfd_text", epfd_text(epfd));
+  dimensions(o, 219);
+  o.coded("epfd", 249, 4, epfd_text);
   o.u("second", 253, 6);
   o.flag("off_position", 259);
   o.u("regional", 260, 8);
@@ -586,12 +573,8 @@ void type_23(Out& o) {
   o.scaled_s("ne_lat", 58, 17, 600.0);
   o.scaled_s("sw_lon", 75, 18, 600.0);
   o.scaled_s("sw_lat", 93, 17, 600.0);
-  unsigned stt = static_cast<unsigned>(o.get(110, 4));
-  o.integer("stationtype", stt);
-  o.str("stationtype_text", station_type_text(stt));
-  unsigned st = static_cast<unsigned>(o.get(114, 8));
-  o.integer("shiptype", st);
-  o.str("shiptype_text", ship_type_text(st));
+  o.coded("stationtype", 110, 4, station_type_text);
+  o.coded("shiptype", 114, 8, ship_type_text);
   o.u("spare2", 122, 22);
   o.u("txrx", 144, 2);
   o.u("interval", 146, 4);
@@ -606,9 +589,7 @@ void type_24(Out& o, const Bits& b) {
     o.name("shipname", 40, 20);
     return;
   }
-  unsigned st = static_cast<unsigned>(o.get(40, 8));
-  o.integer("shiptype", st);
-  o.str("shiptype_text", ship_type_text(st));
+  o.coded("shiptype", 40, 8, ship_type_text);
   o.name("vendorid", 48, 3);
   o.u("model", 66, 4);
   o.u("serial", 70, 20);
@@ -618,15 +599,13 @@ void type_24(Out& o, const Bits& b) {
   if (mmsi / 10000000 == 98) {
     o.u("mothership_mmsi", 132, 30);
   } else {
-    o.u("to_bow", 132, 9);
-    o.u("to_stern", 141, 9);
-    o.u("to_port", 150, 6);
-    o.u("to_starboard", 156, 6);
+    dimensions(o, 132);
   }
   o.u("spare", 162, 6);
 }
 
-void type_25(Out& o, const Bits& b) {
+// The addressing of the binary messages 25 and 26; returns where their data starts.
+size_t binary_header(Out& o, const Bits& b) {
   bool addressed = b.b(38), structured = b.b(39);
   o.flag("addressed", 38);
   o.flag("structured", 39);
@@ -640,39 +619,26 @@ void type_25(Out& o, const Bits& b) {
     o.u("fid", at + 10, 6);
     at += 16;
   }
+  return at;
+}
+
+void type_25(Out& o, const Bits& b) {
+  size_t at = binary_header(o, b);
   binary_data(o, b, at);
 }
 
 void type_26(Out& o, const Bits& b) {
-  bool addressed = b.b(38), structured = b.b(39);
-  o.flag("addressed", 38);
-  o.flag("structured", 39);
-  size_t at = 40;
-  if (addressed) {
-    o.u("dest_mmsi", 40, 30);
-    at = 70;
-  }
-  if (structured) {
-    o.u("dac", at, 10);
-    o.u("fid", at + 10, 6);
-    at += 16;
-  }
+  size_t at = binary_header(o, b);
   // The communication state closes the message: 1 selector bit + 19 bits.
   size_t radio = b.size() >= at + 20 ? b.size() - 20 : at;
   o.str("data", std::to_string(radio > at ? radio - at : 0) + ":" + b.hex(at, radio));
-  if (b.u(radio, 1)) {
-    itdma(o, radio + 1);
-  } else {
-    sotdma(o, radio + 1);
-  }
+  comm_state(o, b.u(radio, 1) != 0, radio + 1);
 }
 
 void type_27(Out& o) {
   o.flag("accuracy", 38);
   o.flag("raim", 39);
-  unsigned status = static_cast<unsigned>(o.get(40, 4));
-  o.integer("status", status);
-  o.str("status_text", nav_status_text(status));
+  o.coded("status", 40, 4, nav_status_text);
   o.scaled_s("lon", 44, 18, 600.0);
   o.scaled_s("lat", 62, 17, 600.0);
   o.u("speed", 79, 6);
