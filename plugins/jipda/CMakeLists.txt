@@ -16,6 +16,8 @@ endif()
 
 if(PELORUS_BUILD_TESTS)
   pel_add_gtest(jipda_core_test SOURCES test/jipda_test.cpp LIBS pelorus_jipda_core)
+  # The scenes of the IPDA tests (plots, scans, parameters), so both trackers get the same input.
+  target_include_directories(jipda_core_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../ipda/test)
   pel_add_gtest(jipda_e2e_test SOURCES test/e2e_test.cpp LIBS pelorus_jipda_core)
   if(TARGET pelorus_jipda)
     add_dependencies(jipda_e2e_test pelorus pelorus_jipda pelorus_ipda)

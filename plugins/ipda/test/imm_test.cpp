@@ -11,13 +11,14 @@
 #include <random>
 
 #include "pelorus/ipda/tracker.hpp"
+#include "test_scenes.hpp"
 
 using namespace pelorus::ipda;
 namespace tr = pelorus::tracking;
 
 namespace {
 
-constexpr int64_t kSec = 1000000000LL;
+using test::kSec;
 
 Mat4 random_spd(std::mt19937_64& rng) {
   std::normal_distribution<double> n(0.0, 1.0);
@@ -28,22 +29,11 @@ Mat4 random_spd(std::mt19937_64& rng) {
 }
 
 Plot plot_at(double n, double e) {
-  Plot p;
-  p.north = n;
-  p.east = e;
-  const Mat2 R = polar_to_ned_covariance_at(n, e, 5.0, 0.5 * std::numbers::pi / 180.0);
-  p.cov_ne = {R(0, 0), R(0, 1), R(1, 0), R(1, 1)};
-  return p;
+  return test::plot_at(n, e, 5.0, 0.5);
 }
 
 TrackerParams base_params() {
-  TrackerParams p;
-  p.sigma_range_m = 5.0;
-  p.sigma_bearing_deg = 0.5;
-  p.detection_probability = 0.9;
-  p.clutter_density = 1e-6;
-  p.initial_existence = 0.2;
-  p.max_speed_mps = 10.0;
+  TrackerParams p = test::base_params(5.0, 0.5);
   p.process_noise = 0.01;
   return p;
 }

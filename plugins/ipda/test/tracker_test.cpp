@@ -12,39 +12,21 @@
 #include <set>
 #include <tuple>
 
+#include "test_scenes.hpp"
+
 using namespace pelorus::ipda;
 
 namespace {
 
-constexpr int64_t kSec = 1000000000LL;
+using test::kSec;
+using test::scan_at;
 
 TrackerParams base_params() {
-  TrackerParams p;
-  p.sigma_range_m = 5.0;
-  p.sigma_bearing_deg = 0.5;
-  p.detection_probability = 0.9;
-  p.clutter_density = 1e-6;
-  p.initial_existence = 0.2;
-  p.max_speed_mps = 10.0;
-  return p;
+  return test::base_params(5.0, 0.5);
 }
 
 Plot plot_at(double n, double e, double sr = 5.0, double sb_deg = 0.5) {
-  Plot p;
-  p.north = n;
-  p.east = e;
-  p.sigma_range = sr;
-  p.sigma_bearing = sb_deg * std::numbers::pi / 180.0;
-  const Mat2 R = polar_to_ned_covariance_at(n, e, p.sigma_range, p.sigma_bearing);
-  p.cov_ne = {R(0, 0), R(0, 1), R(1, 0), R(1, 1)};
-  return p;
-}
-
-Scan scan_at(double t_s, std::vector<Plot> plots) {
-  Scan s;
-  s.stamp_ns = static_cast<int64_t>(std::llround(t_s * kSec));
-  s.plots = std::move(plots);
-  return s;
+  return test::plot_at(n, e, sr, sb_deg);
 }
 
 const TrackEstimate* find_id(const std::vector<TrackEstimate>& v, uint64_t id) {

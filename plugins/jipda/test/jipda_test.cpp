@@ -10,6 +10,7 @@
 
 #include "pelorus/ipda/tracker.hpp"
 #include "pelorus/jipda/tracker.hpp"
+#include "test_scenes.hpp"
 
 using pelorus::ipda::Mat2;
 using pelorus::ipda::Plot;
@@ -21,39 +22,15 @@ using namespace pelorus::jipda;
 
 namespace {
 
-constexpr int64_t kSec = 1000000000LL;
+using pelorus::ipda::test::scan_at;
 
 TrackerParams base_params() {
-  TrackerParams p;
-  p.sigma_range_m = 3.0;
-  p.sigma_bearing_deg = 0.1;
-  p.detection_probability = 0.9;
-  p.clutter_density = 1e-6;
-  p.initial_existence = 0.2;
-  p.max_speed_mps = 10.0;
-  return p;
+  return pelorus::ipda::test::base_params(3.0, 0.1);
 }
 
 // A plot seen from an antenna at (sensor_n, sensor_e) with the tracker's noise.
 Plot plot_at(double n, double e, double sensor_n = -1000.0, double sensor_e = 0.0) {
-  Plot p;
-  p.north = n;
-  p.east = e;
-  p.sensor_north = sensor_n;
-  p.sensor_east = sensor_e;
-  p.sigma_range = 3.0;
-  p.sigma_bearing = 0.1 * std::numbers::pi / 180.0;
-  const Mat2 R = pelorus::tracking::polar_to_ned_covariance_at(n - sensor_n, e - sensor_e,
-                                                               p.sigma_range, p.sigma_bearing);
-  p.cov_ne = {R(0, 0), R(0, 1), R(1, 0), R(1, 1)};
-  return p;
-}
-
-Scan scan_at(double t_s, std::vector<Plot> plots) {
-  Scan s;
-  s.stamp_ns = static_cast<int64_t>(std::llround(t_s * kSec));
-  s.plots = std::move(plots);
-  return s;
+  return pelorus::ipda::test::plot_at(n, e, 3.0, 0.1, sensor_n, sensor_e);
 }
 
 ClusterTrack ct(double pv, double pi, std::vector<uint32_t> plots, std::vector<double> ratios) {
