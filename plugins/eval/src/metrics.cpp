@@ -211,6 +211,23 @@ double range_score(double r, double r_min, double r_nm, double r_col, const Metr
   return 0.0;
 }
 
+const Trajectory* find_own_ship(const std::vector<Trajectory>& vessels) {
+  for (const auto& v : vessels)
+    if (v.info.own_ship) return &v;
+  for (const auto& v : vessels)
+    if (v.info.id == 0) return &v;
+  return nullptr;
+}
+
+size_t nearest_sample(const std::vector<double>& ts, double t) {
+  if (ts.empty()) return 0;
+  auto it = std::lower_bound(ts.begin(), ts.end(), t);
+  if (it == ts.end()) return ts.size() - 1;
+  size_t i = size_t(it - ts.begin());
+  if (i > 0 && std::fabs(ts[i - 1] - t) <= std::fabs(ts[i] - t)) return i - 1;
+  return i;
+}
+
 namespace {
 
 bool is_manoeuvre(const ColavSample& c, const MetricParams& p) {
@@ -236,16 +253,6 @@ double clamp01(double x) {
   return std::min(1.0, std::max(0.0, x));
 }
 
-// Index of the sample nearest to t in a sorted time vector.
-size_t nearest(const std::vector<double>& ts, double t) {
-  if (ts.empty()) return 0;
-  auto it = std::lower_bound(ts.begin(), ts.end(), t);
-  if (it == ts.end()) return ts.size() - 1;
-  size_t i = size_t(it - ts.begin());
-  if (i > 0 && std::fabs(ts[i - 1] - t) <= std::fabs(ts[i] - t)) return i - 1;
-  return i;
-}
-
 // Extremes of the own ship's course and speed change over [t0, t1], relative
 // to the state at t0. Course changes are signed (starboard positive).
 struct Change {
@@ -256,11 +263,11 @@ Change change_over(const Trajectory& own, double t0, double t1, double only_outs
                    const Trajectory* obs = nullptr) {
   Change c;
   if (own.t_s.empty()) return c;
-  size_t i0 = nearest(own.t_s, t0);
+  size_t i0 = nearest_sample(own.t_s, t0);
   const VesselState& ref = own.states[i0];
   for (size_t i = i0; i < own.t_s.size() && own.t_s[i] <= t1 + 1e-9; ++i) {
     if (obs && only_outside_range > 0) {
-      size_t j = nearest(obs->t_s, own.t_s[i]);
+      size_t j = nearest_sample(obs->t_s, own.t_s[i]);
       const auto& o = obs->states[j];
       if (std::hypot(o.north_m - own.states[i].north_m, o.east_m - own.states[i].east_m) <=
           only_outside_range)
@@ -283,7 +290,7 @@ template <class Pred>
 Change change_where(const Trajectory& own, double t0, double t1, Pred counts) {
   Change c;
   if (own.t_s.empty()) return c;
-  size_t i0 = nearest(own.t_s, t0);
+  size_t i0 = nearest_sample(own.t_s, t0);
   double ref_speed = own.states[i0].speed_mps;
   double acc_chi = 0, acc_u = 0;
   for (size_t i = i0 + 1; i < own.t_s.size() && own.t_s[i] <= t1 + 1e-9; ++i) {
@@ -299,8 +306,8 @@ Change change_where(const Trajectory& own, double t0, double t1, Pred counts) {
 
 double distance_at(const Trajectory& own, const Trajectory& obs, double t) {
   if (own.t_s.empty() || obs.t_s.empty()) return std::numeric_limits<double>::infinity();
-  const auto& a = own.states[nearest(own.t_s, t)];
-  const auto& b = obs.states[nearest(obs.t_s, t)];
+  const auto& a = own.states[nearest_sample(own.t_s, t)];
+  const auto& b = obs.states[nearest_sample(obs.t_s, t)];
   return std::hypot(a.north_m - b.north_m, a.east_m - b.east_m);
 }
 
@@ -373,12 +380,7 @@ RunMetrics compute_metrics(const std::vector<Trajectory>& vessels,
   RunMetrics m;
   m.d_safe_m = p.d_safe_m;
   m.min_distance_m = std::numeric_limits<double>::infinity();
-  const Trajectory* own = nullptr;
-  for (const auto& v : vessels)
-    if (v.info.own_ship) own = &v;
-  if (!own)
-    for (const auto& v : vessels)
-      if (v.info.id == 0) own = &v;
+  const Trajectory* own = find_own_ship(vessels);
   if (!own || own->t_s.empty()) throw std::runtime_error("no own-ship trajectory in the recording");
   m.duration_s = own->t_s.back() - own->t_s.front();
   m.manoeuvre = first_manoeuvre(cmds, p);
@@ -393,14 +395,14 @@ RunMetrics compute_metrics(const std::vector<Trajectory>& vessels,
     double dmin = std::numeric_limits<double>::infinity(), t_cpa = 0, t_det = -1, t_cls = -1;
     Situation sit = Situation::kNone;
     for (size_t k = 0; k < obs.t_s.size(); ++k) {
-      const auto& s = own->states[nearest(own->t_s, obs.t_s[k])];
+      const auto& s = own->states[nearest_sample(own->t_s, obs.t_s[k])];
       double d = std::hypot(obs.states[k].north_m - s.north_m, obs.states[k].east_m - s.east_m);
       if (d < dmin) dmin = d, t_cpa = obs.t_s[k];
       if (t_det < 0 && d <= p.r_detect_m) {
         t_det = obs.t_s[k];
         t_cls = classification_time(t_det, cmds, p);
-        sit =
-            classify(own->states[nearest(own->t_s, t_cls)], obs.states[nearest(obs.t_s, t_cls)], p);
+        sit = classify(own->states[nearest_sample(own->t_s, t_cls)],
+                       obs.states[nearest_sample(obs.t_s, t_cls)], p);
       }
     }
     // From the start of the manoeuvre that answered it (t_cls backs up to it).
@@ -425,7 +427,7 @@ RunMetrics compute_metrics(const std::vector<Trajectory>& vessels,
     std::vector<double> dist(obs.t_s.size());
     for (size_t k = 0; k < obs.t_s.size(); ++k) {
       const auto& o = obs.states[k];
-      const auto& s = own->states[nearest(own->t_s, obs.t_s[k])];
+      const auto& s = own->states[nearest_sample(own->t_s, obs.t_s[k])];
       double d = std::hypot(o.north_m - s.north_m, o.east_m - s.east_m);
       dist[k] = d;
       if (d < r.min_distance_m) {
@@ -445,7 +447,7 @@ RunMetrics compute_metrics(const std::vector<Trajectory>& vessels,
       }
     }
     r.t_cpa_s = obs.t_s[k_cpa];
-    const auto& own_cpa = own->states[nearest(own->t_s, r.t_cpa_s)];
+    const auto& own_cpa = own->states[nearest_sample(own->t_s, r.t_cpa_s)];
     RelativeGeometry g = relative_geometry(own_cpa, obs.states[k_cpa]);
     r.alpha_cpa_rad = g.alpha_rad;
     r.beta_cpa_rad = g.beta_rad;
@@ -461,8 +463,8 @@ RunMetrics compute_metrics(const std::vector<Trajectory>& vessels,
       r.t_detect_s = obs.t_s[k_det];
       double tc = classification_time(r.t_detect_s, cmds, p);
       r.t_classified_s = tc;
-      r.situation =
-          classify(own->states[nearest(own->t_s, tc)], obs.states[nearest(obs.t_s, tc)], p);
+      r.situation = classify(own->states[nearest_sample(own->t_s, tc)],
+                             obs.states[nearest_sample(obs.t_s, tc)], p);
     }
     // The manoeuvre that answers this obstacle: the first one at or after detection.
     std::optional<double> t_man;
@@ -607,7 +609,7 @@ RunMetrics compute_metrics(const std::vector<Trajectory>& vessels,
     if (i + 1 < guidance.size() && !g.finished && g.speed_mps > 0.1) {
       double dt = guidance[i + 1].t_s - g.t_s;
       if (dt <= 0 || dt > 60) continue;  // a gap in the recording is not sailing time
-      const auto& s = own->states[nearest(own->t_s, g.t_s)];
+      const auto& s = own->states[nearest_sample(own->t_s, g.t_s)];
       double chi_path =
           g.leg < path.leg_course_rad.size() ? path.leg_course_rad[g.leg] : g.course_rad;
       double along = s.speed_mps * std::cos(wrap_pi(s.course_rad - chi_path));
@@ -651,7 +653,7 @@ TrackingMetrics tracking_metrics(const std::vector<Trajectory>& vessels,
       double best = p.track_gate_m;
       int bi = -1;
       for (size_t o = 0; o < obs.size(); ++o) {
-        const auto& s = obs[o]->states[nearest(obs[o]->t_s, ts)];
+        const auto& s = obs[o]->states[nearest_sample(obs[o]->t_s, ts)];
         double d = std::hypot(s.north_m - tr.north_m, s.east_m - tr.east_m);
         if (d <= best) best = d, bi = int(o);
       }

@@ -176,22 +176,10 @@ std::string legend(const Frame& f, const std::vector<std::pair<std::string, std:
   return o.str();
 }
 
+// The own ship, or else the first vessel, whose view the report draws.
 const Trajectory* own_of(const std::vector<Trajectory>& t) {
-  for (const auto& x : t)
-    if (x.info.own_ship) return &x;
-  for (const auto& x : t)
-    if (x.info.id == 0) return &x;
+  if (const Trajectory* own = find_own_ship(t)) return own;
   return t.empty() ? nullptr : &t.front();
-}
-
-// Index of the nearest sample (times sorted).
-size_t nearest_idx(const std::vector<double>& ts, double t) {
-  if (ts.empty()) return 0;
-  auto it = std::lower_bound(ts.begin(), ts.end(), t);
-  if (it == ts.end()) return ts.size() - 1;
-  size_t i = size_t(it - ts.begin());
-  if (i > 0 && std::fabs(ts[i - 1] - t) <= std::fabs(ts[i] - t)) return i - 1;
-  return i;
 }
 
 std::string active_shading(const Frame& f, const std::vector<ColavSample>& c) {
@@ -291,8 +279,8 @@ std::string trajectory_svg(const RunRecording& rec, const RunMetrics& m, const s
     std::string col = kPalette[k++ % 8];
     for (const auto& r : m.obstacles) {
       if (r.id != t.info.id) continue;
-      const auto& so = own->states[nearest_idx(own->t_s, r.t_cpa_s)];
-      const auto& sb = t.states[nearest_idx(t.t_s, r.t_cpa_s)];
+      const auto& so = own->states[nearest_sample(own->t_s, r.t_cpa_s)];
+      const auto& sb = t.states[nearest_sample(t.t_s, r.t_cpa_s)];
       double rad = m.d_safe_m * f.pw() / (f.x1 - f.x0);
       bool right = f.X(sb.east_m) > f.ml + 0.6 * f.pw();  // keep the label inside the frame
       o << "<circle cx=\"" << f1(f.X(so.east_m)) << "\" cy=\"" << f1(f.Y(so.north_m)) << "\" r=\""
@@ -344,7 +332,7 @@ RefSeries reference_series(const RunRecording& rec, bool course) {
       v = course ? c.course_ref_rad : c.speed_ref_mps;
     } else {
       if (rec.guidance.empty()) continue;
-      const auto& g = rec.guidance[nearest_idx(gt, c.t_s)];
+      const auto& g = rec.guidance[nearest_sample(gt, c.t_s)];
       v = course ? g.course_rad + c.course_offset_rad : g.speed_mps * c.speed_factor;
     }
     s.commanded.t.push_back(c.t_s);

@@ -131,12 +131,7 @@ Json track_loss_effects(const Json& robustness, const std::vector<Trajectory>& v
   Json out = robustness;
   const Json* tl = robustness.find("track_loss");
   if (!tl || !tl->is_array()) return out;
-  const Trajectory* own = nullptr;
-  for (const auto& v : vessels)
-    if (v.info.own_ship) own = &v;
-  if (!own)
-    for (const auto& v : vessels)
-      if (v.info.id == 0) own = &v;
+  const Trajectory* own = find_own_ship(vessels);
   Json res = Json::array();
   for (const auto& w : tl->items()) {
     const double t0 = w.num_or("start_s", 0), t1 = t0 + w.num_or("duration_s", 0);

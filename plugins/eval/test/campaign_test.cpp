@@ -10,6 +10,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include "trajectories.hpp"
+
 namespace pelorus::eval {
 namespace {
 
@@ -180,26 +182,8 @@ TEST(CampaignLabels, ReadsAndRejects) {
   EXPECT_THROW(load_labels((d / "bad2.json").string()), std::runtime_error);
 }
 
-VesselState at(double n, double e, double course, double speed) {
-  VesselState s;
-  s.north_m = n;
-  s.east_m = e;
-  s.heading_rad = s.course_rad = course;
-  s.speed_mps = speed;
-  s.v_north_mps = speed * std::cos(course);
-  s.v_east_mps = speed * std::sin(course);
-  return s;
-}
-
 Trajectory straight(uint32_t id, bool own, double n0, double e0, double course, double speed) {
-  Trajectory tr;
-  tr.info = {id, own, own ? "own" : "obs", 10, 3};
-  for (double t = 0; t <= 800; t += 1) {
-    tr.t_s.push_back(t);
-    tr.states.push_back(
-        at(n0 + speed * std::cos(course) * t, e0 + speed * std::sin(course) * t, course, speed));
-  }
-  return tr;
+  return test::straight_line({id, own, own ? "own" : "obs", 10, 3}, n0, e0, course, speed, 800, 1);
 }
 
 std::vector<ColavSample> manoeuvre_at(double t_man) {

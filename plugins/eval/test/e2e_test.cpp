@@ -25,15 +25,56 @@ namespace fs = std::filesystem;
 
 using pelorus_test::slurp;
 
+// A fresh, empty folder for one test's output under the temp folder.
+fs::path fresh_dir(const std::string& name) {
+  fs::path out = fs::temp_directory_path() / name;
+  fs::remove_all(out);
+  fs::create_directories(out);
+  return out;
+}
+
+// Runs `argv` (a `pelorus eval`) with its output in `log`: it must exit 0 and leave in `suite`
+// a summary.json of `runs` runs, returned in `summary`.
+void run_campaign(const std::vector<std::string>& argv, const fs::path& log, const fs::path& suite,
+                  size_t runs, Json* summary) {
+  const int rc = run_process(argv, log.string());
+  ASSERT_EQ(rc, 0) << slurp(log);
+  *summary = Json::parse(slurp(suite / "summary.json"));
+  ASSERT_TRUE(summary->is_array());
+  ASSERT_EQ(summary->items().size(), runs);
+}
+
+// Imazu case 1 (head-on) through the plot-level radar chain (configs/plots.yaml), seeds 1 and
+// 2, with the options `extra` (the run length and the track-loss window), into a fresh folder
+// `name`: the summary of its two runs.
+void head_on_through_plots(const std::string& name, const std::vector<std::string>& extra,
+                           Json* summary) {
+  fs::path src = PELORUS_SOURCE_DIR;
+  fs::path graph = src / "configs" / "plots.yaml";
+  if (!fs::exists(graph)) FAIL() << graph << " does not exist";
+  fs::path out = fresh_dir(name + "_" + std::to_string(::getpid()));
+  std::vector<std::string> argv = {pelorus_test::bin(),
+                                   "eval",
+                                   (src / "scenarios/imazu/imazu01.yaml").string(),
+                                   "--graph",
+                                   graph.string(),
+                                   "--seeds",
+                                   "2",
+                                   "--jobs",
+                                   "2"};
+  argv.insert(argv.end(), extra.begin(), extra.end());
+  argv.insert(argv.end(), {"--out", out.string()});
+  ASSERT_NO_FATAL_FAILURE(run_campaign(argv, out / "eval.log", out, 2, summary));
+  fs::remove_all(out);
+}
+
 TEST(eval_end_to_end, TwoBasicEncountersWithGroundTruth) {
   fs::path src = PELORUS_SOURCE_DIR;
   fs::path graph = src / "configs" / "ground-truth.yaml";
   if (!fs::exists(graph)) FAIL() << graph << " does not exist";
   const std::string bin = pelorus_test::bin();
   ASSERT_TRUE(fs::exists(bin)) << bin;
-  fs::path out = fs::temp_directory_path() / "eval_e2e_test";
-  fs::remove_all(out);
-  fs::create_directories(out);
+  fs::path out = fresh_dir("eval_e2e_test");
   std::vector<std::string> argv = {bin,
                                    "eval",
                                    (src / "scenarios/basic/head_on.yaml").string(),
@@ -48,13 +89,8 @@ TEST(eval_end_to_end, TwoBasicEncountersWithGroundTruth) {
                                    "300",
                                    "--out",
                                    out.string()};
-  fs::path log = out / "eval.log";
-  int rc = run_process(argv, log.string());
-  ASSERT_EQ(rc, 0) << slurp(log);
-
-  Json summary = Json::parse(slurp(out / "summary.json"));
-  ASSERT_TRUE(summary.is_array());
-  ASSERT_EQ(summary.items().size(), 2u);
+  Json summary;
+  ASSERT_NO_FATAL_FAILURE(run_campaign(argv, out / "eval.log", out, 2, &summary));
   for (const auto& r : summary.items()) {
     for (const auto& k : run_json_required_keys()) EXPECT_NE(r.find(k), nullptr) << k;
     std::string name = r.find("name")->str();
@@ -78,7 +114,7 @@ TEST(eval_end_to_end, TwoBasicEncountersWithGroundTruth) {
   // Resume: nothing is re-run, the per-run files stay as they were.
   auto stamp = fs::last_write_time(out / "runs" / "head_on_s1.json");
   fs::path log2 = out / "eval2.log";
-  rc = run_process(argv, log2.string());
+  int rc = run_process(argv, log2.string());
   ASSERT_EQ(rc, 0) << slurp(log2);
   EXPECT_NE(slurp(log2).find("2 already done"), std::string::npos) << slurp(log2);
   EXPECT_EQ(fs::last_write_time(out / "runs" / "head_on_s1.json"), stamp);
@@ -110,26 +146,12 @@ TEST(eval_end_to_end, TwoBasicEncountersWithGroundTruth) {
 // window is placed at a fixed time just after the nominal avoidance begins, which a perturbed
 // seed moves (its own avoidance may start after 590 s).
 TEST(eval_end_to_end, TrackLossDuringTheHeadOnAvoidance) {
-  fs::path src = PELORUS_SOURCE_DIR;
-  fs::path graph = src / "configs" / "plots.yaml";
-  if (!fs::exists(graph)) FAIL() << graph << " does not exist";
-  const std::string bin = pelorus_test::bin();
-  fs::path out = fs::temp_directory_path() / ("eval_e2e_trackloss_" + std::to_string(::getpid()));
-  fs::remove_all(out);
-  fs::create_directories(out);
-  std::vector<std::string> argv = {
-      bin,          "eval",         (src / "scenarios/imazu/imazu01.yaml").string(),
-      "--graph",    graph.string(), "--seeds",
-      "2",          "--jobs",       "2",
-      "--duration", "680",          "--no-report",
-      "--no-png",   "--track-loss", "1:590:12",
-      "--world",    "ideal",        "--perturb",
-      "none",       "--out",        out.string()};
-  fs::path log = out / "eval.log";
-  int rc = run_process(argv, log.string());
-  ASSERT_EQ(rc, 0) << slurp(log);
-  Json summary = Json::parse(slurp(out / "summary.json"));
-  ASSERT_EQ(summary.items().size(), 2u);
+  Json summary;
+  ASSERT_NO_FATAL_FAILURE(
+      head_on_through_plots("eval_e2e_trackloss",
+                            {"--duration", "680", "--no-report", "--no-png", "--track-loss",
+                             "1:590:12", "--world", "ideal", "--perturb", "none"},
+                            &summary));
   for (const auto& r : summary.items()) {
     const std::string name = r.find("name")->str();
     ASSERT_TRUE(r.find("error")->is_null()) << name << ": " << r.find("error")->dump();
@@ -152,7 +174,6 @@ TEST(eval_end_to_end, TrackLossDuringTheHeadOnAvoidance) {
     EXPECT_LT(w[0].find("course_change_deg")->number(), 30.0) << name;
     EXPECT_LT(w[0].find("max_yaw_rate_degps")->number(), 5.0) << name;
   }
-  fs::remove_all(out);
 }
 
 // A 40 s loss of the head-on vessel in the middle of the avoidance (issue: with lost
@@ -162,25 +183,14 @@ TEST(eval_end_to_end, TrackLossDuringTheHeadOnAvoidance) {
 // confirmed in time: with the near-range sea-clutter density assumed at every range the
 // avoidance started after 600 s and the vessels passed at 19-33 m.
 TEST(eval_end_to_end, FortySecondTrackLossMidAvoidanceKeepsHalfDsafe) {
-  fs::path src = PELORUS_SOURCE_DIR;
-  fs::path graph = src / "configs" / "plots.yaml";
-  if (!fs::exists(graph)) FAIL() << graph << " does not exist";
-  const std::string bin = pelorus_test::bin();
-  fs::path out = fs::temp_directory_path() / ("eval_e2e_trackloss40_" + std::to_string(::getpid()));
-  fs::remove_all(out);
-  fs::create_directories(out);
-  std::vector<std::string> argv = {bin, "eval", (src / "scenarios/imazu/imazu01.yaml").string(),
-                                   "--graph", graph.string(), "--seeds", "2", "--jobs", "2",
-                                   "--duration", "720", "--no-report", "--no-png",
-                                   "--discard-recordings", "--track-loss", "1:600:40",
-                                   // The realistic world (the default): the loss falls in
-                                   // the avoidance, which starts at 565-575 s in seeds 1-2.
-                                   "--out", out.string()};
-  fs::path log = out / "eval.log";
-  int rc = run_process(argv, log.string());
-  ASSERT_EQ(rc, 0) << slurp(log);
-  Json summary = Json::parse(slurp(out / "summary.json"));
-  ASSERT_EQ(summary.items().size(), 2u);
+  Json summary;
+  // The realistic world (the default): the loss falls in the avoidance, which starts at
+  // 565-575 s in seeds 1-2.
+  ASSERT_NO_FATAL_FAILURE(
+      head_on_through_plots("eval_e2e_trackloss40",
+                            {"--duration", "720", "--no-report", "--no-png", "--discard-recordings",
+                             "--track-loss", "1:600:40"},
+                            &summary));
   for (const auto& r : summary.items()) {
     const std::string name = r.find("name")->str();
     ASSERT_TRUE(r.find("error")->is_null()) << name << ": " << r.find("error")->dump();
@@ -188,7 +198,6 @@ TEST(eval_end_to_end, FortySecondTrackLossMidAvoidanceKeepsHalfDsafe) {
     EXPECT_GE(r.find("min_distance_m")->number(), 0.5 * r.find("d_safe_m")->number()) << name;
     EXPECT_LT(r.find("first_manoeuvre_time_s")->number(), 600) << name;
   }
-  fs::remove_all(out);
 }
 
 // The colav-simulator suites (bundled in data/imazu) are a format the README says
@@ -227,10 +236,8 @@ TEST_P(eval_colav_simulator, EveryBundledFileRunsUnchanged) {
                                    "--out",
                                    out.string()};
   fs::path log = fs::temp_directory_path() / (out.filename().string() + ".log");
-  int rc = run_process(argv, log.string());
-  ASSERT_EQ(rc, 0) << slurp(log);
-  Json summary = Json::parse(slurp(out / "summary.json"));
-  ASSERT_EQ(summary.items().size(), files);
+  Json summary;
+  ASSERT_NO_FATAL_FAILURE(run_campaign(argv, log, out, files, &summary));
   for (const auto& r : summary.items()) {
     const std::string name = r.find("name")->str();
     EXPECT_EQ(r.find("exit_code")->number(), 0) << name;
@@ -287,9 +294,7 @@ TEST(eval_end_to_end, CampaignOverGeneratedEncounters) {
   fs::path graph = src / "configs" / "ground-truth.yaml";
   if (!fs::exists(graph)) FAIL() << graph << " does not exist";
   const std::string bin = pelorus_test::bin();
-  fs::path out = fs::temp_directory_path() / "eval_e2e_campaign";
-  fs::remove_all(out);
-  fs::create_directories(out);
+  fs::path out = fresh_dir("eval_e2e_campaign");
   fs::path gen = out / "generated";
   ASSERT_EQ(run_process({bin, "scenarios", "generate", "--types", "HO,CR_SO,MS", "--count", "3",
                          "--seed", "2026", "--vessel",
@@ -298,14 +303,13 @@ TEST(eval_end_to_end, CampaignOverGeneratedEncounters) {
             0)
       << slurp(out / "gen.log");
   fs::path log = out / "eval.log";
-  int rc = run_process({bin, "eval", gen.string(), "--graph", graph.string(), "--jobs", "2",
-                        "--no-png", "--discard-recordings", "--out", (out / "eval").string()},
-                       log.string());
-  ASSERT_EQ(rc, 0) << slurp(log);
+  Json summary;
+  ASSERT_NO_FATAL_FAILURE(
+      run_campaign({bin, "eval", gen.string(), "--graph", graph.string(), "--jobs", "2", "--no-png",
+                    "--discard-recordings", "--out", (out / "eval").string()},
+                   log, out / "eval", 3, &summary));
   EXPECT_NE(slurp(log).find("campaign (count/n"), std::string::npos);
-  Json summary = Json::parse(slurp(out / "eval" / "summary.json"));
   Json c = Json::parse(slurp(out / "eval" / "campaign.json"));
-  ASSERT_EQ(summary.items().size(), 3u);
   EXPECT_EQ(c.num_or("runs", 0), 3);
   std::vector<std::string> keys;
   for (const auto& [k, v] : c.members()) keys.push_back(k);

@@ -5,31 +5,18 @@
 
 #include <cmath>
 
+#include "trajectories.hpp"
+
 namespace pelorus::eval {
 namespace {
 
-VesselState at(double n, double e, double course, double speed) {
-  VesselState s;
-  s.north_m = n;
-  s.east_m = e;
-  s.heading_rad = s.course_rad = course;
-  s.speed_mps = speed;
-  s.v_north_mps = speed * std::cos(course);
-  s.v_east_mps = speed * std::sin(course);
-  return s;
-}
+using test::at;
 
 // Straight-line vessel sampled every dt from t=0 to t_end.
 Trajectory straight(uint32_t id, bool own, double n0, double e0, double course, double speed,
                     double t_end, double dt = 0.5, double length = 20, double width = 6) {
-  Trajectory tr;
-  tr.info = {id, own, own ? "own" : "obs" + std::to_string(id), length, width};
-  for (double t = 0; t <= t_end + 1e-9; t += dt) {
-    tr.t_s.push_back(t);
-    tr.states.push_back(
-        at(n0 + speed * std::cos(course) * t, e0 + speed * std::sin(course) * t, course, speed));
-  }
-  return tr;
+  return test::straight_line({id, own, own ? "own" : "obs" + std::to_string(id), length, width}, n0,
+                             e0, course, speed, t_end, dt);
 }
 
 // Own ship sailing north at `speed`, turning by `turn` (signed, + = starboard)

@@ -126,6 +126,13 @@ struct TrackingMetrics {
   double coverage = 0;         // mean over obstacles of the share of in-range scans tracked
   int id_switches = 0;         // sum over obstacles of (distinct associated ids - 1)
 };
+/// The own ship among `vessels`: the one flagged own_ship, else (recordings without the
+/// flag) the vessel with id 0; nullptr when there is neither.
+const Trajectory* find_own_ship(const std::vector<Trajectory>& vessels);
+/// Index of the sample nearest to t in the sorted times `ts` (the earlier one on a tie; 0 when
+/// `ts` is empty).
+size_t nearest_sample(const std::vector<double>& ts, double t);
+
 /// `track_messages`: how many track messages the recording holds (empty ones included); with
 /// none and no track points there are no tracking figures (present = false).
 TrackingMetrics tracking_metrics(const std::vector<Trajectory>& vessels,
