@@ -17,6 +17,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <pelorus/sdk/args.hpp>
 #include <set>
 #include <sstream>
 #include <string>
@@ -248,11 +249,10 @@ std::optional<int> parse_run_args(int argc, char** argv, bool validate_only, Com
     }
     auto num = [&](double& d, double max = 1e300) {
       if (!take(i, argc, argv, v)) return false;
-      char* end = nullptr;
-      d = std::strtod(v.c_str(), &end);
-      if (v.empty() || !end || *end || !std::isfinite(d) || d < 0 || d > max) {
-        std::cerr << "error: " << a << " expects a number in [0, " << max << "], got '" << v
-                  << "'\n";
+      try {
+        d = parse_number_arg(a, v, 0, max);
+      } catch (const std::invalid_argument& e) {
+        std::cerr << "error: " << e.what() << "\n";
         return false;
       }
       return true;

@@ -24,6 +24,7 @@
 #include "pelorus/eval/process.hpp"
 #include "pelorus/eval/report.hpp"
 #include "pelorus/scenario/loader.hpp"
+#include "pelorus/sdk/args.hpp"
 
 namespace pelorus::eval {
 
@@ -87,17 +88,6 @@ const char* kReplayUsage =
     "DIR/replay_<run>.html.\n";
 
 namespace {
-
-double parse_num(const std::string& opt, const std::string& v, double lo, double hi) {
-  char* end = nullptr;
-  double d = std::strtod(v.c_str(), &end);
-  if (v.empty() || !end || *end || !std::isfinite(d) || d < lo || d > hi) {
-    std::ostringstream o;
-    o << opt << " expects a number in [" << lo << ", " << hi << "], got '" << v << "'";
-    throw std::invalid_argument(o.str());
-  }
-  return d;
-}
 
 std::string sanitise(const std::string& s) {
   std::string o;
@@ -202,8 +192,8 @@ void parse_shard_option(const std::string& v, int& k, int& n) {
   };
   if (slash == std::string::npos) throw bad();
   try {
-    k = int(parse_num("--shard", v.substr(0, slash), 1, 1e6));
-    n = int(parse_num("--shard", v.substr(slash + 1), 1, 1e6));
+    k = int(parse_number_arg("--shard", v.substr(0, slash), 1, 1e6));
+    n = int(parse_number_arg("--shard", v.substr(slash + 1), 1, 1e6));
   } catch (const std::invalid_argument&) {
     throw bad();
   }
@@ -235,30 +225,26 @@ std::vector<size_t> shard_indices(const std::vector<std::string>& names, int k, 
 EvalOptions parse_eval_args(const std::vector<std::string>& args, bool& help) {
   EvalOptions o;
   help = false;
-  for (size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= args.size()) throw std::invalid_argument(a + " needs a value");
-      return args[++i];
-    };
+  for (ArgReader r(args); r.next();) {
+    const std::string& a = r.arg();
     if (a == "--help" || a == "-h")
       help = true;
     else if (a == "--graph")
-      o.graph = value();
+      o.graph = r.value();
     else if (a == "--seeds")
-      o.seeds = int(parse_num(a, value(), 1, 100000));
+      o.seeds = int(parse_number_arg(a, r.value(), 1, 100000));
     else if (a == "--jobs" || a == "-j")
-      o.jobs = int(parse_num(a, value(), 1, 256));
+      o.jobs = int(parse_number_arg(a, r.value(), 1, 256));
     else if (a == "--duration")
-      o.duration_s = parse_num(a, value(), 0, 1e9);
+      o.duration_s = parse_number_arg(a, r.value(), 0, 1e9);
     else if (a == "--out")
-      o.out_dir = value();
+      o.out_dir = r.value();
     else if (a == "--run-timeout")
-      o.watchdog.timeout_s = parse_num(a, value(), 0, 1e9);
+      o.watchdog.timeout_s = parse_number_arg(a, r.value(), 0, 1e9);
     else if (a == "--kill-after")
-      o.watchdog.kill_after_s = parse_num(a, value(), 0, 1e6);
+      o.watchdog.kill_after_s = parse_number_arg(a, r.value(), 0, 1e6);
     else if (a == "--set")
-      o.sets.push_back(value());
+      o.sets.push_back(r.value());
     else if (a == "--force")
       o.force = true;
     else if (a == "--no-report")
@@ -270,59 +256,59 @@ EvalOptions parse_eval_args(const std::vector<std::string>& args, bool& help) {
     else if (a == "--reanalyse")
       o.reanalyse = true;
     else if (a == "--d-safe")
-      o.params.d_safe_m = parse_num(a, value(), 1e-3, 1e6);
+      o.params.d_safe_m = parse_number_arg(a, r.value(), 1e-3, 1e6);
     else if (a == "--r-detect")
-      o.params.r_detect_m = parse_num(a, value(), 1, 1e7);
+      o.params.r_detect_m = parse_number_arg(a, r.value(), 1, 1e7);
     else if (a == "--r-stand-on")
-      o.params.r_stand_on_m = parse_num(a, value(), 0, 1e7);
+      o.params.r_stand_on_m = parse_number_arg(a, r.value(), 0, 1e7);
     else if (a == "--truth-topic")
-      o.topics.truth = value();
+      o.topics.truth = r.value();
     else if (a == "--colav-topic")
-      o.topics.colav = value();
+      o.topics.colav = r.value();
     else if (a == "--guidance-topic")
-      o.topics.guidance = value();
+      o.topics.guidance = r.value();
     else if (a == "--diagnostics-topic")
-      o.topics.diagnostics = value();
+      o.topics.diagnostics = r.value();
     else if (a == "--tracks-topic")
-      o.topics.tracks = value();
+      o.topics.tracks = r.value();
     else if (a == "--track-loss")
-      o.robust.track_loss.push_back(parse_track_loss_option(value()));
+      o.robust.track_loss.push_back(parse_track_loss_option(r.value()));
     else if (a == "--false-plots")
-      parse_false_plots_option(value(), o.robust);
+      parse_false_plots_option(r.value(), o.robust);
     else if (a == "--radar-noise")
-      o.robust.radar_noise_scale = parse_num(a, value(), 0, 100);
+      o.robust.radar_noise_scale = parse_number_arg(a, r.value(), 0, 100);
     else if (a == "--non-cooperating")
       o.robust.non_cooperating = true;
     else if (a == "--world") {
-      o.world = value();
+      o.world = r.value();
       if (o.world != "realistic" && o.world != "ideal")
         throw std::invalid_argument("--world expects realistic or ideal, got '" + o.world + "'");
     } else if (a == "--perturb") {
-      const std::string v = value();
+      const std::string v = r.value();
       if (v != "seed" && v != "none")
         throw std::invalid_argument("--perturb expects seed or none, got '" + v + "'");
       o.perturb = v == "seed";
     } else if (a == "--sim-node") {
-      o.sim_node = value();
+      o.sim_node = r.value();
       if (o.sim_node.empty() || o.sim_node.find_first_of(".= ") != std::string::npos)
         throw std::invalid_argument("--sim-node expects a node name, got '" + o.sim_node + "'");
     } else if (a == "--radar-node") {
       if (!o.robust.radar_nodes_given) o.robust.radar_nodes.clear();
       o.robust.radar_nodes_given = true;
-      std::string n = value();
+      std::string n = r.value();
       if (n.empty() || n.find_first_of(".= ") != std::string::npos)
         throw std::invalid_argument("--radar-node expects a node name, got '" + n + "'");
       o.robust.radar_nodes.push_back(n);
     } else if (a == "--shard")
-      parse_shard_option(value(), o.shard_k, o.shard_n);
+      parse_shard_option(r.value(), o.shard_k, o.shard_n);
     else if (a == "--slurm")
       o.slurm = true;
     else if (a == "--partition")
-      o.partition = value();
+      o.partition = r.value();
     else if (a == "--array-size")
-      o.array_size = int(parse_num(a, value(), 1, 1e6));
+      o.array_size = int(parse_number_arg(a, r.value(), 1, 1e6));
     else if (a == "--time") {
-      o.time_limit = value();
+      o.time_limit = r.value();
       if (o.time_limit.empty() ||
           o.time_limit.find_first_not_of("0123456789:-") != std::string::npos)
         throw std::invalid_argument(
@@ -1033,14 +1019,13 @@ int merge_main(const std::string& exe, const std::vector<std::string>& args) {
   std::string out_arg;
   bool report = true;
   try {
-    for (size_t i = 0; i < args.size(); ++i) {
-      const std::string& a = args[i];
+    for (ArgReader r(args); r.next();) {
+      const std::string& a = r.arg();
       if (a == "--help" || a == "-h") {
         std::cout << kMergeUsage;
         return 0;
       } else if (a == "--out") {
-        if (i + 1 >= args.size()) throw std::invalid_argument("--out needs a value");
-        out_arg = args[++i];
+        out_arg = r.value();
       } else if (a == "--no-report")
         report = false;
       else if (!a.empty() && a[0] == '-')
@@ -1191,25 +1176,21 @@ int replay_main(const std::string& exe, const std::vector<std::string>& args) {
   std::vector<std::string> sets;
   std::optional<double> duration;
   try {
-    for (size_t i = 0; i < args.size(); ++i) {
-      const std::string& a = args[i];
-      auto value = [&]() -> std::string {
-        if (i + 1 >= args.size()) throw std::invalid_argument(a + " needs a value");
-        return args[++i];
-      };
+    for (ArgReader r(args); r.next();) {
+      const std::string& a = r.arg();
       if (a == "--help" || a == "-h") {
         std::cout << kReplayUsage;
         return 0;
       } else if (a == "--graph")
-        graph = value();
+        graph = r.value();
       else if (a == "--set")
-        sets.push_back(value());
+        sets.push_back(r.value());
       else if (a == "--out")
-        out_arg = value();
+        out_arg = r.value();
       else if (a == "--name")
-        name = sanitise(value());
+        name = sanitise(r.value());
       else if (a == "--duration")
-        duration = parse_num(a, value(), 0, 1e9);
+        duration = parse_number_arg(a, r.value(), 0, 1e9);
       else if (!a.empty() && a[0] == '-')
         throw std::invalid_argument("unknown option '" + a + "'");
       else if (recording.empty())

@@ -7,6 +7,7 @@
 #include <iostream>
 #include <pelorus/marine/vessel_model.hpp>
 #include <pelorus/marine/vessel_params.hpp>
+#include <pelorus/sdk/args.hpp>
 #include <sstream>
 #include <stdexcept>
 
@@ -36,24 +37,13 @@ const char* kUsage =
 
 namespace {
 
-double parse_num(const std::string& opt, const std::string& v, double lo, double hi) {
-  char* end = nullptr;
-  const double d = std::strtod(v.c_str(), &end);
-  if (v.empty() || !end || *end || !std::isfinite(d) || d < lo || d > hi) {
-    std::ostringstream o;
-    o << opt << " expects a number in [" << lo << ", " << hi << "], got '" << v << "'";
-    throw std::invalid_argument(o.str());
-  }
-  return d;
-}
-
 std::pair<double, double> parse_range(const std::string& opt, const std::string& v, double lo,
                                       double hi) {
   const auto c = v.find(':');
   if (c == std::string::npos)
     throw std::invalid_argument(opt + " expects MIN:MAX, got '" + v + "'");
-  const double a = parse_num(opt, v.substr(0, c), lo, hi);
-  const double b = parse_num(opt, v.substr(c + 1), lo, hi);
+  const double a = parse_number_arg(opt, v.substr(0, c), lo, hi);
+  const double b = parse_number_arg(opt, v.substr(c + 1), lo, hi);
   if (b < a) throw std::invalid_argument(opt + ": MAX is below MIN in '" + v + "'");
   return {a, b};
 }
@@ -64,16 +54,12 @@ GenerateOptions parse_generate_args(const std::vector<std::string>& args, bool& 
   GenerateOptions o;
   help = false;
   bool have_count = false, have_seed = false;
-  for (size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= args.size()) throw std::invalid_argument(a + " needs a value");
-      return args[++i];
-    };
+  for (ArgReader r(args); r.next();) {
+    const std::string& a = r.arg();
     if (a == "--help" || a == "-h") {
       help = true;
     } else if (a == "--types") {
-      std::stringstream ss(value());
+      std::stringstream ss(r.value());
       std::string t;
       while (std::getline(ss, t, ',')) {
         auto e = sc::parse_encounter_type(t);
@@ -83,34 +69,34 @@ GenerateOptions parse_generate_args(const std::vector<std::string>& args, bool& 
         o.params.types.push_back(*e);
       }
     } else if (a == "--count") {
-      o.params.count = int(parse_num(a, value(), 1, 100000));
+      o.params.count = int(parse_number_arg(a, r.value(), 1, 100000));
       have_count = true;
     } else if (a == "--seed") {
-      const std::string v = value();
-      const double d = parse_num(a, v, 0, 9007199254740992.0);
+      const std::string v = r.value();
+      const double d = parse_number_arg(a, v, 0, 9007199254740992.0);
       if (d != std::floor(d))
         throw std::invalid_argument("--seed expects an integer, got '" + v + "'");
       o.params.seed = uint64_t(d);
       have_seed = true;
     } else if (a == "--out") {
-      o.out_dir = value();
+      o.out_dir = r.value();
     } else if (a == "--vessel") {
-      o.vessel = value();
+      o.vessel = r.value();
     } else if (a == "--own-speed") {
-      auto [lo, hi] = parse_range(a, value(), 0.1, 100);
+      auto [lo, hi] = parse_range(a, r.value(), 0.1, 100);
       o.params.own_speed_min_mps = lo;
       o.params.own_speed_max_mps = hi;
     } else if (a == "--d-safe") {
-      o.params.d_safe_m = parse_num(a, value(), 1, 10000);
+      o.params.d_safe_m = parse_number_arg(a, r.value(), 1, 10000);
     } else if (a == "--cpa-max-factor") {
-      o.params.cpa_max_factor = parse_num(a, value(), 0, 5);
+      o.params.cpa_max_factor = parse_number_arg(a, r.value(), 0, 5);
     } else if (a == "--tcpa") {
-      auto [lo, hi] = parse_range(a, value(), 1, 1e5);
+      auto [lo, hi] = parse_range(a, r.value(), 1, 1e5);
       o.params.tcpa_min_s = lo;
       o.params.tcpa_max_s = hi;
       o.params.overtaking_tcpa_max_s = std::max(hi, o.params.overtaking_tcpa_max_s);
     } else if (a == "--non-cooperating") {
-      o.params.non_cooperating_share = parse_num(a, value(), 0, 1);
+      o.params.non_cooperating_share = parse_number_arg(a, r.value(), 0, 1);
     } else if (a == "--force") {
       o.force = true;
     } else {
