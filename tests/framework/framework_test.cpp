@@ -58,6 +58,19 @@ std::string write(const std::string& dir, const std::string& name, const std::st
   return p;
 }
 
+// What the test sink (plugins/test_nodes.cpp) writes at deactivate: the messages it got, the
+// last value and the tracks of the last message.
+struct SinkOutput {
+  long count = 0;
+  double last = 0, tracks = 0;
+};
+SinkOutput read_sink(const std::string& path) {
+  std::istringstream s(slurp(path));
+  SinkOutput o;
+  s >> o.count >> o.last >> o.tracks;
+  return o;
+}
+
 const char* kGood = R"(nodes:
   source: {plugin: org.pelorus.test.counter, rate_hz: 10}
   p: {plugin: org.pelorus.test.params, params: {needed: 0.5}}
@@ -168,10 +181,7 @@ TEST(FrameworkRun, PipelineRunsTriggersAndStops) {
   auto r =
       pelorus("run " + kConfigs + "/pipeline.yaml --set vars.out=" + d + "/sink.txt --no-record");
   ASSERT_EQ(r.code, 0) << r.out;
-  std::istringstream s(slurp(d + "/sink.txt"));
-  long count = 0;
-  double last = 0, tracks = 0;
-  s >> count >> last >> tracks;
+  const auto [count, last, tracks] = read_sink(d + "/sink.txt");
   // 10 s at 10 Hz with phase 0: steps at 0.0 .. 10.0 s inclusive of the first, exclusive past the
   // end.
   EXPECT_EQ(count, 101);
@@ -211,10 +221,7 @@ TEST(FrameworkRun, OverlayChangesOneValue) {
   auto r = pelorus("run " + kConfigs + "/pipeline-overlay.yaml --set vars.out=" + d +
                    "/sink.txt --duration 1");
   ASSERT_EQ(r.code, 0) << r.out;
-  std::istringstream s(slurp(d + "/sink.txt"));
-  long count = 0;
-  double last = 0;
-  s >> count >> last;
+  const auto [count, last, tracks] = read_sink(d + "/sink.txt");
   EXPECT_EQ(count, 11);
   EXPECT_DOUBLE_EQ(last, 11 + 1000);
 }
@@ -232,10 +239,7 @@ TEST(FrameworkRun, SeedVariableAndConditionalValues) {
     auto r =
         pelorus("run " + d + "/g.yaml --set vars.out=" + d + "/sink.txt --duration 1 " + extra);
     EXPECT_EQ(r.code, 0) << r.out;
-    std::istringstream s(slurp(d + "/sink.txt"));
-    long count = 0;
-    double last = 0;
-    s >> count >> last;
+    const auto [count, last, tracks] = read_sink(d + "/sink.txt");
     return last;
   };
   EXPECT_DOUBLE_EQ(last_of(""), 11 + 7);  // pipeline.yaml's clock.seed
@@ -257,9 +261,7 @@ TEST(FrameworkRun, SetOverridesParamAndRequestStop) {
                    "/sink.txt --set source.stop_after=5");
   ASSERT_EQ(r.code, 0) << r.out;
   EXPECT_NE(r.out.find("requested stop"), std::string::npos) << r.out;
-  std::istringstream s(slurp(d + "/sink.txt"));
-  long count = 0;
-  s >> count;
+  const long count = read_sink(d + "/sink.txt").count;
   EXPECT_EQ(count, 5);
 }
 
@@ -344,9 +346,7 @@ TEST(FrameworkFaults, ContinuePolicyKeepsRunning) {
                      d + "/s.txt}}\nconnections:\n  - {from: src.out, to: sink.in}\n");
   auto r = pelorus("run " + g + " --duration 4");
   EXPECT_EQ(r.code, 0) << r.out;
-  std::istringstream s(slurp(d + "/s.txt"));
-  long count = 0;
-  s >> count;
+  const long count = read_sink(d + "/s.txt").count;
   EXPECT_EQ(count, 5);
 }
 
@@ -489,10 +489,7 @@ TEST(FrameworkAbi, PluginBuiltWithClangAndLibcxxExchangesMessages) {
   auto r = sh("PELORUS_PLUGIN_PATH=" + kTestPlugins + ":" + std::string(PELORUS_BINARY_DIR) +
               "/test-plugins-libcxx " + bin() + " run " + g + " --duration 2");
   ASSERT_EQ(r.code, 0) << r.out;
-  std::istringstream s(slurp(d + "/s.txt"));
-  long count = 0;
-  double last = 0;
-  s >> count >> last;
+  const auto [count, last, tracks] = read_sink(d + "/s.txt");
   EXPECT_EQ(count, 3);
   EXPECT_DOUBLE_EQ(last, 3 + 5);
 }
@@ -519,9 +516,7 @@ TEST(FrameworkRun, SigintFlushesRecordingOnWallClock) {
   auto e = pelorus("export " + d + "/r.mcap --list");
   EXPECT_EQ(e.code, 0) << e.out;
   EXPECT_NE(e.out.find("/relay/out"), std::string::npos) << e.out;
-  std::istringstream s(slurp(d + "/s.txt"));
-  long count = 0;
-  s >> count;
+  const long count = read_sink(d + "/s.txt").count;
   // 10 Hz paced by the wall clock for ~1.5 s: clearly more than one and far fewer than 600 steps.
   EXPECT_GT(count, 3);
   EXPECT_LT(count, 100);
@@ -566,9 +561,7 @@ TEST(FrameworkRecord, ExcludedTopicsAreNotRecorded) {
   EXPECT_EQ(l.out.find("/source/tracks"), std::string::npos) << l.out;
   EXPECT_EQ(l.out.find("/relay/out"), std::string::npos) << l.out;
   // Excluded topics are still delivered: the sink saw the relay's messages.
-  std::istringstream s(slurp(d + "/s.txt"));
-  long count = 0;
-  s >> count;
+  const long count = read_sink(d + "/s.txt").count;
   EXPECT_EQ(count, 11);
 }
 
@@ -630,9 +623,7 @@ TEST(FrameworkDistributed, StopRequestInOneProcessEndsBoth) {
   ASSERT_EQ(rb, 0) << slurp(d + "/b.log");
   EXPECT_NE(slurp(d + "/b.log").find("process 'a' stopped"), std::string::npos)
       << slurp(d + "/b.log");
-  std::istringstream s(slurp(d + "/sink.txt"));
-  long count = 0;
-  s >> count;
+  const long count = read_sink(d + "/sink.txt").count;
   EXPECT_EQ(count, 24);  // the 25th message would reach b only at the next tick
 }
 
