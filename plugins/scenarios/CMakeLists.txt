@@ -3,7 +3,7 @@
 # generator.hpp) so that tests and other tools use it without the host; this
 # folder is the command line and the check against the own ship's vessel model.
 pel_add_library(pelorus_scenarios_core SOURCES src/command.cpp INCLUDE src
-  PUBLIC pelorus::scenario pelorus::marine)
+  PUBLIC pelorus::scenario pelorus::marine pelorus::sdk)
 
 pel_add_plugin(scenarios
   SOURCES src/plugin.cpp
