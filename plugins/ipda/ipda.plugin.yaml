@@ -111,6 +111,13 @@ plugins:
         max: 1
         unit: 1/m^2
         description: lambda, false plots per m^2 per scan (floor when the clutter map is on)
+      - name: clutter_window_area_m2
+        type: double
+        default: 0
+        min: 0
+        max: 1000000000
+        unit: m^2
+        description: "nonparametric clutter: count plots in the larger of the gate and a disc of this area around the prediction (0 = the gate alone)"
       - name: clutter_map
         type: bool
         default: false

@@ -261,3 +261,30 @@ TEST(ipda_cv, UnknownFreeParameterIsNamed) {
   EXPECT_FALSE(select_search_space("process_noise,warp_factor", TrackerParams{}, &dims, &err));
   EXPECT_NE(err.find("warp_factor"), std::string::npos);
 }
+
+TEST(ipda_cv, CoverageWeightScalesOnlyTheCoverageTerm) {
+  EvalResult a, b;
+  a.gospa_mean = 12.0;
+  a.coverage = 0.7;
+  a.false_tracks = 3;
+  a.track_breaks = 1;
+  b.gospa_mean = 16.0;
+  b.coverage = 0.9;
+  const std::vector<EvalResult> rs{a, b};
+  // mean GOSPA 14, 1 - mean coverage 0.2, 1.5 false and 0.5 breaks per scenario.
+  EXPECT_NEAR(tuning_objective(rs), 14.0 + 20.0 * 0.2 + 0.75 + 1.0, 1e-12);
+  EXPECT_NEAR(tuning_objective(rs, 50.0), 14.0 + 50.0 * 0.2 + 0.75 + 1.0, 1e-12);
+}
+
+TEST(ipda_cv, ClutterWindowIsSearchedOnlyWhenOn) {
+  TrackerParams p;
+  p.clutter_model = "nonparametric";
+  auto has_window = [](const std::vector<SearchDim>& dims) {
+    for (const SearchDim& d : dims)
+      if (d.name == "clutter_window_area_m2") return true;
+    return false;
+  };
+  EXPECT_FALSE(has_window(default_search_space(p)));
+  p.clutter_window_area_m2 = 1e4;
+  EXPECT_TRUE(has_window(default_search_space(p)));
+}

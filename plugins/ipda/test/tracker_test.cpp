@@ -480,3 +480,61 @@ TEST(ipda_tracker, NonParametricClutterRuns) {
         tr.process(scan_at(k, {plot_at(900.0, 3.0 * k), plot_at(-900.0, 50.0)})).confirmed.size();
   EXPECT_GE(confirmed, 1u);
 }
+
+namespace {
+
+// Scans until the single target (one plot per scan, straight line, no clutter) is confirmed.
+int scans_to_confirm(const TrackerParams& p) {
+  Tracker tr(p);
+  for (int k = 0; k < 40; ++k) {
+    if (!tr.process(scan_at(k, {plot_at(900.0, 3.0 * k)})).confirmed.empty()) return k + 1;
+  }
+  return 1000;
+}
+
+TrackerParams window_params(double area) {
+  TrackerParams p = base_params();
+  p.clutter_model = "nonparametric";
+  p.initial_existence = 0.02;
+  p.clutter_window_area_m2 = area;
+  return p;
+}
+
+// Existence of the target's track after scan `last`, where that scan also carries `extra`.
+double existence_after(const TrackerParams& p, int last, const std::vector<Plot>& extra) {
+  Tracker tr(p);
+  ScanResult r;
+  for (int k = 0; k <= last; ++k) {
+    std::vector<Plot> plots{plot_at(900.0, 3.0 * k)};
+    if (k == last) plots.insert(plots.end(), extra.begin(), extra.end());
+    r = tr.process(scan_at(k, plots));
+  }
+  const TrackEstimate* t = find_any(r, 1);
+  return t ? t->existence : -1.0;
+}
+
+}  // namespace
+
+TEST(ipda_tracker, ClutterWindowConfirmsAnIsolatedTargetSooner) {
+  // The gate's own m/V caps one plot's likelihood ratio near P_D gamma / 2; with a window much
+  // larger than the shrunk gate the same plot is strong evidence.
+  const int gate_only = scans_to_confirm(window_params(0.0));
+  const int window = scans_to_confirm(window_params(2e4));
+  EXPECT_LT(window, gate_only);
+  EXPECT_LE(window, 5);
+}
+
+TEST(ipda_tracker, ClutterWindowCountsPlotsOutsideTheGate) {
+  // Five plots 50-65 m from the target: outside its gate, inside a window of radius 80 m.
+  const int last = 3;
+  const double e = 3.0 * last;
+  const std::vector<Plot> burst{plot_at(950.0, e), plot_at(850.0, e), plot_at(900.0, e + 50.0),
+                                plot_at(900.0, e - 50.0), plot_at(940.0, e + 50.0)};
+  const TrackerParams off = window_params(0.0), on = window_params(2e4);
+  // Without the window the track does not see them ...
+  EXPECT_DOUBLE_EQ(existence_after(off, last, burst), existence_after(off, last, {}));
+  // ... with it they are clutter evidence: the target's plot counts for less.
+  const double quiet = existence_after(on, last, {}), busy = existence_after(on, last, burst);
+  ASSERT_GT(busy, 0.0);
+  EXPECT_LT(busy, quiet);
+}

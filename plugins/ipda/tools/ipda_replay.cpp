@@ -3,10 +3,12 @@
 // of `pelorus track-eval`, which goes through the host and the plugin.
 //
 //   ipda_replay DIR [--params FILE] [--set name=value ...] [--tracks-out FILE]
-//   ipda_replay DIR [--params FILE] [--set ...] --cv [--cv-free a,b] [--jipda]
+//   ipda_replay DIR [--params FILE] [--set ...] --cv [--cv-free a,b] [--cv-coverage-weight W]
+//               [--jipda]
 //   (leave-one-scenario-out, the same search and JSON as `pelorus track-eval DIR --cv [--tracker
 //   jipda]`)
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <memory>
 #include <string>
@@ -31,12 +33,20 @@ int main(int argc, char** argv) {
   std::vector<std::string> sets;
   bool cv = false, use_jipda = false;
   std::string cv_free;
+  SearchOptions cv_opt;
   for (int i = 2; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--cv") {
       cv = true;
     } else if (a == "--jipda") {
       use_jipda = true;
+    } else if (a == "--cv-coverage-weight" && i + 1 < argc) {
+      char* end = nullptr;
+      cv_opt.coverage_weight = std::strtod(argv[++i], &end);
+      if (*end != '\0' || !(cv_opt.coverage_weight >= 0.0 && cv_opt.coverage_weight <= 1e6)) {
+        std::fprintf(stderr, "--cv-coverage-weight: '%s' is not a number in [0, 1e6]\n", argv[i]);
+        return 2;
+      }
     } else if ((a == "--params" || a == "--set" || a == "--tracks-out" || a == "--cv-free") &&
                i + 1 < argc) {
       const std::string v = argv[++i];
@@ -95,9 +105,8 @@ int main(int argc, char** argv) {
       return 2;
     }
     const Candidate start{cfg.tracker, cfg.noise};
-    std::printf(
-        "%s\n",
-        autoferry_cv_json(scenarios, start, dims, SearchOptions{}, cfg.scoring, make).c_str());
+    std::printf("%s\n",
+                autoferry_cv_json(scenarios, start, dims, cv_opt, cfg.scoring, make).c_str());
     return 0;
   }
   std::ofstream tout;

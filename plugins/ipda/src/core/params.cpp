@@ -84,6 +84,11 @@ const std::vector<Entry>& entries() {
       {{"clutter_density", ParamType::kDouble, "1e-5", 1e-12, 1.0, "1/m^2",
         "lambda, false plots per m^2 per scan (floor when the clutter map is on)", nullptr},
        {&P::clutter_density}},
+      {{"clutter_window_area_m2", ParamType::kDouble, "0", 0.0, 1e9, "m^2",
+        "nonparametric clutter: count plots in the larger of the gate and a disc of this area "
+        "around the prediction (0 = the gate alone)",
+        nullptr},
+       {&P::clutter_window_area_m2}},
       {{"clutter_map", ParamType::kBool, "false", 0, 1, "",
         "learn a spatial clutter density from plots not explained by confirmed tracks", nullptr},
        {nullptr, &P::clutter_map}},

@@ -427,10 +427,16 @@ ScanResult Tracker::process(const Scan& scan) {
     pd_detected_ *= keep;
     pd_visible_ *= keep;
   }
+  // Clutter window (non-parametric model): plots within rho of the prediction count as clutter
+  // evidence even outside the gate.
+  const bool window =
+      params_.clutter_model == "nonparametric" && params_.clutter_window_area_m2 > 0.0;
+  const double rho2 = window ? params_.clutter_window_area_m2 / std::numbers::pi : 0.0;
   std::vector<std::vector<Gated>> gated_all(tracks_.size());
   for (size_t ti = 0; ti < tracks_.size(); ++ti) {
     Track& t = tracks_[ti];
     std::vector<Gated>& gated = gated_all[ti];
+    size_t in_window = 0;  // plots in the window but not in the gate
     const Vec2 zhat = H_ * t.x;
     const Mat2 HPH = H_ * t.P * H_.transpose();
     if (!valid.empty()) {
@@ -438,8 +444,9 @@ ScanResult Tracker::process(const Scan& scan) {
       const Plot& ref = plots[valid.front()];
       const Mat2 Sbox = HPH + polar_cov(zhat, ref, max_sr, max_sb);
       const double gbox = t.confirmed ? std::max(gamma_, gamma_excl_) : gamma_;
-      const double hn = 1.1 * std::sqrt(gbox * Sbox(0, 0)) + 1.0;
-      const double he = 1.1 * std::sqrt(gbox * Sbox(1, 1)) + 1.0;
+      const double rho = std::sqrt(rho2) + 1.0;
+      const double hn = std::max(1.1 * std::sqrt(gbox * Sbox(0, 0)) + 1.0, rho);
+      const double he = std::max(1.1 * std::sqrt(gbox * Sbox(1, 1)) + 1.0, rho);
       grid.query(zhat(0) - hn, zhat(0) + hn, zhat(1) - he, zhat(1) + he, [&](uint32_t i) {
         const Plot& p = plots[i];
         const Mat2 S = HPH + measurement_cov(zhat, p);
@@ -447,7 +454,10 @@ ScanResult Tracker::process(const Scan& scan) {
         const Mat2 S_inv = S.inverse();
         const double d2 = nu.dot(S_inv * nu);
         if (t.confirmed && d2 <= gamma_excl_) in_gate[i] = 1;  // no birth here
-        if (!(d2 <= gamma_)) return;
+        if (!(d2 <= gamma_)) {
+          if (window && nu.squaredNorm() <= rho2) ++in_window;
+          return;
+        }
         const double l =
             std::exp(-0.5 * d2) / (2.0 * std::numbers::pi * std::sqrt(S.determinant()));
         if (!imm_) {
@@ -475,8 +485,14 @@ ScanResult Tracker::process(const Scan& scan) {
     // non-parametric m_k / V_k estimate (the same for all plots of the gate).
     if (params_.clutter_model == "nonparametric" && !gated.empty()) {
       const Mat2 S0 = HPH + measurement_cov(zhat, plots[gated.front().plot]);
-      const double V = std::numbers::pi * gamma_ * std::sqrt(S0.determinant());
-      const double m = static_cast<double>(gated.size());
+      double V = std::numbers::pi * gamma_ * std::sqrt(S0.determinant());
+      double m = static_cast<double>(gated.size());
+      if (window && V < params_.clutter_window_area_m2) {
+        // The window is the larger region: its plots over its area (the gate's plots outside
+        // the disc are counted too; they are few, the gate being the smaller region).
+        m += static_cast<double>(in_window);
+        V = params_.clutter_window_area_m2;
+      }
       const double lam = std::max((m - pd * pg * t.p_visible) / V, 1e-12);
       for (Gated& g : gated) {
         g.ratio /= lam;

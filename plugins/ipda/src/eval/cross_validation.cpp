@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <numbers>
 #include <random>
@@ -33,6 +34,8 @@ const std::vector<SearchDim>& known_dims() {
       {"reinit_existence", 0.01, 0.9, true},
       {"imm_process_noise_high", 0.1, 10.0, true},
       {"imm_switch_probability", 0.005, 0.5, true},
+      // Radius 18-310 m: from about one early gate to the whole near harbour.
+      {"clutter_window_area_m2", 1e3, 3e5, true},
   };
   return k;
 }
@@ -69,7 +72,7 @@ void append_result(std::string& o, const char* key, const EvalResult& r) {
 }
 
 // Summary over scenarios, with the same aggregation as track-eval.
-std::string summary_json(const std::vector<EvalResult>& rs) {
+std::string summary_json(const std::vector<EvalResult>& rs, double coverage_weight) {
   double g = 0, g2 = 0, cov = 0, f = 0, b = 0, conf = 0;
   for (const EvalResult& r : rs) {
     g += r.gospa_mean;
@@ -93,7 +96,7 @@ std::string summary_json(const std::vector<EvalResult>& rs) {
   put("false_tracks", f);
   put("track_breaks", b);
   put("confirmed_tracks", conf);
-  put("objective", tuning_objective(rs), false);
+  put("objective", tuning_objective(rs, coverage_weight), false);
   return o + "}";
 }
 
@@ -121,6 +124,9 @@ std::vector<SearchDim> default_search_space(const TrackerParams& p) {
     if (n.rfind("visibility_", 0) == 0 && !p.visibility_model) continue;
     if (n == "reinit_existence" && !(p.reinit_window_s > 0.0)) continue;
     if (n.rfind("imm_", 0) == 0 && p.motion_model != "imm") continue;
+    if (n == "clutter_window_area_m2" &&
+        !(p.clutter_model == "nonparametric" && p.clutter_window_area_m2 > 0.0))
+      continue;
     // Fixed by default (0.05 per markov_interval_s): searched too, it lost leave-one-out
     // (plugins/ipda/README.md); --cv-free can still name it.
     if (n == "imm_switch_probability") continue;
@@ -179,7 +185,7 @@ double get_dimension(const Candidate& c, const std::string& name) {
   return t.empty() ? std::nan("") : std::strtod(t.c_str(), nullptr);
 }
 
-double tuning_objective(const std::vector<EvalResult>& rs) {
+double tuning_objective(const std::vector<EvalResult>& rs, double coverage_weight) {
   if (rs.empty()) return kInf;
   double g = 0, cov = 0, f = 0, b = 0;
   for (const EvalResult& r : rs) {
@@ -189,7 +195,7 @@ double tuning_objective(const std::vector<EvalResult>& rs) {
     b += static_cast<double>(r.track_breaks);
   }
   const double n = static_cast<double>(rs.size());
-  return g / n + 20.0 * (1.0 - cov / n) + 0.5 * f / n + 2.0 * b / n;
+  return g / n + coverage_weight * (1.0 - cov / n) + 0.5 * f / n + 2.0 * b / n;
 }
 
 SearchResult search_parameters(const Candidate& start, const std::vector<SearchDim>& dims,
@@ -273,7 +279,7 @@ std::vector<CvFold> leave_one_out(size_t scenarios, const Candidate& start,
       std::vector<EvalResult> rs;
       rs.reserve(tuning.size());
       for (size_t s : tuning) rs.push_back(eval(c, s));
-      return tuning_objective(rs);
+      return tuning_objective(rs, opt.coverage_weight);
     });
     f.held_out_result = eval(f.search.best, f.held_out);
   }
@@ -312,7 +318,7 @@ std::string autoferry_cv_json(const std::vector<AutoferryScenario>& scenarios,
   const SearchResult full = search_parameters(start, dims, opt, [&](const Candidate& c) {
     std::vector<EvalResult> rs;
     for (size_t s : all) rs.push_back(eval(c, s));
-    return tuning_objective(rs);
+    return tuning_objective(rs, opt.coverage_weight);
   });
   std::vector<EvalResult> held, in_sample, start_rs, given_rs;
   for (const CvFold& f : folds) held.push_back(f.held_out_result);
@@ -330,14 +336,16 @@ std::string autoferry_cv_json(const std::vector<AutoferryScenario>& scenarios,
   o += "], \"random_samples\": " + std::to_string(opt.random_samples) +
        ", \"local_evaluations\": " + std::to_string(opt.local_evaluations) +
        ", \"seed\": " + std::to_string(opt.seed) + ", \"objective\": ";
-  json::append_string(o,
-                      "mean gospa_mean + 20 (1 - mean coverage) + 0.5 false_tracks/scenario + "
-                      "2 track_breaks/scenario");
-  o += "}, \"held_out\": " + summary_json(held);
-  o += ", \"in_sample\": " + summary_json(in_sample);
+  char cw[32];
+  std::snprintf(cw, sizeof cw, "%g", opt.coverage_weight);
+  json::append_string(o, "mean gospa_mean + " + std::string(cw) +
+                             " (1 - mean coverage) + 0.5 false_tracks/scenario + "
+                             "2 track_breaks/scenario");
+  o += "}, \"held_out\": " + summary_json(held, opt.coverage_weight);
+  o += ", \"in_sample\": " + summary_json(in_sample, opt.coverage_weight);
   o += ", \"in_sample_params\": " + params_json(full.best, dims);
-  o += ", \"start\": " + summary_json(start_rs);
-  o += ", \"config\": " + summary_json(given_rs);
+  o += ", \"start\": " + summary_json(start_rs, opt.coverage_weight);
+  o += ", \"config\": " + summary_json(given_rs, opt.coverage_weight);
   o += ", \"folds\": [";
   for (size_t i = 0; i < folds.size(); ++i) {
     const CvFold& f = folds[i];

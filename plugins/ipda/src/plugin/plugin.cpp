@@ -284,7 +284,8 @@ constexpr const char* kUsage =
     "       on the one left out, every scenario once (ipda or jipda, direct replay)\n"
     "  --cv-free a,b,...: the search's free parameters (default: the documented space)\n"
     "  --cv-samples N, --cv-local N, --cv-seed N: random samples, coordinate-search\n"
-    "       evaluations (default 300 each) and seed (default 1) of the search\n";
+    "       evaluations (default 300 each) and seed (default 1) of the search\n"
+    "  --cv-coverage-weight W: weight of (1 - coverage) in the search objective (default 20)\n";
 
 std::string yaml_quote(const std::string& s) {
   std::string q = "\"";
@@ -343,6 +344,15 @@ int track_eval(const ToolHost& host, const std::vector<std::string>& args) {
       cv = true;
     } else if (a == "--cv-free" && value(&v)) {
       cv_free = v;
+    } else if (a == "--cv-coverage-weight" && value(&v)) {
+      char* end = nullptr;
+      cv_opt.coverage_weight = std::strtod(v.c_str(), &end);
+      if (v.empty() || *end != '\0' ||
+          !(cv_opt.coverage_weight >= 0.0 && cv_opt.coverage_weight <= 1e6)) {
+        std::fprintf(stderr, "track-eval: --cv-coverage-weight: '%s' is not a number in [0, 1e6]\n",
+                     v.c_str());
+        return 2;
+      }
     } else if ((a == "--cv-samples" || a == "--cv-local" || a == "--cv-seed") && value(&v)) {
       char* end = nullptr;
       const long long n = std::strtoll(v.c_str(), &end, 10);

@@ -42,6 +42,12 @@ struct TrackerParams {
   double init_exclusion_probability = 0.0;
   std::string clutter_model = "parametric";  // "parametric" | "nonparametric"
   double clutter_density = 1e-5;             // 1/m^2
+  // Non-parametric model only: > 0 counts the plots in the larger of the gate and a disc of this
+  // area around the prediction, over that area. The gate's own m_k / V_k caps a single plot's
+  // likelihood ratio near P_D gamma / 2 however tight the gate; a fixed window lets a track whose
+  // gate has shrunk (velocity known) gain existence faster, while a burst of plots in the window
+  // still reads as dense clutter. 0 = the gate alone (Musicki).
+  double clutter_window_area_m2 = 0.0;
   bool clutter_map = false;
   double clutter_map_cell_m = 10.0;
   double clutter_map_time_constant_s = 60.0;
