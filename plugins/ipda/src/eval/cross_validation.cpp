@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <numbers>
 #include <random>
@@ -31,6 +32,8 @@ const std::vector<SearchDim>& known_dims() {
       {"reinit_existence", 0.01, 0.9, true},
       {"imm_process_noise_high", 0.1, 10.0, true},
       {"imm_switch_probability", 0.005, 0.5, true},
+      // Radius 18-310 m: from about one early gate to the whole near harbour.
+      {"clutter_window_area_m2", 1e3, 3e5, true},
   };
   return k;
 }
@@ -62,7 +65,7 @@ double from_unit(const SearchDim& d, double u) {
 }
 
 // Summary over scenarios, with the same aggregation as track-eval.
-nlohmann::ordered_json summary_value(const std::vector<EvalResult>& rs) {
+nlohmann::ordered_json summary_value(const std::vector<EvalResult>& rs, double coverage_weight) {
   double g = 0, g2 = 0, cov = 0, f = 0, b = 0, conf = 0;
   for (const EvalResult& r : rs) {
     g += r.gospa_mean;
@@ -79,7 +82,7 @@ nlohmann::ordered_json summary_value(const std::vector<EvalResult>& rs) {
           {"false_tracks", f},
           {"track_breaks", b},
           {"confirmed_tracks", conf},
-          {"objective", tuning_objective(rs)}};
+          {"objective", tuning_objective(rs, coverage_weight)}};
 }
 
 nlohmann::ordered_json params_value(const Candidate& c, const std::vector<SearchDim>& dims) {
@@ -101,6 +104,9 @@ std::vector<SearchDim> default_search_space(const TrackerParams& p) {
     if (n.rfind("visibility_", 0) == 0 && !p.visibility_model) continue;
     if (n == "reinit_existence" && !(p.reinit_window_s > 0.0)) continue;
     if (n.rfind("imm_", 0) == 0 && p.motion_model != "imm") continue;
+    if (n == "clutter_window_area_m2" &&
+        !(p.clutter_model == "nonparametric" && p.clutter_window_area_m2 > 0.0))
+      continue;
     // Fixed by default (0.05 per markov_interval_s): searched too, it lost leave-one-out
     // (plugins/ipda/README.md); --cv-free can still name it.
     if (n == "imm_switch_probability") continue;
@@ -159,7 +165,7 @@ double get_dimension(const Candidate& c, const std::string& name) {
   return t.empty() ? std::nan("") : std::strtod(t.c_str(), nullptr);
 }
 
-double tuning_objective(const std::vector<EvalResult>& rs) {
+double tuning_objective(const std::vector<EvalResult>& rs, double coverage_weight) {
   if (rs.empty()) return kInf;
   double g = 0, cov = 0, f = 0, b = 0;
   for (const EvalResult& r : rs) {
@@ -169,7 +175,7 @@ double tuning_objective(const std::vector<EvalResult>& rs) {
     b += static_cast<double>(r.track_breaks);
   }
   const double n = static_cast<double>(rs.size());
-  return g / n + 20.0 * (1.0 - cov / n) + 0.5 * f / n + 2.0 * b / n;
+  return g / n + coverage_weight * (1.0 - cov / n) + 0.5 * f / n + 2.0 * b / n;
 }
 
 SearchResult search_parameters(const Candidate& start, const std::vector<SearchDim>& dims,
@@ -253,7 +259,7 @@ std::vector<CvFold> leave_one_out(size_t scenarios, const Candidate& start,
       std::vector<EvalResult> rs;
       rs.reserve(tuning.size());
       for (size_t s : tuning) rs.push_back(eval(c, s));
-      return tuning_objective(rs);
+      return tuning_objective(rs, opt.coverage_weight);
     });
     f.held_out_result = eval(f.search.best, f.held_out);
   }
@@ -292,7 +298,7 @@ std::string autoferry_cv_json(const std::vector<AutoferryScenario>& scenarios,
   const SearchResult full = search_parameters(start, dims, opt, [&](const Candidate& c) {
     std::vector<EvalResult> rs;
     for (size_t s : all) rs.push_back(eval(c, s));
-    return tuning_objective(rs);
+    return tuning_objective(rs, opt.coverage_weight);
   });
   std::vector<EvalResult> held, in_sample, start_rs, given_rs;
   for (const CvFold& f : folds) held.push_back(f.held_out_result);
@@ -304,20 +310,23 @@ std::string autoferry_cv_json(const std::vector<AutoferryScenario>& scenarios,
 
   nlohmann::ordered_json free = nlohmann::ordered_json::array();
   for (const SearchDim& d : dims) free.push_back(d.name);
+  char cw_text[32];
+  std::snprintf(cw_text, sizeof cw_text, "%g", opt.coverage_weight);
+  const std::string cw = cw_text;
   nlohmann::ordered_json o;
   o["cv"] = "leave-one-scenario-out";
   o["search"] = {{"free", free},
                  {"random_samples", opt.random_samples},
                  {"local_evaluations", opt.local_evaluations},
                  {"seed", opt.seed},
-                 {"objective",
-                  "mean gospa_mean + 20 (1 - mean coverage) + 0.5 false_tracks/scenario + "
-                  "2 track_breaks/scenario"}};
-  o["held_out"] = summary_value(held);
-  o["in_sample"] = summary_value(in_sample);
+                 {"objective", "mean gospa_mean + " + cw +
+                                   " (1 - mean coverage) + 0.5 false_tracks/scenario + "
+                                   "2 track_breaks/scenario"}};
+  o["held_out"] = summary_value(held, opt.coverage_weight);
+  o["in_sample"] = summary_value(in_sample, opt.coverage_weight);
   o["in_sample_params"] = params_value(full.best, dims);
-  o["start"] = summary_value(start_rs);
-  o["config"] = summary_value(given_rs);
+  o["start"] = summary_value(start_rs, opt.coverage_weight);
+  o["config"] = summary_value(given_rs, opt.coverage_weight);
   o["folds"] = nlohmann::ordered_json::array();
   for (const CvFold& f : folds) {
     nlohmann::ordered_json tuned_on = nlohmann::ordered_json::array();
