@@ -14,6 +14,7 @@
 #include <pelorus/marine/vessel_model.hpp>
 #include <pelorus/marine/vessel_params.hpp>
 #include <sstream>
+#include <string>
 #include <tuple>
 
 #include "pelorus/scenario/geometry.hpp"
@@ -236,13 +237,17 @@ TEST(Generator, RejectsBadParameters) {
   EXPECT_THROW(generate_encounters(p), std::invalid_argument);
 }
 
-// scenarios/generated/{dev,test} are exactly what the documented commands
+// scenarios/generated/{dev,test,dev2} are exactly what the documented commands
 // (scenarios/generated/README.md) produce.
 TEST(Generator, CommittedSuitesAreTheDocumentedCommandsOutput) {
-  for (auto [suite, count, seed] : {std::tuple{"dev", 120, 1001}, std::tuple{"test", 300, 2002}}) {
+  for (auto [suite, count, seed] : {std::tuple{"dev", 120, 1001}, std::tuple{"test", 300, 2002},
+                                    std::tuple{"dev2", 300, 3003}}) {
     SCOPED_TRACE(suite);
     const fs::path dir = fs::path(PELORUS_SOURCE_DIR) / "scenarios" / "generated" / suite;
-    const auto gen = generate_encounters(params(count, uint64_t(seed)));
+    GeneratorParams gp = params(count, uint64_t(seed));
+    if (std::string(suite) == "dev2")  // give-way tuning suite: --types HO,CR_GW
+      gp.types = {EncounterType::kHeadOn, EncounterType::kCrossingGiveWay};
+    const auto gen = generate_encounters(gp);
     size_t files = 0;
     for (const auto& e : fs::directory_iterator(dir)) files += e.path().extension() == ".yaml";
     EXPECT_EQ(files, size_t(count));

@@ -84,9 +84,9 @@ TEST(scenario_Files, EveryShippedScenarioLoads) {
     EXPECT_TRUE(s.warnings.empty());
     ++n;
   }
-  // Imazu 1-21, basic encounters, paper Fig. 3-5, Trondheim, generated dev and test suites,
-  // the SB-MPC decision-rule encounters (scenarios/decisions).
-  EXPECT_EQ(n, 21u + 6u + 3u + 12u + 120u + 300u + 2u);
+  // Imazu 1-21, basic encounters, paper Fig. 3-5, Trondheim, generated dev, test and dev2
+  // suites, the SB-MPC decision-rule encounters (scenarios/decisions).
+  EXPECT_EQ(n, 21u + 6u + 3u + 12u + 120u + 300u + 300u + 2u);
 }
 
 TEST(scenario_Files, ImazuConversionsMatchTheOriginals) {

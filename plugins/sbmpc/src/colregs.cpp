@@ -89,6 +89,15 @@ Situation classify(const Params& p, const OwnKinematics& own, const Relative& re
   return crossing;
 }
 
+bool overtaking_in_doubt_starboard(const Params& p, const OwnKinematics& own,
+                                   const Relative& rel) {
+  if (classify(p, own, rel) != Situation::kOvertaking) return false;
+  const double r = std::hypot(rel.r_n, rel.r_e);
+  const double side = own.dir_n * rel.r_e - own.dir_e * rel.r_n;
+  const double o_along = -(rel.v_n * rel.r_n + rel.v_e * rel.r_e) / rel.speed;
+  return side > 0 && !(o_along < std::cos(p.abaft_beam_rad) * r);
+}
+
 bool fine_angle_risk(const Params& p, const OwnKinematics& own, const Relative& rel) {
   const double wn = rel.v_n - own.dir_n * own.speed, we = rel.v_e - own.dir_e * own.speed;
   const double w2 = wn * wn + we * we;

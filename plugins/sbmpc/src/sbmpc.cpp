@@ -212,6 +212,7 @@ int Sbmpc::find_behaviour(double chi, double u) const {
 
 void Sbmpc::reset() {
   latched_.clear();
+  doubt_sb_.clear();
   so_ended_.clear();
   inside_.clear();
   committed_ = false;
@@ -608,6 +609,7 @@ const Decision& Sbmpc::decide(const DecisionInput& in) {
       superseded_.insert(pred);
       if (auto it = latched_.find(pred); it != latched_.end() && !latched_.count(o.id))
         latched_[o.id] = it->second;
+      if (doubt_sb_.count(pred)) doubt_sb_.insert(o.id);
       if (so_ended_.count(pred)) so_ended_.insert(o.id);
       if (commit_ids_.count(pred)) commit_ids_.insert(o.id);
       if (commit_watch_.count(pred)) commit_watch_.insert(o.id);
@@ -628,6 +630,31 @@ const Decision& Sbmpc::decide(const DecisionInput& in) {
   const OwnKinematics own0{std::cos(dir0), std::sin(dir0), gv.speed};
   pre_.clear();
   young_.clear();
+  // Passed on the path (passed_on_path): a vessel the range to which opens only because we
+  // are turned away from it is not passed -- back on the path the range closes again. Own
+  // ship on behaviour (0, 1) (predicted once, here or below), obstacle straight on: not
+  // passed if that brings it closer than now and inside d_close later than one sample.
+  nominal_done_ = false;
+  auto closes_on_path = [&](double n0, double e0, double vn, double ve) {
+    if (nominal_ < 0) return false;
+    if (!nominal_done_) {
+      predict(size_t(nominal_), in);
+      nominal_done_ = true;
+    }
+    const size_t base = size_t(nominal_) * n_;
+    double r0n = n0 - on_[base], r0e = e0 - oe_[base];
+    for (size_t j = 1; j < n_; ++j) {
+      const double t = double(j) * p_.sample_time_s;
+      const double r1n = n0 + vn * t - on_[base + j], r1e = e0 + ve * t - oe_[base + j];
+      const IntervalCpa c = interval_cpa(r0n, r0e, r1n, r1e);
+      if ((double(j - 1) + c.s) * p_.sample_time_s > p_.sample_time_s && c.d < p_.d_close_m &&
+          c.d < std::hypot(n0 - on_[base], e0 - oe_[base]))
+        return true;
+      r0n = r1n;
+      r0e = r1e;
+    }
+    return false;
+  };
   for (const auto& o : obs) {
     if (!(o.age_s >= p_.min_age_s)) {
       young_.push_back(o);
@@ -644,14 +671,22 @@ const Decision& Sbmpc::decide(const DecisionInput& in) {
                  ve = o.speed_mps * std::sin(o.course_rad);
     const Relative rel0{o.north_m - s.north, o.east_m - s.east, vn, ve, o.speed_mps};
     pr.passed0 = passed(p_, own0, rel0);
+    if (pr.passed0 && p_.passed_on_path && active_ && closes_on_path(o.north_m, o.east_m, vn, ve))
+      pr.passed0 = false;
     if (pr.passed0) {
       pr.s0 = Situation::kNone;
       latched_.erase(o.id);
+      doubt_sb_.erase(o.id);
     } else if (auto it = latched_.find(o.id); it != latched_.end()) {
       pr.s0 = it->second;
+      pr.doubt_sb0 = doubt_sb_.count(o.id) > 0;
     } else {
       pr.s0 = classify(p_, own0, rel0);
-      if (pr.s0 != Situation::kNone && active_) latched_[o.id] = pr.s0;
+      pr.doubt_sb0 = pr.s0 == Situation::kOvertaking && overtaking_in_doubt_starboard(p_, own0, rel0);
+      if (pr.s0 != Situation::kNone && active_) {
+        latched_[o.id] = pr.s0;
+        if (pr.doubt_sb0) doubt_sb_.insert(o.id);
+      }
     }
     pr.sb0 = encounter_flags(p_, own0, rel0).starboard;
     const double range0 = std::hypot(rel0.r_n, rel0.r_e);
@@ -708,6 +743,8 @@ const Decision& Sbmpc::decide(const DecisionInput& in) {
     for (const auto& pr : pre_) present |= pr.id == it->first;
     it = present ? std::next(it) : latched_.erase(it);
   }
+  for (auto it = doubt_sb_.begin(); it != doubt_sb_.end();)
+    it = latched_.count(*it) ? std::next(it) : doubt_sb_.erase(it);
 
   for (auto it = so_ended_.begin(); it != so_ended_.end();) {
     bool present = false;
@@ -718,6 +755,7 @@ const Decision& Sbmpc::decide(const DecisionInput& in) {
   if (!active_) {
     so_ended_.clear();
     latched_.clear();
+    doubt_sb_.clear();
     committed_ = false;
     commit_k_ = -1;
     side_ = 0;
@@ -800,8 +838,7 @@ const Decision& Sbmpc::decide(const DecisionInput& in) {
 
   // Every obstacle's closest approach when both keep their present motion: obstacle on
   // its nominal branch, own ship on behaviour (0, 1), predicted first.
-  nominal_done_ = false;
-  if (nominal_ >= 0) {
+  if (nominal_ >= 0 && !nominal_done_) {
     predict(size_t(nominal_), in);
     nominal_done_ = true;
   }
@@ -992,6 +1029,11 @@ size_t Sbmpc::choose(const OwnKinematics& own0) {
     if (pr.s0 == Situation::kHeadOn || pr.s0 == Situation::kCrossingFromStarboard)
       give_way = starboard_rule = true;
     if (pr.s0 == Situation::kOvertaking) give_way = true;
+    // Our Rule 13(c) doubt band toward a vessel on the starboard side: to her it is a
+    // crossing she stands on, so the side of our give-way action is that of Rule 15
+    // (pass astern, alter to starboard), not the free side of an overtaking.
+    if (pr.s0 == Situation::kOvertaking && pr.doubt_sb0 && p_.doubt_overtaking_starboard)
+      starboard_rule = true;
   }
   // A vessel with no role (a fine-angle one whose straight-line CPA is outside d_safe, so
   // the classifier gives it none) can still make keeping course costly through its
@@ -1101,7 +1143,9 @@ size_t Sbmpc::choose(const OwnKinematics& own0) {
     bool all_passed = true;
     for (uint64_t id : commit_watch_)
       for (const auto& pr : pre_)
-        if (pr.id == id && !(pr.range_rate0 > 0 && pr.range0 > p_.d_safe_m)) all_passed = false;
+        if (pr.id == id && !(pr.range_rate0 > 0 && pr.range0 > p_.d_safe_m &&
+                             (pr.passed0 || !p_.passed_on_path)))
+          all_passed = false;
     if (all_passed) {
       release = true;
       passed_release = true;

@@ -689,6 +689,77 @@ TEST(sbmpc_giveway, FasterVesselFromAbaftBeamGetsStarboardTurnWithSpeedReduction
   }
 }
 
+// A slow vessel fine on the starboard bow (relative bearing 17 deg, 1818 m), on a course
+// 58 deg to port of ours, crossing ahead: we are faster and 105 deg from her bow, between
+// her beam and the abaft-beam line, so Rule 13(c) makes us overtaking, while she sees a
+// crossing from her port side and stands on. With doubt_overtaking_starboard the
+// give-way action is a starboard alteration (pass astern, Rule 15); without it the
+// overtaking transitional cost on starboard offsets makes argmin H turn to port
+// (generated dev2 suite, cr_gw_021: -60 deg at 1818 m).
+TEST(sbmpc_giveway, DoubtBandOvertakingFromStarboardGivesWayToStarboardNED) {
+  const double n0 = 1818 * std::cos(17 * kDeg), e0 = 1818 * std::sin(17 * kDeg);
+  for (bool rule : {true, false}) {
+    Params p;
+    p.doubt_overtaking_starboard = rule;
+    Sbmpc mpc(p, vessel());
+    DecisionInput in = own_north(7.55);
+    const marine::LosGuidance path({{0, 0, 7.55}, {9000, 0, 7.55}}, marine::LosParams{});
+    in.los = &path;
+    in.obstacles = {obst(1, n0, e0, 2.36, 302)};
+    const Decision& d = mpc.decide(in);
+    ASSERT_TRUE(d.active);
+    std::printf("rule %d: chi %.0f u %.2f mode %s\n", rule, d.course_offset_rad / kDeg,
+                d.speed_factor, to_string(d.mode));
+    EXPECT_EQ(diag(d, 1).situation, Situation::kOvertaking);
+    if (rule) {
+      EXPECT_GE(d.course_offset_rad, p.min_apparent_offset_rad - 1e-9);
+      EXPECT_EQ(d.speed_factor, 1.0);
+    } else {
+      EXPECT_LT(d.course_offset_rad, 0.0);
+    }
+  }
+}
+
+// The band itself: the same vessel classified from 105 deg off her bow is in doubt; from
+// 130 deg (clearly abaft her beam) or on our port side it is not.
+TEST(sbmpc_giveway, OvertakingInDoubtStarboardBandNED) {
+  Params p;
+  const OwnKinematics own{1, 0, 7.55};
+  auto rel = [](double brg_deg, double course_deg) {
+    const double r = 1500, v = 2.36;
+    return Relative{r * std::cos(brg_deg * kDeg), r * std::sin(brg_deg * kDeg),
+                    v * std::cos(course_deg * kDeg), v * std::sin(course_deg * kDeg), v};
+  };
+  EXPECT_TRUE(overtaking_in_doubt_starboard(p, own, rel(17, 302)));
+  EXPECT_EQ(classify(p, own, rel(17, 302)), Situation::kOvertaking);
+  // Own ship 130 deg from her bow (course 327 deg): plainly overtaking by Rule 13(b).
+  EXPECT_EQ(classify(p, own, rel(17, 327)), Situation::kOvertaking);
+  EXPECT_FALSE(overtaking_in_doubt_starboard(p, own, rel(17, 327)));
+  // Mirror image on our port side: in the band, but not from starboard.
+  EXPECT_FALSE(overtaking_in_doubt_starboard(p, own, rel(-17, 58)));
+}
+
+// A vessel crossing from port, 671 m to the north-west, moving east at 1 m/s. First
+// decision heading north (the path): the role is latched. Second decision heading east
+// (turned away from it): the range opens, but back on the path (north) it closes to
+// ~176 m. With passed_on_path it is not passed and keeps its role; without, the opening
+// range ends the role (and would release a commitment made for it).
+TEST(sbmpc_stability, TurnedAwayIsNotPassedWhileThePathClosesAgainNED) {
+  for (bool rule : {true, false}) {
+    Params p;
+    p.passed_on_path = rule;
+    Sbmpc mpc(p, vessel());
+    DecisionInput in = own_north();
+    in.obstacles = {obst(1, 600, -300, 1, 90)};
+    ASSERT_TRUE(mpc.decide(in).active);
+    EXPECT_EQ(diag(mpc.decide(in), 1).situation, Situation::kCrossingFromPort);
+    in.own.heading = 90 * kDeg;  // turned away; the path (hold course) is still north
+    const Decision& d = mpc.decide(in);
+    ASSERT_TRUE(d.active);
+    EXPECT_EQ(diag(d, 1).situation, rule ? Situation::kCrossingFromPort : Situation::kNone);
+  }
+}
+
 // ---- track continuity: a re-initiated track is the same vessel ----------------------------
 // Head-on vessel 1500 m ahead: the own ship commits to a starboard manoeuvre. Next decision
 // the track is lost (l_i 0.5) and a new id starts 30 m from it: with the successor gate the

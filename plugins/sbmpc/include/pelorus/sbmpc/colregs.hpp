@@ -90,6 +90,12 @@ bool passed(const Params& p, const OwnKinematics& own, const Relative& rel);
 /// Params::overtaken_doubt_band), else crossing. See README "Situation at t0".
 Situation classify(const Params& p, const OwnKinematics& own, const Relative& rel);
 
+/// Rule 13(c) doubt band of ours toward a vessel on our starboard side: classify() gives
+/// overtaking, but the own ship is not more than 22.5 deg abaft the obstacle's beam
+/// (bearing of the own ship from her bow <= abaft_beam), so she reads it as a crossing
+/// (Rule 13(b)) and we are on her port side.
+bool overtaking_in_doubt_starboard(const Params& p, const OwnKinematics& own, const Relative& rel);
+
 /// Risk of collision for a fine-angle vessel: straight-line CPA (both ships at their
 /// present velocities) is in the future and closer than d_safe, the radius inside which
 /// the collision cost acts (L_i/2 is not added: the classifier does not know L_i).

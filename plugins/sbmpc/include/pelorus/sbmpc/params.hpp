@@ -108,6 +108,20 @@ struct Params {
   /// defines overtaking; true restores the earlier reading that makes it overtaking us
   /// (we stand on). Our own doubt band (we are faster, abaft its beam) is always overtaking.
   bool overtaken_doubt_band = false;
+  /// Our own doubt band toward a vessel on our starboard side (we are faster, between her
+  /// beam and 22.5 deg abaft it, courses within phi_cr): Rule 13(c) makes us the
+  /// overtaking vessel, but she sees us forward of her abaft-beam line on her port side, a
+  /// crossing in which she stands on (Rules 15, 17). With this true the give-way side
+  /// rules (course_change_first, action_required) treat her as a crossing-from-starboard
+  /// vessel: a readily apparent alteration to starboard, passing astern (Rules 8(b), 15),
+  /// instead of the port turn the overtaking transitional cost led argmin H to.
+  bool doubt_overtaking_starboard = true;
+  /// "Passed" (range opening and beyond d_safe), which ends a vessel's latched role and
+  /// releases a commitment made for it, also needs the range to keep opening on the path:
+  /// own ship on (0, 1), the vessel straight on, closest approach now. A vessel we have
+  /// only turned away from is not passed (else its role was dropped, the manoeuvre
+  /// released, the return closed the range, and a new role and manoeuvre followed).
+  bool passed_on_path = true;
 
   // --- decision layer on top of argmin H (Pelorus extension, see README) ----------------
   /// Rules 8/14/15/16: with a give-way role present (head-on, crossing from starboard,

@@ -162,6 +162,7 @@ class Sbmpc {
     double t_act0;               // time used for the action points (tin or tcpa)
     Situation s0;
     bool sb0, stand_on, so_candidate, passed0, cull_ok[9];
+    bool doubt_sb0;  // overtaking role from our Rule 13(c) doubt band, vessel on starboard
     int nb;
     double vn[9], ve[9], sp[9];
     // Largest change of the own-to-obstacle range over one T_s: (|v_i| + max own speed) T_s.
@@ -218,6 +219,7 @@ class Sbmpc {
   // encounter is passed (COLREGs roles do not change during an encounter, Rule 13(d);
   // re-classifying against the own ship's manoeuvred course flips them).
   std::map<uint64_t, Situation> latched_;
+  std::set<uint64_t> doubt_sb_;  // latched roles that came from overtaking_in_doubt_starboard
   std::set<uint64_t> so_ended_;  // obstacles whose give-way failed: no stand-on again
   bool nominal_done_ = false;
   // Obstacles that have been inside d_init (gate_obstacles_at_d_init).
