@@ -89,8 +89,7 @@ Situation classify(const Params& p, const OwnKinematics& own, const Relative& re
   return crossing;
 }
 
-bool overtaking_in_doubt_starboard(const Params& p, const OwnKinematics& own,
-                                   const Relative& rel) {
+bool overtaking_in_doubt_starboard(const Params& p, const OwnKinematics& own, const Relative& rel) {
   if (classify(p, own, rel) != Situation::kOvertaking) return false;
   const double r = std::hypot(rel.r_n, rel.r_e);
   const double side = own.dir_n * rel.r_e - own.dir_e * rel.r_n;

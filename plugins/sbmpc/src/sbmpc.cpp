@@ -633,9 +633,11 @@ const Decision& Sbmpc::decide(const DecisionInput& in) {
   // Passed on the path (passed_on_path): a vessel the range to which opens only because we
   // are turned away from it is not passed -- back on the path the range closes again. Own
   // ship on behaviour (0, 1) (predicted once, here or below), obstacle straight on: not
-  // passed if that brings it closer than now and inside d_close later than one sample.
+  // passed if that brings it inside d_safe_i later than one sample time. (Any closing
+  // inside d_close instead held 90 deg offsets for minutes after a crossing vessel was
+  // clear, dev MS through the radar chain.)
   nominal_done_ = false;
-  auto closes_on_path = [&](double n0, double e0, double vn, double ve) {
+  auto closes_on_path = [&](double n0, double e0, double vn, double ve, double d_safe) {
     if (nominal_ < 0) return false;
     if (!nominal_done_) {
       predict(size_t(nominal_), in);
@@ -647,9 +649,7 @@ const Decision& Sbmpc::decide(const DecisionInput& in) {
       const double t = double(j) * p_.sample_time_s;
       const double r1n = n0 + vn * t - on_[base + j], r1e = e0 + ve * t - oe_[base + j];
       const IntervalCpa c = interval_cpa(r0n, r0e, r1n, r1e);
-      if ((double(j - 1) + c.s) * p_.sample_time_s > p_.sample_time_s && c.d < p_.d_close_m &&
-          c.d < std::hypot(n0 - on_[base], e0 - oe_[base]))
-        return true;
+      if ((double(j - 1) + c.s) * p_.sample_time_s > p_.sample_time_s && c.d < d_safe) return true;
       r0n = r1n;
       r0e = r1e;
     }
@@ -671,7 +671,8 @@ const Decision& Sbmpc::decide(const DecisionInput& in) {
                  ve = o.speed_mps * std::sin(o.course_rad);
     const Relative rel0{o.north_m - s.north, o.east_m - s.east, vn, ve, o.speed_mps};
     pr.passed0 = passed(p_, own0, rel0);
-    if (pr.passed0 && p_.passed_on_path && active_ && closes_on_path(o.north_m, o.east_m, vn, ve))
+    if (pr.passed0 && p_.passed_on_path && active_ &&
+        closes_on_path(o.north_m, o.east_m, vn, ve, p_.d_safe_m + 0.5 * o.length_m))
       pr.passed0 = false;
     if (pr.passed0) {
       pr.s0 = Situation::kNone;
@@ -682,7 +683,8 @@ const Decision& Sbmpc::decide(const DecisionInput& in) {
       pr.doubt_sb0 = doubt_sb_.count(o.id) > 0;
     } else {
       pr.s0 = classify(p_, own0, rel0);
-      pr.doubt_sb0 = pr.s0 == Situation::kOvertaking && overtaking_in_doubt_starboard(p_, own0, rel0);
+      pr.doubt_sb0 =
+          pr.s0 == Situation::kOvertaking && overtaking_in_doubt_starboard(p_, own0, rel0);
       if (pr.s0 != Situation::kNone && active_) {
         latched_[o.id] = pr.s0;
         if (pr.doubt_sb0) doubt_sb_.insert(o.id);
@@ -1143,8 +1145,8 @@ size_t Sbmpc::choose(const OwnKinematics& own0) {
     bool all_passed = true;
     for (uint64_t id : commit_watch_)
       for (const auto& pr : pre_)
-        if (pr.id == id && !(pr.range_rate0 > 0 && pr.range0 > p_.d_safe_m &&
-                             (pr.passed0 || !p_.passed_on_path)))
+        if (pr.id == id &&
+            !(pr.range_rate0 > 0 && pr.range0 > p_.d_safe_m && (pr.passed0 || !p_.passed_on_path)))
           all_passed = false;
     if (all_passed) {
       release = true;

@@ -739,18 +739,19 @@ TEST(sbmpc_giveway, OvertakingInDoubtStarboardBandNED) {
   EXPECT_FALSE(overtaking_in_doubt_starboard(p, own, rel(-17, 58)));
 }
 
-// A vessel crossing from port, 671 m to the north-west, moving east at 1 m/s. First
-// decision heading north (the path): the role is latched. Second decision heading east
-// (turned away from it): the range opens, but back on the path (north) it closes to
-// ~176 m. With passed_on_path it is not passed and keeps its role; without, the opening
-// range ends the role (and would release a commitment made for it).
+// A vessel crossing from port, 612 m off (bearing -11 deg), moving east at 1 m/s, on a
+// collision course with the path (both at (600, 0) after 120 s). First decision heading
+// north (the path): the role is latched. Second decision heading east (turned away from
+// it): the range opens, but back on the path (north) it comes inside d_safe_i again. With
+// passed_on_path it is not passed and keeps its role; without, the opening range ends the
+// role (and would release a commitment made for it).
 TEST(sbmpc_stability, TurnedAwayIsNotPassedWhileThePathClosesAgainNED) {
   for (bool rule : {true, false}) {
     Params p;
     p.passed_on_path = rule;
     Sbmpc mpc(p, vessel());
     DecisionInput in = own_north();
-    in.obstacles = {obst(1, 600, -300, 1, 90)};
+    in.obstacles = {obst(1, 600, -120, 1, 90)};
     ASSERT_TRUE(mpc.decide(in).active);
     EXPECT_EQ(diag(mpc.decide(in), 1).situation, Situation::kCrossingFromPort);
     in.own.heading = 90 * kDeg;  // turned away; the path (hold course) is still north

@@ -117,10 +117,11 @@ struct Params {
   /// instead of the port turn the overtaking transitional cost led argmin H to.
   bool doubt_overtaking_starboard = true;
   /// "Passed" (range opening and beyond d_safe), which ends a vessel's latched role and
-  /// releases a commitment made for it, also needs the range to keep opening on the path:
-  /// own ship on (0, 1), the vessel straight on, closest approach now. A vessel we have
-  /// only turned away from is not passed (else its role was dropped, the manoeuvre
-  /// released, the return closed the range, and a new role and manoeuvre followed).
+  /// releases a commitment made for it, also needs the path to stay clear of it: own ship
+  /// on (0, 1), the vessel straight on, not inside d_safe_i later than one sample. A
+  /// vessel we have only turned away from is not passed (else its role was dropped, the
+  /// manoeuvre released, the return closed the range, and a new role and manoeuvre
+  /// followed).
   bool passed_on_path = true;
 
   // --- decision layer on top of argmin H (Pelorus extension, see README) ----------------
