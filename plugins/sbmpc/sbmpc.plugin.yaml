@@ -223,6 +223,14 @@ plugins:
         type: bool
         default: false
         description: "Rule 13(c) doubt band also for a faster vessel abaft our beam (it then overtakes us); false: it is crossing"
+      - name: doubt_overtaking_starboard
+        type: bool
+        default: true
+        description: "Rule 13(c) doubt band toward a vessel on our starboard side: give way to starboard as in a crossing (Rules 15, 8(b)) instead of the overtaking side"
+      - name: passed_on_path
+        type: bool
+        default: true
+        description: a vessel is passed only when keeping to the path stays clear of d_safe_i (not while we are only turned away from it)
       - name: course_change_first
         type: bool
         default: true

@@ -131,6 +131,15 @@ TEST(NmeaPluginInput, FileReplayPublishesNavAndAisInNed) {
   EXPECT_TRUE(n.logged("bad_checksum")) << n.last_log();
 }
 
+// A required parameter the host did not check (this fake host checks nothing) is an error
+// naming it, not the struct's default taken as a position of 0 deg.
+TEST(NmeaPluginInput, AMissingRequiredOriginIsNamed) {
+  nmea_test::Library lib(kPlugin);
+  nmea_test::Node n(lib, "org.pelorus.nmea.input", {{"origin_lat_deg", "63.43"}});
+  EXPECT_EQ(n.configure(), PEL_ERR_CONFIG);
+  EXPECT_NE(n.error().find("'origin_lon_deg' is required"), std::string::npos) << n.error();
+}
+
 TEST(NmeaPluginInput, BadConfigurationIsAConfigError) {
   nmea_test::Library lib(kPlugin);
   nmea_test::Node n(

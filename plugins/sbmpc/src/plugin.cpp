@@ -118,6 +118,12 @@ class SbmpcNode : public CollisionAvoidance {
         .param("overtaken_doubt_band", &Params::overtaken_doubt_band,
                "Rule 13(c) doubt band also for a faster vessel abaft our beam (it then "
                "overtakes us); false: it is crossing")
+        .param("doubt_overtaking_starboard", &Params::doubt_overtaking_starboard,
+               "Rule 13(c) doubt band toward a vessel on our starboard side: give way to "
+               "starboard as in a crossing (Rules 15, 8(b)) instead of the overtaking side")
+        .param("passed_on_path", &Params::passed_on_path,
+               "a vessel is passed only when keeping to the path stays clear of d_safe_i "
+               "(not while we are only turned away from it)")
         .param("course_change_first", &Params::course_change_first,
                "give-way: replace speed-only / small / port actions by an available "
                "readily apparent course change")

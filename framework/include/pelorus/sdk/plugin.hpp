@@ -496,23 +496,29 @@ class PluginSpec {
     add_param(name, type_of<V>(), def, flags, min, max, std::move(unit), std::move(description),
               optional || required);
     const bool ranged = (flags & PEL_PARAM_HAS_MIN) != 0;
-    bindings_.push_back(
-        {sdk_detail::type_key<C>(), [name, member, ranged, min, max](const Node& n, void* c) {
-           const pel_param_value_t v = read_value(n, name);
-           auto& dst = static_cast<C*>(c)->*member;
-           if (!v.is_set) {
-             if constexpr (optional) dst.reset();
-             return;
-           }
-           V value = from_value<V>(v);
-           // The host checks ranges too; this is for hosts that hand over unchecked values
-           // (FakeHost in unit tests).
-           if constexpr (std::is_arithmetic_v<V> && !std::is_same_v<V, bool>)
-             if (ranged && (double(value) < min || double(value) > max))
-               throw ConfigError("parameter '" + name + "' = " + num(double(value)) +
-                                 " is out of range [" + num(min) + ", " + num(max) + "]");
-           dst = std::move(value);
-         }});
+    bindings_.push_back({sdk_detail::type_key<C>(),
+                         [name, member, ranged, required, min, max](const Node& n, void* c) {
+                           const pel_param_value_t v = read_value(n, name);
+                           auto& dst = static_cast<C*>(c)->*member;
+                           if (!v.is_set) {
+                             // The host refuses a graph without a required value; a host that does
+                             // not (FakeHost) must not hand the struct's default over as if it were
+                             // given.
+                             if (required)
+                               throw ConfigError("parameter '" + name + "' is required");
+                             if constexpr (optional) dst.reset();
+                             return;
+                           }
+                           V value = from_value<V>(v);
+                           // The host checks ranges too; this is for hosts that hand over unchecked
+                           // values (FakeHost in unit tests).
+                           if constexpr (std::is_arithmetic_v<V> && !std::is_same_v<V, bool>)
+                             if (ranged && (double(value) < min || double(value) > max))
+                               throw ConfigError(
+                                   "parameter '" + name + "' = " + num(double(value)) +
+                                   " is out of range [" + num(min) + ", " + num(max) + "]");
+                           dst = std::move(value);
+                         }});
     return *this;
   }
   template <class C, class T>
@@ -525,16 +531,18 @@ class PluginSpec {
     const std::string def = required || optional || type == PEL_PARAM_YAML ? "" : "\"\"";
     add_param(name, type, def, required ? PEL_PARAM_REQUIRED : 0, 0, 0, "", std::move(description),
               required);
-    bindings_.push_back({sdk_detail::type_key<C>(), [name, member](const Node& n, void* c) {
-                           auto text = read_text(n, name);
-                           auto& dst = static_cast<C*>(c)->*member;
-                           if (text)
-                             dst = *text;
-                           else if constexpr (optional)
-                             dst.reset();
-                           else
-                             dst.clear();
-                         }});
+    bindings_.push_back(
+        {sdk_detail::type_key<C>(), [name, member, required](const Node& n, void* c) {
+           auto text = read_text(n, name);
+           auto& dst = static_cast<C*>(c)->*member;
+           if (!text && required) throw ConfigError("parameter '" + name + "' is required");
+           if (text)
+             dst = *text;
+           else if constexpr (optional)
+             dst.reset();
+           else
+             dst.clear();
+         }});
     return *this;
   }
   template <class M>
