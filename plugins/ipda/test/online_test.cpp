@@ -272,8 +272,8 @@ TEST(ipda_cv, CoverageWeightScalesOnlyTheCoverageTerm) {
   b.coverage = 0.9;
   const std::vector<EvalResult> rs{a, b};
   // mean GOSPA 14, 1 - mean coverage 0.2, 1.5 false and 0.5 breaks per scenario.
-  EXPECT_NEAR(tuning_objective(rs), 14.0 + 20.0 * 0.2 + 0.75 + 1.0, 1e-12);
-  EXPECT_NEAR(tuning_objective(rs, 50.0), 14.0 + 50.0 * 0.2 + 0.75 + 1.0, 1e-12);
+  EXPECT_NEAR(tuning_objective(rs), 14.0 + 50.0 * 0.2 + 0.75 + 1.0, 1e-12);
+  EXPECT_NEAR(tuning_objective(rs, 20.0), 14.0 + 20.0 * 0.2 + 0.75 + 1.0, 1e-12);
 }
 
 TEST(ipda_cv, ClutterWindowIsSearchedOnlyWhenOn) {

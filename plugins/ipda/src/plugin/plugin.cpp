@@ -313,7 +313,7 @@ constexpr const char* kUsage =
     "  --cv-free a,b,...: the search's free parameters (default: the documented space)\n"
     "  --cv-samples N, --cv-local N, --cv-seed N: random samples, coordinate-search\n"
     "       evaluations (default 300 each) and seed (default 1) of the search\n"
-    "  --cv-coverage-weight W: weight of (1 - coverage) in the search objective (default 20)\n";
+    "  --cv-coverage-weight W: weight of (1 - coverage) in the search objective (default 50)\n";
 
 // A JSON string is a YAML double-quoted scalar, escapes included.
 std::string yaml_quote(const std::string& s) {

@@ -61,16 +61,17 @@ struct SearchOptions {
   int random_samples = 300;     // after the start point
   int local_evaluations = 300;  // coordinate search budget
   uint64_t seed = 1;
-  // Weight of (1 - mean coverage) in the objective; 20 is the documented default. A larger
-  // weight asks for coverage at the price of false tracks (README "Which procedure is committed").
-  double coverage_weight = 20.0;
+  // Weight of (1 - mean coverage) in the objective: 50, the committed procedure's (a missed
+  // vessel costs a collision-avoidance chain more than a false track; README "Which procedure
+  // is committed"). 20 was the weight before; it asks for fewer false tracks.
+  double coverage_weight = 50.0;
 };
 
 // The objective minimised by the search (lower is better), from the per
 // scenario results of the tuning scenarios:
 //   mean GOSPA + w (1 - mean coverage) + 0.5 false tracks/scenario + 2 breaks/scenario,
-// w = coverage_weight (SearchOptions; 20 by default).
-double tuning_objective(const std::vector<EvalResult>& per_scenario, double coverage_weight = 20.0);
+// w = coverage_weight (SearchOptions; 50 by default).
+double tuning_objective(const std::vector<EvalResult>& per_scenario, double coverage_weight = 50.0);
 
 struct SearchResult {
   Candidate best;
