@@ -10,6 +10,7 @@ namespace pelorus::signalk {
 
 struct InputConfig : Connection {
   InputConfig() { url = "ws://localhost:3000/signalk/v1/stream?subscribe=self"; }
+  double origin_lat_deg = 0.0, origin_lon_deg = 0.0;
   double nav_max_age_s = 5.0;
   int64_t log_rejections = 20;
 };
@@ -30,8 +31,10 @@ class SignalkInput : public Node {
             "rateOfTurn) in the NED frame of the origin, like org.pelorus.nmea.input. Run it "
             "periodically (rate_hz); publishes when something new arrived.")
         .output(nav)
-        .required_double("origin_lat_deg", -90, 90, "deg", "graph origin latitude (WGS-84)")
-        .required_double("origin_lon_deg", -180, 180, "deg", "graph origin longitude (WGS-84)");
+        .required("origin_lat_deg", &InputConfig::origin_lat_deg, -90, 90, "deg",
+                  "graph origin latitude (WGS-84)")
+        .required("origin_lon_deg", &InputConfig::origin_lon_deg, -180, 180, "deg",
+                  "graph origin longitude (WGS-84)");
     connection_params<InputConfig>(s)
         .param("nav_max_age_s", &InputConfig::nav_max_age_s, 0.01, 3600, "s",
                "a nav component older than this loses its valid bit")
@@ -42,10 +45,8 @@ class SignalkInput : public Node {
   using Node::Node;
 
   void configure() override {
-    // The origin is read by name: a bound required() member reads as 0 when a host
-    // that does not check required parameters (FakeHost) leaves it unset.
     const InputConfig c = params<InputConfig>();
-    frame_ = nmea::LocalFrame(param_double("origin_lat_deg"), param_double("origin_lon_deg"));
+    frame_ = nmea::LocalFrame(c.origin_lat_deg, c.origin_lon_deg);
     max_age_ns_ = static_cast<int64_t>(c.nav_max_age_s * 1e9);
     log_rejections_ = c.log_rejections;
     try {

@@ -10,6 +10,7 @@ namespace pelorus::signalk {
 
 struct OutputConfig : Connection {
   OutputConfig() { url = "ws://localhost:3000/signalk/v1/stream?subscribe=none"; }
+  double origin_lat_deg = 0.0, origin_lon_deg = 0.0;
   std::string source_label = "pelorus";
   std::string target_namespace = "pelorus";
   bool send_own_ship = true;
@@ -41,8 +42,10 @@ class SignalkOutput : public Node {
         .input(tracks, &SignalkOutput::on_tracks)
         .input(ais, &SignalkOutput::on_ais)
         .input(colav, &SignalkOutput::on_colav)
-        .required_double("origin_lat_deg", -90, 90, "deg", "graph origin latitude (WGS-84)")
-        .required_double("origin_lon_deg", -180, 180, "deg", "graph origin longitude (WGS-84)");
+        .required("origin_lat_deg", &OutputConfig::origin_lat_deg, -90, 90, "deg",
+                  "graph origin latitude (WGS-84)")
+        .required("origin_lon_deg", &OutputConfig::origin_lon_deg, -180, 180, "deg",
+                  "graph origin longitude (WGS-84)");
     connection_params<OutputConfig>(s)
         .param("source_label", &OutputConfig::source_label,
                "the updates' $source (letters, digits, '-', '_', '.')")
@@ -60,10 +63,8 @@ class SignalkOutput : public Node {
   using Node::Node;
 
   void configure() override {
-    // The origin is read by name: a bound required() member reads as 0 when a host
-    // that does not check required parameters (FakeHost) leaves it unset.
     const OutputConfig c = params<OutputConfig>();
-    opts_.frame = nmea::LocalFrame(param_double("origin_lat_deg"), param_double("origin_lon_deg"));
+    opts_.frame = nmea::LocalFrame(c.origin_lat_deg, c.origin_lon_deg);
     opts_.source_label = c.source_label;
     static const std::regex label("^[A-Za-z0-9_.-]+$");
     if (!std::regex_match(opts_.source_label, label))
